@@ -1,0 +1,88 @@
+#pragma once
+// A process's DDS presence: one participant plus a single-threaded executor that runs subscription
+// callbacks and timers on the thread that calls Spin(). Middleware threads only raise the wake
+// signal; Stop() (from any thread) wakes the executor at once.
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "transport/backend.hpp"
+#include "transport/publisher.hpp"
+#include "transport/subscriber.hpp"
+
+namespace ddslam::transport {
+
+class Node {
+ public:
+  explicit Node(const TransportConfig& config);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  Participant& participant() { return *participant_; }
+  const std::shared_ptr<WakeSignal>& wake() const { return wake_; }
+
+  template <typename Message>
+  std::unique_ptr<Publisher<Message>> CreatePublisher(std::string_view topic, QosProfile profile) {
+    return std::make_unique<Publisher<Message>>(*participant_, topic, profile, wake_);
+  }
+
+  // The callback runs on the spinning thread. The returned subscriber stays owned by the node
+  // (for its counters); it lives as long as the node.
+  template <typename Message>
+  Subscriber<Message>& Subscribe(std::string_view topic, QosProfile profile,
+                                 typename Subscriber<Message>::Callback callback) {
+    auto entry = std::make_unique<TypedSubscription<Message>>(*participant_, topic, profile, wake_, std::move(callback));
+    Subscriber<Message>& subscriber = entry->subscriber;
+    subscriptions_.push_back(std::move(entry));
+    return subscriber;
+  }
+
+  // Calls `callback` every `period` (steady clock) while spinning.
+  void AddTimer(std::chrono::nanoseconds period, std::function<void()> callback);
+
+  // Runs callbacks until Stop().
+  void Spin();
+  // Runs callbacks until `done()` holds (checked after each round) or the timeout; returns done().
+  bool SpinUntil(const std::function<bool()>& done, std::chrono::nanoseconds timeout);
+  // Runs what is pending now, without waiting; returns the number of samples taken.
+  size_t SpinSome();
+
+  void Stop();
+  bool stopped() const { return stopped_.load(); }
+
+ private:
+  struct SubscriptionBase {
+    virtual ~SubscriptionBase() = default;
+    virtual size_t Drain(size_t max) = 0;
+  };
+
+  template <typename Message>
+  struct TypedSubscription : SubscriptionBase {
+    TypedSubscription(Participant& p, std::string_view topic, QosProfile profile, std::shared_ptr<WakeSignal> wake,
+                      typename Subscriber<Message>::Callback cb)
+        : subscriber(p, topic, profile, std::move(wake)), callback(std::move(cb)) {}
+    size_t Drain(size_t max) override { return subscriber.TakeAll(callback, max); }
+    Subscriber<Message> subscriber;
+    typename Subscriber<Message>::Callback callback;
+  };
+
+  struct Timer {
+    std::chrono::nanoseconds period;
+    std::chrono::steady_clock::time_point next;
+    std::function<void()> callback;
+  };
+
+  std::chrono::steady_clock::time_point RunDueTimers();
+
+  std::shared_ptr<WakeSignal> wake_;
+  std::unique_ptr<Participant> participant_;
+  std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;
+  std::vector<Timer> timers_;
+  std::atomic<bool> stopped_{false};
+};
+
+}  // namespace ddslam::transport

@@ -1,0 +1,30 @@
+#pragma once
+// Which DDS implementation and domain a process uses, chosen at run time.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace ddslam::transport {
+
+// The DDS implementation behind every endpoint of a process.
+enum class Vendor { kCycloneDds, kFastDds };
+
+// How participants find each other: this host only, or the local network (multicast).
+enum class Discovery { kLocalhost, kLan };
+
+// The `dds:` section of every component's configuration.
+struct TransportConfig {
+  Vendor vendor = Vendor::kCycloneDds;
+  uint32_t domain_id = 0;  // 0..232 (RTPS port formula limit)
+  Discovery discovery = Discovery::kLocalhost;
+};
+
+std::string_view ToString(Vendor vendor);
+std::string_view ToString(Discovery discovery);
+std::optional<Vendor> ParseVendor(std::string_view text);
+std::optional<Discovery> ParseDiscovery(std::string_view text);
+
+constexpr uint32_t kMaxDomainId = 232;
+
+}  // namespace ddslam::transport

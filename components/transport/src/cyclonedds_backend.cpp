@@ -1,0 +1,297 @@
+// Cyclone DDS 0.10 backend: topics of the CDR-bytes sertype, dds_writecdr / dds_takecdr.
+#include "cyclonedds_backend.hpp"
+
+#include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <atomic>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+#include "cyclone_sertype.hpp"
+
+namespace ddslam::transport {
+namespace {
+
+std::string CycloneError(const std::string& what, dds_return_t rc) {
+  return "cyclonedds: " + what + ": " + dds_strretcode(rc);
+}
+
+// Process-wide: a Cyclone domain (with its configuration) is created once per domain id.
+class DomainRegistry {
+ public:
+  static DomainRegistry& Instance() {
+    static DomainRegistry registry;
+    return registry;
+  }
+
+  void Acquire(uint32_t domain_id, Discovery discovery) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& entry = domains_[domain_id];
+    if (entry.users++ > 0) return;
+    const std::string xml = CycloneConfigXml(discovery);
+    entry.handle = dds_create_domain(domain_id, xml.c_str());
+    if (entry.handle < 0) {
+      const dds_return_t rc = entry.handle;
+      domains_.erase(domain_id);
+      throw std::runtime_error(CycloneError("cannot create domain " + std::to_string(domain_id), rc));
+    }
+  }
+
+  void Release(uint32_t domain_id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = domains_.find(domain_id);
+    if (it == domains_.end() || --it->second.users > 0) return;
+    dds_delete(it->second.handle);
+    domains_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    dds_entity_t handle = 0;
+    int users = 0;
+  };
+  std::mutex mutex_;
+  std::map<uint32_t, Entry> domains_;
+};
+
+// A dds_qos_t built from the project's EndpointQos, freed on scope exit.
+class CycloneQos {
+ public:
+  explicit CycloneQos(const EndpointQos& q) : qos_(dds_create_qos()) {
+    dds_qset_reliability(qos_, q.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
+                                                                       : DDS_RELIABILITY_BEST_EFFORT,
+                         DDS_MSECS(q.max_blocking_time.count()));
+    const bool latched = q.durability == Durability::kTransientLocal;
+    dds_qset_durability(qos_, latched ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+    if (q.history == History::kKeepAll) {
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+      dds_qset_resource_limits(qos_, q.depth, DDS_LENGTH_UNLIMITED, q.depth);
+    } else {
+      dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, q.depth);
+    }
+    if (latched) {
+      dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_LAST, q.depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED);
+    }
+    // Plain CDR only: Fast DDS 2.9 and ROS 2 readers do not accept XCDR2.
+    const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+    dds_qset_data_representation(qos_, 1, &xcdr1);
+  }
+  ~CycloneQos() { dds_delete_qos(qos_); }
+  CycloneQos(const CycloneQos&) = delete;
+  CycloneQos& operator=(const CycloneQos&) = delete;
+  const dds_qos_t* get() const { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+// Listener state of one endpoint: the wake signal and the current match count.
+struct EndpointEvents {
+  std::shared_ptr<WakeSignal> wake;
+  std::atomic<size_t> matched{0};
+  void Raise() {
+    if (wake) wake->Notify();
+  }
+};
+
+void OnDataAvailable(dds_entity_t, void* arg) { static_cast<EndpointEvents*>(arg)->Raise(); }
+
+void OnPublicationMatched(dds_entity_t, const dds_publication_matched_status_t status, void* arg) {
+  auto* events = static_cast<EndpointEvents*>(arg);
+  events->matched.store(status.current_count);
+  events->Raise();
+}
+
+void OnSubscriptionMatched(dds_entity_t, const dds_subscription_matched_status_t status, void* arg) {
+  auto* events = static_cast<EndpointEvents*>(arg);
+  events->matched.store(status.current_count);
+  events->Raise();
+}
+
+std::string GuidHex(const dds_guid_t& guid, size_t bytes) {
+  std::string hex;
+  char buf[3];
+  for (size_t i = 0; i < bytes; ++i) {
+    std::snprintf(buf, sizeof buf, "%02x", guid.v[i]);
+    hex += buf;
+    if (i % 4 == 3 && i + 1 < bytes) hex += '.';
+  }
+  return hex;
+}
+
+// The participant, its topics and its builtin-topic readers; kept alive by every endpoint.
+class CycloneCore {
+ public:
+  explicit CycloneCore(const TransportConfig& config) : domain_id_(config.domain_id) {
+    DomainRegistry::Instance().Acquire(domain_id_, config.discovery);
+    participant_ = dds_create_participant(domain_id_, nullptr, nullptr);
+    if (participant_ < 0) {
+      const dds_return_t rc = participant_;
+      DomainRegistry::Instance().Release(domain_id_);
+      throw std::runtime_error(CycloneError("cannot create a participant on domain " + std::to_string(domain_id_), rc));
+    }
+    publications_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
+    subscriptions_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+  }
+
+  ~CycloneCore() {
+    dds_delete(participant_);
+    DomainRegistry::Instance().Release(domain_id_);
+  }
+
+  CycloneCore(const CycloneCore&) = delete;
+  CycloneCore& operator=(const CycloneCore&) = delete;
+
+  // The topic and its sertype, created once per participant.
+  std::pair<dds_entity_t, const ddsi_sertype*> TopicFor(const std::string& name, const std::string& type) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = topics_.find(name);
+    if (it != topics_.end()) {
+      if (type != it->second.second->type_name) {
+        throw std::runtime_error("topic '" + name + "' is already used with type " + it->second.second->type_name +
+                                 ", not " + type);
+      }
+      return it->second;
+    }
+    ddsi_sertype* sertype = cyclone::NewCdrSertype(type);
+    const dds_entity_t topic = dds_create_topic_sertype(participant_, name.c_str(), &sertype, nullptr, nullptr, nullptr);
+    if (topic < 0) throw std::runtime_error(CycloneError("cannot create topic " + name + " (" + type + ")", topic));
+    return topics_[name] = {topic, sertype};
+  }
+
+  std::vector<DiscoveredEndpoint> Discovered() {
+    std::vector<DiscoveredEndpoint> all;
+    ReadBuiltin(publications_, true, all);
+    ReadBuiltin(subscriptions_, false, all);
+    return all;
+  }
+
+  dds_entity_t participant_ = 0;
+  uint32_t domain_id_;
+
+ private:
+  static void ReadBuiltin(dds_entity_t reader, bool is_writer, std::vector<DiscoveredEndpoint>& out) {
+    if (reader < 0) return;
+    constexpr size_t kMax = 1024;
+    std::vector<void*> samples(kMax, nullptr);
+    std::vector<dds_sample_info_t> infos(kMax);
+    const dds_return_t n = dds_read(reader, samples.data(), infos.data(), kMax, kMax);
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE) continue;
+      const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      out.push_back({ep->topic_name ? ep->topic_name : "", ep->type_name ? ep->type_name : "", is_writer,
+                     GuidHex(ep->participant_key, 12)});
+    }
+    if (n > 0) dds_return_loan(reader, samples.data(), n);
+  }
+
+  dds_entity_t publications_ = 0;
+  dds_entity_t subscriptions_ = 0;
+  std::mutex mutex_;
+  std::map<std::string, std::pair<dds_entity_t, const ddsi_sertype*>> topics_;
+};
+
+class CycloneWriter : public SampleWriter {
+ public:
+  CycloneWriter(std::shared_ptr<CycloneCore> core, const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake)
+      : core_(std::move(core)) {
+    events_.wake = std::move(wake);
+    auto [topic, sertype] = core_->TopicFor(spec.dds_topic, spec.dds_type);
+    sertype_ = sertype;
+    CycloneQos qos(spec.qos);
+    dds_listener_t* listener = dds_create_listener(&events_);
+    dds_lset_publication_matched(listener, OnPublicationMatched);
+    writer_ = dds_create_writer(core_->participant_, topic, qos.get(), listener);
+    dds_delete_listener(listener);
+    if (writer_ < 0) throw std::runtime_error(CycloneError("cannot create a writer on " + spec.dds_topic, writer_));
+  }
+  ~CycloneWriter() override { dds_delete(writer_); }
+
+  bool Write(const uint8_t* cdr, size_t size) override {
+    return dds_writecdr(writer_, cyclone::NewCdrSerdata(sertype_, cdr, size)) == DDS_RETCODE_OK;
+  }
+  size_t MatchedCount() const override { return events_.matched.load(); }
+
+ private:
+  std::shared_ptr<CycloneCore> core_;
+  EndpointEvents events_;
+  const ddsi_sertype* sertype_ = nullptr;
+  dds_entity_t writer_ = 0;
+};
+
+class CycloneReader : public SampleReader {
+ public:
+  CycloneReader(std::shared_ptr<CycloneCore> core, const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake)
+      : core_(std::move(core)) {
+    events_.wake = std::move(wake);
+    const dds_entity_t topic = core_->TopicFor(spec.dds_topic, spec.dds_type).first;
+    CycloneQos qos(spec.qos);
+    dds_listener_t* listener = dds_create_listener(&events_);
+    dds_lset_data_available(listener, OnDataAvailable);
+    dds_lset_subscription_matched(listener, OnSubscriptionMatched);
+    reader_ = dds_create_reader(core_->participant_, topic, qos.get(), listener);
+    dds_delete_listener(listener);
+    if (reader_ < 0) throw std::runtime_error(CycloneError("cannot create a reader on " + spec.dds_topic, reader_));
+  }
+  ~CycloneReader() override { dds_delete(reader_); }
+
+  size_t Take(std::vector<ReceivedSample>& out, size_t max) override {
+    constexpr uint32_t kBatch = 64;
+    ddsi_serdata* batch[kBatch];
+    dds_sample_info_t infos[kBatch];
+    size_t taken = 0;
+    while (taken < max) {
+      const uint32_t want = static_cast<uint32_t>(std::min<size_t>(kBatch, max - taken));
+      const dds_return_t n = dds_takecdr(reader_, batch, want, infos, DDS_ANY_STATE);
+      if (n <= 0) break;
+      for (dds_return_t i = 0; i < n; ++i) {
+        if (infos[i].valid_data) {
+          ReceivedSample sample;
+          sample.cdr.resize(ddsi_serdata_size(batch[i]));
+          ddsi_serdata_to_ser(batch[i], 0, sample.cdr.size(), sample.cdr.data());
+          sample.source_timestamp_ns = infos[i].source_timestamp;
+          out.push_back(std::move(sample));
+          ++taken;
+        }
+        ddsi_serdata_unref(batch[i]);
+      }
+      if (static_cast<uint32_t>(n) < want) break;
+    }
+    return taken;
+  }
+  size_t MatchedCount() const override { return events_.matched.load(); }
+
+ private:
+  std::shared_ptr<CycloneCore> core_;
+  EndpointEvents events_;
+  dds_entity_t reader_ = 0;
+};
+
+class CycloneParticipant : public Participant {
+ public:
+  explicit CycloneParticipant(const TransportConfig& config) : core_(std::make_shared<CycloneCore>(config)) {}
+  Vendor vendor() const override { return Vendor::kCycloneDds; }
+  uint32_t domain_id() const override { return core_->domain_id_; }
+  std::unique_ptr<SampleWriter> CreateWriter(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) override {
+    return std::make_unique<CycloneWriter>(core_, spec, std::move(wake));
+  }
+  std::unique_ptr<SampleReader> CreateReader(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) override {
+    return std::make_unique<CycloneReader>(core_, spec, std::move(wake));
+  }
+  std::vector<DiscoveredEndpoint> DiscoveredEndpoints() override { return core_->Discovered(); }
+
+ private:
+  std::shared_ptr<CycloneCore> core_;
+};
+
+}  // namespace
+
+std::unique_ptr<Participant> CreateCycloneDdsParticipant(const TransportConfig& config) {
+  return std::make_unique<CycloneParticipant>(config);
+}
+
+}  // namespace ddslam::transport

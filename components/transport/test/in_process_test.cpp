@@ -1,0 +1,61 @@
+// Both backends in one process: each vendor's writer reaches each vendor's reader with the exact
+// content. (The cross-process tests in tests/integration do the same between real processes.)
+#include <gtest/gtest.h>
+
+#include "sensor_msgs.h"
+#include "transport/node.hpp"
+
+namespace ddslam::transport {
+namespace {
+
+using sensor_msgs::msg::dds_::LaserScan_;
+
+LaserScan_ MakeScan(int beams) {
+  LaserScan_ scan;
+  scan.header().frame_id("laser");
+  scan.header().stamp().sec(12);
+  scan.header().stamp().nanosec(345);
+  scan.angle_min(-1.5f);
+  scan.angle_max(1.5f);
+  scan.angle_increment(3.0f / static_cast<float>(beams - 1));
+  scan.range_max(30.0f);
+  for (int i = 0; i < beams; ++i) scan.ranges().push_back(0.5f + 0.01f * static_cast<float>(i));
+  return scan;
+}
+
+struct VendorPair {
+  Vendor writer;
+  Vendor reader;
+};
+
+class InProcessTest : public ::testing::TestWithParam<VendorPair> {};
+
+TEST_P(InProcessTest, ScanArrivesIntact) {
+  const uint32_t domain = 40 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
+  Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});
+  Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
+  auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kState);
+  std::vector<LaserScan_> received;
+  auto& sub = reader_node.Subscribe<LaserScan_>("/scan", QosProfile::kState,
+                                                 [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0 && pub->MatchedCount() > 0; },
+                                    std::chrono::seconds(10)));
+  const LaserScan_ sent = MakeScan(1081);
+  ASSERT_TRUE(pub->Publish(sent));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return !received.empty(); }, std::chrono::seconds(10)));
+  EXPECT_EQ(received.front(), sent);
+  EXPECT_EQ(sub.rejected_count(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, InProcessTest,
+                         ::testing::Values(VendorPair{Vendor::kCycloneDds, Vendor::kCycloneDds},
+                                           VendorPair{Vendor::kFastDds, Vendor::kFastDds},
+                                           VendorPair{Vendor::kFastDds, Vendor::kCycloneDds},
+                                           VendorPair{Vendor::kCycloneDds, Vendor::kFastDds}),
+                         [](const auto& param_info) {
+                           return std::string(ToString(param_info.param.writer)) + "_to_" +
+                                  std::string(ToString(param_info.param.reader));
+                         });
+
+}  // namespace
+}  // namespace ddslam::transport

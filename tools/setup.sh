@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# ddslam setup: installs the Debian packages the project needs (only those missing), then configures
+# and builds Release into build/. Idempotent: a second run with nothing to do is quiet and quick.
+#   tools/setup.sh [--sanitize] [--no-build]
+set -euo pipefail
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"
+build_type="Release"
+cmake_extra=()
+do_build=1
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
+                cmake_extra+=("-DDDSLAM_SANITIZE=ON") ;;
+    --no-build) do_build=0 ;;
+    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize or --no-build)" >&2; exit 2 ;;
+  esac
+done
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  cyclonedds-dev cyclonedds-tools
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
+  libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  zlib1g-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  if [[ $EUID -eq 0 ]]; then
+    as_root=()
+  elif command -v sudo >/dev/null 2>&1; then
+    as_root=(sudo)
+  else
+    echo "setup.sh: these Debian packages are missing: ${missing[*]}" >&2
+    echo "setup.sh: installing them needs root; run as root or install sudo." >&2
+    exit 1
+  fi
+  echo "setup.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${as_root[@]}" apt-get update -qq
+  "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+((do_build)) || exit 0
+
+if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${cmake_extra[@]}" >/dev/null
+fi
+# Quiet when the build is up to date; otherwise the normal build output.
+if cmake --build "$build_dir" -- -n 2>/dev/null | grep -q '^ninja: no work to do'; then
+  exit 0
+fi
+cmake --build "$build_dir" --parallel "$(nproc)"
