@@ -60,7 +60,7 @@ class DomainRegistry {
 // A dds_qos_t built from the project's EndpointQos, freed on scope exit.
 class CycloneQos {
  public:
-  explicit CycloneQos(const EndpointQos& q) : qos_(dds_create_qos()) {
+  CycloneQos(const EndpointQos& q, bool is_reader) : qos_(dds_create_qos()) {
     dds_qset_reliability(qos_, q.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
                                                                        : DDS_RELIABILITY_BEST_EFFORT,
                          DDS_MSECS(q.max_blocking_time.count()));
@@ -68,7 +68,10 @@ class CycloneQos {
     dds_qset_durability(qos_, latched ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     if (q.history == History::kKeepAll) {
       dds_qset_history(qos_, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
-      dds_qset_resource_limits(qos_, q.depth, DDS_LENGTH_UNLIMITED, q.depth);
+      // Writers: a bounded history that blocks the writer. Readers stay unbounded: a Cyclone
+      // reader whose KEEP_ALL history is full drops the sample yet acknowledges it (measured:
+      // Fast DDS -> Cyclone lost 24 of 300), so the bound would break losslessness.
+      if (!is_reader) dds_qset_resource_limits(qos_, q.depth, DDS_LENGTH_UNLIMITED, q.depth);
     } else {
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, q.depth);
     }
@@ -183,8 +186,10 @@ class CycloneCore {
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE) continue;
       const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
+      const bool has_durability = ep->qos != nullptr && dds_qget_durability(ep->qos, &durability);
       out.push_back({ep->topic_name ? ep->topic_name : "", ep->type_name ? ep->type_name : "", is_writer,
-                     GuidHex(ep->participant_key, 12)});
+                     has_durability && durability == DDS_DURABILITY_TRANSIENT_LOCAL, GuidHex(ep->participant_key, 12)});
     }
     if (n > 0) dds_return_loan(reader, samples.data(), n);
   }
@@ -202,7 +207,7 @@ class CycloneWriter : public SampleWriter {
     events_.wake = std::move(wake);
     auto [topic, sertype] = core_->TopicFor(spec.dds_topic, spec.dds_type);
     sertype_ = sertype;
-    CycloneQos qos(spec.qos);
+    CycloneQos qos(spec.qos, false);
     dds_listener_t* listener = dds_create_listener(&events_);
     dds_lset_publication_matched(listener, OnPublicationMatched);
     writer_ = dds_create_writer(core_->participant_, topic, qos.get(), listener);
@@ -229,7 +234,7 @@ class CycloneReader : public SampleReader {
       : core_(std::move(core)) {
     events_.wake = std::move(wake);
     const dds_entity_t topic = core_->TopicFor(spec.dds_topic, spec.dds_type).first;
-    CycloneQos qos(spec.qos);
+    CycloneQos qos(spec.qos, true);
     dds_listener_t* listener = dds_create_listener(&events_);
     dds_lset_data_available(listener, OnDataAvailable);
     dds_lset_subscription_matched(listener, OnSubscriptionMatched);

@@ -144,12 +144,14 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     Record(info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER,
            info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER,
-           true, info.info.guid(), info.info.topicName().to_string(), info.info.typeName().to_string());
+           true, info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
+           info.info.topicName().to_string(), info.info.typeName().to_string());
   }
   void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
     Record(info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER,
            info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER,
-           false, info.info.guid(), info.info.topicName().to_string(), info.info.typeName().to_string());
+           false, info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
+           info.info.topicName().to_string(), info.info.typeName().to_string());
   }
 
   std::vector<DiscoveredEndpoint> Snapshot() {
@@ -160,15 +162,16 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   }
 
  private:
-  void Record(bool discovered, bool removed, bool is_writer, const rtps::GUID_t& guid, std::string topic,
-              std::string type) {
+  void Record(bool discovered, bool removed, bool is_writer, bool transient_local, const rtps::GUID_t& guid,
+              std::string topic, std::string type) {
     std::ostringstream key;
     key << guid;
     std::lock_guard<std::mutex> lock(mutex_);
     if (removed) {
       endpoints_.erase(key.str());
     } else if (discovered) {
-      endpoints_[key.str()] = DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, GuidPrefixHex(guid)};
+      endpoints_[key.str()] = DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, transient_local,
+                                                GuidPrefixHex(guid)};
     }
   }
 
@@ -247,7 +250,10 @@ class FastCore {
 class FastWriter : public SampleWriter {
  public:
   FastWriter(std::shared_ptr<FastCore> core, const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake)
-      : core_(std::move(core)), listener_(std::move(wake)) {
+      : core_(std::move(core)),
+        listener_(std::move(wake)),
+        keep_all_(spec.qos.history == History::kKeepAll && spec.qos.reliability == Reliability::kReliable),
+        max_blocking_(spec.qos.max_blocking_time) {
     dds::Topic* topic = core_->TopicFor(spec.dds_topic, spec.dds_type);
     dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
     ApplyCommon(spec.qos, qos);
@@ -262,13 +268,26 @@ class FastWriter : public SampleWriter {
 
   bool Write(const uint8_t* cdr, size_t size) override {
     OutgoingCdr sample{cdr, size};
-    return writer_->write(&sample);
+    if (writer_->write(&sample)) return true;
+    if (!keep_all_) return false;
+    // Fast DDS 2.9 fails a KEEP_ALL write at once when its history is full instead of blocking
+    // (measured: every 33rd write with a 32-sample history). Block here instead, on the writer's
+    // acknowledgment condition, up to the QoS max_blocking_time, then write again.
+    const auto deadline = std::chrono::steady_clock::now() + max_blocking_;
+    while (std::chrono::steady_clock::now() < deadline) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (writer_->wait_for_acknowledgments(ToDuration(left)) != ReturnCode_t::RETCODE_OK) return false;
+      if (writer_->write(&sample)) return true;
+    }
+    return false;
   }
   size_t MatchedCount() const override { return listener_.matched_.load(); }
 
  private:
   std::shared_ptr<FastCore> core_;
   WriterListener listener_;
+  bool keep_all_;
+  std::chrono::milliseconds max_blocking_;
   dds::DataWriter* writer_ = nullptr;
 };
 

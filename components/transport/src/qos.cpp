@@ -10,7 +10,7 @@ namespace {
 using std::chrono::milliseconds;
 
 constexpr int32_t kSensorDepth = 5;
-constexpr int32_t kLosslessSampleLimit = 256;  // KEEP_ALL bound: a full history blocks the writer
+constexpr int32_t kLosslessSampleLimit = 32;  // KEEP_ALL bound: a full history blocks the writer
 constexpr int32_t kStateDepth = 100;
 constexpr milliseconds kLosslessMaxBlocking{30000};
 

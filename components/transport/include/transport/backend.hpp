@@ -32,6 +32,7 @@ struct DiscoveredEndpoint {
   std::string dds_topic;
   std::string dds_type;
   bool is_writer = false;
+  bool transient_local = false;  // durability the endpoint offers (writers) or requests (readers)
   std::string participant_key;  // identifies the participant (GUID prefix as hex)
 };
 

@@ -1,0 +1,168 @@
+// The process skeleton (see component.hpp).
+#include "common/component.hpp"
+
+#include <pthread.h>
+#include <signal.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "common/log.hpp"
+
+namespace ddslam {
+namespace {
+
+constexpr const char* kEnvVendor = "DDSLAM_DDS_VENDOR";
+constexpr const char* kEnvDomain = "DDSLAM_DOMAIN_ID";
+constexpr const char* kEnvDiscovery = "DDSLAM_DDS_DISCOVERY";
+
+void PrintUsage(const std::string& name, const std::string& summary, const std::string& usage_arguments) {
+  std::cout << "usage: " << name << (usage_arguments.empty() ? "" : " " + usage_arguments)
+            << " [--config FILE]... [--set key=value]... [--log-level debug|info|warn|error]\n\n"
+            << summary << "\n\n"
+            << "  --config FILE     add a YAML configuration layer (later layers win)\n"
+            << "  --set key=value   override one key, e.g. --set dds.vendor=fastdds\n"
+            << "  --log-level L     debug, info, warn or error (default info)\n"
+            << "Environment: " << kEnvVendor << ", " << kEnvDomain << ", " << kEnvDiscovery
+            << " override dds.vendor, dds.domain_id, dds.discovery (--set wins over them).\n";
+}
+
+// Blocks SIGINT and SIGTERM in this thread and every thread created after (DDS threads included).
+sigset_t BlockStopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  return set;
+}
+
+}  // namespace
+
+transport::TransportConfig LoadTransportConfig(const ConfigTree& tree) {
+  transport::TransportConfig config;
+  const ConfigSection dds(tree, "dds");
+  dds.GetEnum<transport::Vendor>("vendor", config.vendor,
+                                 {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}});
+  dds.GetInt("domain_id", config.domain_id, 0, transport::kMaxDomainId);
+  dds.GetEnum<transport::Discovery>(
+      "discovery", config.discovery,
+      {{"localhost", transport::Discovery::kLocalhost}, {"lan", transport::Discovery::kLan}});
+  return config;
+}
+
+void ComponentContext::OnStop(std::function<void()> callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (stop_requested_) {
+    callback();
+    return;
+  }
+  on_stop_.push_back(std::move(callback));
+}
+
+bool ComponentContext::stop_requested() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stop_requested_;
+}
+
+void ComponentContext::RequestStop() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stop_requested_ = true;
+  for (auto& callback : on_stop_) callback();
+}
+
+int ComponentRunner::Run(int argc, char** argv, const std::string& name, const std::string& summary,
+                         const std::string& usage_arguments, const Loader& load, const Runner& run) {
+  const sigset_t stop_signals = BlockStopSignals();
+  SetLogComponent(name);
+  ComponentContext context;
+  context.name_ = name;
+
+  try {
+    ConfigTree tree;
+    std::vector<std::string> sets;
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      const auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw ConfigError(arg + " needs a value (see --help)");
+        return argv[++i];
+      };
+      if (arg == "--help" || arg == "-h") {
+        PrintUsage(name, summary, usage_arguments);
+        return kExitOk;
+      } else if (arg == "--config") {
+        tree.LoadFile(value());
+      } else if (arg == "--set") {
+        sets.push_back(value());
+      } else if (arg == "--log-level") {
+        const std::string level = value();
+        const auto parsed = ParseLogLevel(level);
+        if (!parsed) throw ConfigError("--log-level: expected debug, info, warn or error, got '" + level + "'");
+        SetLogLevel(*parsed);
+      } else if (arg.rfind("--", 0) == 0) {
+        throw ConfigError("unknown option '" + arg + "' (see --help)");
+      } else {
+        context.arguments_.push_back(arg);
+      }
+    }
+    if (!usage_arguments.empty() && context.arguments_.empty()) {
+      throw ConfigError("missing " + usage_arguments + " (see --help)");
+    }
+    if (usage_arguments.empty() && !context.arguments_.empty()) {
+      throw ConfigError("unexpected argument '" + context.arguments_.front() + "' (see --help)");
+    }
+    if (const char* v = std::getenv(kEnvVendor)) tree.Set(std::string("dds.vendor=") + v, std::string("env ") + kEnvVendor);
+    if (const char* v = std::getenv(kEnvDomain)) tree.Set(std::string("dds.domain_id=") + v, std::string("env ") + kEnvDomain);
+    if (const char* v = std::getenv(kEnvDiscovery)) {
+      tree.Set(std::string("dds.discovery=") + v, std::string("env ") + kEnvDiscovery);
+    }
+    for (const auto& s : sets) tree.Set(s);
+
+    context.transport_ = LoadTransportConfig(tree);
+    load(tree);
+    tree.RejectUnknown();
+  } catch (const ConfigError& e) {
+    std::cerr << name << ": configuration error: " << e.what() << "\n";
+    return kExitConfig;
+  }
+
+  // The signal thread: the only place SIGINT/SIGTERM are received.
+  std::atomic<bool> exiting{false};
+  std::thread signal_thread([&context, &exiting, stop_signals] {
+    int signal_number = 0;
+    while (sigwait(&stop_signals, &signal_number) == 0) {
+      if (exiting.load()) return;  // the wake-up sent at shutdown
+      if (context.stop_requested()) {
+        LogWarn("second stop signal: exiting now");
+        std::_Exit(128 + signal_number);
+      }
+      LogInfo("stop requested (signal ", signal_number, ")");
+      context.RequestStop();
+    }
+  });
+
+  int code = kExitFailure;
+  try {
+    code = run(context);
+  } catch (const ConfigError& e) {
+    LogError("configuration error: ", e.what());
+    code = kExitConfig;
+  } catch (const std::exception& e) {
+    LogError(e.what());
+    code = kExitFailure;
+  }
+
+  // Wake the signal thread so that it ends.
+  {
+    std::lock_guard<std::mutex> lock(context.mutex_);
+    context.on_stop_.clear();
+  }
+  exiting.store(true);
+  pthread_kill(signal_thread.native_handle(), SIGTERM);
+  signal_thread.join();
+  return code;
+}
+
+}  // namespace ddslam
