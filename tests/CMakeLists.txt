@@ -8,3 +8,7 @@ ddslam_add_executable(ddslam_scan_peer SOURCES support/scan_peer.cpp DEPS ddslam
 ddslam_add_gtest(integration_interop_test SOURCES integration/interop_test.cpp DEPS ddslam_test_support
                  LABELS integration TIMEOUT 200)
 add_dependencies(integration_interop_test ddslam_scan_peer)
+
+ddslam_add_gtest(unit_cdr_vectors_test SOURCES unit/cdr_vectors_test.cpp DEPS ddslam_transport ddslam_test_support
+                 LABELS unit)
+ddslam_add_gtest(unit_cdr_walker_test SOURCES unit/cdr_walker_test.cpp DEPS ddslam_transport LABELS unit)
