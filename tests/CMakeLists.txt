@@ -12,3 +12,7 @@ add_dependencies(integration_interop_test ddslam_scan_peer)
 ddslam_add_gtest(unit_cdr_vectors_test SOURCES unit/cdr_vectors_test.cpp DEPS ddslam_transport ddslam_test_support
                  LABELS unit)
 ddslam_add_gtest(unit_cdr_walker_test SOURCES unit/cdr_walker_test.cpp DEPS ddslam_transport LABELS unit)
+
+ddslam_add_gtest(integration_cli_test SOURCES integration/cli_test.cpp DEPS ddslam_test_support
+                 LABELS integration TIMEOUT 120)
+add_dependencies(integration_cli_test ddslam ddslam_scan_peer)

@@ -101,7 +101,13 @@ int Publish(const PeerConfig& c, ddslam::transport::Node& node) {
                                     : steady_clock::duration::zero();
   auto next = steady_clock::now();
   int64_t failed = 0;
-  for (int64_t i = 0; i < c.count && !node.stopped(); ++i) {
+  size_t most_matched = pub->MatchedCount();
+  const auto subscribers_came_and_went = [&] {
+    most_matched = std::max(most_matched, pub->MatchedCount());
+    return c.linger_for > 0 && most_matched >= static_cast<size_t>(c.linger_for) && pub->MatchedCount() == 0;
+  };
+  int64_t sent = 0;
+  for (int64_t i = 0; i < c.count && !node.stopped() && !subscribers_came_and_went(); ++i, ++sent) {
     if (period.count() > 0) {
       std::this_thread::sleep_until(next);  // pacing of a 40 Hz sensor, not synchronisation
       next += period;
@@ -113,15 +119,9 @@ int Publish(const PeerConfig& c, ddslam::transport::Node& node) {
                 << duration<double, std::milli>(steady_clock::now() - write_start).count() << " ms" << std::endl;
     }
   }
-  std::cout << "published " << c.count - failed << " failed " << failed << std::endl;
+  std::cout << "published " << sent - failed << " failed " << failed << std::endl;
   // Stay (serving retransmissions and late joiners) until the expected subscribers came and went.
-  size_t most_matched = pub->MatchedCount();
-  node.SpinUntil(
-      [&] {
-        most_matched = std::max(most_matched, pub->MatchedCount());
-        return most_matched >= static_cast<size_t>(c.linger_for) && pub->MatchedCount() == 0;
-      },
-      Seconds(c.timeout_s));
+  node.SpinUntil([&] { return subscribers_came_and_went() || c.linger_for == 0; }, Seconds(c.timeout_s));
   return failed == 0 ? 0 : 1;
 }
 

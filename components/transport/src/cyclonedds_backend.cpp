@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 
 #include "cyclone_sertype.hpp"
 
@@ -186,6 +187,8 @@ class CycloneCore {
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data || infos[i].instance_state != DDS_IST_ALIVE) continue;
       const auto* ep = static_cast<const dds_builtintopic_endpoint_t*>(samples[i]);
+      // This participant's own builtin-topic readers are not application endpoints.
+      if (ep->topic_name != nullptr && std::string_view(ep->topic_name).rfind("DCPS", 0) == 0) continue;
       dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
       const bool has_durability = ep->qos != nullptr && dds_qget_durability(ep->qos, &durability);
       out.push_back({ep->topic_name ? ep->topic_name : "", ep->type_name ? ep->type_name : "", is_writer,

@@ -1,0 +1,91 @@
+// `ddslam topic` against a real publisher process of the other vendor, and the configuration
+// errors every process reports before it creates any DDS entity.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "child_process.hpp"
+
+namespace ddslam::testing {
+namespace {
+
+using std::chrono::seconds;
+
+std::unique_ptr<ChildProcess> Ddslam(std::vector<std::string> args) {
+  args.insert(args.begin(), BinPath("ddslam"));
+  return std::make_unique<ChildProcess>(args);
+}
+
+TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {
+  const std::string domain = "dds.domain_id=150";
+  ChildProcess publisher({BinPath("ddslam_scan_peer"), "--set", "dds.vendor=fastdds", "--set", domain, "--set",
+                          "peer.count=100000", "--set", "peer.rate_hz=40", "--set", "peer.beams=4", "--set",
+                          "peer.subscribers=0", "--set", "peer.linger_for=1", "--set", "peer.timeout_s=30"});
+  auto list = Ddslam({"topic", "list", "--wait-s", "3", "--set", "dds.vendor=cyclonedds", "--set", domain});
+  ASSERT_EQ(list->WaitForExit(seconds(20)), 0) << list->output();
+  EXPECT_NE(list->output().find("/scan [sensor_msgs/msg/LaserScan] 1 publisher"), std::string::npos)
+      << list->output();
+  EXPECT_EQ(list->output().find("DCPS"), std::string::npos) << list->output();
+
+  auto echo = Ddslam({"topic", "echo", "/scan", "--once", "--set", "dds.vendor=cyclonedds", "--set", domain});
+  ASSERT_EQ(echo->WaitForExit(seconds(20)), 0) << echo->output();
+  const std::string& out = echo->output();
+  EXPECT_NE(out.find("header:\n  stamp:\n    sec: "), std::string::npos) << out;
+  EXPECT_NE(out.find("  frame_id: laser\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("range_max: 30.0\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("ranges:\n- "), std::string::npos) << out;
+  EXPECT_NE(out.find("\n---\n"), std::string::npos) << out;
+  EXPECT_EQ(publisher.WaitForExit(seconds(40)), 0) << publisher.output();
+}
+
+class ConfigErrors : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& text) {
+    const std::string path = ::testing::TempDir() + "cfg_" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+    std::ofstream(path) << text;
+    return path;
+  }
+  // Runs a real process with the file and returns (exit code, output).
+  std::pair<int, std::string> Run(const std::vector<std::string>& args) {
+    auto p = Ddslam(args);
+    const int code = p->WaitForExit(seconds(20));
+    return {code, p->output()};
+  }
+};
+
+TEST_F(ConfigErrors, UnknownKey) {
+  const std::string path = Write("dds:\n  vendor: fastdds\n  vendr: cyclonedds\n");
+  const auto [code, out] = Run({"topic", "list", "--config", path});
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find(path + ":3: unknown key 'dds.vendr'"), std::string::npos) << out;
+}
+
+TEST_F(ConfigErrors, WrongType) {
+  const std::string path = Write("dds:\n  domain_id: seven\n");
+  const auto [code, out] = Run({"topic", "list", "--config", path});
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find(path + ":2: dds.domain_id: expected a whole number, got 'seven'"), std::string::npos) << out;
+}
+
+TEST_F(ConfigErrors, OutOfRange) {
+  const std::string path = Write("dds:\n  domain_id: 500\n");
+  const auto [code, out] = Run({"topic", "list", "--config", path});
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find(path + ":2: dds.domain_id: must be in [0, 232], got 500"), std::string::npos) << out;
+}
+
+TEST_F(ConfigErrors, BadChoiceFromSet) {
+  const auto [code, out] = Run({"topic", "list", "--set", "dds.vendor=opendds"});
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find("dds.vendor: expected one of cyclonedds, fastdds, got 'opendds'"), std::string::npos) << out;
+}
+
+TEST_F(ConfigErrors, MissingFile) {
+  const auto [code, out] = Run({"topic", "list", "--config", "/nonexistent/ddslam.yaml"});
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(out.find("/nonexistent/ddslam.yaml: cannot open the configuration file"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace ddslam::testing
