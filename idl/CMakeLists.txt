@@ -16,7 +16,7 @@ set(fast_outputs "")
 set(c_outputs "")
 foreach(idl IN LISTS DDSLAM_IDL_FILES)
   get_filename_component(stem ${idl} NAME_WE)
-  list(APPEND fast_outputs ${gen_fast}/${stem}.cxx ${gen_fast}/${stem}.h)
+  list(APPEND fast_outputs ${gen_fast}/${stem}.cxx ${gen_fast}/${stem}.h ${gen_fast}/${stem}PubSubTypes.cxx)
   list(APPEND c_outputs ${gen_c}/${stem}.c ${gen_c}/${stem}.h)
 endforeach()
 
@@ -45,15 +45,23 @@ add_custom_command(
   COMMENT "idlc: Cyclone DDS C types"
   VERBATIM)
 
+set(fast_pubsub ${fast_outputs})
+list(FILTER fast_pubsub INCLUDE REGEX "PubSubTypes\\.cxx$")
 list(FILTER fast_outputs INCLUDE REGEX "\\.cxx$")
+list(FILTER fast_outputs EXCLUDE REGEX "PubSubTypes")
 add_library(ddslam_msgs STATIC ${fast_outputs})
 target_include_directories(ddslam_msgs SYSTEM PUBLIC ${gen_fast})
 target_link_libraries(ddslam_msgs PUBLIC fastcdr)
 target_compile_options(ddslam_msgs PRIVATE -w)
 
+# fastddsgen's own TopicDataTypes: only the raw-vendor baseline of the benchmarks uses them.
+add_library(ddslam_msgs_fastdds_types STATIC ${fast_pubsub})
+target_link_libraries(ddslam_msgs_fastdds_types PUBLIC ddslam_msgs fastrtps)
+target_compile_options(ddslam_msgs_fastdds_types PRIVATE -w)
+
 list(FILTER c_outputs INCLUDE REGEX "\\.c$")
 add_library(ddslam_msgs_c STATIC ${c_outputs})
-target_include_directories(ddslam_msgs_c SYSTEM PUBLIC ${gen_c})
+target_include_directories(ddslam_msgs_c SYSTEM PUBLIC ${gen_c} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(ddslam_msgs_c PUBLIC CycloneDDS::ddsc)
 target_compile_options(ddslam_msgs_c PRIVATE -w)
 
