@@ -194,8 +194,20 @@ int main(int argc, char** argv) {
     while (ep->Matched() && steady_clock::now() < end) ep->WaitBeyond(ep->Events(), milliseconds(100));
     return 0;
   }
+  // Matching is not symmetric in time: the peer's reader may match this writer later than this side
+  // saw its match, and a volatile writer does not resend. So the first ping repeats until echoed.
+  bool echoed = false;
+  for (int attempt = 0; attempt < 100 && !echoed; ++attempt) {
+    ep->Send(0);
+    const uint64_t seen = ep->Events();
+    echoed = ep->Take() >= 0 || (ep->WaitBeyond(seen, milliseconds(100)) && ep->Take() >= 0);
+  }
+  if (!echoed) {
+    std::cerr << "ping: the first echo never came back\n";
+    return 1;
+  }
   std::vector<double> rtt_us;
-  for (int32_t seq = 0; seq < kWarmup + samples; ++seq) {
+  for (int32_t seq = 1; seq < kWarmup + samples; ++seq) {
     const auto start = steady_clock::now();
     ep->Send(seq);
     if (!AwaitSeq(*ep, seq)) {
