@@ -16,3 +16,7 @@ ddslam_add_gtest(unit_cdr_walker_test SOURCES unit/cdr_walker_test.cpp DEPS ddsl
 ddslam_add_gtest(integration_cli_test SOURCES integration/cli_test.cpp DEPS ddslam_test_support
                  LABELS integration TIMEOUT 120)
 add_dependencies(integration_cli_test ddslam ddslam_scan_peer)
+
+ddslam_add_gtest(integration_shutdown_test SOURCES integration/shutdown_test.cpp DEPS ddslam_test_support
+                 LABELS integration TIMEOUT 60)
+add_dependencies(integration_shutdown_test ddslam_scan_peer)

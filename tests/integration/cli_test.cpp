@@ -20,13 +20,16 @@ TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {
   const std::string domain = "dds.domain_id=150";
   ChildProcess publisher({BinPath("ddslam_scan_peer"), "--set", "dds.vendor=fastdds", "--set", domain, "--set",
                           "peer.count=100000", "--set", "peer.rate_hz=40", "--set", "peer.beams=4", "--set",
-                          "peer.subscribers=0", "--set", "peer.linger_for=1", "--set", "peer.timeout_s=30"});
+                          "peer.subscribers=0", "--set", "peer.linger_for=2", "--set", "peer.timeout_s=30"});
   auto list = Ddslam({"topic", "list", "--wait-s", "3", "--set", "dds.vendor=cyclonedds", "--set", domain});
   ASSERT_EQ(list->WaitForExit(seconds(20)), 0) << list->output();
   EXPECT_NE(list->output().find("/scan [sensor_msgs/msg/LaserScan] 1 publisher"), std::string::npos)
       << list->output();
   EXPECT_EQ(list->output().find("DCPS"), std::string::npos) << list->output();
 
+  // hz and echo run at the same time: the publisher leaves once both came and went.
+  auto hz = Ddslam({"topic", "hz", "/scan", "--count", "120", "--set", "dds.vendor=fastdds", "--set", domain});
+  ASSERT_NE(hz->WaitForLine("average rate", seconds(20)), "") << hz->output();
   auto echo = Ddslam({"topic", "echo", "/scan", "--once", "--set", "dds.vendor=cyclonedds", "--set", domain});
   ASSERT_EQ(echo->WaitForExit(seconds(20)), 0) << echo->output();
   const std::string& out = echo->output();
@@ -35,6 +38,14 @@ TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {
   EXPECT_NE(out.find("range_max: 30.0\n"), std::string::npos) << out;
   EXPECT_NE(out.find("ranges:\n- "), std::string::npos) << out;
   EXPECT_NE(out.find("\n---\n"), std::string::npos) << out;
+  ASSERT_EQ(hz->WaitForExit(seconds(20)), 0) << hz->output();
+  // The publisher runs at 40 Hz: the reported rate must be close to it (a 20 % band for a busy machine).
+  const std::string& rates = hz->output();
+  const size_t at = rates.rfind("average rate: ");
+  ASSERT_NE(at, std::string::npos) << rates;
+  const double hz_value = std::stod(rates.substr(at + 14));
+  EXPECT_NEAR(hz_value, 40.0, 8.0) << rates;
+  EXPECT_NE(rates.find("size: mean 76 B"), std::string::npos) << rates;
   EXPECT_EQ(publisher.WaitForExit(seconds(40)), 0) << publisher.output();
 }
 

@@ -34,7 +34,7 @@ struct PeerConfig {
   double rate_hz = 0.0;
   int64_t beams = 1081;
   int64_t subscribers = 1;        // matches to wait for before publishing
-  int64_t linger_for = -1;        // subscribers that must have come and gone before exiting (-1: subscribers)
+  int64_t linger_for = -1;        // subscribers that must have arrived and all gone before exiting (-1: subscribers)
   double work_ms = 0.0;
   double timeout_s = 30.0;
   // Best-effort only: samples sent before this reader's side of the match completed may be lost
@@ -101,10 +101,14 @@ int Publish(const PeerConfig& c, ddslam::transport::Node& node) {
                                     : steady_clock::duration::zero();
   auto next = steady_clock::now();
   int64_t failed = 0;
-  size_t most_matched = pub->MatchedCount();
+  // Subscribers that have arrived so far (sum of increases of the match count).
+  size_t arrived = pub->MatchedCount();
+  size_t last_matched = arrived;
   const auto subscribers_came_and_went = [&] {
-    most_matched = std::max(most_matched, pub->MatchedCount());
-    return c.linger_for > 0 && most_matched >= static_cast<size_t>(c.linger_for) && pub->MatchedCount() == 0;
+    const size_t now_matched = pub->MatchedCount();
+    if (now_matched > last_matched) arrived += now_matched - last_matched;
+    last_matched = now_matched;
+    return c.linger_for > 0 && arrived >= static_cast<size_t>(c.linger_for) && now_matched == 0;
   };
   int64_t sent = 0;
   for (int64_t i = 0; i < c.count && !node.stopped() && !subscribers_came_and_went(); ++i, ++sent) {
@@ -145,7 +149,9 @@ int Subscribe(const PeerConfig& c, ddslam::transport::Node& node) {
         }
       });
   const auto deadline = Seconds(c.timeout_s);
+  std::cout << "waiting for a publisher" << std::endl;
   if (!node.SpinUntil([&] { return sub.MatchedCount() > 0; }, deadline)) {
+    if (node.stopped()) return 0;  // a requested stop is a clean exit
     std::cout << "no publisher matched within " << c.timeout_s << " s" << std::endl;
     return 1;
   }

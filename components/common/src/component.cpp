@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/log.hpp"
+#include "transport/topic_names.hpp"
 
 namespace ddslam {
 namespace {
@@ -50,6 +51,22 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree) {
   dds.GetEnum<transport::Discovery>(
       "discovery", config.discovery,
       {{"localhost", transport::Discovery::kLocalhost}, {"lan", transport::Discovery::kLan}});
+  const std::string qos_prefix = "dds.topic_qos.";
+  for (const std::string& key : tree.KeysUnder("dds.topic_qos")) {
+    const std::string topic = key.substr(qos_prefix.size());
+    try {
+      transport::DdsTopicName(topic);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(tree.SourceOf(key) + ": " + key + ": " + e.what());
+    }
+    transport::QosProfile profile = transport::QosProfile::kState;
+    dds.Sub("topic_qos").GetEnum<transport::QosProfile>(topic, profile,
+                                                         {{"sensor", transport::QosProfile::kSensor},
+                                                          {"lossless", transport::QosProfile::kLossless},
+                                                          {"latched", transport::QosProfile::kLatched},
+                                                          {"state", transport::QosProfile::kState}});
+    config.topic_qos[topic] = profile;
+  }
   return config;
 }
 

@@ -138,8 +138,12 @@ class CycloneCore {
       DomainRegistry::Instance().Release(domain_id_);
       throw std::runtime_error(CycloneError("cannot create a participant on domain " + std::to_string(domain_id_), rc));
     }
-    publications_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, nullptr);
-    subscriptions_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, nullptr);
+    // Builtin-topic readers get the current discovery state at creation and every change after.
+    dds_listener_t* listener = dds_create_listener(&discovery_events_);
+    dds_lset_data_available(listener, OnDiscoveryData);
+    publications_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, nullptr, listener);
+    subscriptions_ = dds_create_reader(participant_, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, nullptr, listener);
+    dds_delete_listener(listener);
   }
 
   ~CycloneCore() {
@@ -165,6 +169,11 @@ class CycloneCore {
     const dds_entity_t topic = dds_create_topic_sertype(participant_, name.c_str(), &sertype, nullptr, nullptr, nullptr);
     if (topic < 0) throw std::runtime_error(CycloneError("cannot create topic " + name + " (" + type + ")", topic));
     return topics_[name] = {topic, sertype};
+  }
+
+  void SetDiscoveryWake(std::shared_ptr<WakeSignal> wake) {
+    std::lock_guard<std::mutex> lock(discovery_events_.mutex);
+    discovery_events_.wake = std::move(wake);
   }
 
   std::vector<DiscoveredEndpoint> Discovered() {
@@ -197,6 +206,22 @@ class CycloneCore {
     if (n > 0) dds_return_loan(reader, samples.data(), n);
   }
 
+  // The wake to raise on discovery changes; set after construction, so guarded.
+  struct DiscoveryEvents {
+    std::mutex mutex;
+    std::shared_ptr<WakeSignal> wake;
+  };
+  // Discovery data is read (not taken) on demand; this only reports that something changed.
+  static void OnDiscoveryData(dds_entity_t reader, void* arg) {
+    auto* events = static_cast<DiscoveryEvents*>(arg);
+    // Reset the status, or Cyclone would not report the next arrival.
+    uint32_t status = 0;
+    dds_take_status(reader, &status, DDS_DATA_AVAILABLE_STATUS);
+    std::lock_guard<std::mutex> lock(events->mutex);
+    if (events->wake) events->wake->Notify();
+  }
+
+  DiscoveryEvents discovery_events_;
   dds_entity_t publications_ = 0;
   dds_entity_t subscriptions_ = 0;
   std::mutex mutex_;
@@ -291,6 +316,7 @@ class CycloneParticipant : public Participant {
     return std::make_unique<CycloneReader>(core_, spec, std::move(wake));
   }
   std::vector<DiscoveredEndpoint> DiscoveredEndpoints() override { return core_->Discovered(); }
+  void NotifyOnDiscovery(std::shared_ptr<WakeSignal> wake) override { core_->SetDiscoveryWake(std::move(wake)); }
 
  private:
   std::shared_ptr<CycloneCore> core_;

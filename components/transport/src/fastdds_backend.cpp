@@ -154,6 +154,11 @@ class DiscoveryListener : public dds::DomainParticipantListener {
            info.info.topicName().to_string(), info.info.typeName().to_string());
   }
 
+  void SetWake(std::shared_ptr<WakeSignal> wake) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    wake_ = std::move(wake);
+  }
+
   std::vector<DiscoveredEndpoint> Snapshot() {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<DiscoveredEndpoint> all;
@@ -166,17 +171,23 @@ class DiscoveryListener : public dds::DomainParticipantListener {
               std::string topic, std::string type) {
     std::ostringstream key;
     key << guid;
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (removed) {
-      endpoints_.erase(key.str());
-    } else if (discovered) {
-      endpoints_[key.str()] = DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, transient_local,
-                                                GuidPrefixHex(guid)};
+    std::shared_ptr<WakeSignal> wake;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (removed) {
+        endpoints_.erase(key.str());
+      } else if (discovered) {
+        endpoints_[key.str()] = DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, transient_local,
+                                                  GuidPrefixHex(guid)};
+      }
+      wake = wake_;
     }
+    if (wake) wake->Notify();
   }
 
   std::mutex mutex_;
   std::map<std::string, DiscoveredEndpoint> endpoints_;
+  std::shared_ptr<WakeSignal> wake_;
 };
 
 // The participant and everything endpoints share; kept alive by every endpoint.
@@ -341,6 +352,7 @@ class FastParticipant : public Participant {
     return std::make_unique<FastReader>(core_, spec, std::move(wake));
   }
   std::vector<DiscoveredEndpoint> DiscoveredEndpoints() override { return core_->discovery_.Snapshot(); }
+  void NotifyOnDiscovery(std::shared_ptr<WakeSignal> wake) override { core_->discovery_.SetWake(std::move(wake)); }
 
  private:
   std::shared_ptr<FastCore> core_;

@@ -10,7 +10,9 @@ constexpr size_t kBatchPerSubscription = 64;
 }  // namespace
 
 Node::Node(const TransportConfig& config)
-    : wake_(std::make_shared<WakeSignal>()), participant_(CreateParticipant(config)) {}
+    : config_(config), wake_(std::make_shared<WakeSignal>()), participant_(CreateParticipant(config)) {
+  participant_->NotifyOnDiscovery(wake_);
+}
 
 Node::~Node() {
   // Endpoints first, then the participant they belong to.

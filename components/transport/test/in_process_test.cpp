@@ -38,13 +38,42 @@ TEST_P(InProcessTest, ScanArrivesIntact) {
   std::vector<LaserScan_> received;
   auto& sub = reader_node.Subscribe<LaserScan_>("/scan", QosProfile::kState,
                                                  [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
-  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0 && pub->MatchedCount() > 0; },
-                                    std::chrono::seconds(10)));
+  // Each node's wake signal hears its own endpoints: wait on each side for its own match.
+  ASSERT_TRUE(writer_node.SpinUntil([&] { return pub->MatchedCount() > 0; }, std::chrono::seconds(10)));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
   const LaserScan_ sent = MakeScan(1081);
   ASSERT_TRUE(pub->Publish(sent));
   ASSERT_TRUE(reader_node.SpinUntil([&] { return !received.empty(); }, std::chrono::seconds(10)));
   EXPECT_EQ(received.front(), sent);
   EXPECT_EQ(sub.rejected_count(), 0u);
+}
+
+TEST_P(InProcessTest, MalformedSamplesFromTheWireAreCountedAndDropped) {
+  const uint32_t domain = 50 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
+  Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});
+  Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
+  // A foreign writer that claims the LaserScan type but sends broken bytes.
+  auto raw = writer_node.participant().CreateWriter(
+      {DdsTopicName("/scan"), DdsTypeName<LaserScan_>(), WriterQos(QosProfile::kState)}, writer_node.wake());
+  auto good = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kState);
+  std::vector<LaserScan_> received;
+  auto& sub = reader_node.Subscribe<LaserScan_>("/scan", QosProfile::kState,
+                                                 [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
+  ASSERT_TRUE(writer_node.SpinUntil([&] { return raw->MatchedCount() > 0 && good->MatchedCount() > 0; },
+                                    std::chrono::seconds(10)));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
+  std::vector<uint8_t> cdr;
+  SerializeCdr(MakeScan(10), cdr);
+  std::vector<uint8_t> truncated(cdr.begin(), cdr.begin() + 30);
+  std::vector<uint8_t> huge_length = cdr;
+  huge_length[4 + 8 + 4 + 6 + 2 + 28] = 0xff;  // most significant byte of the ranges length
+  ASSERT_TRUE(raw->Write(truncated.data(), truncated.size()));
+  ASSERT_TRUE(raw->Write(huge_length.data(), huge_length.size()));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.rejected_count() == 2; }, std::chrono::seconds(10)));
+  ASSERT_TRUE(good->Publish(MakeScan(10)));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return !received.empty(); }, std::chrono::seconds(10)));
+  EXPECT_EQ(received.front(), MakeScan(10));
+  EXPECT_EQ(sub.rejected_count(), 2u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, InProcessTest,

@@ -67,6 +67,8 @@ class Participant {
   virtual std::unique_ptr<SampleReader> CreateReader(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) = 0;
   // Every endpoint discovery has reported so far, local ones included.
   virtual std::vector<DiscoveredEndpoint> DiscoveredEndpoints() = 0;
+  // `wake` is raised whenever discovery learns or forgets an endpoint.
+  virtual void NotifyOnDiscovery(std::shared_ptr<WakeSignal> wake) = 0;
 };
 
 // Creates a participant of the configured vendor on the configured domain with the configured

@@ -23,11 +23,12 @@ class Node {
   Node& operator=(const Node&) = delete;
 
   Participant& participant() { return *participant_; }
+  const TransportConfig& config() const { return config_; }
   const std::shared_ptr<WakeSignal>& wake() const { return wake_; }
 
   template <typename Message>
   std::unique_ptr<Publisher<Message>> CreatePublisher(std::string_view topic, QosProfile profile) {
-    return std::make_unique<Publisher<Message>>(*participant_, topic, profile, wake_);
+    return std::make_unique<Publisher<Message>>(*participant_, topic, config_.ProfileFor(topic, profile), wake_);
   }
 
   // The callback runs on the spinning thread. The returned subscriber stays owned by the node
@@ -35,7 +36,8 @@ class Node {
   template <typename Message>
   Subscriber<Message>& Subscribe(std::string_view topic, QosProfile profile,
                                  typename Subscriber<Message>::Callback callback) {
-    auto entry = std::make_unique<TypedSubscription<Message>>(*participant_, topic, profile, wake_, std::move(callback));
+    auto entry = std::make_unique<TypedSubscription<Message>>(*participant_, topic, config_.ProfileFor(topic, profile),
+                                                              wake_, std::move(callback));
     Subscriber<Message>& subscriber = entry->subscriber;
     subscriptions_.push_back(std::move(entry));
     return subscriber;
@@ -78,6 +80,7 @@ class Node {
 
   std::chrono::steady_clock::time_point RunDueTimers();
 
+  TransportConfig config_;
   std::shared_ptr<WakeSignal> wake_;
   std::unique_ptr<Participant> participant_;
   std::vector<std::unique_ptr<SubscriptionBase>> subscriptions_;

@@ -1,9 +1,12 @@
 #pragma once
 // Which DDS implementation and domain a process uses, chosen at run time.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "transport/qos.hpp"
 
 namespace ddslam::transport {
 
@@ -18,6 +21,14 @@ struct TransportConfig {
   Vendor vendor = Vendor::kCycloneDds;
   uint32_t domain_id = 0;  // 0..232 (RTPS port formula limit)
   Discovery discovery = Discovery::kLocalhost;
+  // Per-topic QoS profile overrides (`dds.topic_qos./scan: lossless`), e.g. for a lossless replay
+  // graph; topics not listed keep the profile their component chose.
+  std::map<std::string, QosProfile> topic_qos;
+
+  QosProfile ProfileFor(std::string_view topic, QosProfile fallback) const {
+    const auto it = topic_qos.find(std::string(topic));
+    return it == topic_qos.end() ? fallback : it->second;
+  }
 };
 
 std::string_view ToString(Vendor vendor);
