@@ -12,7 +12,7 @@ do_build=1
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
-                cmake_extra+=("-DDDSLAM_SANITIZE=ON") ;;
+                cmake_extra+=("-DDDSLAM_SANITIZE=ON" "-DBUILD_BENCHMARKS=OFF") ;;
     --no-build) do_build=0 ;;
     *) echo "setup.sh: unknown argument '$arg' (expected --sanitize or --no-build)" >&2; exit 2 ;;
   esac

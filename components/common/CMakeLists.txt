@@ -6,4 +6,5 @@ ddslam_add_library(ddslam_runtime SOURCES src/component.cpp PUBLIC_DEPS ddslam_c
 
 if(BUILD_TESTING)
   ddslam_add_gtest(common_config_test SOURCES test/config_test.cpp DEPS ddslam_config LABELS unit)
+  ddslam_add_gtest(common_transport_config_test SOURCES test/transport_config_test.cpp DEPS ddslam_runtime LABELS unit)
 endif()

@@ -1,0 +1,69 @@
+#pragma once
+// A 2D occupancy grid of probabilities that grows as the robot explores (or stays a fixed size).
+// Storage per cell: a float probability (0.5 = unknown) and a uint16 observation count, 6 bytes:
+// a 4000 x 4000 map takes 96 MB.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "grid/cell_model.hpp"
+#include "grid/geometry.hpp"
+
+namespace ddslam::grid {
+
+// Integer cell coordinates; (0, 0) is the bottom-left cell (OccupancyGrid message convention).
+struct Cell {
+  int x = 0;
+  int y = 0;
+};
+
+class OccupancyGrid {
+ public:
+  // `origin` is the world position of the bottom-left corner of cell (0, 0).
+  OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable);
+
+  double resolution_m() const { return resolution_m_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  Point2 origin() const { return origin_; }
+  bool growable() const { return growable_; }
+
+  // The cell containing world point `p` (may lie outside the grid).
+  Cell CellOf(Point2 p) const;
+  Point2 CellCenter(Cell c) const;
+  bool Contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
+
+  // Grows the grid (if growable) so that the square of half-size `margin_m` around `p` is inside.
+  // Returns false when the grid is fixed and `p` lies outside.
+  bool EnsureContains(Point2 p, double margin_m);
+
+  // 0.5 outside the grid.
+  float Probability(Cell c) const { return Contains(c) ? probability_[Index(c)] : 0.5f; }
+  uint16_t Count(Cell c) const { return Contains(c) ? count_[Index(c)] : 0; }
+  // Bilinear interpolation of the probability between cell centres.
+  double InterpolatedProbability(Point2 p) const;
+
+  // Applies one observation `value` of quality `quality` to cell `c` (ignored outside the grid).
+  void Observe(Cell c, float value, float quality, CellModel model);
+
+  // nav_msgs/OccupancyGrid data: row-major from the bottom-left cell, -1 for never observed cells,
+  // otherwise round(100 p).
+  std::vector<int8_t> ToOccupancyData() const;
+
+  static constexpr size_t kBytesPerCell = sizeof(float) + sizeof(uint16_t);
+  size_t MemoryBytes() const { return probability_.capacity() * sizeof(float) + count_.capacity() * sizeof(uint16_t); }
+
+ private:
+  size_t Index(Cell c) const { return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x); }
+  void Resize(int add_left, int add_bottom, int new_width, int new_height);
+
+  double resolution_m_;
+  int width_;
+  int height_;
+  Point2 origin_;
+  bool growable_;
+  std::vector<float> probability_;
+  std::vector<uint16_t> count_;
+};
+
+}  // namespace ddslam::grid

@@ -1,0 +1,95 @@
+// The growable probability grid (see occupancy_grid.hpp).
+#include "grid/occupancy_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ddslam::grid {
+
+OccupancyGrid::OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable)
+    : resolution_m_(resolution_m), width_(width_cells), height_(height_cells), origin_(origin), growable_(growable) {
+  if (!(resolution_m > 0.0) || width_cells <= 0 || height_cells <= 0) {
+    throw std::invalid_argument("occupancy grid needs a positive resolution and size");
+  }
+  probability_.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_), 0.5f);
+  count_.assign(probability_.size(), 0);
+}
+
+Cell OccupancyGrid::CellOf(Point2 p) const {
+  return {static_cast<int>(std::floor((p.x_m - origin_.x_m) / resolution_m_)),
+          static_cast<int>(std::floor((p.y_m - origin_.y_m) / resolution_m_))};
+}
+
+Point2 OccupancyGrid::CellCenter(Cell c) const {
+  return {origin_.x_m + (c.x + 0.5) * resolution_m_, origin_.y_m + (c.y + 0.5) * resolution_m_};
+}
+
+bool OccupancyGrid::EnsureContains(Point2 p, double margin_m) {
+  const Cell lo = CellOf({p.x_m - margin_m, p.y_m - margin_m});
+  const Cell hi = CellOf({p.x_m + margin_m, p.y_m + margin_m});
+  if (Contains(lo) && Contains(hi)) return true;
+  if (!growable_) return false;
+  // Grow by at least half the current size on each side that needs it, so growth is amortized.
+  const int grow_x = std::max(width_ / 2, 16), grow_y = std::max(height_ / 2, 16);
+  const int add_left = lo.x < 0 ? std::max(-lo.x, grow_x) : 0;
+  const int add_bottom = lo.y < 0 ? std::max(-lo.y, grow_y) : 0;
+  const int add_right = hi.x >= width_ ? std::max(hi.x - width_ + 1, grow_x) : 0;
+  const int add_top = hi.y >= height_ ? std::max(hi.y - height_ + 1, grow_y) : 0;
+  Resize(add_left, add_bottom, width_ + add_left + add_right, height_ + add_bottom + add_top);
+  return true;
+}
+
+void OccupancyGrid::Resize(int add_left, int add_bottom, int new_width, int new_height) {
+  std::vector<float> probability(static_cast<size_t>(new_width) * static_cast<size_t>(new_height), 0.5f);
+  std::vector<uint16_t> count(probability.size(), 0);
+  for (int y = 0; y < height_; ++y) {
+    const size_t from = static_cast<size_t>(y) * static_cast<size_t>(width_);
+    const size_t to = static_cast<size_t>(y + add_bottom) * static_cast<size_t>(new_width) + static_cast<size_t>(add_left);
+    std::copy_n(probability_.begin() + static_cast<long>(from), width_, probability.begin() + static_cast<long>(to));
+    std::copy_n(count_.begin() + static_cast<long>(from), width_, count.begin() + static_cast<long>(to));
+  }
+  probability_.swap(probability);
+  count_.swap(count);
+  origin_.x_m -= add_left * resolution_m_;
+  origin_.y_m -= add_bottom * resolution_m_;
+  width_ = new_width;
+  height_ = new_height;
+}
+
+double OccupancyGrid::InterpolatedProbability(Point2 p) const {
+  // Continuous cell coordinates relative to cell centres.
+  const double gx = (p.x_m - origin_.x_m) / resolution_m_ - 0.5;
+  const double gy = (p.y_m - origin_.y_m) / resolution_m_ - 0.5;
+  const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
+  const double fx = gx - x0, fy = gy - y0;
+  if (x0 >= 0 && y0 >= 0 && x0 + 1 < width_ && y0 + 1 < height_) {
+    const size_t i = Index({x0, y0});
+    const size_t w = static_cast<size_t>(width_);
+    const double p00 = probability_[i], p10 = probability_[i + 1], p01 = probability_[i + w], p11 = probability_[i + w + 1];
+    return (1 - fy) * ((1 - fx) * p00 + fx * p10) + fy * ((1 - fx) * p01 + fx * p11);
+  }
+  return (1 - fy) * ((1 - fx) * Probability({x0, y0}) + fx * Probability({x0 + 1, y0})) +
+         fy * ((1 - fx) * Probability({x0, y0 + 1}) + fx * Probability({x0 + 1, y0 + 1}));
+}
+
+void OccupancyGrid::Observe(Cell c, float value, float quality, CellModel model) {
+  if (!Contains(c)) return;
+  const size_t i = Index(c);
+  if (model == CellModel::kBase) {
+    probability_[i] = UpdateBaseCell(probability_[i], value, quality);
+    if (count_[i] < UINT16_MAX) ++count_[i];
+  } else {
+    probability_[i] = UpdateModifiedCell(probability_[i], count_[i], value, quality);
+  }
+}
+
+std::vector<int8_t> OccupancyGrid::ToOccupancyData() const {
+  std::vector<int8_t> data(probability_.size());
+  for (size_t i = 0; i < data.size(); ++i) {
+    data[i] = count_[i] == 0 ? int8_t{-1} : static_cast<int8_t>(std::lround(100.0f * probability_[i]));
+  }
+  return data;
+}
+
+}  // namespace ddslam::grid
