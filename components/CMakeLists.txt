@@ -1,3 +1,4 @@
 add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(grid)
+add_subdirectory(tinyslam)

@@ -6,6 +6,10 @@ set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   "$repo_root/tools/setup.sh" --sanitize
+  # Debian's libfastrtps 2.9 deletes RTPSReader/RTPSWriter through a base pointer whose sized delete
+  # does not match (reported inside the library, not in ddslam code): that one check is off.
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=0}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"
 else
   "$repo_root/tools/setup.sh"

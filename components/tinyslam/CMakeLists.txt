@@ -1,0 +1,9 @@
+# tinyslam: the core (no DDS, no YAML) and the process.
+ddslam_add_library(ddslam_tinyslam
+  SOURCES src/config.cpp src/scan.cpp src/scan_inserter.cpp src/scan_matcher.cpp src/tiny_slam.cpp
+  PUBLIC_DEPS ddslam_grid)
+
+if(BUILD_TESTING)
+  ddslam_add_gtest(tinyslam_test SOURCES test/synthetic_world.cpp test/scan_matcher_test.cpp
+                   test/scan_inserter_test.cpp test/tiny_slam_test.cpp DEPS ddslam_tinyslam LABELS unit)
+endif()

@@ -1,0 +1,52 @@
+#pragma once
+// Parameters of the tinySLAM backend (units in the names). Defaults are the ones the accuracy
+// runs use; config/tinyslam.yaml lists every key.
+#include <cstdint>
+#include <string>
+
+#include "grid/cell_model.hpp"
+
+namespace ddslam::tinyslam {
+
+// The map: resolution, extent and the cell model of paper section III.
+struct MapConfig {
+  double resolution_m = 0.05;
+  bool growable = true;
+  double initial_size_m = 20.0;  // square, centred on the first pose
+  grid::CellModel cell_model = grid::CellModel::kModified;
+  float occupied_value = 0.95f;
+  float free_value = 0.01f;
+  // Base model: the occupied value is spread over this width around each hit (tinySLAM's "hole").
+  double hole_width_m = 0.2;
+  // Dynamic occupancy estimator (paper section III-C): the hit cell's value follows the fraction of
+  // its area beyond the normal to the beam.
+  bool occupancy_estimator = false;
+  // Quality of a scan inserted at the odometry pose, and of one the matcher corrected (section III:
+  // a corrected pose is less certain, so its scan counts less).
+  float insert_quality = 0.9f;
+  float refined_insert_quality = 0.6f;
+  // A beam with no return (+Inf) marks free space up to this range; 0 disables it.
+  double no_return_free_range_m = 0.0;
+};
+
+// The Monte-Carlo scan matcher (paper section III-A).
+struct MatcherConfig {
+  double sigma_xy_m = 0.1;
+  double sigma_yaw_rad = 0.05;
+  int max_iterations = 800;          // candidate poses tried per scan, in all
+  int max_failed_attempts = 40;      // failures in a row before the search narrows
+  int max_narrowings = 5;            // narrowings before the search ends
+  double narrowing_factor = 0.5;     // sigma multiplier at each narrowing
+  int beam_stride = 1;               // use every n-th beam for scoring (1 = all)
+  uint64_t seed = 1;
+};
+
+struct TinySlamConfig {
+  MapConfig map;
+  MatcherConfig matcher;
+
+  // Throws std::invalid_argument naming the key (e.g. "map.resolution_m") for a bad combination.
+  void Validate() const;
+};
+
+}  // namespace ddslam::tinyslam

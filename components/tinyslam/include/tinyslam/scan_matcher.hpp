@@ -1,0 +1,39 @@
+#pragma once
+// The Monte-Carlo scan matcher of tinySLAM (paper section III-A): from the odometry-predicted pose,
+// try normally distributed perturbations of (x, y, yaw), keep any that fits the map better, narrow
+// the search after repeated failures, and stop at an explicit iteration limit.
+#include <random>
+#include <vector>
+
+#include "grid/occupancy_grid.hpp"
+#include "tinyslam/config.hpp"
+#include "tinyslam/scan.hpp"
+
+namespace ddslam::tinyslam {
+
+class ScanMatcher {
+ public:
+  explicit ScanMatcher(const MatcherConfig& config) : config_(config), rng_(config.seed) {}
+
+  // Outcome of one search.
+  struct Result {
+    grid::Pose2 pose;
+    double score = 0;     // mean occupancy probability at the beam end points, in [0, 1]
+    int iterations = 0;   // candidates evaluated
+    bool improved = false;  // a candidate beat the prediction
+  };
+
+  // `guess` is the robot pose predicted from odometry; `mount` the laser pose on the robot.
+  Result Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+               const grid::Pose2& guess);
+
+  // How well the end points fit the map from robot pose `pose` (higher is better).
+  double Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+               const grid::Pose2& pose) const;
+
+ private:
+  MatcherConfig config_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace ddslam::tinyslam

@@ -1,0 +1,50 @@
+#pragma once
+// tinySLAM (Huletski, Kartashov, Krinkin, "The tinySLAM improvements"): a single-hypothesis grid SLAM.
+// Each scan: predict the pose from the odometry delta (no robot model), correct it with the
+// Monte-Carlo matcher, insert the scan at the corrected pose with the lower refined quality if the
+// matcher moved it. Scans are used as they are (no interpolation over the sweep).
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "grid/occupancy_grid.hpp"
+#include "tinyslam/config.hpp"
+#include "tinyslam/scan.hpp"
+#include "tinyslam/scan_inserter.hpp"
+#include "tinyslam/scan_matcher.hpp"
+
+namespace ddslam::tinyslam {
+
+class TinySlam {
+ public:
+  explicit TinySlam(const TinySlamConfig& config);
+
+  // What one scan did.
+  struct Update {
+    bool accepted = false;
+    std::string rejection;  // why the scan was not used (map and pose unchanged)
+    grid::Pose2 pose;       // robot pose in the map frame after this scan
+    double match_score = 0;
+    int iterations = 0;
+    bool corrected = false;
+  };
+
+  // `odom_pose` is the robot's odometry pose at the scan's stamp.
+  Update AddScan(const Scan& scan, const grid::Pose2& odom_pose);
+
+  const grid::Pose2& pose() const { return pose_; }
+  // The map, once the first scan is in.
+  const grid::OccupancyGrid* map() const { return grid_.get(); }
+  size_t scans_inserted() const { return scans_inserted_; }
+
+ private:
+  TinySlamConfig config_;
+  ScanInserter inserter_;
+  ScanMatcher matcher_;
+  std::unique_ptr<grid::OccupancyGrid> grid_;
+  grid::Pose2 pose_;
+  std::optional<grid::Pose2> last_odom_;
+  size_t scans_inserted_ = 0;
+};
+
+}  // namespace ddslam::tinyslam

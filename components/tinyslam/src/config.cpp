@@ -1,0 +1,28 @@
+// Cross-field rules of the tinySLAM parameters.
+#include <stdexcept>
+
+#include "tinyslam/config.hpp"
+
+namespace ddslam::tinyslam {
+
+void TinySlamConfig::Validate() const {
+  const auto fail = [](const std::string& key, const std::string& why) { throw std::invalid_argument(key + ": " + why); };
+  if (!(map.resolution_m >= 0.01 && map.resolution_m <= 1.0)) fail("map.resolution_m", "must be in [0.01, 1.0]");
+  if (!(map.initial_size_m >= 10 * map.resolution_m)) fail("map.initial_size_m", "must span at least 10 cells");
+  if (!(map.occupied_value > 0.5f && map.occupied_value <= 1.0f)) fail("map.occupied_value", "must be in (0.5, 1]");
+  if (!(map.free_value >= 0.0f && map.free_value < 0.5f)) fail("map.free_value", "must be in [0, 0.5)");
+  if (!(map.insert_quality > 0.0f && map.insert_quality <= 1.0f)) fail("map.insert_quality", "must be in (0, 1]");
+  if (!(map.refined_insert_quality > 0.0f && map.refined_insert_quality <= map.insert_quality)) {
+    fail("map.refined_insert_quality", "must be in (0, map.insert_quality]");
+  }
+  if (map.hole_width_m < 0) fail("map.hole_width_m", "must be >= 0");
+  if (map.no_return_free_range_m < 0) fail("map.no_return_free_range_m", "must be >= 0");
+  if (!(matcher.sigma_xy_m > 0 && matcher.sigma_yaw_rad > 0)) fail("matcher.sigma_xy_m", "sigmas must be > 0");
+  if (matcher.max_iterations < 0) fail("matcher.max_iterations", "must be >= 0");
+  if (matcher.max_failed_attempts < 1) fail("matcher.max_failed_attempts", "must be >= 1");
+  if (matcher.max_narrowings < 0) fail("matcher.max_narrowings", "must be >= 0");
+  if (!(matcher.narrowing_factor > 0 && matcher.narrowing_factor < 1)) fail("matcher.narrowing_factor", "must be in (0, 1)");
+  if (matcher.beam_stride < 1) fail("matcher.beam_stride", "must be >= 1");
+}
+
+}  // namespace ddslam::tinyslam

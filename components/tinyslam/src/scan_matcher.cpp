@@ -1,0 +1,47 @@
+// Monte-Carlo scan matching (see scan_matcher.hpp).
+#include "tinyslam/scan_matcher.hpp"
+
+namespace ddslam::tinyslam {
+
+double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                          const grid::Pose2& pose) const {
+  const grid::Pose2 laser = grid::Compose(pose, mount);
+  const double c = std::cos(laser.yaw_rad), s = std::sin(laser.yaw_rad);
+  double sum = 0;
+  size_t used = 0;
+  const size_t stride = static_cast<size_t>(config_.beam_stride);
+  for (size_t i = 0; i < ends.size(); i += stride) {
+    const grid::Point2& p = ends[i].point;
+    sum += grid.InterpolatedProbability({laser.x_m + c * p.x_m - s * p.y_m, laser.y_m + s * p.x_m + c * p.y_m});
+    ++used;
+  }
+  return used == 0 ? 0.0 : sum / static_cast<double>(used);
+}
+
+ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
+                                       const grid::Pose2& mount, const grid::Pose2& guess) {
+  Result best{guess, Score(grid, ends, mount, guess), 1, false};
+  double sigma_xy = config_.sigma_xy_m, sigma_yaw = config_.sigma_yaw_rad;
+  int failures = 0, narrowings = 0;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  while (best.iterations < config_.max_iterations) {
+    const grid::Pose2 candidate{best.pose.x_m + sigma_xy * unit(rng_), best.pose.y_m + sigma_xy * unit(rng_),
+                                grid::WrapAngle(best.pose.yaw_rad + sigma_yaw * unit(rng_))};
+    const double score = Score(grid, ends, mount, candidate);
+    ++best.iterations;
+    if (score > best.score) {
+      best.pose = candidate;
+      best.score = score;
+      best.improved = true;
+      failures = 0;
+    } else if (++failures >= config_.max_failed_attempts) {
+      if (++narrowings > config_.max_narrowings) break;
+      sigma_xy *= config_.narrowing_factor;
+      sigma_yaw *= config_.narrowing_factor;
+      failures = 0;
+    }
+  }
+  return best;
+}
+
+}  // namespace ddslam::tinyslam

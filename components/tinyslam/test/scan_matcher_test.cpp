@@ -1,0 +1,79 @@
+// The matcher undoes known pose offsets in a synthetic world (within one cell and one degree).
+#include "tinyslam/scan_matcher.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synthetic_world.hpp"
+#include "tinyslam/tiny_slam.hpp"
+
+namespace ddslam::tinyslam {
+namespace {
+
+constexpr double kCell = 0.05;
+constexpr double kDegree = M_PI / 180.0;
+
+TinySlamConfig Config() {
+  TinySlamConfig c;
+  c.map.resolution_m = kCell;
+  c.map.initial_size_m = 12.0;
+  return c;
+}
+
+struct Offset {
+  double dx_m, dy_m, dyaw_rad;
+};
+
+class MatcherUndoesOffset : public ::testing::TestWithParam<Offset> {};
+
+TEST_P(MatcherUndoesOffset, SecondScanLandsOnTheTruePose) {
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto world = testing::Room();
+    TinySlamConfig config = Config();
+    config.matcher.seed = seed;
+    TinySlam slam(config);
+    const grid::Pose2 first{3.0, 2.5, 0.3};
+    // Build the map from a few poses close to the first one, with exact odometry.
+    for (const grid::Pose2& p : {first, grid::Pose2{3.1, 2.5, 0.35}, grid::Pose2{3.2, 2.55, 0.4}}) {
+      ASSERT_TRUE(slam.AddScan(world.ScanFrom(p, 360, 2 * M_PI * 359 / 360, 12.0), p).accepted);
+    }
+    // The robot moves to `truth`; odometry reports the move with an error of `offset`.
+    const grid::Pose2 truth{3.4, 2.6, 0.45};
+    const Offset o = GetParam();
+    const grid::Pose2 reported{truth.x_m + o.dx_m, truth.y_m + o.dy_m, truth.yaw_rad + o.dyaw_rad};
+    const auto update = slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), reported);
+    ASSERT_TRUE(update.accepted);
+    EXPECT_TRUE(update.corrected);
+    EXPECT_NEAR(update.pose.x_m, truth.x_m, kCell);
+    EXPECT_NEAR(update.pose.y_m, truth.y_m, kCell);
+    EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad), 0.0, kDegree);
+    EXPECT_LE(update.iterations, Config().matcher.max_iterations);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Offsets, MatcherUndoesOffset,
+                         ::testing::Values(Offset{0.12, 0, 0}, Offset{-0.1, 0, 0}, Offset{0, 0.12, 0},
+                                           Offset{0, -0.1, 0}, Offset{0, 0, 4 * kDegree}, Offset{0, 0, -4 * kDegree},
+                                           Offset{0.08, -0.06, 3 * kDegree}));
+
+TEST(ScanMatcher, IterationLimitIsExplicitAndRunsAreReproducible) {
+  const auto world = testing::Room();
+  TinySlamConfig c = Config();
+  c.matcher.max_iterations = 25;
+  const grid::Pose2 p{3.0, 2.5, 0.3};
+  const Scan scan = world.ScanFrom(p, 180, 2 * M_PI * 179 / 180, 12.0);
+  const auto run = [&] {
+    TinySlam slam(c);
+    slam.AddScan(scan, p);
+    return slam.AddScan(scan, grid::Pose2{p.x_m + 0.1, p.y_m, p.yaw_rad});
+  };
+  const auto a = run(), b = run();
+  EXPECT_LE(a.iterations, 25);
+  EXPECT_DOUBLE_EQ(a.pose.x_m, b.pose.x_m);
+  EXPECT_DOUBLE_EQ(a.pose.yaw_rad, b.pose.yaw_rad);
+}
+
+}  // namespace
+}  // namespace ddslam::tinyslam
