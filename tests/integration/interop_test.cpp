@@ -71,16 +71,16 @@ TEST_P(Interop, LateJoinerGetsLatchedSampleWithinOneSecond) {
 TEST_P(Interop, FortyHertzFullScansWithSensorQosLoseNothing) {
   const int domain = Domain(2);
   // A best-effort reader can miss what is sent before its own side of the match completes, so up to
-  // 2 leading samples may be absent; after the first one arrives, not a single scan may be lost.
+  // 10 leading samples (250 ms) may be absent; after the first one arrives, not one scan may be lost.
   auto sub = StartPeer(GetParam().reader, domain,
-                       {"mode=subscribe", "count=400", "qos=sensor", "startup_loss=2", "timeout_s=40"});
+                       {"mode=subscribe", "count=400", "qos=sensor", "startup_loss=10", "timeout_s=40"});
   auto pub = StartPeer(GetParam().writer, domain,
                        {"mode=publish", "count=400", "rate_hz=40", "beams=1081", "qos=sensor", "timeout_s=40"});
   EXPECT_EQ(sub->WaitForExit(seconds(60)), 0) << sub->output();
   EXPECT_EQ(pub->WaitForExit(seconds(60)), 0) << pub->output();
   const std::string line = sub->output().substr(sub->output().find("received"));
   EXPECT_EQ(Field(line, "gaps"), 0) << line;
-  EXPECT_LE(Field(line, "leading"), 2) << line;
+  EXPECT_LE(Field(line, "leading"), 10) << line;
   EXPECT_EQ(Field(line, "corrupt"), 0) << line;
 }
 

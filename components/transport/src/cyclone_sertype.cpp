@@ -182,8 +182,15 @@ ddsi_sertype* NewCdrSertype(const std::string& dds_type) {
 }
 
 ddsi_serdata* NewCdrSerdata(const ddsi_sertype* type, const uint8_t* cdr, size_t size) {
-  CdrSerdata* sd = Allocate(type, SDK_DATA, size);
+  // Cyclone sends serialized payloads in multiples of 4 bytes (it reads up to the next multiple
+  // from the serdata), so the sample is padded with zeros and, as XCDR prescribes, the pad count
+  // goes into the low two bits of the encapsulation options.
+  const size_t padded = (size + 3) & ~size_t{3};
+  CdrSerdata* sd = Allocate(type, SDK_DATA, padded);
   std::memcpy(sd->bytes.data(), cdr, size);
+  if (padded > size && size >= 4) {
+    sd->bytes[3] = static_cast<uint8_t>((sd->bytes[3] & ~3u) | (padded - size));
+  }
   return sd;
 }
 
