@@ -20,3 +20,10 @@ add_dependencies(integration_cli_test ddslam ddslam_scan_peer)
 ddslam_add_gtest(integration_shutdown_test SOURCES integration/shutdown_test.cpp DEPS ddslam_test_support
                  LABELS integration TIMEOUT 60)
 add_dependencies(integration_shutdown_test ddslam_scan_peer)
+
+ddslam_add_gtest(integration_tinyslam_process_test
+                 SOURCES integration/tinyslam_process_test.cpp ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_tinyslam
+                 LABELS integration TIMEOUT 120)
+target_include_directories(integration_tinyslam_process_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
+add_dependencies(integration_tinyslam_process_test tinyslam)

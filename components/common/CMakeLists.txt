@@ -8,3 +8,6 @@ if(BUILD_TESTING)
   ddslam_add_gtest(common_config_test SOURCES test/config_test.cpp DEPS ddslam_config LABELS unit)
   ddslam_add_gtest(common_transport_config_test SOURCES test/transport_config_test.cpp DEPS ddslam_runtime LABELS unit)
 endif()
+
+# Message <-> core conversions shared by the nodes.
+ddslam_add_library(ddslam_msg_conversions SOURCES src/msg_conversions.cpp PUBLIC_DEPS ddslam_msgs ddslam_grid)

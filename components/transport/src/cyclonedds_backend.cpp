@@ -77,8 +77,10 @@ class CycloneQos {
       dds_qset_history(qos_, DDS_HISTORY_KEEP_LAST, q.depth);
     }
     if (latched) {
-      dds_qset_durability_service(qos_, 0, DDS_HISTORY_KEEP_LAST, q.depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
-                                  DDS_LENGTH_UNLIMITED);
+      const bool keep_all = q.history == History::kKeepAll;
+      dds_qset_durability_service(qos_, 0, keep_all ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST, q.depth,
+                                  keep_all ? q.depth : DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                  keep_all ? q.depth : DDS_LENGTH_UNLIMITED);
     }
     // Plain CDR only: Fast DDS 2.9 and ROS 2 readers do not accept XCDR2.
     const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;

@@ -26,6 +26,11 @@ EndpointQos WriterQos(QosProfile profile) {
       q.depth = kSensorDepth;
       break;
     case QosProfile::kLossless:
+      // TRANSIENT_LOCAL although the design table says VOLATILE: matching is not symmetric in time,
+      // and a volatile reader whose side of discovery completes after the writer's treats what the
+      // writer already sent as history and never receives it (measured: 32 of 40 scans lost from a
+      // Fast DDS writer). Transient-local readers fetch those samples; volatile readers still match.
+      q.durability = Durability::kTransientLocal;
       q.history = History::kKeepAll;
       q.depth = kLosslessSampleLimit;
       q.max_blocking_time = kLosslessMaxBlocking;

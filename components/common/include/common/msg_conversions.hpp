@@ -1,0 +1,30 @@
+#pragma once
+// Conversions between the ROS 2 message classes and the cores' plain types, and the checks every
+// node applies to a received message before a core sees it.
+#include <string>
+
+#include "builtin_interfaces.h"
+#include "geometry_msgs.h"
+#include "grid/geometry.hpp"
+#include "nav_msgs.h"
+#include "sensor_msgs.h"
+
+namespace ddslam::msgs {
+
+double ToSeconds(const builtin_interfaces::msg::dds_::Time_& t);
+builtin_interfaces::msg::dds_::Time_ ToTime(double seconds);
+
+// Yaw of a quaternion (rotation about z), and the quaternion of a yaw.
+double YawOf(const geometry_msgs::msg::dds_::Quaternion_& q);
+geometry_msgs::msg::dds_::Quaternion_ QuaternionOfYaw(double yaw_rad);
+
+grid::Pose2 ToPose2(const geometry_msgs::msg::dds_::Pose_& pose);
+geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose);
+
+// Empty if the scan is usable: finite angles, non-zero increment, a range count that matches
+// angle_min/angle_max/angle_increment, finite range_min < range_max; otherwise the reason.
+std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan);
+// Empty if the odometry pose is finite with a unit quaternion; otherwise the reason.
+std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom);
+
+}  // namespace ddslam::msgs

@@ -1,0 +1,79 @@
+// Message <-> core conversions and receive-side checks (see msg_conversions.hpp).
+#include "common/msg_conversions.hpp"
+
+#include <cmath>
+
+namespace ddslam::msgs {
+
+double ToSeconds(const builtin_interfaces::msg::dds_::Time_& t) { return t.sec() + t.nanosec() * 1e-9; }
+
+builtin_interfaces::msg::dds_::Time_ ToTime(double seconds) {
+  builtin_interfaces::msg::dds_::Time_ t;
+  double whole = std::floor(seconds);
+  auto nanos = static_cast<int64_t>(std::llround((seconds - whole) * 1e9));
+  if (nanos >= 1000000000) {
+    nanos -= 1000000000;
+    whole += 1;
+  }
+  t.sec(static_cast<int32_t>(whole));
+  t.nanosec(static_cast<uint32_t>(nanos));
+  return t;
+}
+
+double YawOf(const geometry_msgs::msg::dds_::Quaternion_& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+geometry_msgs::msg::dds_::Quaternion_ QuaternionOfYaw(double yaw_rad) {
+  geometry_msgs::msg::dds_::Quaternion_ q;
+  q.z(std::sin(yaw_rad / 2));
+  q.w(std::cos(yaw_rad / 2));
+  return q;
+}
+
+grid::Pose2 ToPose2(const geometry_msgs::msg::dds_::Pose_& pose) {
+  return {pose.position().x(), pose.position().y(), YawOf(pose.orientation())};
+}
+
+geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose) {
+  geometry_msgs::msg::dds_::Pose_ p;
+  p.position().x(pose.x_m);
+  p.position().y(pose.y_m);
+  p.orientation(QuaternionOfYaw(pose.yaw_rad));
+  return p;
+}
+
+std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan) {
+  const double a0 = scan.angle_min(), a1 = scan.angle_max(), inc = scan.angle_increment();
+  if (!std::isfinite(a0) || !std::isfinite(a1) || !std::isfinite(inc) || inc == 0.0) {
+    return "angle_min/angle_max/angle_increment must be finite with a non-zero increment";
+  }
+  if (scan.ranges().empty()) return "no ranges";
+  if (scan.ranges().size() > 100000) return "more than 100000 ranges";
+  const double expected = std::floor((a1 - a0) / inc + 0.5) + 1.0;
+  if (std::abs(expected - static_cast<double>(scan.ranges().size())) > 1.0) {
+    return std::to_string(scan.ranges().size()) + " ranges where the angles imply " +
+           std::to_string(static_cast<long>(expected));
+  }
+  if (!scan.intensities().empty() && scan.intensities().size() != scan.ranges().size()) {
+    return "intensities and ranges differ in length";
+  }
+  if (!std::isfinite(scan.range_min()) || !std::isfinite(scan.range_max()) || scan.range_min() < 0 ||
+      scan.range_max() <= scan.range_min()) {
+    return "range_min/range_max must be finite with 0 <= range_min < range_max";
+  }
+  return "";
+}
+
+std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
+  const auto& p = odom.pose().pose();
+  const auto& q = p.orientation();
+  for (double v : {p.position().x(), p.position().y(), p.position().z(), q.x(), q.y(), q.z(), q.w()}) {
+    if (!std::isfinite(v)) return "pose has a NaN or infinite component";
+  }
+  const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
+  if (std::abs(norm - 1.0) > 1e-3) return "orientation is not a unit quaternion (norm " + std::to_string(norm) + ")";
+  return "";
+}
+
+}  // namespace ddslam::msgs

@@ -1,0 +1,66 @@
+// The one place the tinyslam parameters are read from configuration.
+#include "node_config.hpp"
+
+#include <stdexcept>
+
+#include "transport/topic_names.hpp"
+
+namespace ddslam::tinyslam {
+
+NodeConfig LoadNodeConfig(const ConfigTree& tree) {
+  NodeConfig c;
+  const ConfigSection s(tree, "tinyslam");
+  const ConfigSection map = s.Sub("map");
+  map.Get("resolution_m", c.core.map.resolution_m, 0.01, 1.0);
+  map.Get("growable", c.core.map.growable);
+  map.Get("initial_size_m", c.core.map.initial_size_m, 0.1, 10000.0);
+  map.GetEnum<grid::CellModel>("cell_model", c.core.map.cell_model,
+                               {{"base", grid::CellModel::kBase}, {"modified", grid::CellModel::kModified}});
+  map.GetFloat("occupied_value", c.core.map.occupied_value, 0.5, 1.0);
+  map.GetFloat("free_value", c.core.map.free_value, 0.0, 0.5);
+  map.Get("hole_width_m", c.core.map.hole_width_m, 0.0, 5.0);
+  map.Get("occupancy_estimator", c.core.map.occupancy_estimator);
+  map.GetFloat("insert_quality", c.core.map.insert_quality, 0.0, 1.0);
+  map.GetFloat("refined_insert_quality", c.core.map.refined_insert_quality, 0.0, 1.0);
+  map.Get("no_return_free_range_m", c.core.map.no_return_free_range_m, 0.0, 1000.0);
+
+  const ConfigSection m = s.Sub("matcher");
+  m.Get("sigma_xy_m", c.core.matcher.sigma_xy_m, 1e-6, 10.0);
+  m.Get("sigma_yaw_rad", c.core.matcher.sigma_yaw_rad, 1e-6, 3.2);
+  m.GetInt("max_iterations", c.core.matcher.max_iterations, 0, 1000000);
+  m.GetInt("max_failed_attempts", c.core.matcher.max_failed_attempts, 1, 1000000);
+  m.GetInt("max_narrowings", c.core.matcher.max_narrowings, 0, 100);
+  m.Get("narrowing_factor", c.core.matcher.narrowing_factor, 0.01, 0.99);
+  m.GetInt("beam_stride", c.core.matcher.beam_stride, 1, 1000);
+  m.GetInt<uint64_t>("seed", c.core.matcher.seed, 0, std::numeric_limits<int64_t>::max());
+
+  s.Get("scan_topic", c.scan_topic);
+  s.Get("odom_topic", c.odom_topic);
+  s.Get("map_frame", c.map_frame);
+  s.Get("odom_frame", c.odom_frame);
+  s.Get("base_frame", c.base_frame);
+  std::vector<double> mount = {c.laser_mount.x_m, c.laser_mount.y_m, c.laser_mount.yaw_rad};
+  s.Get("laser_mount", mount, 3);
+  c.laser_mount = {mount[0], mount[1], mount[2]};
+  s.Get("map_publish_period_s", c.map_publish_period_s, 0.0, 3600.0);
+  s.Get("process_every_scan", c.process_every_scan);
+  s.Get("odom_wait_s", c.odom_wait_s, 0.0, 60.0);
+
+  for (const auto& [key, topic] : {std::pair{"scan_topic", c.scan_topic}, std::pair{"odom_topic", c.odom_topic}}) {
+    try {
+      transport::DdsTopicName(topic);
+    } catch (const std::invalid_argument& e) {
+      s.Fail(key, e.what());
+    }
+  }
+  try {
+    c.core.Validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const std::string key = what.substr(0, what.find(':'));
+    s.Fail(key, what.substr(what.find(':') + 2));
+  }
+  return c;
+}
+
+}  // namespace ddslam::tinyslam

@@ -1,0 +1,33 @@
+#pragma once
+// Everything the tinyslam process reads from configuration: the core's parameters plus topics,
+// frames and publishing (config/tinyslam.yaml lists every key).
+#include <string>
+
+#include "common/config.hpp"
+#include "grid/geometry.hpp"
+#include "tinyslam/config.hpp"
+
+namespace ddslam::tinyslam {
+
+struct NodeConfig {
+  TinySlamConfig core;
+  std::string scan_topic = "/scan";
+  std::string odom_topic = "/odom";
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  // Pose of the laser on the robot (x m, y m, yaw rad), as lidar_ingest publishes on /tf_static.
+  grid::Pose2 laser_mount;
+  // /map is published every this many seconds of data time (scan stamps), and at shutdown.
+  double map_publish_period_s = 5.0;
+  // true: every scan is processed in order (lossless replay); false: when scans queue up behind the
+  // matcher, only the newest is processed and the others are counted as skipped (live 40 Hz).
+  bool process_every_scan = false;
+  // Live mode: when odometry lags the newest scan by more than this (data time), waiting scans are dropped.
+  double odom_wait_s = 0.5;
+};
+
+// Reads the `tinyslam` section; throws ConfigError naming the key.
+NodeConfig LoadNodeConfig(const ConfigTree& tree);
+
+}  // namespace ddslam::tinyslam

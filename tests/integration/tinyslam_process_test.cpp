@@ -1,0 +1,109 @@
+// The tinyslam process over real DDS: this test plays the robot's drivers (synthetic scans and
+// drifting odometry of a known path) and checks the poses and the map that come back.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "child_process.hpp"
+#include "common/msg_conversions.hpp"
+#include "nav_msgs.h"
+#include "sensor_msgs.h"
+#include "synthetic_world.hpp"
+#include "transport/node.hpp"
+
+namespace ddslam::testing {
+namespace {
+
+using namespace std::chrono;
+using transport::QosProfile;
+
+struct Vendors {
+  std::string slam;
+  std::string test;
+  int domain;
+};
+void PrintTo(const Vendors& v, std::ostream* os) { *os << "tinyslam on " << v.slam << ", drivers on " << v.test; }
+
+class TinySlamProcess : public ::testing::TestWithParam<Vendors> {};
+
+TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
+  const Vendors v = GetParam();
+  ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
+                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
+                     "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
+                     "tinyslam.process_every_scan=true", "--set", "tinyslam.map.initial_size_m=12"});
+  transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
+                                static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
+  std::vector<grid::Pose2> poses;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
+      "/pose", QosProfile::kState,
+      [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
+  nav_msgs::msg::dds_::OccupancyGrid_ map;
+  bool have_map = false;
+  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>("/map", QosProfile::kLatched, [&](const auto& m, const auto&) {
+    map = m;
+    have_map = true;
+  });
+  ASSERT_TRUE(node.SpinUntil([&] { return scans->MatchedCount() > 0 && odom->MatchedCount() > 0; }, seconds(20)))
+      << slam.output();
+
+  // A 2.4 m arc through the room; odometry overestimates distance by 8 % and drifts 1 degree per step.
+  const auto world = tinyslam::testing::Room();
+  constexpr int kSteps = 40;
+  grid::Pose2 truth{2.0, 1.5, 0.2}, reported = truth;
+  for (int i = 0; i < kSteps; ++i) {
+    const grid::Pose2 step{0.06, 0.0, 0.015};
+    truth = grid::Compose(truth, step);
+    reported = grid::Compose(reported, {step.x_m * 1.08, 0.0, step.yaw_rad + M_PI / 180});
+    const double stamp = 10.0 + 0.1 * i;
+    nav_msgs::msg::dds_::Odometry_ o;
+    o.header().stamp(msgs::ToTime(stamp));
+    o.header().frame_id("odom");
+    o.child_frame_id("base_link");
+    o.pose().pose(msgs::ToPose(reported));
+    ASSERT_TRUE(odom->Publish(o));
+    const tinyslam::Scan s = world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0);
+    sensor_msgs::msg::dds_::LaserScan_ scan;
+    scan.header().stamp(msgs::ToTime(stamp));
+    scan.header().frame_id("laser");
+    scan.angle_min(static_cast<float>(s.angle_min_rad));
+    scan.angle_max(static_cast<float>(s.angle_max_rad));
+    scan.angle_increment(static_cast<float>(s.angle_increment_rad));
+    scan.range_min(static_cast<float>(s.range_min_m));
+    scan.range_max(static_cast<float>(s.range_max_m));
+    scan.ranges(s.ranges_m);
+    ASSERT_TRUE(scans->Publish(scan));
+  }
+  if (!node.SpinUntil([&] { return static_cast<int>(poses.size()) >= kSteps; }, seconds(60))) {
+    slam.Signal(SIGINT);
+    slam.WaitForExit(seconds(10));
+    FAIL() << poses.size() << " poses\n" << slam.output();
+  }
+  const double odom_error = std::hypot(reported.x_m - truth.x_m, reported.y_m - truth.y_m);
+  const double slam_error = std::hypot(poses.back().x_m - truth.x_m, poses.back().y_m - truth.y_m);
+  EXPECT_GT(odom_error, 0.2);
+  EXPECT_LT(slam_error, 0.08) << "odometry error " << odom_error;
+  EXPECT_LT(std::abs(grid::WrapAngle(poses.back().yaw_rad - truth.yaw_rad)), 2 * M_PI / 180);
+
+  slam.Signal(SIGINT);  // the final map is published at shutdown
+  ASSERT_TRUE(node.SpinUntil([&] { return have_map; }, seconds(20))) << slam.output();
+  EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
+  EXPECT_FLOAT_EQ(map.info().resolution(), 0.05f);
+  EXPECT_EQ(map.data().size(), static_cast<size_t>(map.info().width()) * map.info().height());
+  const auto occupied = std::count_if(map.data().begin(), map.data().end(), [](int8_t c) { return c > 65; });
+  const auto free = std::count_if(map.data().begin(), map.data().end(), [](int8_t c) { return c >= 0 && c < 25; });
+  EXPECT_GT(occupied, 150);
+  EXPECT_GT(free, 5000);
+  EXPECT_NE(slam.output().find("processed 40 scans"), std::string::npos) << slam.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamProcess,
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 170}, Vendors{"fastdds", "cyclonedds", 171}, Vendors{"cyclonedds", "cyclonedds", 172}),
+                         [](const auto& param_info) { return "slam_" + param_info.param.slam + "_drivers_" + param_info.param.test; });
+
+}  // namespace
+}  // namespace ddslam::testing
