@@ -44,12 +44,16 @@ class Interop : public ::testing::TestWithParam<Direction> {
 
 TEST_P(Interop, ScansArriveIntactAndInOrderOfContent) {
   const int domain = Domain(0);
-  auto sub = StartPeer(GetParam().reader, domain, {"mode=subscribe", "count=50", "qos=state", "timeout_s=30"});
-  auto pub = StartPeer(GetParam().writer, domain, {"mode=publish", "count=50", "qos=state", "timeout_s=30"});
+  // The state profile is volatile: what the writer sends before the reader's side of the match has
+  // completed may be missed (up to 20 samples at 100 Hz here); from the first arrival on, nothing.
+  auto sub = StartPeer(GetParam().reader, domain,
+                       {"mode=subscribe", "count=100", "qos=state", "startup_loss=20", "timeout_s=30"});
+  auto pub = StartPeer(GetParam().writer, domain, {"mode=publish", "count=100", "rate_hz=100", "qos=state", "timeout_s=30"});
   ASSERT_EQ(sub->WaitForExit(seconds(40)), 0) << sub->output();
   EXPECT_EQ(pub->WaitForExit(seconds(40)), 0) << pub->output();
   const std::string line = sub->output().substr(sub->output().find("received"));
-  EXPECT_EQ(Field(line, "received"), 50) << line;
+  EXPECT_EQ(Field(line, "gaps"), 0) << line;
+  EXPECT_GE(Field(line, "received"), 80) << line;
   EXPECT_EQ(Field(line, "corrupt"), 0) << line;
   EXPECT_EQ(Field(line, "rejected"), 0) << line;
 }
