@@ -28,5 +28,6 @@ tinyslam:
     max_failed_attempts: 40
     max_narrowings: 5
     narrowing_factor: 0.5
-    beam_stride: 1
+    beam_stride: 1                  # beams scored in the final, narrowest search
+    coarse_beam_stride: 1           # beams scored in the wider searches before it (>1: faster, less robust)
     seed: 1

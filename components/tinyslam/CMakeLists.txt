@@ -10,3 +10,9 @@ endif()
 
 ddslam_add_executable(tinyslam SOURCES node/main.cpp node/node_config.cpp
                       DEPS ddslam_tinyslam ddslam_runtime ddslam_msg_conversions)
+
+if(BUILD_BENCHMARKS)
+  ddslam_add_executable(tinyslam_scan_update_bench SOURCES bench/scan_update_bench.cpp test/synthetic_world.cpp
+                        DEPS ddslam_tinyslam benchmark::benchmark)
+  target_include_directories(tinyslam_scan_update_bench PRIVATE test)
+endif()

@@ -8,7 +8,7 @@
 namespace ddslam::grid {
 
 OccupancyGrid::OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable)
-    : resolution_m_(resolution_m), width_(width_cells), height_(height_cells), origin_(origin), growable_(growable) {
+    : resolution_m_(resolution_m), inverse_resolution_(1.0 / resolution_m), width_(width_cells), height_(height_cells), origin_(origin), growable_(growable) {
   if (!(resolution_m > 0.0) || width_cells <= 0 || height_cells <= 0) {
     throw std::invalid_argument("occupancy grid needs a positive resolution and size");
   }
@@ -57,18 +57,9 @@ void OccupancyGrid::Resize(int add_left, int add_bottom, int new_width, int new_
   height_ = new_height;
 }
 
-double OccupancyGrid::InterpolatedProbability(Point2 p) const {
-  // Continuous cell coordinates relative to cell centres.
-  const double gx = (p.x_m - origin_.x_m) / resolution_m_ - 0.5;
-  const double gy = (p.y_m - origin_.y_m) / resolution_m_ - 0.5;
+double OccupancyGrid::InterpolatedProbabilityAtEdge(double gx, double gy) const {
   const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
   const double fx = gx - x0, fy = gy - y0;
-  if (x0 >= 0 && y0 >= 0 && x0 + 1 < width_ && y0 + 1 < height_) {
-    const size_t i = Index({x0, y0});
-    const size_t w = static_cast<size_t>(width_);
-    const double p00 = probability_[i], p10 = probability_[i + 1], p01 = probability_[i + w], p11 = probability_[i + w + 1];
-    return (1 - fy) * ((1 - fx) * p00 + fx * p10) + fy * ((1 - fx) * p01 + fx * p11);
-  }
   return (1 - fy) * ((1 - fx) * Probability({x0, y0}) + fx * Probability({x0 + 1, y0})) +
          fy * ((1 - fx) * Probability({x0, y0 + 1}) + fx * Probability({x0 + 1, y0 + 1}));
 }

@@ -32,6 +32,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   m.GetInt("max_narrowings", c.core.matcher.max_narrowings, 0, 100);
   m.Get("narrowing_factor", c.core.matcher.narrowing_factor, 0.01, 0.99);
   m.GetInt("beam_stride", c.core.matcher.beam_stride, 1, 1000);
+  m.GetInt("coarse_beam_stride", c.core.matcher.coarse_beam_stride, 1, 1000);
   m.GetInt<uint64_t>("seed", c.core.matcher.seed, 0, std::numeric_limits<int64_t>::max());
 
   s.Get("scan_topic", c.scan_topic);

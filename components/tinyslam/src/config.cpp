@@ -23,6 +23,7 @@ void TinySlamConfig::Validate() const {
   if (matcher.max_narrowings < 0) fail("matcher.max_narrowings", "must be >= 0");
   if (!(matcher.narrowing_factor > 0 && matcher.narrowing_factor < 1)) fail("matcher.narrowing_factor", "must be in (0, 1)");
   if (matcher.beam_stride < 1) fail("matcher.beam_stride", "must be >= 1");
+  if (matcher.coarse_beam_stride < 1) fail("matcher.coarse_beam_stride", "must be >= 1");
 }
 
 }  // namespace ddslam::tinyslam

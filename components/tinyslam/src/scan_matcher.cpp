@@ -4,12 +4,12 @@
 namespace ddslam::tinyslam {
 
 double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-                          const grid::Pose2& pose) const {
+                          const grid::Pose2& pose, int stride_beams) const {
   const grid::Pose2 laser = grid::Compose(pose, mount);
   const double c = std::cos(laser.yaw_rad), s = std::sin(laser.yaw_rad);
   double sum = 0;
   size_t used = 0;
-  const size_t stride = static_cast<size_t>(config_.beam_stride);
+  const size_t stride = static_cast<size_t>(stride_beams);
   for (size_t i = 0; i < ends.size(); i += stride) {
     const grid::Point2& p = ends[i].point;
     sum += grid.InterpolatedProbability({laser.x_m + c * p.x_m - s * p.y_m, laser.y_m + s * p.x_m + c * p.y_m});
@@ -20,14 +20,16 @@ double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<Bea
 
 ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                                        const grid::Pose2& mount, const grid::Pose2& guess) {
-  Result best{guess, Score(grid, ends, mount, guess), 1, false};
+  int narrowings = 0;
+  const auto stride = [&] { return narrowings < config_.max_narrowings ? config_.coarse_beam_stride : config_.beam_stride; };
+  Result best{guess, Score(grid, ends, mount, guess, stride()), 1, false};
   double sigma_xy = config_.sigma_xy_m, sigma_yaw = config_.sigma_yaw_rad;
-  int failures = 0, narrowings = 0;
+  int failures = 0;
   std::normal_distribution<double> unit(0.0, 1.0);
   while (best.iterations < config_.max_iterations) {
     const grid::Pose2 candidate{best.pose.x_m + sigma_xy * unit(rng_), best.pose.y_m + sigma_xy * unit(rng_),
                                 grid::WrapAngle(best.pose.yaw_rad + sigma_yaw * unit(rng_))};
-    const double score = Score(grid, ends, mount, candidate);
+    const double score = Score(grid, ends, mount, candidate, stride());
     ++best.iterations;
     if (score > best.score) {
       best.pose = candidate;
@@ -39,8 +41,14 @@ ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const st
       sigma_xy *= config_.narrowing_factor;
       sigma_yaw *= config_.narrowing_factor;
       failures = 0;
+      if (narrowings == config_.max_narrowings) {
+        best.score = Score(grid, ends, mount, best.pose, stride());  // rescored with the final stride
+        ++best.iterations;
+      }
     }
   }
+  // The reported score always uses the final stride, so scores of different scans compare.
+  if (narrowings < config_.max_narrowings) best.score = Score(grid, ends, mount, best.pose, config_.beam_stride);
   return best;
 }
 

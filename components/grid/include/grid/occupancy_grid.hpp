@@ -2,6 +2,7 @@
 // A 2D occupancy grid of probabilities that grows as the robot explores (or stays a fixed size).
 // Storage per cell: a float probability (0.5 = unknown) and a uint16 observation count, 6 bytes:
 // a 4000 x 4000 map takes 96 MB.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -40,8 +41,17 @@ class OccupancyGrid {
   // 0.5 outside the grid.
   float Probability(Cell c) const { return Contains(c) ? probability_[Index(c)] : 0.5f; }
   uint16_t Count(Cell c) const { return Contains(c) ? count_[Index(c)] : 0; }
-  // Bilinear interpolation of the probability between cell centres.
-  double InterpolatedProbability(Point2 p) const;
+  // Bilinear interpolation of the probability between cell centres (inline: the matcher's hot path).
+  double InterpolatedProbability(Point2 p) const {
+    const double gx = (p.x_m - origin_.x_m) * inverse_resolution_ - 0.5;
+    const double gy = (p.y_m - origin_.y_m) * inverse_resolution_ - 0.5;
+    const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= width_ || y0 + 1 >= height_) return InterpolatedProbabilityAtEdge(gx, gy);
+    const double fx = gx - x0, fy = gy - y0;
+    const float* row = probability_.data() + static_cast<size_t>(y0) * static_cast<size_t>(width_) + x0;
+    const float* next = row + width_;
+    return (1 - fy) * ((1 - fx) * row[0] + fx * row[1]) + fy * ((1 - fx) * next[0] + fx * next[1]);
+  }
 
   // Applies one observation `value` of quality `quality` to cell `c` (ignored outside the grid).
   void Observe(Cell c, float value, float quality, CellModel model);
@@ -56,8 +66,10 @@ class OccupancyGrid {
  private:
   size_t Index(Cell c) const { return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x); }
   void Resize(int add_left, int add_bottom, int new_width, int new_height);
+  double InterpolatedProbabilityAtEdge(double gx, double gy) const;
 
   double resolution_m_;
+  double inverse_resolution_;
   int width_;
   int height_;
   Point2 origin_;

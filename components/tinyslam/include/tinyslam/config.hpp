@@ -37,7 +37,8 @@ struct MatcherConfig {
   int max_failed_attempts = 40;      // failures in a row before the search narrows
   int max_narrowings = 5;            // narrowings before the search ends
   double narrowing_factor = 0.5;     // sigma multiplier at each narrowing
-  int beam_stride = 1;               // use every n-th beam for scoring (1 = all)
+  int beam_stride = 1;               // scoring uses every n-th beam in the final, narrowest search (1 = all)
+  int coarse_beam_stride = 1;        // ... and every n-th beam in the wider searches before it (speed option)        // ... and every n-th beam in the wider searches before it
   uint64_t seed = 1;
 };
 

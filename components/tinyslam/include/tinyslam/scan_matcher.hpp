@@ -1,7 +1,8 @@
 #pragma once
 // The Monte-Carlo scan matcher of tinySLAM (paper section III-A): from the odometry-predicted pose,
 // try normally distributed perturbations of (x, y, yaw), keep any that fits the map better, narrow
-// the search after repeated failures, and stop at an explicit iteration limit.
+// the search after repeated failures, and stop at an explicit iteration limit. The wide searches
+// score a subset of the beams (coarse_beam_stride); the final, narrowest one scores beam_stride.
 #include <random>
 #include <vector>
 
@@ -27,9 +28,9 @@ class ScanMatcher {
   Result Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                const grid::Pose2& guess);
 
-  // How well the end points fit the map from robot pose `pose` (higher is better).
+  // How well every `stride`-th end point fits the map from robot pose `pose` (higher is better).
   double Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-               const grid::Pose2& pose) const;
+               const grid::Pose2& pose, int stride = 1) const;
 
  private:
   MatcherConfig config_;
