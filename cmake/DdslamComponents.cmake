@@ -32,3 +32,18 @@ function(ddslam_add_gtest name)
                ENVIRONMENT "DDSLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;DDSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
+
+# ddslam_add_embedded_files(TARGET FUNCTION FILES ...): a static library defining
+# `ddslam::embedded::FUNCTION()` (declared in transport/embedded_files.hpp) with each file's name and text.
+function(ddslam_add_embedded_files target function)
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/${target}.cpp)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${output} -DNAMESPACE=ddslam::embedded -DFUNCTION=${function}
+            -DHEADER=transport/embedded_files.hpp "-DINPUTS=${ARGN}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+    DEPENDS ${ARGN} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+    COMMENT "Embedding ${function}"
+    VERBATIM)
+  add_library(${target} STATIC ${output})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/components/transport/include)
+endfunction()

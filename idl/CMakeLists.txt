@@ -65,13 +65,4 @@ target_include_directories(ddslam_msgs_c SYSTEM PUBLIC ${gen_c} ${CMAKE_CURRENT_
 target_link_libraries(ddslam_msgs_c PUBLIC CycloneDDS::ddsc)
 target_compile_options(ddslam_msgs_c PRIVATE -w)
 
-set(schema_cpp ${CMAKE_CURRENT_BINARY_DIR}/idl_sources.cpp)
-add_custom_command(
-  OUTPUT ${schema_cpp}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${schema_cpp} -DNAMESPACE=ddslam::embedded -DFUNCTION=IdlFiles
-          -DHEADER=transport/embedded_files.hpp "-DINPUTS=${idl_paths}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-  DEPENDS ${idl_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-  COMMENT "Embedding the IDL text"
-  VERBATIM)
-add_library(ddslam_idl_sources STATIC ${schema_cpp})
-target_include_directories(ddslam_idl_sources PUBLIC ${PROJECT_SOURCE_DIR}/components/transport/include)
+ddslam_add_embedded_files(ddslam_idl_sources IdlFiles ${idl_paths})

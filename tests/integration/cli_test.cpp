@@ -23,8 +23,7 @@ TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {
                           "peer.subscribers=0", "--set", "peer.linger_for=2", "--set", "peer.timeout_s=30"});
   auto list = Ddslam({"topic", "list", "--wait-s", "3", "--set", "dds.vendor=cyclonedds", "--set", domain});
   ASSERT_EQ(list->WaitForExit(seconds(20)), 0) << list->output();
-  EXPECT_NE(list->output().find("/scan [sensor_msgs/msg/LaserScan] 1 publisher"), std::string::npos)
-      << list->output();
+  EXPECT_NE(list->output().find("/scan [sensor_msgs/msg/LaserScan] 1 publisher"), std::string::npos) << list->output();
   EXPECT_EQ(list->output().find("DCPS"), std::string::npos) << list->output();
 
   // hz and echo run at the same time: the publisher leaves once both came and went.
@@ -52,8 +51,8 @@ TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {
 class ConfigErrors : public ::testing::Test {
  protected:
   std::string Write(const std::string& text) {
-    const std::string path = ::testing::TempDir() + "cfg_" +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+    const std::string path =
+        ::testing::TempDir() + "cfg_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
     std::ofstream(path) << text;
     return path;
   }

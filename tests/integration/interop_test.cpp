@@ -48,7 +48,8 @@ TEST_P(Interop, ScansArriveIntactAndInOrderOfContent) {
   // completed may be missed (up to 20 samples at 100 Hz here); from the first arrival on, nothing.
   auto sub = StartPeer(GetParam().reader, domain,
                        {"mode=subscribe", "count=100", "qos=state", "startup_loss=20", "timeout_s=30"});
-  auto pub = StartPeer(GetParam().writer, domain, {"mode=publish", "count=100", "rate_hz=100", "qos=state", "timeout_s=30"});
+  auto pub =
+      StartPeer(GetParam().writer, domain, {"mode=publish", "count=100", "rate_hz=100", "qos=state", "timeout_s=30"});
   ASSERT_EQ(sub->WaitForExit(seconds(40)), 0) << sub->output();
   EXPECT_EQ(pub->WaitForExit(seconds(40)), 0) << pub->output();
   const std::string line = sub->output().substr(sub->output().find("received"));
@@ -105,7 +106,9 @@ INSTANTIATE_TEST_SUITE_P(AllDirections, Interop,
                          ::testing::Values(Direction{"cyclonedds", "cyclonedds", 0}, Direction{"fastdds", "fastdds", 1},
                                            Direction{"fastdds", "cyclonedds", 2},
                                            Direction{"cyclonedds", "fastdds", 3}),
-                         [](const auto& param_info) { return param_info.param.writer + "_to_" + param_info.param.reader; });
+                         [](const auto& param_info) {
+                           return param_info.param.writer + "_to_" + param_info.param.reader;
+                         });
 
 }  // namespace
 }  // namespace ddslam::testing

@@ -102,8 +102,11 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamProcess,
-                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 170}, Vendors{"fastdds", "cyclonedds", 171}, Vendors{"cyclonedds", "cyclonedds", 172}),
-                         [](const auto& param_info) { return "slam_" + param_info.param.slam + "_drivers_" + param_info.param.test; });
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 170}, Vendors{"fastdds", "cyclonedds", 171},
+                                           Vendors{"cyclonedds", "cyclonedds", 172}),
+                         [](const auto& param_info) {
+                           return "slam_" + param_info.param.slam + "_drivers_" + param_info.param.test;
+                         });
 
 }  // namespace
 }  // namespace ddslam::testing

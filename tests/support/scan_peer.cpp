@@ -7,10 +7,10 @@
 //   subscribe: receives until `count` scans arrived or `timeout_s` passed; checks every scan's
 //              content against its sequence number; optional busy `work_ms` per scan (a slow
 //              consumer); prints "received N missing M corrupt K" and exits 0 only if all arrived.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <algorithm>
 #include <set>
 #include <thread>
 
@@ -33,8 +33,8 @@ struct PeerConfig {
   int64_t count = 10;
   double rate_hz = 0.0;
   int64_t beams = 1081;
-  int64_t subscribers = 1;        // matches to wait for before publishing
-  int64_t linger_for = -1;        // subscribers that must have arrived and all gone before exiting (-1: subscribers)
+  int64_t subscribers = 1;  // matches to wait for before publishing
+  int64_t linger_for = -1;  // subscribers that must have arrived and all gone before exiting (-1: subscribers)
   double work_ms = 0.0;
   double timeout_s = 30.0;
   // Best-effort only: samples sent before this reader's side of the match completed may be lost
@@ -161,8 +161,9 @@ int Subscribe(const PeerConfig& c, ddslam::transport::Node& node) {
   node.SpinUntil([&] { return seen.size() >= static_cast<size_t>(c.count) || seen.count(last) > 0; }, deadline);
   const int64_t missing = c.count - static_cast<int64_t>(seen.size());
   // Gaps after the first sample that arrived: losses in steady state.
-  const int64_t gaps = seen.empty() ? c.count : static_cast<int64_t>(*seen.rbegin() - *seen.begin() + 1) -
-                                                     static_cast<int64_t>(seen.size());
+  const int64_t gaps =
+      seen.empty() ? c.count
+                   : static_cast<int64_t>(*seen.rbegin() - *seen.begin() + 1) - static_cast<int64_t>(seen.size());
   const int64_t leading = seen.empty() ? c.count : static_cast<int64_t>(*seen.begin());
   std::cout << "received " << seen.size() << " missing " << missing << " gaps " << gaps << " leading " << leading
             << " corrupt " << corrupt << " duplicates " << duplicates << " rejected " << sub.rejected_count()

@@ -1,5 +1,7 @@
 // The run-time IDL schema against the generated classes: for every message type, the walker
 // accepts exactly what Fast CDR writes, and rejects truncated, oversized and malformed samples.
+#include "transport/cdr_walker.hpp"
+
 #include <gtest/gtest.h>
 
 #include "builtin_interfaces.h"
@@ -11,7 +13,6 @@
 #include "std_msgs.h"
 #include "tf2_msgs.h"
 #include "transport/cdr.hpp"
-#include "transport/cdr_walker.hpp"
 #include "transport/subscriber.hpp"
 #include "transport/type_name.hpp"
 #include "visualization_msgs.h"
@@ -39,8 +40,8 @@ using AllTypes = ::testing::Types<
     visualization_msgs::msg::dds_::UVCoordinate_, visualization_msgs::msg::dds_::MeshFile_,
     map_msgs::msg::dds_::OccupancyGridUpdate_, ddslam_msgs::msg::dds_::LandmarkObservation_,
     ddslam_msgs::msg::dds_::LandmarkObservationArray_, ddslam_msgs::msg::dds_::Landmark_,
-    ddslam_msgs::msg::dds_::LandmarkMap_, ddslam_msgs::msg::dds_::SlamStatus_,
-    ddslam_msgs::msg::dds_::SaveMapRequest_, ddslam_msgs::msg::dds_::SaveMapResponse_>;
+    ddslam_msgs::msg::dds_::LandmarkMap_, ddslam_msgs::msg::dds_::SlamStatus_, ddslam_msgs::msg::dds_::SaveMapRequest_,
+    ddslam_msgs::msg::dds_::SaveMapResponse_>;
 
 class TypeNames {
  public:
@@ -130,10 +131,10 @@ TEST(CdrWalker, RejectsUnterminatedStringsBadBooleansAndOtherEncodings) {
   Bytes r;
   transport::SerializeCdr(response, r);
   r[4 + 8] = 2;  // `success` after the uint64 request_id
-  EXPECT_NE(idl::ValidateCdr(*idl::Schema::Builtin().Find("ddslam_msgs::msg::dds_::SaveMapResponse_"), r.data(),
-                             r.size())
-                .error.find("boolean"),
-            std::string::npos);
+  EXPECT_NE(
+      idl::ValidateCdr(*idl::Schema::Builtin().Find("ddslam_msgs::msg::dds_::SaveMapResponse_"), r.data(), r.size())
+          .error.find("boolean"),
+      std::string::npos);
 }
 
 TEST(CdrWalker, AcceptsBigEndianSamples) {

@@ -29,7 +29,8 @@ class RawCycloneEndpoint : public Endpoint {
     const dds_entity_t sub_topic = dds_create_topic(participant_, desc, ("rt" + in).c_str(), nullptr, nullptr);
     writer_ = dds_create_writer(participant_, pub_topic, qos, nullptr);
     dds_listener_t* listener = dds_create_listener(this);
-    dds_lset_data_available(listener, [](dds_entity_t, void* arg) { static_cast<RawCycloneEndpoint*>(arg)->mailbox.Post(); });
+    dds_lset_data_available(listener,
+                            [](dds_entity_t, void* arg) { static_cast<RawCycloneEndpoint*>(arg)->mailbox.Post(); });
     reader_ = dds_create_reader(participant_, sub_topic, qos, listener);
     dds_delete_listener(listener);
     dds_delete_qos(qos);

@@ -8,6 +8,11 @@
 // echo, and prints the median and p99 round trip over SAMPLES (default 2000) after 100 warm-ups.
 // Both sides use the project's localhost discovery profile and the "state" QoS row (reliable,
 // volatile, keep last), so only the data path differs between IMPL values.
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -17,12 +22,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
-#include <algorithm>
-#include <chrono>
-#include <condition_variable>
-#include <cstdio>
-#include <cstring>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -48,9 +47,10 @@ class DdslamEndpoint : public Endpoint {
   DdslamEndpoint(ddslam::transport::Vendor vendor, uint32_t domain, const std::string& out, const std::string& in) {
     participant_ = ddslam::transport::CreateParticipant({vendor, domain, ddslam::transport::Discovery::kLocalhost});
     wake_ = std::make_shared<ddslam::transport::WakeSignal>();
-    pub_ = std::make_unique<ddslam::transport::Publisher<ScanCpp>>(*participant_, out, ddslam::transport::QosProfile::kState);
+    pub_ = std::make_unique<ddslam::transport::Publisher<ScanCpp>>(*participant_, out,
+                                                                   ddslam::transport::QosProfile::kState);
     sub_ = std::make_unique<ddslam::transport::Subscriber<ScanCpp>>(*participant_, in,
-                                                                     ddslam::transport::QosProfile::kState, wake_);
+                                                                    ddslam::transport::QosProfile::kState, wake_);
     scan_.header().frame_id("laser");
     scan_.ranges().assign(kBeams, 1.0f);
   }
@@ -148,9 +148,8 @@ std::unique_ptr<Endpoint> Make(const std::string& impl, const std::string& vendo
   const std::string in = ping ? "/bench/pong" : "/bench/ping";
   const bool fast = vendor == "fastdds";
   if (impl == "ddslam") {
-    return std::make_unique<DdslamEndpoint>(fast ? ddslam::transport::Vendor::kFastDds
-                                                 : ddslam::transport::Vendor::kCycloneDds,
-                                            domain, out, in);
+    return std::make_unique<DdslamEndpoint>(
+        fast ? ddslam::transport::Vendor::kFastDds : ddslam::transport::Vendor::kCycloneDds, domain, out, in);
   }
   if (fast) return std::make_unique<RawFastEndpoint>(domain, out, in);
   return MakeRawCycloneEndpoint(domain, out, in);

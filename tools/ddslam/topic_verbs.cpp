@@ -25,12 +25,12 @@ using namespace std::chrono;
 struct TopicOptions {
   std::string verb;
   bool once = false;
-  int64_t count = 0;          // echo/hz: stop after this many messages (0: until Ctrl-C)
-  double wait_s = -1;         // list: discovery window; echo/hz: how long to wait for a publisher
-  double duration_s = 0;      // hz: stop after this long (0: until Ctrl-C or count)
-  size_t array_limit = 32;    // echo: elements shown per array (0: all)
-  size_t window = 1000;       // hz: intervals in the statistics window
-  std::string type;           // echo/hz: DDS type name, when discovery should not be asked
+  int64_t count = 0;        // echo/hz: stop after this many messages (0: until Ctrl-C)
+  double wait_s = -1;       // list: discovery window; echo/hz: how long to wait for a publisher
+  double duration_s = 0;    // hz: stop after this long (0: until Ctrl-C or count)
+  size_t array_limit = 32;  // echo: elements shown per array (0: all)
+  size_t window = 1000;     // hz: intervals in the statistics window
+  std::string type;         // echo/hz: DDS type name, when discovery should not be asked
 };
 
 nanoseconds Seconds(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
@@ -130,17 +130,20 @@ int Hz(const TopicOptions& o, const std::string& topic, transport::Node& node) {
       return;
     }
     std::vector<double> intervals;
-    for (size_t i = 1; i < arrivals.size(); ++i) intervals.push_back(duration<double>(arrivals[i] - arrivals[i - 1]).count());
-    const double mean = std::accumulate(intervals.begin(), intervals.end(), 0.0) / static_cast<double>(intervals.size());
+    for (size_t i = 1; i < arrivals.size(); ++i)
+      intervals.push_back(duration<double>(arrivals[i] - arrivals[i - 1]).count());
+    const double mean =
+        std::accumulate(intervals.begin(), intervals.end(), 0.0) / static_cast<double>(intervals.size());
     double var = 0;
     for (double v : intervals) var += (v - mean) * (v - mean);
     const double stddev = std::sqrt(var / static_cast<double>(intervals.size()));
     const auto [mn, mx] = std::minmax_element(intervals.begin(), intervals.end());
     const double mean_bytes = std::accumulate(sizes.begin(), sizes.end(), 0.0) / static_cast<double>(sizes.size());
     const auto [smin, smax] = std::minmax_element(sizes.begin(), sizes.end());
-    std::printf("average rate: %.3f Hz\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu\n"
-                "\tsize: mean %.0f B min %zu B max %zu B\n",
-                1.0 / mean, *mn, *mx, stddev, intervals.size() + 1, mean_bytes, *smin, *smax);
+    std::printf(
+        "average rate: %.3f Hz\n\tmin: %.4fs max: %.4fs std dev: %.5fs window: %zu\n"
+        "\tsize: mean %.0f B min %zu B max %zu B\n",
+        1.0 / mean, *mn, *mx, stddev, intervals.size() + 1, mean_bytes, *smin, *smax);
     std::fflush(stdout);
   };
   node.AddTimer(seconds(1), report);
@@ -189,14 +192,22 @@ int TopicMain(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
-      if (a == "--once") options.once = true;
-      else if (a == "--count") options.count = std::stoll(value());
-      else if (a == "--wait-s") options.wait_s = std::stod(value());
-      else if (a == "--duration-s") options.duration_s = std::stod(value());
-      else if (a == "--array-limit") options.array_limit = std::stoul(value());
-      else if (a == "--window") options.window = std::stoul(value());
-      else if (a == "--type") options.type = value();
-      else rest.push_back(argv[i]);
+      if (a == "--once")
+        options.once = true;
+      else if (a == "--count")
+        options.count = std::stoll(value());
+      else if (a == "--wait-s")
+        options.wait_s = std::stod(value());
+      else if (a == "--duration-s")
+        options.duration_s = std::stod(value());
+      else if (a == "--array-limit")
+        options.array_limit = std::stoul(value());
+      else if (a == "--window")
+        options.window = std::stoul(value());
+      else if (a == "--type")
+        options.type = value();
+      else
+        rest.push_back(argv[i]);
     }
   } catch (const std::exception& e) {
     std::cerr << "ddslam topic " << options.verb << ": bad option: " << e.what() << "\n";

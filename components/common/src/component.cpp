@@ -45,8 +45,9 @@ sigset_t BlockStopSignals() {
 transport::TransportConfig LoadTransportConfig(const ConfigTree& tree) {
   transport::TransportConfig config;
   const ConfigSection dds(tree, "dds");
-  dds.GetEnum<transport::Vendor>("vendor", config.vendor,
-                                 {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}});
+  dds.GetEnum<transport::Vendor>(
+      "vendor", config.vendor,
+      {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}});
   dds.GetInt("domain_id", config.domain_id, 0, transport::kMaxDomainId);
   dds.GetEnum<transport::Discovery>(
       "discovery", config.discovery,
@@ -60,11 +61,12 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree) {
       throw ConfigError(tree.SourceOf(key) + ": " + key + ": " + e.what());
     }
     transport::QosProfile profile = transport::QosProfile::kState;
-    dds.Sub("topic_qos").GetEnum<transport::QosProfile>(topic, profile,
-                                                         {{"sensor", transport::QosProfile::kSensor},
-                                                          {"lossless", transport::QosProfile::kLossless},
-                                                          {"latched", transport::QosProfile::kLatched},
-                                                          {"state", transport::QosProfile::kState}});
+    dds.Sub("topic_qos")
+        .GetEnum<transport::QosProfile>(topic, profile,
+                                        {{"sensor", transport::QosProfile::kSensor},
+                                         {"lossless", transport::QosProfile::kLossless},
+                                         {"latched", transport::QosProfile::kLatched},
+                                         {"state", transport::QosProfile::kState}});
     config.topic_qos[topic] = profile;
   }
   return config;
@@ -130,8 +132,10 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
     if (usage_arguments.empty() && !context.arguments_.empty()) {
       throw ConfigError("unexpected argument '" + context.arguments_.front() + "' (see --help)");
     }
-    if (const char* v = std::getenv(kEnvVendor)) tree.Set(std::string("dds.vendor=") + v, std::string("env ") + kEnvVendor);
-    if (const char* v = std::getenv(kEnvDomain)) tree.Set(std::string("dds.domain_id=") + v, std::string("env ") + kEnvDomain);
+    if (const char* v = std::getenv(kEnvVendor))
+      tree.Set(std::string("dds.vendor=") + v, std::string("env ") + kEnvVendor);
+    if (const char* v = std::getenv(kEnvDomain))
+      tree.Set(std::string("dds.domain_id=") + v, std::string("env ") + kEnvDomain);
     if (const char* v = std::getenv(kEnvDiscovery)) {
       tree.Set(std::string("dds.discovery=") + v, std::string("env ") + kEnvDiscovery);
     }

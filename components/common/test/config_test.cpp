@@ -87,8 +87,9 @@ TEST(ConfigTree, EnumListsTheChoices) {
   ConfigTree tree;
   tree.Set("dds.vendor=opendds");
   enum class V { kA, kB } v = V::kA;
-  const std::string error =
-      ErrorOf([&] { ConfigSection(tree, "dds").GetEnum<V>("vendor", v, {{"cyclonedds", V::kA}, {"fastdds", V::kB}}); });
+  const std::string error = ErrorOf([&] {
+    ConfigSection(tree, "dds").GetEnum<V>("vendor", v, {{"cyclonedds", V::kA}, {"fastdds", V::kB}});
+  });
   EXPECT_EQ(error, "--set dds.vendor: dds.vendor: expected one of cyclonedds, fastdds, got 'opendds'");
 }
 

@@ -8,7 +8,12 @@
 namespace ddslam::grid {
 
 OccupancyGrid::OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable)
-    : resolution_m_(resolution_m), inverse_resolution_(1.0 / resolution_m), width_(width_cells), height_(height_cells), origin_(origin), growable_(growable) {
+    : resolution_m_(resolution_m),
+      inverse_resolution_(1.0 / resolution_m),
+      width_(width_cells),
+      height_(height_cells),
+      origin_(origin),
+      growable_(growable) {
   if (!(resolution_m > 0.0) || width_cells <= 0 || height_cells <= 0) {
     throw std::invalid_argument("occupancy grid needs a positive resolution and size");
   }
@@ -45,7 +50,8 @@ void OccupancyGrid::Resize(int add_left, int add_bottom, int new_width, int new_
   std::vector<uint16_t> count(probability.size(), 0);
   for (int y = 0; y < height_; ++y) {
     const size_t from = static_cast<size_t>(y) * static_cast<size_t>(width_);
-    const size_t to = static_cast<size_t>(y + add_bottom) * static_cast<size_t>(new_width) + static_cast<size_t>(add_left);
+    const size_t to =
+        static_cast<size_t>(y + add_bottom) * static_cast<size_t>(new_width) + static_cast<size_t>(add_left);
     std::copy_n(probability_.begin() + static_cast<long>(from), width_, probability.begin() + static_cast<long>(to));
     std::copy_n(count_.begin() + static_cast<long>(from), width_, count.begin() + static_cast<long>(to));
   }

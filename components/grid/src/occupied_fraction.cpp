@@ -13,10 +13,9 @@ double OccupiedFractionBeyondNormal(Point2 square_min, double size_m, Point2 hit
   const double dx = std::cos(beam_yaw_rad), dy = std::sin(beam_yaw_rad);
   // Signed distance along the beam from the normal line: >= 0 is beyond the hit point.
   const auto beyond = [&](const Point2& p) { return (p.x_m - hit.x_m) * dx + (p.y_m - hit.y_m) * dy; };
-  const std::array<Point2, 4> square = {Point2{square_min.x_m, square_min.y_m},
-                                        Point2{square_min.x_m + size_m, square_min.y_m},
-                                        Point2{square_min.x_m + size_m, square_min.y_m + size_m},
-                                        Point2{square_min.x_m, square_min.y_m + size_m}};
+  const std::array<Point2, 4> square = {
+      Point2{square_min.x_m, square_min.y_m}, Point2{square_min.x_m + size_m, square_min.y_m},
+      Point2{square_min.x_m + size_m, square_min.y_m + size_m}, Point2{square_min.x_m, square_min.y_m + size_m}};
   std::vector<Point2> clipped;
   for (size_t i = 0; i < square.size(); ++i) {
     const Point2& a = square[i];

@@ -12,9 +12,9 @@ constexpr double kSize = 1.0;
 const Point2 kMin{0, 0};
 
 TEST(OccupiedFraction, AxisAlignedBeams) {
-  EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.5, 0.5}, 0.0), 0.5, 1e-12);   // centre
-  EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.0, 0.5}, 0.0), 1.0, 1e-12);   // near edge
-  EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {1.0, 0.5}, 0.0), 0.0, 1e-12);   // far edge
+  EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.5, 0.5}, 0.0), 0.5, 1e-12);  // centre
+  EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.0, 0.5}, 0.0), 1.0, 1e-12);  // near edge
+  EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {1.0, 0.5}, 0.0), 0.0, 1e-12);  // far edge
   EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.25, 0.9}, 0.0), 0.75, 1e-12);
   EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.25, 0.9}, M_PI), 0.25, 1e-12);  // from the other side
   EXPECT_NEAR(OccupiedFractionBeyondNormal(kMin, kSize, {0.3, 0.2}, M_PI / 2), 0.8, 1e-12);

@@ -46,9 +46,10 @@ class TinySlamNode {
         pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(transport::topics::kPose, QosProfile::kState)),
         tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTf, QosProfile::kState)),
         path_pub_(node.CreatePublisher<nav_msgs::msg::dds_::Path_>(transport::topics::kTrajectory, QosProfile::kState)),
-        map_pub_(node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(transport::topics::kMap, QosProfile::kLatched)),
+        map_pub_(
+            node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(transport::topics::kMap, QosProfile::kLatched)),
         status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(transport::topics::kSlamStatus,
-                                                                               QosProfile::kState)) {
+                                                                              QosProfile::kState)) {
     node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
         config.scan_topic, QosProfile::kSensor,
         [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) { OnScan(m); });
@@ -64,8 +65,8 @@ class TinySlamNode {
     std::vector<double> times = update_times_s_;
     std::sort(times.begin(), times.end());
     const auto pct = [&](double q) { return times.empty() ? 0.0 : times[static_cast<size_t>(q * (times.size() - 1))]; };
-    LogInfo("processed ", processed_, " scans, skipped ", skipped_, ", rejected ", rejected_,
-            "; update time median ", pct(0.5) * 1e3, " ms, p95 ", pct(0.95) * 1e3, " ms, max ", pct(1.0) * 1e3, " ms");
+    LogInfo("processed ", processed_, " scans, skipped ", skipped_, ", rejected ", rejected_, "; update time median ",
+            pct(0.5) * 1e3, " ms, p95 ", pct(0.95) * 1e3, " ms, max ", pct(1.0) * 1e3, " ms");
   }
 
  private:
@@ -118,9 +119,9 @@ class TinySlamNode {
     // Scans wait for their odometry. Live, odometry lagging more than odom_wait_s behind the newest
     // scan drops the oldest waiting scans; in lossless replay nothing is dropped short of a memory bound.
     const size_t max_pending = config_.process_every_scan ? 1000 : 50;
-    while (!pending_.empty() &&
-           (pending_.size() > max_pending ||
-            (!config_.process_every_scan && pending_.back().stamp_s - odometry_.newest_stamp() > config_.odom_wait_s))) {
+    while (!pending_.empty() && (pending_.size() > max_pending ||
+                                 (!config_.process_every_scan &&
+                                  pending_.back().stamp_s - odometry_.newest_stamp() > config_.odom_wait_s))) {
       ++rejected_;
       bad_input_.Warn(config_.scan_topic, ": dropped a scan at ", pending_.front().stamp_s, " s: no odometry for it");
       pending_.pop_front();

@@ -1,12 +1,14 @@
 // Cross-field rules of the tinySLAM parameters.
-#include <stdexcept>
-
 #include "tinyslam/config.hpp"
+
+#include <stdexcept>
 
 namespace ddslam::tinyslam {
 
 void TinySlamConfig::Validate() const {
-  const auto fail = [](const std::string& key, const std::string& why) { throw std::invalid_argument(key + ": " + why); };
+  const auto fail = [](const std::string& key, const std::string& why) {
+    throw std::invalid_argument(key + ": " + why);
+  };
   if (!(map.resolution_m >= 0.01 && map.resolution_m <= 1.0)) fail("map.resolution_m", "must be in [0.01, 1.0]");
   if (!(map.initial_size_m >= 10 * map.resolution_m)) fail("map.initial_size_m", "must span at least 10 cells");
   if (!(map.occupied_value > 0.5f && map.occupied_value <= 1.0f)) fail("map.occupied_value", "must be in (0.5, 1]");
@@ -21,7 +23,8 @@ void TinySlamConfig::Validate() const {
   if (matcher.max_iterations < 0) fail("matcher.max_iterations", "must be >= 0");
   if (matcher.max_failed_attempts < 1) fail("matcher.max_failed_attempts", "must be >= 1");
   if (matcher.max_narrowings < 0) fail("matcher.max_narrowings", "must be >= 0");
-  if (!(matcher.narrowing_factor > 0 && matcher.narrowing_factor < 1)) fail("matcher.narrowing_factor", "must be in (0, 1)");
+  if (!(matcher.narrowing_factor > 0 && matcher.narrowing_factor < 1))
+    fail("matcher.narrowing_factor", "must be in (0, 1)");
   if (matcher.beam_stride < 1) fail("matcher.beam_stride", "must be >= 1");
   if (matcher.coarse_beam_stride < 1) fail("matcher.coarse_beam_stride", "must be >= 1");
 }

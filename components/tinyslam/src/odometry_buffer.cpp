@@ -14,8 +14,8 @@ bool OdometryBuffer::Add(double stamp_s, const grid::Pose2& pose) {
 
 std::optional<grid::Pose2> OdometryBuffer::At(double stamp_s) const {
   if (poses_.empty() || stamp_s < poses_.front().stamp_s || stamp_s > poses_.back().stamp_s) return std::nullopt;
-  const auto after = std::lower_bound(poses_.begin(), poses_.end(), stamp_s,
-                                      [](const Stamped& s, double t) { return s.stamp_s < t; });
+  const auto after =
+      std::lower_bound(poses_.begin(), poses_.end(), stamp_s, [](const Stamped& s, double t) { return s.stamp_s < t; });
   if (after->stamp_s == stamp_s || after == poses_.begin()) return after->pose;
   const Stamped& a = *(after - 1);
   const Stamped& b = *after;

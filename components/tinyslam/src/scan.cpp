@@ -7,10 +7,12 @@ namespace ddslam::tinyslam {
 
 std::string CheckScan(const Scan& scan) {
   if (scan.ranges_m.empty()) return "the scan has no ranges";
-  if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) || scan.angle_increment_rad == 0.0) {
+  if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) ||
+      scan.angle_increment_rad == 0.0) {
     return "the scan's angle_min/angle_increment are not finite and non-zero";
   }
-  const double last_angle = scan.angle_min_rad + static_cast<double>(scan.ranges_m.size() - 1) * scan.angle_increment_rad;
+  const double last_angle =
+      scan.angle_min_rad + static_cast<double>(scan.ranges_m.size() - 1) * scan.angle_increment_rad;
   if (!std::isfinite(scan.angle_max_rad) ||
       std::abs(last_angle - scan.angle_max_rad) > 1.5 * std::abs(scan.angle_increment_rad)) {
     return "the scan has " + std::to_string(scan.ranges_m.size()) +

@@ -21,7 +21,9 @@ double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<Bea
 ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                                        const grid::Pose2& mount, const grid::Pose2& guess) {
   int narrowings = 0;
-  const auto stride = [&] { return narrowings < config_.max_narrowings ? config_.coarse_beam_stride : config_.beam_stride; };
+  const auto stride = [&] {
+    return narrowings < config_.max_narrowings ? config_.coarse_beam_stride : config_.beam_stride;
+  };
   Result best{guess, Score(grid, ends, mount, guess, stride()), 1, false};
   double sigma_xy = config_.sigma_xy_m, sigma_yaw = config_.sigma_yaw_rad;
   int failures = 0;

@@ -3,8 +3,7 @@
 
 namespace ddslam::tinyslam {
 
-TinySlam::TinySlam(const TinySlamConfig& config)
-    : config_(config), inserter_(config.map), matcher_(config.matcher) {
+TinySlam::TinySlam(const TinySlamConfig& config) : config_(config), inserter_(config.map), matcher_(config.matcher) {
   config_.Validate();
 }
 

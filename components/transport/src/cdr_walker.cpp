@@ -29,14 +29,17 @@ std::string FormatFloat(double value, bool is_float32) {
 }
 
 std::string QuoteString(const std::string& s) {
-  const bool plain = !s.empty() && s.find_first_of(":#'\"{}[],&*!|>%@`\n") == std::string::npos &&
-                     s.front() != ' ' && s.back() != ' ' && s.front() != '-';
+  const bool plain = !s.empty() && s.find_first_of(":#'\"{}[],&*!|>%@`\n") == std::string::npos && s.front() != ' ' &&
+                     s.back() != ' ' && s.front() != '-';
   if (plain) return s;
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'') q += "''";
-    else if (c == '\n') q += "\\n";
-    else q += c;
+    if (c == '\'')
+      q += "''";
+    else if (c == '\n')
+      q += "\\n";
+    else
+      q += c;
   }
   return q + "'";
 }
@@ -111,8 +114,7 @@ class Walker {
                          : element.kind == TypeKind::kString ? 5
                                                              : PrimitiveSize(element.kind);
     if (static_cast<uint64_t>(count) * min_element > size_ - pos_) {
-      Fail("sequence length " + std::to_string(count) + " exceeds the " + std::to_string(size_ - pos_) +
-           " bytes left");
+      Fail("sequence length " + std::to_string(count) + " exceeds the " + std::to_string(size_ - pos_) + " bytes left");
     }
     return count;
   }
@@ -155,8 +157,8 @@ class Walker {
 
   // `count` elements of `element`, printed as a YAML block list under `label`.
   void List(const TypeRef& element, uint32_t count, size_t indent, const std::string& label) {
-    const bool fixed = element.kind != TypeKind::kString && element.kind != TypeKind::kStruct &&
-                       element.kind != TypeKind::kSequence;
+    const bool fixed =
+        element.kind != TypeKind::kString && element.kind != TypeKind::kStruct && element.kind != TypeKind::kSequence;
     if (!out_ && fixed) {  // fast path: skip a block of primitives at once
       if (count == 0) return;
       const size_t width = PrimitiveSize(element.kind);
@@ -193,8 +195,7 @@ class Walker {
   std::vector<std::string> path_;
 };
 
-WalkResult Walk(const StructDef& type, const uint8_t* data, size_t size, std::string* out,
-                const YamlOptions& options) {
+WalkResult Walk(const StructDef& type, const uint8_t* data, size_t size, std::string* out, const YamlOptions& options) {
   WalkResult result;
   if (size < kHeaderBytes) {
     result.ok = false;
@@ -209,8 +210,7 @@ WalkResult Walk(const StructDef& type, const uint8_t* data, size_t size, std::st
     return result;
   }
   std::string rendered;
-  Walker walker(data + kHeaderBytes, size - kHeaderBytes, representation == 0x0001, out ? &rendered : nullptr,
-                options);
+  Walker walker(data + kHeaderBytes, size - kHeaderBytes, representation == 0x0001, out ? &rendered : nullptr, options);
   try {
     walker.Struct(type, 0, "");
     const size_t trailing = size - kHeaderBytes - walker.position();

@@ -115,8 +115,8 @@ size_t Print(const ddsi_sertype*, const ddsi_serdata* d, char* buf, size_t size)
 void GetKeyhash(const ddsi_serdata*, ddsi_keyhash* buf, bool) { std::memset(buf->value, 0, sizeof buf->value); }
 
 const ddsi_serdata_ops kSerdataOps = {
-    EqKey, GetSize, FromSer, FromSerIov, FromKeyhash, FromSample, ToSer, ToSerRef,
-    ToSerUnref, ToSample, ToUntyped, UntypedToSample, Free, Print, GetKeyhash,
+    EqKey,      GetSize,  FromSer,   FromSerIov,      FromKeyhash, FromSample, ToSer,      ToSerRef,
+    ToSerUnref, ToSample, ToUntyped, UntypedToSample, Free,        Print,      GetKeyhash,
 #ifdef DDS_HAS_SHM
     nullptr,  // get_sample_size: Cyclone's shared-memory transport is not used (ddslam uses UDP)
     nullptr,  // from_iox_buffer
@@ -169,7 +169,7 @@ bool SerializeInto(const ddsi_sertype*, const void* sample, void* dst, size_t ds
 
 // No XTypes type information, as with `idlc -t`: peers match on the type name alone.
 const ddsi_sertype_ops kSertypeOps = {
-    ddsi_sertype_v0, nullptr, FreeSertype, ZeroSamples, ReallocSamples, FreeSamples, Equal, Hash,
+    ddsi_sertype_v0, nullptr, FreeSertype, ZeroSamples, ReallocSamples, FreeSamples,   Equal, Hash,
     nullptr,         nullptr, nullptr,     nullptr,     SerializedSize, SerializeInto,
 };
 

@@ -62,9 +62,9 @@ class DomainRegistry {
 class CycloneQos {
  public:
   CycloneQos(const EndpointQos& q, bool is_reader) : qos_(dds_create_qos()) {
-    dds_qset_reliability(qos_, q.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
-                                                                       : DDS_RELIABILITY_BEST_EFFORT,
-                         DDS_MSECS(q.max_blocking_time.count()));
+    dds_qset_reliability(
+        qos_, q.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+        DDS_MSECS(q.max_blocking_time.count()));
     const bool latched = q.durability == Durability::kTransientLocal;
     dds_qset_durability(qos_, latched ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     if (q.history == History::kKeepAll) {
@@ -168,7 +168,8 @@ class CycloneCore {
       return it->second;
     }
     ddsi_sertype* sertype = cyclone::NewCdrSertype(type);
-    const dds_entity_t topic = dds_create_topic_sertype(participant_, name.c_str(), &sertype, nullptr, nullptr, nullptr);
+    const dds_entity_t topic =
+        dds_create_topic_sertype(participant_, name.c_str(), &sertype, nullptr, nullptr, nullptr);
     if (topic < 0) throw std::runtime_error(CycloneError("cannot create topic " + name + " (" + type + ")", topic));
     return topics_[name] = {topic, sertype};
   }

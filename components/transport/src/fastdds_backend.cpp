@@ -1,6 +1,8 @@
 // Fast DDS 2.9 backend: one generic TopicDataType moves CDR bytes for every message type.
 #include "fastdds_backend.hpp"
 
+#include <atomic>
+#include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -13,9 +15,6 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TopicDataType.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-
-#include <atomic>
-#include <cstring>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -83,8 +82,8 @@ Duration_t ToDuration(std::chrono::milliseconds ms) {
 
 template <typename EndpointQosT>
 void ApplyCommon(const EndpointQos& q, EndpointQosT& out) {
-  out.reliability().kind = q.reliability == Reliability::kReliable ? dds::RELIABLE_RELIABILITY_QOS
-                                                                   : dds::BEST_EFFORT_RELIABILITY_QOS;
+  out.reliability().kind =
+      q.reliability == Reliability::kReliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   out.reliability().max_blocking_time = ToDuration(q.max_blocking_time);
   out.durability().kind =
       q.durability == Durability::kTransientLocal ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
@@ -143,14 +142,14 @@ class DiscoveryListener : public dds::DomainParticipantListener {
  public:
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     Record(info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER,
-           info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER,
-           true, info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
+           info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER, true,
+           info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
            info.info.topicName().to_string(), info.info.typeName().to_string());
   }
   void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
     Record(info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER,
-           info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER,
-           false, info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
+           info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER, false,
+           info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
            info.info.topicName().to_string(), info.info.typeName().to_string());
   }
 
@@ -177,8 +176,8 @@ class DiscoveryListener : public dds::DomainParticipantListener {
       if (removed) {
         endpoints_.erase(key.str());
       } else if (discovered) {
-        endpoints_[key.str()] = DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, transient_local,
-                                                  GuidPrefixHex(guid)};
+        endpoints_[key.str()] =
+            DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, transient_local, GuidPrefixHex(guid)};
       }
       wake = wake_;
     }
@@ -201,7 +200,8 @@ class FastCore {
       const std::string xml = FastDdsProfilesXml();
       profiles_ok = factory->load_XML_profiles_string(xml.c_str(), xml.size()) == ReturnCode_t::RETCODE_OK;
     });
-    if (!profiles_ok) throw std::runtime_error("fastdds: the embedded XML profiles (config/dds/fastdds.xml) did not load");
+    if (!profiles_ok)
+      throw std::runtime_error("fastdds: the embedded XML profiles (config/dds/fastdds.xml) did not load");
     const std::string profile = FastDdsParticipantProfile(config.discovery);
     participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(config.domain_id), profile,
                                                             &discovery_, dds::StatusMask::none());
@@ -211,7 +211,8 @@ class FastCore {
     }
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (publisher_ == nullptr || subscriber_ == nullptr) throw std::runtime_error("fastdds: cannot create publisher/subscriber");
+    if (publisher_ == nullptr || subscriber_ == nullptr)
+      throw std::runtime_error("fastdds: cannot create publisher/subscriber");
   }
 
   ~FastCore() {
@@ -286,7 +287,8 @@ class FastWriter : public SampleWriter {
     // acknowledgment condition, up to the QoS max_blocking_time, then write again.
     const auto deadline = std::chrono::steady_clock::now() + max_blocking_;
     while (std::chrono::steady_clock::now() < deadline) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (writer_->wait_for_acknowledgments(ToDuration(left)) != ReturnCode_t::RETCODE_OK) return false;
       if (writer_->write(&sample)) return true;
     }

@@ -47,13 +47,15 @@ std::vector<Token> Tokenize(const std::string& file, const std::string& text) {
     if (text.compare(i, 2, "/*") == 0) {
       const size_t end = text.find("*/", i + 2);
       if (end == std::string::npos) throw IdlError(file + ":" + std::to_string(line) + ": unterminated comment");
-      line += static_cast<int>(std::count(text.begin() + static_cast<long>(i), text.begin() + static_cast<long>(end), '\n'));
+      line += static_cast<int>(
+          std::count(text.begin() + static_cast<long>(i), text.begin() + static_cast<long>(end), '\n'));
       i = end + 2;
       continue;
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':') {
       size_t j = i;
-      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_' || text[j] == ':')) ++j;
+      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_' || text[j] == ':'))
+        ++j;
       tokens.push_back({text.substr(i, j - i), line});
       i = j;
       continue;
@@ -80,11 +82,11 @@ std::vector<Token> Tokenize(const std::string& file, const std::string& text) {
 
 const std::map<std::string, TypeKind, std::less<>>& PrimitiveNames() {
   static const std::map<std::string, TypeKind, std::less<>> names = {
-      {"boolean", TypeKind::kBool},     {"char", TypeKind::kChar},        {"int8", TypeKind::kInt8},
-      {"uint8", TypeKind::kUint8},      {"octet", TypeKind::kUint8},      {"int16", TypeKind::kInt16},
-      {"short", TypeKind::kInt16},      {"uint16", TypeKind::kUint16},    {"int32", TypeKind::kInt32},
-      {"long", TypeKind::kInt32},       {"uint32", TypeKind::kUint32},    {"int64", TypeKind::kInt64},
-      {"uint64", TypeKind::kUint64},    {"float", TypeKind::kFloat32},    {"double", TypeKind::kFloat64},
+      {"boolean", TypeKind::kBool},  {"char", TypeKind::kChar},     {"int8", TypeKind::kInt8},
+      {"uint8", TypeKind::kUint8},   {"octet", TypeKind::kUint8},   {"int16", TypeKind::kInt16},
+      {"short", TypeKind::kInt16},   {"uint16", TypeKind::kUint16}, {"int32", TypeKind::kInt32},
+      {"long", TypeKind::kInt32},    {"uint32", TypeKind::kUint32}, {"int64", TypeKind::kInt64},
+      {"uint64", TypeKind::kUint64}, {"float", TypeKind::kFloat32}, {"double", TypeKind::kFloat64},
       {"string", TypeKind::kString}};
   return names;
 }
@@ -168,9 +170,12 @@ class SchemaParser {
     }
     if (name == "unsigned") {
       const std::string next = Next();
-      if (next == "short") ref.kind = TypeKind::kUint16;
-      else if (next == "long") ref.kind = TypeKind::kUint32;
-      else Fail("unsupported type 'unsigned " + next + "'");
+      if (next == "short")
+        ref.kind = TypeKind::kUint16;
+      else if (next == "long")
+        ref.kind = TypeKind::kUint32;
+      else
+        Fail("unsupported type 'unsigned " + next + "'");
       return ref;
     }
     const auto it = PrimitiveNames().find(name);

@@ -39,9 +39,7 @@ EndpointQos WriterQos(QosProfile profile) {
       q.durability = Durability::kTransientLocal;
       q.depth = 1;
       break;
-    case QosProfile::kState:
-      q.depth = kStateDepth;
-      break;
+    case QosProfile::kState: q.depth = kStateDepth; break;
   }
   return q;
 }

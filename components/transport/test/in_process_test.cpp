@@ -36,8 +36,8 @@ TEST_P(InProcessTest, ScanArrivesIntact) {
   Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
   auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kState);
   std::vector<LaserScan_> received;
-  auto& sub = reader_node.Subscribe<LaserScan_>("/scan", QosProfile::kState,
-                                                 [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
+  auto& sub = reader_node.Subscribe<LaserScan_>(
+      "/scan", QosProfile::kState, [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
   // Each node's wake signal hears its own endpoints: wait on each side for its own match.
   ASSERT_TRUE(writer_node.SpinUntil([&] { return pub->MatchedCount() > 0; }, std::chrono::seconds(10)));
   ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
@@ -57,8 +57,8 @@ TEST_P(InProcessTest, MalformedSamplesFromTheWireAreCountedAndDropped) {
       {DdsTopicName("/scan"), DdsTypeName<LaserScan_>(), WriterQos(QosProfile::kState)}, writer_node.wake());
   auto good = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kState);
   std::vector<LaserScan_> received;
-  auto& sub = reader_node.Subscribe<LaserScan_>("/scan", QosProfile::kState,
-                                                 [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
+  auto& sub = reader_node.Subscribe<LaserScan_>(
+      "/scan", QosProfile::kState, [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
   ASSERT_TRUE(writer_node.SpinUntil([&] { return raw->MatchedCount() > 0 && good->MatchedCount() > 0; },
                                     std::chrono::seconds(10)));
   ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));

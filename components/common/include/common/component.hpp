@@ -45,8 +45,8 @@ class ComponentContext {
 // Description of one executable for the skeleton.
 template <typename Config>
 struct ComponentSpec {
-  std::string name;     // e.g. "tinyslam"; also the log tag
-  std::string summary;  // one line for --help
+  std::string name;             // e.g. "tinyslam"; also the log tag
+  std::string summary;          // one line for --help
   std::string usage_arguments;  // e.g. "DATASET" for tools with positional arguments; empty for nodes
   // Reads the component's sections into its Config and validates it (throws ConfigError).
   std::function<Config(const ConfigTree&)> load;

@@ -29,13 +29,21 @@ void Log(LogLevel level, const Args&... args) {
 }
 
 template <typename... Args>
-void LogDebug(const Args&... args) { Log(LogLevel::kDebug, args...); }
+void LogDebug(const Args&... args) {
+  Log(LogLevel::kDebug, args...);
+}
 template <typename... Args>
-void LogInfo(const Args&... args) { Log(LogLevel::kInfo, args...); }
+void LogInfo(const Args&... args) {
+  Log(LogLevel::kInfo, args...);
+}
 template <typename... Args>
-void LogWarn(const Args&... args) { Log(LogLevel::kWarn, args...); }
+void LogWarn(const Args&... args) {
+  Log(LogLevel::kWarn, args...);
+}
 template <typename... Args>
-void LogError(const Args&... args) { Log(LogLevel::kError, args...); }
+void LogError(const Args&... args) {
+  Log(LogLevel::kError, args...);
+}
 
 // Lets one message through per period and counts the ones it held back, for warnings about
 // repeated bad input (a 40 Hz stream of broken scans must not flood the log).

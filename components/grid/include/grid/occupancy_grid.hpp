@@ -64,7 +64,9 @@ class OccupancyGrid {
   size_t MemoryBytes() const { return probability_.capacity() * sizeof(float) + count_.capacity() * sizeof(uint16_t); }
 
  private:
-  size_t Index(Cell c) const { return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x); }
+  size_t Index(Cell c) const {
+    return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x);
+  }
   void Resize(int add_left, int add_bottom, int new_width, int new_height);
   double InterpolatedProbabilityAtEdge(double gx, double gy) const;
 

@@ -33,12 +33,13 @@ struct MapConfig {
 struct MatcherConfig {
   double sigma_xy_m = 0.1;
   double sigma_yaw_rad = 0.05;
-  int max_iterations = 800;          // candidate poses tried per scan, in all
-  int max_failed_attempts = 40;      // failures in a row before the search narrows
-  int max_narrowings = 5;            // narrowings before the search ends
-  double narrowing_factor = 0.5;     // sigma multiplier at each narrowing
-  int beam_stride = 1;               // scoring uses every n-th beam in the final, narrowest search (1 = all)
-  int coarse_beam_stride = 1;        // ... and every n-th beam in the wider searches before it (speed option)        // ... and every n-th beam in the wider searches before it
+  int max_iterations = 800;       // candidate poses tried per scan, in all
+  int max_failed_attempts = 40;   // failures in a row before the search narrows
+  int max_narrowings = 5;         // narrowings before the search ends
+  double narrowing_factor = 0.5;  // sigma multiplier at each narrowing
+  int beam_stride = 1;            // scoring uses every n-th beam in the final, narrowest search (1 = all)
+  int coarse_beam_stride = 1;  // ... and every n-th beam in the wider searches before it (speed option)        // ...
+                               // and every n-th beam in the wider searches before it
   uint64_t seed = 1;
 };
 

@@ -25,7 +25,7 @@ std::string CheckScan(const Scan& scan);
 
 // A beam end point in the laser frame, for each usable beam.
 struct BeamEnd {
-  grid::Point2 point;     // laser frame
+  grid::Point2 point;  // laser frame
   double range_m;
   double angle_rad;
 };

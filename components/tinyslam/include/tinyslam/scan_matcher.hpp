@@ -19,8 +19,8 @@ class ScanMatcher {
   // Outcome of one search.
   struct Result {
     grid::Pose2 pose;
-    double score = 0;     // mean occupancy probability at the beam end points, in [0, 1]
-    int iterations = 0;   // candidates evaluated
+    double score = 0;       // mean occupancy probability at the beam end points, in [0, 1]
+    int iterations = 0;     // candidates evaluated
     bool improved = false;  // a candidate beat the prediction
   };
 

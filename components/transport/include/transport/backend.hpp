@@ -33,7 +33,7 @@ struct DiscoveredEndpoint {
   std::string dds_type;
   bool is_writer = false;
   bool transient_local = false;  // durability the endpoint offers (writers) or requests (readers)
-  std::string participant_key;  // identifies the participant (GUID prefix as hex)
+  std::string participant_key;   // identifies the participant (GUID prefix as hex)
 };
 
 // Writes CDR bytes to one topic.

@@ -14,8 +14,21 @@ namespace ddslam::idl {
 
 // The kind of one IDL type.
 enum class TypeKind {
-  kBool, kChar, kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kInt64, kUint64,
-  kFloat32, kFloat64, kString, kSequence, kStruct
+  kBool,
+  kChar,
+  kInt8,
+  kUint8,
+  kInt16,
+  kUint16,
+  kInt32,
+  kUint32,
+  kInt64,
+  kUint64,
+  kFloat32,
+  kFloat64,
+  kString,
+  kSequence,
+  kStruct
 };
 
 struct StructDef;

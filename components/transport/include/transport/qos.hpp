@@ -25,9 +25,9 @@ struct EndpointQos {
   Reliability reliability = Reliability::kReliable;
   Durability durability = Durability::kVolatile;
   History history = History::kKeepLast;
-  int32_t depth = 1;                                  // KEEP_LAST depth, or the KEEP_ALL sample limit
-  std::chrono::milliseconds max_blocking_time{100};   // how long a write may block on a full history
-  std::chrono::milliseconds heartbeat_period{100};    // reliable writers (Fast DDS's default is 3 s)
+  int32_t depth = 1;                                 // KEEP_LAST depth, or the KEEP_ALL sample limit
+  std::chrono::milliseconds max_blocking_time{100};  // how long a write may block on a full history
+  std::chrono::milliseconds heartbeat_period{100};   // reliable writers (Fast DDS's default is 3 s)
 };
 
 EndpointQos WriterQos(QosProfile profile);
