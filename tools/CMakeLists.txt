@@ -8,3 +8,7 @@ if(BUILD_BENCHMARKS)
   ddslam_add_executable(ddslam_bench_roundtrip SOURCES bench/roundtrip.cpp
                         DEPS ddslam_transport ddslam_msgs_fastdds_types ddslam_bench_raw_cyclone fastrtps)
 endif()
+
+# Offline accuracy of the tinySLAM core on a CARMEN log (no DDS).
+ddslam_add_executable(tinyslam_offline SOURCES bench/tinyslam_offline.cpp
+                      DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_datasets ddslam_eval)

@@ -8,8 +8,14 @@ if(BUILD_TESTING)
                    test/scan_inserter_test.cpp test/tiny_slam_test.cpp test/odometry_buffer_test.cpp DEPS ddslam_tinyslam LABELS unit)
 endif()
 
-ddslam_add_executable(tinyslam SOURCES node/main.cpp node/node_config.cpp
-                      DEPS ddslam_tinyslam ddslam_runtime ddslam_msg_conversions)
+# The process's configuration reader, shared with tools/bench/tinyslam_offline.
+add_library(ddslam_tinyslam_node_config STATIC node/node_config.cpp)
+target_include_directories(ddslam_tinyslam_node_config PUBLIC node)
+target_link_libraries(ddslam_tinyslam_node_config PUBLIC ddslam_tinyslam ddslam_config ddslam_transport)
+ddslam_set_warnings(ddslam_tinyslam_node_config)
+
+ddslam_add_executable(tinyslam SOURCES node/main.cpp
+                      DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_msg_conversions)
 
 if(BUILD_BENCHMARKS)
   ddslam_add_executable(tinyslam_scan_update_bench SOURCES bench/scan_update_bench.cpp test/synthetic_world.cpp

@@ -77,7 +77,17 @@ class TinySlamNode {
       bad_input_.Warn(config_.scan_topic, ": dropped a scan: ", problem);
       return;
     }
-    pending_.push_back(ToScan(msg, config_.laser_mount));
+    Scan scan = ToScan(msg, config_.laser_mount);
+    // A stamp at or before the newest scan seen is a duplicate (e.g. a transient-local writer
+    // re-sending history after a re-match) or out of order: processing it would corrupt the map.
+    if (scan.stamp_s <= newest_scan_stamp_s_) {
+      ++rejected_;
+      bad_input_.Warn(config_.scan_topic, ": dropped a scan stamped ", scan.stamp_s,
+                      " s, not after the previous one (", newest_scan_stamp_s_, " s)");
+      return;
+    }
+    newest_scan_stamp_s_ = scan.stamp_s;
+    pending_.push_back(std::move(scan));
     ProcessReadyScans();
   }
 
@@ -234,6 +244,7 @@ class TinySlamNode {
   nav_msgs::msg::dds_::Path_ path_;
   builtin_interfaces::msg::dds_::Time_ last_stamp_;
   double last_map_stamp_s_ = -1e300;
+  double newest_scan_stamp_s_ = -1e300;
   size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
   std::vector<double> update_times_s_;
   RateLimitedLog bad_input_;

@@ -1,0 +1,46 @@
+#pragma once
+// What dataset readers produce: time-stamped records of the kinds a robot's drivers publish.
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "grid/geometry.hpp"
+
+namespace ddslam::datasets {
+
+// A planar laser scan, ranges in metres (REP 117: +Inf for no return).
+struct LaserRecord {
+  double stamp_s = 0;
+  double angle_min_rad = 0;
+  double angle_increment_rad = 0;
+  double range_min_m = 0;
+  double range_max_m = 0;
+  std::vector<float> ranges_m;
+};
+
+// A raw odometry pose (the robot's own dead reckoning) and, where known, its velocities.
+struct OdometryRecord {
+  double stamp_s = 0;
+  grid::Pose2 pose;
+  double linear_mps = 0;
+  double angular_radps = 0;
+};
+
+// A reference pose (ground truth or a SLAM-corrected reference trajectory).
+struct GroundTruthRecord {
+  double stamp_s = 0;
+  grid::Pose2 pose;
+};
+
+using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord>;
+
+double StampOf(const Record& record);
+
+// A malformed or unreadable dataset: what() is "FILE:LINE: what was expected".
+class DatasetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace ddslam::datasets

@@ -1,0 +1,85 @@
+// tinyslam_offline: runs the tinySLAM core directly over a CARMEN log (no DDS) and scores the
+// trajectory with the Kuemmerle relations metric. For tuning and for checking the core's accuracy
+// apart from the pipeline; `ddslam run` measures the same through the real processes.
+//   tinyslam_offline LOG RELATIONS [--config tinyslam.yaml] [--set tinyslam.map.resolution_m=0.1] [--tum OUT]
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "common/component.hpp"
+#include "datasets/carmen.hpp"
+#include "eval/relations.hpp"
+#include "node_config.hpp"
+#include "tinyslam/tiny_slam.hpp"
+
+int main(int argc, char** argv) {
+  using ddslam::tinyslam::NodeConfig;
+  std::string tum_out, pgm_out;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) == "--tum" && i + 1 < argc) {
+      tum_out = argv[++i];
+    } else if (std::string(argv[i]) == "--pgm" && i + 1 < argc) {
+      pgm_out = argv[++i];
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  return ddslam::RunComponent<NodeConfig>(
+      static_cast<int>(args.size()), args.data(),
+      {"tinyslam_offline", "Runs the tinySLAM core over a CARMEN log and prints the relations error.",
+       "LOG RELATIONS", ddslam::tinyslam::LoadNodeConfig,
+       [&](NodeConfig& config, ddslam::ComponentContext& context) {
+         if (context.arguments().size() != 2) throw ddslam::ConfigError("expected LOG RELATIONS");
+         const auto log = ddslam::datasets::ReadCarmen(context.arguments()[0]);
+         const auto relations = ddslam::eval::ReadRelations(context.arguments()[1]);
+         ddslam::tinyslam::TinySlam slam(config.core);
+         ddslam::eval::Trajectory trajectory;
+         std::vector<double> times_ms;
+         ddslam::grid::Pose2 odom;
+         for (const auto& record : log.records) {
+           if (const auto* o = std::get_if<ddslam::datasets::OdometryRecord>(&record)) {
+             odom = o->pose;
+             continue;
+           }
+           const auto* laser = std::get_if<ddslam::datasets::LaserRecord>(&record);
+           if (laser == nullptr) continue;
+           ddslam::tinyslam::Scan scan;
+           scan.stamp_s = laser->stamp_s;
+           scan.angle_min_rad = laser->angle_min_rad;
+           scan.angle_increment_rad = laser->angle_increment_rad;
+           scan.angle_max_rad = laser->angle_min_rad + laser->angle_increment_rad * (laser->ranges_m.size() - 1);
+           scan.range_min_m = laser->range_min_m;
+           scan.range_max_m = laser->range_max_m;
+           scan.ranges_m = laser->ranges_m;
+           scan.mount = config.laser_mount;
+           const auto start = std::chrono::steady_clock::now();
+           const auto update = slam.AddScan(scan, odom);
+           times_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+           if (update.accepted) trajectory.push_back({laser->stamp_s, update.pose});
+         }
+         if (!tum_out.empty()) ddslam::eval::WriteTum(tum_out, trajectory);
+         if (!pgm_out.empty() && slam.map() != nullptr) {  // a quick look at the map (rows top-down)
+           const auto* g = slam.map();
+           FILE* f = std::fopen(pgm_out.c_str(), "wb");
+           std::fprintf(f, "P5 %d %d 255\n", g->width(), g->height());
+           for (int y = g->height() - 1; y >= 0; --y) {
+             for (int x = 0; x < g->width(); ++x) {
+               std::fputc(static_cast<int>(255 * (1.0f - g->Probability({x, y}))), f);
+             }
+           }
+           std::fclose(f);
+         }
+         const auto r = ddslam::eval::EvaluateRelations(trajectory, relations);
+         std::sort(times_ms.begin(), times_ms.end());
+         std::printf("scans %zu relations %zu (exact %zu, outside %zu)\n", trajectory.size(), r.translation_m.count,
+                     r.translation_exact_m.count, r.outside);
+         std::printf("translation_m %.4f +- %.4f  rotation_deg %.3f +- %.3f\n", r.translation_m.mean,
+                     r.translation_m.stddev, r.rotation_deg.mean, r.rotation_deg.stddev);
+         std::printf("exact translation_m %.4f +- %.4f  rotation_deg %.3f +- %.3f\n", r.translation_exact_m.mean,
+                     r.translation_exact_m.stddev, r.rotation_exact_deg.mean, r.rotation_exact_deg.stddev);
+         std::printf("scan time median %.3f ms p95 %.3f ms\n", times_ms[times_ms.size() / 2],
+                     times_ms[times_ms.size() * 95 / 100]);
+         return 0;
+       }});
+}
