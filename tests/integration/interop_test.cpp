@@ -44,17 +44,16 @@ class Interop : public ::testing::TestWithParam<Direction> {
 
 TEST_P(Interop, ScansArriveIntactAndInOrderOfContent) {
   const int domain = Domain(0);
-  // The state profile is volatile: what the writer sends before the reader's side of the match has
-  // completed may be missed (up to 20 samples at 100 Hz here); from the first arrival on, nothing.
-  auto sub = StartPeer(GetParam().reader, domain,
-                       {"mode=subscribe", "count=100", "qos=state", "startup_loss=20", "timeout_s=30"});
+  // The peers hand-shake before streaming (the reader reports its match on a latched topic), so not
+  // one sample may be lost, even though the state profile is volatile.
+  auto sub = StartPeer(GetParam().reader, domain, {"mode=subscribe", "count=100", "qos=state", "timeout_s=30"});
   auto pub =
       StartPeer(GetParam().writer, domain, {"mode=publish", "count=100", "rate_hz=100", "qos=state", "timeout_s=30"});
   ASSERT_EQ(sub->WaitForExit(seconds(40)), 0) << sub->output();
   EXPECT_EQ(pub->WaitForExit(seconds(40)), 0) << pub->output();
   const std::string line = sub->output().substr(sub->output().find("received"));
   EXPECT_EQ(Field(line, "gaps"), 0) << line;
-  EXPECT_GE(Field(line, "received"), 80) << line;
+  EXPECT_EQ(Field(line, "received"), 100) << line;
   EXPECT_EQ(Field(line, "corrupt"), 0) << line;
   EXPECT_EQ(Field(line, "rejected"), 0) << line;
 }
@@ -75,17 +74,16 @@ TEST_P(Interop, LateJoinerGetsLatchedSampleWithinOneSecond) {
 
 TEST_P(Interop, FortyHertzFullScansWithSensorQosLoseNothing) {
   const int domain = Domain(2);
-  // A best-effort reader can miss what is sent before its own side of the match completes, so up to
-  // 10 leading samples (250 ms) may be absent; after the first one arrives, not one scan may be lost.
-  auto sub = StartPeer(GetParam().reader, domain,
-                       {"mode=subscribe", "count=400", "qos=sensor", "startup_loss=10", "timeout_s=40"});
+  // After the hand-shake both sides are matched: with a best-effort reader at 40 Hz, not one scan may
+  // be lost.
+  auto sub = StartPeer(GetParam().reader, domain, {"mode=subscribe", "count=400", "qos=sensor", "timeout_s=40"});
   auto pub = StartPeer(GetParam().writer, domain,
                        {"mode=publish", "count=400", "rate_hz=40", "beams=1081", "qos=sensor", "timeout_s=40"});
   EXPECT_EQ(sub->WaitForExit(seconds(60)), 0) << sub->output();
   EXPECT_EQ(pub->WaitForExit(seconds(60)), 0) << pub->output();
   const std::string line = sub->output().substr(sub->output().find("received"));
   EXPECT_EQ(Field(line, "gaps"), 0) << line;
-  EXPECT_LE(Field(line, "leading"), 10) << line;
+  EXPECT_EQ(Field(line, "leading"), 0) << line;
   EXPECT_EQ(Field(line, "corrupt"), 0) << line;
 }
 

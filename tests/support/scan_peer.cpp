@@ -7,6 +7,8 @@
 //   subscribe: receives until `count` scans arrived or `timeout_s` passed; checks every scan's
 //              content against its sequence number; optional busy `work_ms` per scan (a slow
 //              consumer); prints "received N missing M corrupt K" and exits 0 only if all arrived.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,6 +18,7 @@
 
 #include "common/component.hpp"
 #include "sensor_msgs.h"
+#include "std_msgs.h"
 #include "transport/node.hpp"
 
 namespace {
@@ -41,6 +44,8 @@ struct PeerConfig {
   // (discovery is not symmetric in time); at most this many leading samples may be missing.
   int64_t startup_loss = 0;
 };
+
+constexpr const char* kReadyTopic = "/ddslam_scan_peer/ready";
 
 nanoseconds Seconds(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
 
@@ -94,6 +99,18 @@ int Publish(const PeerConfig& c, ddslam::transport::Node& node) {
   const size_t wanted = static_cast<size_t>(c.subscribers);
   if (!node.SpinUntil([&] { return pub->MatchedCount() >= wanted; }, Seconds(c.timeout_s))) {
     std::cout << "no subscriber matched within " << c.timeout_s << " s" << std::endl;
+    return 1;
+  }
+  // Discovery is asymmetric in time (a Fast DDS writer can match a Cyclone reader seconds before the
+  // reader matches it), so the stream starts only when every expected subscriber said it is ready.
+  std::set<std::string> ready;
+  node.Subscribe<std_msgs::msg::dds_::Header_>(
+      kReadyTopic, ddslam::transport::QosProfile::kLatched, [&](const std_msgs::msg::dds_::Header_& h, const auto&) {
+        if (h.frame_id() == c.topic)
+          ready.insert(std::to_string(h.stamp().sec()) + "/" + std::to_string(h.stamp().nanosec()));
+      });
+  if (!node.SpinUntil([&] { return ready.size() >= wanted; }, Seconds(c.timeout_s))) {
+    std::cout << "subscribers did not report ready within " << c.timeout_s << " s" << std::endl;
     return 1;
   }
   std::cout << "matched " << pub->MatchedCount() << std::endl;
@@ -156,6 +173,13 @@ int Subscribe(const PeerConfig& c, ddslam::transport::Node& node) {
     return 1;
   }
   matched_at = steady_clock::now();
+  // Tell the publisher this reader is matched (an id unique to this process).
+  auto ready = node.CreatePublisher<std_msgs::msg::dds_::Header_>(kReadyTopic, ddslam::transport::QosProfile::kLatched);
+  std_msgs::msg::dds_::Header_ hello;
+  hello.frame_id(c.topic);
+  hello.stamp().sec(static_cast<int32_t>(getpid()));
+  hello.stamp().nanosec(static_cast<uint32_t>(steady_clock::now().time_since_epoch().count() % 1000000000));
+  ready->Publish(hello);
   std::cout << "subscribed" << std::endl;
   const uint32_t last = static_cast<uint32_t>(c.count - 1);
   node.SpinUntil([&] { return seen.size() >= static_cast<size_t>(c.count) || seen.count(last) > 0; }, deadline);

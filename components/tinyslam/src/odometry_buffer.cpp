@@ -20,8 +20,7 @@ std::optional<grid::Pose2> OdometryBuffer::At(double stamp_s) const {
   const Stamped& a = *(after - 1);
   const Stamped& b = *after;
   const double f = (stamp_s - a.stamp_s) / (b.stamp_s - a.stamp_s);
-  return grid::Pose2{a.pose.x_m + f * (b.pose.x_m - a.pose.x_m), a.pose.y_m + f * (b.pose.y_m - a.pose.y_m),
-                     grid::WrapAngle(a.pose.yaw_rad + f * grid::WrapAngle(b.pose.yaw_rad - a.pose.yaw_rad))};
+  return grid::Interpolate(a.pose, b.pose, f);
 }
 
 }  // namespace ddslam::tinyslam

@@ -37,6 +37,12 @@ inline Pose2 Between(const Pose2& from, const Pose2& to) {
   return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(to.yaw_rad - from.yaw_rad)};
 }
 
+// The pose a fraction `f` of the way from `a` to `b`: position linearly, yaw along the short arc.
+inline Pose2 Interpolate(const Pose2& a, const Pose2& b, double f) {
+  return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),
+          WrapAngle(a.yaw_rad + f * WrapAngle(b.yaw_rad - a.yaw_rad))};
+}
+
 // A point given in `pose`'s frame, in the world frame.
 inline Point2 Transform(const Pose2& pose, const Point2& p) {
   const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
