@@ -31,3 +31,7 @@ tinyslam:
     beam_stride: 1                  # beams scored in the final, narrowest search
     coarse_beam_stride: 1           # beams scored in the wider searches before it (>1: faster, less robust)
     seed: 1
+    coarse_yaw_window_rad: 0.0      # optional sweep of yaw offsets before the walk (0: off)
+    coarse_yaw_step_rad: 0.0175
+    coarse_xy_window_m: 0.0         # then a grid of x/y offsets at the best yaw (0: off)
+    coarse_xy_step_m: 0.05

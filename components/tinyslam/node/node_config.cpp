@@ -33,6 +33,10 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   m.Get("narrowing_factor", c.core.matcher.narrowing_factor, 0.01, 0.99);
   m.GetInt("beam_stride", c.core.matcher.beam_stride, 1, 1000);
   m.GetInt("coarse_beam_stride", c.core.matcher.coarse_beam_stride, 1, 1000);
+  m.Get("coarse_yaw_window_rad", c.core.matcher.coarse_yaw_window_rad, 0.0, 3.2);
+  m.Get("coarse_yaw_step_rad", c.core.matcher.coarse_yaw_step_rad, 1e-4, 1.0);
+  m.Get("coarse_xy_window_m", c.core.matcher.coarse_xy_window_m, 0.0, 5.0);
+  m.Get("coarse_xy_step_m", c.core.matcher.coarse_xy_step_m, 1e-3, 1.0);
   m.GetInt<uint64_t>("seed", c.core.matcher.seed, 0, std::numeric_limits<int64_t>::max());
 
   s.Get("scan_topic", c.scan_topic);

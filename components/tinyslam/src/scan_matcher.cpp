@@ -18,8 +18,42 @@ double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<Bea
   return used == 0 ? 0.0 : sum / static_cast<double>(used);
 }
 
+grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
+                                      const grid::Pose2& mount, const grid::Pose2& guess) const {
+  const int stride = config_.coarse_beam_stride;
+  grid::Pose2 best = guess;
+  double best_score = Score(grid, ends, mount, guess, stride);
+  const auto consider = [&](const grid::Pose2& candidate) {
+    const double score = Score(grid, ends, mount, candidate, stride);
+    if (score > best_score) {
+      best_score = score;
+      best = candidate;
+    }
+  };
+  if (config_.coarse_yaw_window_rad > 0) {
+    const int steps = static_cast<int>(config_.coarse_yaw_window_rad / config_.coarse_yaw_step_rad);
+    for (int i = -steps; i <= steps; ++i) {
+      if (i != 0) consider({guess.x_m, guess.y_m, grid::WrapAngle(guess.yaw_rad + i * config_.coarse_yaw_step_rad)});
+    }
+  }
+  if (config_.coarse_xy_window_m > 0) {
+    const grid::Pose2 centre = best;
+    const int steps = static_cast<int>(config_.coarse_xy_window_m / config_.coarse_xy_step_m);
+    for (int ix = -steps; ix <= steps; ++ix) {
+      for (int iy = -steps; iy <= steps; ++iy) {
+        if (ix != 0 || iy != 0) {
+          consider({centre.x_m + ix * config_.coarse_xy_step_m, centre.y_m + iy * config_.coarse_xy_step_m, centre.yaw_rad});
+        }
+      }
+    }
+  }
+  return best;
+}
+
 ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
-                                       const grid::Pose2& mount, const grid::Pose2& guess) {
+                                       const grid::Pose2& mount, const grid::Pose2& guess_in) {
+  const bool coarse = config_.coarse_yaw_window_rad > 0 || config_.coarse_xy_window_m > 0;
+  const grid::Pose2 guess = coarse ? CoarseSearch(grid, ends, mount, guess_in) : guess_in;
   int narrowings = 0;
   const auto stride = [&] {
     return narrowings < config_.max_narrowings ? config_.coarse_beam_stride : config_.beam_stride;
@@ -48,6 +82,9 @@ ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const st
         ++best.iterations;
       }
     }
+  }
+  if (coarse && (guess.x_m != guess_in.x_m || guess.y_m != guess_in.y_m || guess.yaw_rad != guess_in.yaw_rad)) {
+    best.improved = true;
   }
   // The reported score always uses the final stride, so scores of different scans compare.
   if (narrowings < config_.max_narrowings) best.score = Score(grid, ends, mount, best.pose, config_.beam_stride);

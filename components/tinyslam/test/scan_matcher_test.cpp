@@ -77,3 +77,31 @@ TEST(ScanMatcher, IterationLimitIsExplicitAndRunsAreReproducible) {
 
 }  // namespace
 }  // namespace ddslam::tinyslam
+
+namespace ddslam::tinyslam {
+namespace {
+
+TEST(ScanMatcher, CoarseSweepRecoversHeadingErrorsBeyondTheWalk) {
+  const auto world = testing::Room();
+  const grid::Pose2 first{3.0, 2.5, 0.3};
+  const grid::Pose2 truth{3.2, 2.6, 0.4};
+  const grid::Pose2 reported{truth.x_m + 0.05, truth.y_m - 0.04, truth.yaw_rad + 20 * kDegree};
+  const auto run = [&](double yaw_window_rad) {
+    TinySlamConfig c = Config();
+    c.matcher.coarse_yaw_window_rad = yaw_window_rad;
+    c.matcher.coarse_xy_window_m = 0.1;
+    TinySlam slam(c);
+    slam.AddScan(world.ScanFrom(first, 360, 2 * M_PI * 359 / 360, 12.0), first);
+    return slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), reported);
+  };
+  const auto without = run(0.0);
+  const auto with = run(0.5);
+  EXPECT_GT(std::abs(grid::WrapAngle(without.pose.yaw_rad - truth.yaw_rad)), 5 * kDegree);
+  EXPECT_NEAR(grid::WrapAngle(with.pose.yaw_rad - truth.yaw_rad), 0.0, kDegree);
+  EXPECT_NEAR(with.pose.x_m, truth.x_m, kCell);
+  EXPECT_NEAR(with.pose.y_m, truth.y_m, kCell);
+  EXPECT_TRUE(with.corrected);
+}
+
+}  // namespace
+}  // namespace ddslam::tinyslam

@@ -41,6 +41,14 @@ struct MatcherConfig {
   int coarse_beam_stride = 1;  // ... and every n-th beam in the wider searches before it (speed option)        // ...
                                // and every n-th beam in the wider searches before it
   uint64_t seed = 1;
+  // Optional coarse search before the Monte-Carlo walk, for odometry whose heading error between
+  // scans exceeds what the walk recovers (Intel's raw odometry: p99 25 degrees): a sweep of yaw
+  // offsets in +-window at the step, then a grid of x/y offsets in +-window at the best yaw,
+  // scored on every coarse_beam_stride-th beam. 0 windows switch it off.
+  double coarse_yaw_window_rad = 0.0;
+  double coarse_yaw_step_rad = 0.0175;
+  double coarse_xy_window_m = 0.0;
+  double coarse_xy_step_m = 0.05;
 };
 
 struct TinySlamConfig {

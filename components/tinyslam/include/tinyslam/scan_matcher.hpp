@@ -33,6 +33,10 @@ class ScanMatcher {
                const grid::Pose2& pose, int stride = 1) const;
 
  private:
+  // The best pose of the optional coarse sweep (yaw, then x/y), or `guess` if nothing beats it.
+  grid::Pose2 CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
+                           const grid::Pose2& mount, const grid::Pose2& guess) const;
+
   MatcherConfig config_;
   std::mt19937_64 rng_;
 };
