@@ -27,3 +27,7 @@ ddslam_add_gtest(integration_tinyslam_process_test
                  LABELS integration TIMEOUT 120)
 target_include_directories(integration_tinyslam_process_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
 add_dependencies(integration_tinyslam_process_test tinyslam)
+
+ddslam_add_gtest(integration_replay_pipeline_test SOURCES integration/replay_pipeline_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime LABELS integration TIMEOUT 180)
+add_dependencies(integration_replay_pipeline_test ddslam tinyslam lidar_ingest odometry)

@@ -1,5 +1,6 @@
 # The ddslam CLI: build/bin/ddslam VERB ...
-ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/topic_verbs.cpp DEPS ddslam_runtime)
+ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
+                      DEPS ddslam_runtime ddslam_datasets ddslam_msg_conversions)
 
 if(BUILD_BENCHMARKS)
   # Round trip of the project's transport against each vendor's raw API (tools/bench_transport.sh).

@@ -251,6 +251,9 @@ class CycloneWriter : public SampleWriter {
     return dds_writecdr(writer_, cyclone::NewCdrSerdata(sertype_, cdr, size)) == DDS_RETCODE_OK;
   }
   size_t MatchedCount() const override { return events_.matched.load(); }
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout) override {
+    return dds_wait_for_acks(writer_, DDS_MSECS(timeout.count())) == DDS_RETCODE_OK;
+  }
 
  private:
   std::shared_ptr<CycloneCore> core_;

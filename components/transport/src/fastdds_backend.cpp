@@ -295,6 +295,9 @@ class FastWriter : public SampleWriter {
     return false;
   }
   size_t MatchedCount() const override { return listener_.matched_.load(); }
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout) override {
+    return writer_->wait_for_acknowledgments(ToDuration(timeout)) == ReturnCode_t::RETCODE_OK;
+  }
 
  private:
   std::shared_ptr<FastCore> core_;

@@ -2,6 +2,7 @@
 // The vendor-neutral DDS layer: participants and endpoints that move serialized CDR bytes. The
 // Cyclone DDS and Fast DDS backends implement it; nothing above it knows which one runs, and no
 // code here is written per message type.
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -44,6 +45,8 @@ class SampleWriter {
   // middleware refused it or blocked longer than the QoS max_blocking_time.
   virtual bool Write(const uint8_t* cdr, size_t size) = 0;
   virtual size_t MatchedCount() const = 0;
+  // Blocks until every matched reliable reader acknowledged everything written, or the timeout.
+  virtual bool WaitForAcknowledgments(std::chrono::milliseconds timeout) = 0;
 };
 
 // Takes CDR bytes from one topic. The WakeSignal given at creation is raised when data arrives

@@ -30,6 +30,8 @@ class Publisher {
   }
 
   size_t MatchedCount() const { return writer_->MatchedCount(); }
+  // Blocks until matched reliable readers acknowledged every sample, or the timeout; false on timeout.
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout) { return writer_->WaitForAcknowledgments(timeout); }
   const std::string& topic() const { return topic_; }
   // Size of the last published sample in bytes (header included).
   size_t last_sample_bytes() const { return buffer_.size(); }

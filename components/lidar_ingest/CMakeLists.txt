@@ -1,0 +1,6 @@
+# lidar_ingest: the scan filter core (no DDS) and the process.
+ddslam_add_library(ddslam_lidar_ingest SOURCES src/scan_filter.cpp)
+ddslam_add_executable(lidar_ingest SOURCES node/main.cpp DEPS ddslam_lidar_ingest ddslam_runtime ddslam_msg_conversions)
+if(BUILD_TESTING)
+  ddslam_add_gtest(lidar_ingest_test SOURCES test/scan_filter_test.cpp DEPS ddslam_lidar_ingest LABELS unit)
+endif()

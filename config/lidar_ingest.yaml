@@ -1,0 +1,11 @@
+# lidar_ingest defaults (every key; units in the names).
+lidar_ingest:
+  input_topic: /scan_raw
+  output_topic: /scan
+  frame_id: ""                # empty: keep the driver's frame id
+  base_frame: base_link
+  mount: [0.0, 0.0, 0.0]      # x m, y m, yaw rad of the laser on base_link (published on /tf_static)
+  crop_angle_min_rad: -3.2
+  crop_angle_max_rad: 3.2
+  downsample: 1               # keep every n-th beam
+  clip_max_range_m: 0.0       # > 0: returns beyond become +Inf

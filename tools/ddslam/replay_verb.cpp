@@ -1,0 +1,200 @@
+// `ddslam replay DATASET`: publishes a dataset as a robot's drivers would (/scan_raw LaserScan,
+// /odom_raw Odometry) with the original stamps, paced by the stamps (--rate) or as fast as the
+// slowest lossless subscriber takes (--lossless).
+#include "replay_verb.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "common/component.hpp"
+#include "common/msg_conversions.hpp"
+#include "datasets/carmen.hpp"
+#include "nav_msgs.h"
+#include "sensor_msgs.h"
+#include "transport/node.hpp"
+
+namespace ddslam::cli {
+namespace {
+
+using namespace std::chrono;
+
+// Options of one replay (flags parsed here; dds.* through the usual layers).
+struct ReplayOptions {
+  double rate = 1.0;
+  bool lossless = false;
+  double start_s = 0;
+  double duration_s = 0;  // 0: to the end
+  bool quiet = false;
+  bool skip_bad_lines = false;
+  int64_t wait_subscribers = -1;  // -1: 1 when lossless, 0 otherwise
+  double wait_s = 30;
+  std::string format = "auto";
+};
+
+sensor_msgs::msg::dds_::LaserScan_ ToMessage(const datasets::LaserRecord& r) {
+  sensor_msgs::msg::dds_::LaserScan_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id("laser");
+  m.angle_min(static_cast<float>(r.angle_min_rad));
+  m.angle_increment(static_cast<float>(r.angle_increment_rad));
+  m.angle_max(static_cast<float>(r.angle_min_rad + r.angle_increment_rad * static_cast<double>(r.ranges_m.size() - 1)));
+  m.range_min(static_cast<float>(r.range_min_m));
+  m.range_max(static_cast<float>(r.range_max_m));
+  m.ranges(r.ranges_m);
+  return m;
+}
+
+nav_msgs::msg::dds_::Odometry_ ToMessage(const datasets::OdometryRecord& r) {
+  nav_msgs::msg::dds_::Odometry_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id("odom");
+  m.child_frame_id("base_link");
+  m.pose().pose(msgs::ToPose(r.pose));
+  m.twist().twist().linear().x(r.linear_mps);
+  m.twist().twist().angular().z(r.angular_radps);
+  return m;
+}
+
+// "[=====>    ]  123.4 / 2650.0 s  x 12.3" on stderr, at most 10 times a second.
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, double total_s) : enabled_(enabled && isatty(STDERR_FILENO)), total_s_(total_s) {}
+  void Update(double done_s) {
+    if (!enabled_) return;
+    const auto now = steady_clock::now();
+    if (now - last_ < milliseconds(100)) return;
+    last_ = now;
+    const double elapsed = duration<double>(now - start_).count();
+    const int width = 30;
+    const int filled = total_s_ > 0 ? static_cast<int>(width * std::min(1.0, done_s / total_s_)) : width;
+    std::fprintf(stderr, "\r[%s%s] %8.1f / %.1f s  x %.1f ", std::string(static_cast<size_t>(filled), '=').c_str(),
+                 std::string(static_cast<size_t>(width - filled), ' ').c_str(), done_s, total_s_,
+                 elapsed > 0 ? done_s / elapsed : 0.0);
+  }
+  void Finish() {
+    if (enabled_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  double total_s_;
+  steady_clock::time_point start_ = steady_clock::now();
+  steady_clock::time_point last_{};
+};
+
+int Replay(const ReplayOptions& o, const std::string& path, transport::Node& node) {
+  if (o.format != "auto" && o.format != "carmen") {
+    throw ConfigError("--format " + o.format + ": this version reads carmen logs (coreslam and mrclam follow)");
+  }
+  datasets::CarmenOptions carmen;
+  carmen.skip_bad_lines = o.skip_bad_lines;
+  datasets::CarmenLog log;
+  try {
+    log = datasets::ReadCarmen(path, carmen);
+  } catch (const datasets::DatasetError& e) {
+    std::cerr << "ddslam replay: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  for (const auto& reason : log.skipped_reasons) std::cerr << "ddslam replay: skipped " << reason << "\n";
+  if (log.records.empty()) {
+    std::cerr << "ddslam replay: " << path << ": no laser or odometry records\n";
+    return kExitBadInput;
+  }
+  const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(transport::topics::kScanRaw, profile);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>(transport::topics::kOdomRaw, profile);
+  const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
+  if (wanted > 0 && !node.SpinUntil([&] { return scans->MatchedCount() >= wanted && odom->MatchedCount() >= wanted; },
+                                    duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
+    std::cerr << "ddslam replay: no subscriber for " << transport::topics::kScanRaw << " and "
+              << transport::topics::kOdomRaw << " within " << o.wait_s << " s\n";
+    return kExitFailure;
+  }
+
+  const double first = datasets::StampOf(log.records.front()) + o.start_s;
+  const double last = o.duration_s > 0 ? first + o.duration_s : datasets::StampOf(log.records.back());
+  ProgressBar progress(!o.quiet, last - first);
+  const auto wall_start = steady_clock::now();
+  size_t sent_scans = 0, sent_odom = 0, failed = 0;
+  double previous = -1e300;
+  size_t out_of_order = 0;
+  for (const auto& record : log.records) {
+    if (node.stopped()) break;
+    const double stamp = datasets::StampOf(record);
+    if (stamp < first) continue;
+    if (stamp > last) break;
+    if (stamp < previous) ++out_of_order;
+    previous = std::max(previous, stamp);
+    if (!o.lossless && o.rate > 0) {  // pacing by the data's own stamps
+      std::this_thread::sleep_until(wall_start + duration_cast<steady_clock::duration>(duration<double>((stamp - first) / o.rate)));
+    }
+    bool ok = true;
+    if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
+      ok = scans->Publish(ToMessage(*laser));
+      sent_scans += ok;
+    } else if (const auto* pose = std::get_if<datasets::OdometryRecord>(&record)) {
+      ok = odom->Publish(ToMessage(*pose));
+      sent_odom += ok;
+    }
+    failed += !ok;
+    progress.Update(stamp - first);
+  }
+  progress.Finish();
+  // Every sample must reach the subscribers before this process (and its history) goes away.
+  if (o.lossless && !(scans->WaitForAcknowledgments(seconds(60)) && odom->WaitForAcknowledgments(seconds(60)))) {
+    std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
+    ++failed;
+  }
+  std::cout << "sent " << transport::topics::kScanRaw << " " << sent_scans << ", " << transport::topics::kOdomRaw
+            << " " << sent_odom << "; failed " << failed << "; skipped lines " << log.skipped_lines
+            << "; out-of-order stamps " << out_of_order << std::endl;
+  return failed == 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int ReplayMain(int argc, char** argv) {
+  ReplayOptions options;
+  std::vector<char*> rest = {argv[0]};
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      const auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--rate") options.rate = std::stod(value());
+      else if (a == "--lossless") options.lossless = true;
+      else if (a == "--start") options.start_s = std::stod(value());
+      else if (a == "--duration") options.duration_s = std::stod(value());
+      else if (a == "--quiet") options.quiet = true;
+      else if (a == "--skip-bad-lines") options.skip_bad_lines = true;
+      else if (a == "--wait-subscribers") options.wait_subscribers = std::stoll(value());
+      else if (a == "--wait-s") options.wait_s = std::stod(value());
+      else if (a == "--format") options.format = value();
+      else rest.push_back(argv[i]);
+    }
+    if (!(options.rate > 0) || !std::isfinite(options.rate)) throw std::invalid_argument("--rate must be > 0");
+  } catch (const std::exception& e) {
+    std::cerr << "ddslam replay: bad option: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  return RunComponent<ReplayOptions>(
+      static_cast<int>(rest.size()), rest.data(),
+      {"ddslam replay",
+       "Publishes a dataset on /scan_raw and /odom_raw with its original stamps. Flags: --rate R (1 = real "
+       "time), --lossless, --start S, --duration D, --quiet, --skip-bad-lines, --wait-subscribers N, --format carmen.",
+       "DATASET", [&](const ConfigTree&) { return options; },
+       [](ReplayOptions& o, ComponentContext& context) {
+         transport::Node node(context.transport());
+         context.OnStop([&node] { node.Stop(); });
+         return Replay(o, context.arguments().front(), node);
+       }});
+}
+
+}  // namespace ddslam::cli
