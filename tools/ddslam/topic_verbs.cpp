@@ -31,6 +31,7 @@ struct TopicOptions {
   size_t array_limit = 32;  // echo: elements shown per array (0: all)
   size_t window = 1000;     // hz: intervals in the statistics window
   std::string type;         // echo/hz: DDS type name, when discovery should not be asked
+  std::string qos;          // echo/hz: reader QoS profile; empty: fitted to the publishers
 };
 
 nanoseconds Seconds(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
@@ -85,8 +86,13 @@ std::unique_ptr<transport::SampleReader> OpenReader(const TopicOptions& o, const
   }
   schema = idl::Schema::Builtin().Find(type);
   if (schema == nullptr) throw std::runtime_error(topic + " has type " + type + ", which ddslam has no IDL for");
-  const auto qos = latched ? transport::ReaderQos(transport::QosProfile::kLatched)
-                           : transport::ReaderQos(transport::QosProfile::kSensor);
+  auto profile = latched ? transport::QosProfile::kLatched : transport::QosProfile::kSensor;
+  if (!o.qos.empty()) {
+    const auto chosen = transport::ParseQosProfile(o.qos);
+    if (!chosen) throw ConfigError("--qos " + o.qos + ": expected sensor, lossless, latched or state");
+    profile = *chosen;
+  }
+  const auto qos = transport::ReaderQos(profile);
   return node.participant().CreateReader({dds_topic, type, qos}, node.wake());
 }
 
@@ -206,6 +212,8 @@ int TopicMain(int argc, char** argv) {
         options.window = std::stoul(value());
       else if (a == "--type")
         options.type = value();
+      else if (a == "--qos")
+        options.qos = value();
       else
         rest.push_back(argv[i]);
     }
@@ -217,8 +225,8 @@ int TopicMain(int argc, char** argv) {
   const std::string summary =
       options.verb == "list"   ? "Lists topics seen through discovery. Flags: --wait-s S (default 2)."
       : options.verb == "echo" ? "Prints messages as YAML. Flags: --once, --count N, --array-limit N (0: all), "
-                                 "--wait-s S, --type DDS_TYPE."
-                               : "Measures rate, jitter and size. Flags: --count N, --duration-s S, --window N.";
+                                 "--wait-s S, --type DDS_TYPE, --qos PROFILE."
+                               : "Measures rate, jitter and size. Flags: --count N, --duration-s S, --window N, --qos PROFILE.";
   return RunComponent<TopicOptions>(
       static_cast<int>(rest.size()), rest.data(),
       {name, summary, options.verb == "list" ? "" : "TOPIC", [&](const ConfigTree&) { return options; },
