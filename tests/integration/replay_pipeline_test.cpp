@@ -1,6 +1,7 @@
 // A real dataset through the real process chain, mixing vendors:
 //   ddslam replay (Fast DDS) -> lidar_ingest (Fast DDS) + odometry (Cyclone) -> tinyslam (Cyclone),
-// lossless end to end: every scan of the first 100 of the Intel log reaches tinySLAM.
+// lossless end to end: every scan of the first 100 of the Intel log reaches tinySLAM, which starts
+// last (a lossless publisher with no subscriber yet waits for one).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -26,12 +27,11 @@ std::vector<std::string> Command(std::vector<std::string> head, const std::strin
   return head;
 }
 
-TEST(ReplayPipeline, EveryScanOfTheIntelLogReachesTinySlam) {
-  ChildProcess slam(Command({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
-                             "tinyslam.process_every_scan=true"},
-                            "cyclonedds"));
+TEST(ReplayPipeline, EveryScanOfTheIntelLogReachesTinySlamEvenWhenItStartsLast) {
   ChildProcess lidar(Command({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml")}, "fastdds"));
   ChildProcess odom(Command({BinPath("odometry"), "--config", SourcePath("config/odometry.yaml")}, "cyclonedds"));
+  ASSERT_NE(lidar.WaitForLine("forwarding", seconds(20)), "") << lidar.output();
+  ASSERT_NE(odom.WaitForLine("forwarding", seconds(20)), "") << odom.output();
   // The status is latched here, so this test sees the newest count however late it matches.
   transport::TransportConfig tc{transport::Vendor::kFastDds, 180, transport::Discovery::kLocalhost};
   tc.topic_qos["/slam/status"] = transport::QosProfile::kLatched;
@@ -44,7 +44,11 @@ TEST(ReplayPipeline, EveryScanOfTheIntelLogReachesTinySlam) {
   ChildProcess replay(Command({BinPath("ddslam"), "replay", SourcePath("tests/data/carmen/intel-first100.clf.gz"),
                                "--lossless", "--quiet"},
                               "fastdds"));
-  ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
+  // tinySLAM joins after the stream began: the lossless chain holds the scans for it.
+  ChildProcess slam(Command({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
+                             "tinyslam.process_every_scan=true"},
+                            "cyclonedds"));
+  ASSERT_EQ(replay.WaitForExit(seconds(90)), 0) << replay.output();
   EXPECT_NE(replay.output().find("sent /scan_raw 100, /odom_raw 100; failed 0"), std::string::npos) << replay.output();
   const bool all = node.SpinUntil([&] { return processed >= 100; }, seconds(60));
   for (ChildProcess* p : {&slam, &lidar, &odom}) p->Signal(SIGINT);

@@ -28,7 +28,8 @@ class Node {
 
   template <typename Message>
   std::unique_ptr<Publisher<Message>> CreatePublisher(std::string_view topic, QosProfile profile) {
-    return std::make_unique<Publisher<Message>>(*participant_, topic, config_.ProfileFor(topic, profile), wake_);
+    return std::make_unique<Publisher<Message>>(*participant_, topic, config_.ProfileFor(topic, profile), wake_,
+                                                [this] { return stopped(); });
   }
 
   // The callback runs on the spinning thread. The returned subscriber stays owned by the node

@@ -1,5 +1,6 @@
 #pragma once
 // A typed writer: serializes a generated message class to CDR and hands the bytes to the backend.
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -17,14 +18,25 @@ namespace ddslam::transport {
 template <typename Message>
 class Publisher {
  public:
+  // `cancelled` (optional) ends a lossless publisher's wait for its first subscriber early.
   Publisher(Participant& participant, std::string_view ros_topic, QosProfile profile,
-            std::shared_ptr<WakeSignal> wake = nullptr)
+            std::shared_ptr<WakeSignal> wake = nullptr, std::function<bool()> cancelled = nullptr)
       : topic_(ros_topic),
-        writer_(participant.CreateWriter({DdsTopicName(ros_topic), DdsTypeName<Message>(), WriterQos(profile)},
-                                         std::move(wake))) {}
+        lossless_(profile == QosProfile::kLossless),
+        wake_(wake ? wake : std::make_shared<WakeSignal>()),
+        cancelled_(std::move(cancelled)),
+        writer_(participant.CreateWriter({DdsTopicName(ros_topic), DdsTypeName<Message>(), WriterQos(profile)}, wake_)) {}
 
   // False when the middleware refused the sample or a lossless write blocked past its limit.
+  // A lossless publisher with no subscriber yet waits for one (up to the QoS blocking time): with
+  // nobody to acknowledge them, DDS would drop what exceeds the history.
   bool Publish(const Message& message) {
+    if (lossless_ && writer_->MatchedCount() == 0) {
+      wake_->WaitFor(WriterQos(QosProfile::kLossless).max_blocking_time, [this] {
+        return writer_->MatchedCount() > 0 || (cancelled_ && cancelled_());
+      });
+      if (writer_->MatchedCount() == 0) return false;
+    }
     SerializeCdr(message, buffer_);
     return writer_->Write(buffer_.data(), buffer_.size());
   }
@@ -38,6 +50,9 @@ class Publisher {
 
  private:
   std::string topic_;
+  bool lossless_;
+  std::shared_ptr<WakeSignal> wake_;
+  std::function<bool()> cancelled_;
   std::unique_ptr<SampleWriter> writer_;
   std::vector<uint8_t> buffer_;
 };
