@@ -31,10 +31,12 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
                      "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
                      "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
+                     "dds.topic_qos./pose=lossless", "--set",
                      "tinyslam.process_every_scan=true", "--set", "tinyslam.map.initial_size_m=12"});
   transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
                                 static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
-  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}};
+  // /pose lossless too: every pose must arrive, however late this reader's side of the match completes.
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
   transport::Node node(tc);
   auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
   auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
