@@ -61,7 +61,8 @@ TEST_P(InProcessTest, MalformedSamplesFromTheWireAreCountedAndDropped) {
       "/scan", QosProfile::kState, [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
   ASSERT_TRUE(writer_node.SpinUntil([&] { return raw->MatchedCount() > 0 && good->MatchedCount() > 0; },
                                     std::chrono::seconds(10)));
-  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
+  // Both writers (the raw one and the typed one) must be matched on the reader side too.
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() >= 2; }, std::chrono::seconds(10)));
   std::vector<uint8_t> cdr;
   SerializeCdr(MakeScan(10), cdr);
   std::vector<uint8_t> truncated(cdr.begin(), cdr.begin() + 30);
