@@ -11,7 +11,7 @@ endif()
 # The process's configuration reader, shared with tools/bench/tinyslam_offline.
 add_library(ddslam_tinyslam_node_config STATIC node/node_config.cpp)
 target_include_directories(ddslam_tinyslam_node_config PUBLIC node)
-target_link_libraries(ddslam_tinyslam_node_config PUBLIC ddslam_tinyslam ddslam_config ddslam_transport)
+target_link_libraries(ddslam_tinyslam_node_config PUBLIC ddslam_tinyslam ddslam_runtime)
 ddslam_set_warnings(ddslam_tinyslam_node_config)
 
 ddslam_add_executable(tinyslam SOURCES node/main.cpp

@@ -72,6 +72,15 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree) {
   return config;
 }
 
+void GetTopic(const ConfigSection& section, const std::string& key, std::string& topic) {
+  section.Get(key, topic);
+  try {
+    transport::DdsTopicName(topic);
+  } catch (const std::invalid_argument& e) {
+    section.Fail(key, e.what());
+  }
+}
+
 void ComponentContext::OnStop(std::function<void()> callback) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (stop_requested_) {

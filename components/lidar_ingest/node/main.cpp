@@ -22,15 +22,15 @@ struct NodeConfig {
   std::string output_topic = std::string(transport::topics::kScan);
   std::string frame_id;  // empty: keep the input's
   std::string base_frame = "base_link";
-  grid::Pose2 mount;     // laser pose on base_link
+  grid::Pose2 mount;  // laser pose on base_link
   ScanFilterConfig filter;
 };
 
 NodeConfig Load(const ConfigTree& tree) {
   NodeConfig c;
   const ConfigSection s(tree, "lidar_ingest");
-  s.Get("input_topic", c.input_topic);
-  s.Get("output_topic", c.output_topic);
+  GetTopic(s, "input_topic", c.input_topic);
+  GetTopic(s, "output_topic", c.output_topic);
   s.Get("frame_id", c.frame_id);
   s.Get("base_frame", c.base_frame);
   std::vector<double> mount = {0, 0, 0};
@@ -43,13 +43,6 @@ NodeConfig Load(const ConfigTree& tree) {
   if (c.filter.crop_angle_min_rad >= c.filter.crop_angle_max_rad) {
     s.Fail("crop_angle_max_rad", "must be greater than crop_angle_min_rad");
   }
-  for (const auto& [key, topic] : {std::pair{"input_topic", c.input_topic}, std::pair{"output_topic", c.output_topic}}) {
-    try {
-      transport::DdsTopicName(topic);
-    } catch (const std::invalid_argument& e) {
-      s.Fail(key, e.what());
-    }
-  }
   return c;
 }
 
@@ -57,7 +50,8 @@ int Run(NodeConfig& config, ComponentContext& context) {
   transport::Node node(context.transport());
   context.OnStop([&node] { node.Stop(); });
   auto out = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(config.output_topic, QosProfile::kSensor);
-  auto tf_static = node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTfStatic, QosProfile::kLatched);
+  auto tf_static =
+      node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTfStatic, QosProfile::kLatched);
   RateLimitedLog bad_input;
   uint64_t forwarded = 0, dropped = 0;
   bool mount_published = false;
@@ -69,7 +63,8 @@ int Run(NodeConfig& config, ComponentContext& context) {
           bad_input.Warn(config.input_topic, ": dropped a scan: ", problem);
           return;
         }
-        PlanarScan scan{in.angle_min(), in.angle_increment(), in.range_min(), in.range_max(), in.ranges(), in.intensities()};
+        PlanarScan scan{in.angle_min(), in.angle_increment(), in.range_min(),
+                        in.range_max(), in.ranges(),          in.intensities()};
         const PlanarScan filtered = FilterScan(scan, config.filter);
         if (filtered.ranges_m.empty()) {
           ++dropped;

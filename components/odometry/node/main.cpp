@@ -30,24 +30,17 @@ NodeConfig Load(const ConfigTree& tree) {
   NodeConfig c;
   const ConfigSection s(tree, "odometry");
   s.GetEnum<std::string>("input", c.input, {{"passthrough", "passthrough"}});
-  s.Get("input_topic", c.input_topic);
-  s.Get("output_topic", c.output_topic);
+  GetTopic(s, "input_topic", c.input_topic);
+  GetTopic(s, "output_topic", c.output_topic);
   s.Get("odom_frame", c.odom_frame);
   s.Get("base_frame", c.base_frame);
   s.Get("pose_covariance_diagonal", c.pose_covariance_diagonal, 6);
   s.Get("twist_covariance_diagonal", c.twist_covariance_diagonal, 6);
   s.Get("publish_tf", c.publish_tf);
-  for (const auto* key : {"pose_covariance_diagonal", "twist_covariance_diagonal"}) {
-    const auto& d = std::string(key) == "pose_covariance_diagonal" ? c.pose_covariance_diagonal : c.twist_covariance_diagonal;
-    for (double v : d) {
+  for (const auto& [key, diagonal] : {std::pair{"pose_covariance_diagonal", &c.pose_covariance_diagonal},
+                                      std::pair{"twist_covariance_diagonal", &c.twist_covariance_diagonal}}) {
+    for (double v : *diagonal) {
       if (v < 0) s.Fail(key, "variances must be >= 0");
-    }
-  }
-  for (const auto& [key, topic] : {std::pair{"input_topic", c.input_topic}, std::pair{"output_topic", c.output_topic}}) {
-    try {
-      transport::DdsTopicName(topic);
-    } catch (const std::invalid_argument& e) {
-      s.Fail(key, e.what());
     }
   }
   return c;
@@ -67,8 +60,8 @@ int Run(NodeConfig& config, ComponentContext& context) {
         const double stamp = msgs::ToSeconds(in.header().stamp());
         if (!problem.empty() || stamp <= last_stamp) {
           ++dropped;
-          bad_input.Warn(config.input_topic, ": dropped odometry: ",
-                         problem.empty() ? "stamp not after the previous one" : problem);
+          bad_input.Warn(config.input_topic,
+                         ": dropped odometry: ", problem.empty() ? "stamp not after the previous one" : problem);
           return;
         }
         last_stamp = stamp;

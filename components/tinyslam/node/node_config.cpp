@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "transport/topic_names.hpp"
+#include "common/component.hpp"
 
 namespace ddslam::tinyslam {
 
@@ -39,8 +39,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   m.Get("coarse_xy_step_m", c.core.matcher.coarse_xy_step_m, 1e-3, 1.0);
   m.GetInt<uint64_t>("seed", c.core.matcher.seed, 0, std::numeric_limits<int64_t>::max());
 
-  s.Get("scan_topic", c.scan_topic);
-  s.Get("odom_topic", c.odom_topic);
+  GetTopic(s, "scan_topic", c.scan_topic);
+  GetTopic(s, "odom_topic", c.odom_topic);
   s.Get("map_frame", c.map_frame);
   s.Get("odom_frame", c.odom_frame);
   s.Get("base_frame", c.base_frame);
@@ -51,13 +51,6 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("process_every_scan", c.process_every_scan);
   s.Get("odom_wait_s", c.odom_wait_s, 0.0, 60.0);
 
-  for (const auto& [key, topic] : {std::pair{"scan_topic", c.scan_topic}, std::pair{"odom_topic", c.odom_topic}}) {
-    try {
-      transport::DdsTopicName(topic);
-    } catch (const std::invalid_argument& e) {
-      s.Fail(key, e.what());
-    }
-  }
   try {
     c.core.Validate();
   } catch (const std::invalid_argument& e) {

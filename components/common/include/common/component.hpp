@@ -20,6 +20,9 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitBadIn
 // Reads the `dds:` section (vendor, domain_id, discovery).
 transport::TransportConfig LoadTransportConfig(const ConfigTree& tree);
 
+// Reads a ROS topic name at `key` (if set) and checks it is a valid fully qualified name.
+void GetTopic(const ConfigSection& section, const std::string& key, std::string& topic);
+
 // What a running component gets from the skeleton.
 class ComponentContext {
  public:
