@@ -10,7 +10,7 @@ tinyslam:
   process_every_scan: false         # true for lossless replay; false: newest scan only when behind
   odom_wait_s: 0.5                  # live: drop waiting scans when odometry lags this far behind
   map:
-    resolution_m: 0.05
+    resolution_m: 0.1
     growable: true
     initial_size_m: 20.0
     cell_model: modified            # modified (paper Eq. 2) or base (original tinySLAM)
@@ -20,6 +20,7 @@ tinyslam:
     occupancy_estimator: false      # dynamic occupancy estimator (paper section III-C)
     insert_quality: 0.9             # scan inserted at the odometry pose
     refined_insert_quality: 0.6     # scan inserted at a pose the matcher corrected
+    unknown_match_value: 0.0        # what a never-observed cell scores in the matcher
     no_return_free_range_m: 0.0     # +Inf beams clear free space this far (0: off)
   matcher:
     sigma_xy_m: 0.1
@@ -28,10 +29,13 @@ tinyslam:
     max_failed_attempts: 40
     max_narrowings: 5
     narrowing_factor: 0.5
-    beam_stride: 1                  # beams scored in the final, narrowest search
-    coarse_beam_stride: 1           # beams scored in the wider searches before it (>1: faster, less robust)
+    match_beams: 360                # about this many beams scored in the narrowest search
+    coarse_match_beams: 90          # ... and in the wider searches before it
     seed: 1
-    coarse_yaw_window_rad: 0.0      # optional sweep of yaw offsets before the walk (0: off)
-    coarse_yaw_step_rad: 0.0175
-    coarse_xy_window_m: 0.0         # then a grid of x/y offsets at the best yaw (0: off)
-    coarse_xy_step_m: 0.05
+    odometry_prior_xy_per_m2: 1.0   # objective = score - this * d_xy^2 - yaw term, from the odometry pose
+    odometry_prior_yaw_per_rad2: 0.3
+    coarse_yaw_window_rad: 0.6      # joint yaw x (x, y) sweep before the walk (both windows 0: off)
+    coarse_yaw_step_rad: 0.035
+    coarse_xy_window_m: 0.2
+    coarse_xy_step_m: 0.1
+    coarse_sweep_beams: 60          # the sweep scores about this many beams, evenly spread

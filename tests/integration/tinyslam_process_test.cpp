@@ -94,12 +94,12 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   slam.Signal(SIGINT);  // the final map is published at shutdown
   ASSERT_TRUE(node.SpinUntil([&] { return have_map; }, seconds(20))) << slam.output();
   EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
-  EXPECT_FLOAT_EQ(map.info().resolution(), 0.05f);
+  EXPECT_FLOAT_EQ(map.info().resolution(), 0.1f);
   EXPECT_EQ(map.data().size(), static_cast<size_t>(map.info().width()) * map.info().height());
   const auto occupied = std::count_if(map.data().begin(), map.data().end(), [](int8_t c) { return c > 65; });
   const auto free = std::count_if(map.data().begin(), map.data().end(), [](int8_t c) { return c >= 0 && c < 25; });
-  EXPECT_GT(occupied, 150);
-  EXPECT_GT(free, 5000);
+  EXPECT_GT(occupied, 75);  // the room's walls at 0.1 m cells
+  EXPECT_GT(free, 1200);
   EXPECT_NE(slam.output().find("processed 40 scans"), std::string::npos) << slam.output();
 }
 

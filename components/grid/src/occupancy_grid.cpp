@@ -7,17 +7,19 @@
 
 namespace ddslam::grid {
 
-OccupancyGrid::OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable)
+OccupancyGrid::OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable,
+                             float unknown_match_value)
     : resolution_m_(resolution_m),
       inverse_resolution_(1.0 / resolution_m),
       width_(width_cells),
       height_(height_cells),
       origin_(origin),
-      growable_(growable) {
+      growable_(growable),
+      unknown_match_value_(unknown_match_value) {
   if (!(resolution_m > 0.0) || width_cells <= 0 || height_cells <= 0) {
     throw std::invalid_argument("occupancy grid needs a positive resolution and size");
   }
-  probability_.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_), 0.5f);
+  probability_.assign(static_cast<size_t>(width_) * static_cast<size_t>(height_), unknown_match_value_);
   count_.assign(probability_.size(), 0);
 }
 
@@ -46,7 +48,7 @@ bool OccupancyGrid::EnsureContains(Point2 p, double margin_m) {
 }
 
 void OccupancyGrid::Resize(int add_left, int add_bottom, int new_width, int new_height) {
-  std::vector<float> probability(static_cast<size_t>(new_width) * static_cast<size_t>(new_height), 0.5f);
+  std::vector<float> probability(static_cast<size_t>(new_width) * static_cast<size_t>(new_height), unknown_match_value_);
   std::vector<uint16_t> count(probability.size(), 0);
   for (int y = 0; y < height_; ++y) {
     const size_t from = static_cast<size_t>(y) * static_cast<size_t>(width_);
@@ -63,18 +65,19 @@ void OccupancyGrid::Resize(int add_left, int add_bottom, int new_width, int new_
   height_ = new_height;
 }
 
-double OccupancyGrid::InterpolatedProbabilityAtEdge(double gx, double gy) const {
+double OccupancyGrid::InterpolatedMatchValueAtEdge(double gx, double gy) const {
   const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
   const double fx = gx - x0, fy = gy - y0;
-  return (1 - fy) * ((1 - fx) * Probability({x0, y0}) + fx * Probability({x0 + 1, y0})) +
-         fy * ((1 - fx) * Probability({x0, y0 + 1}) + fx * Probability({x0 + 1, y0 + 1}));
+  return (1 - fy) * ((1 - fx) * MatchValue({x0, y0}) + fx * MatchValue({x0 + 1, y0})) +
+         fy * ((1 - fx) * MatchValue({x0, y0 + 1}) + fx * MatchValue({x0 + 1, y0 + 1}));
 }
 
 void OccupancyGrid::Observe(Cell c, float value, float quality, CellModel model) {
   if (!Contains(c)) return;
   const size_t i = Index(c);
   if (model == CellModel::kBase) {
-    probability_[i] = UpdateBaseCell(probability_[i], value, quality);
+    const float prior = count_[i] == 0 ? 0.5f : probability_[i];  // an unknown cell starts at 0.5
+    probability_[i] = UpdateBaseCell(prior, value, quality);
     if (count_[i] < UINT16_MAX) ++count_[i];
   } else {
     probability_[i] = UpdateModifiedCell(probability_[i], count_[i], value, quality);

@@ -39,10 +39,23 @@ TEST(OccupancyGrid, FixedGridRefusesToGrow) {
 TEST(OccupancyGrid, BilinearInterpolationBetweenCentres) {
   OccupancyGrid g(1.0, 4, 4, {0, 0}, false);
   g.Observe({1, 1}, 1.0f, 1.0f, CellModel::kModified);  // p = 1 at centre (1.5, 1.5)
-  EXPECT_NEAR(g.InterpolatedProbability({1.5, 1.5}), 1.0, 1e-9);
-  EXPECT_NEAR(g.InterpolatedProbability({2.0, 1.5}), 0.75, 1e-9);
-  EXPECT_NEAR(g.InterpolatedProbability({2.0, 2.0}), 0.625, 1e-9);
-  EXPECT_NEAR(g.InterpolatedProbability({3.5, 3.5}), 0.5, 1e-9);
+  EXPECT_NEAR(g.InterpolatedMatchValue({1.5, 1.5}), 1.0, 1e-9);
+  EXPECT_NEAR(g.InterpolatedMatchValue({2.0, 1.5}), 0.75, 1e-9);
+  EXPECT_NEAR(g.InterpolatedMatchValue({2.0, 2.0}), 0.625, 1e-9);
+  EXPECT_NEAR(g.InterpolatedMatchValue({3.5, 3.5}), 0.5, 1e-9);
+}
+
+TEST(OccupancyGrid, UnknownCellsScoreTheirMatchValueButStayUnknown) {
+  OccupancyGrid g(1.0, 4, 4, {0, 0}, false, 0.0f);
+  g.Observe({1, 1}, 1.0f, 1.0f, CellModel::kModified);
+  EXPECT_NEAR(g.InterpolatedMatchValue({2.0, 1.5}), 0.5, 1e-9);  // half-way to an unknown neighbour
+  EXPECT_NEAR(g.InterpolatedMatchValue({3.5, 3.5}), 0.0, 1e-9);
+  EXPECT_NEAR(g.InterpolatedMatchValue({-3.0, 1.5}), 0.0, 1e-9);  // outside the grid
+  EXPECT_FLOAT_EQ(g.Probability({2, 2}), 0.5f);
+  // The base model's first update of an unknown cell starts from 0.5, not from the match value.
+  g.Observe({2, 2}, 1.0f, 0.2f, CellModel::kBase);
+  EXPECT_FLOAT_EQ(g.Probability({2, 2}), 0.6f);
+  EXPECT_EQ(g.ToOccupancyData()[static_cast<size_t>(2 * 4 + 3)], -1);
 }
 
 TEST(OccupancyGrid, ExportMarksUnobservedUnknown) {

@@ -22,6 +22,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   map.Get("occupancy_estimator", c.core.map.occupancy_estimator);
   map.GetFloat("insert_quality", c.core.map.insert_quality, 0.0, 1.0);
   map.GetFloat("refined_insert_quality", c.core.map.refined_insert_quality, 0.0, 1.0);
+  map.GetFloat("unknown_match_value", c.core.map.unknown_match_value, 0.0, 1.0);
   map.Get("no_return_free_range_m", c.core.map.no_return_free_range_m, 0.0, 1000.0);
 
   const ConfigSection m = s.Sub("matcher");
@@ -31,12 +32,15 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   m.GetInt("max_failed_attempts", c.core.matcher.max_failed_attempts, 1, 1000000);
   m.GetInt("max_narrowings", c.core.matcher.max_narrowings, 0, 100);
   m.Get("narrowing_factor", c.core.matcher.narrowing_factor, 0.01, 0.99);
-  m.GetInt("beam_stride", c.core.matcher.beam_stride, 1, 1000);
-  m.GetInt("coarse_beam_stride", c.core.matcher.coarse_beam_stride, 1, 1000);
+  m.GetInt("match_beams", c.core.matcher.match_beams, 1, 100000);
+  m.GetInt("coarse_match_beams", c.core.matcher.coarse_match_beams, 1, 100000);
   m.Get("coarse_yaw_window_rad", c.core.matcher.coarse_yaw_window_rad, 0.0, 3.2);
   m.Get("coarse_yaw_step_rad", c.core.matcher.coarse_yaw_step_rad, 1e-4, 1.0);
   m.Get("coarse_xy_window_m", c.core.matcher.coarse_xy_window_m, 0.0, 5.0);
   m.Get("coarse_xy_step_m", c.core.matcher.coarse_xy_step_m, 1e-3, 1.0);
+  m.GetInt("coarse_sweep_beams", c.core.matcher.coarse_sweep_beams, 1, 100000);
+  m.Get("odometry_prior_xy_per_m2", c.core.matcher.odometry_prior_xy_per_m2, 0.0, 1e6);
+  m.Get("odometry_prior_yaw_per_rad2", c.core.matcher.odometry_prior_yaw_per_rad2, 0.0, 1e6);
   m.GetInt<uint64_t>("seed", c.core.matcher.seed, 0, std::numeric_limits<int64_t>::max());
 
   GetTopic(s, "scan_topic", c.scan_topic);

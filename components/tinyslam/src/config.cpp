@@ -17,6 +17,9 @@ void TinySlamConfig::Validate() const {
   if (!(map.refined_insert_quality > 0.0f && map.refined_insert_quality <= map.insert_quality)) {
     fail("map.refined_insert_quality", "must be in (0, map.insert_quality]");
   }
+  if (!(map.unknown_match_value >= 0.0f && map.unknown_match_value <= 1.0f)) {
+    fail("map.unknown_match_value", "must be in [0, 1]");
+  }
   if (map.hole_width_m < 0) fail("map.hole_width_m", "must be >= 0");
   if (map.no_return_free_range_m < 0) fail("map.no_return_free_range_m", "must be >= 0");
   if (!(matcher.sigma_xy_m > 0 && matcher.sigma_yaw_rad > 0)) fail("matcher.sigma_xy_m", "sigmas must be > 0");
@@ -25,8 +28,12 @@ void TinySlamConfig::Validate() const {
   if (matcher.max_narrowings < 0) fail("matcher.max_narrowings", "must be >= 0");
   if (!(matcher.narrowing_factor > 0 && matcher.narrowing_factor < 1))
     fail("matcher.narrowing_factor", "must be in (0, 1)");
-  if (matcher.beam_stride < 1) fail("matcher.beam_stride", "must be >= 1");
-  if (matcher.coarse_beam_stride < 1) fail("matcher.coarse_beam_stride", "must be >= 1");
+  if (!(matcher.odometry_prior_xy_per_m2 >= 0 && matcher.odometry_prior_yaw_per_rad2 >= 0)) {
+    fail("matcher.odometry_prior_xy_per_m2", "odometry prior weights must be >= 0");
+  }
+  if (matcher.match_beams < 1) fail("matcher.match_beams", "must be >= 1");
+  if (matcher.coarse_sweep_beams < 1) fail("matcher.coarse_sweep_beams", "must be >= 1");
+  if (matcher.coarse_match_beams < 1) fail("matcher.coarse_match_beams", "must be >= 1");
 }
 
 }  // namespace ddslam::tinyslam

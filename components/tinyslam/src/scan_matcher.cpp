@@ -1,6 +1,9 @@
 // Monte-Carlo scan matching (see scan_matcher.hpp).
 #include "tinyslam/scan_matcher.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace ddslam::tinyslam {
 
 double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
@@ -12,7 +15,7 @@ double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<Bea
   const size_t stride = static_cast<size_t>(stride_beams);
   for (size_t i = 0; i < ends.size(); i += stride) {
     const grid::Point2& p = ends[i].point;
-    sum += grid.InterpolatedProbability({laser.x_m + c * p.x_m - s * p.y_m, laser.y_m + s * p.x_m + c * p.y_m});
+    sum += grid.InterpolatedMatchValue({laser.x_m + c * p.x_m - s * p.y_m, laser.y_m + s * p.x_m + c * p.y_m});
     ++used;
   }
   return used == 0 ? 0.0 : sum / static_cast<double>(used);
@@ -20,29 +23,35 @@ double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<Bea
 
 grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                                       const grid::Pose2& mount, const grid::Pose2& guess) const {
-  const int stride = config_.coarse_beam_stride;
+  // A joint sweep: every yaw offset in its window with every x/y offset in its window, on about
+  // coarse_sweep_beams of the beams. For one yaw the end points only translate with (x, y), so they
+  // are rotated once per yaw.
+  const size_t stride = static_cast<size_t>(BeamStride(ends.size(), config_.coarse_sweep_beams));
+  const int yaw_steps = config_.coarse_yaw_window_rad > 0
+                            ? static_cast<int>(config_.coarse_yaw_window_rad / config_.coarse_yaw_step_rad)
+                            : 0;
+  const int xy_steps =
+      config_.coarse_xy_window_m > 0 ? static_cast<int>(config_.coarse_xy_window_m / config_.coarse_xy_step_m) : 0;
+  std::vector<grid::Point2> rotated;
+  rotated.reserve(ends.size() / stride + 1);
   grid::Pose2 best = guess;
-  double best_score = Score(grid, ends, mount, guess, stride);
-  const auto consider = [&](const grid::Pose2& candidate) {
-    const double score = Score(grid, ends, mount, candidate, stride);
-    if (score > best_score) {
-      best_score = score;
-      best = candidate;
-    }
-  };
-  if (config_.coarse_yaw_window_rad > 0) {
-    const int steps = static_cast<int>(config_.coarse_yaw_window_rad / config_.coarse_yaw_step_rad);
-    for (int i = -steps; i <= steps; ++i) {
-      if (i != 0) consider({guess.x_m, guess.y_m, grid::WrapAngle(guess.yaw_rad + i * config_.coarse_yaw_step_rad)});
-    }
-  }
-  if (config_.coarse_xy_window_m > 0) {
-    const grid::Pose2 centre = best;
-    const int steps = static_cast<int>(config_.coarse_xy_window_m / config_.coarse_xy_step_m);
-    for (int ix = -steps; ix <= steps; ++ix) {
-      for (int iy = -steps; iy <= steps; ++iy) {
-        if (ix != 0 || iy != 0) {
-          consider({centre.x_m + ix * config_.coarse_xy_step_m, centre.y_m + iy * config_.coarse_xy_step_m, centre.yaw_rad});
+  double best_objective = -std::numeric_limits<double>::infinity();
+  for (int iyaw = -yaw_steps; iyaw <= yaw_steps; ++iyaw) {
+    const grid::Pose2 turned{guess.x_m, guess.y_m, grid::WrapAngle(guess.yaw_rad + iyaw * config_.coarse_yaw_step_rad)};
+    rotated.clear();
+    const grid::Pose2 laser = grid::Compose(turned, mount);
+    for (size_t i = 0; i < ends.size(); i += stride) rotated.push_back(grid::Transform(laser, ends[i].point));
+    for (int ix = -xy_steps; ix <= xy_steps; ++ix) {
+      for (int iy = -xy_steps; iy <= xy_steps; ++iy) {
+        const double dx = ix * config_.coarse_xy_step_m, dy = iy * config_.coarse_xy_step_m;
+        double sum = 0;
+        for (const grid::Point2& q : rotated) sum += grid.InterpolatedMatchValue({q.x_m + dx, q.y_m + dy});
+        const grid::Pose2 candidate{turned.x_m + dx, turned.y_m + dy, turned.yaw_rad};
+        const double objective =
+            sum / static_cast<double>(rotated.size()) - OdometryPenalty(guess, candidate);
+        if (objective > best_objective) {
+          best_objective = objective;
+          best = candidate;
         }
       }
     }
@@ -50,26 +59,37 @@ grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std
   return best;
 }
 
+double ScanMatcher::OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate) const {
+  const double dx = candidate.x_m - prediction.x_m, dy = candidate.y_m - prediction.y_m;
+  const double dyaw = grid::WrapAngle(candidate.yaw_rad - prediction.yaw_rad);
+  return config_.odometry_prior_xy_per_m2 * (dx * dx + dy * dy) + config_.odometry_prior_yaw_per_rad2 * dyaw * dyaw;
+}
+
 ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
-                                       const grid::Pose2& mount, const grid::Pose2& guess_in) {
-  const bool coarse = config_.coarse_yaw_window_rad > 0 || config_.coarse_xy_window_m > 0;
-  const grid::Pose2 guess = coarse ? CoarseSearch(grid, ends, mount, guess_in) : guess_in;
+                                       const grid::Pose2& mount, const grid::Pose2& prediction) {
+  const bool sweep = config_.coarse_yaw_window_rad > 0 || config_.coarse_xy_window_m > 0;
+  const grid::Pose2 start = sweep ? CoarseSearch(grid, ends, mount, prediction) : prediction;
+  const int wide_stride = BeamStride(ends.size(), config_.coarse_match_beams);
+  const int final_stride = BeamStride(ends.size(), config_.match_beams);
   int narrowings = 0;
-  const auto stride = [&] {
-    return narrowings < config_.max_narrowings ? config_.coarse_beam_stride : config_.beam_stride;
+  int stride = config_.max_narrowings > 0 ? wide_stride : final_stride;
+  // The walk maximises the objective: the score minus the odometry prior's penalty.
+  const auto objective = [&](const grid::Pose2& pose) {
+    return Score(grid, ends, mount, pose, stride) - OdometryPenalty(prediction, pose);
   };
-  Result best{guess, Score(grid, ends, mount, guess, stride()), 1, false};
+  Result best{start, 0.0, 1, false};
+  double best_objective = objective(start);
   double sigma_xy = config_.sigma_xy_m, sigma_yaw = config_.sigma_yaw_rad;
   int failures = 0;
   std::normal_distribution<double> unit(0.0, 1.0);
   while (best.iterations < config_.max_iterations) {
     const grid::Pose2 candidate{best.pose.x_m + sigma_xy * unit(rng_), best.pose.y_m + sigma_xy * unit(rng_),
                                 grid::WrapAngle(best.pose.yaw_rad + sigma_yaw * unit(rng_))};
-    const double score = Score(grid, ends, mount, candidate, stride());
+    const double candidate_objective = objective(candidate);
     ++best.iterations;
-    if (score > best.score) {
+    if (candidate_objective > best_objective) {
       best.pose = candidate;
-      best.score = score;
+      best_objective = candidate_objective;
       best.improved = true;
       failures = 0;
     } else if (++failures >= config_.max_failed_attempts) {
@@ -77,18 +97,23 @@ ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const st
       sigma_xy *= config_.narrowing_factor;
       sigma_yaw *= config_.narrowing_factor;
       failures = 0;
-      if (narrowings == config_.max_narrowings) {
-        best.score = Score(grid, ends, mount, best.pose, stride());  // rescored with the final stride
+      if (narrowings == config_.max_narrowings && stride != final_stride) {
+        stride = final_stride;  // the narrowest search scores more beams: rescore the best pose with them
+        best_objective = objective(best.pose);
         ++best.iterations;
       }
     }
   }
-  if (coarse && (guess.x_m != guess_in.x_m || guess.y_m != guess_in.y_m || guess.yaw_rad != guess_in.yaw_rad)) {
+  if (start.x_m != prediction.x_m || start.y_m != prediction.y_m || start.yaw_rad != prediction.yaw_rad) {
     best.improved = true;
   }
-  // The reported score always uses the final stride, so scores of different scans compare.
-  if (narrowings < config_.max_narrowings) best.score = Score(grid, ends, mount, best.pose, config_.beam_stride);
+  // The reported score is the plain score with the final beams, so scores of different scans compare.
+  best.score = Score(grid, ends, mount, best.pose, final_stride);
   return best;
+}
+
+int ScanMatcher::BeamStride(size_t beams, int target_beams) {
+  return static_cast<int>(std::max<size_t>(1, beams / static_cast<size_t>(target_beams)));
 }
 
 }  // namespace ddslam::tinyslam

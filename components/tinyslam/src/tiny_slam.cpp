@@ -21,7 +21,7 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     const int cells = static_cast<int>(std::ceil(size / config_.map.resolution_m));
     grid_ = std::make_unique<grid::OccupancyGrid>(config_.map.resolution_m, cells, cells,
                                                   grid::Point2{pose_.x_m - size / 2, pose_.y_m - size / 2},
-                                                  config_.map.growable);
+                                                  config_.map.growable, config_.map.unknown_match_value);
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, config_.map.insert_quality);
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose.

@@ -85,7 +85,7 @@ TEST(ScanMatcher, CoarseSweepRecoversHeadingErrorsBeyondTheWalk) {
   const auto world = testing::Room();
   const grid::Pose2 first{3.0, 2.5, 0.3};
   const grid::Pose2 truth{3.2, 2.6, 0.4};
-  const grid::Pose2 reported{truth.x_m + 0.05, truth.y_m - 0.04, truth.yaw_rad + 20 * kDegree};
+  const grid::Pose2 reported{truth.x_m + 0.05, truth.y_m - 0.04, truth.yaw_rad + 30 * kDegree};
   const auto run = [&](double yaw_window_rad) {
     TinySlamConfig c = Config();
     c.matcher.coarse_yaw_window_rad = yaw_window_rad;
@@ -95,12 +95,50 @@ TEST(ScanMatcher, CoarseSweepRecoversHeadingErrorsBeyondTheWalk) {
     return slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), reported);
   };
   const auto without = run(0.0);
-  const auto with = run(0.5);
+  const auto with = run(0.6);
   EXPECT_GT(std::abs(grid::WrapAngle(without.pose.yaw_rad - truth.yaw_rad)), 5 * kDegree);
   EXPECT_NEAR(grid::WrapAngle(with.pose.yaw_rad - truth.yaw_rad), 0.0, kDegree);
   EXPECT_NEAR(with.pose.x_m, truth.x_m, kCell);
   EXPECT_NEAR(with.pose.y_m, truth.y_m, kCell);
   EXPECT_TRUE(with.corrected);
+}
+
+}  // namespace
+}  // namespace ddslam::tinyslam
+
+namespace ddslam::tinyslam {
+namespace {
+
+// A 12 m x 2 m corridor whose ends lie beyond the laser's 4 m range: nothing fixes x.
+testing::SyntheticWorld Corridor() {
+  std::vector<std::string> rows(40, "#" + std::string(238, ' ') + "#");
+  rows.front() = rows.back() = std::string(240, '#');
+  return testing::SyntheticWorld(rows, kCell);
+}
+
+TEST(ScanMatcher, OdometryPriorHoldsTheFlatDirectionOfACorridor) {
+  // The second scan sees 0.5 m of wall the map does not hold yet; without the prior the search
+  // slides back along the corridor to put those end points on known wall.
+  const auto world = Corridor();
+  const grid::Pose2 first{5.0, 1.0, 0.0};
+  const grid::Pose2 truth{5.5, 1.02, 0.01};
+  const auto run = [&](uint64_t seed, double prior_xy_per_m2) {
+    TinySlamConfig c = Config();
+    c.matcher.seed = seed;
+    c.matcher.odometry_prior_xy_per_m2 = prior_xy_per_m2;
+    TinySlam slam(c);
+    EXPECT_TRUE(slam.AddScan(world.ScanFrom(first, 360, 2 * M_PI * 359 / 360, 4.0), first).accepted);
+    return slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 4.0), truth);
+  };
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto held = run(seed, MatcherConfig{}.odometry_prior_xy_per_m2);
+    ASSERT_TRUE(held.accepted);
+    EXPECT_NEAR(held.pose.x_m, truth.x_m, 2 * kCell);
+    EXPECT_NEAR(held.pose.y_m, truth.y_m, kCell);  // fixed by the walls
+    EXPECT_NEAR(grid::WrapAngle(held.pose.yaw_rad - truth.yaw_rad), 0.0, kDegree);
+    EXPECT_LT(run(seed, 0.0).pose.x_m, truth.x_m - 3 * kCell);
+  }
 }
 
 }  // namespace

@@ -46,6 +46,8 @@ TEST(TinySlam, OdometryDeltaIsAppliedInTheRobotFrame) {
   TinySlamConfig c;
   c.map.initial_size_m = 12;
   c.matcher.max_iterations = 0;
+  c.matcher.coarse_yaw_window_rad = 0;
+  c.matcher.coarse_xy_window_m = 0;
   TinySlam slam(c);
   const grid::Pose2 p0{3.0, 2.5, M_PI / 2};
   slam.AddScan(world.ScanFrom(p0, 90, 2 * M_PI * 89 / 90, 12.0), p0);

@@ -1,6 +1,6 @@
 #pragma once
 // A 2D occupancy grid of probabilities that grows as the robot explores (or stays a fixed size).
-// Storage per cell: a float probability (0.5 = unknown) and a uint16 observation count, 6 bytes:
+// Storage per cell: a float probability and a uint16 observation count (0 = unknown), 6 bytes:
 // a 4000 x 4000 map takes 96 MB.
 #include <cmath>
 #include <cstddef>
@@ -20,14 +20,17 @@ struct Cell {
 
 class OccupancyGrid {
  public:
-  // `origin` is the world position of the bottom-left corner of cell (0, 0).
-  OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable);
+  // `origin` is the world position of the bottom-left corner of cell (0, 0). `unknown_match_value` is
+  // what a never-observed cell contributes to InterpolatedMatchValue (its Probability stays 0.5).
+  OccupancyGrid(double resolution_m, int width_cells, int height_cells, Point2 origin, bool growable,
+                float unknown_match_value = 0.5f);
 
   double resolution_m() const { return resolution_m_; }
   int width() const { return width_; }
   int height() const { return height_; }
   Point2 origin() const { return origin_; }
   bool growable() const { return growable_; }
+  float unknown_match_value() const { return unknown_match_value_; }
 
   // The cell containing world point `p` (may lie outside the grid).
   Cell CellOf(Point2 p) const;
@@ -38,15 +41,18 @@ class OccupancyGrid {
   // Returns false when the grid is fixed and `p` lies outside.
   bool EnsureContains(Point2 p, double margin_m);
 
-  // 0.5 outside the grid.
-  float Probability(Cell c) const { return Contains(c) ? probability_[Index(c)] : 0.5f; }
+  // 0.5 for a cell never observed and outside the grid.
+  float Probability(Cell c) const { return Count(c) == 0 ? 0.5f : probability_[Index(c)]; }
   uint16_t Count(Cell c) const { return Contains(c) ? count_[Index(c)] : 0; }
-  // Bilinear interpolation of the probability between cell centres (inline: the matcher's hot path).
-  double InterpolatedProbability(Point2 p) const {
+  // The value the scan matcher scores at cell c: the probability, or unknown_match_value for a cell
+  // never observed (and outside the grid).
+  float MatchValue(Cell c) const { return Contains(c) ? probability_[Index(c)] : unknown_match_value_; }
+  // Bilinear interpolation of MatchValue between cell centres (inline: the matcher's hot path).
+  double InterpolatedMatchValue(Point2 p) const {
     const double gx = (p.x_m - origin_.x_m) * inverse_resolution_ - 0.5;
     const double gy = (p.y_m - origin_.y_m) * inverse_resolution_ - 0.5;
     const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
-    if (x0 < 0 || y0 < 0 || x0 + 1 >= width_ || y0 + 1 >= height_) return InterpolatedProbabilityAtEdge(gx, gy);
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= width_ || y0 + 1 >= height_) return InterpolatedMatchValueAtEdge(gx, gy);
     const double fx = gx - x0, fy = gy - y0;
     const float* row = probability_.data() + static_cast<size_t>(y0) * static_cast<size_t>(width_) + x0;
     const float* next = row + width_;
@@ -68,7 +74,7 @@ class OccupancyGrid {
     return static_cast<size_t>(c.y) * static_cast<size_t>(width_) + static_cast<size_t>(c.x);
   }
   void Resize(int add_left, int add_bottom, int new_width, int new_height);
-  double InterpolatedProbabilityAtEdge(double gx, double gy) const;
+  double InterpolatedMatchValueAtEdge(double gx, double gy) const;
 
   double resolution_m_;
   double inverse_resolution_;
@@ -76,7 +82,8 @@ class OccupancyGrid {
   int height_;
   Point2 origin_;
   bool growable_;
-  std::vector<float> probability_;
+  float unknown_match_value_;
+  std::vector<float> probability_;  // unknown_match_value_ where count_ is 0
   std::vector<uint16_t> count_;
 };
 

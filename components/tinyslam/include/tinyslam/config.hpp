@@ -10,7 +10,7 @@ namespace ddslam::tinyslam {
 
 // The map: resolution, extent and the cell model of paper section III.
 struct MapConfig {
-  double resolution_m = 0.05;
+  double resolution_m = 0.1;
   bool growable = true;
   double initial_size_m = 20.0;  // square, centred on the first pose
   grid::CellModel cell_model = grid::CellModel::kModified;
@@ -25,6 +25,9 @@ struct MapConfig {
   // a corrected pose is less certain, so its scan counts less).
   float insert_quality = 0.9f;
   float refined_insert_quality = 0.6f;
+  // What a never-observed cell scores in the matcher. 0 (not 0.5): otherwise the matcher prefers
+  // end points in unexplored space to end points next to the walls it has seen.
+  float unknown_match_value = 0.0f;
   // A beam with no return (+Inf) marks free space up to this range; 0 disables it.
   double no_return_free_range_m = 0.0;
 };
@@ -37,18 +40,23 @@ struct MatcherConfig {
   int max_failed_attempts = 40;   // failures in a row before the search narrows
   int max_narrowings = 5;         // narrowings before the search ends
   double narrowing_factor = 0.5;  // sigma multiplier at each narrowing
-  int beam_stride = 1;            // scoring uses every n-th beam in the final, narrowest search (1 = all)
-  int coarse_beam_stride = 1;  // ... and every n-th beam in the wider searches before it (speed option)        // ...
-                               // and every n-th beam in the wider searches before it
+  int match_beams = 360;          // the narrowest search scores about this many beams, evenly spread
+  int coarse_match_beams = 90;    // ... and the wider searches before it about this many
   uint64_t seed = 1;
+  // Weak odometry prior: the searched objective is score - xy * d_xy^2 - yaw * d_yaw^2, measured from
+  // the odometry prediction. Without it the walk drifts along corridors, where the score is flat.
+  double odometry_prior_xy_per_m2 = 1.0;
+  double odometry_prior_yaw_per_rad2 = 0.3;
   // Optional coarse search before the Monte-Carlo walk, for odometry whose heading error between
-  // scans exceeds what the walk recovers (Intel's raw odometry: p99 25 degrees): a sweep of yaw
-  // offsets in +-window at the step, then a grid of x/y offsets in +-window at the best yaw,
-  // scored on every coarse_beam_stride-th beam. 0 windows switch it off.
-  double coarse_yaw_window_rad = 0.0;
-  double coarse_yaw_step_rad = 0.0175;
-  double coarse_xy_window_m = 0.0;
-  double coarse_xy_step_m = 0.05;
+  // scans exceeds what the walk recovers (Intel's raw odometry: p99 25 degrees): every combination
+  // of the yaw offsets in +-window at the step with the x/y offsets in +-window at the step, scored
+  // on about coarse_sweep_beams beams; the walk starts from the best. A 0 window sweeps nothing
+  // in that dimension; both 0 switch the sweep off.
+  double coarse_yaw_window_rad = 0.6;
+  double coarse_yaw_step_rad = 0.035;
+  double coarse_xy_window_m = 0.2;
+  double coarse_xy_step_m = 0.1;
+  int coarse_sweep_beams = 60;  // the sweep scores about this many beams, evenly spread
 };
 
 struct TinySlamConfig {

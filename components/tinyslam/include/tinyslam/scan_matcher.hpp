@@ -1,8 +1,10 @@
 #pragma once
 // The Monte-Carlo scan matcher of tinySLAM (paper section III-A): from the odometry-predicted pose,
 // try normally distributed perturbations of (x, y, yaw), keep any that fits the map better, narrow
-// the search after repeated failures, and stop at an explicit iteration limit. The wide searches
-// score a subset of the beams (coarse_beam_stride); the final, narrowest one scores beam_stride.
+// the search after repeated failures, and stop at an explicit iteration limit. An optional joint
+// (x, y, yaw) sweep picks the walk's start; the walk maximises the score minus a weak odometry prior.
+// Each stage scores an evenly spread subset of the beams (coarse_sweep_beams, coarse_match_beams,
+// then match_beams in the narrowest search).
 #include <random>
 #include <vector>
 
@@ -24,9 +26,9 @@ class ScanMatcher {
     bool improved = false;  // a candidate beat the prediction
   };
 
-  // `guess` is the robot pose predicted from odometry; `mount` the laser pose on the robot.
+  // `prediction` is the robot pose predicted from odometry; `mount` the laser pose on the robot.
   Result Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-               const grid::Pose2& guess);
+               const grid::Pose2& prediction);
 
   // How well every `stride`-th end point fits the map from robot pose `pose` (higher is better).
   double Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
@@ -36,6 +38,11 @@ class ScanMatcher {
   // The best pose of the optional coarse sweep (yaw, then x/y), or `guess` if nothing beats it.
   grid::Pose2 CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                            const grid::Pose2& mount, const grid::Pose2& guess) const;
+
+  // Every n-th beam, so that about `target_beams` of `beams` are scored (all if fewer).
+  static int BeamStride(size_t beams, int target_beams);
+  // The odometry prior's penalty for moving `candidate` away from `prediction`.
+  double OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate) const;
 
   MatcherConfig config_;
   std::mt19937_64 rng_;
