@@ -1,6 +1,10 @@
 # The ddslam CLI: build/bin/ddslam VERB ...
 ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
-                      DEPS ddslam_runtime ddslam_datasets ddslam_msg_conversions)
+                      ddslam/map_verbs.cpp ddslam/eval_verbs.cpp ddslam/launch_verb.cpp
+                      ddslam/map_save_client.cpp ddslam/run_verb.cpp ddslam/run_report.cpp
+                      DEPS ddslam_runtime ddslam_datasets ddslam_msg_conversions ddslam_map_io ddslam_eval
+                           ddslam_launcher)
+target_compile_definitions(ddslam PRIVATE DDSLAM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 
 if(BUILD_BENCHMARKS)
   # Round trip of the project's transport against each vendor's raw API (tools/bench_transport.sh).

@@ -1,5 +1,4 @@
 # datasets: readers of the bundled robotics logs into plain records (no DDS).
-find_package(ZLIB REQUIRED)
 ddslam_add_library(ddslam_datasets SOURCES src/carmen.cpp PUBLIC_DEPS ddslam_grid PRIVATE_DEPS ZLIB::ZLIB)
 
 if(BUILD_TESTING)

@@ -3,7 +3,11 @@
 #include <iostream>
 #include <string>
 
+#include "eval_verbs.hpp"
+#include "launch_verb.hpp"
+#include "map_verbs.hpp"
 #include "replay_verb.hpp"
+#include "run_verb.hpp"
 #include "topic_verbs.hpp"
 
 namespace {
@@ -13,7 +17,11 @@ void Usage() {
                "  topic list                       topics and types seen through DDS discovery\n"
                "  topic echo TOPIC [--once]        print messages of a topic as YAML\n"
                "  topic hz TOPIC                   rate, jitter and size of a topic\n"
-               "  replay DATASET [--rate R | --lossless]  publish a CARMEN log on /scan_raw and /odom_raw\n\n"
+               "  replay DATASET [--rate R | --lossless]  publish a CARMEN log on /scan_raw and /odom_raw\n"
+               "  run DATASET [--backend B] [--out DIR]  the main job: replay, SLAM, map, report\n"
+               "  launch GRAPH.yaml [--set k=v]    start a process graph (bringup/*.yaml)\n"
+               "  map save|info|png ...            save the served map, describe or draw a map file\n"
+               "  eval ate|rpe|relations|landmarks ...  accuracy against a reference\n\n"
                "Every verb takes --config FILE, --set key=value (e.g. --set dds.vendor=fastdds) and --help.\n";
 }
 
@@ -27,6 +35,10 @@ int main(int argc, char** argv) {
   const std::string verb = argv[1];
   if (verb == "topic") return ddslam::cli::TopicMain(argc - 1, argv + 1);
   if (verb == "replay") return ddslam::cli::ReplayMain(argc - 1, argv + 1);
+  if (verb == "run") return ddslam::cli::RunMain(argc - 1, argv + 1);
+  if (verb == "launch") return ddslam::cli::LaunchMain(argc - 1, argv + 1);
+  if (verb == "map") return ddslam::cli::MapMain(argc - 1, argv + 1);
+  if (verb == "eval") return ddslam::cli::EvalMain(argc - 1, argv + 1);
   std::cerr << "ddslam: unknown verb '" << verb << "' (see ddslam --help)\n";
   return 2;
 }

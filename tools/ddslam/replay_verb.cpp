@@ -168,7 +168,11 @@ int ReplayMain(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
-      if (a == "--rate") options.rate = std::stod(value());
+      if (a == "--rate") {
+        const std::string rate = value();
+        if (rate == "lossless") options.lossless = true;  // so a launch graph can choose by one argument
+        else options.rate = std::stod(rate);
+      }
       else if (a == "--lossless") options.lossless = true;
       else if (a == "--start") options.start_s = std::stod(value());
       else if (a == "--duration") options.duration_s = std::stod(value());
@@ -188,7 +192,7 @@ int ReplayMain(int argc, char** argv) {
       static_cast<int>(rest.size()), rest.data(),
       {"ddslam replay",
        "Publishes a dataset on /scan_raw and /odom_raw with its original stamps. Flags: --rate R (1 = real "
-       "time), --lossless, --start S, --duration D, --quiet, --skip-bad-lines, --wait-subscribers N, --format carmen.",
+       "time; 'lossless' = --lossless), --lossless, --start S, --duration D, --quiet, --skip-bad-lines, --wait-subscribers N, --format carmen.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {
          transport::Node node(context.transport());

@@ -76,4 +76,50 @@ std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
   return "";
 }
 
+std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map) {
+  const auto& info = map.info();
+  if (!std::isfinite(info.resolution()) || info.resolution() <= 0) return "resolution must be finite and > 0";
+  const uint64_t cells = static_cast<uint64_t>(info.width()) * info.height();
+  if (cells == 0) return "the map is empty (width or height 0)";
+  if (cells != map.data().size()) {
+    return std::to_string(map.data().size()) + " cells for " + std::to_string(info.width()) + " x " +
+           std::to_string(info.height());
+  }
+  for (int8_t v : map.data()) {
+    if (v < -1 || v > 100) return "a cell value " + std::to_string(v) + " outside -1..100";
+  }
+  const auto& p = info.origin();
+  const auto& q = p.orientation();
+  for (double v : {p.position().x(), p.position().y(), p.position().z(), q.x(), q.y(), q.z(), q.w()}) {
+    if (!std::isfinite(v)) return "origin has a NaN or infinite component";
+  }
+  const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
+  if (std::abs(norm - 1.0) > 1e-3) return "origin orientation is not a unit quaternion";
+  return "";
+}
+
+grid::OccupancyMap ToOccupancyMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg) {
+  grid::OccupancyMap map;
+  map.resolution_m = msg.info().resolution();
+  map.width = static_cast<int>(msg.info().width());
+  map.height = static_cast<int>(msg.info().height());
+  map.origin = ToPose2(msg.info().origin());
+  map.data = msg.data();
+  return map;
+}
+
+nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyMap& map, const std::string& frame_id,
+                                                        double stamp_s) {
+  nav_msgs::msg::dds_::OccupancyGrid_ msg;
+  msg.header().stamp(ToTime(stamp_s));
+  msg.header().frame_id(frame_id);
+  msg.info().map_load_time(ToTime(stamp_s));
+  msg.info().resolution(static_cast<float>(map.resolution_m));
+  msg.info().width(static_cast<uint32_t>(map.width));
+  msg.info().height(static_cast<uint32_t>(map.height));
+  msg.info().origin(ToPose(map.origin));
+  msg.data(map.data);
+  return msg;
+}
+
 }  // namespace ddslam::msgs

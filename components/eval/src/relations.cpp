@@ -8,9 +8,8 @@
 #include <stdexcept>
 
 namespace ddslam::eval {
-namespace {
 
-ErrorStats Stats(const std::vector<double>& values) {
+ErrorStats StatsOf(const std::vector<double>& values) {
   ErrorStats s;
   s.count = values.size();
   if (values.empty()) return s;
@@ -21,6 +20,8 @@ ErrorStats Stats(const std::vector<double>& values) {
   s.max = *std::max_element(values.begin(), values.end());
   return s;
 }
+
+namespace {
 
 bool IsTrajectoryStamp(const Trajectory& t, double stamp, double tolerance) {
   const auto it = std::lower_bound(t.begin(), t.end(), stamp - tolerance,
@@ -71,10 +72,10 @@ RelationsResult EvaluateRelations(const Trajectory& estimate, const std::vector<
       rot_exact.push_back(a);
     }
   }
-  result.translation_m = Stats(trans);
-  result.rotation_deg = Stats(rot);
-  result.translation_exact_m = Stats(trans_exact);
-  result.rotation_exact_deg = Stats(rot_exact);
+  result.translation_m = StatsOf(trans);
+  result.rotation_deg = StatsOf(rot);
+  result.translation_exact_m = StatsOf(trans_exact);
+  result.rotation_exact_deg = StatsOf(rot_exact);
   return result;
 }
 

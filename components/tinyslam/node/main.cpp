@@ -51,17 +51,24 @@ class TinySlamNode {
         status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(transport::topics::kSlamStatus,
                                                                               QosProfile::kState)) {
     node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
-        config.scan_topic, QosProfile::kSensor,
-        [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) { OnScan(m); });
+        config.scan_topic, QosProfile::kSensor, [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) {
+          OnScan(m);
+          PublishCountersIfChanged();
+        });
     node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
-        config.odom_topic, QosProfile::kSensor,
-        [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) { OnOdometry(m); });
+        config.odom_topic, QosProfile::kSensor, [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
+          OnOdometry(m);
+          PublishCountersIfChanged();
+        });
     path_.header().frame_id(config.map_frame);
   }
 
   void Finish() {
     PublishMap();
     PublishTrajectory();
+    // The final map must reach the map server (and anyone saving it) before the process leaves.
+    map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    path_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     std::vector<double> times = update_times_s_;
     std::sort(times.begin(), times.end());
     const auto pct = [&](double q) { return times.empty() ? 0.0 : times[static_cast<size_t>(q * (times.size() - 1))]; };
@@ -89,6 +96,24 @@ class TinySlamNode {
     newest_scan_stamp_s_ = scan.stamp_s;
     pending_.push_back(std::move(scan));
     ProcessReadyScans();
+  }
+
+  // A status after every scan event, so a lossless driver (ddslam run) can tell when every scan it
+  // sent has been processed, skipped or rejected: scans that were not processed get a counters-only
+  // status (update_time_s 0).
+  void PublishCountersIfChanged() {
+    if (processed_ + skipped_ + rejected_ == published_events_) return;
+    ddslam_msgs::msg::dds_::SlamStatus_ s;
+    s.header().stamp(msgs::ToTime(newest_scan_stamp_s_ > -1e299 ? newest_scan_stamp_s_ : 0.0));
+    s.header().frame_id(config_.map_frame);
+    s.backend("tinyslam");
+    s.effective_sample_size(1.0);
+    s.processed_count(static_cast<uint32_t>(processed_));
+    s.skipped_count(static_cast<uint32_t>(skipped_));
+    s.rejected_count(static_cast<uint32_t>(rejected_));
+    s.particle_count(1);
+    status_pub_->Publish(s);
+    published_events_ = processed_ + skipped_ + rejected_;
   }
 
   void OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
@@ -209,6 +234,7 @@ class TinySlamNode {
     s.rejected_count(static_cast<uint32_t>(rejected_));
     s.particle_count(1);
     status_pub_->Publish(s);
+    published_events_ = processed_ + skipped_ + rejected_;
   }
 
   void PublishMap() {
@@ -246,6 +272,7 @@ class TinySlamNode {
   double last_map_stamp_s_ = -1e300;
   double newest_scan_stamp_s_ = -1e300;
   size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
+  size_t published_events_ = 0;  // processed + skipped + rejected in the last status
   std::vector<double> update_times_s_;
   RateLimitedLog bad_input_;
 };

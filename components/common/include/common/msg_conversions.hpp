@@ -6,6 +6,7 @@
 #include "builtin_interfaces.h"
 #include "geometry_msgs.h"
 #include "grid/geometry.hpp"
+#include "grid/map_io.hpp"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
 
@@ -26,5 +27,13 @@ geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose);
 std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan);
 // Empty if the odometry pose is finite with a unit quaternion; otherwise the reason.
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom);
+// Empty if the map is consistent: finite resolution > 0, width * height cells, values -1..100, a
+// finite origin with a unit quaternion; otherwise the reason.
+std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map);
+
+// A checked OccupancyGrid message as the map I/O library's plain map, and back.
+grid::OccupancyMap ToOccupancyMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg);
+nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyMap& map, const std::string& frame_id,
+                                                        double stamp_s);
 
 }  // namespace ddslam::msgs

@@ -22,6 +22,7 @@ struct ErrorStats {
   size_t count = 0;
   double mean = 0, stddev = 0, max = 0;
 };
+ErrorStats StatsOf(const std::vector<double>& values);
 
 struct RelationsResult {
   ErrorStats translation_m;     // over every relation both of whose stamps the trajectory spans

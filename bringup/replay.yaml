@@ -1,0 +1,34 @@
+# The replay graph: a dataset through the same processes a robot runs (bringup/robot.yaml), with
+# `ddslam replay` in place of the drivers. Swap the SLAM backend with one key:
+#   ddslam launch bringup/replay.yaml --set slam.backend=fastslam --set dataset=LOG
+# `ddslam run` launches this graph losslessly and collects the results.
+name: replay
+arguments:
+  dataset: tests/data/carmen/intel.clf.gz
+  slam.backend: tinyslam          # tinyslam | fastslam
+  replay.rate: "1"                # 1 = real time; lossless = as fast as the slowest subscriber
+  vendor: cyclonedds              # DDS vendor of every process
+  domain_id: "0"
+env:
+  DDSLAM_DDS_VENDOR: $(vendor)
+  DDSLAM_DOMAIN_ID: $(domain_id)
+processes:
+  - name: lidar_ingest
+    executable: lidar_ingest
+    config: [config/lidar_ingest.yaml]
+  - name: odometry
+    executable: odometry
+    config: [config/odometry.yaml]
+  - name: slam
+    executable: $(slam.backend)
+    config: [config/$(slam.backend).yaml]
+    reads: [$(slam.backend)]
+  - name: map_server
+    executable: map_server
+    config: [config/map_server.yaml]
+  - name: replay
+    executable: ddslam
+    args: [replay, $(dataset), --rate, $(replay.rate), --quiet]
+    reads: [replay]
+    required: false               # it ends with the dataset; the graph keeps running
+    requires: [lidar_ingest, odometry, slam, map_server]

@@ -1,0 +1,72 @@
+#pragma once
+// A verb's command line: its own flags are taken out by name; what remains is positional
+// arguments and, for verbs that talk DDS, the usual --config/--set layers for RunComponent.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ddslam::cli {
+
+class CliArgs {
+ public:
+  // argv[0] is the verb's name (kept in Rest()).
+  CliArgs(int argc, char** argv) : args_(argv, argv + argc), used_(args_.size(), false) {}
+
+  // Consumes `--name`; true if it was there.
+  bool Flag(const std::string& name) {
+    for (size_t i = 1; i < args_.size(); ++i) {
+      if (!used_[i] && args_[i] == name) return used_[i] = true;
+    }
+    return false;
+  }
+  // Consumes `--name VALUE`; throws std::invalid_argument if the value is missing.
+  std::optional<std::string> Value(const std::string& name) {
+    for (size_t i = 1; i < args_.size(); ++i) {
+      if (used_[i] || args_[i] != name) continue;
+      if (i + 1 >= args_.size()) throw std::invalid_argument(name + " needs a value");
+      used_[i] = used_[i + 1] = true;
+      return std::string(args_[i + 1]);
+    }
+    return std::nullopt;
+  }
+  double Number(const std::string& name, double fallback) {
+    const auto v = Value(name);
+    if (!v) return fallback;
+    size_t end = 0;
+    double x = 0;
+    try {
+      x = std::stod(*v, &end);
+    } catch (const std::exception&) {
+      end = 0;
+    }
+    if (end != v->size()) throw std::invalid_argument(name + ": '" + *v + "' is not a number");
+    return x;
+  }
+  // What is left: positional arguments; throws on a leftover --flag when `strict`.
+  std::vector<std::string> Positional(bool strict = true) const {
+    std::vector<std::string> out;
+    for (size_t i = 1; i < args_.size(); ++i) {
+      if (used_[i]) continue;
+      if (strict && std::string(args_[i]).rfind("--", 0) == 0) {
+        throw std::invalid_argument("unknown option " + std::string(args_[i]));
+      }
+      out.push_back(args_[i]);
+    }
+    return out;
+  }
+  // argv[0] and everything not consumed, for RunComponent.
+  std::vector<char*> Rest() const {
+    std::vector<char*> out;
+    for (size_t i = 0; i < args_.size(); ++i) {
+      if (!used_[i]) out.push_back(args_[i]);
+    }
+    return out;
+  }
+
+ private:
+  std::vector<char*> args_;
+  std::vector<bool> used_;
+};
+
+}  // namespace ddslam::cli

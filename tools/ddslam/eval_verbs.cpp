@@ -1,0 +1,140 @@
+// `ddslam eval` (see eval_verbs.hpp). Exit codes: 0 done, 2 bad usage, 3 unreadable input.
+#include "eval_verbs.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli_args.hpp"
+#include "eval/landmarks.hpp"
+#include "eval/trajectory_metrics.hpp"
+
+namespace ddslam::cli {
+namespace {
+
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+std::string Json(const eval::ErrorStats& s) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, "{\"count\": %zu, \"mean\": %.6f, \"stddev\": %.6f, \"max\": %.6f}", s.count,
+                s.mean, s.stddev, s.max);
+  return buffer;
+}
+
+int Ate(CliArgs& args, bool json) {
+  const bool per_pose = args.Flag("--per-pose");
+  const auto files = args.Positional();
+  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval ate EST.tum REF.tum [--per-pose] [--json]");
+  const auto r = eval::EvaluateAte(eval::ReadTum(files[0]), eval::ReadTum(files[1]));
+  if (json) {
+    std::printf("{\"metric\": \"ate\", \"pairs\": %zu, \"rmse_m\": %.6f, \"mean_m\": %.6f, \"max_m\": %.6f, "
+                "\"alignment\": [%.6f, %.6f, %.6f]",
+                r.pairs, r.rmse_m, r.mean_m, r.max_m, r.alignment.x_m, r.alignment.y_m, r.alignment.yaw_rad);
+    if (per_pose) {
+      std::printf(", \"errors_m\": [");
+      for (size_t i = 0; i < r.errors_m.size(); ++i) std::printf("%s[%.6f, %.6f]", i ? ", " : "", r.stamps_s[i], r.errors_m[i]);
+      std::printf("]");
+    }
+    std::printf("}\n");
+  } else {
+    std::printf("ATE over %zu poses (SE(2)-aligned): rmse %.4f m, mean %.4f m, max %.4f m\n", r.pairs, r.rmse_m,
+                r.mean_m, r.max_m);
+    if (per_pose) {
+      for (size_t i = 0; i < r.errors_m.size(); ++i) std::printf("%.6f %.6f\n", r.stamps_s[i], r.errors_m[i]);
+    }
+  }
+  return 0;
+}
+
+int Rpe(CliArgs& args, bool json) {
+  const double delta_m = args.Number("--delta", 1.0);
+  const auto files = args.Positional();
+  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval rpe EST.tum REF.tum [--delta D] [--json]");
+  const auto r = eval::EvaluateRpe(eval::ReadTum(files[0]), eval::ReadTum(files[1]), delta_m);
+  if (json) {
+    std::printf("{\"metric\": \"rpe\", \"delta_m\": %.6f, \"pairs\": %zu, \"translation_m_per_m\": %s, "
+                "\"rotation_rad_per_m\": %s}\n",
+                r.delta_m, r.pairs, Json(r.translation_m_per_m).c_str(), Json(r.rotation_rad_per_m).c_str());
+  } else {
+    std::printf("RPE over %zu pairs %.2f m apart: %.4f +- %.4f m/m, %.5f +- %.5f rad/m\n", r.pairs, r.delta_m,
+                r.translation_m_per_m.mean, r.translation_m_per_m.stddev, r.rotation_rad_per_m.mean,
+                r.rotation_rad_per_m.stddev);
+  }
+  return 0;
+}
+
+int Relations(CliArgs& args, bool json) {
+  const auto files = args.Positional();
+  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval relations EST.tum RELATIONS [--json]");
+  const auto r = eval::EvaluateRelations(eval::ReadTum(files[0]), eval::ReadRelations(files[1]));
+  if (json) {
+    std::printf("{\"metric\": \"relations\", \"outside\": %zu, \"translation_m\": %s, \"rotation_deg\": %s, "
+                "\"translation_exact_m\": %s, \"rotation_exact_deg\": %s}\n",
+                r.outside, Json(r.translation_m).c_str(), Json(r.rotation_deg).c_str(),
+                Json(r.translation_exact_m).c_str(), Json(r.rotation_exact_deg).c_str());
+  } else {
+    std::printf("relations (Kuemmerle 2009), %zu relations (%zu outside the trajectory):\n", r.translation_m.count,
+                r.outside);
+    std::printf("  all:          translation %.4f +- %.4f m, rotation %.3f +- %.3f deg\n", r.translation_m.mean,
+                r.translation_m.stddev, r.rotation_deg.mean, r.rotation_deg.stddev);
+    std::printf("  pose stamps:  translation %.4f +- %.4f m, rotation %.3f +- %.3f deg (%zu relations)\n",
+                r.translation_exact_m.mean, r.translation_exact_m.stddev, r.rotation_exact_deg.mean,
+                r.rotation_exact_deg.stddev, r.translation_exact_m.count);
+  }
+  return 0;
+}
+
+int Landmarks(CliArgs& args, bool json) {
+  const auto files = args.Positional();
+  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval landmarks EST.csv REF [--json]");
+  const auto r = eval::EvaluateLandmarks(eval::ReadLandmarks(files[0]), eval::ReadLandmarks(files[1]));
+  if (json) {
+    std::printf("{\"metric\": \"landmarks\", \"matched\": %zu, \"only_estimate\": %zu, \"only_reference\": %zu, "
+                "\"sse_m2\": %.6f, \"rmse_m\": %.6f, \"max_m\": %.6f, \"alignment\": [%.6f, %.6f, %.6f]}\n",
+                r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m, r.alignment.x_m,
+                r.alignment.y_m, r.alignment.yaw_rad);
+  } else {
+    std::printf("landmarks: %zu matched (%zu only estimated, %zu only in the reference), Kabsch-aligned: "
+                "SSE %.4f m^2, RMSE %.4f m, max %.4f m (alignment yaw %.2f deg)\n",
+                r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m,
+                r.alignment.yaw_rad * kDegreesPerRadian);
+  }
+  return 0;
+}
+
+void Usage() {
+  std::cout << "usage: ddslam eval METRIC ... [--json]\n\n"
+               "  ate EST.tum REF.tum [--per-pose]     absolute trajectory error after SE(2) alignment\n"
+               "  rpe EST.tum REF.tum [--delta D]      relative pose error over D metres (m/m, rad/m)\n"
+               "  relations EST.tum RELATIONS          Kuemmerle et al. 2009 relations error\n"
+               "  landmarks EST.csv REF                landmark SSE/RMSE after Kabsch alignment\n";
+}
+
+}  // namespace
+
+int EvalMain(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help") {
+    Usage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string metric = argv[1];
+  CliArgs args(argc - 1, argv + 1);
+  try {
+    const bool json = args.Flag("--json");
+    if (metric == "ate") return Ate(args, json);
+    if (metric == "rpe") return Rpe(args, json);
+    if (metric == "relations") return Relations(args, json);
+    if (metric == "landmarks") return Landmarks(args, json);
+    std::cerr << "ddslam eval: unknown metric '" << metric << "'\n";
+    Usage();
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ddslam eval " << metric << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "ddslam eval " << metric << ": " << e.what() << "\n";
+    return 3;
+  }
+}
+
+}  // namespace ddslam::cli

@@ -1,0 +1,28 @@
+#pragma once
+// What `ddslam run` collected, and the files it writes from it: trajectory.tum, map.png,
+// metrics.json and report.md (with the summary printed to stdout).
+#include <string>
+#include <vector>
+
+#include "eval/trajectory.hpp"
+
+namespace ddslam::cli {
+
+// One run's inputs, outputs and timings.
+struct RunRecord {
+  std::string dataset, backend, vendor;
+  std::vector<std::string> parameters;  // the graph overrides
+  size_t scans_in_dataset = 0;
+  double data_span_s = 0;
+  double wall_s = 0;                    // from the graph's start until the last scan was processed
+  size_t processed = 0, skipped = 0, rejected = 0;
+  std::vector<double> update_times_s;   // per processed scan
+  eval::Trajectory trajectory;          // /pose, in order
+  std::string map_yaml;                 // as saved by the map server
+};
+
+// Writes the result files into `out_dir`; `relations_path` (may be empty) is the reference the
+// trajectory is scored against. Returns 0, or 1 if a file could not be written.
+int WriteRunResults(const RunRecord& record, const std::string& relations_path, const std::string& out_dir);
+
+}  // namespace ddslam::cli
