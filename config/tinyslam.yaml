@@ -29,7 +29,7 @@ tinyslam:
     max_failed_attempts: 40
     max_narrowings: 5
     narrowing_factor: 0.5
-    match_beams: 360                # about this many beams scored in the narrowest search
+    match_beams: 270                # about this many beams scored in the narrowest search
     coarse_match_beams: 90          # ... and in the wider searches before it
     seed: 1
     odometry_prior_xy_per_m2: 1.0   # objective = score - this * d_xy^2 - yaw term, from the odometry pose

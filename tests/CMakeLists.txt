@@ -31,3 +31,23 @@ add_dependencies(integration_tinyslam_process_test tinyslam)
 ddslam_add_gtest(integration_replay_pipeline_test SOURCES integration/replay_pipeline_test.cpp
                  DEPS ddslam_test_support ddslam_runtime LABELS integration TIMEOUT 180)
 add_dependencies(integration_replay_pipeline_test ddslam tinyslam lidar_ingest odometry)
+
+ddslam_add_gtest(integration_map_server_test SOURCES integration/map_server_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_map_io
+                 LABELS integration TIMEOUT 180)
+add_dependencies(integration_map_server_test map_server ddslam)
+
+ddslam_add_gtest(integration_launcher_test
+                 SOURCES integration/launcher_test.cpp ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_tinyslam
+                 LABELS integration TIMEOUT 120)
+target_include_directories(integration_launcher_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
+add_dependencies(integration_launcher_test ddslam tinyslam map_server)
+
+ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_map_io LABELS integration TIMEOUT 600)
+add_dependencies(integration_run_test ddslam tinyslam lidar_ingest odometry map_server)
+
+# Every C++ source follows .clang-format.
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
+set_tests_properties(format_check PROPERTIES LABELS unit)

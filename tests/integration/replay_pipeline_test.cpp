@@ -17,9 +17,13 @@ namespace {
 using namespace std::chrono;
 
 std::vector<std::string> Lossless(const std::string& vendor) {
-  return {"--set", "dds.vendor=" + vendor, "--set", "dds.domain_id=180", "--set", "dds.topic_qos./scan_raw=lossless",
-          "--set", "dds.topic_qos./odom_raw=lossless", "--set", "dds.topic_qos./scan=lossless", "--set",
-          "dds.topic_qos./odom=lossless", "--set", "dds.topic_qos./slam/status=latched"};
+  return {"--set", "dds.vendor=" + vendor,
+          "--set", "dds.domain_id=180",
+          "--set", "dds.topic_qos./scan_raw=lossless",
+          "--set", "dds.topic_qos./odom_raw=lossless",
+          "--set", "dds.topic_qos./scan=lossless",
+          "--set", "dds.topic_qos./odom=lossless",
+          "--set", "dds.topic_qos./slam/status=latched"};
 }
 
 std::vector<std::string> Command(std::vector<std::string> head, const std::string& vendor) {
@@ -41,9 +45,9 @@ TEST(ReplayPipeline, EveryScanOfTheIntelLogReachesTinySlamEvenWhenItStartsLast) 
       "/slam/status", transport::QosProfile::kState,
       [&](const ddslam_msgs::msg::dds_::SlamStatus_& s, const auto&) { processed = s.processed_count(); });
 
-  ChildProcess replay(Command({BinPath("ddslam"), "replay", SourcePath("tests/data/carmen/intel-first100.clf.gz"),
-                               "--lossless", "--quiet"},
-                              "fastdds"));
+  ChildProcess replay(Command(
+      {BinPath("ddslam"), "replay", SourcePath("tests/data/carmen/intel-first100.clf.gz"), "--lossless", "--quiet"},
+      "fastdds"));
   // tinySLAM joins after the stream began: the lossless chain holds the scans for it.
   ChildProcess slam(Command({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
                              "tinyslam.process_every_scan=true"},
@@ -68,7 +72,8 @@ TEST(ReplayPipeline, MalformedDatasetLineStopsWithFileLineAndExitCode3) {
   }
   ChildProcess replay({BinPath("ddslam"), "replay", path, "--quiet", "--set", "dds.domain_id=181"});
   EXPECT_EQ(replay.WaitForExit(seconds(20)), 3) << replay.output();
-  EXPECT_NE(replay.output().find(path + ":2: field 4 (range) 'x' is not a number"), std::string::npos) << replay.output();
+  EXPECT_NE(replay.output().find(path + ":2: field 4 (range) 'x' is not a number"), std::string::npos)
+      << replay.output();
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
                      "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
                      "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
-                     "dds.topic_qos./pose=lossless", "--set",
-                     "tinyslam.process_every_scan=true", "--set", "tinyslam.map.initial_size_m=12"});
+                     "dds.topic_qos./pose=lossless", "--set", "tinyslam.process_every_scan=true", "--set",
+                     "tinyslam.map.initial_size_m=12"});
   transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
                                 static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
   // /pose lossless too: every pose must arrive, however late this reader's side of the match completes.

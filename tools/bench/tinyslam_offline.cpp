@@ -27,9 +27,8 @@ int main(int argc, char** argv) {
   }
   return ddslam::RunComponent<NodeConfig>(
       static_cast<int>(args.size()), args.data(),
-      {"tinyslam_offline", "Runs the tinySLAM core over a CARMEN log and prints the relations error.",
-       "LOG RELATIONS", ddslam::tinyslam::LoadNodeConfig,
-       [&](NodeConfig& config, ddslam::ComponentContext& context) {
+      {"tinyslam_offline", "Runs the tinySLAM core over a CARMEN log and prints the relations error.", "LOG RELATIONS",
+       ddslam::tinyslam::LoadNodeConfig, [&](NodeConfig& config, ddslam::ComponentContext& context) {
          if (context.arguments().size() != 2) throw ddslam::ConfigError("expected LOG RELATIONS");
          const auto log = ddslam::datasets::ReadCarmen(context.arguments()[0]);
          const auto relations = ddslam::eval::ReadRelations(context.arguments()[1]);
@@ -55,7 +54,8 @@ int main(int argc, char** argv) {
            scan.mount = config.laser_mount;
            const auto start = std::chrono::steady_clock::now();
            const auto update = slam.AddScan(scan, odom);
-           times_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+           times_ms.push_back(
+               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
            if (update.accepted) trajectory.push_back({laser->stamp_s, update.pose});
          }
          if (!tum_out.empty()) ddslam::eval::WriteTum(tum_out, trajectory);

@@ -27,12 +27,14 @@ int Ate(CliArgs& args, bool json) {
   if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval ate EST.tum REF.tum [--per-pose] [--json]");
   const auto r = eval::EvaluateAte(eval::ReadTum(files[0]), eval::ReadTum(files[1]));
   if (json) {
-    std::printf("{\"metric\": \"ate\", \"pairs\": %zu, \"rmse_m\": %.6f, \"mean_m\": %.6f, \"max_m\": %.6f, "
-                "\"alignment\": [%.6f, %.6f, %.6f]",
-                r.pairs, r.rmse_m, r.mean_m, r.max_m, r.alignment.x_m, r.alignment.y_m, r.alignment.yaw_rad);
+    std::printf(
+        "{\"metric\": \"ate\", \"pairs\": %zu, \"rmse_m\": %.6f, \"mean_m\": %.6f, \"max_m\": %.6f, "
+        "\"alignment\": [%.6f, %.6f, %.6f]",
+        r.pairs, r.rmse_m, r.mean_m, r.max_m, r.alignment.x_m, r.alignment.y_m, r.alignment.yaw_rad);
     if (per_pose) {
       std::printf(", \"errors_m\": [");
-      for (size_t i = 0; i < r.errors_m.size(); ++i) std::printf("%s[%.6f, %.6f]", i ? ", " : "", r.stamps_s[i], r.errors_m[i]);
+      for (size_t i = 0; i < r.errors_m.size(); ++i)
+        std::printf("%s[%.6f, %.6f]", i ? ", " : "", r.stamps_s[i], r.errors_m[i]);
       std::printf("]");
     }
     std::printf("}\n");
@@ -52,9 +54,10 @@ int Rpe(CliArgs& args, bool json) {
   if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval rpe EST.tum REF.tum [--delta D] [--json]");
   const auto r = eval::EvaluateRpe(eval::ReadTum(files[0]), eval::ReadTum(files[1]), delta_m);
   if (json) {
-    std::printf("{\"metric\": \"rpe\", \"delta_m\": %.6f, \"pairs\": %zu, \"translation_m_per_m\": %s, "
-                "\"rotation_rad_per_m\": %s}\n",
-                r.delta_m, r.pairs, Json(r.translation_m_per_m).c_str(), Json(r.rotation_rad_per_m).c_str());
+    std::printf(
+        "{\"metric\": \"rpe\", \"delta_m\": %.6f, \"pairs\": %zu, \"translation_m_per_m\": %s, "
+        "\"rotation_rad_per_m\": %s}\n",
+        r.delta_m, r.pairs, Json(r.translation_m_per_m).c_str(), Json(r.rotation_rad_per_m).c_str());
   } else {
     std::printf("RPE over %zu pairs %.2f m apart: %.4f +- %.4f m/m, %.5f +- %.5f rad/m\n", r.pairs, r.delta_m,
                 r.translation_m_per_m.mean, r.translation_m_per_m.stddev, r.rotation_rad_per_m.mean,
@@ -68,10 +71,11 @@ int Relations(CliArgs& args, bool json) {
   if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval relations EST.tum RELATIONS [--json]");
   const auto r = eval::EvaluateRelations(eval::ReadTum(files[0]), eval::ReadRelations(files[1]));
   if (json) {
-    std::printf("{\"metric\": \"relations\", \"outside\": %zu, \"translation_m\": %s, \"rotation_deg\": %s, "
-                "\"translation_exact_m\": %s, \"rotation_exact_deg\": %s}\n",
-                r.outside, Json(r.translation_m).c_str(), Json(r.rotation_deg).c_str(),
-                Json(r.translation_exact_m).c_str(), Json(r.rotation_exact_deg).c_str());
+    std::printf(
+        "{\"metric\": \"relations\", \"outside\": %zu, \"translation_m\": %s, \"rotation_deg\": %s, "
+        "\"translation_exact_m\": %s, \"rotation_exact_deg\": %s}\n",
+        r.outside, Json(r.translation_m).c_str(), Json(r.rotation_deg).c_str(), Json(r.translation_exact_m).c_str(),
+        Json(r.rotation_exact_deg).c_str());
   } else {
     std::printf("relations (Kuemmerle 2009), %zu relations (%zu outside the trajectory):\n", r.translation_m.count,
                 r.outside);
@@ -89,15 +93,17 @@ int Landmarks(CliArgs& args, bool json) {
   if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval landmarks EST.csv REF [--json]");
   const auto r = eval::EvaluateLandmarks(eval::ReadLandmarks(files[0]), eval::ReadLandmarks(files[1]));
   if (json) {
-    std::printf("{\"metric\": \"landmarks\", \"matched\": %zu, \"only_estimate\": %zu, \"only_reference\": %zu, "
-                "\"sse_m2\": %.6f, \"rmse_m\": %.6f, \"max_m\": %.6f, \"alignment\": [%.6f, %.6f, %.6f]}\n",
-                r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m, r.alignment.x_m,
-                r.alignment.y_m, r.alignment.yaw_rad);
+    std::printf(
+        "{\"metric\": \"landmarks\", \"matched\": %zu, \"only_estimate\": %zu, \"only_reference\": %zu, "
+        "\"sse_m2\": %.6f, \"rmse_m\": %.6f, \"max_m\": %.6f, \"alignment\": [%.6f, %.6f, %.6f]}\n",
+        r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m, r.alignment.x_m, r.alignment.y_m,
+        r.alignment.yaw_rad);
   } else {
-    std::printf("landmarks: %zu matched (%zu only estimated, %zu only in the reference), Kabsch-aligned: "
-                "SSE %.4f m^2, RMSE %.4f m, max %.4f m (alignment yaw %.2f deg)\n",
-                r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m,
-                r.alignment.yaw_rad * kDegreesPerRadian);
+    std::printf(
+        "landmarks: %zu matched (%zu only estimated, %zu only in the reference), Kabsch-aligned: "
+        "SSE %.4f m^2, RMSE %.4f m, max %.4f m (alignment yaw %.2f deg)\n",
+        r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m,
+        r.alignment.yaw_rad * kDegreesPerRadian);
   }
   return 0;
 }

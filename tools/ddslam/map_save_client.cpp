@@ -9,11 +9,10 @@
 
 namespace ddslam::cli {
 
-std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport::Node& node,
-                                                                        const std::string& prefix,
-                                                                        const std::string& mode,
-                                                                        std::chrono::nanoseconds timeout,
-                                                                        std::string& why) {
+std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport::Node& node, const std::string& prefix,
+                                                                       const std::string& mode,
+                                                                       std::chrono::nanoseconds timeout,
+                                                                       std::string& why) {
   using Response = ddslam_msgs::msg::dds_::SaveMapResponse_;
   const uint64_t id = (static_cast<uint64_t>(getpid()) << 32) ^
                       static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
@@ -24,7 +23,7 @@ std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport
                                              });
   (void)responses;
   auto requests = node.CreatePublisher<ddslam_msgs::msg::dds_::SaveMapRequest_>(transport::topics::kSaveMapRequest,
-                                                                                 transport::QosProfile::kLossless);
+                                                                                transport::QosProfile::kLossless);
   const auto start = std::chrono::steady_clock::now();
   if (!node.SpinUntil([&] { return requests->MatchedCount() > 0; }, timeout)) {
     why = "no map server subscribes " + std::string(transport::topics::kSaveMapRequest);

@@ -12,10 +12,9 @@ namespace ddslam::cli {
 // Asks the map server on `node`'s domain to save PREFIX.yaml + PREFIX.pgm (mode "" = its default)
 // and waits up to `timeout` for the answer. Returns the response, or nullopt with `why` set when no
 // map server subscribes or none answers in time.
-std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport::Node& node,
-                                                                        const std::string& prefix,
-                                                                        const std::string& mode,
-                                                                        std::chrono::nanoseconds timeout,
-                                                                        std::string& why);
+std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport::Node& node, const std::string& prefix,
+                                                                       const std::string& mode,
+                                                                       std::chrono::nanoseconds timeout,
+                                                                       std::string& why);
 
 }  // namespace ddslam::cli

@@ -2,17 +2,16 @@
 // 2 bad usage, 3 an unreadable input file.
 #include "map_verbs.hpp"
 
-
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 
 #include "cli_args.hpp"
-#include "map_save_client.hpp"
 #include "common/component.hpp"
 #include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
 #include "grid/map_image.hpp"
+#include "map_save_client.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::cli {
@@ -45,11 +44,10 @@ int Save(CliArgs& args) {
          transport::Node node(context.transport());
          context.OnStop([&node] { node.Stop(); });
          std::string why;
-         const auto answer =
-             RequestMapSave(node, context.arguments().front(), options.mode,
-                            std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                std::chrono::duration<double>(options.timeout_s)),
-                            why);
+         const auto answer = RequestMapSave(
+             node, context.arguments().front(), options.mode,
+             std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(options.timeout_s)),
+             why);
          if (!answer) {
            std::cerr << "ddslam map save: " << why << " (waited " << options.timeout_s << " s)\n";
            return kExitFailure;
@@ -70,13 +68,13 @@ int Info(CliArgs& args) {
   const grid::OccupancyMap map = grid::LoadMap(files[0]);
   size_t free = 0, occupied = 0, unknown = 0;
   for (int8_t v : map.data) (v < 0 ? unknown : v >= 50 ? occupied : free)++;
-  std::printf("%s\n  image: %s (%d x %d cells, %s)\n  resolution: %.4f m (%.2f x %.2f m)\n"
-              "  origin: [%.3f, %.3f, %.4f]\n  thresholds: occupied %.3f, free %.3f%s\n"
-              "  cells: %zu free, %zu occupied, %zu unknown\n",
-              files[0].c_str(), m.image_path.c_str(), map.width, map.height, grid::MapModeName(m.mode).c_str(),
-              map.resolution_m, map.width * map.resolution_m, map.height * map.resolution_m, map.origin.x_m,
-              map.origin.y_m, map.origin.yaw_rad, m.occupied_thresh, m.free_thresh, m.negate ? ", negated" : "", free,
-              occupied, unknown);
+  std::printf(
+      "%s\n  image: %s (%d x %d cells, %s)\n  resolution: %.4f m (%.2f x %.2f m)\n"
+      "  origin: [%.3f, %.3f, %.4f]\n  thresholds: occupied %.3f, free %.3f%s\n"
+      "  cells: %zu free, %zu occupied, %zu unknown\n",
+      files[0].c_str(), m.image_path.c_str(), map.width, map.height, grid::MapModeName(m.mode).c_str(),
+      map.resolution_m, map.width * map.resolution_m, map.height * map.resolution_m, map.origin.x_m, map.origin.y_m,
+      map.origin.yaw_rad, m.occupied_thresh, m.free_thresh, m.negate ? ", negated" : "", free, occupied, unknown);
   return 0;
 }
 
@@ -98,7 +96,8 @@ int Png(CliArgs& args) {
     grid::DrawPath(image, map, scale, points, {220, 30, 30});
   }
   if (landmarks_path) {
-    for (const auto& [id, p] : eval::ReadLandmarks(*landmarks_path)) grid::DrawCross(image, map, scale, p, 3 * scale, {30, 90, 220});
+    for (const auto& [id, p] : eval::ReadLandmarks(*landmarks_path))
+      grid::DrawCross(image, map, scale, p, 3 * scale, {30, 90, 220});
   }
   grid::WritePng(files[1], image);
   std::printf("%s: %d x %d pixels\n", files[1].c_str(), image.width, image.height);

@@ -131,7 +131,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     if (stamp < previous) ++out_of_order;
     previous = std::max(previous, stamp);
     if (!o.lossless && o.rate > 0) {  // pacing by the data's own stamps
-      std::this_thread::sleep_until(wall_start + duration_cast<steady_clock::duration>(duration<double>((stamp - first) / o.rate)));
+      std::this_thread::sleep_until(wall_start +
+                                    duration_cast<steady_clock::duration>(duration<double>((stamp - first) / o.rate)));
     }
     bool ok = true;
     if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
@@ -150,9 +151,9 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
     ++failed;
   }
-  std::cout << "sent " << transport::topics::kScanRaw << " " << sent_scans << ", " << transport::topics::kOdomRaw
-            << " " << sent_odom << "; failed " << failed << "; skipped lines " << log.skipped_lines
-            << "; out-of-order stamps " << out_of_order << std::endl;
+  std::cout << "sent " << transport::topics::kScanRaw << " " << sent_scans << ", " << transport::topics::kOdomRaw << " "
+            << sent_odom << "; failed " << failed << "; skipped lines " << log.skipped_lines << "; out-of-order stamps "
+            << out_of_order << std::endl;
   return failed == 0 ? kExitOk : kExitFailure;
 }
 
@@ -170,18 +171,28 @@ int ReplayMain(int argc, char** argv) {
       };
       if (a == "--rate") {
         const std::string rate = value();
-        if (rate == "lossless") options.lossless = true;  // so a launch graph can choose by one argument
-        else options.rate = std::stod(rate);
-      }
-      else if (a == "--lossless") options.lossless = true;
-      else if (a == "--start") options.start_s = std::stod(value());
-      else if (a == "--duration") options.duration_s = std::stod(value());
-      else if (a == "--quiet") options.quiet = true;
-      else if (a == "--skip-bad-lines") options.skip_bad_lines = true;
-      else if (a == "--wait-subscribers") options.wait_subscribers = std::stoll(value());
-      else if (a == "--wait-s") options.wait_s = std::stod(value());
-      else if (a == "--format") options.format = value();
-      else rest.push_back(argv[i]);
+        if (rate == "lossless")
+          options.lossless = true;  // so a launch graph can choose by one argument
+        else
+          options.rate = std::stod(rate);
+      } else if (a == "--lossless")
+        options.lossless = true;
+      else if (a == "--start")
+        options.start_s = std::stod(value());
+      else if (a == "--duration")
+        options.duration_s = std::stod(value());
+      else if (a == "--quiet")
+        options.quiet = true;
+      else if (a == "--skip-bad-lines")
+        options.skip_bad_lines = true;
+      else if (a == "--wait-subscribers")
+        options.wait_subscribers = std::stoll(value());
+      else if (a == "--wait-s")
+        options.wait_s = std::stod(value());
+      else if (a == "--format")
+        options.format = value();
+      else
+        rest.push_back(argv[i]);
     }
     if (!(options.rate > 0) || !std::isfinite(options.rate)) throw std::invalid_argument("--rate must be > 0");
   } catch (const std::exception& e) {
@@ -192,7 +203,8 @@ int ReplayMain(int argc, char** argv) {
       static_cast<int>(rest.size()), rest.data(),
       {"ddslam replay",
        "Publishes a dataset on /scan_raw and /odom_raw with its original stamps. Flags: --rate R (1 = real "
-       "time; 'lossless' = --lossless), --lossless, --start S, --duration D, --quiet, --skip-bad-lines, --wait-subscribers N, --format carmen.",
+       "time; 'lossless' = --lossless), --lossless, --start S, --duration D, --quiet, --skip-bad-lines, "
+       "--wait-subscribers N, --format carmen.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {
          transport::Node node(context.transport());

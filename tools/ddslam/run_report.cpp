@@ -74,16 +74,15 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
 
     std::ostringstream summary;
     summary.precision(3);
-    summary << std::fixed << "- scans: " << r.processed << " processed of " << r.scans_in_dataset << " ("
-            << r.skipped << " skipped, " << r.rejected << " rejected)\n"
+    summary << std::fixed << "- scans: " << r.processed << " processed of " << r.scans_in_dataset << " (" << r.skipped
+            << " skipped, " << r.rejected << " rejected)\n"
             << "- per-scan update time: median " << p50 << " ms, p95 " << p95 << " ms, p99 " << p99 << " ms, max "
             << max << " ms\n"
-            << "- wall time " << r.wall_s << " s for " << r.data_span_s << " s of data: x" << speedup
-            << " real time\n";
+            << "- wall time " << r.wall_s << " s for " << r.data_span_s << " s of data: x" << speedup << " real time\n";
     if (relations) {
-      summary << "- relations error (Kuemmerle 2009, " << relations->translation_m.count
-              << " relations): translation " << relations->translation_m.mean << " +- "
-              << relations->translation_m.stddev << " m, rotation " << relations->rotation_deg.mean << " deg\n"
+      summary << "- relations error (Kuemmerle 2009, " << relations->translation_m.count << " relations): translation "
+              << relations->translation_m.mean << " +- " << relations->translation_m.stddev << " m, rotation "
+              << relations->rotation_deg.mean << " deg\n"
               << "- on the " << relations->translation_exact_m.count << " relations between scan stamps: translation "
               << relations->translation_exact_m.mean << " m, rotation " << relations->rotation_exact_deg.mean
               << " deg\n";
@@ -91,8 +90,8 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
       summary << "- accuracy: the dataset has no reference next to it\n";
     }
     std::ostringstream report;
-    report << "# ddslam run\n\n- dataset: `" << r.dataset << "`\n- backend: " << r.backend << " on " << r.vendor
-           << "\n" << summary.str() << "\n## Files\n\n"
+    report << "# ddslam run\n\n- dataset: `" << r.dataset << "`\n- backend: " << r.backend << " on " << r.vendor << "\n"
+           << summary.str() << "\n## Files\n\n"
            << "`map.yaml` + `map.pgm` (nav2 map, saved by map_server), `map.png` (map with the trajectory in red), "
               "`trajectory.tum`, `metrics.json`, `processes.log`.\n\n## Parameters\n\n";
     for (const auto& p : r.parameters) report << "- `" << p << "`\n";

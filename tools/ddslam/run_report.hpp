@@ -14,11 +14,11 @@ struct RunRecord {
   std::vector<std::string> parameters;  // the graph overrides
   size_t scans_in_dataset = 0;
   double data_span_s = 0;
-  double wall_s = 0;                    // from the graph's start until the last scan was processed
+  double wall_s = 0;  // from the graph's start until the last scan was processed
   size_t processed = 0, skipped = 0, rejected = 0;
-  std::vector<double> update_times_s;   // per processed scan
-  eval::Trajectory trajectory;          // /pose, in order
-  std::string map_yaml;                 // as saved by the map server
+  std::vector<double> update_times_s;  // per processed scan
+  eval::Trajectory trajectory;         // /pose, in order
+  std::string map_yaml;                // as saved by the map server
 };
 
 // Writes the result files into `out_dir`; `relations_path` (may be empty) is the reference the

@@ -53,7 +53,8 @@ void MakeDirectories(const std::string& dir) {
   }
   mkdir(dir.c_str(), 0755);
   struct stat info {};
-  if (stat(dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) throw std::runtime_error(dir + ": cannot create the output directory");
+  if (stat(dir.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
+    throw std::runtime_error(dir + ": cannot create the output directory");
 }
 
 // The Kuemmerle relations next to a CARMEN log (LOG.relations or LOG.relations.gz, LOG without its
@@ -62,7 +63,8 @@ std::string FindRelations(const std::string& dataset, const std::string& out_dir
   std::string stem = dataset;
   for (const char* ending : {".gz", ".clf", ".log"}) {
     const std::string e = ending;
-    if (stem.size() > e.size() && stem.compare(stem.size() - e.size(), e.size(), e) == 0) stem.resize(stem.size() - e.size());
+    if (stem.size() > e.size() && stem.compare(stem.size() - e.size(), e.size(), e) == 0)
+      stem.resize(stem.size() - e.size());
   }
   for (const std::string& candidate : {stem + ".relations", stem + ".relations.gz"}) {
     if (access(candidate.c_str(), R_OK) != 0) continue;
@@ -134,16 +136,21 @@ int Run(const RunOptions& o) {
       });
 
   // The replay graph, lossless end to end.
-  std::vector<std::string> overrides{"dataset=" + o.dataset, "slam.backend=" + o.backend, "replay.rate=lossless",
-                                     "vendor=" + o.vendor, "domain_id=" + std::to_string(domain),
-                                     "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
+  std::vector<std::string> overrides{"dataset=" + o.dataset,
+                                     "slam.backend=" + o.backend,
+                                     "replay.rate=lossless",
+                                     "vendor=" + o.vendor,
+                                     "domain_id=" + std::to_string(domain),
+                                     "dds.discovery=localhost",
+                                     "map_server.save_on_shutdown=false"};
   for (const char* topic : {"/scan_raw", "/odom_raw", "/scan", "/odom", "/pose", "/slam/status"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
   if (o.backend == "tinyslam") overrides.push_back("tinyslam.process_every_scan=true");
   overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
   const launcher::GraphContext context = DefaultGraphContext();
-  const launcher::LaunchGraph graph = launcher::LoadGraph(context.root_dir + "/bringup/replay.yaml", overrides, context);
+  const launcher::LaunchGraph graph =
+      launcher::LoadGraph(context.root_dir + "/bringup/replay.yaml", overrides, context);
   record.parameters = overrides;
 
   std::ofstream process_log(o.out_dir + "/processes.log");
@@ -240,9 +247,12 @@ int RunMain(int argc, char** argv) {
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one DATASET (see ddslam run --help)");
     o.dataset = Absolute(positional[0]);
-    if (o.backend != "tinyslam" && o.backend != "fastslam") throw std::invalid_argument("--backend: tinyslam or fastslam");
-    if (o.vendor != "cyclonedds" && o.vendor != "fastdds") throw std::invalid_argument("--vendor: cyclonedds or fastdds");
-    if (o.robot >= 0) throw std::invalid_argument("--robot applies to multi-robot datasets (MRCLAM), not to CARMEN logs");
+    if (o.backend != "tinyslam" && o.backend != "fastslam")
+      throw std::invalid_argument("--backend: tinyslam or fastslam");
+    if (o.vendor != "cyclonedds" && o.vendor != "fastdds")
+      throw std::invalid_argument("--vendor: cyclonedds or fastdds");
+    if (o.robot >= 0)
+      throw std::invalid_argument("--robot applies to multi-robot datasets (MRCLAM), not to CARMEN logs");
     return Run(o);
   } catch (const launcher::GraphError& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";

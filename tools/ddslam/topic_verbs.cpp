@@ -223,10 +223,11 @@ int TopicMain(int argc, char** argv) {
   }
   const std::string name = "ddslam topic " + options.verb;
   const std::string summary =
-      options.verb == "list"   ? "Lists topics seen through discovery. Flags: --wait-s S (default 2)."
-      : options.verb == "echo" ? "Prints messages as YAML. Flags: --once, --count N, --array-limit N (0: all), "
-                                 "--wait-s S, --type DDS_TYPE, --qos PROFILE."
-                               : "Measures rate, jitter and size. Flags: --count N, --duration-s S, --window N, --qos PROFILE.";
+      options.verb == "list" ? "Lists topics seen through discovery. Flags: --wait-s S (default 2)."
+      : options.verb == "echo"
+          ? "Prints messages as YAML. Flags: --once, --count N, --array-limit N (0: all), "
+            "--wait-s S, --type DDS_TYPE, --qos PROFILE."
+          : "Measures rate, jitter and size. Flags: --count N, --duration-s S, --window N, --qos PROFILE.";
   return RunComponent<TopicOptions>(
       static_cast<int>(rest.size()), rest.data(),
       {name, summary, options.verb == "list" ? "" : "TOPIC", [&](const ConfigTree&) { return options; },

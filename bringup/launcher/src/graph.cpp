@@ -81,7 +81,8 @@ double Number(const std::string& file, const YAML::Node& node, const std::string
   } catch (const YAML::Exception&) {
     Fail(Where(file, node, key), "expected a number");
   }
-  if (!(v >= low && v <= high)) Fail(Where(file, node, key), "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
+  if (!(v >= low && v <= high))
+    Fail(Where(file, node, key), "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "]");
   return v;
 }
 
@@ -134,8 +135,7 @@ std::vector<ProcessSpec> Ordered(const std::vector<ProcessSpec>& processes, cons
 
 }  // namespace
 
-LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& overrides,
-                      const GraphContext& context) {
+LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& overrides, const GraphContext& context) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -171,7 +171,8 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
   std::map<std::string, std::string> graph_env;
   if (root["env"]) {
     if (!root["env"].IsMap()) Fail(Where(path, root["env"], "env"), "expected a mapping");
-    for (const auto& e : root["env"]) graph_env[e.first.as<std::string>()] = Text(path, e.second, "env", graph.arguments);
+    for (const auto& e : root["env"])
+      graph_env[e.first.as<std::string>()] = Text(path, e.second, "env", graph.arguments);
   }
   const YAML::Node processes = root["processes"];
   if (!processes || !processes.IsSequence() || processes.size() == 0) {
@@ -180,12 +181,14 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
   std::vector<ProcessSpec> specs;
   std::set<std::string> names;
   for (const auto& node : processes) {
-    CheckKeys(path, node, "process", {"name", "executable", "args", "config", "set", "env", "required", "respawn",
-                                      "respawn_limit", "respawn_backoff_s", "requires", "reads"});
+    if (!node.IsMap()) Fail(Where(path, node, "processes"), "expected a mapping per process");
     ProcessSpec p;
-    if (!node["name"]) Fail(Where(path, node, "process"), "name: missing");
+    if (!node["name"]) Fail(Where(path, node, "processes"), "name: missing");
     p.name = Text(path, node["name"], "name", graph.arguments);
     const std::string key = "processes." + p.name;
+    CheckKeys(path, node, key,
+              {"name", "executable", "args", "config", "set", "env", "required", "respawn", "respawn_limit",
+               "respawn_backoff_s", "requires", "reads"});
     if (!names.insert(p.name).second) Fail(Where(path, node["name"], key), "a second process with this name");
     if (!node["executable"]) Fail(Where(path, node, key), "executable: missing");
     const std::string executable = Text(path, node["executable"], key + ".executable", graph.arguments);
@@ -203,8 +206,8 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
         if (access(resolved.c_str(), R_OK) != 0) resolved = context.root_dir + "/" + file;
       }
       if (access(resolved.c_str(), R_OK) != 0) {
-        Fail(Where(path, node["config"], key + ".config"), "cannot read " + file + " (from the graph's directory or " +
-                                                               context.root_dir + ")");
+        Fail(Where(path, node["config"], key + ".config"),
+             "cannot read " + file + " (from the graph's directory or " + context.root_dir + ")");
       }
       p.config_files.push_back(resolved);
     }
@@ -217,7 +220,8 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
     p.env = graph_env;
     if (node["env"]) {
       if (!node["env"].IsMap()) Fail(Where(path, node["env"], key + ".env"), "expected a mapping");
-      for (const auto& e : node["env"]) p.env[e.first.as<std::string>()] = Text(path, e.second, key + ".env", graph.arguments);
+      for (const auto& e : node["env"])
+        p.env[e.first.as<std::string>()] = Text(path, e.second, key + ".env", graph.arguments);
     }
     p.required = Boolean(path, node["required"], key + ".required", true);
     p.respawn = Boolean(path, node["respawn"], key + ".respawn", false);
@@ -229,8 +233,8 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
     if (reads.empty()) reads.push_back(executable.substr(executable.find_last_of('/') + 1));
     for (const auto& [set_key, assignment] : forwarded) {
       const std::string section = set_key.substr(0, set_key.find('.'));
-      const bool mine = section == "dds" || section == p.name ||
-                        std::find(reads.begin(), reads.end(), section) != reads.end();
+      const bool mine =
+          section == "dds" || section == p.name || std::find(reads.begin(), reads.end(), section) != reads.end();
       if (mine) p.sets.push_back(assignment);
     }
     specs.push_back(std::move(p));
@@ -241,7 +245,8 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
     for (const auto& p : specs) {
       for (const auto& s : p.sets) read = read || s == assignment;
     }
-    if (!read) throw GraphError("--set " + assignment + ": neither a graph argument nor read by any process of " + path);
+    if (!read)
+      throw GraphError("--set " + assignment + ": neither a graph argument nor read by any process of " + path);
   }
   for (const auto& p : specs) {
     for (const auto& r : p.requires_processes) {

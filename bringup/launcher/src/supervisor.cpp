@@ -140,12 +140,15 @@ void Supervisor::Spawn(Child& child) {
     ::close(out[0]);
     throw GraphError(child.spec->name + ": fork failed: " + std::strerror(errno));
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  child.pid = pid;
-  child.fd = out[0];
-  child.partial.clear();
-  ++child.starts;
-  child.respawn_at.reset();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    child.pid = pid;
+    child.fd = out[0];
+    child.partial.clear();
+    ++child.starts;
+    child.respawn_at.reset();
+  }
+  sink_(child.spec->name, "started (pid " + std::to_string(pid) + ")");
 }
 
 bool Supervisor::Drain(Child& child) {

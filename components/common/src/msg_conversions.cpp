@@ -109,7 +109,7 @@ grid::OccupancyMap ToOccupancyMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg
 }
 
 nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyMap& map, const std::string& frame_id,
-                                                        double stamp_s) {
+                                                       double stamp_s) {
   nav_msgs::msg::dds_::OccupancyGrid_ msg;
   msg.header().stamp(ToTime(stamp_s));
   msg.header().frame_id(frame_id);

@@ -60,21 +60,24 @@ class Fields {
   }
   size_t size() const { return fields_.size(); }
   const std::string& Word(size_t i) const {
-    if (i >= fields_.size()) Fail("expected at least " + std::to_string(i + 1) + " fields, found " + std::to_string(fields_.size()));
+    if (i >= fields_.size())
+      Fail("expected at least " + std::to_string(i + 1) + " fields, found " + std::to_string(fields_.size()));
     return fields_[i];
   }
   double Number(size_t i, const char* name) const {
     const std::string& text = Word(i);
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0') Fail(std::string("field ") + std::to_string(i + 1) + " (" + name + ") '" + text + "' is not a number");
+    if (end == text.c_str() || *end != '\0')
+      Fail(std::string("field ") + std::to_string(i + 1) + " (" + name + ") '" + text + "' is not a number");
     if (!std::isfinite(v)) Fail(std::string("field ") + std::to_string(i + 1) + " (" + name + ") is not finite");
     return v;
   }
   size_t Count(size_t i, const char* name, size_t max) const {
     const double v = Number(i, name);
     if (v < 0 || v != std::floor(v) || v > static_cast<double>(max)) {
-      Fail(std::string("field ") + std::to_string(i + 1) + " (" + name + ") must be a count up to " + std::to_string(max));
+      Fail(std::string("field ") + std::to_string(i + 1) + " (" + name + ") must be a count up to " +
+           std::to_string(max));
     }
     return static_cast<size_t>(v);
   }
@@ -115,7 +118,8 @@ void ParseRobotLaser(const Fields& f, const CarmenOptions& o, std::vector<Record
   const double max_range = f.Number(5, "maximum_range");
   const size_t n = f.Count(8, "num_readings", 100000);
   if (n < 2) f.Fail("a scan needs at least 2 readings");
-  if (std::abs(laser.angle_increment_rad * static_cast<double>(n - 1) - fov) > 2 * std::abs(laser.angle_increment_rad)) {
+  if (std::abs(laser.angle_increment_rad * static_cast<double>(n - 1) - fov) >
+      2 * std::abs(laser.angle_increment_rad)) {
     f.Fail("num_readings does not match field_of_view / angular_resolution");
   }
   laser.range_min_m = o.min_range_m;

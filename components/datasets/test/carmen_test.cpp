@@ -28,7 +28,8 @@ std::string ErrorOf(const std::string& path, CarmenOptions o = {}) {
 const char* kFlaser = "FLASER 4 1.0 2.0 80.0 3.5 0.1 0.2 0.3 0.1 0.2 0.3 976052896.784 host 1.5\n";
 
 TEST(Carmen, FlaserGivesOdometryAndAScan) {
-  const auto log = ReadCarmen(Write("a.log", std::string("# comment\n") + kFlaser + "ODOM 1 2 0.5 0.3 0.1 0 976052897.0 host 2\n"));
+  const auto log =
+      ReadCarmen(Write("a.log", std::string("# comment\n") + kFlaser + "ODOM 1 2 0.5 0.3 0.1 0 976052897.0 host 2\n"));
   ASSERT_EQ(log.records.size(), 3u);
   const auto& odom = std::get<OdometryRecord>(log.records[0]);
   const auto& scan = std::get<LaserRecord>(log.records[1]);

@@ -63,7 +63,8 @@ LandmarkResult EvaluateLandmarks(const LandmarkPositions& estimate, const Landma
   r.alignment = AlignPoints(from, to);
   for (size_t i = 0; i < from.size(); ++i) {
     const grid::Point2 moved = grid::Transform(r.alignment, from[i]);
-    const double d2 = (moved.x_m - to[i].x_m) * (moved.x_m - to[i].x_m) + (moved.y_m - to[i].y_m) * (moved.y_m - to[i].y_m);
+    const double d2 =
+        (moved.x_m - to[i].x_m) * (moved.x_m - to[i].x_m) + (moved.y_m - to[i].y_m) * (moved.y_m - to[i].y_m);
     r.sse_m2 += d2;
     r.max_m = std::max(r.max_m, std::sqrt(d2));
   }

@@ -67,7 +67,8 @@ RelationsResult EvaluateRelations(const Trajectory& estimate, const std::vector<
     const double a = std::abs(error.yaw_rad) * 180.0 / M_PI;
     trans.push_back(t);
     rot.push_back(a);
-    if (IsTrajectoryStamp(estimate, r.t1_s, exact_tolerance_s) && IsTrajectoryStamp(estimate, r.t2_s, exact_tolerance_s)) {
+    if (IsTrajectoryStamp(estimate, r.t1_s, exact_tolerance_s) &&
+        IsTrajectoryStamp(estimate, r.t2_s, exact_tolerance_s)) {
       trans_exact.push_back(t);
       rot_exact.push_back(a);
     }

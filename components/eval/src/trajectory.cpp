@@ -12,8 +12,8 @@ namespace ddslam::eval {
 
 std::optional<grid::Pose2> PoseAt(const Trajectory& t, double stamp_s) {
   if (t.empty() || stamp_s < t.front().stamp_s || stamp_s > t.back().stamp_s) return std::nullopt;
-  const auto after = std::lower_bound(t.begin(), t.end(), stamp_s,
-                                      [](const StampedPose& p, double s) { return p.stamp_s < s; });
+  const auto after =
+      std::lower_bound(t.begin(), t.end(), stamp_s, [](const StampedPose& p, double s) { return p.stamp_s < s; });
   if (after->stamp_s == stamp_s || after == t.begin()) return after->pose;
   const StampedPose& a = *(after - 1);
   const StampedPose& b = *after;

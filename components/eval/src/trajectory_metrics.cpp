@@ -49,8 +49,8 @@ RpeResult EvaluateRpe(const Trajectory& estimate, const Trajectory& reference, d
   // Path length along the reference at each pose.
   std::vector<double> travelled(ref.size(), 0.0);
   for (size_t k = 1; k < ref.size(); ++k) {
-    travelled[k] = travelled[k - 1] +
-                   std::hypot(ref[k].pose.x_m - ref[k - 1].pose.x_m, ref[k].pose.y_m - ref[k - 1].pose.y_m);
+    travelled[k] =
+        travelled[k - 1] + std::hypot(ref[k].pose.x_m - ref[k - 1].pose.x_m, ref[k].pose.y_m - ref[k - 1].pose.y_m);
   }
   std::vector<double> translation, rotation;
   size_t j = 0;

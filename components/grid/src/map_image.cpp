@@ -51,7 +51,8 @@ RgbImage RenderMap(const OccupancyMap& map, int scale) {
       const int8_t v = map.data[static_cast<size_t>(row) * static_cast<size_t>(map.width) + static_cast<size_t>(col)];
       const uint8_t grey = v < 0 ? 205 : static_cast<uint8_t>(std::lround(254.0 * (100 - v) / 100.0));
       for (int dy = 0; dy < scale; ++dy) {
-        for (int dx = 0; dx < scale; ++dx) image.Set(col * scale + dx, (map.height - 1 - row) * scale + dy, {grey, grey, grey});
+        for (int dx = 0; dx < scale; ++dx)
+          image.Set(col * scale + dx, (map.height - 1 - row) * scale + dy, {grey, grey, grey});
       }
     }
   }

@@ -110,12 +110,9 @@ MapMode ParseMapMode(const std::string& name) {
 
 std::string MapModeName(MapMode mode) {
   switch (mode) {
-    case MapMode::kTrinary:
-      return "trinary";
-    case MapMode::kScale:
-      return "scale";
-    case MapMode::kRaw:
-      return "raw";
+    case MapMode::kTrinary: return "trinary";
+    case MapMode::kScale: return "scale";
+    case MapMode::kRaw: return "raw";
   }
   return "trinary";
 }
@@ -130,8 +127,8 @@ MapMetadata LoadMapMetadata(const std::string& yaml_path) {
     Fail(yaml_path, "line " + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
   }
   if (!root.IsMap()) Fail(yaml_path, "expected a mapping of map keys");
-  static const std::set<std::string> known{"image", "mode", "resolution", "origin", "negate", "occupied_thresh",
-                                           "free_thresh"};
+  static const std::set<std::string> known{"image",           "mode",       "resolution", "origin", "negate",
+                                           "occupied_thresh", "free_thresh"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     if (known.count(key) == 0) Fail(yaml_path, key + ": unknown key");
@@ -241,8 +238,8 @@ SavedMapFiles SaveMap(const OccupancyMap& map, const std::string& path_prefix, M
   SavedMapFiles files{path_prefix + ".yaml", path_prefix + ".pgm"};
   if (map.width <= 0 || map.height <= 0 ||
       map.data.size() != static_cast<size_t>(map.width) * static_cast<size_t>(map.height)) {
-    Fail(files.yaml_path, "the map has " + std::to_string(map.data.size()) + " cells for " +
-                              std::to_string(map.width) + " x " + std::to_string(map.height));
+    Fail(files.yaml_path, "the map has " + std::to_string(map.data.size()) + " cells for " + std::to_string(map.width) +
+                              " x " + std::to_string(map.height));
   }
   if (!(map.resolution_m > 0) || !std::isfinite(map.resolution_m)) Fail(files.yaml_path, "resolution must be > 0");
   if (!(free_thresh >= 0 && free_thresh < occupied_thresh && occupied_thresh <= 1)) {
@@ -256,8 +253,8 @@ SavedMapFiles SaveMap(const OccupancyMap& map, const std::string& path_prefix, M
     const size_t grid_row = static_cast<size_t>(map.height - 1 - row) * static_cast<size_t>(map.width);
     for (int col = 0; col < map.width; ++col) {
       pgm[header + static_cast<size_t>(row) * static_cast<size_t>(map.width) + static_cast<size_t>(col)] =
-          static_cast<char>(PixelForCell(map.data[grid_row + static_cast<size_t>(col)], mode, occupied_thresh,
-                                         free_thresh));
+          static_cast<char>(
+              PixelForCell(map.data[grid_row + static_cast<size_t>(col)], mode, occupied_thresh, free_thresh));
     }
   }
   // Thresholds under which the pixels read back as the cells they came from.

@@ -48,7 +48,8 @@ bool OccupancyGrid::EnsureContains(Point2 p, double margin_m) {
 }
 
 void OccupancyGrid::Resize(int add_left, int add_bottom, int new_width, int new_height) {
-  std::vector<float> probability(static_cast<size_t>(new_width) * static_cast<size_t>(new_height), unknown_match_value_);
+  std::vector<float> probability(static_cast<size_t>(new_width) * static_cast<size_t>(new_height),
+                                 unknown_match_value_);
   std::vector<uint16_t> count(probability.size(), 0);
   for (int y = 0; y < height_; ++y) {
     const size_t from = static_cast<size_t>(y) * static_cast<size_t>(width_);

@@ -9,7 +9,8 @@ PlanarScan FilterScan(const PlanarScan& scan, const ScanFilterConfig& config) {
   const float inf = std::numeric_limits<float>::infinity();
   PlanarScan out;
   out.range_min_m = scan.range_min_m;
-  out.range_max_m = config.clip_max_range_m > 0 ? std::min(scan.range_max_m, config.clip_max_range_m) : scan.range_max_m;
+  out.range_max_m =
+      config.clip_max_range_m > 0 ? std::min(scan.range_max_m, config.clip_max_range_m) : scan.range_max_m;
   const size_t step = static_cast<size_t>(std::max(1, config.downsample));
   out.angle_increment_rad = scan.angle_increment_rad * static_cast<double>(step);
   bool first = true;
@@ -22,8 +23,10 @@ PlanarScan FilterScan(const PlanarScan& scan, const ScanFilterConfig& config) {
     }
     float r = scan.ranges_m[i];
     if (!std::isnan(r)) {
-      if (r < out.range_min_m) r = -inf;
-      else if (r > out.range_max_m) r = inf;
+      if (r < out.range_min_m)
+        r = -inf;
+      else if (r > out.range_max_m)
+        r = inf;
     }
     out.ranges_m.push_back(r);
     if (!scan.intensities.empty()) out.intensities.push_back(scan.intensities[i]);

@@ -46,10 +46,9 @@ NodeConfig Load(const ConfigTree& tree) {
   s.Get("save_prefix", c.save_prefix);
   s.Get("save_on_shutdown", c.save_on_shutdown);
   s.Get("save_period_s", c.save_period_s, 0.0, 1e6);
-  s.GetEnum<grid::MapMode>("mode", c.mode,
-                           {{"trinary", grid::MapMode::kTrinary},
-                            {"scale", grid::MapMode::kScale},
-                            {"raw", grid::MapMode::kRaw}});
+  s.GetEnum<grid::MapMode>(
+      "mode", c.mode,
+      {{"trinary", grid::MapMode::kTrinary}, {"scale", grid::MapMode::kScale}, {"raw", grid::MapMode::kRaw}});
   s.Get("occupied_thresh", c.occupied_thresh, 0.0, 1.0);
   s.Get("free_thresh", c.free_thresh, 0.0, 1.0);
   if (c.free_thresh >= c.occupied_thresh) s.Fail("free_thresh", "must be less than occupied_thresh");
@@ -71,17 +70,16 @@ class MapServerNode {
     node.Subscribe<SaveRequest>(config.request_topic, QosProfile::kLossless,
                                 [this](const SaveRequest& r, const transport::MessageInfo&) { OnSaveRequest(r); });
     if (config.save_period_s > 0) {
-      node.AddTimer(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                        std::chrono::duration<double>(config.save_period_s)),
-                    [this] { SaveConfigured("periodic"); });
+      node.AddTimer(
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(config.save_period_s)),
+          [this] { SaveConfigured("periodic"); });
     }
   }
 
   // Publishes the map of a nav2 map file (throws grid::MapIoError).
   void LoadAndPublish(const std::string& yaml_path) {
     const grid::OccupancyMap map = grid::LoadMap(yaml_path);
-    const double now_s =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double now_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     newest_ = msgs::ToOccupancyGridMsg(map, config_.frame_id, now_s);
     map_pub_->Publish(*newest_);
     LogInfo("loaded ", yaml_path, ": ", map.width, " x ", map.height, " cells at ", map.resolution_m, " m");
@@ -116,9 +114,9 @@ class MapServerNode {
 
   static bool SameMap(const OccupancyGridMsg& a, const OccupancyGridMsg& b) {
     return a.header().stamp().sec() == b.header().stamp().sec() &&
-           a.header().stamp().nanosec() == b.header().stamp().nanosec() &&
-           a.info().width() == b.info().width() && a.info().height() == b.info().height() &&
-           a.info().resolution() == b.info().resolution() && a.data() == b.data();
+           a.header().stamp().nanosec() == b.header().stamp().nanosec() && a.info().width() == b.info().width() &&
+           a.info().height() == b.info().height() && a.info().resolution() == b.info().resolution() &&
+           a.data() == b.data();
   }
 
   grid::SavedMapFiles Save(const std::string& prefix, grid::MapMode mode) const {
@@ -181,6 +179,6 @@ int main(int argc, char** argv) {
   using ddslam::map_server::NodeConfig;
   return ddslam::RunComponent<NodeConfig>(
       argc, argv,
-      {"map_server", "Keeps the newest /map latched, saves and loads nav2 map files.", "",
-       ddslam::map_server::Load, ddslam::map_server::Run});
+      {"map_server", "Keeps the newest /map latched, saves and loads nav2 map files.", "", ddslam::map_server::Load,
+       ddslam::map_server::Run});
 }

@@ -51,12 +51,14 @@ class TinySlamNode {
         status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(transport::topics::kSlamStatus,
                                                                               QosProfile::kState)) {
     node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
-        config.scan_topic, QosProfile::kSensor, [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) {
+        config.scan_topic, QosProfile::kSensor,
+        [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) {
           OnScan(m);
           PublishCountersIfChanged();
         });
     node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
-        config.odom_topic, QosProfile::kSensor, [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
+        config.odom_topic, QosProfile::kSensor,
+        [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
           OnOdometry(m);
           PublishCountersIfChanged();
         });
@@ -89,8 +91,8 @@ class TinySlamNode {
     // re-sending history after a re-match) or out of order: processing it would corrupt the map.
     if (scan.stamp_s <= newest_scan_stamp_s_) {
       ++rejected_;
-      bad_input_.Warn(config_.scan_topic, ": dropped a scan stamped ", scan.stamp_s,
-                      " s, not after the previous one (", newest_scan_stamp_s_, " s)");
+      bad_input_.Warn(config_.scan_topic, ": dropped a scan stamped ", scan.stamp_s, " s, not after the previous one (",
+                      newest_scan_stamp_s_, " s)");
       return;
     }
     newest_scan_stamp_s_ = scan.stamp_s;

@@ -40,21 +40,6 @@ void ScanInserter::InsertBeam(grid::OccupancyGrid& grid, const grid::Pose2& lase
   const Cell hit_cell = grid.CellOf(hit);
   const float occupied = config_.occupied_value, free_value = config_.free_value;
 
-  if (blur) {
-    // Original tinySLAM: free up to the hole, then an inverted V of occupancy centred on the hit.
-    grid::TraceLine(grid.CellOf(origin), grid.CellOf(last), [&](Cell c) {
-      const Point2 centre = grid.CellCenter(c);
-      const double along = (centre.x_m - origin.x_m) * dx + (centre.y_m - origin.y_m) * dy;
-      const double from_hit = std::abs(along - end.range_m);
-      float value = free_value;
-      if (along >= end.range_m - half_hole || (c.x == hit_cell.x && c.y == hit_cell.y)) {
-        value = occupied - (occupied - free_value) * static_cast<float>(std::min(1.0, from_hit / half_hole));
-      }
-      grid.Observe(c, value, quality, config_.cell_model);
-    });
-    return;
-  }
-
   float hit_value = occupied;
   if (config_.occupancy_estimator) {
     const Point2 centre = grid.CellCenter(hit_cell);
@@ -62,6 +47,22 @@ void ScanInserter::InsertBeam(grid::OccupancyGrid& grid, const grid::Pose2& lase
     const double fraction = grid::OccupiedFractionBeyondNormal({centre.x_m - r / 2, centre.y_m - r / 2}, r, hit, yaw);
     hit_value = free_value + (occupied - free_value) * static_cast<float>(fraction);
   }
+  if (blur) {
+    // Original tinySLAM: free up to the hole, then an inverted V of occupancy centred on the hit
+    // (whose peak is the estimator's value when the estimator is on).
+    grid::TraceLine(grid.CellOf(origin), grid.CellOf(last), [&](Cell c) {
+      const Point2 centre = grid.CellCenter(c);
+      const double along = (centre.x_m - origin.x_m) * dx + (centre.y_m - origin.y_m) * dy;
+      const double from_hit = std::abs(along - end.range_m);
+      float value = free_value;
+      if (along >= end.range_m - half_hole || (c.x == hit_cell.x && c.y == hit_cell.y)) {
+        value = hit_value - (hit_value - free_value) * static_cast<float>(std::min(1.0, from_hit / half_hole));
+      }
+      grid.Observe(c, value, quality, config_.cell_model);
+    });
+    return;
+  }
+
   grid::TraceLine(grid.CellOf(origin), hit_cell, [&](Cell c) {
     const bool is_hit = c.x == hit_cell.x && c.y == hit_cell.y;
     grid.Observe(c, is_hit ? hit_value : free_value, quality, config_.cell_model);

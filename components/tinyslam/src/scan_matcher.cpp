@@ -47,8 +47,7 @@ grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std
         double sum = 0;
         for (const grid::Point2& q : rotated) sum += grid.InterpolatedMatchValue({q.x_m + dx, q.y_m + dy});
         const grid::Pose2 candidate{turned.x_m + dx, turned.y_m + dy, turned.yaw_rad};
-        const double objective =
-            sum / static_cast<double>(rotated.size()) - OdometryPenalty(guess, candidate);
+        const double objective = sum / static_cast<double>(rotated.size()) - OdometryPenalty(guess, candidate);
         if (objective > best_objective) {
           best_objective = objective;
           best = candidate;

@@ -81,5 +81,20 @@ TEST(ScanInserter, EstimatorWeightsTheHitByTheOccupiedFraction) {
   }
 }
 
+TEST(ScanInserter, EstimatorSetsThePeakOfTheBaseModelsBlur) {
+  // Hit at 1.05 m, the centre of its cell: occupied fraction 0.5, so the peak is 0.01 + 0.94 * 0.5,
+  // and the neighbours 0.1 m away along the beam (hole 0.4 m, half 0.2 m) get half of the peak's excess.
+  MapConfig m = Modified();
+  m.cell_model = grid::CellModel::kBase;
+  m.hole_width_m = 0.4;
+  m.occupancy_estimator = true;
+  grid::OccupancyGrid g(0.1, 40, 40, {-2, -2}, false);
+  const Scan s = OneBeam(1.05f);
+  ScanInserter(m).Insert(g, {0.0, 0.05, 0}, s, UsableReturns(s), 1.0f);
+  const double peak = 0.01 + 0.94 * 0.5;
+  EXPECT_NEAR(g.Probability(g.CellOf({1.05, 0.05})), peak, 1e-5);
+  EXPECT_NEAR(g.Probability(g.CellOf({1.15, 0.05})), peak - (peak - 0.01) * 0.5, 1e-5);
+}
+
 }  // namespace
 }  // namespace ddslam::tinyslam

@@ -19,10 +19,10 @@ struct ProcessSpec {
   std::vector<std::string> config_files;  // --config layers, resolved against the repository root
   std::vector<std::string> sets;          // --set key=value
   std::map<std::string, std::string> env;
-  bool required = true;        // its exit (after any respawns) stops the graph
-  bool respawn = false;        // restart it when it dies
-  int respawn_limit = 3;       // restarts allowed before giving up
-  double respawn_backoff_s = 0.5;  // first delay; doubles after each restart
+  bool required = true;                         // its exit (after any respawns) stops the graph
+  bool respawn = false;                         // restart it when it dies
+  int respawn_limit = 3;                        // restarts allowed before giving up
+  double respawn_backoff_s = 0.5;               // first delay; doubles after each restart
   std::vector<std::string> requires_processes;  // started before it, stopped after it
 };
 
@@ -30,8 +30,8 @@ struct LaunchGraph {
   std::string path;
   std::string name;
   std::map<std::string, std::string> arguments;
-  double sigint_timeout_s = 5.0;   // per process, before SIGTERM
-  double sigterm_timeout_s = 2.0;  // then SIGKILL
+  double sigint_timeout_s = 5.0;       // per process, before SIGTERM
+  double sigterm_timeout_s = 2.0;      // then SIGKILL
   std::vector<ProcessSpec> processes;  // in start order (every process after the ones it requires)
 };
 
@@ -49,8 +49,7 @@ struct GraphContext {
 // Reads and checks a graph: unknown keys, unknown or duplicate process names, a `requires` cycle,
 // a missing executable, a --set no process reads: each a GraphError naming the file, line and key,
 // before anything starts. `overrides` are `key=value` strings.
-LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& overrides,
-                      const GraphContext& context);
+LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& overrides, const GraphContext& context);
 
 // The argv of a process: executable, args, --config layers, --set overrides.
 std::vector<std::string> CommandLine(const ProcessSpec& process);

@@ -53,8 +53,8 @@ class Supervisor {
   struct Child {
     const ProcessSpec* spec = nullptr;
     pid_t pid = -1;
-    int fd = -1;                // its stdout + stderr
-    std::string partial;        // an output line not yet terminated
+    int fd = -1;          // its stdout + stderr
+    std::string partial;  // an output line not yet terminated
     int starts = 0;
     int restarts = 0;
     std::optional<int> last_exit;

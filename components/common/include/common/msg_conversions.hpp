@@ -34,6 +34,6 @@ std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map);
 // A checked OccupancyGrid message as the map I/O library's plain map, and back.
 grid::OccupancyMap ToOccupancyMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg);
 nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyMap& map, const std::string& frame_id,
-                                                        double stamp_s);
+                                                       double stamp_s);
 
 }  // namespace ddslam::msgs

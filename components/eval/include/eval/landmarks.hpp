@@ -16,9 +16,9 @@ LandmarkPositions ReadLandmarks(const std::string& path);
 void WriteLandmarksCsv(const std::string& path, const LandmarkPositions& landmarks);
 
 struct LandmarkResult {
-  size_t matched = 0;          // ids in both maps
+  size_t matched = 0;  // ids in both maps
   size_t only_estimate = 0, only_reference = 0;
-  grid::Pose2 alignment;       // applied to the estimate
+  grid::Pose2 alignment;  // applied to the estimate
   double sse_m2 = 0, rmse_m = 0, max_m = 0;
 };
 

@@ -25,11 +25,11 @@ struct ErrorStats {
 ErrorStats StatsOf(const std::vector<double>& values);
 
 struct RelationsResult {
-  ErrorStats translation_m;     // over every relation both of whose stamps the trajectory spans
+  ErrorStats translation_m;  // over every relation both of whose stamps the trajectory spans
   ErrorStats rotation_deg;
   ErrorStats translation_exact_m;  // the subset whose both stamps are trajectory stamps
   ErrorStats rotation_exact_deg;
-  size_t outside = 0;           // relations outside the trajectory's span (not counted)
+  size_t outside = 0;  // relations outside the trajectory's span (not counted)
 };
 
 // `exact_tolerance_s`: how close a relation stamp must be to a trajectory stamp to count as exact.

@@ -10,10 +10,10 @@
 namespace ddslam::eval {
 
 struct AteResult {
-  size_t pairs = 0;                 // estimate poses whose stamp the reference spans
-  grid::Pose2 alignment;            // applied to the estimate
+  size_t pairs = 0;       // estimate poses whose stamp the reference spans
+  grid::Pose2 alignment;  // applied to the estimate
   double rmse_m = 0, mean_m = 0, max_m = 0;
-  std::vector<double> errors_m;     // per pair, in estimate order
+  std::vector<double> errors_m;  // per pair, in estimate order
   std::vector<double> stamps_s;
 };
 
@@ -22,10 +22,10 @@ struct AteResult {
 AteResult EvaluateAte(const Trajectory& estimate, const Trajectory& reference);
 
 struct RpeResult {
-  size_t pairs = 0;                 // (i, j) pairs whose reference path length from i to j first reaches delta
+  size_t pairs = 0;  // (i, j) pairs whose reference path length from i to j first reaches delta
   double delta_m = 0;
-  ErrorStats translation_m_per_m;   // |translation of (Ref_i^-1 Ref_j)^-1 (Est_i^-1 Est_j)| / delta
-  ErrorStats rotation_rad_per_m;    // |its rotation| / delta
+  ErrorStats translation_m_per_m;  // |translation of (Ref_i^-1 Ref_j)^-1 (Est_i^-1 Est_j)| / delta
+  ErrorStats rotation_rad_per_m;   // |its rotation| / delta
 };
 
 // For every estimate pose i, the first later pose j at which the reference has travelled

@@ -15,15 +15,17 @@ struct PlanarScan {
   std::vector<float> ranges_m;
   std::vector<float> intensities;  // empty or one per range
 
-  double angle_max_rad() const { return angle_min_rad + angle_increment_rad * static_cast<double>(ranges_m.size() - 1); }
+  double angle_max_rad() const {
+    return angle_min_rad + angle_increment_rad * static_cast<double>(ranges_m.size() - 1);
+  }
 };
 
 // Parameters of the filter (config/lidar_ingest.yaml).
 struct ScanFilterConfig {
   double crop_angle_min_rad = -std::numeric_limits<double>::infinity();
   double crop_angle_max_rad = std::numeric_limits<double>::infinity();
-  int downsample = 1;            // keep every n-th beam
-  double clip_max_range_m = 0;   // > 0: returns beyond this become +Inf and range_max is lowered
+  int downsample = 1;           // keep every n-th beam
+  double clip_max_range_m = 0;  // > 0: returns beyond this become +Inf and range_max is lowered
 };
 
 // REP 117: below range_min -> -Inf, above range_max -> +Inf, NaN stays NaN; then crop, downsample,

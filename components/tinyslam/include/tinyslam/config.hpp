@@ -40,7 +40,7 @@ struct MatcherConfig {
   int max_failed_attempts = 40;   // failures in a row before the search narrows
   int max_narrowings = 5;         // narrowings before the search ends
   double narrowing_factor = 0.5;  // sigma multiplier at each narrowing
-  int match_beams = 360;          // the narrowest search scores about this many beams, evenly spread
+  int match_beams = 270;          // the narrowest search scores about this many beams, evenly spread
   int coarse_match_beams = 90;    // ... and the wider searches before it about this many
   uint64_t seed = 1;
   // Weak odometry prior: the searched objective is score - xy * d_xy^2 - yaw * d_yaw^2, measured from

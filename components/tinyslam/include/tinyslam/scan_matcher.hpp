@@ -36,8 +36,8 @@ class ScanMatcher {
 
  private:
   // The best pose of the optional coarse sweep (yaw, then x/y), or `guess` if nothing beats it.
-  grid::Pose2 CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
-                           const grid::Pose2& mount, const grid::Pose2& guess) const;
+  grid::Pose2 CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                           const grid::Pose2& guess) const;
 
   // Every n-th beam, so that about `target_beams` of `beams` are scored (all if fewer).
   static int BeamStride(size_t beams, int target_beams);

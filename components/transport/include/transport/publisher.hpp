@@ -25,16 +25,16 @@ class Publisher {
         lossless_(profile == QosProfile::kLossless),
         wake_(wake ? wake : std::make_shared<WakeSignal>()),
         cancelled_(std::move(cancelled)),
-        writer_(participant.CreateWriter({DdsTopicName(ros_topic), DdsTypeName<Message>(), WriterQos(profile)}, wake_)) {}
+        writer_(
+            participant.CreateWriter({DdsTopicName(ros_topic), DdsTypeName<Message>(), WriterQos(profile)}, wake_)) {}
 
   // False when the middleware refused the sample or a lossless write blocked past its limit.
   // A lossless publisher with no subscriber yet waits for one (up to the QoS blocking time): with
   // nobody to acknowledge them, DDS would drop what exceeds the history.
   bool Publish(const Message& message) {
     if (lossless_ && writer_->MatchedCount() == 0) {
-      wake_->WaitFor(WriterQos(QosProfile::kLossless).max_blocking_time, [this] {
-        return writer_->MatchedCount() > 0 || (cancelled_ && cancelled_());
-      });
+      wake_->WaitFor(WriterQos(QosProfile::kLossless).max_blocking_time,
+                     [this] { return writer_->MatchedCount() > 0 || (cancelled_ && cancelled_()); });
       if (writer_->MatchedCount() == 0) return false;
     }
     SerializeCdr(message, buffer_);

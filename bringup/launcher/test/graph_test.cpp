@@ -1,0 +1,117 @@
+// Launch graphs: substitution, --set forwarding, start order, and every kind of bad graph rejected
+// before anything starts, with the file, line and key in the message.
+#include "launcher/graph.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+namespace ddslam::launcher {
+namespace {
+
+class Graph : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = ::testing::TempDir() + "ddslam_graph_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+    std::ofstream(dir_ + "/a.yaml") << "a: {}\n";
+    context_.bin_dir = "/bin";
+    context_.root_dir = dir_;
+  }
+  void TearDown() override { std::system(("rm -rf '" + dir_ + "'").c_str()); }
+  std::string Write(const std::string& text) {
+    const std::string path = dir_ + "/graph.yaml";
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string ErrorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    try {
+      LoadGraph(Write(text), overrides, context_);
+    } catch (const GraphError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  std::string dir_;
+  GraphContext context_;
+};
+
+TEST_F(Graph, SubstitutesArgumentsForwardsSetsAndOrdersByRequires) {
+  const std::string path = Write(
+      "name: test\narguments:\n  tool: \"true\"\n  word: hello\nenv:\n  GREETING: $(word)\nprocesses:\n"
+      "  - name: second\n    executable: $(tool)\n    requires: [first]\n    config: [a.yaml]\n"
+      "  - name: first\n    executable: \"false\"\n    args: [$(word), x$(word)y]\n    required: false\n"
+      "    respawn: true\n    respawn_limit: 2\n    reads: [other]\n");
+  const LaunchGraph g = LoadGraph(path, {"word=bye", "other.key=1", "dds.vendor=fastdds"}, context_);
+  ASSERT_EQ(g.processes.size(), 2u);
+  EXPECT_EQ(g.processes[0].name, "first");  // required by "second", so started before it
+  EXPECT_EQ(g.processes[0].executable, "/bin/false");
+  EXPECT_EQ(g.processes[0].args, (std::vector<std::string>{"bye", "xbyey"}));
+  EXPECT_EQ(g.processes[0].sets, (std::vector<std::string>{"other.key=1", "dds.vendor=fastdds"}));
+  EXPECT_FALSE(g.processes[0].required);
+  EXPECT_TRUE(g.processes[0].respawn);
+  EXPECT_EQ(g.processes[0].respawn_limit, 2);
+  EXPECT_EQ(g.processes[1].sets, (std::vector<std::string>{"dds.vendor=fastdds"}));
+  EXPECT_EQ(g.processes[1].config_files, (std::vector<std::string>{dir_ + "/a.yaml"}));
+  EXPECT_EQ(g.processes[1].env.at("GREETING"), "bye");
+  EXPECT_EQ(CommandLine(g.processes[1]),
+            (std::vector<std::string>{"/bin/true", "--config", dir_ + "/a.yaml", "--set", "dds.vendor=fastdds"}));
+}
+
+TEST_F(Graph, BadGraphsAreRejectedWithFileLineAndKey) {
+  const std::string path = dir_ + "/graph.yaml";
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    respwan: true\n")
+                .find(path + ":4: processes.x.respwan: unknown key"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: no-such-program-here\n")
+                .find("processes.x.executable: 'no-such-program-here' is not an executable"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    requires: [y]\n")
+                .find("processes.x.requires: unknown process 'y'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    requires: [y]\n"
+                    "  - name: y\n    executable: \"true\"\n    requires: [x]\n")
+                .find("processes require each other in a cycle: x -> y -> x"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n  - name: x\n    executable: \"true\"\n")
+                .find("a second process with this name"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    args: [$(nope)]\n")
+                .find("$(nope) is not a graph argument"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n", {"tinyslam.map.resolution_m=2"})
+                .find("--set tinyslam.map.resolution_m=2: neither a graph argument nor read by any process"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    config: [missing.yaml]\n")
+                .find("cannot read missing.yaml"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("processes: [\n").find("invalid YAML"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: nothing\n").find("expected a non-empty list of processes"), std::string::npos);
+  EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    respawn_limit: -1\n")
+                .find("processes.x.respawn_limit: must be in"),
+            std::string::npos);
+}
+
+TEST_F(Graph, TheBundledGraphsLoad) {
+  GraphContext context{DDSLAM_BIN_DIR_FOR_TESTS, DDSLAM_SOURCE_DIR_FOR_TESTS};
+  for (const char* graph : {"bringup/replay.yaml", "bringup/robot.yaml"}) {
+    SCOPED_TRACE(graph);
+    const LaunchGraph g = LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/" + graph, {}, context);
+    EXPECT_GE(g.processes.size(), 4u);
+    EXPECT_EQ(g.processes[2].name, "slam");
+    EXPECT_NE(g.processes[2].executable.find("/tinyslam"), std::string::npos);
+  }
+  // The backend is one key; a backend that is not built is named.
+  try {
+    LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/bringup/robot.yaml", {"slam.backend=fastslam"}, context);
+  } catch (const GraphError& e) {
+    EXPECT_NE(std::string(e.what()).find("processes.slam.executable: 'fastslam' is not an executable"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ddslam::launcher

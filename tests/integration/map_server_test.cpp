@@ -1,0 +1,146 @@
+// The map_server process over real DDS, per vendor pair: a map it received is served to a subscriber
+// that joins after the map's publisher is gone; `ddslam map save` writes files that reload to the
+// same cells; a map file given at start is published; malformed maps are dropped and counted.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "child_process.hpp"
+#include "common/msg_conversions.hpp"
+#include "grid/map_io.hpp"
+#include "nav_msgs.h"
+#include "transport/node.hpp"
+
+namespace ddslam::testing {
+namespace {
+
+using namespace std::chrono;
+using transport::QosProfile;
+using OccupancyGridMsg = nav_msgs::msg::dds_::OccupancyGrid_;
+
+struct Vendors {
+  std::string server;
+  std::string test;
+  int domain;
+};
+void PrintTo(const Vendors& v, std::ostream* os) { *os << "map_server on " << v.server << ", test on " << v.test; }
+
+transport::TransportConfig Transport(const Vendors& v) {
+  return {v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
+          static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
+}
+
+std::vector<std::string> ServerArgs(const Vendors& v, const std::vector<std::string>& sets = {}) {
+  std::vector<std::string> args{
+      BinPath("map_server"),    "--config", SourcePath("config/map_server.yaml"),       "--set",
+      "dds.vendor=" + v.server, "--set",    "dds.domain_id=" + std::to_string(v.domain)};
+  for (const auto& s : sets) {
+    args.push_back("--set");
+    args.push_back(s);
+  }
+  return args;
+}
+
+std::string TempDir() {
+  std::string pattern = ::testing::TempDir() + "ddslam_map_server_XXXXXX";
+  return mkdtemp(pattern.data()) != nullptr ? pattern : "";
+}
+
+// A 30 x 20 map with a wall, free space and unknown cells.
+grid::OccupancyMap TestMap() {
+  grid::OccupancyMap m;
+  m.resolution_m = 0.05;
+  m.width = 30;
+  m.height = 20;
+  m.origin = {-1.0, -0.5, 0.0};
+  m.data.assign(600, -1);
+  for (int x = 0; x < 30; ++x) {
+    for (int y = 0; y < 10; ++y) m.data[static_cast<size_t>(y * 30 + x)] = x == 20 ? 100 : 0;
+  }
+  return m;
+}
+
+// Receives the latched /map; returns it once one arrives (or nullopt after the timeout).
+std::optional<OccupancyGridMsg> LatchedMap(const Vendors& v, seconds timeout) {
+  transport::Node node(Transport(v));
+  std::optional<OccupancyGridMsg> map;
+  node.Subscribe<OccupancyGridMsg>("/map", QosProfile::kLatched, [&](const auto& m, const auto&) { map = m; });
+  node.SpinUntil([&] { return map.has_value(); }, timeout);
+  return map;
+}
+
+class MapServer : public ::testing::TestWithParam<Vendors> {};
+
+TEST_P(MapServer, ServesLateJoinersAndSavesOnRequest) {
+  const Vendors v = GetParam();
+  ChildProcess server(ServerArgs(v));
+  const grid::OccupancyMap sent = TestMap();
+  {
+    // The SLAM side: publishes a malformed map and a good one, each acknowledged by the server's
+    // reader (the only reader on this domain), then goes away.
+    transport::Node node(Transport(v));
+    auto pub = node.CreatePublisher<OccupancyGridMsg>("/map", QosProfile::kLatched);
+    auto bad = msgs::ToOccupancyGridMsg(sent, "map", 12.0);
+    bad.data().resize(10);  // inconsistent with 30 x 20: must be dropped
+    ASSERT_TRUE(node.SpinUntil([&] { return pub->MatchedCount() > 0; }, seconds(20))) << server.output();
+    ASSERT_TRUE(pub->Publish(bad));
+    ASSERT_TRUE(pub->WaitForAcknowledgments(milliseconds(20000)));
+    ASSERT_TRUE(pub->Publish(msgs::ToOccupancyGridMsg(sent, "map", 12.5)));
+    ASSERT_TRUE(pub->WaitForAcknowledgments(milliseconds(20000)));
+  }
+  EXPECT_NE(server.WaitForLine("dropped a map", seconds(10)), "") << server.output();
+  // A subscriber joining now, with the original publisher gone, still gets the map at once.
+  const auto late = LatchedMap(v, seconds(20));
+  ASSERT_TRUE(late.has_value()) << server.output();
+  EXPECT_EQ(late->data(), sent.data);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(late->header().stamp()), 12.5);
+
+  const std::string dir = TempDir();
+  ChildProcess save({BinPath("ddslam"), "map", "save", dir + "/saved", "--set", "dds.vendor=" + v.test, "--set",
+                     "dds.domain_id=" + std::to_string(v.domain)});
+  ASSERT_EQ(save.WaitForExit(seconds(40)), 0) << save.output() << server.output();
+  EXPECT_NE(save.output().find(dir + "/saved.yaml"), std::string::npos) << save.output();
+  const grid::OccupancyMap reloaded = grid::LoadMap(dir + "/saved.yaml");
+  EXPECT_EQ(reloaded.data, sent.data);
+  EXPECT_EQ(reloaded.width, 30);
+  EXPECT_NEAR(reloaded.origin.x_m, -1.0, 1e-9);
+
+  // A save the server cannot do is answered with the reason.
+  ChildProcess refused({BinPath("ddslam"), "map", "save", "/nonexistent-dir/m", "--set", "dds.vendor=" + v.test,
+                        "--set", "dds.domain_id=" + std::to_string(v.domain)});
+  EXPECT_EQ(refused.WaitForExit(seconds(40)), 1) << refused.output();
+  EXPECT_NE(refused.output().find("/nonexistent-dir/m.pgm: cannot create"), std::string::npos) << refused.output();
+  server.Signal(SIGINT);
+  EXPECT_EQ(server.WaitForExit(seconds(20)), 0) << server.output();
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST_P(MapServer, PublishesAMapFileGivenAtStart) {
+  const Vendors v = GetParam();
+  ChildProcess server(ServerArgs(v, {"map_server.load_map_yaml=" + SourcePath("components/grid/test/data/tiny.yaml")}));
+  const auto map = LatchedMap(v, seconds(20));
+  ASSERT_TRUE(map.has_value()) << server.output();
+  EXPECT_EQ(map->data(), grid::LoadMap(SourcePath("components/grid/test/data/tiny.yaml")).data);
+  EXPECT_FLOAT_EQ(map->info().resolution(), 0.5f);
+  EXPECT_EQ(map->header().frame_id(), "map");
+  server.Signal(SIGINT);
+  EXPECT_EQ(server.WaitForExit(seconds(20)), 0) << server.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, MapServer,
+                         ::testing::Values(Vendors{"cyclonedds", "cyclonedds", 190},
+                                           Vendors{"fastdds", "cyclonedds", 191},
+                                           Vendors{"cyclonedds", "fastdds", 192}),
+                         [](const auto& param_info) {
+                           return "server_" + param_info.param.server + "_test_" + param_info.param.test;
+                         });
+
+TEST(MapServerConfig, AMissingMapFileIsAnErrorNamingIt) {
+  ChildProcess server(
+      {BinPath("map_server"), "--set", "dds.domain_id=193", "--set", "map_server.load_map_yaml=/nonexistent/map.yaml"});
+  EXPECT_EQ(server.WaitForExit(seconds(20)), 3) << server.output();
+  EXPECT_NE(server.output().find("/nonexistent/map.yaml: cannot open the map file"), std::string::npos)
+      << server.output();
+}
+
+}  // namespace
+}  // namespace ddslam::testing

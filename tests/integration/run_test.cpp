@@ -1,0 +1,105 @@
+// End to end: `ddslam run` on the bundled Intel log through the real process graph, per vendor.
+// The trajectory must meet the tinySLAM accuracy bound (Kuemmerle relations < 0.15 m over all
+// relations, < 0.05 m between scan stamps), every scan must be processed, and the saved map must
+// reload through the map server. Running twice into the same directory works.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "child_process.hpp"
+#include "grid/map_io.hpp"
+#include "nav_msgs.h"
+#include "transport/node.hpp"
+
+namespace ddslam::testing {
+namespace {
+
+using namespace std::chrono;
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The number after `"key": ` in a JSON text (the first occurrence after `after`).
+double JsonNumber(const std::string& json, const std::string& key, const std::string& after = "") {
+  const size_t from = after.empty() ? 0 : json.find(after);
+  const size_t at = json.find("\"" + key + "\": ", from == std::string::npos ? 0 : from);
+  if (at == std::string::npos) return -1;
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+struct Case {
+  std::string vendor;
+  int domain;
+};
+void PrintTo(const Case& c, std::ostream* os) { *os << c.vendor; }
+
+class RunIntel : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RunIntel, MeetsTheAccuracyBoundAndTheMapReloads) {
+  const Case c = GetParam();
+  std::string dir = ::testing::TempDir() + "ddslam_run_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}};
+  for (int attempt = 0; attempt < 2; ++attempt) {  // the second run overwrites the first
+    SCOPED_TRACE("run " + std::to_string(attempt + 1));
+    ChildProcess run(
+        {BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel.clf.gz"), "--out", dir, "--vendor", c.vendor},
+        env);
+    ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output() << ReadText(dir + "/processes.log");
+    EXPECT_NE(run.output().find("relations error"), std::string::npos) << run.output();
+  }
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 910) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.15) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "exact_translation_m"), 0.05) << metrics;
+  EXPECT_GT(JsonNumber(metrics, "p50"), 0) << metrics;
+  for (const char* file : {"/map.pgm", "/map.png", "/trajectory.tum", "/report.md"}) {
+    EXPECT_EQ(access((dir + file).c_str(), R_OK), 0) << file;
+  }
+  const std::string trajectory = ReadText(dir + "/trajectory.tum");
+  EXPECT_EQ(std::count(trajectory.begin(), trajectory.end(), '\n'), 910);
+
+  // The saved map, loaded by a map server, is what a subscriber receives.
+  const grid::OccupancyMap saved = grid::LoadMap(dir + "/map.yaml");
+  ChildProcess server({BinPath("map_server"), "--set", "dds.vendor=" + c.vendor, "--set",
+                       "dds.domain_id=" + std::to_string(c.domain), "--set",
+                       "map_server.load_map_yaml=" + dir + "/map.yaml"});
+  transport::Node node(
+      {transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain), transport::Discovery::kLocalhost});
+  std::optional<nav_msgs::msg::dds_::OccupancyGrid_> map;
+  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>("/map", transport::QosProfile::kLatched,
+                                                      [&](const auto& m, const auto&) { map = m; });
+  ASSERT_TRUE(node.SpinUntil([&] { return map.has_value(); }, seconds(20))) << server.output();
+  EXPECT_EQ(map->info().width(), static_cast<uint32_t>(saved.width));
+  EXPECT_EQ(map->data(), saved.data);
+  const auto occupied = std::count(saved.data.begin(), saved.data.end(), int8_t{100});
+  const auto free = std::count(saved.data.begin(), saved.data.end(), int8_t{0});
+  EXPECT_GT(occupied, 3000);  // the Intel lab's walls at 0.1 m
+  EXPECT_GT(free, 30000);
+  server.Signal(SIGINT);
+  EXPECT_EQ(server.WaitForExit(seconds(20)), 0) << server.output();
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RunIntel, ::testing::Values(Case{"cyclonedds", 196}, Case{"fastdds", 197}),
+                         [](const auto& param_info) { return param_info.param.vendor; });
+
+TEST(RunErrors, ABackendThatIsNotBuiltAndAMissingDatasetAreNamed) {
+  ChildProcess backend({BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel.clf.gz"), "--backend", "fastslam",
+                        "--out", ::testing::TempDir() + "ddslam_run_unused"},
+                       {{"DDSLAM_DOMAIN_ID", "198"}});
+  EXPECT_EQ(backend.WaitForExit(seconds(60)), 2) << backend.output();
+  EXPECT_NE(backend.output().find("'fastslam' is not an executable"), std::string::npos) << backend.output();
+  ChildProcess missing({BinPath("ddslam"), "run", "/nonexistent/log.clf"});
+  EXPECT_EQ(missing.WaitForExit(seconds(60)), 3) << missing.output();
+  EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
+}
+
+}  // namespace
+}  // namespace ddslam::testing
