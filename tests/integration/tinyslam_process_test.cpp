@@ -8,6 +8,7 @@
 #include "common/msg_conversions.hpp"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
+#include "tf2_msgs.h"
 #include "synthetic_world.hpp"
 #include "transport/node.hpp"
 
@@ -16,6 +17,28 @@ namespace {
 
 using namespace std::chrono;
 using transport::QosProfile;
+
+sensor_msgs::msg::dds_::LaserScan_ ScanMessage(const tinyslam::Scan& s, double stamp_s) {
+  sensor_msgs::msg::dds_::LaserScan_ scan;
+  scan.header().stamp(msgs::ToTime(stamp_s));
+  scan.header().frame_id("laser");
+  scan.angle_min(static_cast<float>(s.angle_min_rad));
+  scan.angle_max(static_cast<float>(s.angle_max_rad));
+  scan.angle_increment(static_cast<float>(s.angle_increment_rad));
+  scan.range_min(static_cast<float>(s.range_min_m));
+  scan.range_max(static_cast<float>(s.range_max_m));
+  scan.ranges(s.ranges_m);
+  return scan;
+}
+
+nav_msgs::msg::dds_::Odometry_ OdometryMessage(const grid::Pose2& pose, double stamp_s) {
+  nav_msgs::msg::dds_::Odometry_ o;
+  o.header().stamp(msgs::ToTime(stamp_s));
+  o.header().frame_id("odom");
+  o.child_frame_id("base_link");
+  o.pose().pose(msgs::ToPose(pose));
+  return o;
+}
 
 struct Vendors {
   std::string slam;
@@ -62,23 +85,8 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
     truth = grid::Compose(truth, step);
     reported = grid::Compose(reported, {step.x_m * 1.08, 0.0, step.yaw_rad + M_PI / 180});
     const double stamp = 10.0 + 0.1 * i;
-    nav_msgs::msg::dds_::Odometry_ o;
-    o.header().stamp(msgs::ToTime(stamp));
-    o.header().frame_id("odom");
-    o.child_frame_id("base_link");
-    o.pose().pose(msgs::ToPose(reported));
-    ASSERT_TRUE(odom->Publish(o));
-    const tinyslam::Scan s = world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0);
-    sensor_msgs::msg::dds_::LaserScan_ scan;
-    scan.header().stamp(msgs::ToTime(stamp));
-    scan.header().frame_id("laser");
-    scan.angle_min(static_cast<float>(s.angle_min_rad));
-    scan.angle_max(static_cast<float>(s.angle_max_rad));
-    scan.angle_increment(static_cast<float>(s.angle_increment_rad));
-    scan.range_min(static_cast<float>(s.range_min_m));
-    scan.range_max(static_cast<float>(s.range_max_m));
-    scan.ranges(s.ranges_m);
-    ASSERT_TRUE(scans->Publish(scan));
+    ASSERT_TRUE(odom->Publish(OdometryMessage(reported, stamp)));
+    ASSERT_TRUE(scans->Publish(ScanMessage(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), stamp)));
   }
   if (!node.SpinUntil([&] { return static_cast<int>(poses.size()) >= kSteps; }, seconds(60))) {
     slam.Signal(SIGINT);
@@ -109,6 +117,55 @@ INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamProcess,
                          [](const auto& param_info) {
                            return "slam_" + param_info.param.slam + "_drivers_" + param_info.param.test;
                          });
+
+TEST(TinySlamMount, TheLaserMountComesFromTfStatic) {
+  // The laser sits 0.25 m ahead of base_link; scans are taken from there, odometry reports
+  // base_link. With the mount from /tf_static the poses are base_link's, not the laser's.
+  ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set", "dds.domain_id=173",
+                     "--set", "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
+                     "dds.topic_qos./pose=lossless", "--set", "tinyslam.process_every_scan=true", "--set",
+                     "tinyslam.map.initial_size_m=12"});
+  transport::TransportConfig tc{transport::Vendor::kCycloneDds, 173, transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto tf_static = node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>("/tf_static", QosProfile::kLatched);
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
+  std::vector<grid::Pose2> poses;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
+      "/pose", QosProfile::kState, [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
+  ASSERT_TRUE(node.SpinUntil(
+      [&] { return tf_static->MatchedCount() > 0 && scans->MatchedCount() > 0 && odom->MatchedCount() > 0; },
+      seconds(20)))
+      << slam.output();
+  const grid::Pose2 mount{0.25, 0.0, 0.0};
+  geometry_msgs::msg::dds_::TransformStamped_ t;
+  t.header().frame_id("base_link");
+  t.child_frame_id("laser");
+  t.transform().translation().x(mount.x_m);
+  t.transform().rotation(msgs::QuaternionOfYaw(0.0));
+  tf2_msgs::msg::dds_::TFMessage_ tf;
+  tf.transforms().push_back(t);
+  ASSERT_TRUE(tf_static->Publish(tf));
+  ASSERT_TRUE(tf_static->WaitForAcknowledgments(milliseconds(20000)));
+
+  const auto world = tinyslam::testing::Room();
+  grid::Pose2 robot{3.0, 2.5, 0.3};
+  constexpr int kSteps = 10;
+  for (int i = 0; i < kSteps; ++i) {
+    robot = grid::Compose(robot, {0.05, 0.0, 0.02});
+    ASSERT_TRUE(odom->Publish(OdometryMessage(robot, 10.0 + 0.1 * i)));
+    ASSERT_TRUE(scans->Publish(
+        ScanMessage(world.ScanFrom(grid::Compose(robot, mount), 360, 2 * M_PI * 359 / 360, 12.0), 10.0 + 0.1 * i)));
+  }
+  ASSERT_TRUE(node.SpinUntil([&] { return static_cast<int>(poses.size()) >= kSteps; }, seconds(60))) << slam.output();
+  EXPECT_NEAR(poses.back().x_m, robot.x_m, 0.05) << slam.output();
+  EXPECT_NEAR(poses.back().y_m, robot.y_m, 0.05);
+  EXPECT_NE(slam.WaitForLine("laser mount for frame 'laser': [0.25, 0, 0] from /tf_static", seconds(10)), "")
+      << slam.output();
+  slam.Signal(SIGINT);
+  EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
+}
 
 }  // namespace
 }  // namespace ddslam::testing

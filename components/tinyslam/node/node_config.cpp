@@ -51,6 +51,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   std::vector<double> mount = {c.laser_mount.x_m, c.laser_mount.y_m, c.laser_mount.yaw_rad};
   s.Get("laser_mount", mount, 3);
   c.laser_mount = {mount[0], mount[1], mount[2]};
+  s.Get("use_tf_static_mount", c.use_tf_static_mount);
   s.Get("map_publish_period_s", c.map_publish_period_s, 0.0, 3600.0);
   s.Get("process_every_scan", c.process_every_scan);
   s.Get("odom_wait_s", c.odom_wait_s, 0.0, 60.0);

@@ -16,8 +16,10 @@ struct NodeConfig {
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
-  // Pose of the laser on the robot (x m, y m, yaw rad), as lidar_ingest publishes on /tf_static.
+  // Pose of the laser on the robot (x m, y m, yaw rad), used unless /tf_static has base_frame -> the
+  // scan's frame (lidar_ingest publishes it) and use_tf_static_mount is true.
   grid::Pose2 laser_mount;
+  bool use_tf_static_mount = true;
   // /map is published every this many seconds of data time (scan stamps), and at shutdown.
   double map_publish_period_s = 5.0;
   // true: every scan is processed in order (lossless replay); false: when scans queue up behind the
