@@ -8,8 +8,8 @@
 #include "common/msg_conversions.hpp"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
-#include "tf2_msgs.h"
 #include "synthetic_world.hpp"
+#include "tf2_msgs.h"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {
@@ -133,7 +133,8 @@ TEST(TinySlamMount, TheLaserMountComesFromTfStatic) {
   auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
   std::vector<grid::Pose2> poses;
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
-      "/pose", QosProfile::kState, [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
+      "/pose", QosProfile::kState,
+      [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
   ASSERT_TRUE(node.SpinUntil(
       [&] { return tf_static->MatchedCount() > 0 && scans->MatchedCount() > 0 && odom->MatchedCount() > 0; },
       seconds(20)))

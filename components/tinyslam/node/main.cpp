@@ -310,7 +310,7 @@ class TinySlamNode {
   double last_map_stamp_s_ = -1e300;
   double newest_scan_stamp_s_ = -1e300;
   size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
-  size_t published_events_ = 0;  // processed + skipped + rejected in the last status
+  size_t published_events_ = 0;                       // processed + skipped + rejected in the last status
   std::map<std::string, grid::Pose2> static_mounts_;  // /tf_static: child frame -> pose on base_frame
   grid::Pose2 last_mount_;
   bool mount_announced_ = false;

@@ -33,7 +33,18 @@ struct GroundTruthRecord {
   grid::Pose2 pose;
 };
 
-using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord>;
+// Landmark sightings taken at one instant (a detector's output): id, range (m), bearing (rad).
+struct LandmarkSighting {
+  int id = 0;
+  double range_m = 0;
+  double bearing_rad = 0;
+};
+struct LandmarkRecord {
+  double stamp_s = 0;
+  std::vector<LandmarkSighting> sightings;
+};
+
+using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord>;
 
 double StampOf(const Record& record);
 

@@ -1,0 +1,58 @@
+#pragma once
+// FastSLAM 1.0 with known correspondences (the FastSLAM / TurtleBot3 paper): M particles, each a
+// robot pose and one EKF per landmark (a persistent LandmarkMap, shared between particles after
+// resampling), weights in log space, low-variance resampling only when Neff < threshold * M.
+#include <Eigen/Core>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "fastslam/config.hpp"
+#include "fastslam/landmark_map.hpp"
+#include "fastslam/models.hpp"
+
+namespace ddslam::fastslam {
+
+// One hypothesis of the robot's path end and the map seen from it.
+struct Particle {
+  grid::Pose2 pose;
+  double log_weight = 0;
+  LandmarkMap landmarks;
+};
+
+class FastSlam {
+ public:
+  explicit FastSlam(const FastSlamConfig& config);
+
+  // Moves every particle by the motion between this odometry pose and the previous one (the first
+  // call only records it; the particles start at `initial_pose`, the map frame's origin by default).
+  void Predict(const grid::Pose2& odom_pose);
+  // Weighs every particle by the observations (new landmarks initialised), then resamples if
+  // Neff < resample_threshold * M. Returns Neff before resampling. Observations must be finite
+  // with range > 0 (checked; a bad one throws std::invalid_argument before any particle changes).
+  double Update(const std::vector<Observation>& observations);
+
+  void set_initial_pose(const grid::Pose2& pose);
+  // Starts every particle from a known landmark map (shared, not copied), e.g. a saved one.
+  void set_initial_landmarks(const LandmarkMap& landmarks);
+  const std::vector<Particle>& particles() const { return particles_; }
+  // The particle of highest weight, and the weighted mean pose with its 3x3 covariance (x, y, yaw;
+  // yaw averaged on the circle).
+  const Particle& best() const;
+  grid::Pose2 MeanPose(Eigen::Matrix3d* covariance = nullptr) const;
+  double effective_sample_size() const { return neff_; }
+  size_t resample_count() const { return resamples_; }
+
+ private:
+  void Resample(const std::vector<double>& weights);
+
+  FastSlamConfig config_;
+  Eigen::Matrix2d Q_;
+  std::mt19937_64 rng_;
+  std::vector<Particle> particles_;
+  std::optional<grid::Pose2> last_odom_;
+  double neff_;
+  size_t resamples_ = 0;
+};
+
+}  // namespace ddslam::fastslam

@@ -1,0 +1,132 @@
+// The FastSLAM filter (see fast_slam.hpp).
+#include "fastslam/fast_slam.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "fastslam/resampling.hpp"
+
+namespace ddslam::fastslam {
+
+void FastSlamConfig::Validate() const {
+  const auto fail = [](const std::string& key, const std::string& why) {
+    throw std::invalid_argument(key + ": " + why);
+  };
+  if (particles < 1 || particles > 1000000) fail("particles", "must be in [1, 1000000]");
+  for (double a : alphas) {
+    if (!(a >= 0) || !std::isfinite(a)) fail("alphas", "must be finite and >= 0");
+  }
+  if (!(range_variance_m2 > 0) || !std::isfinite(range_variance_m2)) fail("range_variance_m2", "must be > 0");
+  if (!(bearing_variance_rad2 > 0) || !std::isfinite(bearing_variance_rad2))
+    fail("bearing_variance_rad2", "must be > 0");
+  if (!(initial_landmark_variance_m2 >= 0)) fail("initial_landmark_variance_m2", "must be >= 0");
+  if (!(outlier_gate_mahalanobis2 >= 0)) fail("outlier_gate_mahalanobis2", "must be >= 0");
+  if (!(resample_threshold >= 0 && resample_threshold <= 1)) fail("resample_threshold", "must be in [0, 1]");
+}
+
+FastSlam::FastSlam(const FastSlamConfig& config)
+    : config_(config), rng_(config.seed), particles_(static_cast<size_t>(config.particles)) {
+  config_.Validate();
+  Q_ << config.range_variance_m2, 0, 0, config.bearing_variance_rad2;
+  neff_ = static_cast<double>(particles_.size());
+}
+
+void FastSlam::set_initial_pose(const grid::Pose2& pose) {
+  for (auto& p : particles_) p.pose = pose;
+}
+
+void FastSlam::set_initial_landmarks(const LandmarkMap& landmarks) {
+  for (auto& p : particles_) p.landmarks = landmarks;
+}
+
+void FastSlam::Predict(const grid::Pose2& odom_pose) {
+  if (last_odom_) {
+    for (auto& p : particles_) p.pose = SampleMotionOdometry(p.pose, *last_odom_, odom_pose, config_.alphas, rng_);
+  }
+  last_odom_ = odom_pose;
+}
+
+double FastSlam::Update(const std::vector<Observation>& observations) {
+  for (const auto& z : observations) {
+    if (!std::isfinite(z.range_m) || !std::isfinite(z.bearing_rad) || !(z.range_m > 0)) {
+      throw std::invalid_argument("observation of landmark " + std::to_string(z.id) +
+                                  ": range must be finite and > 0, bearing finite");
+    }
+  }
+  if (observations.empty()) return neff_;
+  for (auto& p : particles_) {
+    for (const auto& z : observations) {
+      if (const LandmarkEstimate* known = p.landmarks.Find(z.id)) {
+        const EkfUpdate u = UpdateLandmark(p.pose, *known, z, Q_);
+        const double gate = config_.outlier_gate_mahalanobis2;
+        if (gate > 0 && u.mahalanobis2 > gate) {
+          p.log_weight += -0.5 * gate + u.log_normaliser;  // an outlier: no update, bounded penalty
+          continue;
+        }
+        p.landmarks.Set(z.id, u.estimate);
+        p.log_weight += u.log_likelihood;
+      } else {
+        // Known correspondences: every particle meets a new landmark at once, so its default
+        // importance factor is the same for all and is left out.
+        p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q_, config_.initial_landmark_variance_m2));
+      }
+    }
+  }
+  std::vector<double> log_weights(particles_.size());
+  for (size_t i = 0; i < particles_.size(); ++i) log_weights[i] = particles_[i].log_weight;
+  const std::vector<double> weights = NormalisedWeights(log_weights);
+  neff_ = EffectiveSampleSize(weights);
+  const double before = neff_;
+  if (neff_ < config_.resample_threshold * static_cast<double>(particles_.size())) {
+    Resample(weights);
+  } else {
+    // Keep the weights normalised in log space, so they never underflow.
+    for (size_t i = 0; i < particles_.size(); ++i) particles_[i].log_weight = std::log(weights[i]);
+  }
+  return before;
+}
+
+void FastSlam::Resample(const std::vector<double>& weights) {
+  const std::vector<size_t> parents = LowVarianceResample(weights, rng_);
+  std::vector<Particle> next;
+  next.reserve(parents.size());
+  for (size_t parent : parents) {
+    next.push_back(particles_[parent]);  // the landmark map is shared, not copied
+    next.back().log_weight = 0;
+  }
+  particles_.swap(next);
+  neff_ = static_cast<double>(particles_.size());
+  ++resamples_;
+}
+
+const Particle& FastSlam::best() const {
+  return *std::max_element(particles_.begin(), particles_.end(),
+                           [](const Particle& a, const Particle& b) { return a.log_weight < b.log_weight; });
+}
+
+grid::Pose2 FastSlam::MeanPose(Eigen::Matrix3d* covariance) const {
+  std::vector<double> log_weights;
+  for (const auto& p : particles_) log_weights.push_back(p.log_weight);
+  const std::vector<double> w = NormalisedWeights(log_weights);
+  double x = 0, y = 0, c = 0, s = 0;
+  for (size_t i = 0; i < w.size(); ++i) {
+    x += w[i] * particles_[i].pose.x_m;
+    y += w[i] * particles_[i].pose.y_m;
+    c += w[i] * std::cos(particles_[i].pose.yaw_rad);
+    s += w[i] * std::sin(particles_[i].pose.yaw_rad);
+  }
+  const grid::Pose2 mean{x, y, std::atan2(s, c)};
+  if (covariance != nullptr) {
+    covariance->setZero();
+    for (size_t i = 0; i < w.size(); ++i) {
+      const Eigen::Vector3d d(particles_[i].pose.x_m - mean.x_m, particles_[i].pose.y_m - mean.y_m,
+                              grid::WrapAngle(particles_[i].pose.yaw_rad - mean.yaw_rad));
+      *covariance += w[i] * d * d.transpose();
+    }
+  }
+  return mean;
+}
+
+}  // namespace ddslam::fastslam

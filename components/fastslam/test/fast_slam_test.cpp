@@ -1,0 +1,187 @@
+// The filter in a synthetic world of known landmarks: noise-free measurements put every landmark
+// where it is; noisy ones converge within the estimated covariance (NEES over seeds); resampling
+// happens only when Neff drops below M/2; bad observations change nothing.
+#include "fastslam/fast_slam.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ddslam::fastslam {
+namespace {
+
+const std::vector<Eigen::Vector2d> kLandmarks{{4, 0}, {4, 4}, {0, 4}, {-3, 2}, {-2, -3}, {2, -3}, {1, 1.5}};
+
+// A robot driving a circle of radius 2 m around (0.5, 0.5), 0.1 rad per step.
+grid::Pose2 TruePose(int step) {
+  const double a = 0.1 * step;
+  return {0.5 + 2 * std::cos(a), 0.5 + 2 * std::sin(a), grid::WrapAngle(a + M_PI / 2)};
+}
+
+std::vector<Observation> Observe(const grid::Pose2& x, double range_sigma, double bearing_sigma, std::mt19937_64& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::vector<Observation> out;
+  for (size_t i = 0; i < kLandmarks.size(); ++i) {
+    const Eigen::Vector2d z = PredictMeasurement(x, kLandmarks[i]);
+    if (z(0) > 5.0) continue;  // sensor range
+    out.push_back({static_cast<uint32_t>(10 + i), z(0) + range_sigma * unit(rng),
+                   grid::WrapAngle(z(1) + bearing_sigma * unit(rng))});
+  }
+  return out;
+}
+
+FastSlamConfig Config(uint64_t seed, double range_sigma, double bearing_sigma, std::array<double, 4> alphas) {
+  FastSlamConfig c;
+  c.particles = 100;
+  c.seed = seed;
+  c.range_variance_m2 = std::max(range_sigma * range_sigma, 1e-6);
+  c.bearing_variance_rad2 = std::max(bearing_sigma * bearing_sigma, 1e-8);
+  c.alphas = alphas;
+  return c;
+}
+
+TEST(FastSlam, NoiseFreeMeasurementsAndOdometryPlaceEveryLandmark) {
+  FastSlam slam(Config(1, 0, 0, {0, 0, 0, 0}));
+  slam.set_initial_pose(TruePose(0));
+  std::mt19937_64 rng(1);
+  for (int step = 0; step <= 60; ++step) {
+    slam.Predict(TruePose(step));  // odometry = truth
+    slam.Update(Observe(TruePose(step), 0, 0, rng));
+  }
+  const Particle& best = slam.best();
+  EXPECT_EQ(best.landmarks.size(), kLandmarks.size());
+  for (size_t i = 0; i < kLandmarks.size(); ++i) {
+    const LandmarkEstimate* e = best.landmarks.Find(static_cast<uint32_t>(10 + i));
+    ASSERT_NE(e, nullptr);
+    EXPECT_NEAR((e->mean - kLandmarks[i]).norm(), 0.0, 1e-6) << "landmark " << i;
+  }
+  EXPECT_NEAR(grid::Between(TruePose(60), best.pose).x_m, 0.0, 1e-9);
+}
+
+// Runs two laps with noisy measurements; odometry noise per step (0: exact odometry and a filter
+// that knows it). Returns the best particle's final pose and landmarks.
+struct Laps {
+  grid::Pose2 pose;
+  LandmarkMap landmarks;
+  size_t resamples = 0;
+};
+Laps TwoLaps(uint64_t seed, double odom_sigma, std::array<double, 4> alphas) {
+  const double range_sigma = 0.05, bearing_sigma = 0.02;
+  FastSlam slam(Config(seed, range_sigma, bearing_sigma, alphas));
+  slam.set_initial_pose(TruePose(0));
+  std::mt19937_64 rng(100 + seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  grid::Pose2 odom = TruePose(0);
+  for (int step = 0; step <= 126; ++step) {
+    if (step > 0) {
+      const grid::Pose2 motion = grid::Between(TruePose(step - 1), TruePose(step));
+      odom = grid::Compose(odom, {motion.x_m + odom_sigma * unit(rng), motion.y_m + odom_sigma * unit(rng),
+                                  motion.yaw_rad + 0.5 * odom_sigma * unit(rng)});
+    }
+    slam.Predict(odom);
+    slam.Update(Observe(TruePose(step), range_sigma, bearing_sigma, rng));
+  }
+  return {slam.best().pose, slam.best().landmarks, slam.resample_count()};
+}
+
+TEST(FastSlam, LandmarkEstimatesAreConsistentWithTheirCovariance) {
+  // Exact odometry: each landmark EKF sees only measurement noise, so its normalised estimation
+  // error squared (2 degrees of freedom) must average 2; over 10 seeds x 7 landmarks the mean's
+  // standard deviation is 0.24, and [1, 3.5] is a wide band around it.
+  double nees = 0;
+  int count = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const Laps laps = TwoLaps(seed, 0.0, {0, 0, 0, 0});
+    for (size_t i = 0; i < kLandmarks.size(); ++i) {
+      const LandmarkEstimate* e = laps.landmarks.Find(static_cast<uint32_t>(10 + i));
+      ASSERT_NE(e, nullptr);
+      const Eigen::Vector2d d = e->mean - kLandmarks[i];
+      nees += d.dot(e->covariance.inverse() * d);
+      ++count;
+    }
+  }
+  nees /= count;
+  EXPECT_GT(nees, 1.0);
+  EXPECT_LT(nees, 3.5);
+}
+
+TEST(FastSlam, NoisyOdometryIsCorrectedByTheLandmarks) {
+  // Odometry with 1 cm (and 5 mrad) of noise per step over 126 steps: the best
+  // particle ends within 10 cm of the truth and every landmark within 15 cm, on every seed.
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Laps laps = TwoLaps(seed, 0.01, {0.005, 0.005, 0.005, 0.005});
+    const grid::Pose2 error = grid::Between(TruePose(126), laps.pose);
+    EXPECT_LT(std::hypot(error.x_m, error.y_m), 0.10);
+    for (size_t i = 0; i < kLandmarks.size(); ++i) {
+      const LandmarkEstimate* e = laps.landmarks.Find(static_cast<uint32_t>(10 + i));
+      ASSERT_NE(e, nullptr);
+      EXPECT_LT((e->mean - kLandmarks[i]).norm(), 0.15) << "landmark " << i;
+    }
+    EXPECT_GT(laps.resamples, 0u);
+  }
+}
+
+TEST(FastSlam, ResamplesOnlyWhenNeffFallsBelowHalfOfM) {
+  FastSlamConfig c = Config(3, 0.1, 0.05, {0.01, 0.01, 0.01, 0.01});
+  FastSlam slam(c);
+  std::mt19937_64 rng(3);
+  slam.Predict(TruePose(0));
+  EXPECT_DOUBLE_EQ(slam.Update(Observe(TruePose(0), 0.1, 0.05, rng)), 100.0);  // new landmarks only
+  EXPECT_EQ(slam.resample_count(), 0u);
+  size_t resamples = 0;
+  for (int step = 1; step < 40; ++step) {
+    slam.Predict(TruePose(step));
+    const double neff = slam.Update(Observe(TruePose(step), 0.1, 0.05, rng));
+    const bool resampled = slam.resample_count() > resamples;
+    EXPECT_EQ(resampled, neff < 50.0) << "step " << step << " Neff " << neff;
+    resamples = slam.resample_count();
+    EXPECT_EQ(slam.particles().size(), 100u);
+  }
+}
+
+TEST(FastSlam, BadObservationsAreRejectedBeforeAnyParticleChanges) {
+  FastSlam slam(Config(1, 0.1, 0.1, {0, 0, 0, 0}));
+  slam.Predict({0, 0, 0});
+  EXPECT_THROW(slam.Update({{1, 2.0, 0.1}, {2, std::nan(""), 0.0}}), std::invalid_argument);
+  EXPECT_THROW(slam.Update({{1, -1.0, 0.1}}), std::invalid_argument);
+  EXPECT_THROW(slam.Update({{1, 1.0, INFINITY}}), std::invalid_argument);
+  EXPECT_EQ(slam.best().landmarks.size(), 0u);
+  FastSlamConfig bad;
+  bad.resample_threshold = 2;
+  EXPECT_THROW(FastSlam{bad}, std::invalid_argument);
+}
+
+TEST(FastSlam, TheOutlierGateKeepsAWildObservationOut) {
+  // A landmark seen at 2 m straight ahead, then once at 4 m: with the gate on, the second does
+  // not move it; with the gate off, it does.
+  for (const double gate : {0.0, 13.8}) {
+    FastSlamConfig c = Config(1, 0.05, 0.02, {0, 0, 0, 0});
+    c.outlier_gate_mahalanobis2 = gate;
+    FastSlam slam(c);
+    slam.Predict({0, 0, 0});
+    slam.Update({{4, 2.0, 0.0}});
+    slam.Update({{4, 4.0, 0.0}});
+    const double x = slam.best().landmarks.Find(4)->mean.x();
+    if (gate > 0) {
+      EXPECT_NEAR(x, 2.0, 1e-9);
+    } else {
+      EXPECT_GT(x, 2.5);
+    }
+  }
+}
+
+TEST(FastSlam, MeanPoseAveragesYawOnTheCircle) {
+  FastSlamConfig c;
+  c.particles = 2;
+  FastSlam slam(c);
+  slam.set_initial_pose({1, 2, M_PI - 0.1});
+  Eigen::Matrix3d cov;
+  const grid::Pose2 mean = slam.MeanPose(&cov);
+  EXPECT_NEAR(mean.x_m, 1, 1e-12);
+  EXPECT_NEAR(grid::WrapAngle(mean.yaw_rad - (M_PI - 0.1)), 0, 1e-12);
+  EXPECT_NEAR(cov.norm(), 0, 1e-12);
+}
+
+}  // namespace
+}  // namespace ddslam::fastslam

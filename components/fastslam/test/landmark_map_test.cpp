@@ -1,0 +1,51 @@
+// The persistent landmark trie: lookups, growth, copies that share nodes and never see each other's
+// changes, O(log N) nodes copied per update.
+#include "fastslam/landmark_map.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ddslam::fastslam {
+namespace {
+
+LandmarkEstimate At(double x, double y) {
+  LandmarkEstimate e;
+  e.mean = {x, y};
+  return e;
+}
+
+TEST(LandmarkMap, FindsWhatWasSetAndGrowsForLargerIds) {
+  LandmarkMap map;
+  EXPECT_EQ(map.Find(0), nullptr);
+  map.Set(0, At(1, 2));
+  map.Set(5, At(3, 4));
+  map.Set(1000, At(5, 6));
+  map.Set(5, At(7, 8));  // replaces
+  EXPECT_EQ(map.size(), 3u);
+  EXPECT_EQ(map.depth(), 10);  // 1000 < 2^10
+  ASSERT_NE(map.Find(5), nullptr);
+  EXPECT_DOUBLE_EQ(map.Find(5)->mean.x(), 7);
+  EXPECT_DOUBLE_EQ(map.Find(0)->mean.y(), 2);
+  EXPECT_DOUBLE_EQ(map.Find(1000)->mean.x(), 5);
+  EXPECT_EQ(map.Find(6), nullptr);
+  EXPECT_EQ(map.Find(4096), nullptr);
+  std::vector<uint32_t> ids;
+  map.ForEach([&](uint32_t id, const LandmarkEstimate&) { ids.push_back(id); });
+  EXPECT_EQ(ids, (std::vector<uint32_t>{0, 5, 1000}));
+}
+
+TEST(LandmarkMap, CopiesShareEverythingButTheChangedPath) {
+  LandmarkMap parent;
+  for (uint32_t id = 0; id < 1024; ++id) parent.Set(id, At(id, 0));
+  const size_t nodes = parent.NodeCount();
+  EXPECT_EQ(nodes, 2047u);     // a full trie of depth 10
+  LandmarkMap child = parent;  // O(1): one shared root
+  EXPECT_EQ(child.SharedNodesWith(parent), nodes);
+  child.Set(517, At(-1, -1));
+  EXPECT_DOUBLE_EQ(parent.Find(517)->mean.x(), 517);  // the parent never sees the child's change
+  EXPECT_DOUBLE_EQ(child.Find(517)->mean.x(), -1);
+  // Only the root-to-leaf path (depth + 1 nodes) was copied.
+  EXPECT_EQ(child.SharedNodesWith(parent), nodes - static_cast<size_t>(parent.depth() + 1));
+}
+
+}  // namespace
+}  // namespace ddslam::fastslam
