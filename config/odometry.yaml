@@ -1,6 +1,6 @@
 # odometry defaults (every key; units in the names).
 odometry:
-  input: passthrough          # an upstream nav_msgs/Odometry topic (ticks and velocities: next version)
+  input: passthrough          # passthrough: the upstream Odometry's pose; velocity: its twist integrated
   input_topic: /odom_raw
   output_topic: /odom
   odom_frame: odom

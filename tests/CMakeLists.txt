@@ -29,7 +29,7 @@ target_include_directories(integration_tinyslam_process_test PRIVATE ${PROJECT_S
 add_dependencies(integration_tinyslam_process_test tinyslam)
 
 ddslam_add_gtest(integration_replay_pipeline_test SOURCES integration/replay_pipeline_test.cpp
-                 DEPS ddslam_test_support ddslam_runtime LABELS integration TIMEOUT 180)
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions LABELS integration TIMEOUT 180)
 add_dependencies(integration_replay_pipeline_test ddslam tinyslam lidar_ingest odometry)
 
 ddslam_add_gtest(integration_map_server_test SOURCES integration/map_server_test.cpp

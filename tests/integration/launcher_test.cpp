@@ -10,6 +10,7 @@
 
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
+#include "driver_messages.hpp"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
 #include "synthetic_world.hpp"
@@ -45,22 +46,8 @@ class Drivers {
 
   void Tick() {
     stamp_s_ += 0.1;
-    nav_msgs::msg::dds_::Odometry_ o;
-    o.header().stamp(msgs::ToTime(stamp_s_));
-    o.header().frame_id("odom");
-    o.child_frame_id("base_link");
-    o.pose().pose(msgs::ToPose({3.0, 2.5, 0.3}));
-    odom_->Publish(o);
-    sensor_msgs::msg::dds_::LaserScan_ s;
-    s.header().stamp(msgs::ToTime(stamp_s_));
-    s.header().frame_id("laser");
-    s.angle_min(static_cast<float>(scan_.angle_min_rad));
-    s.angle_max(static_cast<float>(scan_.angle_max_rad));
-    s.angle_increment(static_cast<float>(scan_.angle_increment_rad));
-    s.range_min(static_cast<float>(scan_.range_min_m));
-    s.range_max(static_cast<float>(scan_.range_max_m));
-    s.ranges(scan_.ranges_m);
-    scans_->Publish(s);
+    odom_->Publish(OdometryMessage({3.0, 2.5, 0.3}, stamp_s_));
+    scans_->Publish(ScanMessage(scan_, stamp_s_));
   }
 
  private:

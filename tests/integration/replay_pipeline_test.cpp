@@ -8,7 +8,9 @@
 #include <fstream>
 
 #include "child_process.hpp"
+#include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
+#include "nav_msgs.h"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {
@@ -75,6 +77,89 @@ TEST(ReplayPipeline, MalformedDatasetLineStopsWithFileLineAndExitCode3) {
   EXPECT_NE(replay.output().find(path + ":2: field 4 (range) 'x' is not a number"), std::string::npos)
       << replay.output();
 }
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+struct MrclamCase {
+  std::string replay;
+  std::string odometry;
+  int domain;
+};
+void PrintTo(const MrclamCase& c, std::ostream* os) {
+  *os << "replay on " << c.replay << ", odometry on " << c.odometry;
+}
+
+class MrclamReplay : public ::testing::TestWithParam<MrclamCase> {};
+
+TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
+  // The crafted five-file dataset: 0.5 m/s for 2 s, then 0.25 rad/s for 2 s; sightings of landmarks
+  // 6 and 7 at 101.0 and of 6 at 103.5 (a robot and an unknown barcode are dropped by the replay).
+  const MrclamCase c = GetParam();
+  const std::vector<std::string> qos{"--set", "dds.domain_id=" + std::to_string(c.domain),
+                                     "--set", "dds.topic_qos./odom_raw=lossless",
+                                     "--set", "dds.topic_qos./odom=lossless",
+                                     "--set", "dds.topic_qos./landmarks=lossless"};
+  std::vector<std::string> odometry_args{
+      BinPath("odometry"),       "--config", SourcePath("config/odometry.yaml"), "--set",
+      "odometry.input=velocity", "--set",    "dds.vendor=" + c.odometry};
+  odometry_args.insert(odometry_args.end(), qos.begin(), qos.end());
+  ChildProcess odometry(odometry_args);
+  ASSERT_NE(odometry.WaitForLine("integrating the velocities", seconds(20)), "") << odometry.output();
+
+  transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
+                                transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/landmarks", transport::QosProfile::kLossless}};
+  transport::Node node(tc);
+  std::vector<std::pair<double, grid::Pose2>> poses;
+  std::vector<ddslam_msgs::msg::dds_::LandmarkObservationArray_> sightings;
+  node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+      "/odom", transport::QosProfile::kSensor, [&](const auto& m, const auto&) {
+        poses.emplace_back(msgs::ToSeconds(m.header().stamp()), msgs::ToPose2(m.pose().pose()));
+      });
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
+      "/landmarks", transport::QosProfile::kSensor, [&](const auto& m, const auto&) { sightings.push_back(m); });
+
+  std::vector<std::string> replay_args{BinPath("ddslam"),
+                                       "replay",
+                                       SourcePath("components/datasets/test/data/mrclam_tiny"),
+                                       "--lossless",
+                                       "--quiet",
+                                       "--set",
+                                       "dds.vendor=" + c.replay};
+  replay_args.insert(replay_args.end(), qos.begin(), qos.end());
+  ChildProcess replay(replay_args);
+  ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
+  EXPECT_NE(replay.output().find("sent /scan_raw 0, /odom_raw 3, /landmarks 2; failed 0"), std::string::npos)
+      << replay.output();
+  EXPECT_NE(replay.output().find("dropped 1 sightings of other robots and 1 of unknown barcodes"), std::string::npos)
+      << replay.output();
+  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && sightings.size() >= 2; }, seconds(30)))
+      << poses.size() << " poses, " << sightings.size() << " sightings\n"
+      << odometry.output();
+  EXPECT_DOUBLE_EQ(poses[0].first, 100.0);
+  EXPECT_NEAR(poses[1].second.x_m, 1.0, 1e-9);  // 0.5 m/s for 2 s
+  EXPECT_DOUBLE_EQ(poses[2].first, 104.0);
+  EXPECT_NEAR(poses[2].second.x_m, 1.0, 1e-9);
+  EXPECT_NEAR(poses[2].second.yaw_rad, 0.5, 1e-9);  // 0.25 rad/s for 2 s
+  ASSERT_EQ(sightings[0].observations().size(), 2u);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(sightings[0].header().stamp()), 101.0);
+  EXPECT_EQ(sightings[0].observations()[1].marker_id(), 7);
+  EXPECT_DOUBLE_EQ(sightings[0].observations()[1].range_m(), 3.0);
+  EXPECT_DOUBLE_EQ(sightings[1].observations()[0].bearing_rad(), 0.3);
+  odometry.Signal(SIGINT);
+  EXPECT_EQ(odometry.WaitForExit(seconds(20)), 0) << odometry.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, MrclamReplay,
+                         ::testing::Values(MrclamCase{"cyclonedds", "fastdds", 182},
+                                           MrclamCase{"fastdds", "cyclonedds", 183}),
+                         [](const auto& param_info) {
+                           return "replay_" + param_info.param.replay + "_odometry_" + param_info.param.odometry;
+                         });
 
 }  // namespace
 }  // namespace ddslam::testing

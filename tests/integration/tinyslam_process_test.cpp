@@ -6,6 +6,7 @@
 
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
+#include "driver_messages.hpp"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
 #include "synthetic_world.hpp"
@@ -17,28 +18,6 @@ namespace {
 
 using namespace std::chrono;
 using transport::QosProfile;
-
-sensor_msgs::msg::dds_::LaserScan_ ScanMessage(const tinyslam::Scan& s, double stamp_s) {
-  sensor_msgs::msg::dds_::LaserScan_ scan;
-  scan.header().stamp(msgs::ToTime(stamp_s));
-  scan.header().frame_id("laser");
-  scan.angle_min(static_cast<float>(s.angle_min_rad));
-  scan.angle_max(static_cast<float>(s.angle_max_rad));
-  scan.angle_increment(static_cast<float>(s.angle_increment_rad));
-  scan.range_min(static_cast<float>(s.range_min_m));
-  scan.range_max(static_cast<float>(s.range_max_m));
-  scan.ranges(s.ranges_m);
-  return scan;
-}
-
-nav_msgs::msg::dds_::Odometry_ OdometryMessage(const grid::Pose2& pose, double stamp_s) {
-  nav_msgs::msg::dds_::Odometry_ o;
-  o.header().stamp(msgs::ToTime(stamp_s));
-  o.header().frame_id("odom");
-  o.child_frame_id("base_link");
-  o.pose().pose(msgs::ToPose(pose));
-  return o;
-}
 
 struct Vendors {
   std::string slam;

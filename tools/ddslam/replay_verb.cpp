@@ -1,6 +1,9 @@
-// `ddslam replay DATASET`: publishes a dataset as a robot's drivers would (/scan_raw LaserScan,
-// /odom_raw Odometry) with the original stamps, paced by the stamps (--rate) or as fast as the
-// slowest lossless subscriber takes (--lossless).
+// `ddslam replay DATASET`: publishes a dataset as a robot's drivers would, with the original stamps,
+// paced by the stamps (--rate) or as fast as the slowest lossless subscriber takes (--lossless).
+// CARMEN logs: /scan_raw LaserScan and /odom_raw Odometry (pose). MRCLAM (a directory, --robot N):
+// /odom_raw Odometry carrying the wheel velocities in its twist (integrate with the odometry
+// process's velocity input) and /landmarks LandmarkObservationArray (the dataset's sightings are
+// already detections).
 #include "replay_verb.hpp"
 
 #include <unistd.h>
@@ -14,6 +17,8 @@
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "datasets/carmen.hpp"
+#include "datasets/mrclam.hpp"
+#include "ddslam_msgs.h"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
@@ -34,6 +39,15 @@ struct ReplayOptions {
   int64_t wait_subscribers = -1;  // -1: 1 when lossless, 0 otherwise
   double wait_s = 30;
   std::string format = "auto";
+  int robot = 1;  // MRCLAM: which robot; single-robot formats accept only 1
+};
+
+// What a dataset reader produced, whichever the format.
+struct LoadedDataset {
+  std::vector<datasets::Record> records;
+  size_t skipped_lines = 0;
+  std::vector<std::string> skipped_reasons;
+  bool velocities_only = false;  // odometry records carry velocities, not a driver's pose
 };
 
 sensor_msgs::msg::dds_::LaserScan_ ToMessage(const datasets::LaserRecord& r) {
@@ -49,15 +63,57 @@ sensor_msgs::msg::dds_::LaserScan_ ToMessage(const datasets::LaserRecord& r) {
   return m;
 }
 
-nav_msgs::msg::dds_::Odometry_ ToMessage(const datasets::OdometryRecord& r) {
+nav_msgs::msg::dds_::Odometry_ ToMessage(const datasets::OdometryRecord& r, bool velocities_only) {
   nav_msgs::msg::dds_::Odometry_ m;
   m.header().stamp(msgs::ToTime(r.stamp_s));
   m.header().frame_id("odom");
   m.child_frame_id("base_link");
-  m.pose().pose(msgs::ToPose(r.pose));
+  m.pose().pose(msgs::ToPose(velocities_only ? grid::Pose2{} : r.pose));
   m.twist().twist().linear().x(r.linear_mps);
   m.twist().twist().angular().z(r.angular_radps);
   return m;
+}
+
+ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::LandmarkRecord& r) {
+  ddslam_msgs::msg::dds_::LandmarkObservationArray_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id("base_link");
+  for (const auto& s : r.sightings) {
+    ddslam_msgs::msg::dds_::LandmarkObservation_ o;
+    o.marker_id(s.id);
+    o.range_m(s.range_m);
+    o.bearing_rad(s.bearing_rad);  // covariance left 0: unspecified, the backend's own applies
+    m.observations().push_back(o);
+  }
+  return m;
+}
+
+// Reads the dataset in the given or detected format; throws DatasetError or ConfigError.
+LoadedDataset Load(const ReplayOptions& o, const std::string& path) {
+  const std::string format = o.format != "auto" ? o.format : (datasets::IsMrclamDirectory(path) ? "mrclam" : "carmen");
+  LoadedDataset out;
+  if (format == "mrclam") {
+    datasets::MrclamOptions options;
+    options.robot = o.robot;
+    options.skip_bad_lines = o.skip_bad_lines;
+    datasets::MrclamLog log = datasets::ReadMrclam(path, options);
+    std::cerr << "ddslam replay: robot " << o.robot << ": dropped " << log.robot_sightings
+              << " sightings of other robots and " << log.unknown_barcodes << " of unknown barcodes\n";
+    out.records = std::move(log.records);
+    out.skipped_lines = log.skipped_lines;
+    out.skipped_reasons = std::move(log.skipped_reasons);
+    out.velocities_only = true;
+    return out;
+  }
+  if (format != "carmen") throw ConfigError("--format " + format + ": expected carmen or mrclam (coreslam follows)");
+  if (o.robot != 1) throw ConfigError("--robot " + std::to_string(o.robot) + ": a CARMEN log has one robot");
+  datasets::CarmenOptions carmen;
+  carmen.skip_bad_lines = o.skip_bad_lines;
+  datasets::CarmenLog log = datasets::ReadCarmen(path, carmen);
+  out.records = std::move(log.records);
+  out.skipped_lines = log.skipped_lines;
+  out.skipped_reasons = std::move(log.skipped_reasons);
+  return out;
 }
 
 // "[=====>    ]  123.4 / 2650.0 s  x 12.3" on stderr, at most 10 times a second.
@@ -88,31 +144,39 @@ class ProgressBar {
 };
 
 int Replay(const ReplayOptions& o, const std::string& path, transport::Node& node) {
-  if (o.format != "auto" && o.format != "carmen") {
-    throw ConfigError("--format " + o.format + ": this version reads carmen logs (coreslam and mrclam follow)");
-  }
-  datasets::CarmenOptions carmen;
-  carmen.skip_bad_lines = o.skip_bad_lines;
-  datasets::CarmenLog log;
+  LoadedDataset log;
   try {
-    log = datasets::ReadCarmen(path, carmen);
+    log = Load(o, path);
   } catch (const datasets::DatasetError& e) {
     std::cerr << "ddslam replay: " << e.what() << "\n";
     return kExitBadInput;
   }
   for (const auto& reason : log.skipped_reasons) std::cerr << "ddslam replay: skipped " << reason << "\n";
   if (log.records.empty()) {
-    std::cerr << "ddslam replay: " << path << ": no laser or odometry records\n";
+    std::cerr << "ddslam replay: " << path << ": no laser, odometry or landmark records\n";
     return kExitBadInput;
+  }
+  bool has_scans = false, has_landmarks = false;
+  for (const auto& r : log.records) {
+    has_scans = has_scans || std::holds_alternative<datasets::LaserRecord>(r);
+    has_landmarks = has_landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
   }
   const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
   auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(transport::topics::kScanRaw, profile);
   auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>(transport::topics::kOdomRaw, profile);
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> landmarks;
+  if (has_landmarks) {
+    landmarks =
+        node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(transport::topics::kLandmarks, profile);
+  }
   const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
-  if (wanted > 0 && !node.SpinUntil([&] { return scans->MatchedCount() >= wanted && odom->MatchedCount() >= wanted; },
-                                    duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
-    std::cerr << "ddslam replay: no subscriber for " << transport::topics::kScanRaw << " and "
-              << transport::topics::kOdomRaw << " within " << o.wait_s << " s\n";
+  const auto subscribed = [&] {
+    return (!has_scans || scans->MatchedCount() >= wanted) && odom->MatchedCount() >= wanted &&
+           (!landmarks || landmarks->MatchedCount() >= wanted);
+  };
+  if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
+    std::cerr << "ddslam replay: no subscriber for " << (has_scans ? "/scan_raw, " : "") << transport::topics::kOdomRaw
+              << (landmarks ? ", /landmarks" : "") << " within " << o.wait_s << " s\n";
     return kExitFailure;
   }
 
@@ -120,7 +184,7 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   const double last = o.duration_s > 0 ? first + o.duration_s : datasets::StampOf(log.records.back());
   ProgressBar progress(!o.quiet, last - first);
   const auto wall_start = steady_clock::now();
-  size_t sent_scans = 0, sent_odom = 0, failed = 0;
+  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, failed = 0;
   double previous = -1e300;
   size_t out_of_order = 0;
   for (const auto& record : log.records) {
@@ -139,20 +203,25 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
       ok = scans->Publish(ToMessage(*laser));
       sent_scans += ok;
     } else if (const auto* pose = std::get_if<datasets::OdometryRecord>(&record)) {
-      ok = odom->Publish(ToMessage(*pose));
+      ok = odom->Publish(ToMessage(*pose, log.velocities_only));
       sent_odom += ok;
+    } else if (const auto* sighting = std::get_if<datasets::LandmarkRecord>(&record)) {
+      ok = landmarks->Publish(ToMessage(*sighting));
+      sent_landmarks += ok;
     }
     failed += !ok;
     progress.Update(stamp - first);
   }
   progress.Finish();
   // Every sample must reach the subscribers before this process (and its history) goes away.
-  if (o.lossless && !(scans->WaitForAcknowledgments(seconds(60)) && odom->WaitForAcknowledgments(seconds(60)))) {
+  if (o.lossless && !(scans->WaitForAcknowledgments(seconds(60)) && odom->WaitForAcknowledgments(seconds(60)) &&
+                      (!landmarks || landmarks->WaitForAcknowledgments(seconds(60))))) {
     std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
     ++failed;
   }
   std::cout << "sent " << transport::topics::kScanRaw << " " << sent_scans << ", " << transport::topics::kOdomRaw << " "
-            << sent_odom << "; failed " << failed << "; skipped lines " << log.skipped_lines << "; out-of-order stamps "
+            << sent_odom << (landmarks ? ", /landmarks " + std::to_string(sent_landmarks) : std::string())
+            << "; failed " << failed << "; skipped lines " << log.skipped_lines << "; out-of-order stamps "
             << out_of_order << std::endl;
   return failed == 0 ? kExitOk : kExitFailure;
 }
@@ -191,6 +260,8 @@ int ReplayMain(int argc, char** argv) {
         options.wait_s = std::stod(value());
       else if (a == "--format")
         options.format = value();
+      else if (a == "--robot")
+        options.robot = std::stoi(value());
       else
         rest.push_back(argv[i]);
     }
@@ -202,9 +273,9 @@ int ReplayMain(int argc, char** argv) {
   return RunComponent<ReplayOptions>(
       static_cast<int>(rest.size()), rest.data(),
       {"ddslam replay",
-       "Publishes a dataset on /scan_raw and /odom_raw with its original stamps. Flags: --rate R (1 = real "
-       "time; 'lossless' = --lossless), --lossless, --start S, --duration D, --quiet, --skip-bad-lines, "
-       "--wait-subscribers N, --format carmen.",
+       "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /landmarks) with its original "
+       "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
+       "--quiet, --skip-bad-lines, --wait-subscribers N, --format carmen|mrclam (default: detected), --robot N.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {
          transport::Node node(context.transport());

@@ -51,6 +51,17 @@ class MapIo : public ::testing::Test {
 // The cells of the golden map, bottom row first.
 const std::vector<int8_t> kTinyCells{100, -1, 0, 0, 0, 0, 100, -1, 0, 100, -1, 0};
 
+// The golden map (tiny.yaml + tiny.pgm) as a map in memory.
+OccupancyMap TinyMap() {
+  OccupancyMap map;
+  map.resolution_m = 0.5;
+  map.width = 4;
+  map.height = 3;
+  map.origin = {-1.0, 2.0, 0.0};
+  map.data = kTinyCells;
+  return map;
+}
+
 TEST_F(MapIo, LoadsTheGoldenTrinaryMap) {
   const OccupancyMap map = LoadMap(DataPath("tiny.yaml"));
   EXPECT_EQ(map.width, 4);
@@ -62,12 +73,7 @@ TEST_F(MapIo, LoadsTheGoldenTrinaryMap) {
 }
 
 TEST_F(MapIo, SavingReproducesTheGoldenFilesAndReloads) {
-  OccupancyMap map;
-  map.resolution_m = 0.5;
-  map.width = 4;
-  map.height = 3;
-  map.origin = {-1.0, 2.0, 0.0};
-  map.data = kTinyCells;
+  const OccupancyMap map = TinyMap();
   const SavedMapFiles files = SaveMap(map, dir_ + "/tiny");
   EXPECT_EQ(files.yaml_path, dir_ + "/tiny.yaml");
   EXPECT_EQ(ReadBytes(files.image_path), ReadBytes(DataPath("tiny.pgm")));
@@ -193,12 +199,7 @@ uint32_t BigEndian(const std::string& s, size_t at) {
 }
 
 TEST_F(MapIo, PngHoldsTheRenderedMapWithTheDrawing) {
-  OccupancyMap map;
-  map.resolution_m = 0.5;
-  map.width = 4;
-  map.height = 3;
-  map.origin = {-1.0, 2.0, 0.0};
-  map.data = kTinyCells;
+  const OccupancyMap map = TinyMap();
   RgbImage image = RenderMap(map, 2);
   ASSERT_EQ(image.width, 8);
   ASSERT_EQ(image.height, 6);

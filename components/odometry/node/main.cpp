@@ -1,10 +1,14 @@
 // The odometry process: an upstream Odometry topic (a robot base driver's or the replay's
-// /odom_raw) in; /odom out with the configured covariance, and tf odom -> base_link.
-// This version implements the pass-through input; wheel ticks and velocity inputs follow.
+// /odom_raw) in; /odom out with the configured covariance, and tf odom -> base_link. Inputs:
+// passthrough (the upstream pose, checked) or velocity (the upstream twist's linear.x and
+// angular.z, integrated exactly over each interval: a message's velocities hold until the next).
+#include <cmath>
+
 #include "common/component.hpp"
 #include "common/log.hpp"
 #include "common/msg_conversions.hpp"
 #include "nav_msgs.h"
+#include "odometry/kinematics.hpp"
 #include "tf2_msgs.h"
 #include "transport/node.hpp"
 
@@ -29,7 +33,7 @@ struct NodeConfig {
 NodeConfig Load(const ConfigTree& tree) {
   NodeConfig c;
   const ConfigSection s(tree, "odometry");
-  s.GetEnum<std::string>("input", c.input, {{"passthrough", "passthrough"}});
+  s.GetEnum<std::string>("input", c.input, {{"passthrough", "passthrough"}, {"velocity", "velocity"}});
   GetTopic(s, "input_topic", c.input_topic);
   GetTopic(s, "output_topic", c.output_topic);
   s.Get("odom_frame", c.odom_frame);
@@ -54,6 +58,9 @@ int Run(NodeConfig& config, ComponentContext& context) {
   RateLimitedLog bad_input;
   uint64_t forwarded = 0, dropped = 0;
   double last_stamp = -1e300;
+  const bool integrate = config.input == "velocity";
+  grid::Pose2 integrated;  // velocity input: the pose so far, from (0, 0, 0)
+  double last_v_mps = 0, last_w_radps = 0;
   node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
       config.input_topic, QosProfile::kSensor, [&](const nav_msgs::msg::dds_::Odometry_& in, const auto&) {
         const std::string problem = msgs::CheckOdometry(in);
@@ -64,8 +71,21 @@ int Run(NodeConfig& config, ComponentContext& context) {
                          ": dropped odometry: ", problem.empty() ? "stamp not after the previous one" : problem);
           return;
         }
-        last_stamp = stamp;
+        const double v_mps = in.twist().twist().linear().x(), w_radps = in.twist().twist().angular().z();
+        if (integrate && (!std::isfinite(v_mps) || !std::isfinite(w_radps))) {
+          ++dropped;
+          bad_input.Warn(config.input_topic, ": dropped odometry: the twist is not finite");
+          return;
+        }
         nav_msgs::msg::dds_::Odometry_ msg = in;
+        if (integrate) {
+          if (last_stamp > -1e299)
+            integrated = IntegrateVelocity(integrated, last_v_mps, last_w_radps, stamp - last_stamp);
+          last_v_mps = v_mps;
+          last_w_radps = w_radps;
+          msg.pose().pose(msgs::ToPose(integrated));
+        }
+        last_stamp = stamp;
         msg.header().frame_id(config.odom_frame);
         msg.child_frame_id(config.base_frame);
         for (size_t i = 0; i < 6; ++i) {
@@ -86,7 +106,8 @@ int Run(NodeConfig& config, ComponentContext& context) {
           tf->Publish(m);
         }
       });
-  LogInfo("forwarding ", config.input_topic, " -> ", config.output_topic);
+  LogInfo(integrate ? "integrating the velocities of " : "forwarding ", config.input_topic, " -> ",
+          config.output_topic);
   node.Spin();
   out->WaitForAcknowledgments(std::chrono::seconds(10));
   LogInfo("forwarded ", forwarded, " odometry messages, dropped ", dropped);

@@ -110,17 +110,7 @@ class TinySlamNode {
   // status (update_time_s 0).
   void PublishCountersIfChanged() {
     if (processed_ + skipped_ + rejected_ == published_events_) return;
-    ddslam_msgs::msg::dds_::SlamStatus_ s;
-    s.header().stamp(msgs::ToTime(newest_scan_stamp_s_ > -1e299 ? newest_scan_stamp_s_ : 0.0));
-    s.header().frame_id(config_.map_frame);
-    s.backend("tinyslam");
-    s.effective_sample_size(1.0);
-    s.processed_count(static_cast<uint32_t>(processed_));
-    s.skipped_count(static_cast<uint32_t>(skipped_));
-    s.rejected_count(static_cast<uint32_t>(rejected_));
-    s.particle_count(1);
-    status_pub_->Publish(s);
-    published_events_ = processed_ + skipped_ + rejected_;
+    PublishStatus(msgs::ToTime(newest_scan_stamp_s_ > -1e299 ? newest_scan_stamp_s_ : 0.0), 0.0, 0.0);
   }
 
   // Static transforms base_frame -> sensor frame (the laser mount lidar_ingest publishes).
@@ -215,7 +205,7 @@ class TinySlamNode {
     const auto stamp = msgs::ToTime(scan.stamp_s);
     PublishPose(update, stamp);
     PublishTransform(update.pose, odom_pose, stamp);
-    PublishStatus(update, took_s, stamp);
+    PublishStatus(stamp, took_s, update.match_score);
     gm::PoseStamped_ pose;
     pose.header().stamp(stamp);
     pose.header().frame_id(config_.map_frame);
@@ -259,13 +249,14 @@ class TinySlamNode {
     tf_pub_->Publish(msg);
   }
 
-  void PublishStatus(const TinySlam::Update& update, double took_s, const builtin_interfaces::msg::dds_::Time_& stamp) {
+  // The status after a scan event; `took_s` 0 when no scan was processed.
+  void PublishStatus(const builtin_interfaces::msg::dds_::Time_& stamp, double took_s, double match_score) {
     ddslam_msgs::msg::dds_::SlamStatus_ s;
     s.header().stamp(stamp);
     s.header().frame_id(config_.map_frame);
     s.backend("tinyslam");
     s.update_time_s(took_s);
-    s.match_score(update.match_score);
+    s.match_score(match_score);
     s.effective_sample_size(1.0);
     s.processed_count(static_cast<uint32_t>(processed_));
     s.skipped_count(static_cast<uint32_t>(skipped_));
