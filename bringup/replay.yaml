@@ -7,8 +7,10 @@ arguments:
   dataset: tests/data/carmen/intel.clf.gz
   slam.backend: tinyslam          # tinyslam | fastslam
   replay.rate: "1"                # 1 = real time; lossless = as fast as the slowest subscriber
+  replay.robot: "1"               # which robot of a multi-robot dataset (MRCLAM)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
+sigint_timeout_s: 30              # a backend stopped at the end of the data publishes its final results
 env:
   DDSLAM_DDS_VENDOR: $(vendor)
   DDSLAM_DOMAIN_ID: $(domain_id)
@@ -28,7 +30,7 @@ processes:
     config: [config/map_server.yaml]
   - name: replay
     executable: ddslam
-    args: [replay, $(dataset), --rate, $(replay.rate), --quiet]
+    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --quiet]
     reads: [replay]
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, slam, map_server]

@@ -16,9 +16,10 @@ function(ddslam_add_executable name)
   ddslam_set_warnings(${name})
 endfunction()
 
-# ddslam_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest program, each TEST a ctest case.
+# ddslam_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...] [SERIAL]): a GoogleTest program, each TEST a
+# ctest case. SERIAL: its cases run alone (heavy end-to-end runs would starve timing-sensitive tests).
 function(ddslam_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -28,7 +29,7 @@ function(ddslam_add_gtest name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_SERIAL}
                ENVIRONMENT "DDSLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;DDSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 30)
 endfunction()

@@ -115,7 +115,8 @@ TEST_P(MapServer, ServesLateJoinersAndSavesOnRequest) {
 }
 
 TEST_P(MapServer, PublishesAMapFileGivenAtStart) {
-  const Vendors v = GetParam();
+  Vendors v = GetParam();
+  v.domain += 35;  // a domain of its own: ctest runs the cases of this suite in parallel
   ChildProcess server(ServerArgs(v, {"map_server.load_map_yaml=" + SourcePath("components/grid/test/data/tiny.yaml")}));
   const auto map = LatchedMap(v, seconds(20));
   ASSERT_TRUE(map.has_value()) << server.output();

@@ -90,16 +90,49 @@ TEST_P(RunIntel, MeetsTheAccuracyBoundAndTheMapReloads) {
 INSTANTIATE_TEST_SUITE_P(Vendors, RunIntel, ::testing::Values(Case{"cyclonedds", 196}, Case{"fastdds", 197}),
                          [](const auto& param_info) { return param_info.param.vendor; });
 
-TEST(RunErrors, ABackendThatIsNotBuiltAndAMissingDatasetAreNamed) {
-  ChildProcess backend({BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel.clf.gz"), "--backend", "fastslam",
+TEST(RunErrors, AnUnknownBackendAndAMissingDatasetAreNamed) {
+  ChildProcess backend({BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel.clf.gz"), "--backend", "gmapping",
                         "--out", ::testing::TempDir() + "ddslam_run_unused"},
                        {{"DDSLAM_DOMAIN_ID", "198"}});
   EXPECT_EQ(backend.WaitForExit(seconds(60)), 2) << backend.output();
-  EXPECT_NE(backend.output().find("'fastslam' is not an executable"), std::string::npos) << backend.output();
+  EXPECT_NE(backend.output().find("--backend: tinyslam or fastslam"), std::string::npos) << backend.output();
   ChildProcess missing({BinPath("ddslam"), "run", "/nonexistent/log.clf"});
   EXPECT_EQ(missing.WaitForExit(seconds(60)), 3) << missing.output();
   EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
 }
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+class RunMrclam : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RunMrclam, FastSlamMeetsTheAteAndLandmarkBounds) {
+  // MRCLAM Dataset 6, robot 1, 100 particles (the defaults): ATE after alignment under 0.30 m (dead
+  // reckoning gives 2.1 m) and landmark RMSE after Kabsch alignment under 0.30 m.
+  const Case c = GetParam();
+  std::string dir = ::testing::TempDir() + "ddslam_run_mrclam_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/mrclam/Dataset6"), "--backend", "fastslam",
+                    "--robot", "1", "--out", dir, "--vendor", c.vendor},
+                   {{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.30) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.30) << metrics;
+  EXPECT_EQ(JsonNumber(metrics, "matched"), 15) << metrics;
+  const std::string landmarks = ReadText(dir + "/landmarks.csv");
+  EXPECT_EQ(std::count(landmarks.begin(), landmarks.end(), '\n'), 16) << landmarks;  // header + 15
+  EXPECT_EQ(access((dir + "/map.png").c_str(), R_OK), 0);
+  EXPECT_NE(access((dir + "/map.yaml").c_str(), R_OK), 0);  // no occupancy grid from this backend
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RunMrclam, ::testing::Values(Case{"cyclonedds", 184}, Case{"fastdds", 185}),
+                         [](const auto& param_info) { return param_info.param.vendor; });
 
 }  // namespace
 }  // namespace ddslam::testing

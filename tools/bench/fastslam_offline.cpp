@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
       if (const auto* o = std::get_if<datasets::OdometryRecord>(&record)) {
         slam.Predict(o->pose);
         dead_reckoning.push_back({o->stamp_s, o->pose});
-        estimate.push_back({o->stamp_s, slam.best().pose});
+        estimate.push_back({o->stamp_s, slam.MeanPose()});  // as the process publishes on /pose
       } else if (const auto* l = std::get_if<datasets::LandmarkRecord>(&record)) {
         std::vector<fastslam::Observation> z;
         for (const auto& s : l->sightings) z.push_back({static_cast<uint32_t>(s.id), s.range_m, s.bearing_rad});

@@ -2,12 +2,15 @@
 #include "run_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "eval/relations.hpp"
+#include "eval/trajectory_metrics.hpp"
 #include "grid/map_image.hpp"
 
 namespace ddslam::cli {
@@ -28,23 +31,57 @@ std::string JsonString(const std::string& s) {
   return out + "\"";
 }
 
+// The saved map, or, for a backend without a grid, an empty (unknown) canvas around everything drawn.
+grid::OccupancyMap Canvas(const RunRecord& r) {
+  if (!r.map_yaml.empty()) return grid::LoadMap(r.map_yaml);
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  const auto extend = [&](double x, double y) {
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  };
+  for (const auto& p : r.trajectory) extend(p.pose.x_m, p.pose.y_m);
+  for (const auto& [id, p] : r.landmarks) extend(p.x_m, p.y_m);
+  if (x0 > x1) extend(0, 0);
+  grid::OccupancyMap map;
+  map.resolution_m = 0.02;
+  map.origin = {x0 - 1.0, y0 - 1.0, 0.0};
+  map.width = static_cast<int>(std::ceil((x1 - x0 + 2.0) / map.resolution_m));
+  map.height = static_cast<int>(std::ceil((y1 - y0 + 2.0) / map.resolution_m));
+  map.data.assign(static_cast<size_t>(map.width) * static_cast<size_t>(map.height), -1);
+  return map;
+}
+
+void WritePicture(const RunRecord& r, const std::string& path) {
+  const grid::OccupancyMap map = Canvas(r);
+  const int scale = map.width * map.height < 1000000 ? 2 : 1;
+  grid::RgbImage image = grid::RenderMap(map, scale);
+  std::vector<grid::Point2> points;
+  for (const auto& p : r.trajectory) points.push_back({p.pose.x_m, p.pose.y_m});
+  grid::DrawPath(image, map, scale, points, {220, 30, 30});
+  for (const auto& [id, p] : r.landmarks) grid::DrawCross(image, map, scale, p, 4 * scale, {30, 90, 220});
+  grid::WritePng(path, image);
+}
+
 }  // namespace
 
 int WriteRunResults(const RunRecord& r, const std::string& relations_path, const std::string& out_dir) {
   try {
-    const std::string tum = out_dir + "/trajectory.tum";
-    eval::WriteTum(tum, r.trajectory);
-    const grid::OccupancyMap map = grid::LoadMap(r.map_yaml);
-    const int scale = map.width * map.height < 1000000 ? 2 : 1;
-    grid::RgbImage image = grid::RenderMap(map, scale);
-    std::vector<grid::Point2> path;
-    for (const auto& p : r.trajectory) path.push_back({p.pose.x_m, p.pose.y_m});
-    grid::DrawPath(image, map, scale, path, {220, 30, 30});
-    grid::WritePng(out_dir + "/map.png", image);
+    eval::WriteTum(out_dir + "/trajectory.tum", r.trajectory);
+    if (!r.landmarks.empty()) eval::WriteLandmarksCsv(out_dir + "/landmarks.csv", r.landmarks);
+    WritePicture(r, out_dir + "/map.png");
 
     std::optional<eval::RelationsResult> relations;
     if (!relations_path.empty() && r.trajectory.size() >= 2) {
       relations = eval::EvaluateRelations(r.trajectory, eval::ReadRelations(relations_path));
+    }
+    std::optional<eval::AteResult> ate;
+    std::optional<eval::RpeResult> rpe;
+    if (!r.ground_truth.empty() && r.trajectory.size() >= 2) {
+      ate = eval::EvaluateAte(r.trajectory, r.ground_truth);
+      rpe = eval::EvaluateRpe(r.trajectory, r.ground_truth, 1.0);
+    }
+    std::optional<eval::LandmarkResult> landmarks;
+    if (!r.landmark_truth.empty() && r.landmarks.size() >= 2) {
+      landmarks = eval::EvaluateLandmarks(r.landmarks, r.landmark_truth);
     }
     const double p50 = Percentile(r.update_times_s, 0.5) * 1e3, p95 = Percentile(r.update_times_s, 0.95) * 1e3,
                  p99 = Percentile(r.update_times_s, 0.99) * 1e3, max = Percentile(r.update_times_s, 1.0) * 1e3;
@@ -53,8 +90,9 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     std::ostringstream json;
     json.precision(6);
     json << std::fixed << "{\n  \"dataset\": " << JsonString(r.dataset) << ",\n  \"backend\": " << JsonString(r.backend)
-         << ",\n  \"vendor\": " << JsonString(r.vendor) << ",\n  \"scans\": {\"in_dataset\": " << r.scans_in_dataset
-         << ", \"processed\": " << r.processed << ", \"skipped\": " << r.skipped << ", \"rejected\": " << r.rejected
+         << ",\n  \"vendor\": " << JsonString(r.vendor) << ",\n  \"events\": {\"name\": " << JsonString(r.event_name)
+         << ", \"in_dataset\": " << r.events_in_dataset << ", \"processed\": " << r.processed
+         << ", \"skipped\": " << r.skipped << ", \"rejected\": " << r.rejected
          << "},\n  \"update_time_ms\": {\"p50\": " << p50 << ", \"p95\": " << p95 << ", \"p99\": " << p99
          << ", \"max\": " << max << "},\n  \"wall_s\": " << r.wall_s << ",\n  \"data_span_s\": " << r.data_span_s
          << ",\n  \"real_time_factor\": " << speedup;
@@ -67,6 +105,16 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
            << ", \"exact_translation_m\": " << relations->translation_exact_m.mean
            << ", \"exact_rotation_deg\": " << relations->rotation_exact_deg.mean << "}";
     }
+    if (ate) {
+      json << ",\n  \"ate\": {\"pairs\": " << ate->pairs << ", \"rmse_m\": " << ate->rmse_m
+           << ", \"max_m\": " << ate->max_m << "},\n  \"rpe\": {\"delta_m\": 1.0, \"pairs\": " << rpe->pairs
+           << ", \"translation_m_per_m\": " << rpe->translation_m_per_m.mean
+           << ", \"rotation_rad_per_m\": " << rpe->rotation_rad_per_m.mean << "}";
+    }
+    if (landmarks) {
+      json << ",\n  \"landmarks\": {\"matched\": " << landmarks->matched << ", \"rmse_m\": " << landmarks->rmse_m
+           << ", \"sse_m2\": " << landmarks->sse_m2 << ", \"max_m\": " << landmarks->max_m << "}";
+    }
     json << ",\n  \"parameters\": [";
     for (size_t i = 0; i < r.parameters.size(); ++i) json << (i ? ", " : "") << JsonString(r.parameters[i]);
     json << "]\n}\n";
@@ -74,9 +122,9 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
 
     std::ostringstream summary;
     summary.precision(3);
-    summary << std::fixed << "- scans: " << r.processed << " processed of " << r.scans_in_dataset << " (" << r.skipped
-            << " skipped, " << r.rejected << " rejected)\n"
-            << "- per-scan update time: median " << p50 << " ms, p95 " << p95 << " ms, p99 " << p99 << " ms, max "
+    summary << std::fixed << "- " << r.event_name << ": " << r.processed << " processed of " << r.events_in_dataset
+            << " (" << r.skipped << " skipped, " << r.rejected << " rejected)\n"
+            << "- per-message update time: median " << p50 << " ms, p95 " << p95 << " ms, p99 " << p99 << " ms, max "
             << max << " ms\n"
             << "- wall time " << r.wall_s << " s for " << r.data_span_s << " s of data: x" << speedup << " real time\n";
     if (relations) {
@@ -86,14 +134,25 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
               << "- on the " << relations->translation_exact_m.count << " relations between scan stamps: translation "
               << relations->translation_exact_m.mean << " m, rotation " << relations->rotation_exact_deg.mean
               << " deg\n";
-    } else {
-      summary << "- accuracy: the dataset has no reference next to it\n";
     }
+    if (ate) {
+      summary << "- ATE against the ground truth (SE(2)-aligned, " << ate->pairs << " poses): rmse " << ate->rmse_m
+              << " m, max " << ate->max_m << " m; RPE over 1 m: " << rpe->translation_m_per_m.mean << " m/m, "
+              << rpe->rotation_rad_per_m.mean << " rad/m\n";
+    }
+    if (landmarks) {
+      summary << "- landmarks: " << landmarks->matched << " matched, RMSE " << landmarks->rmse_m
+              << " m after Kabsch alignment (SSE " << landmarks->sse_m2 << " m^2)\n";
+    }
+    if (!relations && !ate) summary << "- accuracy: the dataset has no reference next to it\n";
     std::ostringstream report;
     report << "# ddslam run\n\n- dataset: `" << r.dataset << "`\n- backend: " << r.backend << " on " << r.vendor << "\n"
            << summary.str() << "\n## Files\n\n"
-           << "`map.yaml` + `map.pgm` (nav2 map, saved by map_server), `map.png` (map with the trajectory in red), "
-              "`trajectory.tum`, `metrics.json`, `processes.log`.\n\n## Parameters\n\n";
+           << (r.map_yaml.empty() ? "" : "`map.yaml` + `map.pgm` (nav2 map, saved by map_server), ") << "`map.png` ("
+           << (r.map_yaml.empty() ? "" : "map, ") << "trajectory in red"
+           << (r.landmarks.empty() ? "" : ", landmarks in blue") << "), `trajectory.tum`, "
+           << (r.landmarks.empty() ? "" : "`landmarks.csv`, ")
+           << "`metrics.json`, `processes.log`.\n\n## Parameters\n\n";
     for (const auto& p : r.parameters) report << "- `" << p << "`\n";
     std::ofstream(out_dir + "/report.md") << report.str();
     std::cout << summary.str() << "results in " << out_dir << " (report.md, map.png, metrics.json)\n";

@@ -1,9 +1,10 @@
 #pragma once
-// What `ddslam run` collected, and the files it writes from it: trajectory.tum, map.png,
-// metrics.json and report.md (with the summary printed to stdout).
+// What `ddslam run` collected, and the files it writes from it: trajectory.tum, landmarks.csv,
+// map.png, metrics.json and report.md (with the summary printed to stdout).
 #include <string>
 #include <vector>
 
+#include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
 
 namespace ddslam::cli {
@@ -12,13 +13,17 @@ namespace ddslam::cli {
 struct RunRecord {
   std::string dataset, backend, vendor;
   std::vector<std::string> parameters;  // the graph overrides
-  size_t scans_in_dataset = 0;
+  std::string event_name = "scans";     // what the backend accounts for
+  size_t events_in_dataset = 0;
   double data_span_s = 0;
   double wall_s = 0;  // from the graph's start until the last scan was processed
   size_t processed = 0, skipped = 0, rejected = 0;
-  std::vector<double> update_times_s;  // per processed scan
+  std::vector<double> update_times_s;  // per processed message
   eval::Trajectory trajectory;         // /pose, in order
-  std::string map_yaml;                // as saved by the map server
+  std::string map_yaml;                // as saved by the map server ("" for backends without a grid)
+  eval::LandmarkPositions landmarks;   // the backend's final /landmark_map (landmark backends)
+  eval::Trajectory ground_truth;       // from the dataset, when it has one
+  eval::LandmarkPositions landmark_truth;
 };
 
 // Writes the result files into `out_dir`; `relations_path` (may be empty) is the reference the

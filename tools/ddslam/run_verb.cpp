@@ -6,22 +6,28 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <thread>
 
 #include "cli_args.hpp"
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "datasets/carmen.hpp"
+#include "datasets/mrclam.hpp"
+#include "ddslam_msgs.h"
+#include "eval/landmarks.hpp"
 #include "eval/relations.hpp"
 #include "grid/map_image.hpp"
 #include "launch_verb.hpp"
 #include "launcher/supervisor.hpp"
 #include "map_save_client.hpp"
+#include "nav_msgs.h"
 #include "run_report.hpp"
 
 namespace ddslam::cli {
@@ -38,7 +44,6 @@ struct RunOptions {
   int robot = -1;
   std::vector<std::string> sets;
   bool verbose = false;
-  double idle_timeout_s = 30;  // after the replay ends: give up waiting for unprocessed scans
 };
 
 std::string Absolute(const std::string& path) {
@@ -84,27 +89,52 @@ void ShowProgress(size_t done, size_t total, double wall_s, double data_s, bool 
   const double f = total == 0 ? 1.0 : std::min(1.0, static_cast<double>(done) / static_cast<double>(total));
   std::string bar(static_cast<size_t>(f * width), '#');
   bar.resize(width, '-');
-  std::fprintf(stderr, "\r[%s] %3.0f%% %zu/%zu scans  %.1f s  x%.0f real time ", bar.c_str(), 100 * f, done, total,
-               wall_s, wall_s > 0 ? data_s / wall_s : 0.0);
+  std::fprintf(stderr, "\r[%s] %3.0f%% %zu/%zu  %.1f s  x%.0f real time ", bar.c_str(), 100 * f, done, total, wall_s,
+               wall_s > 0 ? data_s / wall_s : 0.0);
   std::fflush(stderr);
 }
 
-int Run(const RunOptions& o) {
-  // The dataset: scans to expect and the span of data time.
-  const datasets::CarmenLog log = datasets::ReadCarmen(o.dataset);
-  size_t scans = 0;
+// What the dataset holds, read once before anything starts.
+struct DatasetSummary {
+  bool multi_robot = false;  // MRCLAM
+  size_t events = 0;         // messages the backend will account for (scans, or odometry + sightings)
+  std::string event_name = "scans";
   double first_s = 0, last_s = 0;
-  for (const auto& record : log.records) {
-    if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
-      if (scans++ == 0) first_s = laser->stamp_s;
-      last_s = laser->stamp_s;
-    }
-  }
-  if (scans == 0) throw datasets::DatasetError(o.dataset + ": no laser scans");
-  MakeDirectories(o.out_dir);
-  const std::string relations_path = FindRelations(o.dataset, o.out_dir);
+  eval::Trajectory ground_truth;
+  eval::LandmarkPositions landmarks;
+};
 
-  // Our own DDS participant: poses and status of every scan, on a domain of this run's own.
+DatasetSummary Summarise(const RunOptions& o) {
+  DatasetSummary d;
+  std::vector<datasets::Record> records;
+  if (datasets::IsMrclamDirectory(o.dataset)) {
+    datasets::MrclamOptions options;
+    options.robot = o.robot < 0 ? 1 : o.robot;
+    datasets::MrclamLog log = datasets::ReadMrclam(o.dataset, options);
+    d.multi_robot = true;
+    d.event_name = "odometry + sighting messages";
+    for (const auto& g : log.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
+    for (const auto& [id, p] : log.landmarks) d.landmarks[id] = p;
+    records = std::move(log.records);
+    d.events = records.size();
+  } else {
+    if (o.robot > 1) throw std::invalid_argument("--robot " + std::to_string(o.robot) + ": a CARMEN log has one robot");
+    records = datasets::ReadCarmen(o.dataset).records;
+    for (const auto& r : records) d.events += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
+  }
+  if (d.events == 0 || records.empty()) throw datasets::DatasetError(o.dataset + ": nothing to replay");
+  d.first_s = datasets::StampOf(records.front());
+  d.last_s = datasets::StampOf(records.back());
+  return d;
+}
+
+int Run(const RunOptions& o) {
+  const DatasetSummary dataset = Summarise(o);
+  const size_t expected = dataset.events;
+  MakeDirectories(o.out_dir);
+  const std::string relations_path = dataset.multi_robot ? "" : FindRelations(o.dataset, o.out_dir);
+
+  // Our own DDS participant, on a domain of this run's own: poses, status, maps.
   const char* domain_env = std::getenv("DDSLAM_DOMAIN_ID");
   const int domain = domain_env != nullptr ? std::atoi(domain_env) : 101 + static_cast<int>(getpid() % 120);
   transport::TransportConfig transport;
@@ -117,9 +147,13 @@ int Run(const RunOptions& o) {
   record.dataset = o.dataset;
   record.backend = o.backend;
   record.vendor = o.vendor;
-  record.scans_in_dataset = scans;
-  record.data_span_s = last_s - first_s;
+  record.event_name = dataset.event_name;
+  record.events_in_dataset = expected;
+  record.data_span_s = dataset.last_s - dataset.first_s;
+  record.ground_truth = dataset.ground_truth;
+  record.landmark_truth = dataset.landmarks;
   size_t events = 0;
+  bool have_map = false;
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
       transport::topics::kPose, transport::QosProfile::kLossless,
       [&](const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& p, const transport::MessageInfo&) {
@@ -134,19 +168,38 @@ int Run(const RunOptions& o) {
         record.rejected = s.rejected_count();
         events = static_cast<size_t>(s.processed_count()) + s.skipped_count() + s.rejected_count();
       });
+  // The backend's whole trajectory, which it publishes last: it also holds poses that a backend
+  // computes while stopping (fastslam's merge tail) and does not send one by one.
+  eval::Trajectory final_path;
+  node.Subscribe<nav_msgs::msg::dds_::Path_>(
+      transport::topics::kTrajectory, transport::QosProfile::kState,
+      [&](const nav_msgs::msg::dds_::Path_& m, const auto&) {
+        final_path.clear();
+        for (const auto& p : m.poses()) {
+          final_path.push_back({msgs::ToSeconds(p.header().stamp()), msgs::ToPose2(p.pose())});
+        }
+      });
+  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>(transport::topics::kMap, transport::QosProfile::kLatched,
+                                                      [&](const auto&, const auto&) { have_map = true; });
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>(transport::topics::kLandmarkMap, transport::QosProfile::kLatched,
+                                                       [&](const auto& m, const auto&) {
+                                                         record.landmarks.clear();
+                                                         for (const auto& l : m.landmarks())
+                                                           record.landmarks[l.id()] = {l.x_m(), l.y_m()};
+                                                       });
 
   // The replay graph, lossless end to end.
-  std::vector<std::string> overrides{"dataset=" + o.dataset,
-                                     "slam.backend=" + o.backend,
-                                     "replay.rate=lossless",
-                                     "vendor=" + o.vendor,
-                                     "domain_id=" + std::to_string(domain),
-                                     "dds.discovery=localhost",
-                                     "map_server.save_on_shutdown=false"};
-  for (const char* topic : {"/scan_raw", "/odom_raw", "/scan", "/odom", "/pose", "/slam/status"}) {
+  std::vector<std::string> overrides{
+      "dataset=" + o.dataset,    "slam.backend=" + o.backend,
+      "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot < 0 ? 1 : o.robot),
+      "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
+      "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
+  for (const char* topic : {"/scan_raw", "/odom_raw", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
-  if (o.backend == "tinyslam") overrides.push_back("tinyslam.process_every_scan=true");
+  if (dataset.multi_robot) overrides.push_back("odometry.input=velocity");
+  overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
+                                              : "fastslam.process_every_message=true");
   overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
   const launcher::GraphContext context = DefaultGraphContext();
   const launcher::LaunchGraph graph =
@@ -161,61 +214,68 @@ int Run(const RunOptions& o) {
     if (o.verbose) std::cerr << "[" << process << "] " << line << '\n';
   });
   const bool tty = isatty(STDERR_FILENO) != 0;
-  std::printf("ddslam run: %s, %zu scans (%.0f s of data), %s on %s, domain %d -> %s\n", o.dataset.c_str(), scans,
-              record.data_span_s, o.backend.c_str(), o.vendor.c_str(), domain, o.out_dir.c_str());
+  std::printf("ddslam run: %s, %zu %s (%.0f s of data), %s on %s, domain %d -> %s\n", o.dataset.c_str(), expected,
+              dataset.event_name.c_str(), record.data_span_s, o.backend.c_str(), o.vendor.c_str(), domain,
+              o.out_dir.c_str());
   std::fflush(stdout);
   const auto start = steady_clock::now();
   supervisor.Start();
 
-  // Wait until every scan sent was processed, skipped or rejected (or the graph failed).
+  // The replay ends when the front ends have received every sample (lossless); meanwhile, progress.
   size_t last_events = 0;
-  auto last_progress = steady_clock::now();
-  bool finished = false;
-  while (!finished) {
-    node.SpinUntil([&] { return events != last_events; }, milliseconds(200));
+  while (!supervisor.LastExitOf("replay")) {
+    node.SpinUntil([&] { return events != last_events || supervisor.LastExitOf("replay").has_value(); },
+                   milliseconds(200));
+    last_events = events;
     const double wall_s = duration<double>(steady_clock::now() - start).count();
-    ShowProgress(events, scans, wall_s, record.trajectory.empty() ? 0.0 : record.trajectory.back().stamp_s - first_s,
-                 tty);
-    if (events != last_events) {
-      last_events = events;
-      last_progress = steady_clock::now();
-    }
+    ShowProgress(events, expected, wall_s,
+                 record.trajectory.empty() ? 0.0 : record.trajectory.back().stamp_s - dataset.first_s, tty);
     if (supervisor.WaitFor(milliseconds(0))) {
       if (tty) std::fprintf(stderr, "\n");
       std::cerr << "ddslam run: the graph stopped: " << supervisor.failure() << " (see " << o.out_dir
                 << "/processes.log)\n";
       return kExitFailure;
     }
-    const auto replay_exit = supervisor.LastExitOf("replay");
-    if (replay_exit && *replay_exit != 0) {
-      if (tty) std::fprintf(stderr, "\n");
-      std::cerr << "ddslam run: the replay failed with code " << *replay_exit << " (see " << o.out_dir
-                << "/processes.log)\n";
-      supervisor.RequestStop();
-      supervisor.Wait();
-      return kExitFailure;
-    }
-    if (replay_exit && events >= scans) finished = true;
-    if (replay_exit && duration<double>(steady_clock::now() - last_progress).count() > o.idle_timeout_s) {
-      std::cerr << "\nddslam run: " << scans - events << " scans were not processed " << o.idle_timeout_s
-                << " s after the replay ended; finishing with what there is\n";
-      finished = true;
-    }
   }
+  if (const int replay_code = *supervisor.LastExitOf("replay"); replay_code != 0) {
+    if (tty) std::fprintf(stderr, "\n");
+    std::cerr << "ddslam run: the replay failed with code " << replay_code << " (see " << o.out_dir
+              << "/processes.log)\n";
+    supervisor.RequestStop();
+    supervisor.Wait();
+    return kExitFailure;
+  }
+  // Then the graph drains in order: each front end, stopped, forwards what it has received and
+  // waits until the backend acknowledged it; the backend, stopped, processes everything it has
+  // received and still holds (fastslam's stamp merge), publishes its final results and waits until
+  // its subscribers acknowledged them. The counts, poses and maps here are then final.
+  // This node keeps taking samples meanwhile: a lossless reader that stops taking blocks its writers.
+  std::atomic<bool> drained{false};
+  std::thread stopper([&] {
+    for (const char* process : {"lidar_ingest", "odometry", "slam"}) supervisor.StopProcess(process);
+    drained = true;
+    node.wake()->Notify();
+  });
+  node.SpinUntil([&] { return drained.load(); }, minutes(10));
+  stopper.join();
+  node.SpinUntil([&] { return events >= expected; }, seconds(10));
   record.wall_s = duration<double>(steady_clock::now() - start).count();
+  if (final_path.size() > record.trajectory.size()) record.trajectory = final_path;
   if (tty) std::fprintf(stderr, "\n");
-
-  // The backend's final map reaches the map server before the backend exits; then save it.
-  supervisor.StopProcess("slam");
+  if (events < expected) {
+    std::cerr << "ddslam run: " << expected - events << " of " << expected << " " << dataset.event_name
+              << " were not accounted for by the backend\n";
+  }
+  std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> saved;
   std::string why;
-  const auto saved = RequestMapSave(node, o.out_dir + "/map", "", seconds(30), why);
+  if (have_map) saved = RequestMapSave(node, o.out_dir + "/map", "", seconds(30), why);
   supervisor.RequestStop();
   const int graph_code = supervisor.Wait();
-  if (!saved || !saved->success()) {
+  if (have_map && (!saved || !saved->success())) {
     std::cerr << "ddslam run: saving the map failed: " << (saved ? saved->message() : why) << "\n";
     return kExitFailure;
   }
-  record.map_yaml = saved->yaml_path();
+  if (saved) record.map_yaml = saved->yaml_path();
   const int code = WriteRunResults(record, relations_path, o.out_dir);
   return code != 0 ? code : (graph_code == 0 ? kExitOk : kExitFailure);
 }
@@ -251,8 +311,7 @@ int RunMain(int argc, char** argv) {
       throw std::invalid_argument("--backend: tinyslam or fastslam");
     if (o.vendor != "cyclonedds" && o.vendor != "fastdds")
       throw std::invalid_argument("--vendor: cyclonedds or fastdds");
-    if (o.robot >= 0)
-      throw std::invalid_argument("--robot applies to multi-robot datasets (MRCLAM), not to CARMEN logs");
+    if (o.robot == 0 || o.robot < -1) throw std::invalid_argument("--robot: 1 or more");
     return Run(o);
   } catch (const launcher::GraphError& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";

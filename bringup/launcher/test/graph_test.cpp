@@ -103,14 +103,14 @@ TEST_F(Graph, TheBundledGraphsLoad) {
     EXPECT_EQ(g.processes[2].name, "slam");
     EXPECT_NE(g.processes[2].executable.find("/tinyslam"), std::string::npos);
   }
-  // The backend is one key; a backend that is not built is named.
-  try {
-    LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/bringup/robot.yaml", {"slam.backend=fastslam"}, context);
-  } catch (const GraphError& e) {
-    EXPECT_NE(std::string(e.what()).find("processes.slam.executable: 'fastslam' is not an executable"),
-              std::string::npos)
-        << e.what();
-  }
+  // The backend is one key.
+  const LaunchGraph fast =
+      LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/bringup/robot.yaml", {"slam.backend=fastslam"}, context);
+  EXPECT_NE(fast.processes[2].executable.find("/fastslam"), std::string::npos);
+  EXPECT_NE(fast.processes[2].config_files.front().find("config/fastslam.yaml"), std::string::npos);
+  EXPECT_THROW(
+      LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/bringup/robot.yaml", {"slam.backend=gmapping"}, context),
+      GraphError);
 }
 
 }  // namespace

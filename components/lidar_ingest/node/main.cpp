@@ -98,8 +98,10 @@ int Run(NodeConfig& config, ComponentContext& context) {
       });
   LogInfo("forwarding ", config.input_topic, " -> ", config.output_topic);
   node.Spin();
-  // Lossless graphs: hand every scan over before leaving.
-  out->WaitForAcknowledgments(std::chrono::seconds(10));
+  // Lossless graphs: what has arrived is forwarded, and acknowledged, before leaving.
+  while (node.SpinSome() > 0) {
+  }
+  out->WaitForAcknowledgments(std::chrono::seconds(30));
   LogInfo("forwarded ", forwarded, " scans, dropped ", dropped);
   return kExitOk;
 }

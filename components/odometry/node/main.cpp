@@ -109,7 +109,10 @@ int Run(NodeConfig& config, ComponentContext& context) {
   LogInfo(integrate ? "integrating the velocities of " : "forwarding ", config.input_topic, " -> ",
           config.output_topic);
   node.Spin();
-  out->WaitForAcknowledgments(std::chrono::seconds(10));
+  // Lossless graphs: what has arrived is forwarded, and acknowledged, before leaving.
+  while (node.SpinSome() > 0) {
+  }
+  out->WaitForAcknowledgments(std::chrono::seconds(30));
   LogInfo("forwarded ", forwarded, " odometry messages, dropped ", dropped);
   return kExitOk;
 }

@@ -76,6 +76,8 @@ class TinySlamNode {
     // The final map must reach the map server (and anyone saving it) before the process leaves.
     map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     path_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     std::vector<double> times = update_times_s_;
     std::sort(times.begin(), times.end());
     const auto pct = [&](double q) { return times.empty() ? 0.0 : times[static_cast<size_t>(q * (times.size() - 1))]; };
@@ -324,6 +326,8 @@ int main(int argc, char** argv) {
          ddslam::LogInfo("running on domain ", context.transport().domain_id, " (",
                          ddslam::transport::ToString(context.transport().vendor), ")");
          node.Spin();
+         while (node.SpinSome() > 0) {
+         }  // what has already arrived is processed before the end
          slam.Finish();
          return ddslam::kExitOk;
        }});

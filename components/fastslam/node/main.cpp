@@ -1,0 +1,275 @@
+// The fastslam process: /odom + /landmarks in (merged by stamp); /pose (weighted mean with
+// covariance), tf map -> odom, /trajectory, /landmark_map (latched) with rviz2 markers, /particles
+// and /slam/status out. Thin glue: checks every message, converts it, hands it to the core.
+#include <chrono>
+#include <cmath>
+
+#include "common/component.hpp"
+#include "common/log.hpp"
+#include "common/msg_conversions.hpp"
+#include "ddslam_msgs.h"
+#include "fastslam/ellipse.hpp"
+#include "fastslam/event_merger.hpp"
+#include "fastslam/fast_slam.hpp"
+#include "nav_msgs.h"
+#include "node_config.hpp"
+#include "tf2_msgs.h"
+#include "transport/node.hpp"
+#include "visualization_msgs.h"
+
+namespace ddslam::fastslam {
+namespace {
+
+using transport::QosProfile;
+namespace gm = geometry_msgs::msg::dds_;
+using ObservationArray = ddslam_msgs::msg::dds_::LandmarkObservationArray_;
+
+// Empty if every observation is usable (finite, range > 0, id >= 0); otherwise the reason.
+std::string CheckObservations(const ObservationArray& m) {
+  for (const auto& o : m.observations()) {
+    if (o.marker_id() < 0) return "a negative marker id";
+    if (!std::isfinite(o.range_m()) || !(o.range_m() > 0)) return "a range that is not finite and > 0";
+    if (!std::isfinite(o.bearing_rad())) return "a bearing that is not finite";
+  }
+  return "";
+}
+
+// The running process: the filter, the merge of its two inputs, and the publications.
+class FastSlamNode {
+ public:
+  FastSlamNode(const NodeConfig& config, transport::Node& node)
+      : config_(config),
+        slam_(config.core),
+        merger_(config.process_every_message ? -1.0 : config.merge_wait_s),
+        pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(transport::topics::kPose, QosProfile::kState)),
+        tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTf, QosProfile::kState)),
+        map_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkMap_>(transport::topics::kLandmarkMap,
+                                                                            QosProfile::kLatched)),
+        markers_pub_(node.CreatePublisher<visualization_msgs::msg::dds_::MarkerArray_>(
+            transport::topics::kLandmarkMarkers, QosProfile::kLatched)),
+        particles_pub_(node.CreatePublisher<gm::PoseArray_>(transport::topics::kParticles, QosProfile::kState)),
+        path_pub_(node.CreatePublisher<nav_msgs::msg::dds_::Path_>(transport::topics::kTrajectory, QosProfile::kState)),
+        status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(transport::topics::kSlamStatus,
+                                                                              QosProfile::kState)) {
+    node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+        config.odom_topic, QosProfile::kSensor,
+        [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) { OnOdometry(m); });
+    node.Subscribe<ObservationArray>(
+        config.landmarks_topic, QosProfile::kSensor,
+        [this](const ObservationArray& m, const transport::MessageInfo&) { OnLandmarks(m); });
+  }
+
+  // End of the data: what the merge still holds is processed, the final map goes out.
+  void Finish() {
+    // The held tail goes into the trajectory; the pose, status, maps and the whole /trajectory once after.
+    for (auto& e : merger_.Flush()) Process(e, false);
+    PublishPose();
+    PublishStatus(0.0);
+    PublishLandmarks();
+    PublishParticles();
+    PublishTrajectory();
+    map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    path_pub_->WaitForAcknowledgments(std::chrono::seconds(30));
+    pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    LogInfo("processed ", odometry_steps_, " odometry steps and ", observation_steps_, " observation sets, rejected ",
+            rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ", slam_.resample_count(), " resamplings");
+  }
+
+ private:
+  void OnOdometry(const nav_msgs::msg::dds_::Odometry_& m) {
+    const std::string problem = msgs::CheckOdometry(m);
+    EventMerger::Event e;
+    e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    e.is_odometry = true;
+    e.odometry = msgs::ToPose2(m.pose().pose());
+    Admit(std::move(e), problem, config_.odom_topic);
+  }
+
+  void OnLandmarks(const ObservationArray& m) {
+    const std::string problem = CheckObservations(m);
+    EventMerger::Event e;
+    e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    for (const auto& o : m.observations()) {
+      e.observations.push_back({static_cast<uint32_t>(o.marker_id()), o.range_m(), o.bearing_rad()});
+    }
+    Admit(std::move(e), problem, config_.landmarks_topic);
+  }
+
+  void Admit(EventMerger::Event e, const std::string& problem, const std::string& topic) {
+    if (!problem.empty() || !merger_.Push(std::move(e))) {
+      ++rejected_;
+      bad_input_.Warn(topic, ": dropped a message: ", problem.empty() ? "stamp before the previous one" : problem);
+      PublishStatus(0.0);
+      return;
+    }
+    while (const auto ready = merger_.Pop()) Process(*ready, true);
+  }
+
+  // `live`: also the status and the periodic publications (off while flushing at the end).
+  void Process(const EventMerger::Event& e, bool live) {
+    const auto start = std::chrono::steady_clock::now();
+    if (e.is_odometry) {
+      slam_.Predict(e.odometry);
+      last_odom_ = e.odometry;
+      ++odometry_steps_;
+    } else {
+      slam_.Update(e.observations);
+      ++observation_steps_;
+    }
+    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stamp_s_ = e.stamp_s;
+    if (e.is_odometry) AppendToTrajectory();
+    if (!live) return;
+    PublishPose();
+    PublishStatus(took_s);
+    if (stamp_s_ - last_map_s_ >= config_.landmark_map_period_s) {
+      PublishLandmarks();
+      PublishTrajectory();
+    }
+    if (stamp_s_ - last_particles_s_ >= config_.particles_period_s) PublishParticles();
+  }
+
+  void AppendToTrajectory() {
+    gm::PoseStamped_ p;
+    p.header().stamp(msgs::ToTime(stamp_s_));
+    p.header().frame_id(config_.map_frame);
+    p.pose(msgs::ToPose(slam_.MeanPose()));
+    path_.poses().push_back(p);
+  }
+
+  // The weighted mean pose after every odometry step so far (nav_msgs/Path).
+  void PublishTrajectory() {
+    path_.header().stamp(msgs::ToTime(stamp_s_));
+    path_.header().frame_id(config_.map_frame);
+    path_pub_->Publish(path_);
+  }
+
+  void PublishPose() {
+    Eigen::Matrix3d cov;
+    const grid::Pose2 mean = slam_.MeanPose(&cov);
+    gm::PoseWithCovarianceStamped_ p;
+    p.header().stamp(msgs::ToTime(stamp_s_));
+    p.header().frame_id(config_.map_frame);
+    p.pose().pose(msgs::ToPose(mean));
+    const int index[3] = {0, 1, 5};  // x, y, yaw in the 6x6 (x y z roll pitch yaw) covariance
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) p.pose().covariance()[static_cast<size_t>(index[r] * 6 + index[c])] = cov(r, c);
+    }
+    for (int i : {2, 3, 4}) p.pose().covariance()[static_cast<size_t>(i * 7)] = 1e6;  // not estimated
+    pose_pub_->Publish(p);
+    // map -> odom = pose * odom^-1, so that map -> odom -> base_link is the estimate.
+    const grid::Pose2 map_to_odom = grid::Compose(mean, grid::Between(last_odom_, grid::Pose2{}));
+    gm::TransformStamped_ t;
+    t.header().stamp(msgs::ToTime(stamp_s_));
+    t.header().frame_id(config_.map_frame);
+    t.child_frame_id(config_.odom_frame);
+    t.transform().translation().x(map_to_odom.x_m);
+    t.transform().translation().y(map_to_odom.y_m);
+    t.transform().rotation(msgs::QuaternionOfYaw(map_to_odom.yaw_rad));
+    tf2_msgs::msg::dds_::TFMessage_ tf;
+    tf.transforms().push_back(t);
+    tf_pub_->Publish(tf);
+  }
+
+  void PublishStatus(double took_s) {
+    ddslam_msgs::msg::dds_::SlamStatus_ s;
+    s.header().stamp(msgs::ToTime(stamp_s_));
+    s.header().frame_id(config_.map_frame);
+    s.backend("fastslam");
+    s.update_time_s(took_s);
+    s.effective_sample_size(slam_.effective_sample_size());
+    s.processed_count(static_cast<uint32_t>(odometry_steps_ + observation_steps_));
+    s.rejected_count(static_cast<uint32_t>(rejected_));
+    s.landmark_count(static_cast<uint32_t>(slam_.best().landmarks.size()));
+    s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
+    s.resample_count(static_cast<uint32_t>(slam_.resample_count()));
+    status_pub_->Publish(s);
+  }
+
+  // The best particle's landmarks, and rviz2 markers: a sphere per landmark and its covariance
+  // ellipse as a flat cylinder.
+  void PublishLandmarks() {
+    last_map_s_ = stamp_s_;
+    ddslam_msgs::msg::dds_::LandmarkMap_ map;
+    map.header().stamp(msgs::ToTime(stamp_s_));
+    map.header().frame_id(config_.map_frame);
+    visualization_msgs::msg::dds_::MarkerArray_ markers;
+    slam_.best().landmarks.ForEach([&](uint32_t id, const LandmarkEstimate& e) {
+      ddslam_msgs::msg::dds_::Landmark_ l;
+      l.id(static_cast<int32_t>(id));
+      l.x_m(e.mean.x());
+      l.y_m(e.mean.y());
+      l.covariance({e.covariance(0, 0), e.covariance(0, 1), e.covariance(1, 0), e.covariance(1, 1)});
+      l.observation_count(e.observations);
+      map.landmarks().push_back(l);
+      const Ellipse ellipse = CovarianceEllipse(e.covariance, config_.ellipse_sigmas);
+      for (const bool is_ellipse : {false, true}) {
+        visualization_msgs::msg::dds_::Marker_ m;
+        m.header() = map.header();
+        m.ns(is_ellipse ? "landmark_covariance" : "landmarks");
+        m.id(static_cast<int32_t>(id));
+        m.type(is_ellipse ? 3 : 2);  // CYLINDER, SPHERE
+        m.action(0);                 // ADD
+        m.pose(msgs::ToPose({e.mean.x(), e.mean.y(), is_ellipse ? ellipse.angle_rad : 0.0}));
+        m.scale().x(is_ellipse ? std::max(2 * ellipse.semi_major_m, 0.01) : 0.15);
+        m.scale().y(is_ellipse ? std::max(2 * ellipse.semi_minor_m, 0.01) : 0.15);
+        m.scale().z(is_ellipse ? 0.01 : 0.15);
+        m.color().r(is_ellipse ? 0.2f : 0.1f);
+        m.color().g(is_ellipse ? 0.4f : 0.3f);
+        m.color().b(1.0f);
+        m.color().a(is_ellipse ? 0.4f : 1.0f);
+        markers.markers().push_back(m);
+      }
+    });
+    map_pub_->Publish(map);
+    markers_pub_->Publish(markers);
+  }
+
+  void PublishParticles() {
+    last_particles_s_ = stamp_s_;
+    gm::PoseArray_ poses;
+    poses.header().stamp(msgs::ToTime(stamp_s_));
+    poses.header().frame_id(config_.map_frame);
+    for (const auto& p : slam_.particles()) poses.poses().push_back(msgs::ToPose(p.pose));
+    particles_pub_->Publish(poses);
+  }
+
+  const NodeConfig& config_;
+  FastSlam slam_;
+  EventMerger merger_;
+  std::unique_ptr<transport::Publisher<gm::PoseWithCovarianceStamped_>> pose_pub_;
+  std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_pub_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkMap_>> map_pub_;
+  std::unique_ptr<transport::Publisher<visualization_msgs::msg::dds_::MarkerArray_>> markers_pub_;
+  std::unique_ptr<transport::Publisher<gm::PoseArray_>> particles_pub_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Path_>> path_pub_;
+  nav_msgs::msg::dds_::Path_ path_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
+  grid::Pose2 last_odom_;
+  double stamp_s_ = 0, last_map_s_ = -1e300, last_particles_s_ = -1e300;
+  size_t odometry_steps_ = 0, observation_steps_ = 0, rejected_ = 0;
+  RateLimitedLog bad_input_;
+};
+
+}  // namespace
+}  // namespace ddslam::fastslam
+
+int main(int argc, char** argv) {
+  using ddslam::fastslam::NodeConfig;
+  return ddslam::RunComponent<NodeConfig>(
+      argc, argv,
+      {"fastslam", "FastSLAM: landmark SLAM from /odom and /landmarks; publishes /pose, /tf, /landmark_map.", "",
+       ddslam::fastslam::LoadNodeConfig, [](NodeConfig& config, ddslam::ComponentContext& context) {
+         ddslam::transport::Node node(context.transport());
+         context.OnStop([&node] { node.Stop(); });
+         ddslam::fastslam::FastSlamNode slam(config, node);
+         ddslam::LogInfo("running on domain ", context.transport().domain_id, " with ", config.core.particles,
+                         " particles");
+         node.Spin();
+         while (node.SpinSome() > 0) {
+         }  // what has already arrived is processed before the end
+         slam.Finish();
+         return ddslam::kExitOk;
+       }});
+}

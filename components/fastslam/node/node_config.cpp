@@ -1,0 +1,45 @@
+// The one place the fastslam parameters are read from configuration.
+#include "node_config.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+#include "common/component.hpp"
+
+namespace ddslam::fastslam {
+
+NodeConfig LoadNodeConfig(const ConfigTree& tree) {
+  NodeConfig c;
+  const ConfigSection s(tree, "fastslam");
+  GetTopic(s, "odom_topic", c.odom_topic);
+  GetTopic(s, "landmarks_topic", c.landmarks_topic);
+  s.Get("map_frame", c.map_frame);
+  s.Get("odom_frame", c.odom_frame);
+  s.Get("base_frame", c.base_frame);
+  s.Get("process_every_message", c.process_every_message);
+  s.Get("merge_wait_s", c.merge_wait_s, 0.0, 3600.0);
+  s.Get("landmark_map_period_s", c.landmark_map_period_s, 0.0, 3600.0);
+  s.Get("particles_period_s", c.particles_period_s, 0.0, 3600.0);
+  s.Get("ellipse_sigmas", c.ellipse_sigmas, 0.1, 10.0);
+  s.GetInt("particles", c.core.particles, 1, 1000000);
+  std::vector<double> alphas(c.core.alphas.begin(), c.core.alphas.end());
+  s.Get("alphas", alphas, 4);
+  for (size_t i = 0; i < 4; ++i) {
+    if (!(alphas[i] >= 0)) s.Fail("alphas", "must be >= 0");
+    c.core.alphas[i] = alphas[i];
+  }
+  s.Get("range_variance_m2", c.core.range_variance_m2, 1e-12, 1e6);
+  s.Get("bearing_variance_rad2", c.core.bearing_variance_rad2, 1e-12, 1e6);
+  s.Get("initial_landmark_variance_m2", c.core.initial_landmark_variance_m2, 0.0, 1e6);
+  s.Get("outlier_gate_mahalanobis2", c.core.outlier_gate_mahalanobis2, 0.0, 1e6);
+  s.Get("resample_threshold", c.core.resample_threshold, 0.0, 1.0);
+  s.GetInt<uint64_t>("seed", c.core.seed, 0, std::numeric_limits<int64_t>::max());
+  try {
+    c.core.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("fastslam.") + e.what());
+  }
+  return c;
+}
+
+}  // namespace ddslam::fastslam

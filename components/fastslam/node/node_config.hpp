@@ -1,0 +1,31 @@
+#pragma once
+// Everything the fastslam process reads from configuration: the core's parameters plus topics,
+// frames, publishing periods and the input merge (config/fastslam.yaml lists every key).
+#include <string>
+
+#include "common/config.hpp"
+#include "fastslam/config.hpp"
+
+namespace ddslam::fastslam {
+
+struct NodeConfig {
+  FastSlamConfig core;
+  std::string odom_topic = "/odom";
+  std::string landmarks_topic = "/landmarks";
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  // true: odometry and observations are merged strictly by stamp (lossless replay: results do not
+  // depend on arrival order or speed); false (live): a stream waits at most merge_wait_s of data
+  // time for the other.
+  bool process_every_message = false;
+  double merge_wait_s = 0.5;
+  double landmark_map_period_s = 1.0;  // data time between /landmark_map (+ markers) publications
+  double particles_period_s = 0.5;     // ... and between /particles publications
+  double ellipse_sigmas = 2.0;         // covariance ellipses drawn at this many standard deviations
+};
+
+// Reads the `fastslam` section; throws ConfigError naming the key.
+NodeConfig LoadNodeConfig(const ConfigTree& tree);
+
+}  // namespace ddslam::fastslam

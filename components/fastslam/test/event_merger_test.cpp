@@ -1,0 +1,74 @@
+// The stamp-ordered merge: events come out in stamp order whatever the arrival order across the
+// two streams; strict mode holds a stream until the other passes it; live mode releases late ones;
+// an event older than its stream's previous one is refused; Flush empties in order; and the
+// covariance ellipse of known matrices.
+#include "fastslam/event_merger.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fastslam/ellipse.hpp"
+
+namespace ddslam::fastslam {
+namespace {
+
+EventMerger::Event Odom(double t) { return {t, true, {t, 0, 0}, {}}; }
+EventMerger::Event Seen(double t) { return {t, false, {}, {{1, 1.0, 0.0}}}; }
+
+std::vector<double> Drain(EventMerger& m) {
+  std::vector<double> out;
+  while (const auto e = m.Pop()) out.push_back(e->stamp_s + (e->is_odometry ? 0 : 0.5));
+  return out;
+}
+
+TEST(EventMerger, ReleasesInStampOrderWhateverTheArrivalOrder) {
+  EventMerger m(-1);
+  // All the odometry arrives before any observation (one reader drained before the other).
+  for (double t : {1.0, 2.0, 3.0, 4.0}) ASSERT_TRUE(m.Push(Odom(t)));
+  EXPECT_TRUE(Drain(m).empty());  // strict: an observation stamped before 1.0 could still come
+  ASSERT_TRUE(m.Push(Seen(2.0)));
+  EXPECT_EQ(Drain(m), (std::vector<double>{1.0, 2.0, 2.5}));  // odometry first at equal stamps
+  ASSERT_TRUE(m.Push(Seen(3.5)));
+  EXPECT_EQ(Drain(m), (std::vector<double>{3.0, 4.0}));  // odometry 3.0, then the sighting at 3.5 (+0.5)
+  EXPECT_EQ(m.queued(), 1u);                             // odometry at 4.0 waits: a sighting before it may still come
+  ASSERT_TRUE(m.Push(Seen(5.0)));
+  ASSERT_TRUE(m.Push(Seen(6.0)));
+  EXPECT_EQ(Drain(m), (std::vector<double>{4.0}));
+  const auto rest = m.Flush();  // the sightings after the last odometry
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_DOUBLE_EQ(rest[0].stamp_s, 5.0);
+  EXPECT_FALSE(rest[1].is_odometry);
+  EXPECT_EQ(m.queued(), 0u);
+}
+
+TEST(EventMerger, RefusesAnEventOlderThanItsStreamsPrevious) {
+  EventMerger m(-1);
+  ASSERT_TRUE(m.Push(Odom(2.0)));
+  EXPECT_FALSE(m.Push(Odom(1.0)));
+  EXPECT_TRUE(m.Push(Seen(0.5)));  // the other stream has its own order
+}
+
+TEST(EventMerger, LiveModeReleasesAStreamTheOtherLeavesWaiting) {
+  EventMerger m(0.5);
+  for (double t : {1.0, 1.2, 1.4}) m.Push(Odom(t));
+  EXPECT_TRUE(Drain(m).empty());  // no observation yet, but only 0.4 s waited
+  m.Push(Odom(1.75));
+  EXPECT_EQ(Drain(m), (std::vector<double>{1.0, 1.2}));  // more than 0.5 s behind the newest: released
+}
+
+TEST(Ellipse, AxesAndAngleOfKnownCovariances) {
+  const Ellipse round = CovarianceEllipse(Eigen::Matrix2d::Identity() * 4.0, 2.0);
+  EXPECT_NEAR(round.semi_major_m, 4.0, 1e-12);
+  EXPECT_NEAR(round.semi_minor_m, 4.0, 1e-12);
+  // Variances 9 along (1, 1)/sqrt(2) and 1 across it.
+  Eigen::Matrix2d c;
+  c << 5, 4, 4, 5;
+  const Ellipse tilted = CovarianceEllipse(c, 1.0);
+  EXPECT_NEAR(tilted.semi_major_m, 3.0, 1e-12);
+  EXPECT_NEAR(tilted.semi_minor_m, 1.0, 1e-12);
+  EXPECT_NEAR(tilted.angle_rad, M_PI / 4, 1e-12);
+}
+
+}  // namespace
+}  // namespace ddslam::fastslam
