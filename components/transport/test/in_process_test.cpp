@@ -34,10 +34,13 @@ TEST_P(InProcessTest, ScanArrivesIntact) {
   const uint32_t domain = 40 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
   Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});
   Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
-  auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kState);
+  // Latched (transient local): matching is not symmetric in time, and a Fast DDS writer can report
+  // a match before it will deliver to that reader; a volatile sample sent then can be lost (seen
+  // once in CI, Fast DDS -> Cyclone). With the history kept, a late-completing match still gets it.
+  auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kLatched);
   std::vector<LaserScan_> received;
   auto& sub = reader_node.Subscribe<LaserScan_>(
-      "/scan", QosProfile::kState, [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
+      "/scan", QosProfile::kLatched, [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); });
   // Each node's wake signal hears its own endpoints: wait on each side for its own match.
   ASSERT_TRUE(writer_node.SpinUntil([&] { return pub->MatchedCount() > 0; }, std::chrono::seconds(10)));
   ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
