@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -39,7 +40,8 @@ struct ReplayOptions {
   int64_t wait_subscribers = -1;  // -1: 1 when lossless, 0 otherwise
   double wait_s = 30;
   std::string format = "auto";
-  int robot = 1;  // MRCLAM: which robot; single-robot formats accept only 1
+  int robot = 1;             // MRCLAM: which robot; single-robot formats accept only 1
+  bool sort_stamps = false;  // publish in stamp order (stable) instead of file order
 };
 
 // What a dataset reader produced, whichever the format.
@@ -152,6 +154,11 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return kExitBadInput;
   }
   for (const auto& reason : log.skipped_reasons) std::cerr << "ddslam replay: skipped " << reason << "\n";
+  if (o.sort_stamps) {
+    std::stable_sort(log.records.begin(), log.records.end(), [](const datasets::Record& a, const datasets::Record& b) {
+      return datasets::StampOf(a) < datasets::StampOf(b);
+    });
+  }
   if (log.records.empty()) {
     std::cerr << "ddslam replay: " << path << ": no laser, odometry or landmark records\n";
     return kExitBadInput;
@@ -180,8 +187,14 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return kExitFailure;
   }
 
-  const double first = datasets::StampOf(log.records.front()) + o.start_s;
-  const double last = o.duration_s > 0 ? first + o.duration_s : datasets::StampOf(log.records.back());
+  // The span by the smallest and largest stamps: a file out of stamp order still replays whole.
+  double earliest = datasets::StampOf(log.records.front()), latest = earliest;
+  for (const auto& r : log.records) {
+    earliest = std::min(earliest, datasets::StampOf(r));
+    latest = std::max(latest, datasets::StampOf(r));
+  }
+  const double first = earliest + o.start_s;
+  const double last = o.duration_s > 0 ? first + o.duration_s : latest;
   ProgressBar progress(!o.quiet, last - first);
   const auto wall_start = steady_clock::now();
   size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, failed = 0;
@@ -190,8 +203,7 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   for (const auto& record : log.records) {
     if (node.stopped()) break;
     const double stamp = datasets::StampOf(record);
-    if (stamp < first) continue;
-    if (stamp > last) break;
+    if (stamp < first || stamp > last) continue;
     if (stamp < previous) ++out_of_order;
     previous = std::max(previous, stamp);
     if (!o.lossless && o.rate > 0) {  // pacing by the data's own stamps
@@ -262,6 +274,8 @@ int ReplayMain(int argc, char** argv) {
         options.format = value();
       else if (a == "--robot")
         options.robot = std::stoi(value());
+      else if (a == "--sort-stamps")
+        options.sort_stamps = true;
       else
         rest.push_back(argv[i]);
     }
@@ -275,7 +289,8 @@ int ReplayMain(int argc, char** argv) {
       {"ddslam replay",
        "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /landmarks) with its original "
        "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
-       "--quiet, --skip-bad-lines, --wait-subscribers N, --format carmen|mrclam (default: detected), --robot N.",
+       "--quiet, --skip-bad-lines, --sort-stamps, --wait-subscribers N, --format carmen|mrclam (default: detected), "
+       "--robot N.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {
          transport::Node node(context.transport());
