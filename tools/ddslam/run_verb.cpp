@@ -283,8 +283,9 @@ int Run(const RunOptions& o) {
 void Usage() {
   std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
                "                  [--robot N] [--set key=value]... [--verbose]\n\n"
-               "Replays DATASET losslessly through the real process graph (bringup/replay.yaml), waits until every\n"
-               "scan is processed, saves the map and writes DIR/map.yaml, map.pgm, map.png, trajectory.tum,\n"
+               "Replays DATASET (a CARMEN log, or an MRCLAM directory with --robot N) losslessly through the real\n"
+               "process graph (bringup/replay.yaml), drains it in order, saves the map (backends with a grid) and\n"
+               "writes DIR/map.yaml, map.pgm, map.png, trajectory.tum, landmarks.csv (landmark backends),\n"
                "metrics.json, report.md and processes.log (default DIR: ddslam_run). --set goes to the graph.\n";
 }
 
