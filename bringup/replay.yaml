@@ -10,7 +10,7 @@ arguments:
   replay.robot: "1"               # which robot of a multi-robot dataset (MRCLAM)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
-sigint_timeout_s: 30              # a backend stopped at the end of the data publishes its final results
+sigint_timeout_s: 120             # a backend stopped at the end of the data finishes and publishes its results
 env:
   DDSLAM_DDS_VENDOR: $(vendor)
   DDSLAM_DOMAIN_ID: $(domain_id)

@@ -63,15 +63,16 @@ class FastSlamNode {
   void Finish() {
     // The held tail goes into the trajectory; the pose, status, maps and the whole /trajectory once after.
     for (auto& e : merger_.Flush()) Process(e, false);
+    // Small and final first (pose, status, landmarks), the whole trajectory last.
     PublishPose();
     PublishStatus(0.0);
     PublishLandmarks();
     PublishParticles();
-    PublishTrajectory();
-    map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
-    path_pub_->WaitForAcknowledgments(std::chrono::seconds(30));
-    pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    PublishTrajectory();
+    path_pub_->WaitForAcknowledgments(std::chrono::seconds(30));
     LogInfo("processed ", odometry_steps_, " odometry steps and ", observation_steps_, " observation sets, rejected ",
             rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ", slam_.resample_count(), " resamplings");
   }
