@@ -12,6 +12,7 @@ fastslam:
   merge_wait_s: 0.5                 # live: a stream waits at most this (data time) for the other
   landmark_map_period_s: 1.0        # data time between /landmark_map and marker publications
   particles_period_s: 0.5           # data time between /particles publications
+  trajectory_period_s: 30.0         # data time between /trajectory publications (the whole path; and at shutdown)
   ellipse_sigmas: 2.0               # covariance ellipses in the markers
   particles: 100
   alphas: [0.3, 0.3, 0.05, 0.05]    # sample_motion_model_odometry: rot<-rot, rot<-trans, trans<-trans, trans<-rot

@@ -124,10 +124,8 @@ class FastSlamNode {
     if (!live) return;
     PublishPose();
     PublishStatus(took_s);
-    if (stamp_s_ - last_map_s_ >= config_.landmark_map_period_s) {
-      PublishLandmarks();
-      PublishTrajectory();
-    }
+    if (stamp_s_ - last_map_s_ >= config_.landmark_map_period_s) PublishLandmarks();
+    if (stamp_s_ - last_path_s_ >= config_.trajectory_period_s) PublishTrajectory();
     if (stamp_s_ - last_particles_s_ >= config_.particles_period_s) PublishParticles();
   }
 
@@ -141,6 +139,7 @@ class FastSlamNode {
 
   // The weighted mean pose after every odometry step so far (nav_msgs/Path).
   void PublishTrajectory() {
+    last_path_s_ = stamp_s_;
     path_.header().stamp(msgs::ToTime(stamp_s_));
     path_.header().frame_id(config_.map_frame);
     path_pub_->Publish(path_);
@@ -248,7 +247,7 @@ class FastSlamNode {
   nav_msgs::msg::dds_::Path_ path_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
   grid::Pose2 last_odom_;
-  double stamp_s_ = 0, last_map_s_ = -1e300, last_particles_s_ = -1e300;
+  double stamp_s_ = 0, last_map_s_ = -1e300, last_particles_s_ = -1e300, last_path_s_ = -1e300;
   size_t odometry_steps_ = 0, observation_steps_ = 0, rejected_ = 0;
   RateLimitedLog bad_input_;
 };

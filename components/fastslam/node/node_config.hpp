@@ -22,6 +22,7 @@ struct NodeConfig {
   double merge_wait_s = 0.5;
   double landmark_map_period_s = 1.0;  // data time between /landmark_map (+ markers) publications
   double particles_period_s = 0.5;     // ... and between /particles publications
+  double trajectory_period_s = 30.0;   // ... and between /trajectory publications (the whole path)
   double ellipse_sigmas = 2.0;         // covariance ellipses drawn at this many standard deviations
 };
 
