@@ -83,11 +83,12 @@ TEST_P(MapServer, ServesLateJoinersAndSavesOnRequest) {
     bad.data().resize(10);  // inconsistent with 30 x 20: must be dropped
     ASSERT_TRUE(node.SpinUntil([&] { return pub->MatchedCount() > 0; }, seconds(20))) << server.output();
     ASSERT_TRUE(pub->Publish(bad));
-    ASSERT_TRUE(pub->WaitForAcknowledgments(milliseconds(20000)));
+    // The server's latched reader keeps one sample: the good map must not replace the bad one
+    // before the server has taken it.
+    ASSERT_NE(server.WaitForLine("dropped a map", seconds(20)), "") << server.output();
     ASSERT_TRUE(pub->Publish(msgs::ToOccupancyGridMsg(sent, "map", 12.5)));
     ASSERT_TRUE(pub->WaitForAcknowledgments(milliseconds(20000)));
   }
-  EXPECT_NE(server.WaitForLine("dropped a map", seconds(10)), "") << server.output();
   // A subscriber joining now, with the original publisher gone, still gets the map at once.
   const auto late = LatchedMap(v, seconds(20));
   ASSERT_TRUE(late.has_value()) << server.output();
