@@ -16,7 +16,7 @@ endif()
 
 # Offline accuracy of the tinySLAM core on a CARMEN log (no DDS).
 ddslam_add_executable(tinyslam_offline SOURCES bench/tinyslam_offline.cpp
-                      DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_datasets ddslam_eval)
+                      DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_datasets ddslam_eval ddslam_odometry)
 
 # Offline accuracy of the FastSLAM core on an MRCLAM robot (no DDS).
 ddslam_add_executable(fastslam_offline SOURCES bench/fastslam_offline.cpp DEPS ddslam_fastslam ddslam_datasets ddslam_eval)

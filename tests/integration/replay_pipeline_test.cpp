@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "nav_msgs.h"
+#include "sensor_msgs.h"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {
@@ -124,7 +126,7 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
       "odometry.input=velocity", "--set",    "dds.vendor=" + c.odometry};
   odometry_args.insert(odometry_args.end(), qos.begin(), qos.end());
   ChildProcess odometry(odometry_args);
-  ASSERT_NE(odometry.WaitForLine("integrating the velocities", seconds(20)), "") << odometry.output();
+  ASSERT_NE(odometry.WaitForLine("integrating velocity", seconds(20)), "") << odometry.output();
 
   transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
                                 transport::Discovery::kLocalhost};
@@ -149,8 +151,7 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
   replay_args.insert(replay_args.end(), qos.begin(), qos.end());
   ChildProcess replay(replay_args);
   ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
-  EXPECT_NE(replay.output().find("sent /scan_raw 0, /odom_raw 3, /landmarks 2; failed 0"), std::string::npos)
-      << replay.output();
+  EXPECT_NE(replay.output().find("sent /odom_raw 3, /landmarks 2; failed 0"), std::string::npos) << replay.output();
   EXPECT_NE(replay.output().find("dropped 1 sightings of other robots and 1 of unknown barcodes"), std::string::npos)
       << replay.output();
   ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && sightings.size() >= 2; }, seconds(30)))
@@ -175,6 +176,91 @@ INSTANTIATE_TEST_SUITE_P(Vendors, MrclamReplay,
                                            MrclamCase{"fastdds", "cyclonedds", 183}),
                          [](const auto& param_info) {
                            return "replay_" + param_info.param.replay + "_odometry_" + param_info.param.odometry;
+                         });
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+struct CoreslamCase {
+  std::string replay;
+  std::string front_ends;
+  int domain;
+};
+void PrintTo(const CoreslamCase& c, std::ostream* os) {
+  *os << "replay on " << c.replay << ", lidar_ingest and odometry on " << c.front_ends;
+}
+
+class CoreslamReplay : public ::testing::TestWithParam<CoreslamCase> {};
+
+TEST_P(CoreslamReplay, WheelTicksBecomeOdometryAndScansKeepTheirRanges) {
+  // The crafted three-line log: the wheels turn once each (2 pi 0.077 m straight) across the 32-bit
+  // counter wrap, then 500 ticks in opposite directions (a turn on the spot of 2 x 500 x per-tick / axle);
+  // beam 0 has no return, beam 1 an error code, beam i 1000 + i mm otherwise.
+  const CoreslamCase c = GetParam();
+  const std::vector<std::string> qos{"--set", "dds.domain_id=" + std::to_string(c.domain),
+                                     "--set", "dds.topic_qos./joint_states=lossless",
+                                     "--set", "dds.topic_qos./scan_raw=lossless",
+                                     "--set", "dds.topic_qos./odom=lossless",
+                                     "--set", "dds.topic_qos./scan=lossless"};
+  const auto with_qos = [&](std::vector<std::string> args) {
+    args.insert(args.end(), qos.begin(), qos.end());
+    return args;
+  };
+  ChildProcess odometry(with_qos({BinPath("odometry"), "--config", SourcePath("config/odometry.yaml"), "--set",
+                                  "odometry.input=wheel_ticks", "--set", "dds.vendor=" + c.front_ends}));
+  ChildProcess lidar(with_qos({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
+                               "dds.vendor=" + c.front_ends}));
+  ASSERT_NE(odometry.WaitForLine("integrating wheel_ticks from /joint_states", seconds(20)), "") << odometry.output();
+  ASSERT_NE(lidar.WaitForLine("forwarding", seconds(20)), "") << lidar.output();
+
+  transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
+                                transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/scan", transport::QosProfile::kLossless}};
+  transport::Node node(tc);
+  std::vector<nav_msgs::msg::dds_::Odometry_> poses;
+  std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
+  node.Subscribe<nav_msgs::msg::dds_::Odometry_>("/odom", transport::QosProfile::kSensor,
+                                                 [&](const auto& m, const auto&) { poses.push_back(m); });
+  node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>("/scan", transport::QosProfile::kSensor,
+                                                     [&](const auto& m, const auto&) { scans.push_back(m); });
+
+  ChildProcess replay(
+      with_qos({BinPath("ddslam"), "replay", SourcePath("components/datasets/test/data/coreslam_tiny.dat"),
+                "--lossless", "--quiet", "--set", "dds.vendor=" + c.replay}));
+  ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
+  EXPECT_NE(replay.output().find("sent /scan_raw 3, /joint_states 3; failed 0"), std::string::npos) << replay.output();
+  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && scans.size() >= 3; }, seconds(30)))
+      << poses.size() << " poses, " << scans.size() << " scans\n"
+      << odometry.output() << lidar.output();
+  const double per_tick_m = 2 * M_PI * 0.077 / 2000;
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(poses[1].header().stamp()), 1.1);
+  EXPECT_NEAR(msgs::ToPose2(poses[1].pose().pose()).x_m, 2000 * per_tick_m, 1e-9);
+  EXPECT_NEAR(poses[1].twist().twist().linear().x(), 2000 * per_tick_m / 0.1, 1e-6);
+  const grid::Pose2 turned = msgs::ToPose2(poses[2].pose().pose());
+  EXPECT_NEAR(turned.x_m, 2000 * per_tick_m, 1e-9);
+  EXPECT_NEAR(turned.yaw_rad, 2 * 500 * per_tick_m / 0.33, 1e-9);
+  EXPECT_EQ(poses[2].child_frame_id(), "base_link");
+  EXPECT_DOUBLE_EQ(poses[2].pose().covariance()[35], 0.0025);  // from config/odometry.yaml
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(scans[2].header().stamp()), 1.2);
+  ASSERT_EQ(scans[0].ranges().size(), 682u);
+  EXPECT_TRUE(std::isinf(scans[0].ranges()[0]) && scans[0].ranges()[0] > 0);
+  EXPECT_TRUE(std::isnan(scans[0].ranges()[1]));
+  EXPECT_FLOAT_EQ(scans[0].ranges()[2], 1.002f);
+  EXPECT_NEAR(scans[0].angle_min(), -120.0 * M_PI / 180, 1e-6);
+  for (ChildProcess* p : {&odometry, &lidar}) {
+    p->Signal(SIGINT);
+    EXPECT_EQ(p->WaitForExit(seconds(20)), 0) << p->output();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, CoreslamReplay,
+                         ::testing::Values(CoreslamCase{"cyclonedds", "fastdds", 186},
+                                           CoreslamCase{"fastdds", "cyclonedds", 187}),
+                         [](const auto& param_info) {
+                           return "replay_" + param_info.param.replay + "_front_ends_" + param_info.param.front_ends;
                          });
 
 }  // namespace

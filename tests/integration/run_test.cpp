@@ -136,3 +136,31 @@ INSTANTIATE_TEST_SUITE_P(Vendors, RunMrclam, ::testing::Values(Case{"cyclonedds"
 
 }  // namespace
 }  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+TEST(RunCoreslam, TheWheelTickLogMapsTheLabThroughTheWholeGraph) {
+  // The CoreSLAM exp2.dat log (wheel ticks + 682-beam URG scans, no ground truth): every scan is
+  // processed, one pose per scan, and the saved map holds the lab (864 wall and 16 656 free cells at
+  // 0.1 m when this test was written; ranges read in the wrong unit or no odometry break the bounds).
+  std::string dir = ::testing::TempDir() + "ddslam_run_coreslam_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/coreslam/exp2.dat.gz"), "--out", dir},
+                   {{"DDSLAM_DOMAIN_ID", "188"}});
+  ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 641) << metrics;
+  const std::string trajectory = ReadText(dir + "/trajectory.tum");
+  EXPECT_EQ(std::count(trajectory.begin(), trajectory.end(), '\n'), 641);
+  const grid::OccupancyMap map = grid::LoadMap(dir + "/map.yaml");
+  const auto occupied = std::count(map.data.begin(), map.data.end(), int8_t{100});
+  const auto free = std::count(map.data.begin(), map.data.end(), int8_t{0});
+  EXPECT_GT(occupied, 500);
+  EXPECT_LT(occupied, 1500);
+  EXPECT_GT(free, 12000);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+}  // namespace
+}  // namespace ddslam::testing

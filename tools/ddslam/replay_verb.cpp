@@ -1,9 +1,10 @@
 // `ddslam replay DATASET`: publishes a dataset as a robot's drivers would, with the original stamps,
 // paced by the stamps (--rate) or as fast as the slowest lossless subscriber takes (--lossless).
-// CARMEN logs: /scan_raw LaserScan and /odom_raw Odometry (pose). MRCLAM (a directory, --robot N):
-// /odom_raw Odometry carrying the wheel velocities in its twist (integrate with the odometry
-// process's velocity input) and /landmarks LandmarkObservationArray (the dataset's sightings are
-// already detections).
+// CARMEN logs: /scan_raw LaserScan and /odom_raw Odometry (pose). CoreSLAM logs: /scan_raw and
+// /joint_states JointState (the wheel encoder counts; the odometry process's wheel_ticks input).
+// MRCLAM (a directory, --robot N): /odom_raw Odometry carrying the wheel velocities in its twist
+// (the odometry process's velocity input) and /landmarks LandmarkObservationArray (the dataset's
+// sightings are already detections).
 #include "replay_verb.hpp"
 
 #include <unistd.h>
@@ -14,11 +15,11 @@
 #include <cstdio>
 #include <iostream>
 #include <thread>
+#include <tuple>
 
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
-#include "datasets/carmen.hpp"
-#include "datasets/mrclam.hpp"
+#include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
@@ -42,14 +43,6 @@ struct ReplayOptions {
   std::string format = "auto";
   int robot = 1;             // MRCLAM: which robot; single-robot formats accept only 1
   bool sort_stamps = false;  // publish in stamp order (stable) instead of file order
-};
-
-// What a dataset reader produced, whichever the format.
-struct LoadedDataset {
-  std::vector<datasets::Record> records;
-  size_t skipped_lines = 0;
-  std::vector<std::string> skipped_reasons;
-  bool velocities_only = false;  // odometry records carry velocities, not a driver's pose
 };
 
 sensor_msgs::msg::dds_::LaserScan_ ToMessage(const datasets::LaserRecord& r) {
@@ -90,32 +83,31 @@ ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::Land
   return m;
 }
 
-// Reads the dataset in the given or detected format; throws DatasetError or ConfigError.
-LoadedDataset Load(const ReplayOptions& o, const std::string& path) {
-  const std::string format = o.format != "auto" ? o.format : (datasets::IsMrclamDirectory(path) ? "mrclam" : "carmen");
-  LoadedDataset out;
-  if (format == "mrclam") {
-    datasets::MrclamOptions options;
-    options.robot = o.robot;
-    options.skip_bad_lines = o.skip_bad_lines;
-    datasets::MrclamLog log = datasets::ReadMrclam(path, options);
-    std::cerr << "ddslam replay: robot " << o.robot << ": dropped " << log.robot_sightings
-              << " sightings of other robots and " << log.unknown_barcodes << " of unknown barcodes\n";
-    out.records = std::move(log.records);
-    out.skipped_lines = log.skipped_lines;
-    out.skipped_reasons = std::move(log.skipped_reasons);
-    out.velocities_only = true;
-    return out;
-  }
-  if (format != "carmen") throw ConfigError("--format " + format + ": expected carmen or mrclam (coreslam follows)");
-  if (o.robot != 1) throw ConfigError("--robot " + std::to_string(o.robot) + ": a CARMEN log has one robot");
-  datasets::CarmenOptions carmen;
-  carmen.skip_bad_lines = o.skip_bad_lines;
-  datasets::CarmenLog log = datasets::ReadCarmen(path, carmen);
-  out.records = std::move(log.records);
-  out.skipped_lines = log.skipped_lines;
-  out.skipped_reasons = std::move(log.skipped_reasons);
-  return out;
+sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r) {
+  sensor_msgs::msg::dds_::JointState_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id("base_link");
+  m.name({"wheel_left_joint", "wheel_right_joint"});
+  m.position({static_cast<double>(r.left_ticks), static_cast<double>(r.right_ticks)});  // raw counts
+  return m;
+}
+
+// Reads the dataset in the given or detected format; throws DatasetError.
+datasets::Dataset Load(const ReplayOptions& o, const std::string& path) {
+  const datasets::Format format = o.format != "auto" ? datasets::ParseFormat(o.format) : datasets::DetectFormat(path);
+  datasets::DatasetOptions options;
+  options.robot = o.robot;
+  options.skip_bad_lines = o.skip_bad_lines;
+  datasets::Dataset dataset = datasets::ReadDataset(path, format, options);
+  if (!dataset.notes.empty()) std::cerr << "ddslam replay: " << dataset.notes << "\n";
+  return dataset;
+}
+
+// A publisher for one record kind, created only when the dataset has such records.
+template <typename Message>
+std::unique_ptr<transport::Publisher<Message>> PublisherIf(bool needed, transport::Node& node, std::string_view topic,
+                                                           transport::QosProfile profile) {
+  return needed ? node.CreatePublisher<Message>(topic, profile) : nullptr;
 }
 
 // "[=====>    ]  123.4 / 2650.0 s  x 12.3" on stderr, at most 10 times a second.
@@ -146,7 +138,7 @@ class ProgressBar {
 };
 
 int Replay(const ReplayOptions& o, const std::string& path, transport::Node& node) {
-  LoadedDataset log;
+  datasets::Dataset log;
   try {
     log = Load(o, path);
   } catch (const datasets::DatasetError& e) {
@@ -163,27 +155,33 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     std::cerr << "ddslam replay: " << path << ": no laser, odometry or landmark records\n";
     return kExitBadInput;
   }
-  bool has_scans = false, has_landmarks = false;
+  bool has_scans = false, has_odometry = false, has_landmarks = false, has_ticks = false;
   for (const auto& r : log.records) {
     has_scans = has_scans || std::holds_alternative<datasets::LaserRecord>(r);
+    has_odometry = has_odometry || std::holds_alternative<datasets::OdometryRecord>(r);
     has_landmarks = has_landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
+    has_ticks = has_ticks || std::holds_alternative<datasets::WheelTicksRecord>(r);
   }
   const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
-  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(transport::topics::kScanRaw, profile);
-  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>(transport::topics::kOdomRaw, profile);
-  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> landmarks;
-  if (has_landmarks) {
-    landmarks =
-        node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(transport::topics::kLandmarks, profile);
-  }
+  using namespace transport::topics;
+  auto scans = PublisherIf<sensor_msgs::msg::dds_::LaserScan_>(has_scans, node, kScanRaw, profile);
+  auto odom = PublisherIf<nav_msgs::msg::dds_::Odometry_>(has_odometry, node, kOdomRaw, profile);
+  auto landmarks =
+      PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(has_landmarks, node, kLandmarks, profile);
+  auto ticks = PublisherIf<sensor_msgs::msg::dds_::JointState_>(has_ticks, node, kJointStates, profile);
   const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
-  const auto subscribed = [&] {
-    return (!has_scans || scans->MatchedCount() >= wanted) && odom->MatchedCount() >= wanted &&
-           (!landmarks || landmarks->MatchedCount() >= wanted);
+  const auto matched = [wanted](const auto& publisher) { return !publisher || publisher->MatchedCount() >= wanted; };
+  const auto acknowledged = [](const auto& publisher) {
+    return !publisher || publisher->WaitForAcknowledgments(seconds(60));
   };
+  const auto subscribed = [&] { return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks); };
+  std::string topics;
+  for (const auto& [present, topic] : {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw},
+                                       std::pair{has_landmarks, kLandmarks}, std::pair{has_ticks, kJointStates}}) {
+    if (present) topics += (topics.empty() ? "" : ", ") + std::string(topic);
+  }
   if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
-    std::cerr << "ddslam replay: no subscriber for " << (has_scans ? "/scan_raw, " : "") << transport::topics::kOdomRaw
-              << (landmarks ? ", /landmarks" : "") << " within " << o.wait_s << " s\n";
+    std::cerr << "ddslam replay: no subscriber for " << topics << " within " << o.wait_s << " s\n";
     return kExitFailure;
   }
 
@@ -197,7 +195,7 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   const double last = o.duration_s > 0 ? first + o.duration_s : latest;
   ProgressBar progress(!o.quiet, last - first);
   const auto wall_start = steady_clock::now();
-  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, failed = 0;
+  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, failed = 0;
   double previous = -1e300;
   size_t out_of_order = 0;
   for (const auto& record : log.records) {
@@ -220,21 +218,27 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     } else if (const auto* sighting = std::get_if<datasets::LandmarkRecord>(&record)) {
       ok = landmarks->Publish(ToMessage(*sighting));
       sent_landmarks += ok;
+    } else if (const auto* wheels = std::get_if<datasets::WheelTicksRecord>(&record)) {
+      ok = ticks->Publish(ToMessage(*wheels));
+      sent_ticks += ok;
     }
     failed += !ok;
     progress.Update(stamp - first);
   }
   progress.Finish();
   // Every sample must reach the subscribers before this process (and its history) goes away.
-  if (o.lossless && !(scans->WaitForAcknowledgments(seconds(60)) && odom->WaitForAcknowledgments(seconds(60)) &&
-                      (!landmarks || landmarks->WaitForAcknowledgments(seconds(60))))) {
+  if (o.lossless && !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks))) {
     std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
     ++failed;
   }
-  std::cout << "sent " << transport::topics::kScanRaw << " " << sent_scans << ", " << transport::topics::kOdomRaw << " "
-            << sent_odom << (landmarks ? ", /landmarks " + std::to_string(sent_landmarks) : std::string())
-            << "; failed " << failed << "; skipped lines " << log.skipped_lines << "; out-of-order stamps "
-            << out_of_order << std::endl;
+  std::string sent;
+  for (const auto& [present, topic, count] :
+       {std::tuple{has_scans, kScanRaw, sent_scans}, std::tuple{has_odometry, kOdomRaw, sent_odom},
+        std::tuple{has_landmarks, kLandmarks, sent_landmarks}, std::tuple{has_ticks, kJointStates, sent_ticks}}) {
+    if (present) sent += (sent.empty() ? " " : ", ") + std::string(topic) + " " + std::to_string(count);
+  }
+  std::cout << "sent" << sent << "; failed " << failed << "; skipped lines " << log.skipped_lines
+            << "; out-of-order stamps " << out_of_order << std::endl;
   return failed == 0 ? kExitOk : kExitFailure;
 }
 
@@ -287,9 +291,11 @@ int ReplayMain(int argc, char** argv) {
   return RunComponent<ReplayOptions>(
       static_cast<int>(rest.size()), rest.data(),
       {"ddslam replay",
-       "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /landmarks) with its original "
+       "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /joint_states, /landmarks) with its "
+       "original "
        "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
-       "--quiet, --skip-bad-lines, --sort-stamps, --wait-subscribers N, --format carmen|mrclam (default: detected), "
+       "--quiet, --skip-bad-lines, --sort-stamps, --wait-subscribers N, --format carmen|coreslam|mrclam (default: "
+       "detected), "
        "--robot N.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {

@@ -19,7 +19,7 @@
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "datasets/carmen.hpp"
-#include "datasets/mrclam.hpp"
+#include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
 #include "eval/landmarks.hpp"
 #include "eval/relations.hpp"
@@ -96,8 +96,8 @@ void ShowProgress(size_t done, size_t total, double wall_s, double data_s, bool 
 
 // What the dataset holds, read once before anything starts.
 struct DatasetSummary {
-  bool multi_robot = false;  // MRCLAM
-  size_t events = 0;         // messages the backend will account for (scans, or odometry + sightings)
+  datasets::Format format = datasets::Format::kCarmen;
+  size_t events = 0;  // messages the backend will account for (scans, or odometry + sightings)
   std::string event_name = "scans";
   double first_s = 0, last_s = 0;
   eval::Trajectory ground_truth;
@@ -106,25 +106,21 @@ struct DatasetSummary {
 
 DatasetSummary Summarise(const RunOptions& o) {
   DatasetSummary d;
-  std::vector<datasets::Record> records;
-  if (datasets::IsMrclamDirectory(o.dataset)) {
-    datasets::MrclamOptions options;
-    options.robot = o.robot < 0 ? 1 : o.robot;
-    datasets::MrclamLog log = datasets::ReadMrclam(o.dataset, options);
-    d.multi_robot = true;
+  d.format = datasets::DetectFormat(o.dataset);
+  datasets::DatasetOptions options;
+  options.robot = o.robot < 0 ? 1 : o.robot;
+  const datasets::Dataset data = datasets::ReadDataset(o.dataset, d.format, options);
+  for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
+  for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
+  if (d.format == datasets::Format::kMrclam) {
     d.event_name = "odometry + sighting messages";
-    for (const auto& g : log.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
-    for (const auto& [id, p] : log.landmarks) d.landmarks[id] = p;
-    records = std::move(log.records);
-    d.events = records.size();
+    d.events = data.records.size();
   } else {
-    if (o.robot > 1) throw std::invalid_argument("--robot " + std::to_string(o.robot) + ": a CARMEN log has one robot");
-    records = datasets::ReadCarmen(o.dataset).records;
-    for (const auto& r : records) d.events += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
+    for (const auto& r : data.records) d.events += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
   }
-  if (d.events == 0 || records.empty()) throw datasets::DatasetError(o.dataset + ": nothing to replay");
-  d.first_s = datasets::StampOf(records.front());
-  d.last_s = datasets::StampOf(records.back());
+  if (d.events == 0 || data.records.empty()) throw datasets::DatasetError(o.dataset + ": nothing to replay");
+  d.first_s = datasets::StampOf(data.records.front());
+  d.last_s = datasets::StampOf(data.records.back());
   return d;
 }
 
@@ -132,7 +128,8 @@ int Run(const RunOptions& o) {
   const DatasetSummary dataset = Summarise(o);
   const size_t expected = dataset.events;
   MakeDirectories(o.out_dir);
-  const std::string relations_path = dataset.multi_robot ? "" : FindRelations(o.dataset, o.out_dir);
+  const std::string relations_path =
+      dataset.format == datasets::Format::kCarmen ? FindRelations(o.dataset, o.out_dir) : "";
 
   // Our own DDS participant, on a domain of this run's own: poses, status, maps.
   const char* domain_env = std::getenv("DDSLAM_DOMAIN_ID");
@@ -194,10 +191,16 @@ int Run(const RunOptions& o) {
       "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot < 0 ? 1 : o.robot),
       "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
       "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
-  for (const char* topic : {"/scan_raw", "/odom_raw", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
+  for (const char* topic :
+       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
-  if (dataset.multi_robot) overrides.push_back("odometry.input=velocity");
+  // How each format's robot reports its motion, and (CoreSLAM's exp2.dat robot) where its laser sits.
+  if (dataset.format == datasets::Format::kMrclam) overrides.push_back("odometry.input=velocity");
+  if (dataset.format == datasets::Format::kCoreslam) {
+    overrides.push_back("odometry.input=wheel_ticks");
+    overrides.push_back("lidar_ingest.mount=[0.145, 0.0, 0.0]");
+  }
   overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
                                               : "fastslam.process_every_message=true");
   overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
@@ -281,12 +284,13 @@ int Run(const RunOptions& o) {
 }
 
 void Usage() {
-  std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
-               "                  [--robot N] [--set key=value]... [--verbose]\n\n"
-               "Replays DATASET (a CARMEN log, or an MRCLAM directory with --robot N) losslessly through the real\n"
-               "process graph (bringup/replay.yaml), drains it in order, saves the map (backends with a grid) and\n"
-               "writes DIR/map.yaml, map.pgm, map.png, trajectory.tum, landmarks.csv (landmark backends),\n"
-               "metrics.json, report.md and processes.log (default DIR: ddslam_run). --set goes to the graph.\n";
+  std::cout
+      << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
+         "                  [--robot N] [--set key=value]... [--verbose]\n\n"
+         "Replays DATASET (a CARMEN or CoreSLAM log, or an MRCLAM directory with --robot N) losslessly\n"
+         "through the real process graph (bringup/replay.yaml), drains it in order, saves the map (backends\n"
+         "with a grid) and writes DIR/map.yaml, map.pgm, map.png, trajectory.tum, landmarks.csv (landmark backends),\n"
+         "metrics.json, report.md and processes.log (default DIR: ddslam_run). --set goes to the graph.\n";
 }
 
 }  // namespace

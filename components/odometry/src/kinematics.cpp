@@ -22,16 +22,29 @@ int64_t WheelOdometry::TickDelta(int64_t previous, int64_t current, int counter_
   return raw >= modulus / 2 ? static_cast<int64_t>(raw) - static_cast<int64_t>(modulus) : static_cast<int64_t>(raw);
 }
 
+void WheelOdometry::Advance(double left_m, double right_m) {
+  last_distance_m_ = (left_m + right_m) / 2.0;
+  last_turn_rad_ = (right_m - left_m) / config_.axle_length_m;
+  pose_ = IntegrateVelocity(pose_, last_distance_m_, last_turn_rad_, 1.0);  // one unit of "time": the interval
+}
+
 grid::Pose2 WheelOdometry::Update(int64_t left_ticks, int64_t right_ticks) {
   if (left_ && right_) {
     const double per_tick = 2.0 * M_PI * config_.wheel_radius_m / config_.ticks_per_turn;
-    const double dl = per_tick * static_cast<double>(TickDelta(*left_, left_ticks, config_.counter_bits));
-    const double dr = per_tick * static_cast<double>(TickDelta(*right_, right_ticks, config_.counter_bits));
-    // Over one interval: distance (dl + dr) / 2 along an arc turning (dr - dl) / axle.
-    pose_ = IntegrateVelocity(pose_, (dl + dr) / 2.0, (dr - dl) / config_.axle_length_m, 1.0);
+    Advance(per_tick * static_cast<double>(TickDelta(*left_, left_ticks, config_.counter_bits)),
+            per_tick * static_cast<double>(TickDelta(*right_, right_ticks, config_.counter_bits)));
   }
   left_ = left_ticks;
   right_ = right_ticks;
+  return pose_;
+}
+
+grid::Pose2 WheelOdometry::UpdateAngles(double left_rad, double right_rad) {
+  if (left_rad_ && right_rad_) {
+    Advance(config_.wheel_radius_m * (left_rad - *left_rad_), config_.wheel_radius_m * (right_rad - *right_rad_));
+  }
+  left_rad_ = left_rad;
+  right_rad_ = right_rad;
   return pose_;
 }
 

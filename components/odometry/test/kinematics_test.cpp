@@ -66,5 +66,22 @@ TEST(WheelOdometry, CountersWrapAround) {
   EXPECT_NEAR(p.x_m, 2 * M_PI * 0.1, 1e-12);
 }
 
+TEST(WheelOdometry, WheelAnglesFollowTheArcOfTheirDifference) {
+  DiffDriveConfig c;
+  c.wheel_radius_m = 0.05;
+  c.axle_length_m = 0.16;
+  WheelOdometry odom(c);
+  odom.UpdateAngles(10.0, -3.0);  // the reference: any starting angles
+  // Left wheel 2 rad, right wheel 4 rad: travels 0.1 m and 0.2 m, an arc of radius
+  // R = axle / 2 (dr + dl) / (dr - dl) = 0.24 m turning (dr - dl) / axle = 0.625 rad.
+  const auto p = odom.UpdateAngles(12.0, 1.0);
+  const double turn = 0.1 / 0.16, radius = 0.08 * 0.3 / 0.1;
+  EXPECT_NEAR(p.yaw_rad, turn, 1e-12);
+  EXPECT_NEAR(p.x_m, radius * std::sin(turn), 1e-12);
+  EXPECT_NEAR(p.y_m, radius * (1 - std::cos(turn)), 1e-12);
+  EXPECT_NEAR(odom.last_distance_m(), 0.15, 1e-12);
+  EXPECT_NEAR(odom.last_turn_rad(), turn, 1e-12);
+}
+
 }  // namespace
 }  // namespace ddslam::odometry

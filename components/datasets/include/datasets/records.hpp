@@ -1,5 +1,6 @@
 #pragma once
 // What dataset readers produce: time-stamped records of the kinds a robot's drivers publish.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -44,7 +45,14 @@ struct LandmarkRecord {
   std::vector<LandmarkSighting> sightings;
 };
 
-using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord>;
+// Differential-drive wheel encoder counters read at one instant (raw counts; they may wrap).
+struct WheelTicksRecord {
+  double stamp_s = 0;
+  int64_t left_ticks = 0;
+  int64_t right_ticks = 0;
+};
+
+using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord>;
 
 double StampOf(const Record& record);
 

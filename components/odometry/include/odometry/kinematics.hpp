@@ -27,14 +27,25 @@ class WheelOdometry {
 
   // Feeds the counters at one instant; returns the pose (the first call only sets the reference).
   grid::Pose2 Update(int64_t left_ticks, int64_t right_ticks);
+  // The same for drivers that report wheel angles (rad, unwrapped) instead of counts.
+  grid::Pose2 UpdateAngles(double left_rad, double right_rad);
+
+  // Distance (m) and heading change (rad) of the last interval.
+  double last_distance_m() const { return last_distance_m_; }
+  double last_turn_rad() const { return last_turn_rad_; }
 
   // Signed difference of two counter readings, across a wrap-around.
   static int64_t TickDelta(int64_t previous, int64_t current, int counter_bits);
 
  private:
+  // Moves by the wheels' travels: (dl + dr) / 2 along an arc turning (dr - dl) / axle.
+  void Advance(double left_m, double right_m);
+
   DiffDriveConfig config_;
   std::optional<int64_t> left_, right_;
+  std::optional<double> left_rad_, right_rad_;
   grid::Pose2 pose_;
+  double last_distance_m_ = 0, last_turn_rad_ = 0;
 };
 
 }  // namespace ddslam::odometry

@@ -19,6 +19,7 @@ inline constexpr std::string_view kScanRaw = "/scan_raw";
 inline constexpr std::string_view kScan = "/scan";
 inline constexpr std::string_view kOdomRaw = "/odom_raw";
 inline constexpr std::string_view kOdom = "/odom";
+inline constexpr std::string_view kJointStates = "/joint_states";
 inline constexpr std::string_view kImageCompressed = "/image_raw/compressed";
 inline constexpr std::string_view kLandmarksRaw = "/landmarks_raw";
 inline constexpr std::string_view kLandmarks = "/landmarks";

@@ -1,0 +1,71 @@
+// Format detection and dispatch (see dataset.hpp).
+#include "datasets/dataset.hpp"
+
+#include "datasets/carmen.hpp"
+#include "datasets/mrclam.hpp"
+
+namespace ddslam::datasets {
+
+Format ParseFormat(const std::string& name) {
+  if (name == "carmen") return Format::kCarmen;
+  if (name == "coreslam") return Format::kCoreslam;
+  if (name == "mrclam") return Format::kMrclam;
+  throw DatasetError("format " + name + ": expected carmen, coreslam or mrclam");
+}
+
+const char* FormatName(Format format) {
+  switch (format) {
+    case Format::kCarmen: return "carmen";
+    case Format::kCoreslam: return "coreslam";
+    case Format::kMrclam: return "mrclam";
+  }
+  return "?";
+}
+
+Format DetectFormat(const std::string& path) {
+  if (IsMrclamDirectory(path)) return Format::kMrclam;
+  if (IsCoreslamLog(path)) return Format::kCoreslam;
+  return Format::kCarmen;
+}
+
+Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions& o) {
+  Dataset out;
+  out.format = format;
+  if (format != Format::kMrclam && o.robot != 1) {
+    throw DatasetError(path + ": robot " + std::to_string(o.robot) + ": a " + FormatName(format) +
+                       " log has one robot");
+  }
+  if (format == Format::kMrclam) {
+    MrclamOptions options;
+    options.robot = o.robot;
+    options.skip_bad_lines = o.skip_bad_lines;
+    MrclamLog log = ReadMrclam(path, options);
+    out.records = std::move(log.records);
+    out.ground_truth = std::move(log.ground_truth);
+    out.landmarks = std::move(log.landmarks);
+    out.velocities_only = true;
+    out.skipped_lines = log.skipped_lines;
+    out.skipped_reasons = std::move(log.skipped_reasons);
+    if (log.robot_sightings + log.unknown_barcodes > 0) {
+      out.notes = "robot " + std::to_string(o.robot) + ": dropped " + std::to_string(log.robot_sightings) +
+                  " sightings of other robots and " + std::to_string(log.unknown_barcodes) + " of unknown barcodes";
+    }
+  } else if (format == Format::kCoreslam) {
+    CoreslamOptions options = o.coreslam;
+    options.skip_bad_lines = o.skip_bad_lines;
+    CoreslamLog log = ReadCoreslam(path, options);
+    out.records = std::move(log.records);
+    out.skipped_lines = log.skipped_lines;
+    out.skipped_reasons = std::move(log.skipped_reasons);
+  } else {
+    CarmenOptions options;
+    options.skip_bad_lines = o.skip_bad_lines;
+    CarmenLog log = ReadCarmen(path, options);
+    out.records = std::move(log.records);
+    out.skipped_lines = log.skipped_lines;
+    out.skipped_reasons = std::move(log.skipped_reasons);
+  }
+  return out;
+}
+
+}  // namespace ddslam::datasets

@@ -1,0 +1,120 @@
+// The CoreSLAM reader on a crafted three-line log (coreslam_tiny.dat: known wheel counts across a
+// 32-bit wrap and known ranges) and on malformed variants; format detection of every format.
+#include "datasets/coreslam.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "datasets/dataset.hpp"
+
+namespace ddslam::datasets {
+namespace {
+
+std::string DataDir() {
+  const char* root = std::getenv("DDSLAM_SOURCE_DIR");
+  return std::string(root != nullptr ? root : ".") + "/components/datasets/test/data";
+}
+
+std::string Fixture() { return DataDir() + "/coreslam_tiny.dat"; }
+
+// The fixture's lines, for crafting broken copies.
+std::vector<std::string> FixtureLines() {
+  std::ifstream in(Fixture());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Coreslam, ReadsTicksAndRangesOfEveryLine) {
+  const CoreslamLog log = ReadCoreslam(Fixture());
+  ASSERT_EQ(log.records.size(), 6u);  // ticks then scan, per line
+  const auto& ticks = std::get<WheelTicksRecord>(log.records[2]);
+  EXPECT_DOUBLE_EQ(ticks.stamp_s, 1.1);
+  EXPECT_EQ(ticks.left_ticks, 1704);
+  EXPECT_EQ(ticks.right_ticks, 704);
+  const auto& scan = std::get<LaserRecord>(log.records[1]);
+  EXPECT_DOUBLE_EQ(scan.stamp_s, 1.0);
+  ASSERT_EQ(scan.ranges_m.size(), 682u);
+  EXPECT_NEAR(scan.angle_min_rad, -120.0 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(scan.angle_min_rad + 681 * scan.angle_increment_rad, 120.0 * M_PI / 180, 1e-12);
+  EXPECT_TRUE(std::isinf(scan.ranges_m[0]));  // 0 mm: no return (REP 117 +Inf)
+  EXPECT_TRUE(std::isnan(scan.ranges_m[1]));  // 7 mm: a URG error code
+  EXPECT_FLOAT_EQ(scan.ranges_m[2], 1.002f);
+  EXPECT_FLOAT_EQ(scan.ranges_m[681], 5.0f);
+}
+
+TEST(Coreslam, ClockwiseBeamsArePublishedInAscendingAngle) {
+  CoreslamOptions options;
+  options.beams_clockwise = true;
+  const CoreslamLog log = ReadCoreslam(Fixture(), options);
+  const auto& scan = std::get<LaserRecord>(log.records[1]);
+  EXPECT_FLOAT_EQ(scan.ranges_m[0], 5.0f);
+  EXPECT_FLOAT_EQ(scan.ranges_m[679], 1.002f);
+  EXPECT_TRUE(std::isinf(scan.ranges_m[681]));
+}
+
+TEST(Coreslam, MalformedLinesNameTheFileLineAndField) {
+  std::vector<std::string> lines = FixtureLines();
+  const std::string good = lines[0] + "\n";
+  const auto error_of = [](const std::string& path) {
+    try {
+      ReadCoreslam(path);
+    } catch (const DatasetError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string short_line = WriteTemp("short.dat", good + "1 2 3 4 5\n");
+  EXPECT_NE(error_of(short_line).find("short.dat:2: expected 707 fields"), std::string::npos) << error_of(short_line);
+  std::string nan_line = lines[1];
+  nan_line.replace(nan_line.rfind(' '), std::string::npos, " nan");
+  const std::string nan_path = WriteTemp("nan.dat", good + nan_line + "\n");
+  EXPECT_NE(error_of(nan_path).find("nan.dat:2: field 707: expected a range >= 0 in mm"), std::string::npos)
+      << error_of(nan_path);
+  std::string bad_ticks = lines[1];
+  bad_ticks.replace(bad_ticks.find(" 1704 "), 6, " 17x4 ");
+  const std::string ticks_path = WriteTemp("ticks.dat", bad_ticks + "\n");
+  EXPECT_NE(error_of(ticks_path).find("ticks.dat:1: field 3: expected the left wheel's tick counter"),
+            std::string::npos)
+      << error_of(ticks_path);
+  const std::string truncated = WriteTemp("truncated.dat", good + lines[1]);  // no final newline
+  EXPECT_NE(error_of(truncated).find("truncated.dat:2: the file ends inside this line"), std::string::npos)
+      << error_of(truncated);
+  EXPECT_NE(error_of(DataDir() + "/missing.dat").find("missing.dat: cannot open"), std::string::npos);
+
+  CoreslamOptions skipping;
+  skipping.skip_bad_lines = true;
+  const CoreslamLog log = ReadCoreslam(short_line, skipping);
+  EXPECT_EQ(log.records.size(), 2u);
+  EXPECT_EQ(log.skipped_lines, 1u);
+  ASSERT_EQ(log.skipped_reasons.size(), 1u);
+  EXPECT_NE(log.skipped_reasons[0].find("short.dat:2:"), std::string::npos);
+}
+
+TEST(Dataset, FormatsAreDetectedFromTheContent) {
+  EXPECT_EQ(DetectFormat(Fixture()), Format::kCoreslam);
+  EXPECT_EQ(DetectFormat(DataDir() + "/mrclam_tiny"), Format::kMrclam);
+  const std::string carmen = WriteTemp("detect.clf", "# a comment\nODOM 0 0 0 0 0 0 1.0 host 1.0\n");
+  EXPECT_EQ(DetectFormat(carmen), Format::kCarmen);
+  EXPECT_EQ(ParseFormat("coreslam"), Format::kCoreslam);
+  EXPECT_THROW(ParseFormat("bag"), DatasetError);
+  DatasetOptions second_robot;
+  second_robot.robot = 2;
+  EXPECT_THROW(ReadDataset(Fixture(), Format::kCoreslam, second_robot), DatasetError);
+  const Dataset d = ReadDataset(Fixture(), Format::kCoreslam);
+  EXPECT_EQ(d.records.size(), 6u);
+  EXPECT_FALSE(d.velocities_only);
+}
+
+}  // namespace
+}  // namespace ddslam::datasets
