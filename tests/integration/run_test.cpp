@@ -143,7 +143,7 @@ namespace {
 TEST(RunCoreslam, TheWheelTickLogMapsTheLabThroughTheWholeGraph) {
   // The CoreSLAM exp2.dat log (wheel ticks + 682-beam URG scans, no ground truth): every scan is
   // processed, one pose per scan, and the saved map holds the lab (864 wall and 16 656 free cells at
-  // 0.1 m when this test was written; ranges read in the wrong unit or no odometry break the bounds).
+  // 0.1 m when this test was written; ranges read in the wrong unit break the bounds).
   std::string dir = ::testing::TempDir() + "ddslam_run_coreslam_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
   ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/coreslam/exp2.dat.gz"), "--out", dir},
