@@ -8,6 +8,7 @@ arguments:
   slam.backend: tinyslam          # tinyslam | fastslam
   replay.rate: "1"                # 1 = real time; lossless = as fast as the slowest subscriber
   replay.robot: "1"               # which robot of a multi-robot dataset (MRCLAM)
+  replay.wait_for: all            # topics whose subscribers the replay waits for (all, or /a,/b)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
 sigint_timeout_s: 120             # a backend stopped at the end of the data finishes and publishes its results
@@ -30,7 +31,7 @@ processes:
     config: [config/map_server.yaml]
   - name: replay
     executable: ddslam
-    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --quiet]
+    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --quiet]
     reads: [replay]
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, slam, map_server]

@@ -18,5 +18,6 @@ endif()
 ddslam_add_executable(tinyslam_offline SOURCES bench/tinyslam_offline.cpp
                       DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_datasets ddslam_eval ddslam_odometry)
 
-# Offline accuracy of the FastSLAM core on an MRCLAM robot (no DDS).
-ddslam_add_executable(fastslam_offline SOURCES bench/fastslam_offline.cpp DEPS ddslam_fastslam ddslam_datasets ddslam_eval)
+# Offline accuracy of the FastSLAM core on an MRCLAM robot or a simulated world (no DDS).
+ddslam_add_executable(fastslam_offline SOURCES bench/fastslam_offline.cpp
+                      DEPS ddslam_fastslam_node_config ddslam_runtime ddslam_datasets ddslam_eval)

@@ -25,7 +25,7 @@ for model in base modified; do
       done | awk -v m=$model -v e=$estimator -v c=$cell '
         /^translation_m/ { t[++n] = $2; r[n] = $6 }
         /^exact/ { x[n] = $3 }
-        /^scan time/ { ms[n] = $4 }
+        /^scan time/ { ms[n + 1] = $4 }   # printed before the relations of its run
         function mean(a,  i, s) { s = 0; for (i = 1; i <= n; ++i) s += a[i]; return s / n }
         function sd(a,  i, s, mu) { mu = mean(a); s = 0; for (i = 1; i <= n; ++i) s += (a[i] - mu) ^ 2; return sqrt(s / n) }
         END {

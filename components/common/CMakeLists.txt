@@ -10,4 +10,5 @@ if(BUILD_TESTING)
 endif()
 
 # Message <-> core conversions shared by the nodes.
-ddslam_add_library(ddslam_msg_conversions SOURCES src/msg_conversions.cpp PUBLIC_DEPS ddslam_msgs ddslam_grid ddslam_map_io)
+ddslam_add_library(ddslam_msg_conversions SOURCES src/msg_conversions.cpp src/static_mounts.cpp
+                   PUBLIC_DEPS ddslam_msgs ddslam_grid ddslam_map_io ddslam_log ddslam_transport)

@@ -1,13 +1,20 @@
 # fastslam: FastSLAM 1.0 with known correspondences (core, no DDS).
 find_package(Eigen3 REQUIRED NO_MODULE)
 ddslam_add_library(ddslam_fastslam SOURCES src/landmark_map.cpp src/models.cpp src/resampling.cpp src/fast_slam.cpp
-                   src/event_merger.cpp src/ellipse.cpp PUBLIC_DEPS ddslam_grid Eigen3::Eigen)
-ddslam_add_executable(fastslam SOURCES node/main.cpp node/node_config.cpp
-                      DEPS ddslam_fastslam ddslam_runtime ddslam_msg_conversions)
+                   src/event_merger.cpp src/ellipse.cpp src/particle_grid.cpp PUBLIC_DEPS ddslam_grid Eigen3::Eigen)
+# The process's configuration, shared with the offline tool (tools/bench/fastslam_offline.cpp).
+add_library(ddslam_fastslam_node_config STATIC node/node_config.cpp)
+target_include_directories(ddslam_fastslam_node_config PUBLIC node)
+target_link_libraries(ddslam_fastslam_node_config PUBLIC ddslam_fastslam ddslam_runtime)
+ddslam_set_warnings(ddslam_fastslam_node_config)
+ddslam_add_executable(fastslam SOURCES node/main.cpp
+                      DEPS ddslam_fastslam_node_config ddslam_runtime ddslam_msg_conversions)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(fastslam_test SOURCES test/landmark_map_test.cpp test/models_test.cpp test/resampling_test.cpp
-                   test/fast_slam_test.cpp test/event_merger_test.cpp DEPS ddslam_fastslam LABELS unit)
+                   test/fast_slam_test.cpp test/event_merger_test.cpp test/particle_grid_test.cpp
+                   ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
+                   DEPS ddslam_fastslam ddslam_tinyslam LABELS unit)
 endif()
 if(BUILD_BENCHMARKS)
   ddslam_add_executable(fastslam_update_bench SOURCES bench/update_bench.cpp DEPS ddslam_fastslam benchmark::benchmark)

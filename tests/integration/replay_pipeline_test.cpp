@@ -151,7 +151,8 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
   replay_args.insert(replay_args.end(), qos.begin(), qos.end());
   ChildProcess replay(replay_args);
   ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
-  EXPECT_NE(replay.output().find("sent /odom_raw 3, /landmarks 2; failed 0"), std::string::npos) << replay.output();
+  EXPECT_NE(replay.output().find("sent /odom_raw 3, /landmarks 2, /ground_truth 2; failed 0"), std::string::npos)
+      << replay.output();
   EXPECT_NE(replay.output().find("dropped 1 sightings of other robots and 1 of unknown barcodes"), std::string::npos)
       << replay.output();
   ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && sightings.size() >= 2; }, seconds(30)))

@@ -4,7 +4,9 @@
 // /joint_states JointState (the wheel encoder counts; the odometry process's wheel_ticks input).
 // MRCLAM (a directory, --robot N): /odom_raw Odometry carrying the wheel velocities in its twist
 // (the odometry process's velocity input) and /landmarks LandmarkObservationArray (the dataset's
-// sightings are already detections).
+// sightings are already detections). Simulated worlds: /scan_raw, /odom_raw (pose), /landmarks.
+// Datasets with ground truth (MRCLAM, simulated) also send /ground_truth PoseStamped (frame
+// `world`, best effort, never waited for: a tool's view, not an input of the graph).
 #include "replay_verb.hpp"
 
 #include <unistd.h>
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <iterator>
 #include <thread>
 #include <tuple>
 
@@ -21,6 +24,7 @@
 #include "common/msg_conversions.hpp"
 #include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
+#include "geometry_msgs.h"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
@@ -43,7 +47,23 @@ struct ReplayOptions {
   std::string format = "auto";
   int robot = 1;             // MRCLAM: which robot; single-robot formats accept only 1
   bool sort_stamps = false;  // publish in stamp order (stable) instead of file order
+  // Topics whose subscribers must be there before sending (--wait-for a,b; empty: every topic sent).
+  std::vector<std::string> wait_for;
 };
+
+// "all" -> {}; "/scan_raw,/odom_raw" -> the topics.
+std::vector<std::string> TopicList(const std::string& text) {
+  std::vector<std::string> out;
+  if (text == "all") return out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    if (comma > start) out.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  if (out.empty()) throw std::invalid_argument("--wait-for: expected 'all' or topic names separated by commas");
+  return out;
+}
 
 sensor_msgs::msg::dds_::LaserScan_ ToMessage(const datasets::LaserRecord& r) {
   sensor_msgs::msg::dds_::LaserScan_ m;
@@ -83,6 +103,14 @@ ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::Land
   return m;
 }
 
+geometry_msgs::msg::dds_::PoseStamped_ ToMessage(const datasets::GroundTruthRecord& r) {
+  geometry_msgs::msg::dds_::PoseStamped_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id("world");
+  m.pose(msgs::ToPose(r.pose));
+  return m;
+}
+
 sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r) {
   sensor_msgs::msg::dds_::JointState_ m;
   m.header().stamp(msgs::ToTime(r.stamp_s));
@@ -100,6 +128,15 @@ datasets::Dataset Load(const ReplayOptions& o, const std::string& path) {
   options.skip_bad_lines = o.skip_bad_lines;
   datasets::Dataset dataset = datasets::ReadDataset(path, format, options);
   if (!dataset.notes.empty()) std::cerr << "ddslam replay: " << dataset.notes << "\n";
+  if (!dataset.ground_truth.empty()) {  // into the stream by stamp (these formats are in stamp order)
+    std::vector<datasets::Record> merged;
+    merged.reserve(dataset.records.size() + dataset.ground_truth.size());
+    std::merge(dataset.records.begin(), dataset.records.end(), dataset.ground_truth.begin(), dataset.ground_truth.end(),
+               std::back_inserter(merged), [](const datasets::Record& a, const datasets::Record& b) {
+                 return datasets::StampOf(a) < datasets::StampOf(b);
+               });
+    dataset.records = std::move(merged);
+  }
   return dataset;
 }
 
@@ -155,12 +192,13 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     std::cerr << "ddslam replay: " << path << ": no laser, odometry or landmark records\n";
     return kExitBadInput;
   }
-  bool has_scans = false, has_odometry = false, has_landmarks = false, has_ticks = false;
+  bool has_scans = false, has_odometry = false, has_landmarks = false, has_ticks = false, has_truth = false;
   for (const auto& r : log.records) {
     has_scans = has_scans || std::holds_alternative<datasets::LaserRecord>(r);
     has_odometry = has_odometry || std::holds_alternative<datasets::OdometryRecord>(r);
     has_landmarks = has_landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
     has_ticks = has_ticks || std::holds_alternative<datasets::WheelTicksRecord>(r);
+    has_truth = has_truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
   }
   const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
   using namespace transport::topics;
@@ -169,8 +207,17 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   auto landmarks =
       PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(has_landmarks, node, kLandmarks, profile);
   auto ticks = PublisherIf<sensor_msgs::msg::dds_::JointState_>(has_ticks, node, kJointStates, profile);
+  auto truth = PublisherIf<geometry_msgs::msg::dds_::PoseStamped_>(has_truth, node, kGroundTruth,
+                                                                   transport::QosProfile::kSensor);
   const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
-  const auto matched = [wanted](const auto& publisher) { return !publisher || publisher->MatchedCount() >= wanted; };
+  // Ground truth is a tool's view, never waited for; the others as --wait-for says (default: all).
+  const auto waited_for = [&o](std::string_view topic) {
+    if (topic == kGroundTruth) return false;
+    return o.wait_for.empty() || std::find(o.wait_for.begin(), o.wait_for.end(), topic) != o.wait_for.end();
+  };
+  const auto matched = [wanted, &waited_for](const auto& publisher) {
+    return !publisher || !waited_for(publisher->topic()) || publisher->MatchedCount() >= wanted;
+  };
   const auto acknowledged = [](const auto& publisher) {
     return !publisher || publisher->WaitForAcknowledgments(seconds(60));
   };
@@ -178,7 +225,7 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   std::string topics;
   for (const auto& [present, topic] : {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw},
                                        std::pair{has_landmarks, kLandmarks}, std::pair{has_ticks, kJointStates}}) {
-    if (present) topics += (topics.empty() ? "" : ", ") + std::string(topic);
+    if (present && waited_for(topic)) topics += (topics.empty() ? "" : ", ") + std::string(topic);
   }
   if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
     std::cerr << "ddslam replay: no subscriber for " << topics << " within " << o.wait_s << " s\n";
@@ -195,7 +242,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   const double last = o.duration_s > 0 ? first + o.duration_s : latest;
   ProgressBar progress(!o.quiet, last - first);
   const auto wall_start = steady_clock::now();
-  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, failed = 0;
+  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, sent_truth = 0, failed = 0;
+  size_t unheard = 0;  // samples of topics not waited for, held back while nobody subscribed
   double previous = -1e300;
   size_t out_of_order = 0;
   for (const auto& record : log.records) {
@@ -208,19 +256,28 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
       std::this_thread::sleep_until(wall_start +
                                     duration_cast<steady_clock::duration>(duration<double>((stamp - first) / o.rate)));
     }
+    // A topic nobody waits for is sent only while it has a subscriber (a lossless write with none
+    // would block); ground truth goes out best effort.
+    const auto send = [&](auto& publisher, const auto& message, size_t& count) {
+      if (!waited_for(publisher->topic()) && publisher->MatchedCount() == 0) {
+        ++unheard;
+        return true;
+      }
+      const bool sent = publisher->Publish(message);
+      count += sent;
+      return sent;
+    };
     bool ok = true;
     if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
-      ok = scans->Publish(ToMessage(*laser));
-      sent_scans += ok;
+      ok = send(scans, ToMessage(*laser), sent_scans);
     } else if (const auto* pose = std::get_if<datasets::OdometryRecord>(&record)) {
-      ok = odom->Publish(ToMessage(*pose, log.velocities_only));
-      sent_odom += ok;
+      ok = send(odom, ToMessage(*pose, log.velocities_only), sent_odom);
     } else if (const auto* sighting = std::get_if<datasets::LandmarkRecord>(&record)) {
-      ok = landmarks->Publish(ToMessage(*sighting));
-      sent_landmarks += ok;
+      ok = send(landmarks, ToMessage(*sighting), sent_landmarks);
     } else if (const auto* wheels = std::get_if<datasets::WheelTicksRecord>(&record)) {
-      ok = ticks->Publish(ToMessage(*wheels));
-      sent_ticks += ok;
+      ok = send(ticks, ToMessage(*wheels), sent_ticks);
+    } else if (const auto* reference = std::get_if<datasets::GroundTruthRecord>(&record)) {
+      ok = send(truth, ToMessage(*reference), sent_truth);
     }
     failed += !ok;
     progress.Update(stamp - first);
@@ -234,11 +291,13 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   std::string sent;
   for (const auto& [present, topic, count] :
        {std::tuple{has_scans, kScanRaw, sent_scans}, std::tuple{has_odometry, kOdomRaw, sent_odom},
-        std::tuple{has_landmarks, kLandmarks, sent_landmarks}, std::tuple{has_ticks, kJointStates, sent_ticks}}) {
+        std::tuple{has_landmarks, kLandmarks, sent_landmarks}, std::tuple{has_ticks, kJointStates, sent_ticks},
+        std::tuple{has_truth, kGroundTruth, sent_truth}}) {
     if (present) sent += (sent.empty() ? " " : ", ") + std::string(topic) + " " + std::to_string(count);
   }
-  std::cout << "sent" << sent << "; failed " << failed << "; skipped lines " << log.skipped_lines
-            << "; out-of-order stamps " << out_of_order << std::endl;
+  std::cout << "sent" << sent << "; failed " << failed
+            << (unheard > 0 ? "; not sent (no subscriber) " + std::to_string(unheard) : std::string())
+            << "; skipped lines " << log.skipped_lines << "; out-of-order stamps " << out_of_order << std::endl;
   return failed == 0 ? kExitOk : kExitFailure;
 }
 
@@ -280,6 +339,8 @@ int ReplayMain(int argc, char** argv) {
         options.robot = std::stoi(value());
       else if (a == "--sort-stamps")
         options.sort_stamps = true;
+      else if (a == "--wait-for")
+        options.wait_for = TopicList(value());
       else
         rest.push_back(argv[i]);
     }
@@ -294,8 +355,8 @@ int ReplayMain(int argc, char** argv) {
        "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /joint_states, /landmarks) with its "
        "original "
        "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
-       "--quiet, --skip-bad-lines, --sort-stamps, --wait-subscribers N, --format carmen|coreslam|mrclam (default: "
-       "detected), "
+       "--quiet, --skip-bad-lines, --sort-stamps, --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
+       "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation (default: detected), "
        "--robot N.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {

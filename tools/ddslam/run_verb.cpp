@@ -97,13 +97,17 @@ void ShowProgress(size_t done, size_t total, double wall_s, double data_s, bool 
 // What the dataset holds, read once before anything starts.
 struct DatasetSummary {
   datasets::Format format = datasets::Format::kCarmen;
-  size_t events = 0;  // messages the backend will account for (scans, or odometry + sightings)
+  size_t events = 0;  // messages the backend will account for
   std::string event_name = "scans";
+  bool grid_for_fastslam = false;  // scans and landmarks: fastslam maps with its per-particle grid
   double first_s = 0, last_s = 0;
+  grid::Pose2 laser_mount;  // known for simulated worlds
   eval::Trajectory ground_truth;
   eval::LandmarkPositions landmarks;
 };
 
+// tinyslam accounts for every scan; fastslam for every odometry and sighting message, and every
+// scan when its grid is on.
 DatasetSummary Summarise(const RunOptions& o) {
   DatasetSummary d;
   d.format = datasets::DetectFormat(o.dataset);
@@ -112,13 +116,25 @@ DatasetSummary Summarise(const RunOptions& o) {
   const datasets::Dataset data = datasets::ReadDataset(o.dataset, d.format, options);
   for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
   for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
-  if (d.format == datasets::Format::kMrclam) {
-    d.event_name = "odometry + sighting messages";
-    d.events = data.records.size();
-  } else {
-    for (const auto& r : data.records) d.events += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
+  d.laser_mount = data.laser_mount;
+  size_t scans = 0, odometry = 0, sightings = 0;
+  for (const auto& r : data.records) {
+    scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
+    odometry +=
+        std::holds_alternative<datasets::OdometryRecord>(r) || std::holds_alternative<datasets::WheelTicksRecord>(r);
+    sightings += std::holds_alternative<datasets::LandmarkRecord>(r) ? 1 : 0;
   }
-  if (d.events == 0 || data.records.empty()) throw datasets::DatasetError(o.dataset + ": nothing to replay");
+  if (o.backend == "fastslam") {
+    d.grid_for_fastslam = scans > 0 && sightings > 0;
+    d.events = odometry + sightings + (d.grid_for_fastslam ? scans : 0);
+    d.event_name = d.grid_for_fastslam ? "odometry, sighting and scan messages" : "odometry + sighting messages";
+  } else {
+    d.events = scans;
+  }
+  if (d.events == 0 || data.records.empty()) {
+    throw datasets::DatasetError(o.dataset + ": nothing for " + o.backend + " in it (" + std::to_string(scans) +
+                                 " scans, " + std::to_string(sightings) + " sighting sets)");
+  }
   d.first_s = datasets::StampOf(data.records.front());
   d.last_s = datasets::StampOf(data.records.back());
   return d;
@@ -201,6 +217,14 @@ int Run(const RunOptions& o) {
     overrides.push_back("odometry.input=wheel_ticks");
     overrides.push_back("lidar_ingest.mount=[0.145, 0.0, 0.0]");
   }
+  if (dataset.format == datasets::Format::kSimulation) {
+    const grid::Pose2& m = dataset.laser_mount;
+    overrides.push_back("lidar_ingest.mount=[" + std::to_string(m.x_m) + ", " + std::to_string(m.y_m) + ", " +
+                        std::to_string(m.yaw_rad) + "]");
+  }
+  if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
+  // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks).
+  if (o.backend == "tinyslam") overrides.push_back("replay.wait_for=/scan_raw,/odom_raw,/joint_states");
   overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
                                               : "fastslam.process_every_message=true");
   overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());

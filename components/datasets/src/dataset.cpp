@@ -1,8 +1,10 @@
 // Format detection and dispatch (see dataset.hpp).
 #include "datasets/dataset.hpp"
 
+#include "common/config.hpp"
 #include "datasets/carmen.hpp"
 #include "datasets/mrclam.hpp"
+#include "datasets/simulator.hpp"
 
 namespace ddslam::datasets {
 
@@ -10,7 +12,8 @@ Format ParseFormat(const std::string& name) {
   if (name == "carmen") return Format::kCarmen;
   if (name == "coreslam") return Format::kCoreslam;
   if (name == "mrclam") return Format::kMrclam;
-  throw DatasetError("format " + name + ": expected carmen, coreslam or mrclam");
+  if (name == "simulation") return Format::kSimulation;
+  throw DatasetError("format " + name + ": expected carmen, coreslam, mrclam or simulation");
 }
 
 const char* FormatName(Format format) {
@@ -18,12 +21,14 @@ const char* FormatName(Format format) {
     case Format::kCarmen: return "carmen";
     case Format::kCoreslam: return "coreslam";
     case Format::kMrclam: return "mrclam";
+    case Format::kSimulation: return "simulation";
   }
   return "?";
 }
 
 Format DetectFormat(const std::string& path) {
   if (IsMrclamDirectory(path)) return Format::kMrclam;
+  if (IsSimulationWorld(path)) return Format::kSimulation;
   if (IsCoreslamLog(path)) return Format::kCoreslam;
   return Format::kCarmen;
 }
@@ -50,6 +55,21 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
       out.notes = "robot " + std::to_string(o.robot) + ": dropped " + std::to_string(log.robot_sightings) +
                   " sightings of other robots and " + std::to_string(log.unknown_barcodes) + " of unknown barcodes";
     }
+  } else if (format == Format::kSimulation) {
+    SimulationConfig config;
+    try {
+      ConfigTree tree;
+      tree.LoadFile(path);
+      config = LoadSimulationConfig(tree);
+      tree.RejectUnknown();
+    } catch (const ConfigError& e) {
+      throw DatasetError(e.what());
+    }
+    SimulationOutput sim = Simulate(config);
+    out.records = std::move(sim.records);
+    out.ground_truth = std::move(sim.ground_truth);
+    out.landmarks = std::move(sim.landmarks);
+    out.laser_mount = config.laser_mount;
   } else if (format == Format::kCoreslam) {
     CoreslamOptions options = o.coreslam;
     options.skip_bad_lines = o.skip_bad_lines;

@@ -1,18 +1,21 @@
-// The fastslam process: /odom + /landmarks in (merged by stamp); /pose (weighted mean with
-// covariance), tf map -> odom, /trajectory, /landmark_map (latched) with rviz2 markers, /particles
-// and /slam/status out. Thin glue: checks every message, converts it, hands it to the core.
+// The fastslam process: /odom + /landmarks (and /scan with the grid) in, merged by stamp; /pose
+// (weighted mean with covariance), tf map -> odom, /trajectory, /landmark_map (latched) with rviz2
+// markers, /particles, /map (latched, the best particle's grid) and /slam/status out. Thin glue:
+// checks every message, converts it, hands it to the core.
 #include <chrono>
 #include <cmath>
 
 #include "common/component.hpp"
 #include "common/log.hpp"
 #include "common/msg_conversions.hpp"
+#include "common/static_mounts.hpp"
 #include "ddslam_msgs.h"
 #include "fastslam/ellipse.hpp"
 #include "fastslam/event_merger.hpp"
 #include "fastslam/fast_slam.hpp"
 #include "nav_msgs.h"
 #include "node_config.hpp"
+#include "sensor_msgs.h"
 #include "tf2_msgs.h"
 #include "transport/node.hpp"
 #include "visualization_msgs.h"
@@ -34,13 +37,26 @@ std::string CheckObservations(const ObservationArray& m) {
   return "";
 }
 
-// The running process: the filter, the merge of its two inputs, and the publications.
+// The usable returns of a checked scan (finite, inside [range_min, range_max]) as laser-frame points.
+LaserRays ToRays(const sensor_msgs::msg::dds_::LaserScan_& scan, const grid::Pose2& mount) {
+  LaserRays rays;
+  rays.mount = mount;
+  for (size_t i = 0; i < scan.ranges().size(); ++i) {
+    const double r = scan.ranges()[i];
+    if (!std::isfinite(r) || r < scan.range_min() || r > scan.range_max()) continue;
+    const double a = scan.angle_min() + static_cast<double>(i) * scan.angle_increment();
+    rays.hits_m.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return rays;
+}
+
+// The running process: the filter, the merge of its inputs, and the publications.
 class FastSlamNode {
  public:
   FastSlamNode(const NodeConfig& config, transport::Node& node)
       : config_(config),
         slam_(config.core),
-        merger_(config.process_every_message ? -1.0 : config.merge_wait_s),
+        merger_(config.process_every_message ? -1.0 : config.merge_wait_s, config.core.grid.enabled),
         pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(transport::topics::kPose, QosProfile::kState)),
         tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTf, QosProfile::kState)),
         map_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkMap_>(transport::topics::kLandmarkMap,
@@ -50,13 +66,25 @@ class FastSlamNode {
         particles_pub_(node.CreatePublisher<gm::PoseArray_>(transport::topics::kParticles, QosProfile::kState)),
         path_pub_(node.CreatePublisher<nav_msgs::msg::dds_::Path_>(transport::topics::kTrajectory, QosProfile::kState)),
         status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(transport::topics::kSlamStatus,
-                                                                              QosProfile::kState)) {
+                                                                              QosProfile::kState)),
+        mounts_(config.base_frame, config.laser_mount, "fastslam.laser_mount", config.use_tf_static_mount) {
     node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
         config.odom_topic, QosProfile::kSensor,
         [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) { OnOdometry(m); });
     node.Subscribe<ObservationArray>(
         config.landmarks_topic, QosProfile::kSensor,
         [this](const ObservationArray& m, const transport::MessageInfo&) { OnLandmarks(m); });
+    if (!config.core.grid.enabled) return;
+    grid_pub_ =
+        node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(transport::topics::kMap, QosProfile::kLatched);
+    node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
+        config.scan_topic, QosProfile::kSensor,
+        [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) { OnScan(m); });
+    node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
+        transport::topics::kTfStatic, QosProfile::kLatched,
+        [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) {
+          mounts_.Add(m, bad_input_);
+        });
   }
 
   // End of the data: what the merge still holds is processed, the final map goes out.
@@ -68,13 +96,16 @@ class FastSlamNode {
     PublishStatus(0.0);
     PublishLandmarks();
     PublishParticles();
+    PublishGrid();
     status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    if (grid_pub_) grid_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     PublishTrajectory();
     path_pub_->WaitForAcknowledgments(std::chrono::seconds(30));
-    LogInfo("processed ", odometry_steps_, " odometry steps and ", observation_steps_, " observation sets, rejected ",
-            rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ", slam_.resample_count(), " resamplings");
+    LogInfo("processed ", odometry_steps_, " odometry steps, ", observation_steps_, " observation sets and ",
+            scan_steps_, " scans, rejected ", rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ",
+            slam_.resample_count(), " resamplings");
   }
 
  private:
@@ -82,7 +113,7 @@ class FastSlamNode {
     const std::string problem = msgs::CheckOdometry(m);
     EventMerger::Event e;
     e.stamp_s = msgs::ToSeconds(m.header().stamp());
-    e.is_odometry = true;
+    e.kind = EventMerger::Kind::kOdometry;
     e.odometry = msgs::ToPose2(m.pose().pose());
     Admit(std::move(e), problem, config_.odom_topic);
   }
@@ -91,10 +122,20 @@ class FastSlamNode {
     const std::string problem = CheckObservations(m);
     EventMerger::Event e;
     e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    e.kind = EventMerger::Kind::kObservations;
     for (const auto& o : m.observations()) {
       e.observations.push_back({static_cast<uint32_t>(o.marker_id()), o.range_m(), o.bearing_rad()});
     }
     Admit(std::move(e), problem, config_.landmarks_topic);
+  }
+
+  void OnScan(const sensor_msgs::msg::dds_::LaserScan_& m) {
+    const std::string problem = msgs::CheckLaserScan(m);
+    EventMerger::Event e;
+    e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    e.kind = EventMerger::Kind::kScan;
+    if (problem.empty()) e.rays = ToRays(m, mounts_.MountFor(m.header().frame_id()));
+    Admit(std::move(e), problem, config_.scan_topic);
   }
 
   void Admit(EventMerger::Event e, const std::string& problem, const std::string& topic) {
@@ -110,23 +151,45 @@ class FastSlamNode {
   // `live`: also the status and the periodic publications (off while flushing at the end).
   void Process(const EventMerger::Event& e, bool live) {
     const auto start = std::chrono::steady_clock::now();
-    if (e.is_odometry) {
-      slam_.Predict(e.odometry);
-      last_odom_ = e.odometry;
-      ++odometry_steps_;
-    } else {
-      slam_.Update(e.observations);
-      ++observation_steps_;
+    switch (e.kind) {
+      case EventMerger::Kind::kOdometry:
+        slam_.Predict(e.odometry);
+        last_odom_ = e.odometry;
+        ++odometry_steps_;
+        break;
+      case EventMerger::Kind::kObservations:
+        slam_.Update(e.observations);
+        ++observation_steps_;
+        break;
+      case EventMerger::Kind::kScan:
+        slam_.AddScan(e.rays, e.stamp_s);
+        ++scan_steps_;
+        break;
     }
     const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stamp_s_ = e.stamp_s;
-    if (e.is_odometry) AppendToTrajectory();
+    if (e.kind == EventMerger::Kind::kOdometry) AppendToTrajectory();
     if (!live) return;
     PublishPose();
     PublishStatus(took_s);
     if (stamp_s_ - last_map_s_ >= config_.landmark_map_period_s) PublishLandmarks();
     if (stamp_s_ - last_path_s_ >= config_.trajectory_period_s) PublishTrajectory();
     if (stamp_s_ - last_particles_s_ >= config_.particles_period_s) PublishParticles();
+    if (grid_pub_ && e.kind == EventMerger::Kind::kScan && stamp_s_ - last_grid_s_ >= config_.map_period_s)
+      PublishGrid();
+  }
+
+  // The best particle's occupancy grid (nav_msgs/OccupancyGrid, latched).
+  void PublishGrid() {
+    if (!grid_pub_) return;
+    last_grid_s_ = stamp_s_;
+    const ParticleGrid& g = slam_.best().grid;
+    grid::OccupancyMap map;
+    map.resolution_m = g.resolution_m();
+    map.width = map.height = g.width_cells();
+    map.origin = {g.origin_m().x_m, g.origin_m().y_m, 0.0};
+    map.data = g.ToOccupancy(slam_.GridTime(stamp_s_));
+    grid_pub_->Publish(msgs::ToOccupancyGridMsg(map, config_.map_frame, stamp_s_));
   }
 
   void AppendToTrajectory() {
@@ -179,7 +242,7 @@ class FastSlamNode {
     s.backend("fastslam");
     s.update_time_s(took_s);
     s.effective_sample_size(slam_.effective_sample_size());
-    s.processed_count(static_cast<uint32_t>(odometry_steps_ + observation_steps_));
+    s.processed_count(static_cast<uint32_t>(odometry_steps_ + observation_steps_ + scan_steps_));
     s.rejected_count(static_cast<uint32_t>(rejected_));
     s.landmark_count(static_cast<uint32_t>(slam_.best().landmarks.size()));
     s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
@@ -246,9 +309,12 @@ class FastSlamNode {
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Path_>> path_pub_;
   nav_msgs::msg::dds_::Path_ path_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::OccupancyGrid_>> grid_pub_;  // grid enabled only
+  StaticMounts mounts_;
   grid::Pose2 last_odom_;
   double stamp_s_ = 0, last_map_s_ = -1e300, last_particles_s_ = -1e300, last_path_s_ = -1e300;
-  size_t odometry_steps_ = 0, observation_steps_ = 0, rejected_ = 0;
+  double last_grid_s_ = -1e300;
+  size_t odometry_steps_ = 0, observation_steps_ = 0, scan_steps_ = 0, rejected_ = 0;
   RateLimitedLog bad_input_;
 };
 

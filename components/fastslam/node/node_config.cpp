@@ -35,6 +35,25 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("outlier_gate_mahalanobis2", c.core.outlier_gate_mahalanobis2, 0.0, 1e6);
   s.Get("resample_threshold", c.core.resample_threshold, 0.0, 1.0);
   s.GetInt<uint64_t>("seed", c.core.seed, 0, std::numeric_limits<int64_t>::max());
+  GetTopic(s, "scan_topic", c.scan_topic);
+  std::vector<double> mount = {c.laser_mount.x_m, c.laser_mount.y_m, c.laser_mount.yaw_rad};
+  s.Get("laser_mount", mount, 3);
+  c.laser_mount = {mount[0], mount[1], mount[2]};
+  s.Get("use_tf_static_mount", c.use_tf_static_mount);
+  s.Get("map_period_s", c.map_period_s, 0.0, 3600.0);
+  const ConfigSection g = s.Sub("grid");
+  GridConfig& grid = c.core.grid;
+  g.Get("enabled", grid.enabled);
+  g.Get("resolution_m", grid.resolution_m, 1e-3, 10.0);
+  g.Get("size_m", grid.size_m, 1e-3, 2000.0);
+  g.Get("log_odds_hit", grid.log_odds_hit, 1e-6, 100.0);
+  g.Get("log_odds_miss", grid.log_odds_miss, -100.0, -1e-6);
+  g.Get("log_odds_limit", grid.log_odds_limit, 1e-6, 100.0);
+  g.Get("occupied_half_life_s", grid.occupied_half_life_s, 0.0, 1e9);
+  g.Get("behind_hit_depth_m", grid.behind_hit_depth_m, 0.0, 100.0);
+  g.GetInt("behind_hit_reset_count", grid.behind_hit_reset_count, 1, 65535);
+  g.GetInt("beams", grid.beams, 1, 100000);
+  g.GetInt("update_every_n_scans", grid.update_every_n_scans, 1, 100000);
   try {
     c.core.Validate();
   } catch (const std::invalid_argument& e) {

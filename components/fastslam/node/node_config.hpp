@@ -12,6 +12,10 @@ struct NodeConfig {
   FastSlamConfig core;
   std::string odom_topic = "/odom";
   std::string landmarks_topic = "/landmarks";
+  std::string scan_topic = "/scan";  // subscribed only with the grid enabled
+  // The laser's pose on base_frame when /tf_static does not give it (or use_tf_static_mount is false).
+  grid::Pose2 laser_mount;
+  bool use_tf_static_mount = true;
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -24,6 +28,7 @@ struct NodeConfig {
   double particles_period_s = 0.5;     // ... and between /particles publications
   double trajectory_period_s = 30.0;   // ... and between /trajectory publications (the whole path)
   double ellipse_sigmas = 2.0;         // covariance ellipses drawn at this many standard deviations
+  double map_period_s = 5.0;           // data time between /map publications (the best particle's grid)
 };
 
 // Reads the `fastslam` section; throws ConfigError naming the key.

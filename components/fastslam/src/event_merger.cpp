@@ -1,48 +1,62 @@
-// Stamp-ordered merge of odometry and observations (see event_merger.hpp).
+// Stamp-ordered merge of the filter's input streams (see event_merger.hpp).
 #include "fastslam/event_merger.hpp"
 
 namespace ddslam::fastslam {
 
+EventMerger::EventMerger(double max_wait_s, bool with_scans)
+    : max_wait_s_(max_wait_s), active_{true, true, with_scans} {}
+
 bool EventMerger::Push(Event event) {
-  auto& newest = event.is_odometry ? newest_odometry_s_ : newest_observation_s_;
-  if (newest && event.stamp_s < *newest) return false;
-  newest = event.stamp_s;
-  (event.is_odometry ? odometry_ : observations_).push_back(std::move(event));
+  const auto k = static_cast<size_t>(event.kind);
+  if (newest_s_[k] && event.stamp_s < *newest_s_[k]) return false;
+  newest_s_[k] = event.stamp_s;
+  queues_[k].push_back(std::move(event));
   return true;
+}
+
+size_t EventMerger::queued() const {
+  size_t n = 0;
+  for (const auto& q : queues_) n += q.size();
+  return n;
 }
 
 bool EventMerger::Late(const std::deque<Event>& queue) const {
   return max_wait_s_ >= 0 && !queue.empty() && queue.back().stamp_s - queue.front().stamp_s > max_wait_s_;
 }
 
+int EventMerger::Oldest() const {
+  int oldest = -1;
+  for (size_t k = 0; k < kKinds; ++k) {
+    if (queues_[k].empty()) continue;
+    if (oldest < 0 || queues_[k].front().stamp_s < queues_[static_cast<size_t>(oldest)].front().stamp_s) {
+      oldest = static_cast<int>(k);
+    }
+  }
+  return oldest;
+}
+
 std::optional<EventMerger::Event> EventMerger::Pop() {
-  const auto take = [](std::deque<Event>& queue) {
-    Event e = std::move(queue.front());
-    queue.pop_front();
-    return e;
-  };
-  if (!odometry_.empty() && !observations_.empty()) {
-    return odometry_.front().stamp_s <= observations_.front().stamp_s ? take(odometry_) : take(observations_);
+  const int oldest = Oldest();
+  if (oldest < 0) return std::nullopt;
+  auto& queue = queues_[static_cast<size_t>(oldest)];
+  const double stamp = queue.front().stamp_s;
+  // Safe if every other active stream either holds a later event (then its future ones are later
+  // still), has already passed this stamp, or, live, if this one has waited too long.
+  bool safe = true;
+  for (size_t k = 0; k < kKinds; ++k) {
+    if (static_cast<int>(k) == oldest || !active_[k] || !queues_[k].empty()) continue;
+    safe = safe && newest_s_[k] && *newest_s_[k] >= stamp;
   }
-  // One queue holds events: safe if the other stream has already passed their stamp (its future
-  // stamps cannot be earlier), or, live, if they have waited too long.
-  if (!odometry_.empty() &&
-      ((newest_observation_s_ && odometry_.front().stamp_s <= *newest_observation_s_) || Late(odometry_))) {
-    return take(odometry_);
-  }
-  if (!observations_.empty() &&
-      ((newest_odometry_s_ && observations_.front().stamp_s <= *newest_odometry_s_) || Late(observations_))) {
-    return take(observations_);
-  }
-  return std::nullopt;
+  if (!safe && !Late(queue)) return std::nullopt;
+  Event e = std::move(queue.front());
+  queue.pop_front();
+  return e;
 }
 
 std::vector<EventMerger::Event> EventMerger::Flush() {
   std::vector<Event> out;
-  while (!odometry_.empty() || !observations_.empty()) {
-    const bool odometry_first =
-        observations_.empty() || (!odometry_.empty() && odometry_.front().stamp_s <= observations_.front().stamp_s);
-    auto& queue = odometry_first ? odometry_ : observations_;
+  for (int k = Oldest(); k >= 0; k = Oldest()) {
+    auto& queue = queues_[static_cast<size_t>(k)];
     out.push_back(std::move(queue.front()));
     queue.pop_front();
   }

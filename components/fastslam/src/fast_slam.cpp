@@ -24,6 +24,7 @@ void FastSlamConfig::Validate() const {
   if (!(initial_landmark_variance_m2 >= 0)) fail("initial_landmark_variance_m2", "must be >= 0");
   if (!(outlier_gate_mahalanobis2 >= 0)) fail("outlier_gate_mahalanobis2", "must be >= 0");
   if (!(resample_threshold >= 0 && resample_threshold <= 1)) fail("resample_threshold", "must be in [0, 1]");
+  if (grid.enabled) grid.Validate();
 }
 
 FastSlam::FastSlam(const FastSlamConfig& config)
@@ -31,6 +32,19 @@ FastSlam::FastSlam(const FastSlamConfig& config)
   config_.Validate();
   Q_ << config.range_variance_m2, 0, 0, config.bearing_variance_rad2;
   neff_ = static_cast<double>(particles_.size());
+  if (config_.grid.enabled) {
+    const ParticleGrid empty(config_.grid);
+    for (auto& p : particles_) p.grid = empty;  // one shared table of empty tiles
+  }
+}
+
+bool FastSlam::AddScan(const LaserRays& rays, double stamp_s) {
+  if (!config_.grid.enabled) return false;
+  if (!first_scan_s_) first_scan_s_ = stamp_s;
+  if (scans_seen_++ % static_cast<size_t>(config_.grid.update_every_n_scans) != 0) return false;
+  const double now_s = GridTime(stamp_s);
+  for (auto& p : particles_) p.grid.Integrate(p.pose, rays, now_s);
+  return true;
 }
 
 void FastSlam::set_initial_pose(const grid::Pose2& pose) {

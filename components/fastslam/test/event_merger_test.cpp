@@ -1,6 +1,6 @@
 // The stamp-ordered merge: events come out in stamp order whatever the arrival order across the
-// two streams; strict mode holds a stream until the other passes it; live mode releases late ones;
-// an event older than its stream's previous one is refused; Flush empties in order; and the
+// streams (an active scan stream holds the others); strict mode holds a stream until the other passes it; live mode
+// releases late ones; an event older than its stream's previous one is refused; Flush empties in order; and the
 // covariance ellipse of known matrices.
 #include "fastslam/event_merger.hpp"
 
@@ -13,12 +13,17 @@
 namespace ddslam::fastslam {
 namespace {
 
-EventMerger::Event Odom(double t) { return {t, true, {t, 0, 0}, {}}; }
-EventMerger::Event Seen(double t) { return {t, false, {}, {{1, 1.0, 0.0}}}; }
+using Kind = EventMerger::Kind;
+EventMerger::Event Odom(double t) { return {t, Kind::kOdometry, {t, 0, 0}, {}, {}}; }
+EventMerger::Event Seen(double t) { return {t, Kind::kObservations, {}, {{1, 1.0, 0.0}}, {}}; }
+EventMerger::Event Scan(double t) { return {t, Kind::kScan, {}, {}, {{{1.0, 0.0}}, {}}}; }
 
+// The released stamps, + 0.5 for observations and + 0.25 for scans (to tell the streams apart).
 std::vector<double> Drain(EventMerger& m) {
   std::vector<double> out;
-  while (const auto e = m.Pop()) out.push_back(e->stamp_s + (e->is_odometry ? 0 : 0.5));
+  while (const auto e = m.Pop()) {
+    out.push_back(e->stamp_s + (e->kind == Kind::kObservations ? 0.5 : e->kind == Kind::kScan ? 0.25 : 0.0));
+  }
   return out;
 }
 
@@ -38,7 +43,7 @@ TEST(EventMerger, ReleasesInStampOrderWhateverTheArrivalOrder) {
   const auto rest = m.Flush();  // the sightings after the last odometry
   ASSERT_EQ(rest.size(), 2u);
   EXPECT_DOUBLE_EQ(rest[0].stamp_s, 5.0);
-  EXPECT_FALSE(rest[1].is_odometry);
+  EXPECT_EQ(rest[1].kind, Kind::kObservations);
   EXPECT_EQ(m.queued(), 0u);
 }
 
@@ -55,6 +60,25 @@ TEST(EventMerger, LiveModeReleasesAStreamTheOtherLeavesWaiting) {
   EXPECT_TRUE(Drain(m).empty());  // no observation yet, but only 0.4 s waited
   m.Push(Odom(1.75));
   EXPECT_EQ(Drain(m), (std::vector<double>{1.0, 1.2}));  // more than 0.5 s behind the newest: released
+}
+
+TEST(EventMerger, AnActiveScanStreamHoldsTheOthersUntilItPassesThem) {
+  EventMerger m(-1, true);
+  m.Push(Odom(1.0));
+  m.Push(Seen(1.0));
+  EXPECT_TRUE(Drain(m).empty());  // a scan stamped before 1.0 could still come
+  m.Push(Scan(1.0));
+  EXPECT_EQ(Drain(m), (std::vector<double>{1.0, 1.5, 1.25}));  // equal stamps: odometry, observations, scan
+  m.Push(Odom(2.0));
+  m.Push(Seen(2.0));
+  EXPECT_TRUE(Drain(m).empty());  // the scan stream has not passed 2.0
+  m.Push(Scan(2.5));
+  EXPECT_EQ(Drain(m), (std::vector<double>{2.0, 2.5}));  // the scan at 2.5 waits for odometry to pass it
+  EXPECT_EQ(m.queued(), 1u);
+  EventMerger without(-1);  // scans off: odometry and observations alone
+  without.Push(Odom(1.0));
+  without.Push(Seen(1.0));
+  EXPECT_EQ(Drain(without), (std::vector<double>{1.0, 1.5}));
 }
 
 TEST(Ellipse, AxesAndAngleOfKnownCovariances) {

@@ -9,6 +9,7 @@
 #include "common/component.hpp"
 #include "common/log.hpp"
 #include "common/msg_conversions.hpp"
+#include "common/static_mounts.hpp"
 #include "ddslam_msgs.h"
 #include "nav_msgs.h"
 #include "node_config.hpp"
@@ -51,7 +52,8 @@ class TinySlamNode {
         map_pub_(
             node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(transport::topics::kMap, QosProfile::kLatched)),
         status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(transport::topics::kSlamStatus,
-                                                                              QosProfile::kState)) {
+                                                                              QosProfile::kState)),
+        mounts_(config.base_frame, config.laser_mount, "tinyslam.laser_mount", config.use_tf_static_mount) {
     node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
         config.scan_topic, QosProfile::kSensor,
         [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) {
@@ -66,7 +68,9 @@ class TinySlamNode {
         });
     node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
         transport::topics::kTfStatic, QosProfile::kLatched,
-        [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) { OnStaticTransforms(m); });
+        [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) {
+          mounts_.Add(m, bad_input_);
+        });
     path_.header().frame_id(config.map_frame);
   }
 
@@ -93,7 +97,7 @@ class TinySlamNode {
       bad_input_.Warn(config_.scan_topic, ": dropped a scan: ", problem);
       return;
     }
-    Scan scan = ToScan(msg, MountFor(msg.header().frame_id()));
+    Scan scan = ToScan(msg, mounts_.MountFor(msg.header().frame_id()));
     // A stamp at or before the newest scan seen is a duplicate (e.g. a transient-local writer
     // re-sending history after a re-match) or out of order: processing it would corrupt the map.
     if (scan.stamp_s <= newest_scan_stamp_s_) {
@@ -113,37 +117,6 @@ class TinySlamNode {
   void PublishCountersIfChanged() {
     if (processed_ + skipped_ + rejected_ == published_events_) return;
     PublishStatus(msgs::ToTime(newest_scan_stamp_s_ > -1e299 ? newest_scan_stamp_s_ : 0.0), 0.0, 0.0);
-  }
-
-  // Static transforms base_frame -> sensor frame (the laser mount lidar_ingest publishes).
-  void OnStaticTransforms(const tf2_msgs::msg::dds_::TFMessage_& msg) {
-    for (const auto& t : msg.transforms()) {
-      if (t.header().frame_id() != config_.base_frame) continue;
-      const auto& v = t.transform().translation();
-      const auto& q = t.transform().rotation();
-      const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
-      if (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3) {
-        bad_input_.Warn(transport::topics::kTfStatic, ": ignored a transform to '", t.child_frame_id(),
-                        "': not finite or not a unit quaternion");
-        continue;
-      }
-      static_mounts_[t.child_frame_id()] = {v.x(), v.y(), msgs::YawOf(q)};
-    }
-  }
-
-  // The laser mount for scans in `frame`: from /tf_static when known (and allowed), else configured.
-  grid::Pose2 MountFor(const std::string& frame) {
-    const auto it = config_.use_tf_static_mount ? static_mounts_.find(frame) : static_mounts_.end();
-    const grid::Pose2 mount = it != static_mounts_.end() ? it->second : config_.laser_mount;
-    if (!mount_announced_ || mount.x_m != last_mount_.x_m || mount.y_m != last_mount_.y_m ||
-        mount.yaw_rad != last_mount_.yaw_rad) {
-      LogInfo("laser mount for frame '", frame, "': [", mount.x_m, ", ", mount.y_m, ", ", mount.yaw_rad, "] from ",
-              it != static_mounts_.end() ? "/tf_static" : "tinyslam.laser_mount");
-      if (mount_announced_) LogWarn("the laser mount changed after scans were inserted with the previous one");
-      mount_announced_ = true;
-      last_mount_ = mount;
-    }
-    return mount;
   }
 
   void OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
@@ -303,10 +276,8 @@ class TinySlamNode {
   double last_map_stamp_s_ = -1e300;
   double newest_scan_stamp_s_ = -1e300;
   size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
-  size_t published_events_ = 0;                       // processed + skipped + rejected in the last status
-  std::map<std::string, grid::Pose2> static_mounts_;  // /tf_static: child frame -> pose on base_frame
-  grid::Pose2 last_mount_;
-  bool mount_announced_ = false;
+  size_t published_events_ = 0;  // processed + skipped + rejected in the last status
+  StaticMounts mounts_;
   std::vector<double> update_times_s_;
   RateLimitedLog bad_input_;
 };

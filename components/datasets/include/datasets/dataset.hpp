@@ -10,13 +10,14 @@
 
 namespace ddslam::datasets {
 
-enum class Format { kCarmen, kCoreslam, kMrclam };
+enum class Format { kCarmen, kCoreslam, kMrclam, kSimulation };
 
-// "carmen" | "coreslam" | "mrclam"; throws DatasetError naming the accepted values otherwise.
+// "carmen" | "coreslam" | "mrclam" | "simulation"; throws DatasetError naming the accepted values otherwise.
 Format ParseFormat(const std::string& name);
 const char* FormatName(Format format);
 
-// An MRCLAM directory, else a CoreSLAM log (numeric lines), else CARMEN.
+// An MRCLAM directory, a simulated world (YAML with a `simulation:` section), a CoreSLAM log
+// (numeric lines), else CARMEN.
 Format DetectFormat(const std::string& path);
 
 struct DatasetOptions {
@@ -29,8 +30,9 @@ struct DatasetOptions {
 struct Dataset {
   Format format = Format::kCarmen;
   std::vector<Record> records;                  // file order (MRCLAM: stamp order)
-  std::vector<GroundTruthRecord> ground_truth;  // MRCLAM's motion capture
-  std::map<int, grid::Point2> landmarks;        // MRCLAM's landmark positions
+  std::vector<GroundTruthRecord> ground_truth;  // MRCLAM's motion capture, the simulator's truth
+  std::map<int, grid::Point2> landmarks;        // MRCLAM's and the simulator's landmark positions
+  grid::Pose2 laser_mount;                      // where the simulator's laser sits (others: unknown, 0)
   bool velocities_only = false;                 // odometry records carry velocities, not a pose
   size_t skipped_lines = 0;
   std::vector<std::string> skipped_reasons;

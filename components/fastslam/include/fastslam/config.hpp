@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdint>
 
+#include "fastslam/particle_grid.hpp"
+
 namespace ddslam::fastslam {
 
 struct FastSlamConfig {
@@ -22,6 +24,7 @@ struct FastSlamConfig {
   // Resample when Neff = 1 / sum(w^2) < resample_threshold * M (paper: M / 2).
   double resample_threshold = 0.5;
   uint64_t seed = 1;
+  GridConfig grid;  // the optional per-particle occupancy grid
 
   // Throws std::invalid_argument naming the key.
   void Validate() const;

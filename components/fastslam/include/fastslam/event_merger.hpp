@@ -1,44 +1,56 @@
 #pragma once
-// Orders the two input streams of the filter, odometry and landmark observations, by stamp. They
-// arrive on separate topics, so one may run ahead of the other; an event is released only when no
-// event of the other stream can still come before it (each stream's stamps never decrease). Live,
-// a stream that falls silent would hold the other back: with a finite `max_wait_s`, an event that
-// is that far (data time) behind the newest event of its own stream is released anyway.
+// Orders the input streams of the filter (odometry, landmark observations and, with the grid, laser
+// scans) by stamp. They arrive on separate topics, so one may run ahead of another; an event is
+// released only when no event of another active stream can still come before it (each stream's
+// stamps never decrease). Live, a stream that falls silent would hold the others back: with a
+// finite `max_wait_s`, an event that is that far (data time) behind the newest event of its own
+// stream is released anyway.
+#include <array>
 #include <deque>
 #include <optional>
 #include <vector>
 
 #include "fastslam/models.hpp"
+#include "fastslam/particle_grid.hpp"
 
 namespace ddslam::fastslam {
 
 class EventMerger {
  public:
-  // One input event: an odometry pose or the observations of one instant.
+  // The streams, in the order events of equal stamps are released.
+  enum class Kind { kOdometry = 0, kObservations = 1, kScan = 2 };
+  static constexpr size_t kKinds = 3;
+
+  // One input event: an odometry pose, the observations of one instant, or a scan's rays.
   struct Event {
     double stamp_s = 0;
-    bool is_odometry = false;
+    Kind kind = Kind::kOdometry;
     grid::Pose2 odometry;
     std::vector<Observation> observations;
+    LaserRays rays;
   };
 
   // max_wait_s < 0: never release early (lossless replay: results independent of arrival order).
-  explicit EventMerger(double max_wait_s) : max_wait_s_(max_wait_s) {}
+  // `with_scans`: the scan stream is active (an inactive stream holds nothing back).
+  explicit EventMerger(double max_wait_s, bool with_scans = false);
 
   // False (and the event dropped) if its stamp is before the previous one of its stream.
   bool Push(Event event);
-  // The next event that is safe to process, oldest first; at equal stamps odometry first.
+  // The next event that is safe to process, oldest first; at equal stamps in Kind order.
   std::optional<Event> Pop();
   // Everything still queued, in stamp order (at the end of the data).
   std::vector<Event> Flush();
-  size_t queued() const { return odometry_.size() + observations_.size(); }
+  size_t queued() const;
 
  private:
+  // The stream whose head is the oldest (ties: the lower Kind), or -1 when all are empty.
+  int Oldest() const;
   bool Late(const std::deque<Event>& queue) const;
 
   double max_wait_s_;
-  std::deque<Event> odometry_, observations_;
-  std::optional<double> newest_odometry_s_, newest_observation_s_;
+  std::array<bool, kKinds> active_;
+  std::array<std::deque<Event>, kKinds> queues_;
+  std::array<std::optional<double>, kKinds> newest_s_;
 };
 
 }  // namespace ddslam::fastslam

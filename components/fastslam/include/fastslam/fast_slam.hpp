@@ -18,6 +18,7 @@ struct Particle {
   grid::Pose2 pose;
   double log_weight = 0;
   LandmarkMap landmarks;
+  ParticleGrid grid;  // empty unless the grid is enabled
 };
 
 class FastSlam {
@@ -31,6 +32,12 @@ class FastSlam {
   // Neff < resample_threshold * M. Returns Neff before resampling. Observations must be finite
   // with range > 0 (checked; a bad one throws std::invalid_argument before any particle changes).
   double Update(const std::vector<Observation>& observations);
+
+  // Integrates a scan into every particle's grid from its own pose (a no-op when the grid is off);
+  // only every grid.update_every_n_scans-th scan is used. Returns whether this one was.
+  bool AddScan(const LaserRays& rays, double stamp_s);
+  // The grid's data time of a stamp (seconds since the first scan), for reading decayed cells.
+  double GridTime(double stamp_s) const { return first_scan_s_ ? stamp_s - *first_scan_s_ : 0.0; }
 
   void set_initial_pose(const grid::Pose2& pose);
   // Starts every particle from a known landmark map (shared, not copied), e.g. a saved one.
@@ -51,6 +58,8 @@ class FastSlam {
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;
   std::optional<grid::Pose2> last_odom_;
+  std::optional<double> first_scan_s_;
+  size_t scans_seen_ = 0;
   double neff_;
   size_t resamples_ = 0;
 };

@@ -1,0 +1,39 @@
+#pragma once
+// Where each sensor sits on the robot: the static transforms base_frame -> sensor frame from
+// /tf_static (lidar_ingest publishes the laser's), with a configured fallback. Shared by the backends.
+#include <map>
+#include <string>
+
+#include "common/log.hpp"
+#include "grid/geometry.hpp"
+#include "tf2_msgs.h"
+
+namespace ddslam {
+
+class StaticMounts {
+ public:
+  // `fallback_key` names the configuration key of `fallback` in the log.
+  StaticMounts(std::string base_frame, const grid::Pose2& fallback, std::string fallback_key, bool use_tf_static)
+      : base_frame_(std::move(base_frame)),
+        fallback_(fallback),
+        fallback_key_(std::move(fallback_key)),
+        use_tf_static_(use_tf_static) {}
+
+  // Takes the transforms from base_frame; warns (rate-limited) about non-finite ones and
+  // non-unit quaternions, which are ignored.
+  void Add(const tf2_msgs::msg::dds_::TFMessage_& msg, RateLimitedLog& warn);
+  // The mount of sensor frame `frame`: from /tf_static when known (and allowed), else the fallback.
+  // Logs the mount the first time and whenever it changes.
+  grid::Pose2 MountFor(const std::string& frame);
+
+ private:
+  std::string base_frame_;
+  grid::Pose2 fallback_;
+  std::string fallback_key_;
+  bool use_tf_static_;
+  std::map<std::string, grid::Pose2> mounts_;  // child frame -> pose on base_frame
+  grid::Pose2 last_;
+  bool announced_ = false;
+};
+
+}  // namespace ddslam

@@ -1,0 +1,39 @@
+// Sensor mounts from /tf_static (see static_mounts.hpp).
+#include "common/static_mounts.hpp"
+
+#include <cmath>
+
+#include "common/msg_conversions.hpp"
+#include "transport/topic_names.hpp"
+
+namespace ddslam {
+
+void StaticMounts::Add(const tf2_msgs::msg::dds_::TFMessage_& msg, RateLimitedLog& warn) {
+  for (const auto& t : msg.transforms()) {
+    if (t.header().frame_id() != base_frame_) continue;
+    const auto& v = t.transform().translation();
+    const auto& q = t.transform().rotation();
+    const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3) {
+      warn.Warn(transport::topics::kTfStatic, ": ignored a transform to '", t.child_frame_id(),
+                "': not finite or not a unit quaternion");
+      continue;
+    }
+    mounts_[t.child_frame_id()] = {v.x(), v.y(), msgs::YawOf(q)};
+  }
+}
+
+grid::Pose2 StaticMounts::MountFor(const std::string& frame) {
+  const auto it = use_tf_static_ ? mounts_.find(frame) : mounts_.end();
+  const grid::Pose2 mount = it != mounts_.end() ? it->second : fallback_;
+  if (!announced_ || mount.x_m != last_.x_m || mount.y_m != last_.y_m || mount.yaw_rad != last_.yaw_rad) {
+    LogInfo("laser mount for frame '", frame, "': [", mount.x_m, ", ", mount.y_m, ", ", mount.yaw_rad, "] from ",
+            it != mounts_.end() ? "/tf_static" : fallback_key_);
+    if (announced_) LogWarn("the laser mount changed after scans were inserted with the previous one");
+    announced_ = true;
+    last_ = mount;
+  }
+  return mount;
+}
+
+}  // namespace ddslam

@@ -1,0 +1,193 @@
+// The micro-simulator (see simulator.hpp).
+#include "datasets/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <random>
+
+#include "common/config.hpp"
+#include "odometry/kinematics.hpp"
+
+namespace ddslam::datasets {
+namespace {
+
+std::vector<grid::Point2> Points(const ConfigSection& s, const std::string& key, const std::vector<double>& flat) {
+  if (flat.size() % 2 != 0) s.Fail(key, "expected x, y pairs (an even count of numbers)");
+  std::vector<grid::Point2> out;
+  for (size_t i = 0; i + 1 < flat.size(); i += 2) out.push_back({flat[i], flat[i + 1]});
+  return out;
+}
+
+grid::Pose2 GetPose(const ConfigSection& s, const std::string& key, const grid::Pose2& fallback) {
+  std::vector<double> v = {fallback.x_m, fallback.y_m, fallback.yaw_rad};
+  s.Get(key, v, 3);
+  return {v[0], v[1], v[2]};
+}
+
+// Distance along the ray from `origin` in direction (dx, dy) (unit) to the segment, if it hits it:
+// origin + t d = a + u (b - a), t >= 0, u in [0, 1] (Cramer's rule on the 2x2 system).
+std::optional<double> RayHitsSegment(const grid::Point2& origin, double dx, double dy, const grid::Point2& a,
+                                     const grid::Point2& b) {
+  const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
+  const double det = dx * (-ey) - dy * (-ex);
+  if (std::abs(det) < 1e-12) return std::nullopt;  // parallel
+  const double rx = a.x_m - origin.x_m, ry = a.y_m - origin.y_m;
+  const double t = (rx * (-ey) - ry * (-ex)) / det;
+  const double u = (dx * ry - dy * rx) / det;
+  if (t < 0 || u < 0 || u > 1) return std::nullopt;
+  return t;
+}
+
+// The nearest wall along a ray, or +Inf.
+double CastRay(const SimulationConfig& c, const grid::Point2& origin, double yaw_rad) {
+  const double dx = std::cos(yaw_rad), dy = std::sin(yaw_rad);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : c.walls) {
+    if (const auto t = RayHitsSegment(origin, dx, dy, a, b)) nearest = std::min(nearest, *t);
+  }
+  return nearest;
+}
+
+// The velocity command that drives toward `target`: turn on the spot when facing away, else drive
+// while steering (omega proportional to the heading error, limited to the turn rate).
+std::pair<double, double> Steer(const SimulationConfig& c, const grid::Pose2& pose, const grid::Point2& target) {
+  const double error = grid::WrapAngle(std::atan2(target.y_m - pose.y_m, target.x_m - pose.x_m) - pose.yaw_rad);
+  const double w = std::clamp(2.0 * error, -c.turn_rate_radps, c.turn_rate_radps);
+  const double v = std::abs(error) > 0.6 ? 0.0 : c.speed_mps * std::cos(error);
+  return {v, w};
+}
+
+}  // namespace
+
+SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
+  SimulationConfig c;
+  const ConfigSection s(tree, "simulation");
+  s.GetInt<uint64_t>("seed", c.seed, 0, std::numeric_limits<int64_t>::max());
+  s.Get("duration_s", c.duration_s, 1e-3, 1e6);
+  s.Get("odometry_rate_hz", c.odometry_rate_hz, 0.1, 1000.0);
+  s.Get("scan_rate_hz", c.scan_rate_hz, 0.0, 100.0);
+  s.Get("landmark_rate_hz", c.landmark_rate_hz, 0.0, 100.0);
+  const ConfigSection robot = s.Sub("robot");
+  c.start = GetPose(robot, "start", c.start);
+  std::vector<double> waypoints;
+  robot.Get("waypoints", waypoints);
+  c.waypoints = Points(robot, "waypoints", waypoints);
+  if (c.waypoints.empty()) robot.Fail("waypoints", "the robot needs at least one waypoint");
+  robot.Get("speed_mps", c.speed_mps, 0.0, 10.0);
+  robot.Get("turn_rate_radps", c.turn_rate_radps, 1e-3, 10.0);
+  robot.Get("waypoint_tolerance_m", c.waypoint_tolerance_m, 1e-3, 10.0);
+  robot.Get("linear_noise_relative", c.linear_noise_relative, 0.0, 1.0);
+  robot.Get("angular_noise_relative", c.angular_noise_relative, 0.0, 1.0);
+  robot.Get("angular_bias_rad_per_m", c.angular_bias_rad_per_m, -1.0, 1.0);
+  const ConfigSection laser = s.Sub("laser");
+  c.laser_mount = GetPose(laser, "mount", c.laser_mount);
+  laser.GetInt("beams", c.laser_beams, 2, 100000);
+  laser.Get("fov_rad", c.laser_fov_rad, 1e-3, 2 * M_PI);
+  laser.Get("range_max_m", c.laser_range_max_m, 0.1, 1000.0);
+  laser.Get("range_sigma_m", c.laser_range_sigma_m, 0.0, 10.0);
+  const ConfigSection sightings = s.Sub("landmark_sensor");
+  sightings.Get("range_max_m", c.sighting_range_max_m, 0.1, 1000.0);
+  sightings.Get("fov_rad", c.sighting_fov_rad, 1e-3, 2 * M_PI);
+  sightings.Get("range_sigma_m", c.sighting_range_sigma_m, 0.0, 10.0);
+  sightings.Get("bearing_sigma_rad", c.sighting_bearing_sigma_rad, 0.0, 10.0);
+  for (const std::string& key : tree.KeysUnder("simulation.walls")) {
+    const std::string name = key.substr(std::string("simulation.walls.").size());
+    std::vector<double> flat;
+    s.Sub("walls").Get(name, flat);
+    const std::vector<grid::Point2> line = Points(s.Sub("walls"), name, flat);
+    if (line.size() < 2) s.Sub("walls").Fail(name, "a wall needs at least two points");
+    for (size_t i = 0; i + 1 < line.size(); ++i) c.walls.emplace_back(line[i], line[i + 1]);
+  }
+  for (const std::string& key : tree.KeysUnder("simulation.landmarks")) {
+    const std::string name = key.substr(std::string("simulation.landmarks.").size());
+    const ConfigSection landmarks = s.Sub("landmarks");
+    char* end = nullptr;
+    const long id = std::strtol(name.c_str(), &end, 10);
+    if (end == name.c_str() || *end != '\0' || id < 0 || id > 1000000) landmarks.Fail(name, "ids are integers >= 0");
+    std::vector<double> xy;
+    landmarks.Get(name, xy, 2);
+    c.landmarks[static_cast<int>(id)] = {xy[0], xy[1]};
+  }
+  return c;
+}
+
+SimulationOutput Simulate(const SimulationConfig& c) {
+  SimulationOutput out;
+  out.landmarks = c.landmarks;
+  std::mt19937_64 rng(c.seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double dt_s = 1.0 / c.odometry_rate_hz;
+  const auto steps = static_cast<long>(std::floor(c.duration_s * c.odometry_rate_hz));
+  const double t0_s = 1000.0;  // stamps start here: "data time", not zero
+  grid::Pose2 truth = c.start, odom;
+  size_t target = 0;
+  double next_scan_s = 0, next_sighting_s = 0;
+  for (long k = 0; k <= steps; ++k) {
+    const double t_s = static_cast<double>(k) * dt_s;
+    const double stamp_s = t0_s + t_s;
+    out.ground_truth.push_back({stamp_s, truth});
+    OdometryRecord o;
+    o.stamp_s = stamp_s;
+    o.pose = odom;
+    out.records.push_back(o);
+    if (c.scan_rate_hz > 0 && t_s + 1e-9 >= next_scan_s) {
+      next_scan_s += 1.0 / c.scan_rate_hz;
+      const grid::Pose2 laser = grid::Compose(truth, c.laser_mount);
+      LaserRecord scan;
+      scan.stamp_s = stamp_s;
+      scan.angle_min_rad = -c.laser_fov_rad / 2;
+      scan.angle_increment_rad = c.laser_fov_rad / (c.laser_beams - 1);
+      scan.range_min_m = 0.05;
+      scan.range_max_m = c.laser_range_max_m;
+      for (int i = 0; i < c.laser_beams; ++i) {
+        const double a = scan.angle_min_rad + i * scan.angle_increment_rad;
+        const double r = CastRay(c, {laser.x_m, laser.y_m}, laser.yaw_rad + a) + c.laser_range_sigma_m * unit(rng);
+        scan.ranges_m.push_back(r <= c.laser_range_max_m ? static_cast<float>(std::max(r, 0.05))
+                                                         : std::numeric_limits<float>::infinity());
+      }
+      out.records.push_back(std::move(scan));
+    }
+    if (c.landmark_rate_hz > 0 && t_s + 1e-9 >= next_sighting_s) {
+      next_sighting_s += 1.0 / c.landmark_rate_hz;
+      LandmarkRecord seen;
+      seen.stamp_s = stamp_s;
+      for (const auto& [id, p] : c.landmarks) {
+        const double dx = p.x_m - truth.x_m, dy = p.y_m - truth.y_m, range = std::hypot(dx, dy);
+        const double bearing = grid::WrapAngle(std::atan2(dy, dx) - truth.yaw_rad);
+        if (range > c.sighting_range_max_m || std::abs(bearing) > c.sighting_fov_rad / 2 || range < 1e-6) continue;
+        if (CastRay(c, {truth.x_m, truth.y_m}, std::atan2(dy, dx)) < range) continue;  // behind a wall
+        seen.sightings.push_back({id, std::max(0.01, range + c.sighting_range_sigma_m * unit(rng)),
+                                  grid::WrapAngle(bearing + c.sighting_bearing_sigma_rad * unit(rng))});
+      }
+      if (!seen.sightings.empty()) out.records.push_back(std::move(seen));
+    }
+    // Drive for one step: the true motion, and the robot's noisy measurement of it.
+    const grid::Point2& goal = c.waypoints[target];
+    if (std::hypot(goal.x_m - truth.x_m, goal.y_m - truth.y_m) < c.waypoint_tolerance_m) {
+      target = (target + 1) % c.waypoints.size();
+    }
+    const auto [v, w] = Steer(c, truth, c.waypoints[target]);
+    truth = odometry::IntegrateVelocity(truth, v, w, dt_s);
+    const double v_measured = v * (1 + c.linear_noise_relative * unit(rng));
+    const double w_measured = w * (1 + c.angular_noise_relative * unit(rng)) + c.angular_bias_rad_per_m * v;
+    odom = odometry::IntegrateVelocity(odom, v_measured, w_measured, dt_s);
+  }
+  return out;
+}
+
+bool IsSimulationWorld(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  const std::string ext = path.substr(dot);
+  if (ext != ".yaml" && ext != ".yml") return false;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("simulation:", 0) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace ddslam::datasets
