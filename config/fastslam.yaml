@@ -5,6 +5,9 @@
 fastslam:
   odom_topic: /odom
   landmarks_topic: /landmarks
+  scan_topic: /scan                 # read only with the grid enabled
+  laser_mount: [0.0, 0.0, 0.0]      # x m, y m, yaw rad on base_link when /tf_static does not give it
+  use_tf_static_mount: true
   map_frame: map
   odom_frame: odom
   base_frame: base_link
@@ -14,6 +17,7 @@ fastslam:
   particles_period_s: 0.5           # data time between /particles publications
   trajectory_period_s: 30.0         # data time between /trajectory publications (the whole path; and at shutdown)
   ellipse_sigmas: 2.0               # covariance ellipses in the markers
+  map_period_s: 5.0                 # data time between /map publications (grid enabled)
   particles: 100
   alphas: [0.3, 0.3, 0.05, 0.05]    # sample_motion_model_odometry: rot<-rot, rot<-trans, trans<-trans, trans<-rot
   range_variance_m2: 0.01           # Q
@@ -22,3 +26,15 @@ fastslam:
   outlier_gate_mahalanobis2: 0.0    # 0: off
   resample_threshold: 0.5           # resample when Neff < this * particles
   seed: 1
+  grid:                             # the per-particle occupancy grid (paper section III-D); /map is the best particle's
+    enabled: false                  # needs /scan; `ddslam run` enables it for datasets with scans and landmarks
+    resolution_m: 0.05
+    size_m: 40.0                    # a square centred on the map origin
+    log_odds_hit: 0.85
+    log_odds_miss: -0.4
+    log_odds_limit: 5.0
+    occupied_half_life_s: 120.0     # occupied evidence halves over this much data time; 0: no decay
+    behind_hit_depth_m: 0.3         # cells this far beyond a hit are behind it ...
+    behind_hit_reset_count: 300     # ... and become unknown after this many such observations
+    beams: 90                       # beams of each scan used
+    update_every_n_scans: 1

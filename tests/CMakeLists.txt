@@ -45,7 +45,7 @@ target_include_directories(integration_launcher_test PRIVATE ${PROJECT_SOURCE_DI
 add_dependencies(integration_launcher_test ddslam tinyslam map_server)
 
 ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
-                 DEPS ddslam_test_support ddslam_runtime ddslam_map_io LABELS integration TIMEOUT 600 SERIAL)
+                 DEPS ddslam_test_support ddslam_runtime ddslam_map_io ddslam_datasets LABELS integration TIMEOUT 600 SERIAL)
 add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server)
 
 # Every C++ source follows .clang-format.

@@ -3,5 +3,6 @@ ddslam_add_library(ddslam_datasets SOURCES src/carmen.cpp src/coreslam.cpp src/d
                    PRIVATE_DEPS ZLIB::ZLIB ddslam_odometry ddslam_config)
 
 if(BUILD_TESTING)
-  ddslam_add_gtest(datasets_test SOURCES test/carmen_test.cpp test/coreslam_test.cpp test/mrclam_test.cpp DEPS ddslam_datasets LABELS unit)
+  ddslam_add_gtest(datasets_test SOURCES test/carmen_test.cpp test/coreslam_test.cpp test/mrclam_test.cpp
+                   test/simulator_test.cpp DEPS ddslam_datasets ddslam_config LABELS unit)
 endif()

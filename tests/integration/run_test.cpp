@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "child_process.hpp"
+#include "common/config.hpp"
+#include "datasets/simulator.hpp"
 #include "grid/map_io.hpp"
 #include "nav_msgs.h"
 #include "transport/node.hpp"
@@ -159,6 +163,72 @@ TEST(RunCoreslam, TheWheelTickLogMapsTheLabThroughTheWholeGraph) {
   EXPECT_GT(occupied, 500);
   EXPECT_LT(occupied, 1500);
   EXPECT_GT(free, 12000);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+// Distance from p to the nearest wall of the simulated world.
+double DistanceToWalls(const datasets::SimulationConfig& world, double x, double y) {
+  double best = 1e300;
+  for (const auto& [a, b] : world.walls) {
+    const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
+    const double u = std::clamp(((x - a.x_m) * ex + (y - a.y_m) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    best = std::min(best, std::hypot(x - a.x_m - u * ex, y - a.y_m - u * ey));
+  }
+  return best;
+}
+
+TEST(RunSimulation, FastSlamMapsTheWorldWithLandmarksAndItsGrid) {
+  // The bundled world (config/sim/room.yaml): fastslam with landmarks and the per-particle grid
+  // (enabled by `ddslam run` because the world has both). Every message is processed; ATE and
+  // landmark RMSE are bounded; the saved map's walls are where the world's are: its frame is the
+  // odometry frame, which starts at the robot's start pose in the world.
+  std::string dir = ::testing::TempDir() + "ddslam_run_sim_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run(
+      {BinPath("ddslam"), "run", SourcePath("config/sim/room.yaml"), "--backend", "fastslam", "--out", dir},
+      {{"DDSLAM_DOMAIN_ID", "189"}});
+  ASSERT_EQ(run.WaitForExit(seconds(400)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.30) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.50) << metrics;
+  EXPECT_EQ(JsonNumber(metrics, "matched"), 12) << metrics;
+
+  ConfigTree tree;
+  tree.LoadFile(SourcePath("config/sim/room.yaml"));
+  const datasets::SimulationConfig world = datasets::LoadSimulationConfig(tree);
+  const grid::OccupancyMap map = grid::LoadMap(dir + "/map.yaml");
+  size_t occupied = 0, near_walls = 0;
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      if (map.data[static_cast<size_t>(y * map.width + x)] != 100) continue;
+      ++occupied;
+      const double mx = map.origin.x_m + (x + 0.5) * map.resolution_m,
+                   my = map.origin.y_m + (y + 0.5) * map.resolution_m;
+      const grid::Pose2 in_world = grid::Compose(world.start, {mx, my, 0});
+      near_walls += DistanceToWalls(world, in_world.x_m, in_world.y_m) < 0.3;
+    }
+  }
+  EXPECT_GT(occupied, 500u);  // 44 m of walls at 0.05 m
+  EXPECT_GT(static_cast<double>(near_walls) / static_cast<double>(occupied), 0.8) << near_walls << " of " << occupied;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_sim_tiny_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/room.yaml"), "--out", dir, "--vendor", "fastdds"},
+                   {{"DDSLAM_DOMAIN_ID", "228"}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.05) << metrics;  // dead reckoning: ~1.4 m
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

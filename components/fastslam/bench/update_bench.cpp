@@ -2,6 +2,9 @@
 // < M/2) for M particles and N landmarks already in the map (shared by all particles at the start,
 // as after a resampling), with 1 or 5 observations per step. Reports the median and p99 step time
 // and the peak RSS; time should grow with log N (the landmark trie's depth), not with N.
+// GridScan: one scan into every particle's occupancy grid (90 beams in a 10 m x 10 m box, 0.05 m
+// cells) with resampling every few scans, as on a robot; median and p99 per scan, the tiles each
+// particle holds alone (copy-on-write), and the peak RSS.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -73,6 +76,68 @@ BENCHMARK(Step)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);
+
+// Distance from (x, y) inside the box [-5, 5]^2 to its wall along yaw.
+double BoxRange(double x, double y, double yaw) {
+  const double dx = std::cos(yaw), dy = std::sin(yaw);
+  const double tx = dx > 0 ? (5 - x) / dx : dx < 0 ? (-5 - x) / dx : 1e9;
+  const double ty = dy > 0 ? (5 - y) / dy : dy < 0 ? (-5 - y) / dy : 1e9;
+  return std::min(tx, ty);
+}
+
+void GridScan(benchmark::State& state) {
+  fastslam::FastSlamConfig config;
+  config.particles = static_cast<int>(state.range(0));
+  config.alphas = {0.01, 0.01, 0.01, 0.01};
+  config.range_variance_m2 = 0.01;
+  config.bearing_variance_rad2 = 0.001;
+  config.grid.enabled = true;
+  config.grid.resolution_m = 0.05;
+  config.grid.size_m = 20;
+  config.grid.beams = 90;
+  fastslam::FastSlam slam(config);
+  grid::Pose2 truth{-3, -3, 0};
+  slam.set_initial_pose(truth);
+  slam.Predict(truth);
+  std::vector<double> scan_ms;
+  int step = 0;
+  for (auto _ : state) {
+    truth = grid::Compose(truth, {0.08, 0.0, 0.03});  // a slow circle inside the box
+    slam.Predict(truth);
+    if (++step % 5 == 0) slam.Update({{1, 2.0, 0.1 * std::sin(step)}});  // weights move: resampling happens
+    fastslam::LaserRays rays;
+    for (int i = 0; i < 360; ++i) {
+      const double a = -M_PI + i * (2 * M_PI / 360);
+      const double r = BoxRange(truth.x_m, truth.y_m, truth.yaw_rad + a);
+      rays.hits_m.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    const auto start = std::chrono::steady_clock::now();
+    slam.AddScan(rays, step * 0.2);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(ms / 1e3);
+    scan_ms.push_back(ms);
+  }
+  std::sort(scan_ms.begin(), scan_ms.end());
+  state.counters["median_ms"] = scan_ms[scan_ms.size() / 2];
+  state.counters["p99_ms"] = scan_ms[std::min(scan_ms.size() - 1, scan_ms.size() * 99 / 100)];
+  double own = 0;
+  for (const auto& p : slam.particles()) own += static_cast<double>(p.grid.unshared_tiles());
+  state.counters["own_tiles_per_particle"] = own / static_cast<double>(slam.particles().size());
+  state.counters["tiles_of_best"] = static_cast<double>(slam.best().grid.tiles());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+// 60 scans each (12 s of a 5 Hz laser): the first, when every particle fills its own tiles, counts in p99.
+BENCHMARK(GridScan)
+    ->Arg(30)
+    ->Arg(100)
+    ->Arg(1000)
+    ->ArgName("M")
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(60);
 
 }  // namespace
 

@@ -19,7 +19,8 @@ void GridConfig::Validate() const {
   if (size_m / resolution_m > 20000) fail("size_m", "more than 20000 cells a side");
   if (!(log_odds_hit > 0) || !std::isfinite(log_odds_hit)) fail("log_odds_hit", "must be > 0");
   if (!(log_odds_miss < 0) || !std::isfinite(log_odds_miss)) fail("log_odds_miss", "must be < 0");
-  if (!(log_odds_limit > 0) || !std::isfinite(log_odds_limit)) fail("log_odds_limit", "must be > 0");
+  if (!(log_odds_limit > 0) || !(log_odds_limit < 32)) fail("log_odds_limit", "must be in (0, 32)");
+  if (log_odds_hit >= 32 || log_odds_miss <= -32) fail("log_odds_hit", "|log odds| must stay below 32");
   if (!(occupied_half_life_s >= 0)) fail("occupied_half_life_s", "must be >= 0");
   if (!(behind_hit_depth_m >= 0) || !std::isfinite(behind_hit_depth_m)) fail("behind_hit_depth_m", "must be >= 0");
   if (behind_hit_reset_count < 1 || behind_hit_reset_count > 65535)
@@ -58,7 +59,7 @@ ParticleGrid::CellState* ParticleGrid::Writable(int cx, int cy) {
 
 // Occupied evidence decays as l * 2^(-dt / half_life) (only l > 0: free space does not fade).
 static double Decayed(const ParticleGrid::CellState& cell, double now_s, double half_life_s) {
-  const double l = cell.log_odds;
+  const double l = cell.log_odds_steps * ParticleGrid::kLogOddsStep;
   if (l <= 0 || half_life_s <= 0) return l;
   return l * std::exp2(-std::max(0.0, now_s - cell.updated_s) / half_life_s);
 }
@@ -67,8 +68,9 @@ void ParticleGrid::Observe(CellState& cell, float change, double now_s) const {
   const GridConfig& c = layout_->config;
   double l = Decayed(cell, now_s, c.occupied_half_life_s) + change;  // log-odds update, l += l_hit or l_miss
   l = std::clamp(l, -c.log_odds_limit, c.log_odds_limit);
-  if (l == 0) l = change > 0 ? 1e-6 : -1e-6;  // observed cells never read as unknown
-  cell.log_odds = static_cast<float>(l);
+  auto steps = static_cast<int16_t>(std::lround(l / kLogOddsStep));
+  if (steps == 0) steps = change > 0 ? 1 : -1;  // observed cells never read as unknown
+  cell.log_odds_steps = steps;
   cell.updated_s = static_cast<float>(now_s);
   cell.behind_hits = 0;
 }

@@ -35,12 +35,12 @@ TEST(ParticleGrid, AHitIsOccupiedAndTheCellsBeforeItFree) {
   ParticleGrid g(SmallGrid());
   ASSERT_EQ(g.width_cells(), 100);
   g.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 0.0);  // from cell (50, 50) to cell (60, 50)
-  for (int x = 50; x < 60; ++x) EXPECT_FLOAT_EQ(g.LogOdds(x, 50, 0), -0.4f) << x;
-  EXPECT_FLOAT_EQ(g.LogOdds(60, 50, 0), 0.85f);
+  for (int x = 50; x < 60; ++x) EXPECT_NEAR(g.LogOdds(x, 50, 0), -0.4, 1e-3) << x;
+  EXPECT_NEAR(g.LogOdds(60, 50, 0), 0.85, 1e-3);
   EXPECT_EQ(g.LogOdds(61, 50, 0), 0.0);  // behind the hit: never observed
   EXPECT_EQ(g.LogOdds(55, 51, 0), 0.0);
   g.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 1.0);
-  EXPECT_FLOAT_EQ(g.LogOdds(60, 50, 1), 1.7f);
+  EXPECT_NEAR(g.LogOdds(60, 50, 1), 1.7, 1e-3);
   const std::vector<int8_t> cells = g.ToOccupancy(1);
   EXPECT_EQ(cells[50 * 100 + 60], 85);  // 1 - 1 / (1 + e^1.7) = 0.846
   EXPECT_EQ(cells[50 * 100 + 55], 31);  // 1 - 1 / (1 + e^-0.8) = 0.310
@@ -61,12 +61,12 @@ TEST(ParticleGrid, OccupiedEvidenceHalvesEveryHalfLifeAndFreeSpaceStays) {
   c.occupied_half_life_s = 10;
   ParticleGrid g(c);
   g.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 0.0);
-  EXPECT_NEAR(g.LogOdds(60, 50, 10), 0.425, 1e-6);
-  EXPECT_NEAR(g.LogOdds(60, 50, 20), 0.2125, 1e-6);
-  EXPECT_FLOAT_EQ(g.LogOdds(55, 50, 20), -0.4f);
+  EXPECT_NEAR(g.LogOdds(60, 50, 10), 0.425, 1e-3);
+  EXPECT_NEAR(g.LogOdds(60, 50, 20), 0.2125, 1e-3);
+  EXPECT_NEAR(g.LogOdds(55, 50, 20), -0.4, 1e-3);
   // A new hit adds to the decayed value.
   g.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 10.0);
-  EXPECT_NEAR(g.LogOdds(60, 50, 10), 0.425 + 0.85, 1e-6);
+  EXPECT_NEAR(g.LogOdds(60, 50, 10), 0.425 + 0.85, 2e-3);
 }
 
 TEST(ParticleGrid, CellsBehindHitsReturnToUnknownAfterTheConfiguredCount) {
@@ -91,17 +91,17 @@ TEST(ParticleGrid, CellsBehindHitsReturnToUnknownAfterTheConfiguredCount) {
 
 TEST(ParticleGrid, CopiesShareTilesUntilOneWrites) {
   ParticleGrid a(SmallGrid());
-  a.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 0.0);   // cells 50..60 of row 50: tile (1, 1)
-  a.Integrate({0.05, 0.05, 0}, Ray(-3.0, 0), 0.0);  // cells 20..50: tiles (0, 1), (1, 1)
-  ASSERT_EQ(a.tiles(), 2u);
+  a.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 0.0);   // cells 50..60 of row 50: tile (3, 3) of 16 x 16
+  a.Integrate({0.05, 0.05, 0}, Ray(-3.0, 0), 0.0);  // cells 20..50: tiles (1, 3), (2, 3), (3, 3)
+  ASSERT_EQ(a.tiles(), 3u);
   ParticleGrid b = a;
   EXPECT_EQ(a.unshared_tiles(), 0u);
-  b.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 1.0);  // touches tile (1, 1) only
+  b.Integrate({0.05, 0.05, 0}, Ray(1.0, 0), 1.0);  // touches tile (3, 3) only
   EXPECT_EQ(b.unshared_tiles(), 1u);
   EXPECT_EQ(a.unshared_tiles(), 1u);
-  EXPECT_FLOAT_EQ(a.LogOdds(60, 50, 1), 0.85f);  // the original is unchanged
-  EXPECT_FLOAT_EQ(b.LogOdds(60, 50, 1), 1.7f);
-  EXPECT_FLOAT_EQ(b.LogOdds(25, 50, 1), -0.4f);  // the shared tile reads the same through both
+  EXPECT_NEAR(a.LogOdds(60, 50, 1), 0.85, 1e-3);  // the original is unchanged
+  EXPECT_NEAR(b.LogOdds(60, 50, 1), 1.7, 1e-3);
+  EXPECT_NEAR(b.LogOdds(25, 50, 1), -0.4, 1e-3);  // the shared tile reads the same through both
 }
 
 TEST(ParticleGrid, BadOptionsAreNamed) {

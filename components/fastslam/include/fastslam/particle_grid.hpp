@@ -40,12 +40,15 @@ struct LaserRays {
 
 class ParticleGrid {
  public:
-  static constexpr int kTileCells = 32;  // a tile is kTileCells x kTileCells cells
+  static constexpr int kTileCells = 16;  // a tile is kTileCells x kTileCells cells (2 KB)
+  // Log odds are stored in steps of 1/1024 (int16: |l| < 32).
+  static constexpr double kLogOddsStep = 1.0 / 1024.0;
 
-  // One cell: log odds (0: unknown), data time of its last update, how often it was behind a hit.
+  // One cell (8 bytes): data time of its last update, log odds (0: unknown), how often it was
+  // behind a hit since.
   struct CellState {
-    float log_odds = 0;
     float updated_s = 0;
+    int16_t log_odds_steps = 0;
     uint16_t behind_hits = 0;
   };
   using Tile = std::array<CellState, kTileCells * kTileCells>;

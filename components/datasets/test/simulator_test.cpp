@@ -1,0 +1,143 @@
+// The micro-simulator: deterministic for a seed; the true path reaches the waypoints; laser ranges
+// are the distances to the walls; sightings respect range, field of view and walls; the odometry
+// drifts from the truth by the configured noise only; world-file errors name the file and key.
+#include "datasets/simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "common/config.hpp"
+#include "datasets/dataset.hpp"
+
+namespace ddslam::datasets {
+namespace {
+
+// A 4 m x 4 m box with one landmark inside and one behind a short wall, a robot going back and forth.
+const char* kWorld = R"(simulation:
+  seed: 7
+  duration_s: 20.0
+  odometry_rate_hz: 10.0
+  scan_rate_hz: 2.0
+  landmark_rate_hz: 2.0
+  robot:
+    start: [1.0, 2.0, 0.0]
+    waypoints: [3.0, 2.0, 1.0, 2.0]
+    speed_mps: 0.5
+    linear_noise_relative: 0.0
+    angular_noise_relative: 0.0
+    angular_bias_rad_per_m: 0.0
+  laser:
+    mount: [0.0, 0.0, 0.0]
+    beams: 4
+    fov_rad: 4.71238898038469
+    range_max_m: 10.0
+    range_sigma_m: 0.0
+  landmark_sensor:
+    range_max_m: 3.0
+    fov_rad: 3.0
+    range_sigma_m: 0.0
+    bearing_sigma_rad: 0.0
+  walls:
+    box: [0.0, 0.0, 4.0, 0.0, 4.0, 4.0, 0.0, 4.0, 0.0, 0.0]
+    screen: [2.5, 2.5, 2.5, 3.5]
+  landmarks:
+    "6": [2.0, 2.5]
+    "7": [3.0, 3.0]
+)";
+
+SimulationConfig Load(const std::string& text, const std::string& name = "world.yaml") {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  ConfigTree tree;
+  tree.LoadFile(path);
+  SimulationConfig c = LoadSimulationConfig(tree);
+  tree.RejectUnknown();
+  return c;
+}
+
+TEST(Simulator, ScansAreTheDistancesToTheWalls) {
+  const SimulationOutput out = Simulate(Load(kWorld));
+  const auto& first = std::get<LaserRecord>(out.records[1]);   // at the start pose (1, 2) facing +x
+  ASSERT_EQ(first.ranges_m.size(), 4u);                        // beams at -135, -45, 45, 135 degrees
+  EXPECT_NEAR(first.ranges_m[1], std::sqrt(2.0) * 2.0, 1e-5);  // to (3, 0) on the bottom wall
+  EXPECT_NEAR(first.ranges_m[2], std::sqrt(2.0) * 1.5, 1e-5);  // to (2.5, 3.5), the screen's end
+  EXPECT_NEAR(first.ranges_m[0], std::sqrt(2.0), 1e-5);        // to (0, 1)
+  EXPECT_NEAR(first.angle_min_rad, -0.75 * M_PI, 1e-12);
+}
+
+TEST(Simulator, SightingsRespectRangeFieldOfViewAndWalls) {
+  const SimulationOutput out = Simulate(Load(kWorld));
+  ASSERT_EQ(out.landmarks.size(), 2u);
+  const auto& first = std::get<LandmarkRecord>(out.records[2]);
+  ASSERT_EQ(first.sightings.size(), 1u);  // landmark 7 is behind the screen at x = 2.5
+  EXPECT_EQ(first.sightings[0].id, 6);
+  EXPECT_NEAR(first.sightings[0].range_m, std::hypot(1.0, 0.5), 1e-9);
+  EXPECT_NEAR(first.sightings[0].bearing_rad, std::atan2(0.5, 1.0), 1e-9);
+  for (const auto& r : out.records) {
+    if (const auto* l = std::get_if<LandmarkRecord>(&r)) {
+      for (const auto& s : l->sightings) {
+        EXPECT_LE(s.range_m, 3.0);
+        EXPECT_LE(std::abs(s.bearing_rad), 1.5);
+      }
+    }
+  }
+}
+
+TEST(Simulator, TheRobotReachesItsWaypointsAndNoiseFreeOdometryIsTheTruth) {
+  const SimulationOutput out = Simulate(Load(kWorld));
+  ASSERT_EQ(out.ground_truth.size(), 201u);  // 20 s at 10 Hz, both ends
+  double furthest_x = 0;
+  for (const auto& g : out.ground_truth) furthest_x = std::max(furthest_x, g.pose.x_m);
+  EXPECT_GT(furthest_x, 2.85);  // within the tolerance of the waypoint at x = 3
+  size_t k = 0;
+  for (const auto& r : out.records) {
+    const auto* o = std::get_if<OdometryRecord>(&r);
+    if (o == nullptr) continue;
+    // The odometry frame starts at the start pose: odometry = start^-1 * truth.
+    const grid::Pose2 expected = grid::Between(out.ground_truth[0].pose, out.ground_truth[k].pose);
+    EXPECT_NEAR(o->pose.x_m, expected.x_m, 1e-9);
+    EXPECT_NEAR(o->pose.y_m, expected.y_m, 1e-9);
+    EXPECT_DOUBLE_EQ(o->stamp_s, out.ground_truth[k].stamp_s);
+    ++k;
+  }
+  EXPECT_EQ(k, out.ground_truth.size());
+}
+
+TEST(Simulator, TheSameSeedGivesTheSameDataAndNoiseMakesOdometryDrift) {
+  std::string noisy = kWorld;
+  noisy.replace(noisy.find("angular_bias_rad_per_m: 0.0"), 27, "angular_bias_rad_per_m: 0.1");
+  const SimulationOutput a = Simulate(Load(noisy)), b = Simulate(Load(noisy));
+  ASSERT_EQ(a.records.size(), b.records.size());
+  const auto& last_a = std::get<OdometryRecord>(a.records[a.records.size() - 3]);
+  const auto& last_b = std::get<OdometryRecord>(b.records[b.records.size() - 3]);
+  EXPECT_DOUBLE_EQ(last_a.pose.yaw_rad, last_b.pose.yaw_rad);
+  const grid::Pose2 truth = grid::Between(a.ground_truth.front().pose, a.ground_truth.back().pose);
+  EXPECT_GT(std::abs(grid::WrapAngle(last_a.pose.yaw_rad - truth.yaw_rad)), 0.1);  // ~8 m driven x 0.1 rad/m
+}
+
+TEST(Simulator, WorldFileErrorsNameTheKey) {
+  std::string odd = kWorld;
+  odd.replace(odd.find("waypoints: [3.0, 2.0, 1.0, 2.0]"), 31, "waypoints: [3.0, 2.0, 1.0]");
+  try {
+    Load(odd, "odd.yaml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.robot.waypoints"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("odd.yaml"), std::string::npos) << e.what();
+  }
+  std::string typo = kWorld;
+  typo.replace(typo.find("speed_mps"), 9, "speed_mph");
+  EXPECT_THROW(Load(typo, "typo.yaml"), ConfigError);  // an unknown key
+  const std::string path = ::testing::TempDir() + "/detect.yaml";
+  std::ofstream(path) << kWorld;
+  EXPECT_EQ(DetectFormat(path), Format::kSimulation);
+  const Dataset d = ReadDataset(path, Format::kSimulation);
+  EXPECT_EQ(d.ground_truth.size(), 201u);
+  std::ofstream(path) << "simulation:\n  duration_s: -1\n";
+  EXPECT_THROW(ReadDataset(path, Format::kSimulation), DatasetError);
+}
+
+}  // namespace
+}  // namespace ddslam::datasets
