@@ -1,44 +1,133 @@
-// Persistent landmark trie (see landmark_map.hpp). Level k of the trie branches on bit k - 1 of the
-// id, from the most significant used bit down to bit 0; leaves sit at level 0.
+// Persistent landmark trie (see landmark_map.hpp). Level k of the trie branches on id bits
+// 2(k - 1) and 2(k - 1) + 1, from the most significant used pair down; leaves sit at level 0.
 #include "fastslam/landmark_map.hpp"
 
 #include <unordered_set>
-#include <vector>
+#include <utility>
 
 namespace ddslam::fastslam {
 
-const LandmarkEstimate* LandmarkMap::Find(uint32_t id) const {
-  if (depth_ < 32 && (id >> depth_) != 0) return nullptr;
-  const Node* node = root_.get();
-  for (int level = depth_; node != nullptr && level > 0; --level) node = node->child[(id >> (level - 1)) & 1u].get();
-  return node != nullptr ? node->leaf.get() : nullptr;
+// What inner nodes and leaves share: how many parents (or maps) hold the node.
+struct LandmarkMap::Node {
+  uint32_t refs = 1;
+  bool is_leaf = false;
+};
+
+struct LandmarkMap::Inner : Node {
+  Node* child[kFanout] = {};
+};
+
+struct LandmarkMap::Leaf : Node {
+  explicit Leaf(const LandmarkEstimate& e) : estimate(e) { is_leaf = true; }
+  LandmarkEstimate estimate;
+};
+
+namespace {
+
+unsigned Digit(uint32_t id, int level) {
+  return (id >> (LandmarkMap::kBitsPerLevel * (level - 1))) & (LandmarkMap::kFanout - 1);
 }
 
-LandmarkMap::NodePtr LandmarkMap::SetIn(const NodePtr& node, int level, uint32_t id, const LandmarkEstimate& estimate,
-                                        bool& added) {
-  auto copy = node ? std::make_shared<Node>(*node) : std::make_shared<Node>();
-  if (level == 0) {
-    added = !copy->leaf;
-    copy->leaf = std::make_shared<const LandmarkEstimate>(estimate);
-    return copy;
+bool Fits(uint32_t id, int depth) {
+  return depth * LandmarkMap::kBitsPerLevel >= 32 || (id >> (LandmarkMap::kBitsPerLevel * depth)) == 0;
+}
+
+}  // namespace
+
+void LandmarkMap::Retain(Node* node) {
+  if (node != nullptr) ++node->refs;
+}
+
+void LandmarkMap::Release(Node* node) {
+  if (node == nullptr || --node->refs > 0) return;
+  if (node->is_leaf) {
+    delete static_cast<Leaf*>(node);
+    return;
   }
-  const unsigned bit = (id >> (level - 1)) & 1u;
-  copy->child[bit] = SetIn(copy->child[bit], level - 1, id, estimate, added);
-  return copy;
+  auto* inner = static_cast<Inner*>(node);
+  for (Node* c : inner->child) Release(c);
+  delete inner;
+}
+
+LandmarkMap::LandmarkMap(const LandmarkMap& other) : root_(other.root_), depth_(other.depth_), size_(other.size_) {
+  Retain(root_);
+}
+
+LandmarkMap::LandmarkMap(LandmarkMap&& other) noexcept
+    : root_(std::exchange(other.root_, nullptr)),
+      depth_(std::exchange(other.depth_, 0)),
+      size_(std::exchange(other.size_, 0)) {}
+
+LandmarkMap& LandmarkMap::operator=(const LandmarkMap& other) {
+  if (this != &other) {
+    Retain(other.root_);
+    Release(root_);
+    root_ = other.root_;
+    depth_ = other.depth_;
+    size_ = other.size_;
+  }
+  return *this;
+}
+
+LandmarkMap& LandmarkMap::operator=(LandmarkMap&& other) noexcept {
+  if (this != &other) {
+    Release(root_);
+    root_ = std::exchange(other.root_, nullptr);
+    depth_ = std::exchange(other.depth_, 0);
+    size_ = std::exchange(other.size_, 0);
+  }
+  return *this;
+}
+
+LandmarkMap::~LandmarkMap() { Release(root_); }
+
+const LandmarkEstimate* LandmarkMap::Find(uint32_t id) const {
+  if (!Fits(id, depth_)) return nullptr;
+  const Node* node = root_;
+  for (int level = depth_; node != nullptr && level > 0; --level) {
+    node = static_cast<const Inner*>(node)->child[Digit(id, level)];
+  }
+  return node != nullptr ? &static_cast<const Leaf*>(node)->estimate : nullptr;
+}
+
+void LandmarkMap::SetIn(Node*& slot, int level, uint32_t id, const LandmarkEstimate& estimate, bool& added) {
+  if (level == 0) {
+    if (slot != nullptr && slot->refs == 1) {
+      static_cast<Leaf*>(slot)->estimate = estimate;  // this map's alone: in place
+      return;
+    }
+    added = slot == nullptr;
+    Release(slot);
+    slot = new Leaf(estimate);
+    return;
+  }
+  Inner* inner = nullptr;
+  if (slot == nullptr) {
+    inner = new Inner();
+  } else if (slot->refs == 1) {
+    inner = static_cast<Inner*>(slot);  // every node above is this map's alone too
+  } else {
+    inner = new Inner(*static_cast<Inner*>(slot));  // shared: copy, holding the same children
+    inner->refs = 1;
+    for (Node* c : inner->child) Retain(c);
+    Release(slot);
+  }
+  slot = inner;
+  SetIn(inner->child[Digit(id, level)], level - 1, id, estimate, added);
 }
 
 void LandmarkMap::Set(uint32_t id, const LandmarkEstimate& estimate) {
-  // Grow by new root levels until the id fits; the old root becomes the left (0-bit) child.
-  while (depth_ < 32 && (id >> depth_) != 0) {
-    if (root_) {
-      auto grown = std::make_shared<Node>();
+  // Grow by new root levels until the id fits; the old root becomes the first child.
+  while (!Fits(id, depth_)) {
+    if (root_ != nullptr) {
+      auto* grown = new Inner();
       grown->child[0] = root_;
       root_ = grown;
     }
     ++depth_;
   }
   bool added = false;
-  root_ = SetIn(root_, depth_, id, estimate, added);
+  SetIn(root_, depth_, id, estimate, added);
   if (added) ++size_;
 }
 
@@ -46,36 +135,35 @@ void LandmarkMap::ForEach(const std::function<void(uint32_t, const LandmarkEstim
   const std::function<void(const Node*, int, uint32_t)> walk = [&](const Node* node, int level, uint32_t prefix) {
     if (node == nullptr) return;
     if (level == 0) {
-      if (node->leaf) visit(prefix, *node->leaf);
+      visit(prefix, static_cast<const Leaf*>(node)->estimate);
       return;
     }
-    walk(node->child[0].get(), level - 1, prefix << 1);
-    walk(node->child[1].get(), level - 1, (prefix << 1) | 1u);
+    for (unsigned d = 0; d < kFanout; ++d) {
+      walk(static_cast<const Inner*>(node)->child[d], level - 1, (prefix << kBitsPerLevel) | d);
+    }
   };
-  walk(root_.get(), depth_, 0);
+  walk(root_, depth_, 0);
 }
-
-namespace {
-
-template <typename NodeT>
-void Collect(const NodeT* node, std::unordered_set<const void*>& out) {
-  if (node == nullptr || !out.insert(node).second) return;
-  Collect(node->child[0].get(), out);
-  Collect(node->child[1].get(), out);
-}
-
-}  // namespace
 
 size_t LandmarkMap::NodeCount() const {
   std::unordered_set<const void*> nodes;
-  Collect(root_.get(), nodes);
+  const std::function<void(const Node*)> walk = [&](const Node* n) {
+    if (n == nullptr || !nodes.insert(n).second || n->is_leaf) return;
+    for (const Node* c : static_cast<const Inner*>(n)->child) walk(c);
+  };
+  walk(root_);
   return nodes.size();
 }
 
 size_t LandmarkMap::SharedNodesWith(const LandmarkMap& other) const {
   std::unordered_set<const void*> mine, theirs;
-  Collect(root_.get(), mine);
-  Collect(other.root_.get(), theirs);
+  const std::function<void(const Node*, std::unordered_set<const void*>&)> walk =
+      [&](const Node* n, std::unordered_set<const void*>& out) {
+        if (n == nullptr || !out.insert(n).second || n->is_leaf) return;
+        for (const Node* c : static_cast<const Inner*>(n)->child) walk(c, out);
+      };
+  walk(root_, mine);
+  walk(other.root_, theirs);
   size_t shared = 0;
   for (const void* n : mine) shared += theirs.count(n);
   return shared;

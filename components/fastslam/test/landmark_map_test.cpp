@@ -1,5 +1,5 @@
 // The persistent landmark trie: lookups, growth, copies that share nodes and never see each other's
-// changes, O(log N) nodes copied per update.
+// changes, O(log4 N) nodes copied per update, in-place updates of a path a map holds alone.
 #include "fastslam/landmark_map.hpp"
 
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ TEST(LandmarkMap, FindsWhatWasSetAndGrowsForLargerIds) {
   map.Set(1000, At(5, 6));
   map.Set(5, At(7, 8));  // replaces
   EXPECT_EQ(map.size(), 3u);
-  EXPECT_EQ(map.depth(), 10);  // 1000 < 2^10
+  EXPECT_EQ(map.depth(), 5);  // 1000 < 4^5
   ASSERT_NE(map.Find(5), nullptr);
   EXPECT_DOUBLE_EQ(map.Find(5)->mean.x(), 7);
   EXPECT_DOUBLE_EQ(map.Find(0)->mean.y(), 2);
@@ -37,7 +37,7 @@ TEST(LandmarkMap, CopiesShareEverythingButTheChangedPath) {
   LandmarkMap parent;
   for (uint32_t id = 0; id < 1024; ++id) parent.Set(id, At(id, 0));
   const size_t nodes = parent.NodeCount();
-  EXPECT_EQ(nodes, 2047u);     // a full trie of depth 10
+  EXPECT_EQ(nodes, 1365u);     // a full 4-ary trie of depth 5: 1024 + 256 + 64 + 16 + 4 + 1
   LandmarkMap child = parent;  // O(1): one shared root
   EXPECT_EQ(child.SharedNodesWith(parent), nodes);
   child.Set(517, At(-1, -1));
@@ -45,6 +45,33 @@ TEST(LandmarkMap, CopiesShareEverythingButTheChangedPath) {
   EXPECT_DOUBLE_EQ(child.Find(517)->mean.x(), -1);
   // Only the root-to-leaf path (depth + 1 nodes) was copied.
   EXPECT_EQ(child.SharedNodesWith(parent), nodes - static_cast<size_t>(parent.depth() + 1));
+  // The copied path is now the child's alone: a second update changes it in place.
+  const LandmarkEstimate* before = child.Find(517);
+  child.Set(517, At(-2, -2));
+  EXPECT_EQ(child.Find(517), before);
+  EXPECT_DOUBLE_EQ(child.Find(517)->mean.x(), -2);
+  EXPECT_EQ(child.SharedNodesWith(parent), nodes - static_cast<size_t>(parent.depth() + 1));
+  EXPECT_DOUBLE_EQ(parent.Find(517)->mean.x(), 517);
+}
+
+TEST(LandmarkMap, AssignmentAndMovesKeepEveryMapIntact) {
+  LandmarkMap a;
+  for (uint32_t id = 0; id < 40; ++id) a.Set(id, At(id, 1));
+  LandmarkMap b;
+  b.Set(3, At(-3, 0));
+  b = a;  // b's own node is freed, a's are shared
+  b.Set(7, At(70, 0));
+  LandmarkMap c(std::move(b));
+  EXPECT_EQ(b.size(), 0u);  // NOLINT(bugprone-use-after-move): a moved-from map is empty and valid
+  EXPECT_EQ(b.Find(7), nullptr);
+  EXPECT_EQ(c.size(), 40u);
+  LandmarkMap d;
+  d = std::move(c);
+  d = d;  // self-assignment keeps it
+  EXPECT_DOUBLE_EQ(d.Find(7)->mean.x(), 70);
+  EXPECT_DOUBLE_EQ(a.Find(7)->mean.x(), 7);
+  EXPECT_DOUBLE_EQ(d.Find(39)->mean.x(), 39);
+  EXPECT_EQ(d.size(), 40u);
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 #pragma once
-// The landmarks of one particle: a persistent binary trie keyed by landmark id (the balanced tree of
-// Montemerlo's FastSLAM). Nodes are immutable and shared: copying a map is O(1) (one pointer), and
-// Set copies only the path to the changed leaf, O(log N) nodes for ids below N. After resampling,
-// particles that descend from one parent share every landmark neither has changed since.
+// The landmarks of one particle: a persistent 4-ary trie keyed by landmark id (the balanced tree of
+// Montemerlo's FastSLAM, with two id bits a level). Nodes are shared between maps: copying a map
+// is O(1) (one reference), and Set copies only the shared part of the path to the changed leaf,
+// O(log4 N) nodes for ids below N; a path this map holds alone is changed in place, with no
+// allocation. After resampling, particles that descend from one parent share every landmark
+// neither has changed since.
+// Reference counts are plain integers (one filter runs on one thread): maps that share nodes must
+// stay on one thread.
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
-#include <memory>
 
 namespace ddslam::fastslam {
 
@@ -19,14 +22,24 @@ struct LandmarkEstimate {
 
 class LandmarkMap {
  public:
-  // The landmark with `id`, or nullptr.
+  static constexpr int kBitsPerLevel = 2;
+  static constexpr int kFanout = 1 << kBitsPerLevel;
+
+  LandmarkMap() = default;
+  LandmarkMap(const LandmarkMap& other);
+  LandmarkMap(LandmarkMap&& other) noexcept;
+  LandmarkMap& operator=(const LandmarkMap& other);
+  LandmarkMap& operator=(LandmarkMap&& other) noexcept;
+  ~LandmarkMap();
+
+  // The landmark with `id`, or nullptr (valid until this map changes).
   const LandmarkEstimate* Find(uint32_t id) const;
   // Inserts or replaces; other maps sharing nodes with this one are unaffected.
   void Set(uint32_t id, const LandmarkEstimate& estimate);
   size_t size() const { return size_; }
   // Visits every landmark in increasing id order.
   void ForEach(const std::function<void(uint32_t, const LandmarkEstimate&)>& visit) const;
-  // Trie levels (ceil(log2(largest id + 1))); for tests and the benchmark.
+  // Trie levels: ids below 4^depth fit; for tests and the benchmark.
   int depth() const { return depth_; }
   // Nodes reachable from this map's root that are also reachable from `other`'s (sharing, for tests).
   size_t SharedNodesWith(const LandmarkMap& other) const;
@@ -34,15 +47,15 @@ class LandmarkMap {
 
  private:
   struct Node;
-  using NodePtr = std::shared_ptr<const Node>;
-  struct Node {
-    NodePtr child[2];
-    std::shared_ptr<const LandmarkEstimate> leaf;  // set at depth 0 only
-  };
-  static NodePtr SetIn(const NodePtr& node, int level, uint32_t id, const LandmarkEstimate& estimate, bool& added);
+  struct Inner;
+  struct Leaf;
+  static void Retain(Node* node);
+  static void Release(Node* node);
+  // Points `slot` (which this map holds alone) at a version of its subtree with `estimate` at `id`.
+  static void SetIn(Node*& slot, int level, uint32_t id, const LandmarkEstimate& estimate, bool& added);
 
-  NodePtr root_;
-  int depth_ = 0;  // ids < 2^depth_ fit
+  Node* root_ = nullptr;
+  int depth_ = 0;
   size_t size_ = 0;
 };
 
