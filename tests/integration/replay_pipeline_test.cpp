@@ -130,10 +130,15 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
 
   transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
                                 transport::Discovery::kLocalhost};
-  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/landmarks", transport::QosProfile::kLossless}};
+  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless},
+                  {"/landmarks", transport::QosProfile::kLossless},
+                  {"/ground_truth", transport::QosProfile::kLossless}};
   transport::Node node(tc);
   std::vector<std::pair<double, grid::Pose2>> poses;
   std::vector<ddslam_msgs::msg::dds_::LandmarkObservationArray_> sightings;
+  std::vector<geometry_msgs::msg::dds_::PoseStamped_> truth;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseStamped_>("/ground_truth", transport::QosProfile::kSensor,
+                                                         [&](const auto& m, const auto&) { truth.push_back(m); });
   node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
       "/odom", transport::QosProfile::kSensor, [&](const auto& m, const auto&) {
         poses.emplace_back(msgs::ToSeconds(m.header().stamp()), msgs::ToPose2(m.pose().pose()));
@@ -146,8 +151,12 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
                                        SourcePath("components/datasets/test/data/mrclam_tiny"),
                                        "--lossless",
                                        "--quiet",
+                                       "--wait-for",
+                                       "/odom_raw,/landmarks,/ground_truth",
                                        "--set",
-                                       "dds.vendor=" + c.replay};
+                                       "dds.vendor=" + c.replay,
+                                       "--set",
+                                       "dds.topic_qos./ground_truth=lossless"};
   replay_args.insert(replay_args.end(), qos.begin(), qos.end());
   ChildProcess replay(replay_args);
   ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
@@ -155,7 +164,8 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
       << replay.output();
   EXPECT_NE(replay.output().find("dropped 1 sightings of other robots and 1 of unknown barcodes"), std::string::npos)
       << replay.output();
-  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && sightings.size() >= 2; }, seconds(30)))
+  ASSERT_TRUE(
+      node.SpinUntil([&] { return poses.size() >= 3 && sightings.size() >= 2 && truth.size() >= 2; }, seconds(30)))
       << poses.size() << " poses, " << sightings.size() << " sightings\n"
       << odometry.output();
   EXPECT_DOUBLE_EQ(poses[0].first, 100.0);
@@ -168,6 +178,9 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
   EXPECT_EQ(sightings[0].observations()[1].marker_id(), 7);
   EXPECT_DOUBLE_EQ(sightings[0].observations()[1].range_m(), 3.0);
   EXPECT_DOUBLE_EQ(sightings[1].observations()[0].bearing_rad(), 0.3);
+  // The motion capture, as recorded (frame `world`).
+  EXPECT_EQ(truth[1].header().frame_id(), "world");
+  EXPECT_NEAR(msgs::ToPose2(truth[1].pose()).yaw_rad, 0.5, 1e-9);
   odometry.Signal(SIGINT);
   EXPECT_EQ(odometry.WaitForExit(seconds(20)), 0) << odometry.output();
 }
@@ -260,6 +273,77 @@ TEST_P(CoreslamReplay, WheelTicksBecomeOdometryAndScansKeepTheirRanges) {
 INSTANTIATE_TEST_SUITE_P(Vendors, CoreslamReplay,
                          ::testing::Values(CoreslamCase{"cyclonedds", "fastdds", 186},
                                            CoreslamCase{"fastdds", "cyclonedds", 187}),
+                         [](const auto& param_info) {
+                           return "replay_" + param_info.param.replay + "_front_ends_" + param_info.param.front_ends;
+                         });
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+class CarmenReplay : public ::testing::TestWithParam<CoreslamCase> {};
+
+TEST_P(CarmenReplay, ScansAndOdometryArriveWithTheirValuesAndStamps) {
+  // The crafted log: FLASER at 10.0 s (ranges 1, 2, 60 -> +Inf beyond the 50 m SICK range, 3.5) and
+  // 11.0 s with their odometry poses, an ODOM line at 10.5 s; through lidar_ingest and the odometry
+  // pass-through.
+  const CoreslamCase c = GetParam();
+  const std::vector<std::string> qos{"--set", "dds.domain_id=" + std::to_string(c.domain),
+                                     "--set", "dds.topic_qos./odom_raw=lossless",
+                                     "--set", "dds.topic_qos./scan_raw=lossless",
+                                     "--set", "dds.topic_qos./odom=lossless",
+                                     "--set", "dds.topic_qos./scan=lossless"};
+  const auto with_qos = [&](std::vector<std::string> args) {
+    args.insert(args.end(), qos.begin(), qos.end());
+    return args;
+  };
+  ChildProcess odometry(with_qos(
+      {BinPath("odometry"), "--config", SourcePath("config/odometry.yaml"), "--set", "dds.vendor=" + c.front_ends}));
+  ChildProcess lidar(with_qos({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
+                               "dds.vendor=" + c.front_ends}));
+  ASSERT_NE(odometry.WaitForLine("forwarding passthrough", seconds(20)), "") << odometry.output();
+  ASSERT_NE(lidar.WaitForLine("forwarding", seconds(20)), "") << lidar.output();
+  transport::TransportConfig tc{transport::Vendor::kFastDds, static_cast<uint32_t>(c.domain),
+                                transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/scan", transport::QosProfile::kLossless}};
+  transport::Node node(tc);
+  std::vector<nav_msgs::msg::dds_::Odometry_> poses;
+  std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
+  node.Subscribe<nav_msgs::msg::dds_::Odometry_>("/odom", transport::QosProfile::kSensor,
+                                                 [&](const auto& m, const auto&) { poses.push_back(m); });
+  node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>("/scan", transport::QosProfile::kSensor,
+                                                     [&](const auto& m, const auto&) { scans.push_back(m); });
+  ChildProcess replay(
+      with_qos({BinPath("ddslam"), "replay", SourcePath("components/datasets/test/data/carmen_tiny.clf"), "--lossless",
+                "--quiet", "--set", "dds.vendor=" + c.replay}));
+  ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
+  EXPECT_NE(replay.output().find("sent /scan_raw 2, /odom_raw 3; failed 0"), std::string::npos) << replay.output();
+  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && scans.size() >= 2; }, seconds(30)))
+      << poses.size() << " poses, " << scans.size() << " scans\n"
+      << odometry.output() << lidar.output();
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(poses[1].header().stamp()), 10.5);
+  const grid::Pose2 second = msgs::ToPose2(poses[1].pose().pose());
+  EXPECT_NEAR(second.x_m, 0.75, 1e-9);
+  EXPECT_NEAR(second.yaw_rad, 0.2, 1e-9);
+  EXPECT_NEAR(msgs::ToPose2(poses[2].pose().pose()).x_m, 1.0, 1e-9);
+  ASSERT_EQ(scans[0].ranges().size(), 4u);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(scans[0].header().stamp()), 10.0);
+  EXPECT_FLOAT_EQ(scans[0].ranges()[1], 2.0f);
+  EXPECT_TRUE(std::isinf(scans[0].ranges()[2]));
+  EXPECT_FLOAT_EQ(scans[1].ranges()[3], 4.0f);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(scans[1].header().stamp()), 11.0);
+  EXPECT_NEAR(scans[0].angle_min(), -M_PI / 2, 1e-6);
+  for (ChildProcess* p : {&odometry, &lidar}) {
+    p->Signal(SIGINT);
+    EXPECT_EQ(p->WaitForExit(seconds(20)), 0) << p->output();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, CarmenReplay,
+                         ::testing::Values(CoreslamCase{"cyclonedds", "fastdds", 176},
+                                           CoreslamCase{"fastdds", "cyclonedds", 177}),
                          [](const auto& param_info) {
                            return "replay_" + param_info.param.replay + "_front_ends_" + param_info.param.front_ends;
                          });

@@ -207,24 +207,30 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   auto landmarks =
       PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(has_landmarks, node, kLandmarks, profile);
   auto ticks = PublisherIf<sensor_msgs::msg::dds_::JointState_>(has_ticks, node, kJointStates, profile);
-  auto truth = PublisherIf<geometry_msgs::msg::dds_::PoseStamped_>(has_truth, node, kGroundTruth,
-                                                                   transport::QosProfile::kSensor);
-  const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
-  // Ground truth is a tool's view, never waited for; the others as --wait-for says (default: all).
-  const auto waited_for = [&o](std::string_view topic) {
-    if (topic == kGroundTruth) return false;
-    return o.wait_for.empty() || std::find(o.wait_for.begin(), o.wait_for.end(), topic) != o.wait_for.end();
+  // Ground truth is a tool's view: waited for only when --wait-for names it, and then sent as the
+  // data is (lossless with --lossless); otherwise best effort while someone listens.
+  const auto named = [&o](std::string_view topic) {
+    return std::find(o.wait_for.begin(), o.wait_for.end(), topic) != o.wait_for.end();
   };
+  const auto waited_for = [&o, &named](std::string_view topic) {
+    return topic == kGroundTruth ? named(topic) : o.wait_for.empty() || named(topic);
+  };
+  auto truth = PublisherIf<geometry_msgs::msg::dds_::PoseStamped_>(
+      has_truth, node, kGroundTruth, waited_for(kGroundTruth) ? profile : transport::QosProfile::kSensor);
+  const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
   const auto matched = [wanted, &waited_for](const auto& publisher) {
     return !publisher || !waited_for(publisher->topic()) || publisher->MatchedCount() >= wanted;
   };
   const auto acknowledged = [](const auto& publisher) {
     return !publisher || publisher->WaitForAcknowledgments(seconds(60));
   };
-  const auto subscribed = [&] { return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks); };
+  const auto subscribed = [&] {
+    return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks) && matched(truth);
+  };
   std::string topics;
-  for (const auto& [present, topic] : {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw},
-                                       std::pair{has_landmarks, kLandmarks}, std::pair{has_ticks, kJointStates}}) {
+  for (const auto& [present, topic] :
+       {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw}, std::pair{has_landmarks, kLandmarks},
+        std::pair{has_ticks, kJointStates}, std::pair{has_truth, kGroundTruth}}) {
     if (present && waited_for(topic)) topics += (topics.empty() ? "" : ", ") + std::string(topic);
   }
   if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
@@ -284,7 +290,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   }
   progress.Finish();
   // Every sample must reach the subscribers before this process (and its history) goes away.
-  if (o.lossless && !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks))) {
+  if (o.lossless && !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks) &&
+                      (!waited_for(kGroundTruth) || acknowledged(truth)))) {
     std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
     ++failed;
   }
