@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
@@ -198,57 +199,108 @@ INSTANTIATE_TEST_SUITE_P(Vendors, MrclamReplay,
 namespace ddslam::testing {
 namespace {
 
-struct CoreslamCase {
+// Which vendor replays and which runs the front ends, on a domain of the case's own.
+struct FrontEndCase {
   std::string replay;
   std::string front_ends;
   int domain;
 };
-void PrintTo(const CoreslamCase& c, std::ostream* os) {
+void PrintTo(const FrontEndCase& c, std::ostream* os) {
   *os << "replay on " << c.replay << ", lidar_ingest and odometry on " << c.front_ends;
 }
+std::string FrontEndCaseName(const ::testing::TestParamInfo<FrontEndCase>& info) {
+  return "replay_" + info.param.replay + "_front_ends_" + info.param.front_ends;
+}
 
-class CoreslamReplay : public ::testing::TestWithParam<CoreslamCase> {};
+// lidar_ingest and odometry (with `odometry_sets`) on the case's vendor, lossless on `topics`, and
+// this test's own subscriber collecting what they publish on /scan and /odom.
+class FrontEndRig {
+ public:
+  FrontEndRig(const FrontEndCase& c, const std::vector<std::string>& odometry_sets,
+              const std::vector<std::string>& topics)
+      : case_(c) {
+    qos_ = {"--set", "dds.domain_id=" + std::to_string(c.domain)};
+    for (const auto& t : topics) qos_.insert(qos_.end(), {"--set", "dds.topic_qos." + t + "=lossless"});
+    std::vector<std::string> odometry{BinPath("odometry"), "--config", SourcePath("config/odometry.yaml"), "--set",
+                                      "dds.vendor=" + c.front_ends};
+    for (const auto& set : odometry_sets) odometry.insert(odometry.end(), {"--set", set});
+    odometry_ = std::make_unique<ChildProcess>(WithQos(odometry));
+    lidar_ = std::make_unique<ChildProcess>(
+        WithQos({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
+                 "dds.vendor=" + c.front_ends}));
+    transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
+                                  transport::Discovery::kLocalhost};
+    tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/scan", transport::QosProfile::kLossless}};
+    node_ = std::make_unique<transport::Node>(tc);
+    node_->Subscribe<nav_msgs::msg::dds_::Odometry_>("/odom", transport::QosProfile::kSensor,
+                                                     [this](const auto& m, const auto&) { poses.push_back(m); });
+    node_->Subscribe<sensor_msgs::msg::dds_::LaserScan_>("/scan", transport::QosProfile::kSensor,
+                                                         [this](const auto& m, const auto&) { scans.push_back(m); });
+  }
+
+  std::vector<std::string> WithQos(std::vector<std::string> args) const {
+    args.insert(args.end(), qos_.begin(), qos_.end());
+    return args;
+  }
+  // Both front ends said they are running.
+  ::testing::AssertionResult Started(const std::string& odometry_line) {
+    if (odometry_->WaitForLine(odometry_line, std::chrono::seconds(20)).empty()) {
+      return ::testing::AssertionFailure() << odometry_->output();
+    }
+    if (lidar_->WaitForLine("forwarding", std::chrono::seconds(20)).empty()) {
+      return ::testing::AssertionFailure() << lidar_->output();
+    }
+    return ::testing::AssertionSuccess();
+  }
+  // Replays `fixture` losslessly from the replay vendor; its output.
+  ::testing::AssertionResult Replay(const std::string& fixture, std::string& output) {
+    ChildProcess replay(WithQos({BinPath("ddslam"), "replay", SourcePath(fixture), "--lossless", "--quiet", "--set",
+                                 "dds.vendor=" + case_.replay}));
+    const int code = replay.WaitForExit(std::chrono::seconds(60));
+    output = replay.output();
+    if (code != 0) return ::testing::AssertionFailure() << "replay exited with " << code << ": " << output;
+    return ::testing::AssertionSuccess();
+  }
+  ::testing::AssertionResult Received(size_t n_poses, size_t n_scans) {
+    if (node_->SpinUntil([&] { return poses.size() >= n_poses && scans.size() >= n_scans; },
+                         std::chrono::seconds(30))) {
+      return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << poses.size() << " poses, " << scans.size() << " scans\n"
+                                         << odometry_->output() << lidar_->output();
+  }
+  // Stops both front ends; each must exit cleanly.
+  void Stop() {
+    for (ChildProcess* p : {odometry_.get(), lidar_.get()}) {
+      p->Signal(SIGINT);
+      EXPECT_EQ(p->WaitForExit(std::chrono::seconds(20)), 0) << p->output();
+    }
+  }
+
+  std::vector<nav_msgs::msg::dds_::Odometry_> poses;
+  std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
+
+ private:
+  FrontEndCase case_;
+  std::vector<std::string> qos_;
+  std::unique_ptr<ChildProcess> odometry_, lidar_;
+  std::unique_ptr<transport::Node> node_;
+};
+
+class CoreslamReplay : public ::testing::TestWithParam<FrontEndCase> {};
 
 TEST_P(CoreslamReplay, WheelTicksBecomeOdometryAndScansKeepTheirRanges) {
   // The crafted three-line log: the wheels turn once each (2 pi 0.077 m straight) across the 32-bit
   // counter wrap, then 500 ticks in opposite directions (a turn on the spot of 2 x 500 x per-tick / axle);
   // beam 0 has no return, beam 1 an error code, beam i 1000 + i mm otherwise.
-  const CoreslamCase c = GetParam();
-  const std::vector<std::string> qos{"--set", "dds.domain_id=" + std::to_string(c.domain),
-                                     "--set", "dds.topic_qos./joint_states=lossless",
-                                     "--set", "dds.topic_qos./scan_raw=lossless",
-                                     "--set", "dds.topic_qos./odom=lossless",
-                                     "--set", "dds.topic_qos./scan=lossless"};
-  const auto with_qos = [&](std::vector<std::string> args) {
-    args.insert(args.end(), qos.begin(), qos.end());
-    return args;
-  };
-  ChildProcess odometry(with_qos({BinPath("odometry"), "--config", SourcePath("config/odometry.yaml"), "--set",
-                                  "odometry.input=wheel_ticks", "--set", "dds.vendor=" + c.front_ends}));
-  ChildProcess lidar(with_qos({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
-                               "dds.vendor=" + c.front_ends}));
-  ASSERT_NE(odometry.WaitForLine("integrating wheel_ticks from /joint_states", seconds(20)), "") << odometry.output();
-  ASSERT_NE(lidar.WaitForLine("forwarding", seconds(20)), "") << lidar.output();
-
-  transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
-                                transport::Discovery::kLocalhost};
-  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/scan", transport::QosProfile::kLossless}};
-  transport::Node node(tc);
-  std::vector<nav_msgs::msg::dds_::Odometry_> poses;
-  std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
-  node.Subscribe<nav_msgs::msg::dds_::Odometry_>("/odom", transport::QosProfile::kSensor,
-                                                 [&](const auto& m, const auto&) { poses.push_back(m); });
-  node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>("/scan", transport::QosProfile::kSensor,
-                                                     [&](const auto& m, const auto&) { scans.push_back(m); });
-
-  ChildProcess replay(
-      with_qos({BinPath("ddslam"), "replay", SourcePath("components/datasets/test/data/coreslam_tiny.dat"),
-                "--lossless", "--quiet", "--set", "dds.vendor=" + c.replay}));
-  ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
-  EXPECT_NE(replay.output().find("sent /scan_raw 3, /joint_states 3; failed 0"), std::string::npos) << replay.output();
-  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && scans.size() >= 3; }, seconds(30)))
-      << poses.size() << " poses, " << scans.size() << " scans\n"
-      << odometry.output() << lidar.output();
+  FrontEndRig rig(GetParam(), {"odometry.input=wheel_ticks"}, {"/joint_states", "/scan_raw", "/odom", "/scan"});
+  ASSERT_TRUE(rig.Started("integrating wheel_ticks from /joint_states"));
+  std::string output;
+  ASSERT_TRUE(rig.Replay("components/datasets/test/data/coreslam_tiny.dat", output));
+  EXPECT_NE(output.find("sent /scan_raw 3, /joint_states 3; failed 0"), std::string::npos) << output;
+  ASSERT_TRUE(rig.Received(3, 3));
+  const auto& poses = rig.poses;
+  const auto& scans = rig.scans;
   const double per_tick_m = 2 * M_PI * 0.077 / 2000;
   EXPECT_DOUBLE_EQ(msgs::ToSeconds(poses[1].header().stamp()), 1.1);
   EXPECT_NEAR(msgs::ToPose2(poses[1].pose().pose()).x_m, 2000 * per_tick_m, 1e-9);
@@ -264,65 +316,28 @@ TEST_P(CoreslamReplay, WheelTicksBecomeOdometryAndScansKeepTheirRanges) {
   EXPECT_TRUE(std::isnan(scans[0].ranges()[1]));
   EXPECT_FLOAT_EQ(scans[0].ranges()[2], 1.002f);
   EXPECT_NEAR(scans[0].angle_min(), -120.0 * M_PI / 180, 1e-6);
-  for (ChildProcess* p : {&odometry, &lidar}) {
-    p->Signal(SIGINT);
-    EXPECT_EQ(p->WaitForExit(seconds(20)), 0) << p->output();
-  }
+  rig.Stop();
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, CoreslamReplay,
-                         ::testing::Values(CoreslamCase{"cyclonedds", "fastdds", 186},
-                                           CoreslamCase{"fastdds", "cyclonedds", 187}),
-                         [](const auto& param_info) {
-                           return "replay_" + param_info.param.replay + "_front_ends_" + param_info.param.front_ends;
-                         });
+                         ::testing::Values(FrontEndCase{"cyclonedds", "fastdds", 186},
+                                           FrontEndCase{"fastdds", "cyclonedds", 187}),
+                         FrontEndCaseName);
 
-}  // namespace
-}  // namespace ddslam::testing
-
-namespace ddslam::testing {
-namespace {
-
-class CarmenReplay : public ::testing::TestWithParam<CoreslamCase> {};
+class CarmenReplay : public ::testing::TestWithParam<FrontEndCase> {};
 
 TEST_P(CarmenReplay, ScansAndOdometryArriveWithTheirValuesAndStamps) {
   // The crafted log: FLASER at 10.0 s (ranges 1, 2, 60 -> +Inf beyond the 50 m SICK range, 3.5) and
   // 11.0 s with their odometry poses, an ODOM line at 10.5 s; through lidar_ingest and the odometry
   // pass-through.
-  const CoreslamCase c = GetParam();
-  const std::vector<std::string> qos{"--set", "dds.domain_id=" + std::to_string(c.domain),
-                                     "--set", "dds.topic_qos./odom_raw=lossless",
-                                     "--set", "dds.topic_qos./scan_raw=lossless",
-                                     "--set", "dds.topic_qos./odom=lossless",
-                                     "--set", "dds.topic_qos./scan=lossless"};
-  const auto with_qos = [&](std::vector<std::string> args) {
-    args.insert(args.end(), qos.begin(), qos.end());
-    return args;
-  };
-  ChildProcess odometry(with_qos(
-      {BinPath("odometry"), "--config", SourcePath("config/odometry.yaml"), "--set", "dds.vendor=" + c.front_ends}));
-  ChildProcess lidar(with_qos({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
-                               "dds.vendor=" + c.front_ends}));
-  ASSERT_NE(odometry.WaitForLine("forwarding passthrough", seconds(20)), "") << odometry.output();
-  ASSERT_NE(lidar.WaitForLine("forwarding", seconds(20)), "") << lidar.output();
-  transport::TransportConfig tc{transport::Vendor::kFastDds, static_cast<uint32_t>(c.domain),
-                                transport::Discovery::kLocalhost};
-  tc.topic_qos = {{"/odom", transport::QosProfile::kLossless}, {"/scan", transport::QosProfile::kLossless}};
-  transport::Node node(tc);
-  std::vector<nav_msgs::msg::dds_::Odometry_> poses;
-  std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
-  node.Subscribe<nav_msgs::msg::dds_::Odometry_>("/odom", transport::QosProfile::kSensor,
-                                                 [&](const auto& m, const auto&) { poses.push_back(m); });
-  node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>("/scan", transport::QosProfile::kSensor,
-                                                     [&](const auto& m, const auto&) { scans.push_back(m); });
-  ChildProcess replay(
-      with_qos({BinPath("ddslam"), "replay", SourcePath("components/datasets/test/data/carmen_tiny.clf"), "--lossless",
-                "--quiet", "--set", "dds.vendor=" + c.replay}));
-  ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
-  EXPECT_NE(replay.output().find("sent /scan_raw 2, /odom_raw 3; failed 0"), std::string::npos) << replay.output();
-  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 3 && scans.size() >= 2; }, seconds(30)))
-      << poses.size() << " poses, " << scans.size() << " scans\n"
-      << odometry.output() << lidar.output();
+  FrontEndRig rig(GetParam(), {}, {"/odom_raw", "/scan_raw", "/odom", "/scan"});
+  ASSERT_TRUE(rig.Started("forwarding passthrough"));
+  std::string output;
+  ASSERT_TRUE(rig.Replay("components/datasets/test/data/carmen_tiny.clf", output));
+  EXPECT_NE(output.find("sent /scan_raw 2, /odom_raw 3; failed 0"), std::string::npos) << output;
+  ASSERT_TRUE(rig.Received(3, 2));
+  const auto& poses = rig.poses;
+  const auto& scans = rig.scans;
   EXPECT_DOUBLE_EQ(msgs::ToSeconds(poses[1].header().stamp()), 10.5);
   const grid::Pose2 second = msgs::ToPose2(poses[1].pose().pose());
   EXPECT_NEAR(second.x_m, 0.75, 1e-9);
@@ -335,18 +350,13 @@ TEST_P(CarmenReplay, ScansAndOdometryArriveWithTheirValuesAndStamps) {
   EXPECT_FLOAT_EQ(scans[1].ranges()[3], 4.0f);
   EXPECT_DOUBLE_EQ(msgs::ToSeconds(scans[1].header().stamp()), 11.0);
   EXPECT_NEAR(scans[0].angle_min(), -M_PI / 2, 1e-6);
-  for (ChildProcess* p : {&odometry, &lidar}) {
-    p->Signal(SIGINT);
-    EXPECT_EQ(p->WaitForExit(seconds(20)), 0) << p->output();
-  }
+  rig.Stop();
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, CarmenReplay,
-                         ::testing::Values(CoreslamCase{"cyclonedds", "fastdds", 176},
-                                           CoreslamCase{"fastdds", "cyclonedds", 177}),
-                         [](const auto& param_info) {
-                           return "replay_" + param_info.param.replay + "_front_ends_" + param_info.param.front_ends;
-                         });
+                         ::testing::Values(FrontEndCase{"cyclonedds", "fastdds", 176},
+                                           FrontEndCase{"fastdds", "cyclonedds", 177}),
+                         FrontEndCaseName);
 
 }  // namespace
 }  // namespace ddslam::testing
