@@ -308,13 +308,13 @@ int Run(const RunOptions& o) {
 }
 
 void Usage() {
-  std::cout
-      << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
-         "                  [--robot N] [--set key=value]... [--verbose]\n\n"
-         "Replays DATASET (a CARMEN or CoreSLAM log, or an MRCLAM directory with --robot N) losslessly\n"
-         "through the real process graph (bringup/replay.yaml), drains it in order, saves the map (backends\n"
-         "with a grid) and writes DIR/map.yaml, map.pgm, map.png, trajectory.tum, landmarks.csv (landmark backends),\n"
-         "metrics.json, report.md and processes.log (default DIR: ddslam_run). --set goes to the graph.\n";
+  std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
+               "                  [--robot N] [--set key=value]... [--verbose]\n\n"
+               "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
+               "world such as config/sim/room.yaml) losslessly through the real process graph (bringup/replay.yaml),\n"
+               "drains it in order, saves the map (backends with a grid) and writes DIR/map.yaml, map.pgm, map.png,\n"
+               "trajectory.tum, landmarks.csv (landmark backends), metrics.json, report.md and processes.log\n"
+               "(default DIR: ddslam_run). --set goes to the graph.\n";
 }
 
 }  // namespace

@@ -47,8 +47,11 @@ const char* kWorld = R"(simulation:
     "7": [3.0, 3.0]
 )";
 
-SimulationConfig Load(const std::string& text, const std::string& name = "world.yaml") {
-  const std::string path = ::testing::TempDir() + "/" + name;
+// Writes the world to a file of this test's own (ctest runs the cases in parallel) and loads it.
+SimulationConfig Load(const std::string& text, const std::string& name = "") {
+  const std::string file =
+      name.empty() ? std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml" : name;
+  const std::string path = ::testing::TempDir() + "/" + file;
   std::ofstream(path) << text;
   ConfigTree tree;
   tree.LoadFile(path);

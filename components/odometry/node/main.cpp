@@ -160,7 +160,8 @@ int Run(NodeConfig& config, ComponentContext& context) {
     double last_v_mps = 0, last_w_radps = 0;
     node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
         config.input_topic, QosProfile::kSensor,
-        [&, integrated, last_v_mps, last_w_radps](const nav_msgs::msg::dds_::Odometry_& in, const auto&) mutable {
+        [&, integrate, integrated, last_v_mps, last_w_radps](const nav_msgs::msg::dds_::Odometry_& in,
+                                                             const auto&) mutable {
           const double stamp = msgs::ToSeconds(in.header().stamp());
           std::string problem = msgs::CheckOdometry(in);
           if (problem.empty() && !(stamp > last_stamp)) problem = "stamp not after the previous one";
