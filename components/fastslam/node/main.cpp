@@ -80,11 +80,7 @@ class FastSlamNode {
     node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
         config.scan_topic, QosProfile::kSensor,
         [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) { OnScan(m); });
-    node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
-        transport::topics::kTfStatic, QosProfile::kLatched,
-        [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) {
-          mounts_.Add(m, bad_input_);
-        });
+    mounts_.Subscribe(node, bad_input_);
   }
 
   // End of the data: what the merge still holds is processed, the final map goes out.

@@ -66,11 +66,7 @@ class TinySlamNode {
           OnOdometry(m);
           PublishCountersIfChanged();
         });
-    node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
-        transport::topics::kTfStatic, QosProfile::kLatched,
-        [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) {
-          mounts_.Add(m, bad_input_);
-        });
+    mounts_.Subscribe(node, bad_input_);
     path_.header().frame_id(config.map_frame);
   }
 

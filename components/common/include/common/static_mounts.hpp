@@ -7,6 +7,7 @@
 #include "common/log.hpp"
 #include "grid/geometry.hpp"
 #include "tf2_msgs.h"
+#include "transport/node.hpp"
 
 namespace ddslam {
 
@@ -19,11 +20,15 @@ class StaticMounts {
         fallback_key_(std::move(fallback_key)),
         use_tf_static_(use_tf_static) {}
 
+  // Subscribes to /tf_static (latched) on `node`; `warn` reports the transforms that are ignored.
+  void Subscribe(transport::Node& node, RateLimitedLog& warn);
   // Takes the transforms from base_frame; warns (rate-limited) about non-finite ones and
   // non-unit quaternions, which are ignored.
   void Add(const tf2_msgs::msg::dds_::TFMessage_& msg, RateLimitedLog& warn);
   // The mount of sensor frame `frame`: from /tf_static when known (and allowed), else the fallback.
-  // Logs the mount the first time and whenever it changes.
+  // Transforms that have arrived but not been handled yet are taken first, so a scan handled
+  // before the /tf_static sample in the same spin still gets its mount. Logs the mount the first
+  // time and whenever it changes.
   grid::Pose2 MountFor(const std::string& frame);
 
  private:
@@ -32,6 +37,8 @@ class StaticMounts {
   std::string fallback_key_;
   bool use_tf_static_;
   std::map<std::string, grid::Pose2> mounts_;  // child frame -> pose on base_frame
+  transport::Subscriber<tf2_msgs::msg::dds_::TFMessage_>* subscriber_ = nullptr;
+  RateLimitedLog* warn_ = nullptr;
   grid::Pose2 last_;
   bool announced_ = false;
 };
