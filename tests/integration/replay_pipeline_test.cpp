@@ -276,6 +276,8 @@ class FrontEndRig {
       EXPECT_EQ(p->WaitForExit(std::chrono::seconds(20)), 0) << p->output();
     }
   }
+  transport::Node& node() { return *node_; }
+  ChildProcess& odometry() { return *odometry_; }
 
   std::vector<nav_msgs::msg::dds_::Odometry_> poses;
   std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
@@ -323,6 +325,44 @@ INSTANTIATE_TEST_SUITE_P(Vendors, CoreslamReplay,
                          ::testing::Values(FrontEndCase{"cyclonedds", "fastdds", 186},
                                            FrontEndCase{"fastdds", "cyclonedds", 187}),
                          FrontEndCaseName);
+
+TEST(WheelTicks, MalformedJointStatesAreDroppedAndCounted) {
+  // Straight to the odometry process's wheel_ticks input: a good reading, five bad ones (a wheel
+  // missing, names and positions of different lengths, a NaN, a fractional tick count, a stamp
+  // going back), then a good one 1000 ticks on: two poses come out, the second 1000 ticks ahead.
+  FrontEndRig rig({"cyclonedds", "fastdds", 178}, {"odometry.input=wheel_ticks"}, {"/joint_states", "/odom", "/scan"});
+  ASSERT_TRUE(rig.Started("integrating wheel_ticks from /joint_states"));
+  transport::TransportConfig tc{transport::Vendor::kCycloneDds, 178, transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/joint_states", transport::QosProfile::kLossless}};
+  transport::Node driver(tc);
+  auto joints =
+      driver.CreatePublisher<sensor_msgs::msg::dds_::JointState_>("/joint_states", transport::QosProfile::kSensor);
+  ASSERT_TRUE(driver.SpinUntil([&] { return joints->MatchedCount() > 0; }, std::chrono::seconds(20)));
+  const auto reading = [](double stamp_s, std::vector<std::string> names, std::vector<double> positions) {
+    sensor_msgs::msg::dds_::JointState_ m;
+    m.header().stamp(msgs::ToTime(stamp_s));
+    m.name(std::move(names));
+    m.position(std::move(positions));
+    return m;
+  };
+  const std::vector<std::string> wheels{"wheel_left_joint", "wheel_right_joint"};
+  ASSERT_TRUE(joints->Publish(reading(1.0, wheels, {100, 200})));
+  ASSERT_TRUE(joints->Publish(reading(1.1, {"wheel_left_joint"}, {150})));
+  ASSERT_TRUE(joints->Publish(reading(1.2, wheels, {150})));
+  ASSERT_TRUE(joints->Publish(reading(1.3, wheels, {std::nan(""), 250})));
+  ASSERT_TRUE(joints->Publish(reading(1.4, wheels, {150.5, 250})));
+  ASSERT_TRUE(joints->Publish(reading(0.5, wheels, {150, 250})));
+  ASSERT_TRUE(joints->Publish(reading(2.0, wheels, {1100, 1200})));
+  ASSERT_TRUE(joints->WaitForAcknowledgments(std::chrono::seconds(20)));
+  ASSERT_TRUE(rig.Received(2, 0));
+  EXPECT_NEAR(msgs::ToPose2(rig.poses[1].pose().pose()).x_m, 1000 * 2 * M_PI * 0.077 / 2000, 1e-9);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(rig.poses[1].header().stamp()), 2.0);
+  rig.Stop();
+  EXPECT_EQ(rig.poses.size(), 2u);
+  EXPECT_NE(rig.odometry().output().find("forwarded 2 odometry messages, dropped 5"), std::string::npos)
+      << rig.odometry().output();
+  EXPECT_NE(rig.odometry().output().find("no wheel_right_joint joint"), std::string::npos) << rig.odometry().output();
+}
 
 class CarmenReplay : public ::testing::TestWithParam<FrontEndCase> {};
 
