@@ -3,10 +3,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 ddslam_add_library(ddslam_fastslam SOURCES src/landmark_map.cpp src/models.cpp src/resampling.cpp src/fast_slam.cpp
                    src/event_merger.cpp src/ellipse.cpp src/particle_grid.cpp PUBLIC_DEPS ddslam_grid Eigen3::Eigen)
 # The process's configuration, shared with the offline tool (tools/bench/fastslam_offline.cpp).
-add_library(ddslam_fastslam_node_config STATIC node/node_config.cpp)
-target_include_directories(ddslam_fastslam_node_config PUBLIC node)
-target_link_libraries(ddslam_fastslam_node_config PUBLIC ddslam_fastslam ddslam_runtime)
-ddslam_set_warnings(ddslam_fastslam_node_config)
+ddslam_add_library(ddslam_fastslam_node_config SOURCES node/node_config.cpp INCLUDE_DIR node
+                   PUBLIC_DEPS ddslam_fastslam ddslam_runtime)
 ddslam_add_executable(fastslam SOURCES node/main.cpp
                       DEPS ddslam_fastslam_node_config ddslam_runtime ddslam_msg_conversions)
 

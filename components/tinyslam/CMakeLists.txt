@@ -9,10 +9,8 @@ if(BUILD_TESTING)
 endif()
 
 # The process's configuration reader, shared with tools/bench/tinyslam_offline.
-add_library(ddslam_tinyslam_node_config STATIC node/node_config.cpp)
-target_include_directories(ddslam_tinyslam_node_config PUBLIC node)
-target_link_libraries(ddslam_tinyslam_node_config PUBLIC ddslam_tinyslam ddslam_runtime)
-ddslam_set_warnings(ddslam_tinyslam_node_config)
+ddslam_add_library(ddslam_tinyslam_node_config SOURCES node/node_config.cpp INCLUDE_DIR node
+                   PUBLIC_DEPS ddslam_tinyslam ddslam_runtime)
 
 ddslam_add_executable(tinyslam SOURCES node/main.cpp
                       DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_msg_conversions)
