@@ -23,17 +23,15 @@ void StaticMounts::Add(const tf2_msgs::msg::dds_::TFMessage_& msg, RateLimitedLo
 }
 
 void StaticMounts::Subscribe(transport::Node& node, RateLimitedLog& warn) {
-  warn_ = &warn;
-  subscriber_ = &node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
-      transport::topics::kTfStatic, transport::QosProfile::kLatched,
-      [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) { Add(m, *warn_); });
+  on_transforms_ = [this, &warn](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) {
+    Add(m, warn);
+  };
+  subscriber_ = &node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTfStatic,
+                                                                 transport::QosProfile::kLatched, on_transforms_);
 }
 
 grid::Pose2 StaticMounts::MountFor(const std::string& frame) {
-  if (subscriber_ != nullptr) {
-    subscriber_->TakeAll(
-        [this](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) { Add(m, *warn_); });
-  }
+  if (subscriber_ != nullptr) subscriber_->TakeAll(on_transforms_);
   const auto it = use_tf_static_ ? mounts_.find(frame) : mounts_.end();
   const grid::Pose2 mount = it != mounts_.end() ? it->second : fallback_;
   if (!announced_ || mount.x_m != last_.x_m || mount.y_m != last_.y_m || mount.yaw_rad != last_.yaw_rad) {

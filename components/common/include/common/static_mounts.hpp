@@ -38,7 +38,7 @@ class StaticMounts {
   bool use_tf_static_;
   std::map<std::string, grid::Pose2> mounts_;  // child frame -> pose on base_frame
   transport::Subscriber<tf2_msgs::msg::dds_::TFMessage_>* subscriber_ = nullptr;
-  RateLimitedLog* warn_ = nullptr;
+  transport::Subscriber<tf2_msgs::msg::dds_::TFMessage_>::Callback on_transforms_;  // Add with Subscribe's log
   grid::Pose2 last_;
   bool announced_ = false;
 };
