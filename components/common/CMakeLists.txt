@@ -2,7 +2,7 @@
 ddslam_add_library(ddslam_log SOURCES src/log.cpp PUBLIC_DEPS Threads::Threads)
 ddslam_add_library(ddslam_config SOURCES src/config.cpp PUBLIC_DEPS yaml-cpp)
 # The skeleton reads the transport section, so it sits above the transport library.
-ddslam_add_library(ddslam_runtime SOURCES src/component.cpp PUBLIC_DEPS ddslam_config ddslam_log ddslam_transport)
+ddslam_add_library(ddslam_runtime SOURCES src/component.cpp PUBLIC_DEPS ddslam_config ddslam_log ddslam_transport ddslam_grid)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(common_config_test SOURCES test/config_test.cpp DEPS ddslam_config LABELS unit)

@@ -5,7 +5,7 @@ ddslam_add_library(ddslam_fastslam SOURCES src/landmark_map.cpp src/models.cpp s
 # The process's configuration, shared with the offline tool (tools/bench/fastslam_offline.cpp).
 ddslam_add_library(ddslam_fastslam_node_config SOURCES node/node_config.cpp INCLUDE_DIR node
                    PUBLIC_DEPS ddslam_fastslam ddslam_runtime)
-ddslam_add_executable(fastslam SOURCES node/main.cpp
+ddslam_add_executable(fastslam SOURCES node/main.cpp node/fastslam_node.cpp
                       DEPS ddslam_fastslam_node_config ddslam_runtime ddslam_msg_conversions)
 
 if(BUILD_TESTING)

@@ -1,5 +1,5 @@
 # grid: occupancy grid types, cell models, ray tracing; shared by the SLAM backends and the map server.
-ddslam_add_library(ddslam_grid SOURCES src/occupancy_grid.cpp src/occupied_fraction.cpp)
+ddslam_add_library(ddslam_grid SOURCES src/laser_scan.cpp src/occupancy_grid.cpp src/occupied_fraction.cpp)
 # nav2 map files (YAML + PGM): a library of its own, so the grid core stays free of YAML.
 ddslam_add_library(ddslam_map_io SOURCES src/map_io.cpp src/map_image.cpp PUBLIC_DEPS ddslam_grid
                   PRIVATE_DEPS yaml-cpp ZLIB::ZLIB)

@@ -13,7 +13,7 @@ inline sensor_msgs::msg::dds_::LaserScan_ ScanMessage(const tinyslam::Scan& s, d
   scan.header().stamp(msgs::ToTime(stamp_s));
   scan.header().frame_id("laser");
   scan.angle_min(static_cast<float>(s.angle_min_rad));
-  scan.angle_max(static_cast<float>(s.angle_max_rad));
+  scan.angle_max(static_cast<float>(s.angle_max_rad()));
   scan.angle_increment(static_cast<float>(s.angle_increment_rad));
   scan.range_min(static_cast<float>(s.range_min_m));
   scan.range_max(static_cast<float>(s.range_max_m));

@@ -53,14 +53,7 @@ int main(int argc, char** argv) {
            }
            const auto* laser = std::get_if<ddslam::datasets::LaserRecord>(&record);
            if (laser == nullptr) continue;
-           ddslam::tinyslam::Scan scan;
-           scan.stamp_s = laser->stamp_s;
-           scan.angle_min_rad = laser->angle_min_rad;
-           scan.angle_increment_rad = laser->angle_increment_rad;
-           scan.angle_max_rad = laser->angle_min_rad + laser->angle_increment_rad * (laser->ranges_m.size() - 1);
-           scan.range_min_m = laser->range_min_m;
-           scan.range_max_m = laser->range_max_m;
-           scan.ranges_m = laser->ranges_m;
+           ddslam::tinyslam::Scan scan = *laser;
            scan.mount = config.laser_mount;
            const auto start = std::chrono::steady_clock::now();
            const auto update = slam.AddScan(scan, odom);

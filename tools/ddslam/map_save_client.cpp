@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include "common/topics.hpp"
+
 namespace ddslam::cli {
 
 std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport::Node& node, const std::string& prefix,
@@ -17,16 +19,16 @@ std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport
   const uint64_t id = (static_cast<uint64_t>(getpid()) << 32) ^
                       static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
   std::optional<Response> answer;
-  auto& responses = node.Subscribe<Response>(transport::topics::kSaveMapResponse, transport::QosProfile::kLossless,
+  auto& responses = node.Subscribe<Response>(topics::kSaveMapResponse, transport::QosProfile::kLossless,
                                              [&](const Response& r, const transport::MessageInfo&) {
                                                if (r.request_id() == id) answer = r;
                                              });
   (void)responses;
-  auto requests = node.CreatePublisher<ddslam_msgs::msg::dds_::SaveMapRequest_>(transport::topics::kSaveMapRequest,
+  auto requests = node.CreatePublisher<ddslam_msgs::msg::dds_::SaveMapRequest_>(topics::kSaveMapRequest,
                                                                                 transport::QosProfile::kLossless);
   const auto start = std::chrono::steady_clock::now();
   if (!node.SpinUntil([&] { return requests->MatchedCount() > 0; }, timeout)) {
-    why = "no map server subscribes " + std::string(transport::topics::kSaveMapRequest);
+    why = "no map server subscribes " + std::string(topics::kSaveMapRequest);
     return std::nullopt;
   }
   ddslam_msgs::msg::dds_::SaveMapRequest_ request;

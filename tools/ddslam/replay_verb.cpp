@@ -22,6 +22,7 @@
 
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
+#include "common/topics.hpp"
 #include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
 #include "geometry_msgs.h"
@@ -201,7 +202,7 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     has_truth = has_truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
   }
   const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
-  using namespace transport::topics;
+  using namespace topics;
   auto scans = PublisherIf<sensor_msgs::msg::dds_::LaserScan_>(has_scans, node, kScanRaw, profile);
   auto odom = PublisherIf<nav_msgs::msg::dds_::Odometry_>(has_odometry, node, kOdomRaw, profile);
   auto landmarks =

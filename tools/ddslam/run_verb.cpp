@@ -18,6 +18,7 @@
 #include "cli_args.hpp"
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
+#include "common/topics.hpp"
 #include "datasets/carmen.hpp"
 #include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
@@ -168,12 +169,12 @@ int Run(const RunOptions& o) {
   size_t events = 0;
   bool have_map = false;
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
-      transport::topics::kPose, transport::QosProfile::kLossless,
+      topics::kPose, transport::QosProfile::kLossless,
       [&](const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& p, const transport::MessageInfo&) {
         record.trajectory.push_back({msgs::ToSeconds(p.header().stamp()), msgs::ToPose2(p.pose().pose())});
       });
   node.Subscribe<ddslam_msgs::msg::dds_::SlamStatus_>(
-      transport::topics::kSlamStatus, transport::QosProfile::kLossless,
+      topics::kSlamStatus, transport::QosProfile::kLossless,
       [&](const ddslam_msgs::msg::dds_::SlamStatus_& s, const transport::MessageInfo&) {
         if (s.update_time_s() > 0) record.update_times_s.push_back(s.update_time_s());
         record.processed = s.processed_count();
@@ -185,16 +186,15 @@ int Run(const RunOptions& o) {
   // computes while stopping (fastslam's merge tail) and does not send one by one.
   eval::Trajectory final_path;
   node.Subscribe<nav_msgs::msg::dds_::Path_>(
-      transport::topics::kTrajectory, transport::QosProfile::kState,
-      [&](const nav_msgs::msg::dds_::Path_& m, const auto&) {
+      topics::kTrajectory, transport::QosProfile::kState, [&](const nav_msgs::msg::dds_::Path_& m, const auto&) {
         final_path.clear();
         for (const auto& p : m.poses()) {
           final_path.push_back({msgs::ToSeconds(p.header().stamp()), msgs::ToPose2(p.pose())});
         }
       });
-  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>(transport::topics::kMap, transport::QosProfile::kLatched,
+  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>(topics::kMap, transport::QosProfile::kLatched,
                                                       [&](const auto&, const auto&) { have_map = true; });
-  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>(transport::topics::kLandmarkMap, transport::QosProfile::kLatched,
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>(topics::kLandmarkMap, transport::QosProfile::kLatched,
                                                        [&](const auto& m, const auto&) {
                                                          record.landmarks.clear();
                                                          for (const auto& l : m.landmarks())

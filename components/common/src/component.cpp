@@ -5,11 +5,13 @@
 #include <signal.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
 
 #include "common/log.hpp"
+#include "common/node_runner.hpp"
 #include "transport/topic_names.hpp"
 
 namespace ddslam {
@@ -26,6 +28,7 @@ void PrintUsage(const std::string& name, const std::string& summary, const std::
             << "  --config FILE     add a YAML configuration layer (later layers win)\n"
             << "  --set key=value   override one key, e.g. --set dds.vendor=fastdds\n"
             << "  --log-level L     debug, info, warn or error (default info)\n"
+            << "  --check-config    load and check the configuration, then exit (0 ok, 2 an error); starts nothing\n"
             << "Environment: " << kEnvVendor << ", " << kEnvDomain << ", " << kEnvDiscovery
             << " override dds.vendor, dds.domain_id, dds.discovery (--set wins over them).\n";
 }
@@ -81,6 +84,15 @@ void GetTopic(const ConfigSection& section, const std::string& key, std::string&
   }
 }
 
+void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose) {
+  std::vector<double> values = {pose.x_m, pose.y_m, pose.yaw_rad};
+  section.Get(key, values, 3);
+  for (double v : values) {
+    if (!std::isfinite(v)) section.Fail(key, "expected three finite numbers [x_m, y_m, yaw_rad]");
+  }
+  pose = {values[0], values[1], values[2]};
+}
+
 void ComponentContext::OnStop(std::function<void()> callback) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (stop_requested_) {
@@ -111,6 +123,7 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
   try {
     ConfigTree tree;
     std::vector<std::string> sets;
+    bool check_only = false;
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       const auto value = [&]() -> std::string {
@@ -120,6 +133,8 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
       if (arg == "--help" || arg == "-h") {
         PrintUsage(name, summary, usage_arguments);
         return kExitOk;
+      } else if (arg == "--check-config") {
+        check_only = true;
       } else if (arg == "--config") {
         tree.LoadFile(value());
       } else if (arg == "--set") {
@@ -153,6 +168,10 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
     context.transport_ = LoadTransportConfig(tree);
     load(tree);
     tree.RejectUnknown();
+    if (check_only) {
+      std::cout << name << ": configuration ok\n";
+      return kExitOk;
+    }
   } catch (const ConfigError& e) {
     std::cerr << name << ": configuration error: " << e.what() << "\n";
     return kExitConfig;
@@ -179,6 +198,9 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
   } catch (const ConfigError& e) {
     LogError("configuration error: ", e.what());
     code = kExitConfig;
+  } catch (const InputError& e) {
+    LogError(e.what());
+    code = kExitBadInput;
   } catch (const std::exception& e) {
     LogError(e.what());
     code = kExitFailure;

@@ -122,4 +122,68 @@ nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyMap&
   return msg;
 }
 
+nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyGrid& grid, const std::string& frame_id,
+                                                       double stamp_s) {
+  grid::OccupancyMap map;
+  map.resolution_m = grid.resolution_m();
+  map.width = grid.width();
+  map.height = grid.height();
+  map.origin = {grid.origin().x_m, grid.origin().y_m, 0.0};
+  map.data = grid.ToOccupancyData();
+  return ToOccupancyGridMsg(map, frame_id, stamp_s);
+}
+
+grid::LaserScan ToLaserScan(const sensor_msgs::msg::dds_::LaserScan_& msg, const grid::Pose2& mount) {
+  grid::LaserScan s;
+  s.stamp_s = ToSeconds(msg.header().stamp());
+  s.angle_min_rad = msg.angle_min();
+  s.angle_increment_rad = msg.angle_increment();
+  s.range_min_m = msg.range_min();
+  s.range_max_m = msg.range_max();
+  s.ranges_m = msg.ranges();
+  s.intensities = msg.intensities();
+  s.mount = mount;
+  return s;
+}
+
+sensor_msgs::msg::dds_::LaserScan_ ToLaserScanMsg(const grid::LaserScan& scan, const std::string& frame_id) {
+  sensor_msgs::msg::dds_::LaserScan_ m;
+  m.header().stamp(ToTime(scan.stamp_s));
+  m.header().frame_id(frame_id);
+  m.angle_min(static_cast<float>(scan.angle_min_rad));
+  m.angle_max(static_cast<float>(scan.angle_max_rad()));
+  m.angle_increment(static_cast<float>(scan.angle_increment_rad));
+  m.range_min(static_cast<float>(scan.range_min_m));
+  m.range_max(static_cast<float>(scan.range_max_m));
+  m.ranges(scan.ranges_m);
+  m.intensities(scan.intensities);
+  return m;
+}
+
+geometry_msgs::msg::dds_::TransformStamped_ ToTransform(const builtin_interfaces::msg::dds_::Time_& stamp,
+                                                        const std::string& parent_frame, const std::string& child_frame,
+                                                        const geometry_msgs::msg::dds_::Pose_& pose) {
+  geometry_msgs::msg::dds_::TransformStamped_ t;
+  t.header().stamp(stamp);
+  t.header().frame_id(parent_frame);
+  t.child_frame_id(child_frame);
+  t.transform().translation().x(pose.position().x());
+  t.transform().translation().y(pose.position().y());
+  t.transform().translation().z(pose.position().z());
+  t.transform().rotation(pose.orientation());
+  return t;
+}
+
+geometry_msgs::msg::dds_::TransformStamped_ ToTransform(const builtin_interfaces::msg::dds_::Time_& stamp,
+                                                        const std::string& parent_frame, const std::string& child_frame,
+                                                        const grid::Pose2& pose) {
+  return ToTransform(stamp, parent_frame, child_frame, ToPose(pose));
+}
+
+tf2_msgs::msg::dds_::TFMessage_ ToTfMessage(const geometry_msgs::msg::dds_::TransformStamped_& transform) {
+  tf2_msgs::msg::dds_::TFMessage_ m;
+  m.transforms().push_back(transform);
+  return m;
+}
+
 }  // namespace ddslam::msgs

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/msg_conversions.hpp"
+#include "common/topics.hpp"
 
 namespace ddslam {
 
@@ -14,7 +15,7 @@ void StaticMounts::Add(const tf2_msgs::msg::dds_::TFMessage_& msg, RateLimitedLo
     const auto& q = t.transform().rotation();
     const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
     if (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3) {
-      warn.Warn(transport::topics::kTfStatic, ": ignored a transform to '", t.child_frame_id(),
+      warn.Warn(topics::kTfStatic, ": ignored a transform to '", t.child_frame_id(),
                 "': not finite or not a unit quaternion");
       continue;
     }
@@ -26,8 +27,8 @@ void StaticMounts::Subscribe(transport::Node& node, RateLimitedLog& warn) {
   on_transforms_ = [this, &warn](const tf2_msgs::msg::dds_::TFMessage_& m, const transport::MessageInfo&) {
     Add(m, warn);
   };
-  subscriber_ = &node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(transport::topics::kTfStatic,
-                                                                 transport::QosProfile::kLatched, on_transforms_);
+  subscriber_ = &node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(topics::kTfStatic, transport::QosProfile::kLatched,
+                                                                 on_transforms_);
 }
 
 grid::Pose2 StaticMounts::MountFor(const std::string& frame) {

@@ -36,9 +36,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("resample_threshold", c.core.resample_threshold, 0.0, 1.0);
   s.GetInt<uint64_t>("seed", c.core.seed, 0, std::numeric_limits<int64_t>::max());
   GetTopic(s, "scan_topic", c.scan_topic);
-  std::vector<double> mount = {c.laser_mount.x_m, c.laser_mount.y_m, c.laser_mount.yaw_rad};
-  s.Get("laser_mount", mount, 3);
-  c.laser_mount = {mount[0], mount[1], mount[2]};
+  GetPose2(s, "laser_mount", c.laser_mount);
   s.Get("use_tf_static_mount", c.use_tf_static_mount);
   s.Get("map_period_s", c.map_period_s, 0.0, 3600.0);
   const ConfigSection g = s.Sub("grid");

@@ -4,15 +4,16 @@
 #include <string>
 
 #include "common/config.hpp"
+#include "common/topics.hpp"
 #include "fastslam/config.hpp"
 
 namespace ddslam::fastslam {
 
 struct NodeConfig {
   FastSlamConfig core;
-  std::string odom_topic = "/odom";
-  std::string landmarks_topic = "/landmarks";
-  std::string scan_topic = "/scan";  // subscribed only with the grid enabled
+  std::string odom_topic = std::string(topics::kOdom);
+  std::string landmarks_topic = std::string(topics::kLandmarks);
+  std::string scan_topic = std::string(topics::kScan);  // subscribed only with the grid enabled
   // The laser's pose on base_frame when /tf_static does not give it (or use_tf_static_mount is false).
   grid::Pose2 laser_mount;
   bool use_tf_static_mount = true;

@@ -10,6 +10,13 @@
 
 namespace ddslam::fastslam {
 
+LaserRays RaysOf(const grid::LaserScan& scan) {
+  LaserRays rays;
+  rays.mount = scan.mount;
+  for (const grid::BeamEnd& end : grid::UsableReturns(scan)) rays.hits_m.push_back(end.point);
+  return rays;
+}
+
 void GridConfig::Validate() const {
   const auto fail = [](const std::string& key, const std::string& why) {
     throw std::invalid_argument("grid." + key + ": " + why);

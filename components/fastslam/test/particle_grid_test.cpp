@@ -139,9 +139,7 @@ TEST(FastSlamGrid, TheBestParticleMapsTheSyntheticRoom) {
         step <= 40 ? grid::Pose2{2.0 + 0.1 * step, 1.0, 0.0} : grid::Pose2{6.0, 1.0 + 0.1 * (step - 40), M_PI / 2};
     slam.Predict(grid::Between(start, truth));  // the odometry frame starts at the start pose
     const tinyslam::Scan scan = room.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0);
-    LaserRays rays;
-    for (const auto& b : tinyslam::UsableReturns(scan)) rays.hits_m.push_back(b.point);
-    slam.AddScan(rays, step * 0.1);
+    slam.AddScan(RaysOf(scan), step * 0.1);
   }
   const ParticleGrid& g = slam.best().grid;
   const std::vector<int8_t> cells = g.ToOccupancy(6.0);

@@ -8,6 +8,8 @@ namespace ddslam::lidar_ingest {
 PlanarScan FilterScan(const PlanarScan& scan, const ScanFilterConfig& config) {
   const float inf = std::numeric_limits<float>::infinity();
   PlanarScan out;
+  out.stamp_s = scan.stamp_s;
+  out.mount = scan.mount;
   out.range_min_m = scan.range_min_m;
   out.range_max_m =
       config.clip_max_range_m > 0 ? std::min(scan.range_max_m, config.clip_max_range_m) : scan.range_max_m;

@@ -48,13 +48,11 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("map_frame", c.map_frame);
   s.Get("odom_frame", c.odom_frame);
   s.Get("base_frame", c.base_frame);
-  std::vector<double> mount = {c.laser_mount.x_m, c.laser_mount.y_m, c.laser_mount.yaw_rad};
-  s.Get("laser_mount", mount, 3);
-  c.laser_mount = {mount[0], mount[1], mount[2]};
+  GetPose2(s, "laser_mount", c.laser_mount);
   s.Get("use_tf_static_mount", c.use_tf_static_mount);
   s.Get("map_publish_period_s", c.map_publish_period_s, 0.0, 3600.0);
-  s.Get("process_every_scan", c.process_every_scan);
-  s.Get("odom_wait_s", c.odom_wait_s, 0.0, 60.0);
+  s.Get("process_every_scan", c.pairing.process_every_scan);
+  s.Get("odom_wait_s", c.pairing.odom_wait_s, 0.0, 60.0);
 
   try {
     c.core.Validate();

@@ -4,15 +4,17 @@
 #include <string>
 
 #include "common/config.hpp"
+#include "common/topics.hpp"
 #include "grid/geometry.hpp"
 #include "tinyslam/config.hpp"
+#include "tinyslam/scan_pairing.hpp"
 
 namespace ddslam::tinyslam {
 
 struct NodeConfig {
   TinySlamConfig core;
-  std::string scan_topic = "/scan";
-  std::string odom_topic = "/odom";
+  std::string scan_topic = std::string(topics::kScan);
+  std::string odom_topic = std::string(topics::kOdom);
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -22,11 +24,9 @@ struct NodeConfig {
   bool use_tf_static_mount = true;
   // /map is published every this many seconds of data time (scan stamps), and at shutdown.
   double map_publish_period_s = 5.0;
-  // true: every scan is processed in order (lossless replay); false: when scans queue up behind the
-  // matcher, only the newest is processed and the others are counted as skipped (live 40 Hz).
-  bool process_every_scan = false;
-  // Live mode: when odometry lags the newest scan by more than this (data time), waiting scans are dropped.
-  double odom_wait_s = 0.5;
+  // process_every_scan (true: every scan in order, lossless replay; false: when scans queue up behind
+  // the matcher, only the newest is processed, live 40 Hz) and odom_wait_s.
+  ScanPairingConfig pairing;
 };
 
 // Reads the `tinyslam` section; throws ConfigError naming the key.

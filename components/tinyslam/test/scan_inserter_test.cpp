@@ -14,7 +14,6 @@ using grid::Cell;
 Scan OneBeam(float range) {
   Scan s;
   s.angle_min_rad = 0;
-  s.angle_max_rad = 0;
   s.angle_increment_rad = 0.01;
   s.range_min_m = 0.1;
   s.range_max_m = 10;

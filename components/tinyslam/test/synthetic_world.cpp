@@ -43,7 +43,6 @@ Scan SyntheticWorld::ScanFrom(const grid::Pose2& laser_pose, int beams, double f
   Scan scan;
   scan.angle_min_rad = -fov_rad / 2;
   scan.angle_increment_rad = fov_rad / (beams - 1);
-  scan.angle_max_rad = fov_rad / 2;
   scan.range_min_m = 0.05;
   scan.range_max_m = max_range_m;
   for (int i = 0; i < beams; ++i) {

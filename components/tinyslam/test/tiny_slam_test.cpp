@@ -25,12 +25,12 @@ TEST(TinySlam, BadScansLeaveMapAndPoseUnchanged) {
   Scan empty = all_nan;
   empty.ranges_m.clear();
   Scan mismatched = world.ScanFrom(p, 180, 2 * M_PI * 179 / 180, 12.0);
-  mismatched.ranges_m.resize(90);
+  mismatched.intensities.resize(90);
   Scan bad_angles = world.ScanFrom(p, 180, 2 * M_PI * 179 / 180, 12.0);
   bad_angles.angle_increment_rad = std::numeric_limits<double>::infinity();
 
   for (const auto& [scan, reason] : {std::pair{all_nan, "usable"}, std::pair{empty, "no ranges"},
-                                     std::pair{mismatched, "does not match"}, std::pair{bad_angles, "angle"}}) {
+                                     std::pair{mismatched, "differ in length"}, std::pair{bad_angles, "angle"}}) {
     const auto u = slam.AddScan(scan, grid::Pose2{p.x_m + 1, p.y_m, p.yaw_rad});
     EXPECT_FALSE(u.accepted);
     EXPECT_NE(u.rejection.find(reason), std::string::npos) << u.rejection;

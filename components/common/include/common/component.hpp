@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "grid/geometry.hpp"
 #include "transport/transport_config.hpp"
 
 namespace ddslam {
@@ -22,6 +23,9 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree);
 
 // Reads a ROS topic name at `key` (if set) and checks it is a valid fully qualified name.
 void GetTopic(const ConfigSection& section, const std::string& key, std::string& topic);
+
+// Reads a planar pose `[x_m, y_m, yaw_rad]` at `key` (if set); every component must be finite.
+void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose);
 
 // What a running component gets from the skeleton.
 class ComponentContext {

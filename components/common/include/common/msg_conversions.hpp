@@ -6,9 +6,12 @@
 #include "builtin_interfaces.h"
 #include "geometry_msgs.h"
 #include "grid/geometry.hpp"
+#include "grid/laser_scan.hpp"
 #include "grid/map_io.hpp"
+#include "grid/occupancy_grid.hpp"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
+#include "tf2_msgs.h"
 
 namespace ddslam::msgs {
 
@@ -31,9 +34,27 @@ std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom);
 // finite origin with a unit quaternion; otherwise the reason.
 std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map);
 
+// A checked LaserScan message as the project's scan type (mount: the laser's pose on the robot), and
+// a scan as the message (time_increment and scan_time 0: the cores do not carry them).
+grid::LaserScan ToLaserScan(const sensor_msgs::msg::dds_::LaserScan_& msg, const grid::Pose2& mount = {});
+sensor_msgs::msg::dds_::LaserScan_ ToLaserScanMsg(const grid::LaserScan& scan, const std::string& frame_id);
+
+// One transform parent -> child (REP 105 frames) stamped `stamp`: the planar pose, or a full pose.
+geometry_msgs::msg::dds_::TransformStamped_ ToTransform(const builtin_interfaces::msg::dds_::Time_& stamp,
+                                                        const std::string& parent_frame, const std::string& child_frame,
+                                                        const grid::Pose2& pose);
+geometry_msgs::msg::dds_::TransformStamped_ ToTransform(const builtin_interfaces::msg::dds_::Time_& stamp,
+                                                        const std::string& parent_frame, const std::string& child_frame,
+                                                        const geometry_msgs::msg::dds_::Pose_& pose);
+// A TFMessage holding one transform.
+tf2_msgs::msg::dds_::TFMessage_ ToTfMessage(const geometry_msgs::msg::dds_::TransformStamped_& transform);
+
 // A checked OccupancyGrid message as the map I/O library's plain map, and back.
 grid::OccupancyMap ToOccupancyMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg);
 nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyMap& map, const std::string& frame_id,
+                                                       double stamp_s);
+// A SLAM core's grid as the message (REP 103 cell order, -1 unknown, 0..100).
+nav_msgs::msg::dds_::OccupancyGrid_ ToOccupancyGridMsg(const grid::OccupancyGrid& grid, const std::string& frame_id,
                                                        double stamp_s);
 
 }  // namespace ddslam::msgs

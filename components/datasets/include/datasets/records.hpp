@@ -7,18 +7,12 @@
 #include <vector>
 
 #include "grid/geometry.hpp"
+#include "grid/laser_scan.hpp"
 
 namespace ddslam::datasets {
 
-// A planar laser scan, ranges in metres (REP 117: +Inf for no return).
-struct LaserRecord {
-  double stamp_s = 0;
-  double angle_min_rad = 0;
-  double angle_increment_rad = 0;
-  double range_min_m = 0;
-  double range_max_m = 0;
-  std::vector<float> ranges_m;
-};
+// A planar laser scan, ranges in metres (REP 117: +Inf for no return): the project's one scan type.
+using LaserRecord = grid::LaserScan;
 
 // A raw odometry pose (the robot's own dead reckoning) and, where known, its velocities.
 struct OdometryRecord {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "grid/geometry.hpp"
+#include "grid/laser_scan.hpp"
 
 namespace ddslam::fastslam {
 
@@ -37,6 +38,9 @@ struct LaserRays {
   std::vector<grid::Point2> hits_m;
   grid::Pose2 mount;
 };
+
+// The usable returns of a scan (grid::UsableReturns) as the grid's rays.
+LaserRays RaysOf(const grid::LaserScan& scan);
 
 class ParticleGrid {
  public:

@@ -37,6 +37,12 @@ inline Pose2 Between(const Pose2& from, const Pose2& to) {
   return {c * dx + s * dy, -s * dx + c * dy, WrapAngle(to.yaw_rad - from.yaw_rad)};
 }
 
+// map -> odom from a SLAM pose (base in map) and the odometry pose of the same instant (base in
+// odom): map_T_odom = map_T_base ⊕ (odom_T_base)⁻¹ (REP 105), so map -> odom -> base is the estimate.
+inline Pose2 MapToOdom(const Pose2& slam_pose, const Pose2& odom_pose) {
+  return Compose(slam_pose, Between(odom_pose, Pose2{}));
+}
+
 // The pose a fraction `f` of the way from `a` to `b`: position linearly, yaw along the short arc.
 inline Pose2 Interpolate(const Pose2& a, const Pose2& b, double f) {
   return {a.x_m + f * (b.x_m - a.x_m), a.y_m + f * (b.y_m - a.y_m),

@@ -4,21 +4,12 @@
 #include <limits>
 #include <vector>
 
+#include "grid/laser_scan.hpp"
+
 namespace ddslam::lidar_ingest {
 
-// A planar scan as the LaserScan message carries it.
-struct PlanarScan {
-  double angle_min_rad = 0;
-  double angle_increment_rad = 0;
-  double range_min_m = 0;
-  double range_max_m = 0;
-  std::vector<float> ranges_m;
-  std::vector<float> intensities;  // empty or one per range
-
-  double angle_max_rad() const {
-    return angle_min_rad + angle_increment_rad * static_cast<double>(ranges_m.size() - 1);
-  }
-};
+// The filter works on the project's one scan type.
+using PlanarScan = grid::LaserScan;
 
 // Parameters of the filter (config/lidar_ingest.yaml).
 struct ScanFilterConfig {

@@ -1,0 +1,30 @@
+#pragma once
+// The project's one topic-name table (ROS 2 names): every component publishes and subscribes
+// through these defaults, which its configuration may rename.
+#include <string_view>
+
+namespace ddslam::topics {
+
+inline constexpr std::string_view kScanRaw = "/scan_raw";
+inline constexpr std::string_view kScan = "/scan";
+inline constexpr std::string_view kOdomRaw = "/odom_raw";
+inline constexpr std::string_view kOdom = "/odom";
+inline constexpr std::string_view kJointStates = "/joint_states";
+inline constexpr std::string_view kImageCompressed = "/image_raw/compressed";
+inline constexpr std::string_view kLandmarksRaw = "/landmarks_raw";
+inline constexpr std::string_view kLandmarks = "/landmarks";
+inline constexpr std::string_view kArucoMarkers = "/aruco/markers";
+inline constexpr std::string_view kGroundTruth = "/ground_truth";
+inline constexpr std::string_view kPose = "/pose";
+inline constexpr std::string_view kTrajectory = "/trajectory";
+inline constexpr std::string_view kMap = "/map";
+inline constexpr std::string_view kLandmarkMap = "/landmark_map";
+inline constexpr std::string_view kLandmarkMarkers = "/landmark_map/markers";
+inline constexpr std::string_view kParticles = "/particles";
+inline constexpr std::string_view kTf = "/tf";
+inline constexpr std::string_view kTfStatic = "/tf_static";
+inline constexpr std::string_view kSlamStatus = "/slam/status";
+inline constexpr std::string_view kSaveMapRequest = "/map_server/save_map/request";
+inline constexpr std::string_view kSaveMapResponse = "/map_server/save_map/response";
+
+}  // namespace ddslam::topics

@@ -1,0 +1,307 @@
+// The fastslam process (see fastslam_node.hpp).
+#include "fastslam_node.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "common/component.hpp"
+#include "common/log.hpp"
+#include "common/msg_conversions.hpp"
+#include "common/static_mounts.hpp"
+#include "common/topics.hpp"
+#include "ddslam_msgs.h"
+#include "fastslam/ellipse.hpp"
+#include "fastslam/event_merger.hpp"
+#include "fastslam/fast_slam.hpp"
+#include "nav_msgs.h"
+#include "node_config.hpp"
+#include "sensor_msgs.h"
+#include "tf2_msgs.h"
+#include "transport/node.hpp"
+#include "visualization_msgs.h"
+
+namespace ddslam::fastslam {
+namespace {
+
+using transport::QosProfile;
+namespace gm = geometry_msgs::msg::dds_;
+using ObservationArray = ddslam_msgs::msg::dds_::LandmarkObservationArray_;
+
+// Empty if every observation is usable (finite, range > 0, id >= 0); otherwise the reason.
+std::string CheckObservations(const ObservationArray& m) {
+  for (const auto& o : m.observations()) {
+    if (o.marker_id() < 0) return "a negative marker id";
+    if (!std::isfinite(o.range_m()) || !(o.range_m() > 0)) return "a range that is not finite and > 0";
+    if (!std::isfinite(o.bearing_rad())) return "a bearing that is not finite";
+  }
+  return "";
+}
+
+// True when `period_s` of data time has passed since `last_s` (always the first time).
+bool Due(const std::optional<double>& last_s, double now_s, double period_s) {
+  return !last_s || now_s - *last_s >= period_s;
+}
+
+}  // namespace
+
+// The running process: the filter, the merge of its inputs, and the publications.
+class FastSlamNode::Impl {
+ public:
+  Impl(const NodeConfig& config, transport::Node& node)
+      : config_(config),
+        slam_(config.core),
+        merger_(config.process_every_message ? -1.0 : config.merge_wait_s, config.core.grid.enabled),
+        pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(topics::kPose, QosProfile::kState)),
+        tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTf, QosProfile::kState)),
+        map_pub_(
+            node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkMap_>(topics::kLandmarkMap, QosProfile::kLatched)),
+        markers_pub_(node.CreatePublisher<visualization_msgs::msg::dds_::MarkerArray_>(topics::kLandmarkMarkers,
+                                                                                       QosProfile::kLatched)),
+        particles_pub_(node.CreatePublisher<gm::PoseArray_>(topics::kParticles, QosProfile::kState)),
+        path_pub_(node.CreatePublisher<nav_msgs::msg::dds_::Path_>(topics::kTrajectory, QosProfile::kState)),
+        status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(topics::kSlamStatus, QosProfile::kState)),
+        mounts_(config.base_frame, config.laser_mount, "fastslam.laser_mount", config.use_tf_static_mount) {
+    node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+        config.odom_topic, QosProfile::kSensor,
+        [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) { OnOdometry(m); });
+    node.Subscribe<ObservationArray>(
+        config.landmarks_topic, QosProfile::kSensor,
+        [this](const ObservationArray& m, const transport::MessageInfo&) { OnLandmarks(m); });
+    if (!config.core.grid.enabled) return;
+    grid_pub_ = node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(topics::kMap, QosProfile::kLatched);
+    node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
+        config.scan_topic, QosProfile::kSensor,
+        [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) { OnScan(m); });
+    mounts_.Subscribe(node, bad_input_);
+  }
+
+  // End of the data: what the merge still holds is processed, the final map goes out.
+  void Finish() {
+    // The held tail goes into the trajectory; the pose, status, maps and the whole /trajectory once after.
+    for (auto& e : merger_.Flush()) Process(e, false);
+    // Small and final first (pose, status, landmarks), the whole trajectory last.
+    PublishPose();
+    PublishStatus(0.0);
+    PublishLandmarks();
+    PublishParticles();
+    PublishGrid();
+    status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    if (grid_pub_) grid_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+    PublishTrajectory();
+    path_pub_->WaitForAcknowledgments(std::chrono::seconds(30));
+    LogInfo("processed ", odometry_steps_, " odometry steps, ", observation_steps_, " observation sets and ",
+            scan_steps_, " scans, rejected ", rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ",
+            slam_.resample_count(), " resamplings");
+  }
+
+ private:
+  void OnOdometry(const nav_msgs::msg::dds_::Odometry_& m) {
+    const std::string problem = msgs::CheckOdometry(m);
+    EventMerger::Event e;
+    e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    e.kind = EventMerger::Kind::kOdometry;
+    e.odometry = msgs::ToPose2(m.pose().pose());
+    Admit(std::move(e), problem, config_.odom_topic);
+  }
+
+  void OnLandmarks(const ObservationArray& m) {
+    const std::string problem = CheckObservations(m);
+    EventMerger::Event e;
+    e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    e.kind = EventMerger::Kind::kObservations;
+    for (const auto& o : m.observations()) {
+      e.observations.push_back({static_cast<uint32_t>(o.marker_id()), o.range_m(), o.bearing_rad()});
+    }
+    Admit(std::move(e), problem, config_.landmarks_topic);
+  }
+
+  void OnScan(const sensor_msgs::msg::dds_::LaserScan_& m) {
+    const std::string problem = msgs::CheckLaserScan(m);
+    EventMerger::Event e;
+    e.stamp_s = msgs::ToSeconds(m.header().stamp());
+    e.kind = EventMerger::Kind::kScan;
+    if (problem.empty()) e.rays = RaysOf(msgs::ToLaserScan(m, mounts_.MountFor(m.header().frame_id())));
+    Admit(std::move(e), problem, config_.scan_topic);
+  }
+
+  void Admit(EventMerger::Event e, const std::string& problem, const std::string& topic) {
+    if (!problem.empty() || !merger_.Push(std::move(e))) {
+      ++rejected_;
+      bad_input_.Warn(topic, ": dropped a message: ", problem.empty() ? "stamp before the previous one" : problem);
+      PublishStatus(0.0);
+      return;
+    }
+    while (const auto ready = merger_.Pop()) Process(*ready, true);
+  }
+
+  // `live`: also the status and the periodic publications (off while flushing at the end).
+  void Process(const EventMerger::Event& e, bool live) {
+    const auto start = std::chrono::steady_clock::now();
+    switch (e.kind) {
+      case EventMerger::Kind::kOdometry:
+        slam_.Predict(e.odometry);
+        last_odom_ = e.odometry;
+        ++odometry_steps_;
+        break;
+      case EventMerger::Kind::kObservations:
+        slam_.Update(e.observations);
+        ++observation_steps_;
+        break;
+      case EventMerger::Kind::kScan:
+        slam_.AddScan(e.rays, e.stamp_s);
+        ++scan_steps_;
+        break;
+    }
+    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stamp_s_ = e.stamp_s;
+    if (e.kind == EventMerger::Kind::kOdometry) AppendToTrajectory();
+    if (!live) return;
+    PublishPose();
+    PublishStatus(took_s);
+    if (Due(last_map_s_, stamp_s_, config_.landmark_map_period_s)) PublishLandmarks();
+    if (Due(last_path_s_, stamp_s_, config_.trajectory_period_s)) PublishTrajectory();
+    if (Due(last_particles_s_, stamp_s_, config_.particles_period_s)) PublishParticles();
+    if (grid_pub_ && e.kind == EventMerger::Kind::kScan && Due(last_grid_s_, stamp_s_, config_.map_period_s))
+      PublishGrid();
+  }
+
+  // The best particle's occupancy grid (nav_msgs/OccupancyGrid, latched).
+  void PublishGrid() {
+    if (!grid_pub_) return;
+    last_grid_s_ = stamp_s_;
+    const ParticleGrid& g = slam_.best().grid;
+    grid::OccupancyMap map;
+    map.resolution_m = g.resolution_m();
+    map.width = map.height = g.width_cells();
+    map.origin = {g.origin_m().x_m, g.origin_m().y_m, 0.0};
+    map.data = g.ToOccupancy(slam_.GridTime(stamp_s_));
+    grid_pub_->Publish(msgs::ToOccupancyGridMsg(map, config_.map_frame, stamp_s_));
+  }
+
+  void AppendToTrajectory() {
+    gm::PoseStamped_ p;
+    p.header().stamp(msgs::ToTime(stamp_s_));
+    p.header().frame_id(config_.map_frame);
+    p.pose(msgs::ToPose(slam_.MeanPose()));
+    path_.poses().push_back(p);
+  }
+
+  // The weighted mean pose after every odometry step so far (nav_msgs/Path).
+  void PublishTrajectory() {
+    last_path_s_ = stamp_s_;
+    path_.header().stamp(msgs::ToTime(stamp_s_));
+    path_.header().frame_id(config_.map_frame);
+    path_pub_->Publish(path_);
+  }
+
+  void PublishPose() {
+    Eigen::Matrix3d cov;
+    const grid::Pose2 mean = slam_.MeanPose(&cov);
+    gm::PoseWithCovarianceStamped_ p;
+    p.header().stamp(msgs::ToTime(stamp_s_));
+    p.header().frame_id(config_.map_frame);
+    p.pose().pose(msgs::ToPose(mean));
+    const int index[3] = {0, 1, 5};  // x, y, yaw in the 6x6 (x y z roll pitch yaw) covariance
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) p.pose().covariance()[static_cast<size_t>(index[r] * 6 + index[c])] = cov(r, c);
+    }
+    for (int i : {2, 3, 4}) p.pose().covariance()[static_cast<size_t>(i * 7)] = 1e6;  // not estimated
+    pose_pub_->Publish(p);
+    // map -> odom = pose * odom^-1, so that map -> odom -> base_link is the estimate.
+    tf_pub_->Publish(msgs::ToTfMessage(msgs::ToTransform(msgs::ToTime(stamp_s_), config_.map_frame, config_.odom_frame,
+                                                         grid::MapToOdom(mean, last_odom_))));
+  }
+
+  void PublishStatus(double took_s) {
+    ddslam_msgs::msg::dds_::SlamStatus_ s;
+    s.header().stamp(msgs::ToTime(stamp_s_));
+    s.header().frame_id(config_.map_frame);
+    s.backend("fastslam");
+    s.update_time_s(took_s);
+    s.effective_sample_size(slam_.effective_sample_size());
+    s.processed_count(static_cast<uint32_t>(odometry_steps_ + observation_steps_ + scan_steps_));
+    s.rejected_count(static_cast<uint32_t>(rejected_));
+    s.landmark_count(static_cast<uint32_t>(slam_.best().landmarks.size()));
+    s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
+    s.resample_count(static_cast<uint32_t>(slam_.resample_count()));
+    status_pub_->Publish(s);
+  }
+
+  // The best particle's landmarks, and rviz2 markers: a sphere per landmark and its covariance
+  // ellipse as a flat cylinder.
+  void PublishLandmarks() {
+    last_map_s_ = stamp_s_;
+    ddslam_msgs::msg::dds_::LandmarkMap_ map;
+    map.header().stamp(msgs::ToTime(stamp_s_));
+    map.header().frame_id(config_.map_frame);
+    visualization_msgs::msg::dds_::MarkerArray_ markers;
+    slam_.best().landmarks.ForEach([&](uint32_t id, const LandmarkEstimate& e) {
+      ddslam_msgs::msg::dds_::Landmark_ l;
+      l.id(static_cast<int32_t>(id));
+      l.x_m(e.mean.x());
+      l.y_m(e.mean.y());
+      l.covariance({e.covariance(0, 0), e.covariance(0, 1), e.covariance(1, 0), e.covariance(1, 1)});
+      l.observation_count(e.observations);
+      map.landmarks().push_back(l);
+      const Ellipse ellipse = CovarianceEllipse(e.covariance, config_.ellipse_sigmas);
+      for (const bool is_ellipse : {false, true}) {
+        visualization_msgs::msg::dds_::Marker_ m;
+        m.header() = map.header();
+        m.ns(is_ellipse ? "landmark_covariance" : "landmarks");
+        m.id(static_cast<int32_t>(id));
+        m.type(is_ellipse ? 3 : 2);  // CYLINDER, SPHERE
+        m.action(0);                 // ADD
+        m.pose(msgs::ToPose({e.mean.x(), e.mean.y(), is_ellipse ? ellipse.angle_rad : 0.0}));
+        m.scale().x(is_ellipse ? std::max(2 * ellipse.semi_major_m, 0.01) : 0.15);
+        m.scale().y(is_ellipse ? std::max(2 * ellipse.semi_minor_m, 0.01) : 0.15);
+        m.scale().z(is_ellipse ? 0.01 : 0.15);
+        m.color().r(is_ellipse ? 0.2f : 0.1f);
+        m.color().g(is_ellipse ? 0.4f : 0.3f);
+        m.color().b(1.0f);
+        m.color().a(is_ellipse ? 0.4f : 1.0f);
+        markers.markers().push_back(m);
+      }
+    });
+    map_pub_->Publish(map);
+    markers_pub_->Publish(markers);
+  }
+
+  void PublishParticles() {
+    last_particles_s_ = stamp_s_;
+    gm::PoseArray_ poses;
+    poses.header().stamp(msgs::ToTime(stamp_s_));
+    poses.header().frame_id(config_.map_frame);
+    for (const auto& p : slam_.particles()) poses.poses().push_back(msgs::ToPose(p.pose));
+    particles_pub_->Publish(poses);
+  }
+
+  const NodeConfig& config_;
+  FastSlam slam_;
+  EventMerger merger_;
+  std::unique_ptr<transport::Publisher<gm::PoseWithCovarianceStamped_>> pose_pub_;
+  std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_pub_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkMap_>> map_pub_;
+  std::unique_ptr<transport::Publisher<visualization_msgs::msg::dds_::MarkerArray_>> markers_pub_;
+  std::unique_ptr<transport::Publisher<gm::PoseArray_>> particles_pub_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Path_>> path_pub_;
+  nav_msgs::msg::dds_::Path_ path_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::OccupancyGrid_>> grid_pub_;  // grid enabled only
+  StaticMounts mounts_;
+  grid::Pose2 last_odom_;
+  double stamp_s_ = 0;
+  // When each periodic publication last went out (data time); nullopt: not yet.
+  std::optional<double> last_map_s_, last_particles_s_, last_path_s_, last_grid_s_;
+  size_t odometry_steps_ = 0, observation_steps_ = 0, scan_steps_ = 0, rejected_ = 0;
+  RateLimitedLog bad_input_;
+};
+
+FastSlamNode::FastSlamNode(const Config& config, transport::Node& node) : impl_(std::make_unique<Impl>(config, node)) {
+  LogInfo(config.core.particles, " particles", config.core.grid.enabled ? ", with the occupancy grid" : "");
+}
+FastSlamNode::~FastSlamNode() = default;
+void FastSlamNode::Finish() { impl_->Finish(); }
+
+}  // namespace ddslam::fastslam

@@ -1,0 +1,27 @@
+#pragma once
+// Everything the lidar_ingest process reads from configuration (config/lidar_ingest.yaml lists every key).
+#include <string>
+
+#include "common/config.hpp"
+#include "common/topics.hpp"
+#include "grid/geometry.hpp"
+#include "lidar_ingest/scan_filter.hpp"
+
+namespace ddslam::lidar_ingest {
+
+struct NodeConfig {
+  std::string input_topic = std::string(topics::kScanRaw);
+  std::string output_topic = std::string(topics::kScan);
+  std::string frame_id;  // empty: keep the input's
+  std::string base_frame = "base_link";
+  // Publish base_frame -> the scan's frame on /tf_static (false where another node, e.g. the replay
+  // of a dataset that knows its laser mount or a robot_state_publisher, already does).
+  bool publish_mount = true;
+  grid::Pose2 mount;  // laser pose on base_frame
+  ScanFilterConfig filter;
+};
+
+// Reads the `lidar_ingest` section; throws ConfigError naming the key.
+NodeConfig LoadNodeConfig(const ConfigTree& tree);
+
+}  // namespace ddslam::lidar_ingest

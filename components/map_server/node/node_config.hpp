@@ -1,0 +1,29 @@
+#pragma once
+// Everything the map_server process reads from configuration (config/map_server.yaml lists every key).
+#include <string>
+
+#include "common/config.hpp"
+#include "common/topics.hpp"
+#include "grid/map_io.hpp"
+
+namespace ddslam::map_server {
+
+struct NodeConfig {
+  std::string input_topic = std::string(topics::kMap);
+  std::string output_topic = std::string(topics::kMap);
+  std::string frame_id = "map";
+  std::string load_map_yaml;
+  std::string save_prefix;
+  bool save_on_shutdown = true;
+  double save_period_s = 0.0;
+  grid::MapMode mode = grid::MapMode::kTrinary;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.25;
+  std::string request_topic = std::string(topics::kSaveMapRequest);
+  std::string response_topic = std::string(topics::kSaveMapResponse);
+};
+
+// Reads the `map_server` section; throws ConfigError naming the key.
+NodeConfig LoadNodeConfig(const ConfigTree& tree);
+
+}  // namespace ddslam::map_server

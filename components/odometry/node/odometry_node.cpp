@@ -1,0 +1,115 @@
+// The odometry process (see odometry_node.hpp).
+#include "odometry_node.hpp"
+
+#include <chrono>
+
+#include "common/msg_conversions.hpp"
+
+namespace ddslam::odometry {
+
+using transport::QosProfile;
+
+OdometryNode::OdometryNode(const Config& config, transport::Node& node)
+    : config_(config),
+      out_(node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>(config.output_topic, QosProfile::kSensor)),
+      tf_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTf, QosProfile::kState)) {
+  if (config.input) estimator_.emplace(*config.input, config.wheels, config.positions_in_ticks);
+  const bool wheels = !config.input || *config.input == OdometryInput::kWheelTicks;
+  const bool odometry = !config.input || *config.input != OdometryInput::kWheelTicks;
+  if (wheels) {
+    node.Subscribe<sensor_msgs::msg::dds_::JointState_>(
+        config.joint_states_topic, QosProfile::kSensor,
+        [this](const sensor_msgs::msg::dds_::JointState_& in, const transport::MessageInfo&) { OnJointStates(in); });
+  }
+  if (odometry) {
+    node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+        config.input_topic, QosProfile::kSensor,
+        [this](const nav_msgs::msg::dds_::Odometry_& in, const transport::MessageInfo&) { OnOdometry(in); });
+  }
+  const std::string from = wheels && odometry ? config.input_topic + " or " + config.joint_states_topic
+                                              : (wheels ? config.joint_states_topic : config.input_topic);
+  const char* verb = config.input == OdometryInput::kPassthrough ? "forwarding " : "integrating ";
+  LogInfo(config.input ? verb + std::string(ToString(*config.input)) : std::string("auto input (the first to arrive)"),
+          " from ", from, " -> ", config.output_topic);
+}
+
+bool OdometryNode::Use(OdometryInput input, const std::string& topic) {
+  if (!estimator_) {
+    estimator_.emplace(input, config_.wheels, config_.positions_in_ticks);
+    LogInfo("input: auto -> ", ToString(input), " (the first sample came on ", topic, ")");
+  }
+  if (estimator_->input() == input) return true;
+  Drop(topic, std::string("this process integrates its ") + ToString(estimator_->input()) + " input");
+  return false;
+}
+
+void OdometryNode::Drop(const std::string& topic, const std::string& problem) {
+  ++dropped_;
+  bad_input_.Warn(topic, ": dropped a message: ", problem);
+}
+
+void OdometryNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& in) {
+  const std::string problem = msgs::CheckOdometry(in);
+  if (!problem.empty()) return Drop(config_.input_topic, problem);
+  // ROS convention for sensor messages: a covariance whose first element is -1 marks the field as not provided.
+  const OdometryInput kind = in.pose().covariance()[0] == -1.0 ? OdometryInput::kVelocity : OdometryInput::kPassthrough;
+  if (!Use(estimator_ ? estimator_->input() : kind, config_.input_topic)) return;
+  const OdometryEstimate e =
+      estimator_->AddOdometry(msgs::ToSeconds(in.header().stamp()), msgs::ToPose2(in.pose().pose()),
+                              in.twist().twist().linear().x(), in.twist().twist().angular().z());
+  if (!e.problem.empty()) return Drop(config_.input_topic, e.problem);
+  Emit(e, &in);
+}
+
+void OdometryNode::OnJointStates(const sensor_msgs::msg::dds_::JointState_& in) {
+  const std::string& topic = config_.joint_states_topic;
+  if (in.position().size() != in.name().size()) {
+    return Drop(topic,
+                std::to_string(in.name().size()) + " names but " + std::to_string(in.position().size()) + " positions");
+  }
+  double left = 0, right = 0;
+  int found = 0;
+  for (size_t i = 0; i < in.name().size(); ++i) {
+    if (in.name()[i] == config_.left_joint) left = in.position()[i], found |= 1;
+    if (in.name()[i] == config_.right_joint) right = in.position()[i], found |= 2;
+  }
+  if (found != 3) return Drop(topic, "no " + (found & 1 ? config_.right_joint : config_.left_joint) + " joint");
+  if (!Use(OdometryInput::kWheelTicks, topic)) return;
+  const OdometryEstimate e = estimator_->AddWheelPositions(msgs::ToSeconds(in.header().stamp()), left, right);
+  if (!e.problem.empty()) return Drop(topic, e.problem);
+  Emit(e, nullptr);
+}
+
+// Sends one estimate with this process's frames and covariances. Passthrough keeps the upstream
+// pose whole (z, roll, pitch included).
+void OdometryNode::Emit(const OdometryEstimate& e, const nav_msgs::msg::dds_::Odometry_* upstream) {
+  nav_msgs::msg::dds_::Odometry_ msg;
+  if (upstream != nullptr) {
+    msg = *upstream;
+    if (estimator_->input() != OdometryInput::kPassthrough) msg.pose().pose(msgs::ToPose(e.pose));
+  } else {
+    msg.header().stamp(msgs::ToTime(e.stamp_s));
+    msg.pose().pose(msgs::ToPose(e.pose));
+    msg.twist().twist().linear().x(e.linear_mps);
+    msg.twist().twist().angular().z(e.angular_radps);
+  }
+  msg.header().frame_id(config_.odom_frame);
+  msg.child_frame_id(config_.base_frame);
+  for (size_t i = 0; i < 6; ++i) {
+    msg.pose().covariance()[i * 7] = config_.pose_covariance_diagonal[i];
+    msg.twist().covariance()[i * 7] = config_.twist_covariance_diagonal[i];
+  }
+  if (out_->Publish(msg)) ++forwarded_;
+  if (config_.publish_tf) {
+    tf_->Publish(msgs::ToTfMessage(
+        msgs::ToTransform(msg.header().stamp(), config_.odom_frame, config_.base_frame, msg.pose().pose())));
+  }
+}
+
+void OdometryNode::Finish() {
+  // Lossless graphs: what has arrived is forwarded, and acknowledged, before leaving.
+  out_->WaitForAcknowledgments(std::chrono::seconds(30));
+  LogInfo("forwarded ", forwarded_, " odometry messages, dropped ", dropped_);
+}
+
+}  // namespace ddslam::odometry

@@ -1,0 +1,52 @@
+#pragma once
+// The odometry process: a robot base driver's (or the replay's) raw odometry in; /odom out with the
+// configured covariance, and tf odom -> base_link. Inputs (odometry.input):
+//   passthrough  the upstream Odometry's pose (/odom_raw), checked;
+//   velocity     the upstream Odometry's twist (linear.x, angular.z) integrated exactly over each
+//                interval: a message's velocities hold until the next;
+//   wheel_ticks  sensor_msgs/JointState (/joint_states) with the two wheel joints' positions as raw
+//                encoder counts (counter wrap-around handled) or as angles in rad: differential drive;
+//   auto         the first of these that arrives (see NodeConfig::input).
+#include <memory>
+#include <optional>
+
+#include "common/log.hpp"
+#include "nav_msgs.h"
+#include "node_config.hpp"
+#include "sensor_msgs.h"
+#include "tf2_msgs.h"
+#include "transport/node.hpp"
+
+namespace ddslam::odometry {
+
+// Checks each input message, feeds the estimator, publishes its estimates.
+class OdometryNode {
+ public:
+  using Config = NodeConfig;
+  static constexpr const char* kName = "odometry";
+  static constexpr const char* kSummary =
+      "Odometry front end: /odom_raw (pose or velocities) or /joint_states (wheel encoders) -> /odom with "
+      "covariance, tf odom -> base_link.";
+  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
+
+  OdometryNode(const Config& config, transport::Node& node);
+  void Finish();
+
+ private:
+  void OnOdometry(const nav_msgs::msg::dds_::Odometry_& in);
+  void OnJointStates(const sensor_msgs::msg::dds_::JointState_& in);
+  // The estimator for `input`, created on first use; false (and the sample dropped) when another
+  // input already decided the mode.
+  bool Use(OdometryInput input, const std::string& topic);
+  void Emit(const OdometryEstimate& estimate, const nav_msgs::msg::dds_::Odometry_* upstream);
+  void Drop(const std::string& topic, const std::string& problem);
+
+  const Config& config_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Odometry_>> out_;
+  std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_;
+  std::optional<OdometryEstimator> estimator_;
+  RateLimitedLog bad_input_;
+  uint64_t forwarded_ = 0, dropped_ = 0;
+};
+
+}  // namespace ddslam::odometry

@@ -1,0 +1,175 @@
+// The tinyslam process (see tinyslam_node.hpp).
+#include "tinyslam_node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "common/msg_conversions.hpp"
+#include "common/topics.hpp"
+
+namespace ddslam::tinyslam {
+
+using transport::QosProfile;
+namespace gm = geometry_msgs::msg::dds_;
+
+TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
+    : config_(config),
+      slam_(config.core),
+      pairing_(config.pairing),
+      pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(topics::kPose, QosProfile::kState)),
+      tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTf, QosProfile::kState)),
+      path_pub_(node.CreatePublisher<nav_msgs::msg::dds_::Path_>(topics::kTrajectory, QosProfile::kState)),
+      map_pub_(node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(topics::kMap, QosProfile::kLatched)),
+      status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(topics::kSlamStatus, QosProfile::kState)),
+      mounts_(config.base_frame, config.laser_mount, "tinyslam.laser_mount", config.use_tf_static_mount) {
+  node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
+      config.scan_topic, QosProfile::kSensor,
+      [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) {
+        OnScan(m);
+        PublishCountersIfChanged();
+      });
+  node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+      config.odom_topic, QosProfile::kSensor,
+      [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
+        OnOdometry(m);
+        PublishCountersIfChanged();
+      });
+  mounts_.Subscribe(node, bad_input_);
+  path_.header().frame_id(config.map_frame);
+}
+
+void TinySlamNode::Finish() {
+  PublishMap();
+  PublishTrajectory();
+  // The final map must reach the map server (and anyone saving it) before the process leaves.
+  map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+  path_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+  pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+  status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+  std::vector<double> times = update_times_s_;
+  std::sort(times.begin(), times.end());
+  const auto pct = [&](double q) { return times.empty() ? 0.0 : times[static_cast<size_t>(q * (times.size() - 1))]; };
+  LogInfo("processed ", processed_, " scans, skipped ", skipped_, ", rejected ", rejected_, "; update time median ",
+          pct(0.5) * 1e3, " ms, p95 ", pct(0.95) * 1e3, " ms, max ", pct(1.0) * 1e3, " ms");
+}
+
+void TinySlamNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg) {
+  const std::string problem = msgs::CheckLaserScan(msg);
+  if (!problem.empty()) {
+    ++rejected_;
+    bad_input_.Warn(config_.scan_topic, ": dropped a scan: ", problem);
+    return;
+  }
+  const std::string refused = pairing_.AddScan(msgs::ToLaserScan(msg, mounts_.MountFor(msg.header().frame_id())));
+  if (!refused.empty()) {
+    ++rejected_;
+    bad_input_.Warn(config_.scan_topic, ": dropped a scan ", refused);
+    return;
+  }
+  ProcessReadyScans();
+}
+
+void TinySlamNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
+  const std::string problem = msgs::CheckOdometry(msg);
+  if (!problem.empty()) {
+    ++rejected_;
+    bad_input_.Warn(config_.odom_topic, ": dropped an odometry message: ", problem);
+    return;
+  }
+  if (!pairing_.AddOdometry(msgs::ToSeconds(msg.header().stamp()), msgs::ToPose2(msg.pose().pose()))) {
+    bad_input_.Warn(config_.odom_topic, ": dropped an odometry message whose stamp is not after the previous one");
+    return;
+  }
+  ProcessReadyScans();
+}
+
+// A status after every scan event, so a lossless driver (ddslam run) can tell when every scan it
+// sent has been processed, skipped or rejected: scans that were not processed get a counters-only
+// status (update_time_s 0).
+void TinySlamNode::PublishCountersIfChanged() {
+  if (processed_ + skipped_ + rejected_ == published_events_) return;
+  PublishStatus(msgs::ToTime(pairing_.newest_scan_stamp_s().value_or(0.0)), 0.0, 0.0);
+}
+
+void TinySlamNode::ProcessReadyScans() {
+  ScanPairing::Taken taken = pairing_.Take();
+  skipped_ += taken.skipped;
+  for (const std::string& why : taken.dropped) {
+    ++rejected_;
+    bad_input_.Warn(config_.scan_topic, ": dropped a ", why);
+  }
+  for (const ScanPairing::Pair& pair : taken.ready) Process(pair.scan, pair.odom_pose);
+}
+
+void TinySlamNode::Process(const Scan& scan, const grid::Pose2& odom_pose) {
+  const auto start = std::chrono::steady_clock::now();
+  const TinySlam::Update update = slam_.AddScan(scan, odom_pose);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!update.accepted) {
+    ++rejected_;
+    bad_input_.Warn(config_.scan_topic, ": scan not used: ", update.rejection);
+    return;
+  }
+  ++processed_;
+  update_times_s_.push_back(took_s);
+  last_stamp_s_ = scan.stamp_s;
+  const auto stamp = msgs::ToTime(scan.stamp_s);
+  PublishPose(update, stamp);
+  tf_pub_->Publish(msgs::ToTfMessage(
+      msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, odom_pose))));
+  PublishStatus(stamp, took_s, update.match_score);
+  gm::PoseStamped_ pose;
+  pose.header().stamp(stamp);
+  pose.header().frame_id(config_.map_frame);
+  pose.pose(msgs::ToPose(update.pose));
+  path_.poses().push_back(pose);
+  if (!last_map_stamp_s_ || scan.stamp_s - *last_map_stamp_s_ >= config_.map_publish_period_s) {
+    last_map_stamp_s_ = scan.stamp_s;
+    PublishMap();
+    PublishTrajectory();
+  }
+}
+
+void TinySlamNode::PublishPose(const TinySlam::Update& update, const Time& stamp) {
+  gm::PoseWithCovarianceStamped_ msg;
+  msg.header().stamp(stamp);
+  msg.header().frame_id(config_.map_frame);
+  msg.pose().pose(msgs::ToPose(update.pose));
+  // Nominal uncertainty of a grid match: one cell in x and y, half a degree in yaw.
+  const double r = config_.core.map.resolution_m;
+  msg.pose().covariance()[0] = r * r;
+  msg.pose().covariance()[7] = r * r;
+  msg.pose().covariance()[35] = std::pow(0.5 * M_PI / 180.0, 2);
+  pose_pub_->Publish(msg);
+}
+
+// The status after a scan event; `took_s` 0 when no scan was processed.
+void TinySlamNode::PublishStatus(const Time& stamp, double took_s, double match_score) {
+  ddslam_msgs::msg::dds_::SlamStatus_ s;
+  s.header().stamp(stamp);
+  s.header().frame_id(config_.map_frame);
+  s.backend("tinyslam");
+  s.update_time_s(took_s);
+  s.match_score(match_score);
+  s.effective_sample_size(1.0);
+  s.processed_count(static_cast<uint32_t>(processed_));
+  s.skipped_count(static_cast<uint32_t>(skipped_));
+  s.rejected_count(static_cast<uint32_t>(rejected_));
+  s.particle_count(1);
+  status_pub_->Publish(s);
+  published_events_ = processed_ + skipped_ + rejected_;
+}
+
+void TinySlamNode::PublishMap() {
+  const grid::OccupancyGrid* grid = slam_.map();
+  if (grid == nullptr) return;
+  map_pub_->Publish(msgs::ToOccupancyGridMsg(*grid, config_.map_frame, last_stamp_s_));
+}
+
+void TinySlamNode::PublishTrajectory() {
+  path_.header().stamp(msgs::ToTime(last_stamp_s_));
+  path_pub_->Publish(path_);
+}
+
+}  // namespace ddslam::tinyslam

@@ -1,0 +1,63 @@
+#pragma once
+// The tinyslam process: /scan + /odom in; /pose, tf map->odom, /trajectory, /map and /slam/status out.
+// Thin glue: checks every message, converts it, hands it to the pairing and the core, publishes.
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "common/log.hpp"
+#include "common/static_mounts.hpp"
+#include "ddslam_msgs.h"
+#include "nav_msgs.h"
+#include "node_config.hpp"
+#include "sensor_msgs.h"
+#include "tf2_msgs.h"
+#include "tinyslam/scan_pairing.hpp"
+#include "tinyslam/tiny_slam.hpp"
+#include "transport/node.hpp"
+
+namespace ddslam::tinyslam {
+
+// The running process: owns the core, the pairing of scans with odometry and the DDS endpoints.
+class TinySlamNode {
+ public:
+  using Config = NodeConfig;
+  static constexpr const char* kName = "tinyslam";
+  static constexpr const char* kSummary =
+      "tinySLAM: grid SLAM from /scan and /odom; publishes /pose, /tf, /map, /trajectory.";
+  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
+
+  TinySlamNode(const Config& config, transport::Node& node);
+  void Finish();
+
+ private:
+  using Time = builtin_interfaces::msg::dds_::Time_;
+  void OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg);
+  void OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg);
+  void ProcessReadyScans();
+  void Process(const Scan& scan, const grid::Pose2& odom_pose);
+  void PublishCountersIfChanged();
+  void PublishPose(const TinySlam::Update& update, const Time& stamp);
+  void PublishStatus(const Time& stamp, double took_s, double match_score);
+  void PublishMap();
+  void PublishTrajectory();
+
+  Config config_;
+  TinySlam slam_;
+  ScanPairing pairing_;
+  std::unique_ptr<transport::Publisher<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>> pose_pub_;
+  std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_pub_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Path_>> path_pub_;
+  std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::OccupancyGrid_>> map_pub_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
+  nav_msgs::msg::dds_::Path_ path_;
+  double last_stamp_s_ = 0;                 // the newest processed scan's stamp
+  std::optional<double> last_map_stamp_s_;  // when /map was last sent (data time)
+  size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
+  size_t published_events_ = 0;  // processed + skipped + rejected in the last status
+  StaticMounts mounts_;
+  std::vector<double> update_times_s_;
+  RateLimitedLog bad_input_;
+};
+
+}  // namespace ddslam::tinyslam
