@@ -9,6 +9,7 @@ arguments:
   replay.rate: "1"                # 1 = real time; lossless = as fast as the slowest subscriber
   replay.robot: "1"               # which robot of a multi-robot dataset (MRCLAM)
   replay.wait_for: all            # topics whose subscribers the replay waits for (all, or /a,/b)
+  replay.bad_lines: stop          # stop | skip (and count) malformed dataset lines
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
 sigint_timeout_s: 120             # a backend stopped at the end of the data finishes and publishes its results
@@ -19,6 +20,8 @@ processes:
   - name: lidar_ingest
     executable: lidar_ingest
     config: [config/lidar_ingest.yaml]
+    set:
+      lidar_ingest.publish_mount: "false"   # the replay publishes the dataset's own laser mount
   - name: odometry
     executable: odometry
     config: [config/odometry.yaml]
@@ -31,7 +34,7 @@ processes:
     config: [config/map_server.yaml]
   - name: replay
     executable: ddslam
-    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --quiet]
+    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --quiet]
     reads: [replay]
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, slam, map_server]

@@ -20,10 +20,12 @@ function(ddslam_add_executable name)
   ddslam_set_warnings(${name})
 endfunction()
 
-# ddslam_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...] [SERIAL]): a GoogleTest program, each TEST a
-# ctest case. SERIAL: its cases run alone (heavy end-to-end runs would starve timing-sensitive tests).
+# ddslam_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...] [SERIAL] [SERIAL_TESTS filter]): a GoogleTest
+# program, each TEST a ctest case. SERIAL: its cases run alone (heavy end-to-end runs would starve
+# timing-sensitive tests); SERIAL_TESTS: only the cases matching the gtest filter do (load-sensitive
+# ones, e.g. "no loss at 40 Hz best effort").
 function(ddslam_add_gtest name)
-  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "TIMEOUT;SERIAL_TESTS" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -31,11 +33,22 @@ function(ddslam_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   ddslam_set_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name}
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_SERIAL}
-               ENVIRONMENT "DDSLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;DDSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-    DISCOVERY_TIMEOUT 30)
+  set(environment "DDSLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;DDSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(ARG_SERIAL_TESTS)
+    gtest_discover_tests(${name} TEST_FILTER "-${ARG_SERIAL_TESTS}"
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_SERIAL} ENVIRONMENT "${environment}"
+      DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} TEST_FILTER "${ARG_SERIAL_TESTS}"
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL TRUE ENVIRONMENT "${environment}"
+      DISCOVERY_TIMEOUT 30)
+  else()
+    gtest_discover_tests(${name}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_SERIAL} ENVIRONMENT "${environment}"
+      DISCOVERY_TIMEOUT 30)
+  endif()
 endfunction()
 
 # ddslam_add_embedded_files(TARGET FUNCTION FILES ...): a static library defining

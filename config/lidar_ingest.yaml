@@ -4,7 +4,8 @@ lidar_ingest:
   output_topic: /scan
   frame_id: ""                # empty: keep the driver's frame id
   base_frame: base_link
-  mount: [0.0, 0.0, 0.0]      # x m, y m, yaw rad of the laser on base_link (published on /tf_static)
+  publish_mount: true         # publish base_frame -> the scan's frame on /tf_static (false: another node does)
+  mount: [0.0, 0.0, 0.0]      # x m, y m, yaw rad of the laser on base_link
   crop_angle_min_rad: -3.2
   crop_angle_max_rad: 3.2
   downsample: 1               # keep every n-th beam

@@ -1,6 +1,9 @@
 # odometry defaults (every key; units in the names).
 odometry:
-  input: passthrough          # passthrough: /odom_raw's pose; velocity: its twist integrated; wheel_ticks: /joint_states
+  # auto: the first input to arrive decides (/joint_states: wheel_ticks; an /odom_raw whose pose
+  # covariance[0] is -1, "not provided": velocity; any other /odom_raw: passthrough);
+  # passthrough: /odom_raw's pose; velocity: its twist integrated; wheel_ticks: /joint_states
+  input: auto
   input_topic: /odom_raw
   joint_states_topic: /joint_states
   output_topic: /odom

@@ -6,7 +6,7 @@ ddslam_set_warnings(ddslam_test_support)
 ddslam_add_executable(ddslam_scan_peer SOURCES support/scan_peer.cpp DEPS ddslam_runtime)
 
 ddslam_add_gtest(integration_interop_test SOURCES integration/interop_test.cpp DEPS ddslam_test_support
-                 LABELS integration TIMEOUT 200)
+                 LABELS integration TIMEOUT 200 SERIAL_TESTS "*FortyHertz*")
 add_dependencies(integration_interop_test ddslam_scan_peer)
 
 ddslam_add_gtest(unit_cdr_vectors_test SOURCES unit/cdr_vectors_test.cpp DEPS ddslam_transport ddslam_test_support
@@ -14,7 +14,7 @@ ddslam_add_gtest(unit_cdr_vectors_test SOURCES unit/cdr_vectors_test.cpp DEPS dd
 ddslam_add_gtest(unit_cdr_walker_test SOURCES unit/cdr_walker_test.cpp DEPS ddslam_transport LABELS unit)
 
 ddslam_add_gtest(integration_cli_test SOURCES integration/cli_test.cpp DEPS ddslam_test_support
-                 LABELS integration TIMEOUT 120)
+                 LABELS integration TIMEOUT 120 SERIAL_TESTS "TopicCli.*")
 add_dependencies(integration_cli_test ddslam ddslam_scan_peer)
 
 ddslam_add_gtest(integration_shutdown_test SOURCES integration/shutdown_test.cpp DEPS ddslam_test_support
@@ -45,8 +45,9 @@ target_include_directories(integration_launcher_test PRIVATE ${PROJECT_SOURCE_DI
 add_dependencies(integration_launcher_test ddslam tinyslam map_server)
 
 ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
-                 DEPS ddslam_test_support ddslam_runtime ddslam_map_io ddslam_datasets LABELS integration TIMEOUT 600 SERIAL)
-add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server)
+                 DEPS ddslam_test_support ddslam_runtime ddslam_map_io ddslam_datasets ddslam_msg_conversions
+                 LABELS integration TIMEOUT 600 SERIAL)
+add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server fastslam_offline)
 
 # Every C++ source follows .clang-format.
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)

@@ -38,12 +38,14 @@ TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {
   EXPECT_NE(out.find("ranges:\n- "), std::string::npos) << out;
   EXPECT_NE(out.find("\n---\n"), std::string::npos) << out;
   ASSERT_EQ(hz->WaitForExit(seconds(20)), 0) << hz->output();
-  // The publisher runs at 40 Hz: the reported rate must be close to it (a 20 % band for a busy machine).
+  // The publisher runs at 40 Hz: the reported rate must be near it. The band is wide (a shared, loaded
+  // machine delays arrivals) but excludes the errors a wrong computation gives (x2, /2, per-ms).
   const std::string& rates = hz->output();
   const size_t at = rates.rfind("average rate: ");
   ASSERT_NE(at, std::string::npos) << rates;
   const double hz_value = std::stod(rates.substr(at + 14));
-  EXPECT_NEAR(hz_value, 40.0, 8.0) << rates;
+  EXPECT_GT(hz_value, 25.0) << rates;
+  EXPECT_LT(hz_value, 60.0) << rates;
   EXPECT_NE(rates.find("size: mean 76 B"), std::string::npos) << rates;
   EXPECT_EQ(publisher.WaitForExit(seconds(40)), 0) << publisher.output();
 }

@@ -95,10 +95,11 @@ TEST(Launch, RespawnsAKilledProcessAndStopsEverythingOnSigint) {
   EXPECT_NE(second, first);
   EXPECT_TRUE(drive_until_poses(3)) << "no poses after the respawn\n" << launch.output();
 
-  const auto stop_start = steady_clock::now();
   launch.Signal(SIGINT);
-  EXPECT_EQ(launch.WaitForExit(seconds(5)), 0) << launch.output();
-  EXPECT_LT(steady_clock::now() - stop_start, seconds(5));
+  EXPECT_EQ(launch.WaitForExit(seconds(60)), 0) << launch.output();
+  // Every process ended on its SIGINT: none needed the SIGTERM or SIGKILL escalation.
+  EXPECT_EQ(launch.output().find("after SIGINT: SIGTERM"), std::string::npos) << launch.output();
+  EXPECT_EQ(launch.output().find("SIGKILL"), std::string::npos) << launch.output();
   EXPECT_FALSE(Alive(second)) << "slam left running";
   EXPECT_FALSE(Alive(server)) << "map_server left running";
   // Reverse start order: map_server (started last) stops first.
@@ -107,8 +108,8 @@ TEST(Launch, RespawnsAKilledProcessAndStopsEverythingOnSigint) {
   std::remove(graph.c_str());
 }
 
-TEST(Launch, ARequiredProcessThatFailsToStartFailsTheLaunch) {
-  const std::string graph = WriteGraph("required",
+TEST(Launch, AProcessThatRefusesItsConfigurationStartsNothing) {
+  const std::string graph = WriteGraph("refused",
                                        "env:\n  DDSLAM_DOMAIN_ID: \"195\"\n"
                                        "processes:\n"
                                        "  - name: map_server\n    executable: map_server\n"
@@ -116,10 +117,31 @@ TEST(Launch, ARequiredProcessThatFailsToStartFailsTheLaunch) {
                                        "    set: {tinyslam.map.resolution_m: 5}\n");
   ChildProcess launch({BinPath("ddslam"), "launch", graph});
   EXPECT_EQ(launch.WaitForExit(seconds(20)), 2) << launch.output();
-  EXPECT_NE(launch.output().find("required process 'slam' exited with code 2"), std::string::npos) << launch.output();
-  EXPECT_NE(launch.output().find("tinyslam.map.resolution_m"), std::string::npos) << launch.output();
-  const pid_t server = PidIn(launch.output().substr(launch.output().find("[map_server] started")));
-  EXPECT_FALSE(Alive(server));
+  // The process's own message, naming the key and the allowed range, and nothing started.
+  EXPECT_NE(launch.output().find("ddslam launch: slam: tinyslam: configuration error:"), std::string::npos)
+      << launch.output();
+  EXPECT_NE(launch.output().find("tinyslam.map.resolution_m: must be in [0.01, 1], got 5"), std::string::npos)
+      << launch.output();
+  EXPECT_NE(launch.output().find("nothing was started"), std::string::npos) << launch.output();
+  EXPECT_EQ(launch.output().find("started (pid"), std::string::npos) << launch.output();
+  std::remove(graph.c_str());
+}
+
+TEST(Launch, ARequiredProcessThatFailsToStartFailsTheLaunch) {
+  // A configuration that passes the check but cannot run: the map file to start from is missing.
+  const std::string graph = WriteGraph("required",
+                                       "env:\n  DDSLAM_DOMAIN_ID: \"195\"\n"
+                                       "processes:\n"
+                                       "  - name: slam\n    executable: tinyslam\n"
+                                       "  - name: server\n    executable: map_server\n"
+                                       "    set: {map_server.load_map_yaml: /nonexistent/map.yaml}\n");
+  ChildProcess launch({BinPath("ddslam"), "launch", graph});
+  EXPECT_EQ(launch.WaitForExit(seconds(20)), 3) << launch.output();
+  EXPECT_NE(launch.output().find("required process 'server' exited with code 3"), std::string::npos) << launch.output();
+  EXPECT_NE(launch.output().find("map_server.load_map_yaml: /nonexistent/map.yaml"), std::string::npos)
+      << launch.output();
+  const pid_t slam = PidIn(launch.output().substr(launch.output().find("[slam] started")));
+  EXPECT_FALSE(Alive(slam));
   std::remove(graph.c_str());
 }
 

@@ -40,7 +40,7 @@ TEST(ReplayPipeline, EveryScanOfTheIntelLogReachesTinySlamEvenWhenItStartsLast) 
   ChildProcess lidar(Command({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml")}, "fastdds"));
   ChildProcess odom(Command({BinPath("odometry"), "--config", SourcePath("config/odometry.yaml")}, "cyclonedds"));
   ASSERT_NE(lidar.WaitForLine("forwarding", seconds(20)), "") << lidar.output();
-  ASSERT_NE(odom.WaitForLine("forwarding", seconds(20)), "") << odom.output();
+  ASSERT_NE(odom.WaitForLine("-> /odom", seconds(20)), "") << odom.output();
   // The status is latched here, so this test sees the newest count however late it matches.
   transport::TransportConfig tc{transport::Vendor::kFastDds, 180, transport::Discovery::kLocalhost};
   tc.topic_qos["/slam/status"] = transport::QosProfile::kLatched;
@@ -122,12 +122,12 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
                                      "--set", "dds.topic_qos./odom_raw=lossless",
                                      "--set", "dds.topic_qos./odom=lossless",
                                      "--set", "dds.topic_qos./landmarks=lossless"};
-  std::vector<std::string> odometry_args{
-      BinPath("odometry"),       "--config", SourcePath("config/odometry.yaml"), "--set",
-      "odometry.input=velocity", "--set",    "dds.vendor=" + c.odometry};
+  // odometry.input stays auto (config/odometry.yaml): the replay marks the poses "not provided".
+  std::vector<std::string> odometry_args{BinPath("odometry"), "--config", SourcePath("config/odometry.yaml"), "--set",
+                                         "dds.vendor=" + c.odometry};
   odometry_args.insert(odometry_args.end(), qos.begin(), qos.end());
   ChildProcess odometry(odometry_args);
-  ASSERT_NE(odometry.WaitForLine("integrating velocity", seconds(20)), "") << odometry.output();
+  ASSERT_NE(odometry.WaitForLine("auto input", seconds(20)), "") << odometry.output();
 
   transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.domain),
                                 transport::Discovery::kLocalhost};
@@ -184,6 +184,7 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
   EXPECT_NEAR(msgs::ToPose2(truth[1].pose()).yaw_rad, 0.5, 1e-9);
   odometry.Signal(SIGINT);
   EXPECT_EQ(odometry.WaitForExit(seconds(20)), 0) << odometry.output();
+  EXPECT_NE(odometry.output().find("input: auto -> velocity"), std::string::npos) << odometry.output();
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, MrclamReplay,
@@ -295,8 +296,9 @@ TEST_P(CoreslamReplay, WheelTicksBecomeOdometryAndScansKeepTheirRanges) {
   // The crafted three-line log: the wheels turn once each (2 pi 0.077 m straight) across the 32-bit
   // counter wrap, then 500 ticks in opposite directions (a turn on the spot of 2 x 500 x per-tick / axle);
   // beam 0 has no return, beam 1 an error code, beam i 1000 + i mm otherwise.
-  FrontEndRig rig(GetParam(), {"odometry.input=wheel_ticks"}, {"/joint_states", "/scan_raw", "/odom", "/scan"});
-  ASSERT_TRUE(rig.Started("integrating wheel_ticks from /joint_states"));
+  // odometry.input stays auto: the JointStates decide.
+  FrontEndRig rig(GetParam(), {}, {"/joint_states", "/scan_raw", "/odom", "/scan"});
+  ASSERT_TRUE(rig.Started("auto input"));
   std::string output;
   ASSERT_TRUE(rig.Replay("components/datasets/test/data/coreslam_tiny.dat", output));
   EXPECT_NE(output.find("sent /scan_raw 3, /joint_states 3; failed 0"), std::string::npos) << output;
@@ -319,6 +321,7 @@ TEST_P(CoreslamReplay, WheelTicksBecomeOdometryAndScansKeepTheirRanges) {
   EXPECT_FLOAT_EQ(scans[0].ranges()[2], 1.002f);
   EXPECT_NEAR(scans[0].angle_min(), -120.0 * M_PI / 180, 1e-6);
   rig.Stop();
+  EXPECT_NE(rig.odometry().output().find("input: auto -> wheel_ticks"), std::string::npos) << rig.odometry().output();
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, CoreslamReplay,
@@ -371,7 +374,7 @@ TEST_P(CarmenReplay, ScansAndOdometryArriveWithTheirValuesAndStamps) {
   // 11.0 s with their odometry poses, an ODOM line at 10.5 s; through lidar_ingest and the odometry
   // pass-through.
   FrontEndRig rig(GetParam(), {}, {"/odom_raw", "/scan_raw", "/odom", "/scan"});
-  ASSERT_TRUE(rig.Started("forwarding passthrough"));
+  ASSERT_TRUE(rig.Started("auto input"));
   std::string output;
   ASSERT_TRUE(rig.Replay("components/datasets/test/data/carmen_tiny.clf", output));
   EXPECT_NE(output.find("sent /scan_raw 2, /odom_raw 3; failed 0"), std::string::npos) << output;
@@ -391,6 +394,7 @@ TEST_P(CarmenReplay, ScansAndOdometryArriveWithTheirValuesAndStamps) {
   EXPECT_DOUBLE_EQ(msgs::ToSeconds(scans[1].header().stamp()), 11.0);
   EXPECT_NEAR(scans[0].angle_min(), -M_PI / 2, 1e-6);
   rig.Stop();
+  EXPECT_NE(rig.odometry().output().find("input: auto -> passthrough"), std::string::npos) << rig.odometry().output();
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, CarmenReplay,

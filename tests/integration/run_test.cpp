@@ -1,18 +1,24 @@
-// End to end: `ddslam run` on the bundled Intel log through the real process graph, per vendor.
-// The trajectory must meet the tinySLAM accuracy bound (Kuemmerle relations < 0.15 m over all
-// relations, < 0.05 m between scan stamps), every scan must be processed, and the saved map must
-// reload through the map server. Running twice into the same directory works.
+// End to end: `ddslam run` on the bundled datasets through the real process graph, per vendor.
+// Accuracy is asserted near the published figure of each (docs/accuracy.md), with a margin for the
+// differences between builds (compiler flags, sanitizers) that a deterministic run still has; every
+// scan or message must be processed; saved maps must reload through the map server. `ddslam launch
+// bringup/replay.yaml` with the run's parameters gives the run's trajectory.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <sstream>
 
 #include "child_process.hpp"
 #include "common/config.hpp"
+#include "common/msg_conversions.hpp"
 #include "datasets/simulator.hpp"
+#include "ddslam_msgs.h"
+#include "geometry_msgs.h"
 #include "grid/map_io.hpp"
 #include "nav_msgs.h"
 #include "transport/node.hpp"
@@ -29,11 +35,15 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
-// The number after `"key": ` in a JSON text (the first occurrence after `after`).
+// The number after `"key": ` in a JSON text (the first occurrence after `after`). A missing key
+// (or `after`) is a test failure and reads as NaN, which fails every comparison.
 double JsonNumber(const std::string& json, const std::string& key, const std::string& after = "") {
   const size_t from = after.empty() ? 0 : json.find(after);
-  const size_t at = json.find("\"" + key + "\": ", from == std::string::npos ? 0 : from);
-  if (at == std::string::npos) return -1;
+  const size_t at = from == std::string::npos ? from : json.find("\"" + key + "\": ", from);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no \"" << key << "\"" << (after.empty() ? "" : " after " + after) << " in\n" << json;
+    return std::nan("");
+  }
   return std::stod(json.substr(at + key.size() + 4));
 }
 
@@ -60,8 +70,12 @@ TEST_P(RunIntel, MeetsTheAccuracyBoundAndTheMapReloads) {
   }
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 910) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.15) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "exact_translation_m"), 0.05) << metrics;
+  // Every relation was evaluated: 2983 in all, 97 between scan stamps (none matching scores 0).
+  EXPECT_EQ(JsonNumber(metrics, "count", "\"relations\""), 2983) << metrics;
+  EXPECT_EQ(JsonNumber(metrics, "exact_count", "\"relations\""), 97) << metrics;
+  // Published: 0.125 m over all relations, 0.024 m between scan stamps.
+  EXPECT_NEAR(JsonNumber(metrics, "translation_m", "\"relations\""), 0.125, 0.012) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "exact_translation_m"), 0.030) << metrics;
   EXPECT_GT(JsonNumber(metrics, "p50"), 0) << metrics;
   for (const char* file : {"/map.pgm", "/map.png", "/trajectory.tum", "/report.md"}) {
     EXPECT_EQ(access((dir + file).c_str(), R_OK), 0) << file;
@@ -114,8 +128,9 @@ namespace {
 class RunMrclam : public ::testing::TestWithParam<Case> {};
 
 TEST_P(RunMrclam, FastSlamMeetsTheAteAndLandmarkBounds) {
-  // MRCLAM Dataset 6, robot 1, 100 particles (the defaults): ATE after alignment under 0.30 m (dead
-  // reckoning gives 2.1 m) and landmark RMSE after Kabsch alignment under 0.30 m.
+  // MRCLAM Dataset 6, robot 1, 100 particles and the default seed: ATE after alignment 0.184 m
+  // published (dead reckoning gives 2.1 m), landmark RMSE after Kabsch alignment 0.170 m. Other
+  // seeds spread more (FastSlamSeeds below).
   const Case c = GetParam();
   std::string dir = ::testing::TempDir() + "ddslam_run_mrclam_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
@@ -125,8 +140,8 @@ TEST_P(RunMrclam, FastSlamMeetsTheAteAndLandmarkBounds) {
   ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.30) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.30) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.21) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.19) << metrics;
   EXPECT_EQ(JsonNumber(metrics, "matched"), 15) << metrics;
   const std::string landmarks = ReadText(dir + "/landmarks.csv");
   EXPECT_EQ(std::count(landmarks.begin(), landmarks.end(), '\n'), 16) << landmarks;  // header + 15
@@ -196,8 +211,9 @@ TEST(RunSimulation, FastSlamMapsTheWorldWithLandmarksAndItsGrid) {
   ASSERT_EQ(run.WaitForExit(seconds(400)), 0) << run.output() << ReadText(dir + "/processes.log");
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.30) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.50) << metrics;
+  // Published: ATE 0.172 m (dead reckoning 1.38 m), landmarks 0.344 m.
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.20) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.40) << metrics;
   EXPECT_EQ(JsonNumber(metrics, "matched"), 12) << metrics;
 
   ConfigTree tree;
@@ -228,8 +244,132 @@ TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.05) << metrics;  // dead reckoning: ~1.4 m
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.012) << metrics;  // published 0.004 m; dead reckoning ~1.4 m
   std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+// The quoted strings of the `"parameters": [...]` array of a run's metrics.json.
+std::vector<std::string> RunParameters(const std::string& metrics) {
+  std::vector<std::string> out;
+  const size_t open = metrics.find("\"parameters\": [");
+  if (open == std::string::npos) return out;
+  const size_t close = metrics.find(']', open);
+  for (size_t at = metrics.find('"', open + 15); at < close; at = metrics.find('"', at + 1)) {
+    const size_t end = metrics.find('"', at + 1);
+    out.push_back(metrics.substr(at + 1, end - at - 1));
+    at = end;
+  }
+  return out;
+}
+
+// Stamp and planar position of each line of a TUM trajectory file.
+std::vector<std::array<double, 3>> ReadTum(const std::string& path) {
+  std::vector<std::array<double, 3>> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream fields(line);
+    std::array<double, 3> p{};
+    if (fields >> p[0] >> p[1] >> p[2]) out.push_back(p);
+  }
+  return out;
+}
+
+struct LaunchCase {
+  std::string dataset;
+  int run_domain, launch_domain;
+};
+void PrintTo(const LaunchCase& c, std::ostream* os) { *os << c.dataset; }
+
+class LaunchEqualsRun : public ::testing::TestWithParam<LaunchCase> {};
+
+TEST_P(LaunchEqualsRun, TheReplayGraphWithTheRunsParametersGivesTheRunsTrajectory) {
+  // What the dataset knows of its robot (odometry kind, laser mount, frames) travels with the
+  // replay: the run's parameters name none of it, and the plain launch graph gives the same result.
+  const LaunchCase c = GetParam();
+  std::string dir = ::testing::TempDir() + "ddslam_launch_eq_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath(c.dataset), "--out", dir},
+                   {{"DDSLAM_DOMAIN_ID", std::to_string(c.run_domain)}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  const double processed = JsonNumber(metrics, "processed");
+  const auto expected = ReadTum(dir + "/trajectory.tum");
+  ASSERT_EQ(static_cast<double>(expected.size()), processed);
+  std::vector<std::string> launch_args{BinPath("ddslam"), "launch", SourcePath("bringup/replay.yaml")};
+  const std::vector<std::string> parameters = RunParameters(metrics);
+  ASSERT_FALSE(parameters.empty()) << metrics;
+  for (const std::string& p : parameters) {
+    for (const char* dataset_knowledge : {"odometry.input", "lidar_ingest.mount", "tinyslam.laser_mount"}) {
+      EXPECT_NE(p.rfind(dataset_knowledge, 0), 0u) << "the run set " << p;
+    }
+    launch_args.push_back("--set");
+    launch_args.push_back(p.rfind("domain_id=", 0) == 0 ? "domain_id=" + std::to_string(c.launch_domain) : p);
+  }
+
+  transport::TransportConfig tc{transport::Vendor::kCycloneDds, static_cast<uint32_t>(c.launch_domain),
+                                transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/pose", transport::QosProfile::kLossless}, {"/slam/status", transport::QosProfile::kLossless}};
+  transport::Node node(tc);
+  // The run's parameters make /pose and /slam/status lossless: both need a reader, or their writer waits.
+  size_t statuses = 0;
+  node.Subscribe<ddslam_msgs::msg::dds_::SlamStatus_>("/slam/status", transport::QosProfile::kLossless,
+                                                      [&](const auto&, const auto&) { ++statuses; });
+  std::vector<std::array<double, 3>> poses;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
+      "/pose", transport::QosProfile::kLossless, [&](const auto& m, const auto&) {
+        const grid::Pose2 p = msgs::ToPose2(m.pose().pose());
+        poses.push_back({msgs::ToSeconds(m.header().stamp()), p.x_m, p.y_m});
+      });
+  ChildProcess launch(launch_args);
+  const bool all = node.SpinUntil([&] { return poses.size() >= expected.size(); }, seconds(300));
+  launch.Signal(SIGINT);
+  EXPECT_EQ(launch.WaitForExit(seconds(150)), 0) << launch.output();
+  ASSERT_TRUE(all) << poses.size() << " of " << expected.size() << " poses, " << statuses << " statuses\n"
+                   << launch.output();
+  ASSERT_EQ(poses.size(), expected.size());
+  double worst_m = 0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_NEAR(poses[i][0], expected[i][0], 1e-6) << i;
+    worst_m = std::max(worst_m, std::hypot(poses[i][1] - expected[i][1], poses[i][2] - expected[i][2]));
+  }
+  EXPECT_LT(worst_m, 1e-6) << "the launch's trajectory departs from the run's by " << worst_m << " m";
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Datasets, LaunchEqualsRun,
+                         ::testing::Values(LaunchCase{"tests/data/coreslam/exp2.dat.gz", 201, 202},
+                                           LaunchCase{"config/sim/room.yaml", 203, 204}),
+                         [](const auto& param_info) {
+                           return param_info.param.dataset.find("coreslam") != std::string::npos ? "coreslam"
+                                                                                                 : "simulation";
+                         });
+
+TEST(FastSlamSeeds, MeanAndWorstAteOverTenSeedsStayNearThePublishedTable) {
+  // The FastSLAM core on MRCLAM robot 1, 100 particles, seeds 1-10 (fastslam_offline, the
+  // process's configuration): published mean ATE 0.281 m, worst 0.399 m, landmarks 0.153 m.
+  std::vector<double> ate, landmarks;
+  for (int seed = 1; seed <= 10; ++seed) {
+    ChildProcess offline({BinPath("fastslam_offline"), SourcePath("tests/data/mrclam/Dataset6"), "--robot", "1",
+                          "--config", SourcePath("config/fastslam.yaml"), "--set",
+                          "fastslam.seed=" + std::to_string(seed)});
+    ASSERT_EQ(offline.WaitForExit(seconds(120)), 0) << offline.output();
+    const std::string& out = offline.output();
+    const size_t a = out.find("ATE "), l = out.find("RMSE ");
+    ASSERT_NE(a, std::string::npos) << out;
+    ASSERT_NE(l, std::string::npos) << out;
+    ate.push_back(std::stod(out.substr(a + 4)));
+    landmarks.push_back(std::stod(out.substr(l + 5)));
+  }
+  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
+  EXPECT_LT(mean(ate), 0.32);
+  EXPECT_LT(*std::max_element(ate.begin(), ate.end()), 0.45);
+  EXPECT_LT(mean(landmarks), 0.18);
 }
 
 }  // namespace

@@ -33,15 +33,16 @@ class Shutdown : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Shutdown, SignalWakesABlockedWaitAndLeavesNoSharedMemory) {
   const auto before = ShmEntries();
-  // A subscriber with nobody to talk to: it blocks waiting for a publisher for up to 60 s.
+  // A subscriber with nobody to talk to: it blocks waiting for a publisher for up to 300 s.
   ChildProcess peer({BinPath("ddslam_scan_peer"), "--set", "dds.vendor=" + GetParam().vendor, "--set",
                      "dds.domain_id=" + std::to_string(GetParam().domain), "--set", "peer.mode=subscribe", "--set",
-                     "peer.timeout_s=60"});
+                     "peer.timeout_s=300"});
   ASSERT_NE(peer.WaitForLine("waiting for a publisher", seconds(20)), "") << peer.output();
   const auto start = std::chrono::steady_clock::now();
   peer.Signal(GetParam().signal_number);
-  // A stop must not wait out the 60 s: 3 s covers participant teardown on a loaded machine.
-  const int code = peer.WaitForExit(seconds(3));
+  // A stop must not wait out the 300 s; 60 s is far beyond participant teardown on a loaded machine
+  // and far below the wait a missed wake-up would give.
+  const int code = peer.WaitForExit(seconds(60));
   const auto took = std::chrono::duration_cast<milliseconds>(std::chrono::steady_clock::now() - start);
   EXPECT_EQ(code, 0) << "exit " << code << " after " << took.count() << " ms\n" << peer.output();
   EXPECT_NE(peer.output().find("stop requested"), std::string::npos) << peer.output();

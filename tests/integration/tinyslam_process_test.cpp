@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
@@ -114,6 +115,9 @@ TEST(TinySlamMount, TheLaserMountComesFromTfStatic) {
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
       "/pose", QosProfile::kState,
       [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
+  std::optional<nav_msgs::msg::dds_::OccupancyGrid_> map;
+  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>("/map", QosProfile::kLatched,
+                                                      [&](const auto& m, const auto&) { map = m; });
   ASSERT_TRUE(node.SpinUntil(
       [&] { return tf_static->MatchedCount() > 0 && scans->MatchedCount() > 0 && odom->MatchedCount() > 0; },
       seconds(20)))
@@ -141,6 +145,30 @@ TEST(TinySlamMount, TheLaserMountComesFromTfStatic) {
   ASSERT_TRUE(node.SpinUntil([&] { return static_cast<int>(poses.size()) >= kSteps; }, seconds(60))) << slam.output();
   EXPECT_NEAR(poses.back().x_m, robot.x_m, 0.05) << slam.output();
   EXPECT_NEAR(poses.back().y_m, robot.y_m, 0.05);
+  // Poses alone cannot tell a wrong mount (a consistent error shifts map and poses together); the
+  // map can: its walls must be where the world's are (odometry here is in the world frame). Read
+  // from the laser's position as if it were base_link's, every wall would sit 0.25 m off.
+  ASSERT_TRUE(node.SpinUntil([&] { return map.has_value(); }, seconds(30))) << slam.output();
+  size_t occupied = 0, on_walls = 0;
+  const double cell = world.cell_m();
+  for (uint32_t y = 0; y < map->info().height(); ++y) {
+    for (uint32_t x = 0; x < map->info().width(); ++x) {
+      if (map->data()[y * map->info().width() + x] < 65) continue;
+      ++occupied;
+      const double wx = map->info().origin().position().x() + (x + 0.5) * map->info().resolution();
+      const double wy = map->info().origin().position().y() + (y + 0.5) * map->info().resolution();
+      bool near = false;  // within one world cell of a wall cell
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          near = near || world.Occupied(static_cast<int>(std::floor(wx / cell)) + dx,
+                                        static_cast<int>(std::floor(wy / cell)) + dy);
+        }
+      }
+      on_walls += near;
+    }
+  }
+  ASSERT_GT(occupied, 50u);
+  EXPECT_GT(static_cast<double>(on_walls) / static_cast<double>(occupied), 0.9) << on_walls << " of " << occupied;
   EXPECT_NE(slam.WaitForLine("laser mount for frame 'laser': [0.25, 0, 0] from /tf_static", seconds(10)), "")
       << slam.output();
   slam.Signal(SIGINT);

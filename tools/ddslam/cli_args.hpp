@@ -1,6 +1,8 @@
 #pragma once
 // A verb's command line: its own flags are taken out by name; what remains is positional
 // arguments and, for verbs that talk DDS, the usual --config/--set layers for RunComponent.
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -30,17 +32,40 @@ class CliArgs {
     }
     return std::nullopt;
   }
+  // `--name X` as a finite number.
   double Number(const std::string& name, double fallback) {
     const auto v = Value(name);
-    if (!v) return fallback;
+    return v ? ParseNumber(name, *v) : fallback;
+  }
+  // `text` as a finite number; throws std::invalid_argument naming `name` otherwise.
+  static double ParseNumber(const std::string& name, const std::string& text) {
     size_t end = 0;
     double x = 0;
     try {
-      x = std::stod(*v, &end);
+      x = std::stod(text, &end);
     } catch (const std::exception&) {
       end = 0;
     }
-    if (end != v->size()) throw std::invalid_argument(name + ": '" + *v + "' is not a number");
+    if (end != text.size() || text.empty() || !std::isfinite(x)) {
+      throw std::invalid_argument(name + ": '" + text + "' is not a finite number");
+    }
+    return x;
+  }
+  // `--name N` as a whole number in [min, max].
+  int64_t Integer(const std::string& name, int64_t fallback, int64_t min, int64_t max) {
+    const auto v = Value(name);
+    if (!v) return fallback;
+    size_t end = 0;
+    long long x = 0;
+    try {
+      x = std::stoll(*v, &end);
+    } catch (const std::exception&) {
+      end = 0;
+    }
+    if (end != v->size() || v->empty()) throw std::invalid_argument(name + ": '" + *v + "' is not a whole number");
+    if (x < min || x > max) {
+      throw std::invalid_argument(name + ": " + *v + " is outside " + std::to_string(min) + ".." + std::to_string(max));
+    }
     return x;
   }
   // What is left: positional arguments; throws on a leftover --flag when `strict`.

@@ -1,5 +1,6 @@
 // `ddslam launch` (see launch_verb.hpp). Exit codes: the graph's (0 after Ctrl-C with clean exits,
-// else the failed required process's code), 2 for a bad graph, which starts nothing.
+// else the failed required process's code), 2 for a bad graph or a process that refuses its
+// configuration; then nothing starts.
 #include "launch_verb.hpp"
 
 #include <signal.h>
@@ -10,6 +11,8 @@
 #include <thread>
 
 #include "cli_args.hpp"
+#include "common/component.hpp"
+#include "launcher/config_check.hpp"
 #include "launcher/supervisor.hpp"
 
 namespace ddslam::cli {
@@ -24,6 +27,13 @@ launcher::GraphContext DefaultGraphContext() {
   return context;
 }
 
+bool ConfigurationsAccepted(const launcher::LaunchGraph& graph, const std::string& verb) {
+  const std::vector<std::string> refusals = launcher::CheckConfigurations(graph);
+  for (const std::string& refusal : refusals) std::cerr << verb << ": " << refusal << "\n";
+  if (!refusals.empty()) std::cerr << verb << ": nothing was started\n";
+  return refusals.empty();
+}
+
 int LaunchMain(int argc, char** argv) {
   CliArgs args(argc, argv);
   std::vector<std::string> overrides;
@@ -34,7 +44,7 @@ int LaunchMain(int argc, char** argv) {
                    "Starts the processes of a launch graph (bringup/*.yaml). --set overrides a graph argument\n"
                    "(e.g. slam.backend=fastslam) or is forwarded to the processes that read the key\n"
                    "(e.g. tinyslam.map.resolution_m=0.05; dds.* goes to all). Ctrl-C stops them in reverse order.\n";
-      return 0;
+      return kExitOk;
     }
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one GRAPH.yaml (see ddslam launch --help)");
@@ -45,6 +55,7 @@ int LaunchMain(int argc, char** argv) {
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
     const launcher::LaunchGraph graph = launcher::LoadGraph(positional[0], overrides, DefaultGraphContext());
+    if (!ConfigurationsAccepted(graph, "ddslam launch")) return kExitConfig;
     launcher::Supervisor supervisor(graph, [](const std::string& process, const std::string& line) {
       std::cout << "[" << process << "] " << line << std::endl;
     });
@@ -61,10 +72,10 @@ int LaunchMain(int argc, char** argv) {
     return code;
   } catch (const launcher::GraphError& e) {
     std::cerr << "ddslam launch: " << e.what() << "\n";
-    return 2;
+    return kExitConfig;
   } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam launch: " << e.what() << "\n";
-    return 2;
+    return kExitConfig;
   }
 }
 

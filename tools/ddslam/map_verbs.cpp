@@ -81,24 +81,26 @@ int Info(CliArgs& args) {
 int Png(CliArgs& args) {
   const auto trajectory_path = args.Value("--trajectory");
   const auto landmarks_path = args.Value("--landmarks");
-  const int scale = static_cast<int>(args.Number("--scale", 2));
-  if (scale < 1 || scale > 16) throw std::invalid_argument("--scale must be 1..16");
+  grid::PictureOptions options;
+  options.scale = static_cast<int>(args.Integer("--scale", 2, 1, 16));
+  options.margin_m = args.Number("--margin-m", options.margin_m);
+  options.crop = !args.Flag("--whole");
+  if (!(options.margin_m >= 0)) throw std::invalid_argument("--margin-m must be >= 0");
   const auto files = args.Positional();
   if (files.size() != 2) {
     throw std::invalid_argument(
-        "usage: ddslam map png FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N]");
+        "usage: ddslam map png FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N] "
+        "[--margin-m M] [--whole]");
   }
   const grid::OccupancyMap map = grid::LoadMap(files[0]);
-  grid::RgbImage image = grid::RenderMap(map, scale);
+  grid::PictureOverlays overlays;
   if (trajectory_path) {
-    std::vector<grid::Point2> points;
-    for (const auto& p : eval::ReadTum(*trajectory_path)) points.push_back({p.pose.x_m, p.pose.y_m});
-    grid::DrawPath(image, map, scale, points, {220, 30, 30});
+    for (const auto& p : eval::ReadTum(*trajectory_path)) overlays.trajectory.push_back({p.pose.x_m, p.pose.y_m});
   }
   if (landmarks_path) {
-    for (const auto& [id, p] : eval::ReadLandmarks(*landmarks_path))
-      grid::DrawCross(image, map, scale, p, 3 * scale, {30, 90, 220});
+    for (const auto& [id, p] : eval::ReadLandmarks(*landmarks_path)) overlays.landmarks.push_back(p);
   }
+  const grid::RgbImage image = grid::RenderMapPicture(map, overlays, options);
   grid::WritePng(files[1], image);
   std::printf("%s: %d x %d pixels\n", files[1].c_str(), image.width, image.height);
   return 0;
@@ -108,7 +110,9 @@ void Usage() {
   std::cout << "usage: ddslam map VERB ...\n\n"
                "  save PREFIX [--mode M] [--timeout-s T]   ask the map server to save PREFIX.yaml + PREFIX.pgm\n"
                "  info FILE.yaml                           describe a nav2 map file\n"
-               "  png FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N]\n"
+               "  png FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N] [--margin-m M] [--whole]\n"
+               "       the known area plus a margin (default 1 m; --whole: the whole grid), a scale bar,\n"
+               "       the trajectory with its start (green) and end (red), landmarks as crosses\n"
                "                                           draw the map, trajectory and landmarks\n";
 }
 

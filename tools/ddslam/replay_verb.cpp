@@ -7,6 +7,9 @@
 // sightings are already detections). Simulated worlds: /scan_raw, /odom_raw (pose), /landmarks.
 // Datasets with ground truth (MRCLAM, simulated) also send /ground_truth PoseStamped (frame
 // `world`, best effort, never waited for: a tool's view, not an input of the graph).
+// What the dataset knows of its robot goes out with it: the laser mount on /tf_static (latched,
+// base -> laser in the dataset's frame names), and velocity-only odometry marked as such (pose
+// covariance[0] = -1, "not provided"), so the odometry process's `input: auto` integrates it.
 #include "replay_verb.hpp"
 
 #include <unistd.h>
@@ -20,6 +23,7 @@
 #include <thread>
 #include <tuple>
 
+#include "cli_args.hpp"
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
@@ -27,7 +31,9 @@
 #include "ddslam_msgs.h"
 #include "geometry_msgs.h"
 #include "nav_msgs.h"
+#include "progress_bar.hpp"
 #include "sensor_msgs.h"
+#include "tf2_msgs.h"
 #include "transport/node.hpp"
 
 namespace ddslam::cli {
@@ -50,6 +56,7 @@ struct ReplayOptions {
   bool sort_stamps = false;  // publish in stamp order (stable) instead of file order
   // Topics whose subscribers must be there before sending (--wait-for a,b; empty: every topic sent).
   std::vector<std::string> wait_for;
+  double synthetic_scan_period_s = 0.1;  // CARMEN logs whose stamps are degenerate replay on this clock
 };
 
 // "all" -> {}; "/scan_raw,/odom_raw" -> the topics.
@@ -66,34 +73,24 @@ std::vector<std::string> TopicList(const std::string& text) {
   return out;
 }
 
-sensor_msgs::msg::dds_::LaserScan_ ToMessage(const datasets::LaserRecord& r) {
-  sensor_msgs::msg::dds_::LaserScan_ m;
-  m.header().stamp(msgs::ToTime(r.stamp_s));
-  m.header().frame_id("laser");
-  m.angle_min(static_cast<float>(r.angle_min_rad));
-  m.angle_increment(static_cast<float>(r.angle_increment_rad));
-  m.angle_max(static_cast<float>(r.angle_min_rad + r.angle_increment_rad * static_cast<double>(r.ranges_m.size() - 1)));
-  m.range_min(static_cast<float>(r.range_min_m));
-  m.range_max(static_cast<float>(r.range_max_m));
-  m.ranges(r.ranges_m);
-  return m;
-}
-
-nav_msgs::msg::dds_::Odometry_ ToMessage(const datasets::OdometryRecord& r, bool velocities_only) {
+nav_msgs::msg::dds_::Odometry_ ToMessage(const datasets::OdometryRecord& r, const datasets::Dataset& d) {
+  const bool velocities_only = d.odometry == datasets::OdometryKind::kVelocity;
   nav_msgs::msg::dds_::Odometry_ m;
   m.header().stamp(msgs::ToTime(r.stamp_s));
-  m.header().frame_id("odom");
-  m.child_frame_id("base_link");
+  m.header().frame_id(d.frames.odom);
+  m.child_frame_id(d.frames.base);
   m.pose().pose(msgs::ToPose(velocities_only ? grid::Pose2{} : r.pose));
+  if (velocities_only) m.pose().covariance()[0] = -1.0;  // the pose is not provided
   m.twist().twist().linear().x(r.linear_mps);
   m.twist().twist().angular().z(r.angular_radps);
   return m;
 }
 
-ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::LandmarkRecord& r) {
+ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::LandmarkRecord& r,
+                                                            const datasets::Dataset& d) {
   ddslam_msgs::msg::dds_::LandmarkObservationArray_ m;
   m.header().stamp(msgs::ToTime(r.stamp_s));
-  m.header().frame_id("base_link");
+  m.header().frame_id(d.frames.base);
   for (const auto& s : r.sightings) {
     ddslam_msgs::msg::dds_::LandmarkObservation_ o;
     o.marker_id(s.id);
@@ -112,10 +109,10 @@ geometry_msgs::msg::dds_::PoseStamped_ ToMessage(const datasets::GroundTruthReco
   return m;
 }
 
-sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r) {
+sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r, const datasets::Dataset& d) {
   sensor_msgs::msg::dds_::JointState_ m;
   m.header().stamp(msgs::ToTime(r.stamp_s));
-  m.header().frame_id("base_link");
+  m.header().frame_id(d.frames.base);
   m.name({"wheel_left_joint", "wheel_right_joint"});
   m.position({static_cast<double>(r.left_ticks), static_cast<double>(r.right_ticks)});  // raw counts
   return m;
@@ -127,6 +124,7 @@ datasets::Dataset Load(const ReplayOptions& o, const std::string& path) {
   datasets::DatasetOptions options;
   options.robot = o.robot;
   options.skip_bad_lines = o.skip_bad_lines;
+  options.synthetic_scan_period_s = o.synthetic_scan_period_s;
   datasets::Dataset dataset = datasets::ReadDataset(path, format, options);
   if (!dataset.notes.empty()) std::cerr << "ddslam replay: " << dataset.notes << "\n";
   if (!dataset.ground_truth.empty()) {  // into the stream by stamp (these formats are in stamp order)
@@ -147,33 +145,6 @@ std::unique_ptr<transport::Publisher<Message>> PublisherIf(bool needed, transpor
                                                            transport::QosProfile profile) {
   return needed ? node.CreatePublisher<Message>(topic, profile) : nullptr;
 }
-
-// "[=====>    ]  123.4 / 2650.0 s  x 12.3" on stderr, at most 10 times a second.
-class ProgressBar {
- public:
-  ProgressBar(bool enabled, double total_s) : enabled_(enabled && isatty(STDERR_FILENO)), total_s_(total_s) {}
-  void Update(double done_s) {
-    if (!enabled_) return;
-    const auto now = steady_clock::now();
-    if (now - last_ < milliseconds(100)) return;
-    last_ = now;
-    const double elapsed = duration<double>(now - start_).count();
-    const int width = 30;
-    const int filled = total_s_ > 0 ? static_cast<int>(width * std::min(1.0, done_s / total_s_)) : width;
-    std::fprintf(stderr, "\r[%s%s] %8.1f / %.1f s  x %.1f ", std::string(static_cast<size_t>(filled), '=').c_str(),
-                 std::string(static_cast<size_t>(width - filled), ' ').c_str(), done_s, total_s_,
-                 elapsed > 0 ? done_s / elapsed : 0.0);
-  }
-  void Finish() {
-    if (enabled_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  double total_s_;
-  steady_clock::time_point start_ = steady_clock::now();
-  steady_clock::time_point last_{};
-};
 
 int Replay(const ReplayOptions& o, const std::string& path, transport::Node& node) {
   datasets::Dataset log;
@@ -213,9 +184,13 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   const auto named = [&o](std::string_view topic) {
     return std::find(o.wait_for.begin(), o.wait_for.end(), topic) != o.wait_for.end();
   };
+  // Ground truth and the laser mount are waited for only when named.
   const auto waited_for = [&o, &named](std::string_view topic) {
-    return topic == kGroundTruth ? named(topic) : o.wait_for.empty() || named(topic);
+    return topic == kGroundTruth || topic == kTfStatic ? named(topic) : o.wait_for.empty() || named(topic);
   };
+  // The laser mount, latched: the scans' consumers look it up by the scans' frame.
+  auto mount =
+      PublisherIf<tf2_msgs::msg::dds_::TFMessage_>(has_scans, node, kTfStatic, transport::QosProfile::kLatched);
   auto truth = PublisherIf<geometry_msgs::msg::dds_::PoseStamped_>(
       has_truth, node, kGroundTruth, waited_for(kGroundTruth) ? profile : transport::QosProfile::kSensor);
   const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
@@ -226,17 +201,26 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return !publisher || publisher->WaitForAcknowledgments(seconds(60));
   };
   const auto subscribed = [&] {
-    return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks) && matched(truth);
+    return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks) && matched(truth) && matched(mount);
   };
   std::string topics;
   for (const auto& [present, topic] :
        {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw}, std::pair{has_landmarks, kLandmarks},
-        std::pair{has_ticks, kJointStates}, std::pair{has_truth, kGroundTruth}}) {
+        std::pair{has_ticks, kJointStates}, std::pair{has_truth, kGroundTruth}, std::pair{has_scans, kTfStatic}}) {
     if (present && waited_for(topic)) topics += (topics.empty() ? "" : ", ") + std::string(topic);
   }
   if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
     std::cerr << "ddslam replay: no subscriber for " << topics << " within " << o.wait_s << " s\n";
     return kExitFailure;
+  }
+  if (mount) {
+    mount->Publish(msgs::ToTfMessage(msgs::ToTransform(msgs::ToTime(datasets::StampOf(log.records.front())),
+                                                       log.frames.base, log.frames.laser, log.laser_mount)));
+    // Lossless and waited for: the mount is with its readers before the first scan.
+    if (o.lossless && waited_for(kTfStatic) && !acknowledged(mount)) {
+      std::cerr << "ddslam replay: " << kTfStatic << " was not acknowledged within 60 s\n";
+      return kExitFailure;
+    }
   }
 
   // The span by the smallest and largest stamps: a file out of stamp order still replays whole.
@@ -247,7 +231,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   }
   const double first = earliest + o.start_s;
   const double last = o.duration_s > 0 ? first + o.duration_s : latest;
-  ProgressBar progress(!o.quiet, last - first);
+  ProgressBar progress(!o.quiet);
+  char progress_text[96];
   const auto wall_start = steady_clock::now();
   size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, sent_truth = 0, failed = 0;
   size_t unheard = 0;  // samples of topics not waited for, held back while nobody subscribed
@@ -276,18 +261,21 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     };
     bool ok = true;
     if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
-      ok = send(scans, ToMessage(*laser), sent_scans);
+      ok = send(scans, msgs::ToLaserScanMsg(*laser, log.frames.laser), sent_scans);
     } else if (const auto* pose = std::get_if<datasets::OdometryRecord>(&record)) {
-      ok = send(odom, ToMessage(*pose, log.velocities_only), sent_odom);
+      ok = send(odom, ToMessage(*pose, log), sent_odom);
     } else if (const auto* sighting = std::get_if<datasets::LandmarkRecord>(&record)) {
-      ok = send(landmarks, ToMessage(*sighting), sent_landmarks);
+      ok = send(landmarks, ToMessage(*sighting, log), sent_landmarks);
     } else if (const auto* wheels = std::get_if<datasets::WheelTicksRecord>(&record)) {
-      ok = send(ticks, ToMessage(*wheels), sent_ticks);
+      ok = send(ticks, ToMessage(*wheels, log), sent_ticks);
     } else if (const auto* reference = std::get_if<datasets::GroundTruthRecord>(&record)) {
       ok = send(truth, ToMessage(*reference), sent_truth);
     }
     failed += !ok;
-    progress.Update(stamp - first);
+    const double done_s = stamp - first, elapsed_s = progress.elapsed_s();
+    std::snprintf(progress_text, sizeof progress_text, "%.1f / %.1f s  x %.1f", done_s, last - first,
+                  elapsed_s > 0 ? done_s / elapsed_s : 0.0);
+    progress.Update(last > first ? done_s / (last - first) : 1.0, progress_text);
   }
   progress.Finish();
   // Every sample must reach the subscribers before this process (and its history) goes away.
@@ -313,57 +301,47 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
 
 int ReplayMain(int argc, char** argv) {
   ReplayOptions options;
-  std::vector<char*> rest = {argv[0]};
+  CliArgs args(argc, argv);
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--rate") {
-        const std::string rate = value();
-        if (rate == "lossless")
-          options.lossless = true;  // so a launch graph can choose by one argument
-        else
-          options.rate = std::stod(rate);
-      } else if (a == "--lossless")
-        options.lossless = true;
-      else if (a == "--start")
-        options.start_s = std::stod(value());
-      else if (a == "--duration")
-        options.duration_s = std::stod(value());
-      else if (a == "--quiet")
-        options.quiet = true;
-      else if (a == "--skip-bad-lines")
-        options.skip_bad_lines = true;
-      else if (a == "--wait-subscribers")
-        options.wait_subscribers = std::stoll(value());
-      else if (a == "--wait-s")
-        options.wait_s = std::stod(value());
-      else if (a == "--format")
-        options.format = value();
-      else if (a == "--robot")
-        options.robot = std::stoi(value());
-      else if (a == "--sort-stamps")
-        options.sort_stamps = true;
-      else if (a == "--wait-for")
-        options.wait_for = TopicList(value());
-      else
-        rest.push_back(argv[i]);
+    if (const auto rate = args.Value("--rate")) {
+      if (*rate == "lossless") {
+        options.lossless = true;  // so a launch graph can choose by one argument
+      } else {
+        options.rate = CliArgs::ParseNumber("--rate", *rate);
+      }
     }
+    options.lossless = args.Flag("--lossless") || options.lossless;
+    options.start_s = args.Number("--start", options.start_s);
+    options.duration_s = args.Number("--duration", options.duration_s);
+    options.quiet = args.Flag("--quiet");
+    options.skip_bad_lines = args.Flag("--skip-bad-lines");
+    if (const auto policy = args.Value("--bad-lines")) {  // the launch graph's spelling: stop | skip
+      if (*policy != "stop" && *policy != "skip") throw std::invalid_argument("--bad-lines: stop or skip");
+      options.skip_bad_lines = options.skip_bad_lines || *policy == "skip";
+    }
+    options.wait_subscribers = args.Integer("--wait-subscribers", options.wait_subscribers, -1, 1000);
+    options.wait_s = args.Number("--wait-s", options.wait_s);
+    options.format = args.Value("--format").value_or(options.format);
+    options.robot = static_cast<int>(args.Integer("--robot", options.robot, 1, 1000));
+    options.sort_stamps = args.Flag("--sort-stamps");
+    if (const auto topics = args.Value("--wait-for")) options.wait_for = TopicList(*topics);
+    options.synthetic_scan_period_s = args.Number("--synthetic-scan-period", options.synthetic_scan_period_s);
     if (!(options.rate > 0) || !std::isfinite(options.rate)) throw std::invalid_argument("--rate must be > 0");
-  } catch (const std::exception& e) {
+    if (!(options.synthetic_scan_period_s > 0)) throw std::invalid_argument("--synthetic-scan-period must be > 0");
+    if (!(options.wait_s >= 0)) throw std::invalid_argument("--wait-s must be >= 0");
+  } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam replay: bad option: " << e.what() << "\n";
     return kExitConfig;
   }
+  std::vector<char*> rest = args.Rest();
   return RunComponent<ReplayOptions>(
       static_cast<int>(rest.size()), rest.data(),
       {"ddslam replay",
        "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /joint_states, /landmarks) with its "
        "original "
        "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
-       "--quiet, --skip-bad-lines, --sort-stamps, --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
+       "--quiet, --skip-bad-lines (or --bad-lines stop|skip), --sort-stamps, --synthetic-scan-period S (logs "
+       "with degenerate stamps; default 0.1), --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
        "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation (default: detected), "
        "--robot N.",
        "DATASET", [&](const ConfigTree&) { return options; },

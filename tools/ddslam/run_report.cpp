@@ -34,13 +34,12 @@ std::string JsonString(const std::string& s) {
 // The saved map, or, for a backend without a grid, an empty (unknown) canvas around everything drawn.
 grid::OccupancyMap Canvas(const RunRecord& r) {
   if (!r.map_yaml.empty()) return grid::LoadMap(r.map_yaml);
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the origin is always in the picture
   const auto extend = [&](double x, double y) {
     x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
   };
   for (const auto& p : r.trajectory) extend(p.pose.x_m, p.pose.y_m);
   for (const auto& [id, p] : r.landmarks) extend(p.x_m, p.y_m);
-  if (x0 > x1) extend(0, 0);
   grid::OccupancyMap map;
   map.resolution_m = 0.02;
   map.origin = {x0 - 1.0, y0 - 1.0, 0.0};
@@ -52,13 +51,12 @@ grid::OccupancyMap Canvas(const RunRecord& r) {
 
 void WritePicture(const RunRecord& r, const std::string& path) {
   const grid::OccupancyMap map = Canvas(r);
-  const int scale = map.width * map.height < 1000000 ? 2 : 1;
-  grid::RgbImage image = grid::RenderMap(map, scale);
-  std::vector<grid::Point2> points;
-  for (const auto& p : r.trajectory) points.push_back({p.pose.x_m, p.pose.y_m});
-  grid::DrawPath(image, map, scale, points, {220, 30, 30});
-  for (const auto& [id, p] : r.landmarks) grid::DrawCross(image, map, scale, p, 4 * scale, {30, 90, 220});
-  grid::WritePng(path, image);
+  grid::PictureOverlays overlays;
+  for (const auto& p : r.trajectory) overlays.trajectory.push_back({p.pose.x_m, p.pose.y_m});
+  for (const auto& [id, p] : r.landmarks) overlays.landmarks.push_back(p);
+  grid::PictureOptions options;
+  options.scale = map.width * map.height < 1000000 ? 2 : 1;
+  grid::WritePng(path, grid::RenderMapPicture(map, overlays, options));
 }
 
 }  // namespace

@@ -29,6 +29,7 @@
 #include "launcher/supervisor.hpp"
 #include "map_save_client.hpp"
 #include "nav_msgs.h"
+#include "progress_bar.hpp"
 #include "run_report.hpp"
 
 namespace ddslam::cli {
@@ -45,6 +46,7 @@ struct RunOptions {
   int robot = -1;
   std::vector<std::string> sets;
   bool verbose = false;
+  bool skip_bad_lines = false;
 };
 
 std::string Absolute(const std::string& path) {
@@ -83,18 +85,6 @@ std::string FindRelations(const std::string& dataset, const std::string& out_dir
   return "";
 }
 
-// Progress on a terminal: one line rewritten in place.
-void ShowProgress(size_t done, size_t total, double wall_s, double data_s, bool tty) {
-  if (!tty) return;
-  const int width = 30;
-  const double f = total == 0 ? 1.0 : std::min(1.0, static_cast<double>(done) / static_cast<double>(total));
-  std::string bar(static_cast<size_t>(f * width), '#');
-  bar.resize(width, '-');
-  std::fprintf(stderr, "\r[%s] %3.0f%% %zu/%zu  %.1f s  x%.0f real time ", bar.c_str(), 100 * f, done, total, wall_s,
-               wall_s > 0 ? data_s / wall_s : 0.0);
-  std::fflush(stderr);
-}
-
 // What the dataset holds, read once before anything starts.
 struct DatasetSummary {
   datasets::Format format = datasets::Format::kCarmen;
@@ -102,7 +92,7 @@ struct DatasetSummary {
   std::string event_name = "scans";
   bool grid_for_fastslam = false;  // scans and landmarks: fastslam maps with its per-particle grid
   double first_s = 0, last_s = 0;
-  grid::Pose2 laser_mount;  // known for simulated worlds
+  std::string notes;  // what the reader dropped or changed
   eval::Trajectory ground_truth;
   eval::LandmarkPositions landmarks;
 };
@@ -114,10 +104,11 @@ DatasetSummary Summarise(const RunOptions& o) {
   d.format = datasets::DetectFormat(o.dataset);
   datasets::DatasetOptions options;
   options.robot = o.robot < 0 ? 1 : o.robot;
+  options.skip_bad_lines = o.skip_bad_lines;
   const datasets::Dataset data = datasets::ReadDataset(o.dataset, d.format, options);
   for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
   for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
-  d.laser_mount = data.laser_mount;
+  d.notes = data.notes;
   size_t scans = 0, odometry = 0, sightings = 0;
   for (const auto& r : data.records) {
     scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
@@ -211,20 +202,13 @@ int Run(const RunOptions& o) {
        {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
-  // How each format's robot reports its motion, and (CoreSLAM's exp2.dat robot) where its laser sits.
-  if (dataset.format == datasets::Format::kMrclam) overrides.push_back("odometry.input=velocity");
-  if (dataset.format == datasets::Format::kCoreslam) {
-    overrides.push_back("odometry.input=wheel_ticks");
-    overrides.push_back("lidar_ingest.mount=[0.145, 0.0, 0.0]");
-  }
-  if (dataset.format == datasets::Format::kSimulation) {
-    const grid::Pose2& m = dataset.laser_mount;
-    overrides.push_back("lidar_ingest.mount=[" + std::to_string(m.x_m) + ", " + std::to_string(m.y_m) + ", " +
-                        std::to_string(m.yaw_rad) + "]");
-  }
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
-  // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks).
-  if (o.backend == "tinyslam") overrides.push_back("replay.wait_for=/scan_raw,/odom_raw,/joint_states");
+  // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
+  // the laser mount included.
+  overrides.push_back(o.backend == "tinyslam"
+                          ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
+                          : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static");
+  if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
                                               : "fastslam.process_every_message=true");
   overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
@@ -232,6 +216,7 @@ int Run(const RunOptions& o) {
   const launcher::LaunchGraph graph =
       launcher::LoadGraph(context.root_dir + "/bringup/replay.yaml", overrides, context);
   record.parameters = overrides;
+  if (!ConfigurationsAccepted(graph, "ddslam run")) return kExitConfig;
 
   std::ofstream process_log(o.out_dir + "/processes.log");
   std::mutex log_mutex;
@@ -240,10 +225,11 @@ int Run(const RunOptions& o) {
     process_log << "[" << process << "] " << line << '\n';
     if (o.verbose) std::cerr << "[" << process << "] " << line << '\n';
   });
-  const bool tty = isatty(STDERR_FILENO) != 0;
+  ProgressBar progress(true);
   std::printf("ddslam run: %s, %zu %s (%.0f s of data), %s on %s, domain %d -> %s\n", o.dataset.c_str(), expected,
               dataset.event_name.c_str(), record.data_span_s, o.backend.c_str(), o.vendor.c_str(), domain,
               o.out_dir.c_str());
+  if (!dataset.notes.empty()) std::printf("ddslam run: %s\n", dataset.notes.c_str());
   std::fflush(stdout);
   const auto start = steady_clock::now();
   supervisor.Start();
@@ -255,17 +241,20 @@ int Run(const RunOptions& o) {
                    milliseconds(200));
     last_events = events;
     const double wall_s = duration<double>(steady_clock::now() - start).count();
-    ShowProgress(events, expected, wall_s,
-                 record.trajectory.empty() ? 0.0 : record.trajectory.back().stamp_s - dataset.first_s, tty);
+    const double data_s = record.trajectory.empty() ? 0.0 : record.trajectory.back().stamp_s - dataset.first_s;
+    char text[96];
+    std::snprintf(text, sizeof text, "%zu/%zu  %.1f s  x%.0f real time", events, expected, wall_s,
+                  wall_s > 0 ? data_s / wall_s : 0.0);
+    progress.Update(expected == 0 ? 1.0 : static_cast<double>(events) / static_cast<double>(expected), text);
     if (supervisor.WaitFor(milliseconds(0))) {
-      if (tty) std::fprintf(stderr, "\n");
+      progress.Finish();
       std::cerr << "ddslam run: the graph stopped: " << supervisor.failure() << " (see " << o.out_dir
                 << "/processes.log)\n";
       return kExitFailure;
     }
   }
   if (const int replay_code = *supervisor.LastExitOf("replay"); replay_code != 0) {
-    if (tty) std::fprintf(stderr, "\n");
+    progress.Finish();
     std::cerr << "ddslam run: the replay failed with code " << replay_code << " (see " << o.out_dir
               << "/processes.log)\n";
     supervisor.RequestStop();
@@ -288,7 +277,7 @@ int Run(const RunOptions& o) {
   node.SpinUntil([&] { return events >= expected; }, seconds(10));
   record.wall_s = duration<double>(steady_clock::now() - start).count();
   if (final_path.size() > record.trajectory.size()) record.trajectory = final_path;
-  if (tty) std::fprintf(stderr, "\n");
+  progress.Finish();
   if (events < expected) {
     std::cerr << "ddslam run: " << expected - events << " of " << expected << " " << dataset.event_name
               << " were not accounted for by the backend\n";
@@ -309,12 +298,14 @@ int Run(const RunOptions& o) {
 
 void Usage() {
   std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
-               "                  [--robot N] [--set key=value]... [--verbose]\n\n"
+               "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose]\n\n"
                "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
                "world such as config/sim/room.yaml) losslessly through the real process graph (bringup/replay.yaml),\n"
                "drains it in order, saves the map (backends with a grid) and writes DIR/map.yaml, map.pgm, map.png,\n"
                "trajectory.tum, landmarks.csv (landmark backends), metrics.json, report.md and processes.log\n"
-               "(default DIR: ddslam_run). --set goes to the graph.\n";
+               "(default DIR: ddslam_run). --set goes to the graph; every process checks its configuration before\n"
+               "any starts. --skip-bad-lines skips (and counts) malformed dataset lines, a line cut off at the end\n"
+               "of the file included.\n";
 }
 
 }  // namespace
@@ -325,13 +316,14 @@ int RunMain(int argc, char** argv) {
   try {
     if (args.Flag("--help")) {
       Usage();
-      return 0;
+      return kExitOk;
     }
     o.backend = args.Value("--backend").value_or(o.backend);
     o.out_dir = Absolute(args.Value("--out").value_or("ddslam_run"));
     o.vendor = args.Value("--vendor").value_or(o.vendor);
     o.robot = static_cast<int>(args.Number("--robot", -1));
     o.verbose = args.Flag("--verbose");
+    o.skip_bad_lines = args.Flag("--skip-bad-lines");
     while (const auto s = args.Value("--set")) o.sets.push_back(*s);
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one DATASET (see ddslam run --help)");
@@ -344,16 +336,16 @@ int RunMain(int argc, char** argv) {
     return Run(o);
   } catch (const launcher::GraphError& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";
-    return 2;
+    return kExitConfig;
   } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";
-    return 2;
+    return kExitConfig;
   } catch (const datasets::DatasetError& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";
-    return 3;
+    return kExitBadInput;
   } catch (const std::runtime_error& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";
-    return 1;
+    return kExitFailure;
   }
 }
 

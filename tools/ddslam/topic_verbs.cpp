@@ -10,6 +10,7 @@
 #include <map>
 #include <numeric>
 
+#include "cli_args.hpp"
 #include "common/component.hpp"
 #include "transport/cdr_walker.hpp"
 #include "transport/idl_schema.hpp"
@@ -190,37 +191,22 @@ int TopicMain(int argc, char** argv) {
     return kExitConfig;
   }
   // Verb flags are taken out here; the rest (--config, --set, --log-level, TOPIC) goes to the skeleton.
-  std::vector<char*> rest = {argv[0]};
+  CliArgs args(argc - 1, argv + 1);
   try {
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--once")
-        options.once = true;
-      else if (a == "--count")
-        options.count = std::stoll(value());
-      else if (a == "--wait-s")
-        options.wait_s = std::stod(value());
-      else if (a == "--duration-s")
-        options.duration_s = std::stod(value());
-      else if (a == "--array-limit")
-        options.array_limit = std::stoul(value());
-      else if (a == "--window")
-        options.window = std::stoul(value());
-      else if (a == "--type")
-        options.type = value();
-      else if (a == "--qos")
-        options.qos = value();
-      else
-        rest.push_back(argv[i]);
-    }
-  } catch (const std::exception& e) {
+    options.once = args.Flag("--once");
+    options.count = args.Integer("--count", options.count, 0, INT64_MAX);
+    options.wait_s = args.Number("--wait-s", options.wait_s);
+    options.duration_s = args.Number("--duration-s", options.duration_s);
+    options.array_limit = static_cast<size_t>(args.Integer("--array-limit", 32, 0, INT32_MAX));
+    options.window = static_cast<size_t>(args.Integer("--window", 1000, 2, INT32_MAX));
+    options.type = args.Value("--type").value_or("");
+    options.qos = args.Value("--qos").value_or("");
+  } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam topic " << options.verb << ": bad option: " << e.what() << "\n";
     return kExitConfig;
   }
+  std::vector<char*> rest = args.Rest();
+  rest[0] = argv[0];
   const std::string name = "ddslam topic " + options.verb;
   const std::string summary =
       options.verb == "list" ? "Lists topics seen through discovery. Flags: --wait-s S (default 2)."

@@ -98,7 +98,9 @@ void ParseFlaser(const Fields& f, const CarmenOptions& o, std::vector<Record>& o
   if (n < 2) f.Fail("a scan needs at least 2 readings");
   LaserRecord laser;
   laser.angle_min_rad = -o.flaser_fov_rad / 2;
-  laser.angle_increment_rad = o.flaser_fov_rad / static_cast<double>(n);
+  // An odd count (181, 361) spans the field of view inclusively, a beam at each end and one straight
+  // ahead (GMapping's CARMEN reader assumes the same); an even count (180, 360) is fov / n apart.
+  laser.angle_increment_rad = o.flaser_fov_rad / static_cast<double>(n % 2 == 1 ? n - 1 : n);
   laser.range_min_m = o.min_range_m;
   laser.range_max_m = o.max_range_m;
   for (size_t i = 0; i < n; ++i) laser.ranges_m.push_back(ToRange(f.Number(2 + i, "range"), o));
@@ -136,13 +138,18 @@ void ParseRobotLaser(const Fields& f, const CarmenOptions& o, std::vector<Record
   out.emplace_back(std::move(laser));
 }
 
-void ParseOdom(const Fields& f, std::vector<Record>& out) {
+// False for an ODOM line without a stamp (ipc and logger timestamps 0: the corrected pose that
+// many Radish "-corrected" logs write after each scan, whose own line already carries its odometry).
+bool ParseOdom(const Fields& f, std::vector<Record>& out) {
   OdometryRecord odom;
   odom.pose = {f.Number(1, "x"), f.Number(2, "y"), f.Number(3, "theta")};
   odom.linear_mps = f.Number(4, "tv");
   odom.angular_radps = f.Number(5, "rv");
   odom.stamp_s = f.Number(7, "ipc_timestamp");
+  const double logger_s = f.size() > 9 ? f.Number(9, "logger_timestamp") : 0.0;
+  if (odom.stamp_s == 0 && logger_s == 0) return false;
   out.emplace_back(odom);
+  return true;
 }
 
 }  // namespace
@@ -164,7 +171,7 @@ CarmenLog ReadCarmen(const std::string& path, const CarmenOptions& options) {
       } else if (kind == "ROBOTLASER1") {
         ParseRobotLaser(fields, options, log.records);
       } else if (kind == "ODOM") {
-        ParseOdom(fields, log.records);
+        if (!ParseOdom(fields, log.records)) ++log.unstamped_odometry;
       }
     } catch (const DatasetError& e) {
       if (!options.skip_bad_lines) throw;

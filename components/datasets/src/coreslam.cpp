@@ -12,7 +12,24 @@
 namespace ddslam::datasets {
 namespace {
 
-constexpr size_t kHeaderFields = 25;  // stamp, unused, left ticks, right ticks, 21 robot fields
+// Where a line's fields are; the layout is told apart by the field count.
+struct Layout {
+  size_t header_fields;  // fields before the ranges
+  size_t left_field, right_field;
+  bool ticks_negated;  // the file holds -ticks
+};
+// exp2.dat: stamp, unused, left ticks, right ticks, 21 robot fields, ranges.
+constexpr Layout kExp2Layout{25, 2, 3, false};
+// The original tinySLAM distribution: stamp, -left ticks, -right ticks, three floats, seven zeros, ranges.
+constexpr Layout kTinySlamLayout{13, 1, 2, true};
+constexpr size_t kMinHeaderFields = 13;
+
+const Layout* LayoutFor(size_t fields, int beams) {
+  for (const Layout* l : {&kExp2Layout, &kTinySlamLayout}) {
+    if (fields == l->header_fields + static_cast<size_t>(beams)) return l;
+  }
+  return nullptr;
+}
 
 // Splits a line on blanks.
 std::vector<std::string> SplitFields(const std::string& line) {
@@ -44,15 +61,30 @@ bool ParseInteger(const std::string& text, int64_t& value) {
 // One line into its two records; returns the reason when it is malformed.
 std::string ParseLine(const std::string& line, const CoreslamOptions& o, WheelTicksRecord& ticks, LaserRecord& laser) {
   const std::vector<std::string> f = SplitFields(line);
-  const size_t expected = kHeaderFields + static_cast<size_t>(o.beams);
-  if (f.size() != expected) {
-    return "expected " + std::to_string(expected) + " fields (25 robot fields and " + std::to_string(o.beams) +
-           " ranges), found " + std::to_string(f.size());
+  const Layout* layout = LayoutFor(f.size(), o.beams);
+  if (layout == nullptr) {
+    return "expected " + std::to_string(kExp2Layout.header_fields + static_cast<size_t>(o.beams)) +
+           " fields (25 robot fields and " + std::to_string(o.beams) + " ranges) or " +
+           std::to_string(kTinySlamLayout.header_fields + static_cast<size_t>(o.beams)) +
+           " (13 and the ranges), found " + std::to_string(f.size());
   }
+  const size_t kHeaderFields = layout->header_fields;
   int64_t stamp_us = 0;
   if (!ParseInteger(f[0], stamp_us) || stamp_us < 0) return "field 1: expected the timestamp in microseconds";
-  if (!ParseInteger(f[2], ticks.left_ticks)) return "field 3: expected the left wheel's tick counter";
-  if (!ParseInteger(f[3], ticks.right_ticks)) return "field 4: expected the right wheel's tick counter";
+  if (!ParseInteger(f[layout->left_field], ticks.left_ticks)) {
+    return "field " + std::to_string(layout->left_field + 1) + ": expected the left wheel's tick counter";
+  }
+  if (!ParseInteger(f[layout->right_field], ticks.right_ticks)) {
+    return "field " + std::to_string(layout->right_field + 1) + ": expected the right wheel's tick counter";
+  }
+  if (layout->ticks_negated) {
+    ticks.left_ticks = -ticks.left_ticks;
+    ticks.right_ticks = -ticks.right_ticks;
+  }
+  for (size_t i = 1; i < kHeaderFields; ++i) {
+    double unused = 0;
+    if (!ParseDouble(f[i], unused)) return "field " + std::to_string(i + 1) + ": expected a number";
+  }
   ticks.stamp_s = static_cast<double>(stamp_us) * 1e-6;
   laser.stamp_s = ticks.stamp_s;
   laser.range_min_m = o.range_min_m;
@@ -111,9 +143,14 @@ bool IsCoreslamLog(const std::string& path) {
     while (in.Next(line)) {
       const std::vector<std::string> f = SplitFields(line);
       if (f.empty()) continue;
-      if (f.size() < kHeaderFields) return false;
-      int64_t stamp = 0, left = 0, right = 0;
-      return ParseInteger(f[0], stamp) && ParseInteger(f[2], left) && ParseInteger(f[3], right);
+      if (f.size() < kMinHeaderFields) return false;
+      // Numbers only (CARMEN lines start with a keyword), an integer stamp first.
+      int64_t stamp = 0;
+      double number = 0;
+      for (size_t i = 1; i < kMinHeaderFields; ++i) {
+        if (!ParseDouble(f[i], number)) return false;
+      }
+      return ParseInteger(f[0], stamp);
     }
   } catch (const DatasetError&) {
   }

@@ -5,6 +5,7 @@
 #include "datasets/carmen.hpp"
 #include "datasets/mrclam.hpp"
 #include "datasets/simulator.hpp"
+#include "datasets/synthetic_clock.hpp"
 
 namespace ddslam::datasets {
 
@@ -25,6 +26,21 @@ const char* FormatName(Format format) {
   }
   return "?";
 }
+
+const char* OdometryKindName(OdometryKind kind) {
+  switch (kind) {
+    case OdometryKind::kPose: return "pose";
+    case OdometryKind::kVelocity: return "velocity";
+    case OdometryKind::kWheelTicks: return "wheel_ticks";
+  }
+  return "?";
+}
+
+namespace {
+
+void AddNote(Dataset& d, const std::string& note) { d.notes += (d.notes.empty() ? "" : "; ") + note; }
+
+}  // namespace
 
 Format DetectFormat(const std::string& path) {
   if (IsMrclamDirectory(path)) return Format::kMrclam;
@@ -48,12 +64,13 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     out.records = std::move(log.records);
     out.ground_truth = std::move(log.ground_truth);
     out.landmarks = std::move(log.landmarks);
-    out.velocities_only = true;
+    out.odometry = OdometryKind::kVelocity;
     out.skipped_lines = log.skipped_lines;
     out.skipped_reasons = std::move(log.skipped_reasons);
     if (log.robot_sightings + log.unknown_barcodes > 0) {
-      out.notes = "robot " + std::to_string(o.robot) + ": dropped " + std::to_string(log.robot_sightings) +
-                  " sightings of other robots and " + std::to_string(log.unknown_barcodes) + " of unknown barcodes";
+      AddNote(out, "robot " + std::to_string(o.robot) + ": dropped " + std::to_string(log.robot_sightings) +
+                       " sightings of other robots and " + std::to_string(log.unknown_barcodes) +
+                       " of unknown barcodes");
     }
   } else if (format == Format::kSimulation) {
     SimulationConfig config;
@@ -74,6 +91,8 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     CoreslamOptions options = o.coreslam;
     options.skip_bad_lines = o.skip_bad_lines;
     CoreslamLog log = ReadCoreslam(path, options);
+    out.odometry = OdometryKind::kWheelTicks;
+    out.laser_mount = options.laser_mount;
     out.records = std::move(log.records);
     out.skipped_lines = log.skipped_lines;
     out.skipped_reasons = std::move(log.skipped_reasons);
@@ -84,6 +103,22 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     out.records = std::move(log.records);
     out.skipped_lines = log.skipped_lines;
     out.skipped_reasons = std::move(log.skipped_reasons);
+    if (log.unstamped_odometry > 0) {
+      AddNote(out, "ignored " + std::to_string(log.unstamped_odometry) +
+                       " ODOM lines with zero stamps (corrected poses; each scan line carries its odometry)");
+    }
+  }
+  if (format == Format::kCarmen || format == Format::kCoreslam) {
+    if (const auto why = DegenerateStamps(out.records)) {
+      if (!(o.synthetic_scan_period_s > 0)) throw DatasetError(path + ": the synthetic scan period must be > 0");
+      ApplySyntheticClock(out.records, o.synthetic_scan_period_s);
+      AddNote(out, "the log's stamps cannot be replayed (" + *why + "): using a synthetic clock, scan k at (k + 1) * " +
+                       std::to_string(o.synthetic_scan_period_s) + " s");
+    }
+  }
+  if (out.skipped_lines > 0) {
+    AddNote(out, "skipped " + std::to_string(out.skipped_lines) + " malformed line" +
+                     (out.skipped_lines == 1 ? "" : "s") + " (--skip-bad-lines)");
   }
   return out;
 }

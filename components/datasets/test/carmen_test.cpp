@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <tuple>
 
 namespace ddslam::datasets {
 namespace {
@@ -43,6 +44,41 @@ TEST(Carmen, FlaserGivesOdometryAndAScan) {
   EXPECT_NEAR(scan.angle_increment_rad, M_PI / 4, 1e-12);
   const auto& odom2 = std::get<OdometryRecord>(log.records[2]);
   EXPECT_DOUBLE_EQ(odom2.linear_mps, 0.3);
+}
+
+// "FLASER n r1..rn" with n readings of 1 m, then the poses and stamps.
+std::string FlaserLine(size_t n, double stamp_s) {
+  std::string line = "FLASER " + std::to_string(n);
+  for (size_t i = 0; i < n; ++i) line += " 1.0";
+  return line + " 0 0 0 0 0 0 " + std::to_string(stamp_s) + " host " + std::to_string(stamp_s) + "\n";
+}
+
+TEST(Carmen, OddFlaserCountsSpanTheFieldOfViewInclusively) {
+  // 181 and 361 readings: a beam at -90, one straight ahead, one at +90 deg (1 deg and 0.5 deg apart);
+  // 180 and 360: fov / n apart, the last beam one step short of +90 deg.
+  for (const auto& [n, step_deg, last_deg] : {std::tuple{size_t{180}, 1.0, 89.0}, std::tuple{size_t{181}, 1.0, 90.0},
+                                              std::tuple{size_t{360}, 0.5, 89.5}, std::tuple{size_t{361}, 0.5, 90.0}}) {
+    const auto log = ReadCarmen(Write("fov" + std::to_string(n) + ".log", FlaserLine(n, 1.0)));
+    const auto& scan = std::get<LaserRecord>(log.records[1]);
+    ASSERT_EQ(scan.ranges_m.size(), n);
+    EXPECT_NEAR(scan.angle_min_rad, -M_PI / 2, 1e-12) << n;
+    EXPECT_NEAR(scan.angle_increment_rad, step_deg * M_PI / 180, 1e-12) << n;
+    EXPECT_NEAR(scan.angle_max_rad(), last_deg * M_PI / 180, 1e-12) << n;
+  }
+}
+
+TEST(Carmen, OdomLinesWithZeroStampsAreIgnoredAndTimeNeverGoesBack) {
+  // A Radish "-corrected" log: after each scan an ODOM line with the corrected pose and no stamp.
+  const std::string text = FlaserLine(4, 10.0) + "ODOM 5 5 1 0 0 0 0 host 0\n" + FlaserLine(4, 10.2) +
+                           "ODOM 6 5 1 0 0 0 0 host 0\n" + "ODOM 1 2 0.5 0.3 0.1 0 10.3 host 10.3\n";
+  const auto log = ReadCarmen(Write("corrected.log", text));
+  EXPECT_EQ(log.unstamped_odometry, 2u);
+  ASSERT_EQ(log.records.size(), 5u);  // two scans with their odometry, one stamped ODOM
+  double previous = -1;
+  for (const auto& r : log.records) {
+    EXPECT_GE(StampOf(r), previous);
+    previous = StampOf(r);
+  }
 }
 
 TEST(Carmen, ReadsGzipByContent) {

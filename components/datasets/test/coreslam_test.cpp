@@ -53,6 +53,38 @@ TEST(Coreslam, ReadsTicksAndRangesOfEveryLine) {
   EXPECT_FLOAT_EQ(scan.ranges_m[681], 5.0f);
 }
 
+TEST(Coreslam, TheOriginalTinySlamLayoutIsReadByItsFieldCount) {
+  // coreslam_tinyslam_layout.dat holds the same three scans as coreslam_tiny.dat in the original
+  // tinySLAM distribution's layout: 695 fields, the tick counters negated.
+  const std::string path = DataDir() + "/coreslam_tinyslam_layout.dat";
+  EXPECT_TRUE(IsCoreslamLog(path));
+  const CoreslamLog seven = ReadCoreslam(Fixture());
+  const CoreslamLog six = ReadCoreslam(path);
+  ASSERT_EQ(six.records.size(), seven.records.size());
+  for (size_t i = 0; i < six.records.size(); i += 2) {
+    const auto& a = std::get<WheelTicksRecord>(six.records[i]);
+    const auto& b = std::get<WheelTicksRecord>(seven.records[i]);
+    EXPECT_EQ(a.left_ticks, b.left_ticks);
+    EXPECT_EQ(a.right_ticks, b.right_ticks);
+    EXPECT_DOUBLE_EQ(a.stamp_s, b.stamp_s);
+    const auto& sa = std::get<LaserRecord>(six.records[i + 1]);
+    const auto& sb = std::get<LaserRecord>(seven.records[i + 1]);
+    ASSERT_EQ(sa.ranges_m.size(), 682u);
+    for (size_t k = 2; k < sa.ranges_m.size(); ++k) EXPECT_FLOAT_EQ(sa.ranges_m[k], sb.ranges_m[k]) << k;
+  }
+  EXPECT_EQ(std::get<WheelTicksRecord>(six.records[2]).left_ticks, 1704);  // stored as -1704
+  // A line of neither length names both.
+  const std::string odd = WriteTemp("odd.dat", std::string(FixtureLines()[0]) + " 1\n");
+  try {
+    ReadCoreslam(odd);
+    ADD_FAILURE() << "no error";
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 707 fields (25 robot fields and 682 ranges) or 695"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Coreslam, ClockwiseBeamsArePublishedInAscendingAngle) {
   CoreslamOptions options;
   options.beams_clockwise = true;
@@ -113,7 +145,11 @@ TEST(Dataset, FormatsAreDetectedFromTheContent) {
   EXPECT_THROW(ReadDataset(Fixture(), Format::kCoreslam, second_robot), DatasetError);
   const Dataset d = ReadDataset(Fixture(), Format::kCoreslam);
   EXPECT_EQ(d.records.size(), 6u);
-  EXPECT_FALSE(d.velocities_only);
+  // What the format knows of its robot: wheel encoders, the laser 0.145 m ahead of the axle.
+  EXPECT_EQ(d.odometry, OdometryKind::kWheelTicks);
+  EXPECT_DOUBLE_EQ(d.laser_mount.x_m, 0.145);
+  EXPECT_EQ(d.frames.laser, "laser");
+  EXPECT_EQ(ReadDataset(DataDir() + "/mrclam_tiny", Format::kMrclam).odometry, OdometryKind::kVelocity);
 }
 
 }  // namespace

@@ -62,6 +62,23 @@ TEST(CellModel, EffectiveValuePullsLowQualityTowardsUnknown) {  // Eq. 2
   EXPECT_FLOAT_EQ(EffectiveValue(0.01f, 0.5f), 0.255f);
 }
 
+TEST(CellModel, ModifiedCellAveragesEffectiveValuesAtAnyQuality) {  // Eq. 2 inside the running mean
+  // A hit and a miss at quality 0.6, a hit at quality 1: effective values 0.77, 0.206 and 0.95
+  // (by hand: 0.5 + 0.45 x 0.6, 0.5 - 0.49 x 0.6), mean 0.642, in every order.
+  const std::vector<std::pair<float, float>> observations = {{kHit, 0.6f}, {kMiss, 0.6f}, {kHit, 1.0f}};
+  for (const std::vector<int>& order : {std::vector<int>{0, 1, 2}, {2, 1, 0}, {1, 2, 0}}) {
+    float mean = 0.5f;
+    uint16_t count = 0;
+    for (int i : order) mean = UpdateModifiedCell(mean, count, observations[i].first, observations[i].second);
+    EXPECT_NEAR(mean, 0.642f, 1e-6f);
+    EXPECT_EQ(count, 3);
+  }
+  // One low-quality observation alone is its effective value, not the raw one.
+  float mean = 0.5f;
+  uint16_t count = 0;
+  EXPECT_NEAR(UpdateModifiedCell(mean, count, kHit, 0.2f), 0.59f, 1e-6f);
+}
+
 TEST(CellModel, ModifiedCountSaturatesWithoutOverflow) {
   float mean = 0.5f;
   uint16_t count = 65534;

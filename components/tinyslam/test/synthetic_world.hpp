@@ -16,6 +16,7 @@ class SyntheticWorld {
   Scan ScanFrom(const grid::Pose2& laser_pose, int beams, double fov_rad, double max_range_m) const;
 
   bool Occupied(int col, int row_from_bottom) const;
+  double cell_m() const { return cell_m_; }
   double width_m() const { return static_cast<double>(cols_) * cell_m_; }
   double height_m() const { return static_cast<double>(rows_.size()) * cell_m_; }
 

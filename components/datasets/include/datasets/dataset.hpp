@@ -24,19 +24,41 @@ struct DatasetOptions {
   int robot = 1;  // MRCLAM: 1..5; the single-robot formats accept only 1
   bool skip_bad_lines = false;
   CoreslamOptions coreslam;  // the laser of a CoreSLAM log
+  // CARMEN and CoreSLAM logs whose stamps cannot be replayed (datasets/synthetic_clock.hpp) replay on
+  // a synthetic clock: scan k at (k + 1) * this.
+  double synthetic_scan_period_s = 0.1;
 };
 
-// One robot's data, whatever the format.
+// How a dataset's robot reports its motion (what `ddslam replay` publishes and how the odometry
+// process must read it).
+enum class OdometryKind {
+  kPose,        // OdometryRecords carry the base's own dead-reckoned pose (CARMEN, the simulator)
+  kVelocity,    // OdometryRecords carry only velocities (MRCLAM): the pose is not provided
+  kWheelTicks,  // WheelTicksRecords: raw encoder counters (CoreSLAM)
+};
+const char* OdometryKindName(OdometryKind kind);
+
+// The frame names a dataset's drivers would use (REP 105).
+struct DatasetFrames {
+  std::string odom = "odom";
+  std::string base = "base_link";
+  std::string laser = "laser";
+};
+
+// One robot's data, whatever the format, with what the format knows about the robot.
 struct Dataset {
   Format format = Format::kCarmen;
   std::vector<Record> records;                  // file order (MRCLAM: stamp order)
   std::vector<GroundTruthRecord> ground_truth;  // MRCLAM's motion capture, the simulator's truth
   std::map<int, grid::Point2> landmarks;        // MRCLAM's and the simulator's landmark positions
-  grid::Pose2 laser_mount;                      // where the simulator's laser sits (others: unknown, 0)
-  bool velocities_only = false;                 // odometry records carry velocities, not a pose
+  OdometryKind odometry = OdometryKind::kPose;
+  DatasetFrames frames;
+  // Where the laser sits on the base (frames.base -> frames.laser): the simulator's configured mount,
+  // the CoreSLAM robot's 0.145 m, 0 for CARMEN logs (their poses are the laser's).
+  grid::Pose2 laser_mount;
   size_t skipped_lines = 0;
   std::vector<std::string> skipped_reasons;
-  std::string notes;  // what the reader dropped, for the user (empty: nothing)
+  std::string notes;  // what the reader dropped or changed, for the user (empty: nothing)
 };
 
 // Throws DatasetError("FILE:LINE: ...") as the format's reader does.

@@ -1,6 +1,7 @@
 #pragma once
-// A picture of a map for people: the occupancy in grey levels (as the PGM), a trajectory drawn as a
-// line and landmarks as crosses, written as PNG.
+// A picture of a map for people: the occupancy in grey levels (as the PGM), cropped to what is known,
+// a trajectory drawn as a line with its start and end marked, landmarks as crosses, a scale bar;
+// written as PNG.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +28,27 @@ RgbImage RenderMap(const OccupancyMap& map, int scale = 1);
 void DrawPath(RgbImage& image, const OccupancyMap& map, int scale, const std::vector<Point2>& points, Rgb color);
 // Draws a cross of half-size `half_px` at world point `p`.
 void DrawCross(RgbImage& image, const OccupancyMap& map, int scale, Point2 p, int half_px, Rgb color);
+
+// What a picture of a map shows over its cells (world frame, m).
+struct PictureOverlays {
+  std::vector<Point2> trajectory;  // a red line, a green square at its start and a red one at its end
+  std::vector<Point2> landmarks;   // blue crosses
+};
+
+// How a picture of a map is drawn.
+struct PictureOptions {
+  int scale = 2;          // pixels per cell
+  double margin_m = 1.0;  // around what is known and drawn
+  bool crop = true;       // false: the whole grid
+  bool scale_bar = true;  // a labelled bar of a round length (1, 2, 5 x 10^k m) in the lower left
+};
+
+// The picture people look at: the known cells (not -1), the trajectory and the landmarks, cropped
+// to them plus the margin (the whole grid when nothing is known), with the overlays and a scale bar.
+RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overlays, const PictureOptions& options = {});
+
+// The part of `map` from cell (x0, y0) spanning width x height cells, with its origin moved to match.
+OccupancyMap CropMap(const OccupancyMap& map, int x0, int y0, int width, int height);
 
 // PNG (8-bit RGB, zlib-compressed), written atomically; throws MapIoError naming the path.
 void WritePng(const std::string& path, const RgbImage& image);

@@ -1,0 +1,169 @@
+// The map picture people look at: crop, overlays, start/end marks and a scale bar (see map_image.hpp).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "grid/map_image.hpp"
+
+namespace ddslam::grid {
+namespace {
+
+// Cell (column, row from the bottom) of a world point, unclamped.
+std::pair<double, double> CellOf(const OccupancyMap& map, Point2 p) {
+  const double c = std::cos(map.origin.yaw_rad), s = std::sin(map.origin.yaw_rad);
+  const double dx = p.x_m - map.origin.x_m, dy = p.y_m - map.origin.y_m;
+  return {(c * dx + s * dy) / map.resolution_m, (-s * dx + c * dy) / map.resolution_m};
+}
+
+// Image pixel of a world point in a RenderMap image at `scale`.
+std::pair<int, int> PixelOf(const OccupancyMap& map, int scale, Point2 p) {
+  const auto [gx, gy] = CellOf(map, p);
+  return {static_cast<int>(std::floor(gx * scale)), static_cast<int>(std::floor((map.height - gy) * scale))};
+}
+
+void FillSquare(RgbImage& image, int cx, int cy, int half, Rgb color) {
+  for (int y = cy - half; y <= cy + half; ++y) {
+    for (int x = cx - half; x <= cx + half; ++x) image.Set(x, y, color);
+  }
+}
+
+// A 3 x 5 pixel font for the scale bar's label: digits, '.', 'm'.
+const std::array<uint16_t, 5>* Glyph(char c) {
+  static const std::array<std::array<uint16_t, 5>, 12> kGlyphs = {{
+      {07, 05, 05, 05, 07},
+      {02, 06, 02, 02, 07},
+      {07, 01, 07, 04, 07},
+      {07, 01, 07, 01, 07},
+      {05, 05, 07, 01, 01},
+      {07, 04, 07, 01, 07},
+      {07, 04, 07, 05, 07},
+      {07, 01, 01, 01, 01},
+      {07, 05, 07, 05, 07},
+      {07, 05, 07, 01, 07},
+      {00, 00, 00, 00, 02},
+      {00, 00, 07, 07, 05},
+  }};
+  if (c >= '0' && c <= '9') return &kGlyphs[static_cast<size_t>(c - '0')];
+  if (c == '.') return &kGlyphs[10];
+  if (c == 'm') return &kGlyphs[11];
+  return nullptr;
+}
+
+// Draws `text` with its top-left corner at (x, y), each font pixel `size` pixels wide.
+void DrawText(RgbImage& image, int x, int y, const std::string& text, int size, Rgb color) {
+  for (char c : text) {
+    if (const auto* glyph = Glyph(c)) {
+      for (int row = 0; row < 5; ++row) {
+        for (int col = 0; col < 3; ++col) {
+          if (((*glyph)[static_cast<size_t>(row)] >> (2 - col)) & 1) {
+            for (int dy = 0; dy < size; ++dy)
+              for (int dx = 0; dx < size; ++dx) image.Set(x + col * size + dx, y + row * size + dy, color);
+          }
+        }
+      }
+    }
+    x += 4 * size;
+  }
+}
+
+// The largest 1, 2 or 5 x 10^k metres not longer than `at_most_m`.
+double RoundLength(double at_most_m) {
+  const double decade = std::pow(10.0, std::floor(std::log10(at_most_m)));
+  for (double step : {5.0, 2.0, 1.0}) {
+    if (step * decade <= at_most_m) return step * decade;
+  }
+  return decade;
+}
+
+// A bar of a round length near a fifth of the picture's width, with its label, on a white plate.
+void DrawScaleBar(RgbImage& image, double metres_per_pixel) {
+  const double length_m = RoundLength(std::max(image.width / 5.0, 8.0) * metres_per_pixel);
+  const int bar_px = static_cast<int>(std::lround(length_m / metres_per_pixel));
+  char label[32];
+  std::snprintf(label, sizeof label, length_m < 1 ? "%.1fm" : "%.0fm", length_m);
+  const int font = image.width >= 400 ? 2 : 1;
+  const int text_px = static_cast<int>(std::string(label).size()) * 4 * font;
+  const int left = 4, bottom = image.height - 4;
+  const int plate_w = std::max(bar_px, text_px) + 6, plate_h = 5 * font + 12;
+  for (int y = bottom - plate_h; y <= bottom; ++y) {
+    for (int x = left; x <= left + plate_w; ++x) image.Set(x, y, {255, 255, 255});
+  }
+  const Rgb black{0, 0, 0};
+  for (int x = left + 3; x <= left + 3 + bar_px; ++x) {
+    image.Set(x, bottom - 3, black);
+    image.Set(x, bottom - 4, black);
+  }
+  for (int y = bottom - 7; y <= bottom - 3; ++y) {
+    image.Set(left + 3, y, black);
+    image.Set(left + 3 + bar_px, y, black);
+  }
+  DrawText(image, left + 3, bottom - plate_h + 2, label, font, black);
+}
+
+}  // namespace
+
+OccupancyMap CropMap(const OccupancyMap& map, int x0, int y0, int width, int height) {
+  OccupancyMap out;
+  out.resolution_m = map.resolution_m;
+  out.width = width;
+  out.height = height;
+  const double c = std::cos(map.origin.yaw_rad), s = std::sin(map.origin.yaw_rad);
+  const double ox = x0 * map.resolution_m, oy = y0 * map.resolution_m;
+  out.origin = {map.origin.x_m + c * ox - s * oy, map.origin.y_m + s * ox + c * oy, map.origin.yaw_rad};
+  out.data.assign(static_cast<size_t>(width) * static_cast<size_t>(height), -1);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const int sx = x0 + x, sy = y0 + y;
+      if (sx < 0 || sy < 0 || sx >= map.width || sy >= map.height) continue;
+      out.data[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] =
+          map.data[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
+    }
+  }
+  return out;
+}
+
+RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overlays, const PictureOptions& o) {
+  OccupancyMap shown = map;
+  if (o.crop) {
+    double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+    const auto extend = [&](double x, double y) {
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x + 1), y1 = std::max(y1, y + 1);
+    };
+    for (int y = 0; y < map.height; ++y) {
+      for (int x = 0; x < map.width; ++x) {
+        if (map.data[static_cast<size_t>(y) * static_cast<size_t>(map.width) + static_cast<size_t>(x)] >= 0) {
+          extend(x, y);
+        }
+      }
+    }
+    for (const auto* points : {&overlays.trajectory, &overlays.landmarks}) {
+      for (const Point2& p : *points) {
+        const auto [gx, gy] = CellOf(map, p);
+        extend(std::floor(gx), std::floor(gy));
+      }
+    }
+    if (x0 <= x1) {
+      const double margin = std::ceil(o.margin_m / map.resolution_m);
+      const int cx0 = static_cast<int>(std::max(x0 - margin, -1e6)),
+                cy0 = static_cast<int>(std::max(y0 - margin, -1e6));
+      const int cx1 = static_cast<int>(std::min(x1 + margin, 1e6)), cy1 = static_cast<int>(std::min(y1 + margin, 1e6));
+      shown = CropMap(map, cx0, cy0, cx1 - cx0, cy1 - cy0);
+    }
+  }
+  RgbImage image = RenderMap(shown, o.scale);
+  DrawPath(image, shown, o.scale, overlays.trajectory, {220, 30, 30});
+  for (const Point2& p : overlays.landmarks) DrawCross(image, shown, o.scale, p, 3 * o.scale + 1, {30, 90, 220});
+  if (!overlays.trajectory.empty()) {
+    const int half = std::max(2, o.scale + 1);
+    const auto [sx, sy] = PixelOf(shown, o.scale, overlays.trajectory.front());
+    const auto [ex, ey] = PixelOf(shown, o.scale, overlays.trajectory.back());
+    FillSquare(image, ex, ey, half, {200, 0, 0});
+    FillSquare(image, sx, sy, half, {0, 170, 0});
+  }
+  if (o.scale_bar) DrawScaleBar(image, shown.resolution_m / o.scale);
+  return image;
+}
+
+}  // namespace ddslam::grid
