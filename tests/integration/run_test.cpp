@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -189,7 +190,7 @@ namespace {
 
 // Distance from p to the nearest wall of the simulated world.
 double DistanceToWalls(const datasets::SimulationConfig& world, double x, double y) {
-  double best = 1e300;
+  double best = std::numeric_limits<double>::infinity();
   for (const auto& [a, b] : world.walls) {
     const double ex = b.x_m - a.x_m, ey = b.y_m - a.y_m;
     const double u = std::clamp(((x - a.x_m) * ex + (y - a.y_m) * ey) / (ex * ex + ey * ey), 0.0, 1.0);

@@ -235,8 +235,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   char progress_text[96];
   const auto wall_start = steady_clock::now();
   size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, sent_truth = 0, failed = 0;
-  size_t unheard = 0;  // samples of topics not waited for, held back while nobody subscribed
-  double previous = -1e300;
+  size_t unheard = 0;          // samples of topics not waited for, held back while nobody subscribed
+  double previous = earliest;  // the newest stamp sent so far
   size_t out_of_order = 0;
   for (const auto& record : log.records) {
     if (node.stopped()) break;

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "exec.hpp"
+
 namespace ddslam::launcher {
 namespace {
 
@@ -16,19 +18,8 @@ int RunCaptured(const std::vector<std::string>& argv_strings, const std::map<std
                 std::string& output) {
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) throw GraphError(std::string("pipe: ") + std::strerror(errno));
-  std::vector<char*> argv;
-  for (const auto& a : argv_strings) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
   const pid_t pid = fork();
-  if (pid == 0) {
-    dup2(out[1], STDOUT_FILENO);
-    dup2(out[1], STDERR_FILENO);
-    for (const auto& [key, value] : env) setenv(key.c_str(), value.c_str(), 1);
-    execv(argv[0], argv.data());
-    const std::string message = std::string("cannot execute ") + argv[0] + ": " + std::strerror(errno) + "\n";
-    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message.data(), message.size());
-    _exit(127);
-  }
+  if (pid == 0) ExecWithOutput(argv_strings, env, out[1]);
   ::close(out[1]);
   if (pid < 0) {
     ::close(out[0]);

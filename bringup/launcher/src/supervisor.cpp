@@ -15,6 +15,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "exec.hpp"
+
 namespace ddslam::launcher {
 
 using Clock = std::chrono::steady_clock;
@@ -111,10 +113,7 @@ std::optional<int> Supervisor::LastExitOf(const std::string& name) const {
 void Supervisor::Spawn(Child& child) {
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) throw GraphError(std::string("pipe: ") + std::strerror(errno));
-  const std::vector<std::string> argv_strings = CommandLine(*child.spec);
-  std::vector<char*> argv;
-  for (const auto& a : argv_strings) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
+  const std::vector<std::string> argv = CommandLine(*child.spec);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
@@ -127,13 +126,7 @@ void Supervisor::Spawn(Child& child) {
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
     signal(SIGPIPE, SIG_DFL);
-    dup2(out[1], STDOUT_FILENO);
-    dup2(out[1], STDERR_FILENO);
-    for (const auto& [key, value] : child.spec->env) setenv(key.c_str(), value.c_str(), 1);
-    execv(argv[0], argv.data());
-    const std::string message = std::string("cannot execute ") + argv[0] + ": " + std::strerror(errno) + "\n";
-    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message.data(), message.size());
-    _exit(127);
+    ExecWithOutput(argv, child.spec->env, out[1]);
   }
   ::close(out[1]);
   if (pid < 0) {
