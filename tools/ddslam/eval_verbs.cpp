@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_args.hpp"
+#include "common/component.hpp"
 #include "eval/landmarks.hpp"
 #include "eval/trajectory_metrics.hpp"
 
@@ -45,7 +46,7 @@ int Ate(CliArgs& args, bool json) {
       for (size_t i = 0; i < r.errors_m.size(); ++i) std::printf("%.6f %.6f\n", r.stamps_s[i], r.errors_m[i]);
     }
   }
-  return 0;
+  return kExitOk;
 }
 
 int Rpe(CliArgs& args, bool json) {
@@ -63,7 +64,7 @@ int Rpe(CliArgs& args, bool json) {
                 r.translation_m_per_m.mean, r.translation_m_per_m.stddev, r.rotation_rad_per_m.mean,
                 r.rotation_rad_per_m.stddev);
   }
-  return 0;
+  return kExitOk;
 }
 
 int Relations(CliArgs& args, bool json) {
@@ -85,7 +86,7 @@ int Relations(CliArgs& args, bool json) {
                 r.translation_exact_m.mean, r.translation_exact_m.stddev, r.rotation_exact_deg.mean,
                 r.rotation_exact_deg.stddev, r.translation_exact_m.count);
   }
-  return 0;
+  return kExitOk;
 }
 
 int Landmarks(CliArgs& args, bool json) {
@@ -105,7 +106,7 @@ int Landmarks(CliArgs& args, bool json) {
         r.matched, r.only_estimate, r.only_reference, r.sse_m2, r.rmse_m, r.max_m,
         r.alignment.yaw_rad * kDegreesPerRadian);
   }
-  return 0;
+  return kExitOk;
 }
 
 void Usage() {
@@ -133,13 +134,13 @@ int EvalMain(int argc, char** argv) {
     if (metric == "landmarks") return Landmarks(args, json);
     std::cerr << "ddslam eval: unknown metric '" << metric << "'\n";
     Usage();
-    return 2;
+    return kExitConfig;
   } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam eval " << metric << ": " << e.what() << "\n";
-    return 2;
+    return kExitConfig;
   } catch (const std::runtime_error& e) {
     std::cerr << "ddslam eval " << metric << ": " << e.what() << "\n";
-    return 3;
+    return kExitBadInput;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <string>
 
+#include "common/component.hpp"
 #include "eval_verbs.hpp"
 #include "launch_verb.hpp"
 #include "map_verbs.hpp"
@@ -30,7 +31,7 @@ void Usage() {
 int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     Usage();
-    return argc < 2 ? 2 : 0;
+    return argc < 2 ? ddslam::kExitConfig : ddslam::kExitOk;
   }
   const std::string verb = argv[1];
   if (verb == "topic") return ddslam::cli::TopicMain(argc - 1, argv + 1);
@@ -40,5 +41,5 @@ int main(int argc, char** argv) {
   if (verb == "map") return ddslam::cli::MapMain(argc - 1, argv + 1);
   if (verb == "eval") return ddslam::cli::EvalMain(argc - 1, argv + 1);
   std::cerr << "ddslam: unknown verb '" << verb << "' (see ddslam --help)\n";
-  return 2;
+  return ddslam::kExitConfig;
 }

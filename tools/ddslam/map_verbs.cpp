@@ -75,7 +75,7 @@ int Info(CliArgs& args) {
       files[0].c_str(), m.image_path.c_str(), map.width, map.height, grid::MapModeName(m.mode).c_str(),
       map.resolution_m, map.width * map.resolution_m, map.height * map.resolution_m, map.origin.x_m, map.origin.y_m,
       map.origin.yaw_rad, m.occupied_thresh, m.free_thresh, m.negate ? ", negated" : "", free, occupied, unknown);
-  return 0;
+  return kExitOk;
 }
 
 int Png(CliArgs& args) {
@@ -103,7 +103,7 @@ int Png(CliArgs& args) {
   const grid::RgbImage image = grid::RenderMapPicture(map, overlays, options);
   grid::WritePng(files[1], image);
   std::printf("%s: %d x %d pixels\n", files[1].c_str(), image.width, image.height);
-  return 0;
+  return kExitOk;
 }
 
 void Usage() {
@@ -131,16 +131,16 @@ int MapMain(int argc, char** argv) {
     if (verb == "png") return Png(args);
     std::cerr << "ddslam map: unknown verb '" << verb << "'\n";
     Usage();
-    return 2;
+    return kExitConfig;
   } catch (const grid::MapIoError& e) {
     std::cerr << "ddslam map " << verb << ": " << e.what() << "\n";
-    return 3;
+    return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam map " << verb << ": " << e.what() << "\n";
-    return 2;
+    return kExitConfig;
   } catch (const std::runtime_error& e) {
     std::cerr << "ddslam map " << verb << ": " << e.what() << "\n";
-    return 3;
+    return kExitBadInput;
   }
 }
 

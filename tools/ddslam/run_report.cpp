@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/component.hpp"
 #include "eval/relations.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "grid/map_image.hpp"
@@ -154,10 +155,10 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     for (const auto& p : r.parameters) report << "- `" << p << "`\n";
     std::ofstream(out_dir + "/report.md") << report.str();
     std::cout << summary.str() << "results in " << out_dir << " (report.md, map.png, metrics.json)\n";
-    return 0;
+    return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "ddslam run: writing the results failed: " << e.what() << "\n";
-    return 1;
+    return kExitFailure;
   }
 }
 
