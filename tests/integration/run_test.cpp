@@ -120,6 +120,29 @@ TEST(RunErrors, AnUnknownBackendAndAMissingDatasetAreNamed) {
   EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
 }
 
+TEST(RunErrors, ALogCutOffMidLineStopsUnlessSkipBadLinesIsGiven) {
+  // A log whose last line was cut off at power-off: without --skip-bad-lines the run stops before
+  // anything starts, naming the file and line; with it the line is skipped, counted and said.
+  const std::string log = ::testing::TempDir() + "cut_off.clf";
+  {
+    std::ifstream in(SourcePath("components/datasets/test/data/carmen_tiny.clf"));
+    std::ofstream out(log);
+    out << in.rdbuf() << "FLASER 4 1.0 2.0 3.0";  // no newline: the file ends inside this line
+  }
+  const std::string dir = ::testing::TempDir() + "ddslam_run_cut_off";
+  ChildProcess strict({BinPath("ddslam"), "run", log, "--out", dir}, {{"DDSLAM_DOMAIN_ID", "205"}});
+  EXPECT_EQ(strict.WaitForExit(seconds(60)), 3) << strict.output();
+  EXPECT_NE(strict.output().find("cut_off.clf:6: the file ends inside this line"), std::string::npos)
+      << strict.output();
+  ChildProcess skipping({BinPath("ddslam"), "run", log, "--out", dir, "--skip-bad-lines"},
+                        {{"DDSLAM_DOMAIN_ID", "205"}});
+  ASSERT_EQ(skipping.WaitForExit(seconds(120)), 0) << skipping.output();
+  EXPECT_NE(skipping.output().find("skipped 1 malformed line (--skip-bad-lines)"), std::string::npos)
+      << skipping.output();
+  EXPECT_EQ(JsonNumber(ReadText(dir + "/metrics.json"), "processed"), 2);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 }  // namespace
 }  // namespace ddslam::testing
 
