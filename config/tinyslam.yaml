@@ -9,7 +9,9 @@ tinyslam:
   use_tf_static_mount: true         # base_link -> scan frame from /tf_static (lidar_ingest) wins over laser_mount
   map_publish_period_s: 5.0         # data time between /map and /trajectory publications
   process_every_scan: false         # true for lossless replay; false: newest scan only when behind
-  odom_wait_s: 0.5                  # live: drop waiting scans when odometry lags this far behind
+  odom_wait_s: 0.5                  # live: wall-clock seconds a scan waits for odometry covering its stamp
+  jump_back_s: 1.0                  # a stream (scans, odometry) stepping back more than this restarted
+  jump_ahead_s: 30.0                # a sample this far ahead of both streams is an outlier
   map:
     resolution_m: 0.1
     growable: true

@@ -175,5 +175,64 @@ TEST(TinySlamMount, TheLaserMountComesFromTfStatic) {
   EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
 }
 
+class TinySlamLive : public ::testing::TestWithParam<Vendors> {};
+
+TEST_P(TinySlamLive, OdometryAfterEachScanAndOneBadStampFromAForeignPeerLoseNoGoodScan) {
+  // Live pairing (process_every_scan false), odometry once per scan, published just after it, 2 s of
+  // data apart (the Intel log's spacing): each scan waits for its odometry by the wall clock. Then a
+  // foreign peer's scan stamped 1000 s ahead and one stamped 0: the first is an outlier, the second a
+  // restart of the scan stream; the good scans after them are all processed.
+  const Vendors v = GetParam();
+  ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
+                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
+                     "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
+                     "dds.topic_qos./pose=lossless", "--set", "tinyslam.map.initial_size_m=12"});
+  transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
+                                static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
+  std::vector<double> pose_stamps;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
+      "/pose", QosProfile::kLossless,
+      [&](const auto& m, const auto&) { pose_stamps.push_back(msgs::ToSeconds(m.header().stamp())); });
+  ASSERT_TRUE(node.SpinUntil([&] { return scans->MatchedCount() > 0 && odom->MatchedCount() > 0; }, seconds(20)))
+      << slam.output();
+
+  const auto world = tinyslam::testing::Room();
+  grid::Pose2 robot{3.0, 2.5, 0.3};
+  ASSERT_TRUE(odom->Publish(OdometryMessage(robot, 8.0)));
+  const auto drive = [&](int from, int to) {
+    for (int i = from; i < to; ++i) {
+      robot = grid::Compose(robot, {0.05, 0.0, 0.02});
+      const double stamp = 10.0 + 2.0 * i;
+      ASSERT_TRUE(scans->Publish(ScanMessage(world.ScanFrom(robot, 360, 2 * M_PI * 359 / 360, 12.0), stamp)));
+      node.SpinUntil([] { return false; }, milliseconds(30));  // a driver's pace: the odometry comes after
+      ASSERT_TRUE(odom->Publish(OdometryMessage(robot, stamp)));
+    }
+  };
+  drive(0, 10);
+  ASSERT_TRUE(node.SpinUntil([&] { return pose_stamps.size() >= 10; }, seconds(30))) << pose_stamps.size() << " poses\n"
+                                                                                     << slam.output();
+  const auto hostile = world.ScanFrom(robot, 360, 2 * M_PI * 359 / 360, 12.0);
+  ASSERT_TRUE(scans->Publish(ScanMessage(hostile, 10.0 + 2.0 * 9 + 1000.0)));
+  ASSERT_TRUE(scans->Publish(ScanMessage(hostile, 0.0)));
+  drive(10, 20);
+  const bool all = node.SpinUntil([&] { return pose_stamps.size() >= 20; }, seconds(30));
+  slam.Signal(SIGINT);
+  EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
+  ASSERT_TRUE(all) << pose_stamps.size() << " poses\n" << slam.output();
+  for (int i = 0; i < 20; ++i) EXPECT_DOUBLE_EQ(pose_stamps[static_cast<size_t>(i)], 10.0 + 2.0 * i) << i;
+  EXPECT_NE(slam.output().find("processed 20 scans, skipped 0, rejected 2"), std::string::npos) << slam.output();
+  EXPECT_NE(slam.output().find("ahead of the scans and the odometry: an outlier"), std::string::npos) << slam.output();
+  EXPECT_NE(slam.output().find("the scan stamps went back 28.000 s"), std::string::npos) << slam.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLive,
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 206},
+                                           Vendors{"fastdds", "cyclonedds", 207}),
+                         [](const auto& param_info) { return param_info.param.slam + "_" + param_info.param.test; });
+
 }  // namespace
 }  // namespace ddslam::testing

@@ -53,6 +53,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("map_publish_period_s", c.map_publish_period_s, 0.0, 3600.0);
   s.Get("process_every_scan", c.pairing.process_every_scan);
   s.Get("odom_wait_s", c.pairing.odom_wait_s, 0.0, 60.0);
+  s.Get("jump_back_s", c.pairing.jump_back_s, 0.0, 1e9);
+  s.Get("jump_ahead_s", c.pairing.jump_ahead_s, 0.001, 1e9);
 
   try {
     c.core.Validate();

@@ -25,7 +25,8 @@ struct NodeConfig {
   // /map is published every this many seconds of data time (scan stamps), and at shutdown.
   double map_publish_period_s = 5.0;
   // process_every_scan (true: every scan in order, lossless replay; false: when scans queue up behind
-  // the matcher, only the newest is processed, live 40 Hz) and odom_wait_s.
+  // the matcher, only the newest is processed, live 40 Hz), odom_wait_s (live, wall clock),
+  // jump_back_s and jump_ahead_s (stamp jumps per stream).
   ScanPairingConfig pairing;
 };
 

@@ -37,6 +37,19 @@ TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
       });
   mounts_.Subscribe(node, bad_input_);
   path_.header().frame_id(config.map_frame);
+  if (!config.pairing.process_every_scan) {
+    // Live: a waiting scan is given up when its wall-clock wait ends, even if nothing else arrives.
+    const double period_s = std::max(0.01, config.pairing.odom_wait_s / 4);
+    node.AddTimer(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(period_s)),
+                  [this] {
+                    ProcessReadyScans();
+                    PublishCountersIfChanged();
+                  });
+  }
+}
+
+double TinySlamNode::WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void TinySlamNode::Finish() {
@@ -61,11 +74,16 @@ void TinySlamNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg) {
     bad_input_.Warn(config_.scan_topic, ": dropped a scan: ", problem);
     return;
   }
-  const std::string refused = pairing_.AddScan(msgs::ToLaserScan(msg, mounts_.MountFor(msg.header().frame_id())));
-  if (!refused.empty()) {
-    ++rejected_;
-    bad_input_.Warn(config_.scan_topic, ": dropped a scan ", refused);
-    return;
+  const ScanPairing::Verdict verdict =
+      pairing_.AddScan(msgs::ToLaserScan(msg, mounts_.MountFor(msg.header().frame_id())), WallSeconds());
+  switch (verdict.admission) {
+    case Admission::kQueued: break;
+    case Admission::kRestart: LogWarn(config_.scan_topic, ": ", verdict.message); break;
+    case Admission::kDuplicate:
+    case Admission::kOutlier:
+      ++rejected_;
+      bad_input_.Warn(config_.scan_topic, ": dropped a scan ", verdict.message);
+      return;
   }
   ProcessReadyScans();
 }
@@ -77,9 +95,18 @@ void TinySlamNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
     bad_input_.Warn(config_.odom_topic, ": dropped an odometry message: ", problem);
     return;
   }
-  if (!pairing_.AddOdometry(msgs::ToSeconds(msg.header().stamp()), msgs::ToPose2(msg.pose().pose()))) {
-    bad_input_.Warn(config_.odom_topic, ": dropped an odometry message whose stamp is not after the previous one");
-    return;
+  const ScanPairing::Verdict verdict =
+      pairing_.AddOdometry(msgs::ToSeconds(msg.header().stamp()), msgs::ToPose2(msg.pose().pose()));
+  switch (verdict.admission) {
+    case Admission::kQueued: break;
+    case Admission::kRestart:
+      LogWarn(config_.odom_topic, ": ", verdict.message);
+      slam_.ResetOdometry();
+      break;
+    case Admission::kDuplicate:
+    case Admission::kOutlier:
+      bad_input_.Warn(config_.odom_topic, ": dropped an odometry message ", verdict.message);
+      return;
   }
   ProcessReadyScans();
 }
@@ -93,7 +120,7 @@ void TinySlamNode::PublishCountersIfChanged() {
 }
 
 void TinySlamNode::ProcessReadyScans() {
-  ScanPairing::Taken taken = pairing_.Take();
+  ScanPairing::Taken taken = pairing_.Take(WallSeconds());
   skipped_ += taken.skipped;
   for (const std::string& why : taken.dropped) {
     ++rejected_;

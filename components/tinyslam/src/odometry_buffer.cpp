@@ -12,6 +12,10 @@ bool OdometryBuffer::Add(double stamp_s, const grid::Pose2& pose) {
   return true;
 }
 
+void OdometryBuffer::DropBefore(double stamp_s) {
+  while (poses_.size() >= 2 && poses_[1].stamp_s <= stamp_s) poses_.pop_front();
+}
+
 std::optional<grid::Pose2> OdometryBuffer::At(double stamp_s) const {
   if (poses_.empty() || stamp_s < poses_.front().stamp_s || stamp_s > poses_.back().stamp_s) return std::nullopt;
   const auto after =

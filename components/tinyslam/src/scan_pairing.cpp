@@ -1,48 +1,137 @@
 // Pairing of scans with odometry (see scan_pairing.hpp).
 #include "tinyslam/scan_pairing.hpp"
 
-namespace ddslam::tinyslam {
+#include <cstdio>
+#include <limits>
 
-std::string ScanPairing::AddScan(Scan scan) {
-  if (newest_scan_stamp_s_ && scan.stamp_s <= *newest_scan_stamp_s_) {
-    return "stamped " + std::to_string(scan.stamp_s) + " s, not after the previous one (" +
-           std::to_string(*newest_scan_stamp_s_) + " s)";
-  }
-  newest_scan_stamp_s_ = scan.stamp_s;
-  pending_.push_back(std::move(scan));
-  return "";
+namespace ddslam::tinyslam {
+namespace {
+
+std::string Seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", s);
+  return text;
 }
 
-bool ScanPairing::AddOdometry(double stamp_s, const grid::Pose2& pose) { return odometry_.Add(stamp_s, pose); }
+}  // namespace
 
-ScanPairing::Taken ScanPairing::Take() {
+ScanPairing::ScanPairing(const ScanPairingConfig& config)
+    : config_(config),
+      odometry_(config.process_every_scan ? std::numeric_limits<size_t>::max() : config.max_odometry_live) {}
+
+Admission ScanPairing::CheckAhead(double stamp_s, const std::optional<double>& own_newest_s,
+                                  const std::optional<double>& other_newest_s, OutlierRun& run) const {
+  const auto near = [&](const std::optional<double>& newest) {
+    return newest && stamp_s <= *newest + config_.jump_ahead_s;
+  };
+  if ((!own_newest_s && !other_newest_s) || near(own_newest_s) || near(other_newest_s)) {
+    run.count = 0;
+    return Admission::kQueued;
+  }
+  const bool continues = run.count > 0 && stamp_s > run.last_s && stamp_s <= run.last_s + config_.jump_ahead_s;
+  run.count = continues ? run.count + 1 : 1;
+  run.last_s = stamp_s;
+  if (run.count < config_.outliers_to_follow) return Admission::kOutlier;
+  run.count = 0;
+  return Admission::kRestart;  // the stream went on from there: follow it
+}
+
+ScanPairing::Verdict ScanPairing::AddScan(Scan scan, double now_s) {
+  Verdict v;
+  const double stamp_s = scan.stamp_s;
+  if (newest_scan_s_ && stamp_s <= *newest_scan_s_) {
+    if (stamp_s >= *newest_scan_s_ - config_.jump_back_s) {
+      v.admission = Admission::kDuplicate;
+      v.message = "stamped " + Seconds(stamp_s) + ", not after the previous one (" + Seconds(*newest_scan_s_) + ")";
+      return v;
+    }
+    v.admission = Admission::kRestart;
+    v.message = "the scan stamps went back " + Seconds(*newest_scan_s_ - stamp_s) + " (to " + Seconds(stamp_s) +
+                "): a restarted driver or log; " + std::to_string(pending_.size()) + " waiting scans dropped";
+    pending_.clear();
+  } else {
+    const Admission ahead = CheckAhead(stamp_s, newest_scan_s_, newest_odometry_s_, scan_outliers_);
+    if (ahead == Admission::kOutlier) {
+      v.admission = Admission::kOutlier;
+      v.message = "stamped " + Seconds(stamp_s) + ", more than " + Seconds(config_.jump_ahead_s) +
+                  " ahead of the scans and the odometry: an outlier, dropped";
+      return v;
+    }
+    if (ahead == Admission::kRestart) {
+      v.admission = Admission::kRestart;
+      v.message = "the scan stamps jumped ahead to " + Seconds(stamp_s) + " and went on from there: following them";
+    }
+  }
+  newest_scan_s_ = stamp_s;
+  pending_.push_back({std::move(scan), now_s + config_.odom_wait_s});
+  return v;
+}
+
+ScanPairing::Verdict ScanPairing::AddOdometry(double stamp_s, const grid::Pose2& pose) {
+  Verdict v;
+  if (newest_odometry_s_ && stamp_s <= *newest_odometry_s_) {
+    if (stamp_s >= *newest_odometry_s_ - config_.jump_back_s) {
+      v.admission = Admission::kDuplicate;
+      v.message = "stamped " + Seconds(stamp_s) + ", not after the previous one (" + Seconds(*newest_odometry_s_) + ")";
+      return v;
+    }
+    v.admission = Admission::kRestart;
+    v.message = "the odometry stamps went back " + Seconds(*newest_odometry_s_ - stamp_s) + " (to " + Seconds(stamp_s) +
+                "): a restarted odometry source; its poses are followed from here";
+    odometry_.clear();
+  } else {
+    const Admission ahead = CheckAhead(stamp_s, newest_odometry_s_, newest_scan_s_, odometry_outliers_);
+    if (ahead == Admission::kOutlier) {
+      v.admission = Admission::kOutlier;
+      v.message = "stamped " + Seconds(stamp_s) + ", more than " + Seconds(config_.jump_ahead_s) +
+                  " ahead of the odometry and the scans: an outlier, dropped";
+      return v;
+    }
+    if (ahead == Admission::kRestart) {
+      v.admission = Admission::kRestart;
+      v.message = "the odometry stamps jumped ahead to " + Seconds(stamp_s) + " and went on from there: following them";
+      odometry_.clear();
+    }
+  }
+  // A gap longer than jump_ahead_s (the stream rejoined the scans' time): nothing interpolates across it.
+  if (newest_odometry_s_ && stamp_s > *newest_odometry_s_ + config_.jump_ahead_s) odometry_.clear();
+  newest_odometry_s_ = stamp_s;
+  odometry_.Add(stamp_s, pose);
+  return v;
+}
+
+ScanPairing::Taken ScanPairing::Take(double now_s) {
   Taken out;
-  if (odometry_.empty()) return out;
   size_t ready = 0;
-  while (ready < pending_.size() && pending_[ready].stamp_s <= odometry_.newest_stamp()) ++ready;
+  if (!odometry_.empty()) {
+    while (ready < pending_.size() && pending_[ready].scan.stamp_s <= odometry_.newest_stamp()) ++ready;
+  }
   if (!config_.process_every_scan && ready > 1) {
     out.skipped = ready - 1;
     pending_.erase(pending_.begin(), pending_.begin() + static_cast<long>(ready - 1));
     ready = 1;
   }
   for (size_t i = 0; i < ready; ++i) {
-    Scan scan = std::move(pending_.front());
+    Scan scan = std::move(pending_.front().scan);
     pending_.pop_front();
     const auto odom = odometry_.At(scan.stamp_s);
     if (!odom) {
-      out.dropped.push_back("scan at " + std::to_string(scan.stamp_s) + " s: no odometry that early");
+      out.dropped.push_back("scan at " + Seconds(scan.stamp_s) + ": no odometry that early");
       continue;
     }
     out.ready.push_back({std::move(scan), *odom});
   }
-  // Lossless, nothing is dropped short of the memory bound; live, odometry lagging more than
-  // odom_wait_s behind the newest scan drops the oldest waiting scans.
-  const size_t max_pending = config_.process_every_scan ? config_.max_pending_lossless : config_.max_pending_live;
-  while (!pending_.empty() &&
-         (pending_.size() > max_pending ||
-          (!config_.process_every_scan && pending_.back().stamp_s - odometry_.newest_stamp() > config_.odom_wait_s))) {
-    out.dropped.push_back("scan at " + std::to_string(pending_.front().stamp_s) + " s: no odometry for it");
-    pending_.pop_front();
+  if (!config_.process_every_scan) {
+    // Live: a scan waits for odometry covering it at most odom_wait_s of wall-clock time.
+    while (!pending_.empty() && (pending_.front().deadline_s <= now_s || pending_.size() > config_.max_pending_live)) {
+      out.dropped.push_back("scan at " + Seconds(pending_.front().scan.stamp_s) + ": no odometry covering it within " +
+                            Seconds(config_.odom_wait_s));
+      pending_.pop_front();
+    }
+  }
+  // Odometry older than what the next scan can need goes (scans come in stamp order).
+  if (const auto oldest = !pending_.empty() ? std::optional<double>(pending_.front().scan.stamp_s) : newest_scan_s_) {
+    odometry_.DropBefore(*oldest);
   }
   return out;
 }

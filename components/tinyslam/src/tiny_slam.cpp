@@ -24,8 +24,8 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
                                                   config_.map.growable, config_.map.unknown_match_value);
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, config_.map.insert_quality);
   } else {
-    // Odometry delta in the robot frame, applied to the SLAM pose.
-    const grid::Pose2 predicted = grid::Compose(pose_, grid::Between(*last_odom_, odom_pose));
+    // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
+    const grid::Pose2 predicted = last_odom_ ? grid::Compose(pose_, grid::Between(*last_odom_, odom_pose)) : pose_;
     const ScanMatcher::Result match = matcher_.Match(*grid_, ends, scan.mount, predicted);
     pose_ = match.pose;
     update.match_score = match.score;

@@ -1,4 +1,5 @@
-// Pairing scans with odometry: waiting, interpolation, live skipping, the odometry deadline, duplicates.
+// Pairing scans with odometry: waiting, interpolation, live skipping, the wall-clock wait, lossless
+// never dropping, and stamps that jump (tf2-style: back = restart, far ahead = outlier).
 #include "tinyslam/scan_pairing.hpp"
 
 #include <gtest/gtest.h>
@@ -15,14 +16,26 @@ Scan At(double stamp_s) {
   return s;
 }
 
+ScanPairingConfig Lossless() {
+  ScanPairingConfig c;
+  c.process_every_scan = true;
+  return c;
+}
+
+ScanPairingConfig Live(double odom_wait_s = 0.5) {
+  ScanPairingConfig c;
+  c.odom_wait_s = odom_wait_s;
+  return c;
+}
+
 TEST(ScanPairing, AScanWaitsForOdometryCoveringItsStampAndGetsTheInterpolatedPose) {
-  ScanPairing pairing({true, 0.5});
-  EXPECT_TRUE(pairing.AddScan(At(1.5)).empty());
-  EXPECT_TRUE(pairing.Take().ready.empty());  // no odometry yet
-  ASSERT_TRUE(pairing.AddOdometry(1.0, {0, 0, 0}));
-  EXPECT_TRUE(pairing.Take().ready.empty());  // odometry does not reach 1.5 s yet
-  ASSERT_TRUE(pairing.AddOdometry(2.0, {2, 0, 0.2}));
-  const auto taken = pairing.Take();
+  ScanPairing pairing(Lossless());
+  EXPECT_EQ(pairing.AddScan(At(1.5), 0.0).admission, Admission::kQueued);
+  EXPECT_TRUE(pairing.Take(0.0).ready.empty());  // no odometry yet
+  pairing.AddOdometry(1.0, {0, 0, 0});
+  EXPECT_TRUE(pairing.Take(0.0).ready.empty());  // odometry does not reach 1.5 s yet
+  pairing.AddOdometry(2.0, {2, 0, 0.2});
+  const auto taken = pairing.Take(0.0);
   ASSERT_EQ(taken.ready.size(), 1u);
   EXPECT_DOUBLE_EQ(taken.ready[0].scan.stamp_s, 1.5);
   EXPECT_NEAR(taken.ready[0].odom_pose.x_m, 1.0, 1e-12);
@@ -30,71 +43,141 @@ TEST(ScanPairing, AScanWaitsForOdometryCoveringItsStampAndGetsTheInterpolatedPos
   EXPECT_EQ(pairing.pending(), 0u);
 }
 
-TEST(ScanPairing, LosslessKeepsEveryScanInOrder) {
-  ScanPairing pairing({true, 0.5});
-  for (double t : {1.0, 2.0, 3.0, 4.0}) ASSERT_TRUE(pairing.AddScan(At(t)).empty());
-  pairing.AddOdometry(0.0, {});
-  pairing.AddOdometry(10.0, {10, 0, 0});  // far ahead: lossless waits, never drops
-  const auto taken = pairing.Take();
-  ASSERT_EQ(taken.ready.size(), 4u);
-  EXPECT_EQ(taken.skipped, 0u);
-  EXPECT_TRUE(taken.dropped.empty());
-  for (size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(taken.ready[i].odom_pose.x_m, 1.0 + static_cast<double>(i));
+TEST(ScanPairing, LosslessKeepsEveryScanInOrderHoweverLongOdometryLags) {
+  // 5 Hz scans arriving long before 20 Hz odometry (two DDS streams, the scans' the faster): the
+  // case that lost hundreds of scans when a bound on waiting scans dropped them.
+  ScanPairing pairing(Lossless());
+  for (int i = 0; i < 3000; ++i) ASSERT_EQ(pairing.AddScan(At(0.2 * i), 1e6).admission, Admission::kQueued);
+  EXPECT_TRUE(pairing.Take(1e9).dropped.empty());  // a wall clock far past any wait: lossless waits
+  size_t ready = 0;
+  for (int k = 0; k <= 4 * 3000; ++k) {
+    pairing.AddOdometry(0.05 * k, {0.05 * k, 0, 0});
+    const auto taken = pairing.Take(1e9);
+    EXPECT_TRUE(taken.dropped.empty());
+    EXPECT_EQ(taken.skipped, 0u);
+    for (const auto& pair : taken.ready) {
+      EXPECT_NEAR(pair.odom_pose.x_m, pair.scan.stamp_s, 1e-9);
+      EXPECT_NEAR(pair.scan.stamp_s, 0.2 * static_cast<double>(ready), 1e-9);
+      ++ready;
+    }
+  }
+  EXPECT_EQ(ready, 3000u);
+  // What no later scan can need is forgotten: the pose at the last scan and the four after it remain.
+  EXPECT_EQ(pairing.odometry_held(), 5u);
 }
 
 TEST(ScanPairing, LiveProcessesOnlyTheNewestReadyScan) {
-  ScanPairing pairing({false, 0.5});
+  ScanPairing pairing(Live());
   pairing.AddOdometry(0.0, {});
-  for (double t : {0.1, 0.2, 0.3}) ASSERT_TRUE(pairing.AddScan(At(t)).empty());
+  for (double t : {0.1, 0.2, 0.3}) ASSERT_EQ(pairing.AddScan(At(t), 0.0).admission, Admission::kQueued);
   pairing.AddOdometry(0.35, {});
-  const auto taken = pairing.Take();
+  const auto taken = pairing.Take(0.0);
   ASSERT_EQ(taken.ready.size(), 1u);
   EXPECT_DOUBLE_EQ(taken.ready[0].scan.stamp_s, 0.3);
   EXPECT_EQ(taken.skipped, 2u);
 }
 
-TEST(ScanPairing, LiveDropsScansWhenOdometryLagsPastTheWait) {
-  ScanPairing pairing({false, 0.5});
-  pairing.AddOdometry(0.0, {});
-  ASSERT_TRUE(pairing.AddScan(At(0.2)).empty());
-  EXPECT_TRUE(pairing.Take().dropped.empty());  // 0.2 s behind: still waiting
-  ASSERT_TRUE(pairing.AddScan(At(0.9)).empty());
-  const auto taken = pairing.Take();  // the newest scan is 0.9 s past the odometry
-  EXPECT_EQ(taken.dropped.size(), 2u);
-  EXPECT_EQ(pairing.pending(), 0u);
+TEST(ScanPairing, LiveWaitsForOdometryByTheWallClockWhateverTheStamps) {
+  // Odometry comes once per scan, a moment after it: the scan must wait, not be dropped at once
+  // because its stamp is ahead of the newest odometry.
+  ScanPairing pairing(Live(0.5));
+  pairing.AddOdometry(9.95, {});
+  size_t processed = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double stamp = 10.0 + 0.1 * i, wall = 100.0 + 0.1 * i;
+    ASSERT_EQ(pairing.AddScan(At(stamp), wall).admission, Admission::kQueued);
+    const auto before = pairing.Take(wall);
+    EXPECT_TRUE(before.dropped.empty()) << i << ": " << before.dropped.front();
+    pairing.AddOdometry(stamp + 0.001, {});  // 1 ms of data later, 20 ms of wall time later
+    const auto taken = pairing.Take(wall + 0.02);
+    EXPECT_TRUE(taken.dropped.empty());
+    processed += taken.ready.size();
+  }
+  EXPECT_EQ(processed, 100u);
+  // No odometry at all: the scan is given up once its wall-clock wait is over, not before.
+  ASSERT_EQ(pairing.AddScan(At(30.0), 200.0).admission, Admission::kQueued);
+  EXPECT_TRUE(pairing.Take(200.4).dropped.empty());
+  const auto late = pairing.Take(200.6);
+  ASSERT_EQ(late.dropped.size(), 1u);
+  EXPECT_NE(late.dropped[0].find("within 0.500 s"), std::string::npos) << late.dropped[0];
 }
 
-TEST(ScanPairing, DuplicateAndOlderScansAreRefused) {
-  ScanPairing pairing({true, 0.5});
-  ASSERT_TRUE(pairing.AddScan(At(2.0)).empty());
-  EXPECT_FALSE(pairing.AddScan(At(2.0)).empty());
-  EXPECT_FALSE(pairing.AddScan(At(1.0)).empty());
+TEST(ScanPairing, DuplicateScansAreRefused) {
+  ScanPairing pairing(Lossless());
+  ASSERT_EQ(pairing.AddScan(At(2.0), 0).admission, Admission::kQueued);
+  EXPECT_EQ(pairing.AddScan(At(2.0), 0).admission, Admission::kDuplicate);
+  EXPECT_EQ(pairing.AddScan(At(1.5), 0).admission, Admission::kDuplicate);  // within jump_back_s
   EXPECT_EQ(pairing.pending(), 1u);
-  ASSERT_TRUE(pairing.newest_scan_stamp_s().has_value());
   EXPECT_DOUBLE_EQ(*pairing.newest_scan_stamp_s(), 2.0);
 }
 
 TEST(ScanPairing, AScanBeforeTheFirstOdometryIsDropped) {
-  ScanPairing pairing({true, 0.5});
+  ScanPairing pairing(Lossless());
   pairing.AddOdometry(1.0, {});
-  ASSERT_TRUE(pairing.AddScan(At(0.5)).empty());
+  ASSERT_EQ(pairing.AddScan(At(0.5), 0).admission, Admission::kQueued);
   pairing.AddOdometry(2.0, {});
-  const auto taken = pairing.Take();
+  const auto taken = pairing.Take(0);
   EXPECT_TRUE(taken.ready.empty());
   ASSERT_EQ(taken.dropped.size(), 1u);
   EXPECT_NE(taken.dropped[0].find("no odometry that early"), std::string::npos);
 }
 
-TEST(ScanPairing, TheLosslessMemoryBoundDropsTheOldest) {
-  ScanPairingConfig config{true, 0.5};
-  config.max_pending_lossless = 3;
-  ScanPairing pairing(config);
-  pairing.AddOdometry(0.0, {});
-  for (double t : {1.0, 2.0, 3.0, 4.0}) ASSERT_TRUE(pairing.AddScan(At(t)).empty());
-  const auto taken = pairing.Take();
-  ASSERT_EQ(taken.dropped.size(), 1u);
-  EXPECT_NE(taken.dropped[0].find("at 1.0"), std::string::npos);
-  EXPECT_EQ(pairing.pending(), 3u);
+TEST(ScanPairing, OneScanFarInTheFutureIsAnOutlierAndDoesNotStopTheStream) {
+  ScanPairing pairing(Live());
+  pairing.AddOdometry(100.0, {});
+  ASSERT_EQ(pairing.AddScan(At(100.0), 0).admission, Admission::kQueued);
+  const auto future = pairing.AddScan(At(1100.0), 0);
+  EXPECT_EQ(future.admission, Admission::kOutlier);
+  EXPECT_NE(future.message.find("outlier"), std::string::npos);
+  EXPECT_DOUBLE_EQ(*pairing.newest_scan_stamp_s(), 100.0);  // it did not become the newest
+  EXPECT_EQ(pairing.AddScan(At(100.1), 0).admission, Admission::kQueued);
+  pairing.AddOdometry(100.2, {});
+  EXPECT_EQ(pairing.Take(0).ready.size(), 1u);
+}
+
+TEST(ScanPairing, AStepBackIsARestartAndGoodDataFlowsAgain) {
+  ScanPairing pairing(Live());
+  pairing.AddOdometry(100.0, {});
+  ASSERT_EQ(pairing.AddScan(At(100.0), 0).admission, Admission::kQueued);
+  pairing.Take(0);
+  const auto zero = pairing.AddScan(At(0.0), 0);  // a misconfigured peer's scan stamped 0
+  EXPECT_EQ(zero.admission, Admission::kRestart);
+  EXPECT_NE(zero.message.find("went back 100.000 s"), std::string::npos) << zero.message;
+  EXPECT_EQ(pairing.Take(0).dropped.size(), 1u);  // no odometry that early
+  // The real driver again: 101 s is far ahead of the scan stream (0) but not of the odometry.
+  EXPECT_EQ(pairing.AddScan(At(100.5), 0).admission, Admission::kQueued);
+  pairing.AddOdometry(100.6, {});
+  EXPECT_EQ(pairing.Take(0).ready.size(), 1u);
+}
+
+TEST(ScanPairing, AnOdometrySourceThatRestartsIsFollowed) {
+  ScanPairing pairing(Lossless());
+  pairing.AddOdometry(50.0, {5, 0, 0});
+  const auto restart = pairing.AddOdometry(0.5, {0, 0, 0});
+  EXPECT_EQ(restart.admission, Admission::kRestart);
+  EXPECT_EQ(pairing.AddOdometry(0.5, {}).admission, Admission::kDuplicate);
+  pairing.AddOdometry(1.0, {1, 0, 0});
+  ASSERT_EQ(pairing.AddScan(At(0.75), 0).admission, Admission::kQueued);
+  const auto taken = pairing.Take(0);
+  ASSERT_EQ(taken.ready.size(), 1u);
+  EXPECT_NEAR(taken.ready[0].odom_pose.x_m, 0.5, 1e-12);
+}
+
+TEST(ScanPairing, BothStreamsJumpingAheadTogetherAreFollowed) {
+  // A log whose clock jumps an hour ahead in both streams: after a few consistent samples the
+  // streams follow the new time instead of dropping everything for ever.
+  ScanPairing pairing(Lossless());
+  pairing.AddOdometry(10.0, {});
+  ASSERT_EQ(pairing.AddScan(At(10.0), 0).admission, Admission::kQueued);
+  pairing.Take(0);
+  EXPECT_EQ(pairing.AddScan(At(3610.0), 0).admission, Admission::kOutlier);
+  EXPECT_EQ(pairing.AddScan(At(3610.2), 0).admission, Admission::kOutlier);
+  EXPECT_EQ(pairing.AddScan(At(3610.4), 0).admission, Admission::kRestart);
+  EXPECT_EQ(pairing.AddOdometry(3610.3, {3, 0, 0}).admission, Admission::kQueued);  // near the scans now
+  EXPECT_EQ(pairing.AddOdometry(3610.5, {5, 0, 0}).admission, Admission::kQueued);
+  const auto taken = pairing.Take(0);
+  ASSERT_EQ(taken.ready.size(), 1u);
+  EXPECT_NEAR(taken.ready[0].odom_pose.x_m, 4.0, 1e-9);  // from the new odometry only, not across the gap
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ namespace ddslam::tinyslam {
 
 class OdometryBuffer {
  public:
+  // Holds at most `capacity` poses (the oldest go first).
   explicit OdometryBuffer(size_t capacity = 2000) : capacity_(capacity) {}
 
   // Adds a pose; returns false (and ignores it) if its stamp is not after the newest one.
@@ -19,7 +20,12 @@ class OdometryBuffer {
   // or after the newest (the caller waits for newer odometry).
   std::optional<grid::Pose2> At(double stamp_s) const;
 
+  // Forgets poses no scan at or after `stamp_s` can need: all before the last one at or before it.
+  void DropBefore(double stamp_s);
+  void clear() { poses_.clear(); }
+
   bool empty() const { return poses_.empty(); }
+  size_t size() const { return poses_.size(); }
   double newest_stamp() const { return poses_.back().stamp_s; }
   double oldest_stamp() const { return poses_.front().stamp_s; }
 

@@ -1,8 +1,12 @@
 #pragma once
 // Pairs each scan with the odometry pose at its own stamp (tinySLAM improved takes odometry from
 // topics, not from a robot model; scans are not interpolated). Scans wait until odometry covers
-// their stamp. Lossless (every scan, in order) or live (when scans queue up behind the matcher, only
-// the newest is processed; the older are skipped).
+// their stamp: lossless (every scan, in order, waiting as long as it takes: nothing is ever
+// dropped) or live (a scan waits at most odom_wait_s of wall-clock time, whatever the odometry
+// rate; when scans queue up behind the matcher only the newest is processed, the older skipped).
+// Stamps are checked per stream the way tf2 treats time: a step back of more than jump_back_s is a
+// restart (that stream's state is reset), a sample far ahead of its stream and of the other stream
+// is an outlier (dropped, it does not become the newest) unless the stream goes on from there.
 #include <deque>
 #include <optional>
 #include <string>
@@ -13,13 +17,23 @@
 
 namespace ddslam::tinyslam {
 
-// The pairing policy's parameters (the process's process_every_scan and odom_wait_s).
+// The pairing policy's parameters (the process's process_every_scan, odom_wait_s, jump_*_s).
 struct ScanPairingConfig {
   bool process_every_scan = false;
-  // Live: when odometry lags the newest scan by more than this (data time), waiting scans are dropped.
-  double odom_wait_s = 0.5;
-  size_t max_pending_lossless = 1000;  // memory bound on waiting scans, lossless
-  size_t max_pending_live = 50;        // and live
+  double odom_wait_s = 0.5;         // live: wall-clock seconds a scan waits for odometry covering it
+  size_t max_pending_live = 50;     // live: waiting scans beyond this drop the oldest
+  size_t max_odometry_live = 2000;  // live: odometry poses kept (lossless keeps what scans still need)
+  double jump_back_s = 1.0;         // a stream stepping back more than this restarted
+  double jump_ahead_s = 30.0;       // ahead of its stream and the other by more than this: an outlier
+  int outliers_to_follow = 3;       // ... unless this many in a row go on from there
+};
+
+// What became of one incoming sample.
+enum class Admission {
+  kQueued,     // taken
+  kDuplicate,  // not after the previous one of its stream (within jump_back_s): dropped
+  kRestart,    // a step back beyond jump_back_s: the stream's state was reset, then it was taken
+  kOutlier,    // far ahead of both streams: dropped
 };
 
 // Scans waiting for odometry, and the odometry they wait for.
@@ -36,25 +50,45 @@ class ScanPairing {
     size_t skipped = 0;                // live: older ready scans passed over for the newest
     std::vector<std::string> dropped;  // scans given up, each with the reason
   };
+  // An admission and, for anything but kQueued, what to tell the user.
+  struct Verdict {
+    Admission admission = Admission::kQueued;
+    std::string message;
+  };
 
-  explicit ScanPairing(const ScanPairingConfig& config) : config_(config) {}
+  explicit ScanPairing(const ScanPairingConfig& config);
 
-  // Queues a scan; returns why it was refused (empty: queued). A stamp at or before the newest scan
-  // seen is a duplicate (e.g. a transient-local writer re-sending history) or out of order.
-  std::string AddScan(Scan scan);
-  // Adds odometry; false (ignored) if its stamp is not after the newest odometry.
-  bool AddOdometry(double stamp_s, const grid::Pose2& pose);
-  // The scans whose odometry is known, and those given up.
-  Taken Take();
+  // `now_s`: a monotonic wall clock (seconds), for the live wait.
+  Verdict AddScan(Scan scan, double now_s);
+  // kRestart here means the odometry source restarted: the caller re-anchors the core's odometry.
+  Verdict AddOdometry(double stamp_s, const grid::Pose2& pose);
+  // The scans whose odometry is known, and those given up (live: past their wall-clock wait).
+  Taken Take(double now_s);
 
-  std::optional<double> newest_scan_stamp_s() const { return newest_scan_stamp_s_; }
+  std::optional<double> newest_scan_stamp_s() const { return newest_scan_s_; }
   size_t pending() const { return pending_.size(); }
+  size_t odometry_held() const { return odometry_.size(); }
 
  private:
+  // A run of samples far ahead of a stream: once it is long and consistent, the stream follows it.
+  struct OutlierRun {
+    double last_s = 0;
+    int count = 0;
+  };
+  struct Waiting {
+    Scan scan;
+    double deadline_s;  // live: wall-clock time after which it is given up
+  };
+  // kOutlier, or kQueued when `stamp_s` is within reach of the newest of either stream (or the run
+  // of outliers it continues is long enough to follow).
+  Admission CheckAhead(double stamp_s, const std::optional<double>& own_newest_s,
+                       const std::optional<double>& other_newest_s, OutlierRun& run) const;
+
   ScanPairingConfig config_;
   OdometryBuffer odometry_;
-  std::deque<Scan> pending_;
-  std::optional<double> newest_scan_stamp_s_;
+  std::deque<Waiting> pending_;
+  std::optional<double> newest_scan_s_, newest_odometry_s_;
+  OutlierRun scan_outliers_, odometry_outliers_;
 };
 
 }  // namespace ddslam::tinyslam

@@ -31,6 +31,9 @@ class TinySlam {
 
   // `odom_pose` is the robot's odometry pose at the scan's stamp.
   Update AddScan(const Scan& scan, const grid::Pose2& odom_pose);
+  // The odometry source restarted (its poses start over): the next scan is predicted at the current
+  // pose (no odometry delta) and matched from there; later deltas are taken from the new poses.
+  void ResetOdometry() { last_odom_.reset(); }
 
   const grid::Pose2& pose() const { return pose_; }
   // The map, once the first scan is in.
