@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -258,6 +259,35 @@ TEST(RunSimulation, FastSlamMapsTheWorldWithLandmarksAndItsGrid) {
   EXPECT_GT(occupied, 500u);  // 44 m of walls at 0.05 m
   EXPECT_GT(static_cast<double>(near_walls) / static_cast<double>(occupied), 0.8) << near_walls << " of " << occupied;
   std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(RunSimulation, LosslessIsLosslessAndDeterministicWithFastOdometryAndSlowScans) {
+  // The bundled world driven for 400 s: 20 Hz odometry and 5 Hz scans (2001), as a TurtleBot3
+  // recording has. The scans reach tinyslam through lidar_ingest far ahead of the odometry through
+  // the odometry process; lossless, every one must still be processed, and two runs must agree.
+  std::ifstream in(SourcePath("config/sim/room.yaml"));
+  std::string world((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = world.find("duration_s: 150.0");
+  ASSERT_NE(at, std::string::npos);
+  world.replace(at, 17, "duration_s: 400.0");
+  const std::string path = ::testing::TempDir() + "room_400s.yaml";
+  std::ofstream(path) << world;
+  std::vector<std::string> trajectories;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    std::string dir = ::testing::TempDir() + "ddslam_run_long_XXXXXX";
+    ASSERT_NE(mkdtemp(dir.data()), nullptr);
+    ChildProcess run({BinPath("ddslam"), "run", path, "--out", dir},
+                     {{"DDSLAM_DOMAIN_ID", std::to_string(208 + attempt)}});
+    ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+    const std::string metrics = ReadText(dir + "/metrics.json");
+    EXPECT_EQ(JsonNumber(metrics, "processed"), 2001) << metrics;
+    EXPECT_EQ(JsonNumber(metrics, "rejected"), 0) << metrics;
+    EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.012) << metrics;
+    trajectories.push_back(ReadText(dir + "/trajectory.tum"));
+    std::system(("rm -rf '" + dir + "'").c_str());
+  }
+  EXPECT_EQ(std::count(trajectories[0].begin(), trajectories[0].end(), '\n'), 2001);
+  EXPECT_TRUE(trajectories[0] == trajectories[1]) << "the two runs' trajectories differ";
 }
 
 TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
