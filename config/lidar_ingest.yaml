@@ -6,7 +6,9 @@ lidar_ingest:
   base_frame: base_link
   publish_mount: true         # publish base_frame -> the scan's frame on /tf_static (false: another node does)
   mount: [0.0, 0.0, 0.0]      # x m, y m, yaw rad of the laser on base_link
-  crop_angle_min_rad: -3.2
-  crop_angle_max_rad: 3.2
+  # Beams pointing between these directions (wrapped to -pi..pi, whatever the scan's start angle or
+  # direction) are kept; the defaults, just beyond +-pi, keep every beam of any layout.
+  crop_angle_min_rad: -3.15
+  crop_angle_max_rad: 3.15
   downsample: 1               # keep every n-th beam
   clip_max_range_m: 0.0       # > 0: returns beyond become +Inf

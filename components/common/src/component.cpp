@@ -30,7 +30,8 @@ void PrintUsage(const std::string& name, const std::string& summary, const std::
             << "  --log-level L     debug, info, warn or error (default info)\n"
             << "  --check-config    load and check the configuration, then exit (0 ok, 2 an error); starts nothing\n"
             << "Environment: " << kEnvVendor << ", " << kEnvDomain << ", " << kEnvDiscovery
-            << " override dds.vendor, dds.domain_id, dds.discovery (--set wins over them).\n";
+            << " override dds.vendor, dds.domain_id, dds.discovery; below them ROS 2's ROS_DOMAIN_ID,\n"
+            << "ROS_LOCALHOST_ONLY and ROS_AUTOMATIC_DISCOVERY_RANGE; --set wins over all.\n";
 }
 
 // Blocks SIGINT and SIGTERM in this thread and every thread created after (DDS threads included).
@@ -82,6 +83,31 @@ void GetTopic(const ConfigSection& section, const std::string& key, std::string&
   } catch (const std::invalid_argument& e) {
     section.Fail(key, e.what());
   }
+}
+
+void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv) {
+  const auto set = [&tree](const char* variable, const std::string& key, const std::string& value) {
+    tree.Set(key + "=" + value, std::string("env ") + variable);
+  };
+  if (const char* v = getenv("ROS_DOMAIN_ID"); v != nullptr && *v != '\0') set("ROS_DOMAIN_ID", "dds.domain_id", v);
+  if (const char* v = getenv("ROS_AUTOMATIC_DISCOVERY_RANGE"); v != nullptr && *v != '\0') {
+    const std::string range = v;
+    if (range == "LOCALHOST") {
+      set("ROS_AUTOMATIC_DISCOVERY_RANGE", "dds.discovery", "localhost");
+    } else if (range == "SUBNET" || range == "SYSTEM_DEFAULT") {
+      set("ROS_AUTOMATIC_DISCOVERY_RANGE", "dds.discovery", "lan");
+    } else {
+      throw ConfigError("env ROS_AUTOMATIC_DISCOVERY_RANGE: '" + range +
+                        "' is not supported (LOCALHOST, SUBNET or SYSTEM_DEFAULT; OFF has no ddslam profile)");
+    }
+  } else if (const char* only = getenv("ROS_LOCALHOST_ONLY"); only != nullptr && *only != '\0') {
+    const std::string value = only;
+    if (value != "0" && value != "1") throw ConfigError("env ROS_LOCALHOST_ONLY: expected 0 or 1, got '" + value + "'");
+    set("ROS_LOCALHOST_ONLY", "dds.discovery", value == "1" ? "localhost" : "lan");
+  }
+  if (const char* v = getenv(kEnvVendor)) set(kEnvVendor, "dds.vendor", v);
+  if (const char* v = getenv(kEnvDomain)) set(kEnvDomain, "dds.domain_id", v);
+  if (const char* v = getenv(kEnvDiscovery)) set(kEnvDiscovery, "dds.discovery", v);
 }
 
 void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose) {
@@ -156,13 +182,7 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
     if (usage_arguments.empty() && !context.arguments_.empty()) {
       throw ConfigError("unexpected argument '" + context.arguments_.front() + "' (see --help)");
     }
-    if (const char* v = std::getenv(kEnvVendor))
-      tree.Set(std::string("dds.vendor=") + v, std::string("env ") + kEnvVendor);
-    if (const char* v = std::getenv(kEnvDomain))
-      tree.Set(std::string("dds.domain_id=") + v, std::string("env ") + kEnvDomain);
-    if (const char* v = std::getenv(kEnvDiscovery)) {
-      tree.Set(std::string("dds.discovery=") + v, std::string("env ") + kEnvDiscovery);
-    }
+    ApplyEnvironment(tree, [](const char* name) { return std::getenv(name); });
     for (const auto& s : sets) tree.Set(s);
 
     context.transport_ = LoadTransportConfig(tree);

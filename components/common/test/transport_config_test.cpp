@@ -1,6 +1,8 @@
 // The dds: section every process reads: defaults, choices, per-topic QoS overrides.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "common/component.hpp"
 
 namespace ddslam {
@@ -30,6 +32,58 @@ TEST(TransportConfig, PerTopicQosOverridesAreRead) {
   EXPECT_EQ(c.ProfileFor("/map", QosProfile::kState), QosProfile::kLatched);
   EXPECT_EQ(c.ProfileFor("/tf", QosProfile::kState), QosProfile::kState);
   EXPECT_NO_THROW(tree.RejectUnknown());
+}
+
+// An environment of the given variables only.
+EnvLookup Env(std::map<std::string, std::string> vars) {
+  return [vars = std::move(vars)](const char* name) -> const char* {
+    const auto it = vars.find(name);
+    return it == vars.end() ? nullptr : it->second.c_str();
+  };
+}
+
+TEST(TransportConfig, RosEnvironmentVariablesAreHonouredBelowDdslamsOwn) {
+  ConfigTree ros;
+  ros.LoadText("dds:\n  domain_id: 3\n  discovery: localhost\n", "config.yaml");
+  ApplyEnvironment(ros, Env({{"ROS_DOMAIN_ID", "42"}, {"ROS_LOCALHOST_ONLY", "0"}}));
+  auto c = LoadTransportConfig(ros);
+  EXPECT_EQ(c.domain_id, 42u);  // over the file
+  EXPECT_EQ(c.discovery, transport::Discovery::kLan);
+  EXPECT_EQ(ros.SourceOf("dds.domain_id").rfind("env ROS_DOMAIN_ID", 0), 0u) << ros.SourceOf("dds.domain_id");
+
+  ConfigTree both;
+  ApplyEnvironment(both, Env({{"ROS_DOMAIN_ID", "42"},
+                              {"DDSLAM_DOMAIN_ID", "9"},
+                              {"ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET"},
+                              {"ROS_LOCALHOST_ONLY", "1"}}));
+  both.Set("dds.vendor=fastdds");  // --set, above everything
+  c = LoadTransportConfig(both);
+  EXPECT_EQ(c.domain_id, 9u);                          // ddslam's variable wins over ROS 2's
+  EXPECT_EQ(c.discovery, transport::Discovery::kLan);  // the Jazzy variable wins over the Humble one
+  EXPECT_EQ(c.vendor, transport::Vendor::kFastDds);
+
+  ConfigTree local;
+  ApplyEnvironment(local, Env({{"ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST"}}));
+  EXPECT_EQ(LoadTransportConfig(local).discovery, transport::Discovery::kLocalhost);
+}
+
+TEST(TransportConfig, BadRosEnvironmentValuesNameTheVariable) {
+  const auto error_of = [](std::map<std::string, std::string> vars) {
+    try {
+      ConfigTree tree;
+      ApplyEnvironment(tree, Env(std::move(vars)));
+      LoadTransportConfig(tree);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of({{"ROS_DOMAIN_ID", "300"}}).find("env ROS_DOMAIN_ID"), std::string::npos)
+      << error_of({{"ROS_DOMAIN_ID", "300"}});
+  EXPECT_NE(error_of({{"ROS_LOCALHOST_ONLY", "yes"}}).find("env ROS_LOCALHOST_ONLY: expected 0 or 1"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"ROS_AUTOMATIC_DISCOVERY_RANGE", "OFF"}}).find("ROS_AUTOMATIC_DISCOVERY_RANGE: 'OFF'"),
+            std::string::npos);
 }
 
 TEST(TransportConfig, BadOverridesNameTheKey) {

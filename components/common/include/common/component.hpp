@@ -21,6 +21,14 @@ enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitBadIn
 // Reads the `dds:` section (vendor, domain_id, discovery).
 transport::TransportConfig LoadTransportConfig(const ConfigTree& tree);
 
+// The environment as configuration layers, lowest first: ROS 2's ROS_DOMAIN_ID and ROS_LOCALHOST_ONLY
+// (1: localhost, 0: lan) or ROS_AUTOMATIC_DISCOVERY_RANGE (LOCALHOST: localhost; SUBNET,
+// SYSTEM_DEFAULT: lan; OFF is refused), then ddslam's own DDSLAM_DDS_VENDOR, DDSLAM_DOMAIN_ID,
+// DDSLAM_DDS_DISCOVERY, which win over them; config files are below, --set above. A value a
+// variable cannot have is a ConfigError naming the variable. `getenv` returns nullptr for unset.
+using EnvLookup = std::function<const char*(const char*)>;
+void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv);
+
 // Reads a ROS topic name at `key` (if set) and checks it is a valid fully qualified name.
 void GetTopic(const ConfigSection& section, const std::string& key, std::string& topic);
 
