@@ -12,7 +12,7 @@ fastslam:
   odom_frame: odom
   base_frame: base_link
   process_every_message: false      # true for lossless replay: strict merge of /odom and /landmarks by stamp
-  merge_wait_s: 0.5                 # live: a stream waits at most this (data time) for the other
+  merge_wait_s: 0.5                 # live: an event waits at most this (wall-clock s) for the other streams
   landmark_map_period_s: 1.0        # data time between /landmark_map and marker publications
   particles_period_s: 0.5           # data time between /particles publications
   trajectory_period_s: 30.0         # data time between /trajectory publications (the whole path; and at shutdown)

@@ -28,6 +28,10 @@ ddslam_add_gtest(integration_tinyslam_process_test
 target_include_directories(integration_tinyslam_process_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
 add_dependencies(integration_tinyslam_process_test tinyslam)
 
+ddslam_add_gtest(integration_fastslam_process_test SOURCES integration/fastslam_process_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions LABELS integration TIMEOUT 120)
+add_dependencies(integration_fastslam_process_test fastslam)
+
 ddslam_add_gtest(integration_replay_pipeline_test SOURCES integration/replay_pipeline_test.cpp
                  DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions LABELS integration TIMEOUT 180)
 add_dependencies(integration_replay_pipeline_test ddslam tinyslam lidar_ingest odometry)

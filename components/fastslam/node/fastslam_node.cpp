@@ -1,6 +1,7 @@
 // The fastslam process (see fastslam_node.hpp).
 #include "fastslam_node.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -67,6 +68,12 @@ class FastSlamNode::Impl {
     node.Subscribe<ObservationArray>(
         config.landmarks_topic, QosProfile::kSensor,
         [this](const ObservationArray& m, const transport::MessageInfo&) { OnLandmarks(m); });
+    if (!config.process_every_message) {
+      // Live: an event that waited merge_wait_s (wall clock) goes out even when nothing else arrives.
+      const double period_s = std::max(0.01, config.merge_wait_s / 4);
+      node.AddTimer(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(period_s)),
+                    [this] { ReleaseReady(); });
+    }
     if (!config.core.grid.enabled) return;
     grid_pub_ = node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(topics::kMap, QosProfile::kLatched);
     node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
@@ -127,13 +134,22 @@ class FastSlamNode::Impl {
   }
 
   void Admit(EventMerger::Event e, const std::string& problem, const std::string& topic) {
-    if (!problem.empty() || !merger_.Push(std::move(e))) {
+    if (!problem.empty() || !merger_.Push(std::move(e), WallSeconds())) {
       ++rejected_;
       bad_input_.Warn(topic, ": dropped a message: ", problem.empty() ? "stamp before the previous one" : problem);
       PublishStatus(0.0);
       return;
     }
-    while (const auto ready = merger_.Pop()) Process(*ready, true);
+    ReleaseReady();
+  }
+
+  static double WallSeconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
+  // Everything the merge lets go now, in stamp order.
+  void ReleaseReady() {
+    while (const auto ready = merger_.Pop(WallSeconds())) Process(*ready, true);
   }
 
   // `live`: also the status and the periodic publications (off while flushing at the end).

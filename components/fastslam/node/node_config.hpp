@@ -21,8 +21,8 @@ struct NodeConfig {
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   // true: odometry and observations are merged strictly by stamp (lossless replay: results do not
-  // depend on arrival order or speed); false (live): a stream waits at most merge_wait_s of data
-  // time for the other.
+  // depend on arrival order or speed); false (live): an event waits at most merge_wait_s of
+  // wall-clock time for the other streams.
   bool process_every_message = false;
   double merge_wait_s = 0.5;
   double landmark_map_period_s = 1.0;  // data time between /landmark_map (+ markers) publications

@@ -6,10 +6,11 @@ namespace ddslam::fastslam {
 EventMerger::EventMerger(double max_wait_s, bool with_scans)
     : max_wait_s_(max_wait_s), active_{true, true, with_scans} {}
 
-bool EventMerger::Push(Event event) {
+bool EventMerger::Push(Event event, double now_s) {
   const auto k = static_cast<size_t>(event.kind);
   if (newest_s_[k] && event.stamp_s < *newest_s_[k]) return false;
   newest_s_[k] = event.stamp_s;
+  event.arrival_s = now_s;
   queues_[k].push_back(std::move(event));
   return true;
 }
@@ -20,8 +21,8 @@ size_t EventMerger::queued() const {
   return n;
 }
 
-bool EventMerger::Late(const std::deque<Event>& queue) const {
-  return max_wait_s_ >= 0 && !queue.empty() && queue.back().stamp_s - queue.front().stamp_s > max_wait_s_;
+bool EventMerger::Late(const std::deque<Event>& queue, double now_s) const {
+  return max_wait_s_ >= 0 && !queue.empty() && now_s - queue.front().arrival_s >= max_wait_s_;
 }
 
 int EventMerger::Oldest() const {
@@ -35,7 +36,7 @@ int EventMerger::Oldest() const {
   return oldest;
 }
 
-std::optional<EventMerger::Event> EventMerger::Pop() {
+std::optional<EventMerger::Event> EventMerger::Pop(double now_s) {
   const int oldest = Oldest();
   if (oldest < 0) return std::nullopt;
   auto& queue = queues_[static_cast<size_t>(oldest)];
@@ -47,7 +48,7 @@ std::optional<EventMerger::Event> EventMerger::Pop() {
     if (static_cast<int>(k) == oldest || !active_[k] || !queues_[k].empty()) continue;
     safe = safe && newest_s_[k] && *newest_s_[k] >= stamp;
   }
-  if (!safe && !Late(queue)) return std::nullopt;
+  if (!safe && !Late(queue, now_s)) return std::nullopt;
   Event e = std::move(queue.front());
   queue.pop_front();
   return e;

@@ -3,8 +3,8 @@
 // scans) by stamp. They arrive on separate topics, so one may run ahead of another; an event is
 // released only when no event of another active stream can still come before it (each stream's
 // stamps never decrease). Live, a stream that falls silent would hold the others back: with a
-// finite `max_wait_s`, an event that is that far (data time) behind the newest event of its own
-// stream is released anyway.
+// finite `max_wait_s`, an event that has waited that long (wall-clock time since it arrived,
+// whatever the streams' rates and stamps) is released anyway.
 #include <array>
 #include <deque>
 #include <optional>
@@ -28,16 +28,19 @@ class EventMerger {
     grid::Pose2 odometry;
     std::vector<Observation> observations;
     LaserRays rays;
+    double arrival_s = 0;  // set by Push: the monotonic wall clock when it arrived
   };
 
   // max_wait_s < 0: never release early (lossless replay: results independent of arrival order).
   // `with_scans`: the scan stream is active (an inactive stream holds nothing back).
   explicit EventMerger(double max_wait_s, bool with_scans = false);
 
-  // False (and the event dropped) if its stamp is before the previous one of its stream.
-  bool Push(Event event);
-  // The next event that is safe to process, oldest first; at equal stamps in Kind order.
-  std::optional<Event> Pop();
+  // False (and the event dropped) if its stamp is before the previous one of its stream. `now_s`: a
+  // monotonic wall clock (seconds).
+  bool Push(Event event, double now_s);
+  // The next event that is safe to process at wall-clock time `now_s`, oldest first; at equal
+  // stamps in Kind order.
+  std::optional<Event> Pop(double now_s);
   // Everything still queued, in stamp order (at the end of the data).
   std::vector<Event> Flush();
   size_t queued() const;
@@ -45,7 +48,7 @@ class EventMerger {
  private:
   // The stream whose head is the oldest (ties: the lower Kind), or -1 when all are empty.
   int Oldest() const;
-  bool Late(const std::deque<Event>& queue) const;
+  bool Late(const std::deque<Event>& queue, double now_s) const;
 
   double max_wait_s_;
   std::array<bool, kKinds> active_;
