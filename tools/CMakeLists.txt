@@ -10,6 +10,9 @@ if(BUILD_BENCHMARKS)
   # Round trip of the project's transport against each vendor's raw API (tools/bench_transport.sh).
   add_library(ddslam_bench_raw_cyclone STATIC bench/raw_cyclone_endpoint.cpp)
   target_link_libraries(ddslam_bench_raw_cyclone PUBLIC ddslam_transport PRIVATE ddslam_msgs_c)
+  # Scan -> pose latency of the live graph (tools/bench_live.sh).
+  ddslam_add_executable(ddslam_bench_live_latency SOURCES bench/live_latency.cpp
+                        DEPS ddslam_runtime ddslam_msg_conversions)
   ddslam_add_executable(ddslam_bench_roundtrip SOURCES bench/roundtrip.cpp
                         DEPS ddslam_transport ddslam_msgs_fastdds_types ddslam_bench_raw_cyclone fastrtps)
 endif()
