@@ -7,6 +7,7 @@
 #include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "driver_messages.hpp"
+#include "process_vendors.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {
@@ -14,13 +15,6 @@ namespace {
 
 using namespace std::chrono;
 using transport::QosProfile;
-
-struct Vendors {
-  std::string slam;
-  std::string test;
-  int domain;
-};
-void PrintTo(const Vendors& v, std::ostream* os) { *os << "fastslam on " << v.slam << ", drivers on " << v.test; }
 
 class FastSlamLive : public ::testing::TestWithParam<Vendors> {};
 
@@ -33,8 +27,7 @@ TEST_P(FastSlamLive, ASightingThatArrivesAfterLaterOdometryIsStillTakenInStampOr
                      "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
                      "dds.topic_qos./odom=lossless", "--set", "dds.topic_qos./landmarks=lossless", "--set",
                      "dds.topic_qos./pose=lossless", "--set", "fastslam.merge_wait_s=1.0"});
-  transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
-                                static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
+  transport::TransportConfig tc = TestTransport(v);
   tc.topic_qos = {
       {"/odom", QosProfile::kLossless}, {"/landmarks", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
   transport::Node node(tc);

@@ -9,6 +9,7 @@
 #include "common/msg_conversions.hpp"
 #include "driver_messages.hpp"
 #include "nav_msgs.h"
+#include "process_vendors.hpp"
 #include "sensor_msgs.h"
 #include "synthetic_world.hpp"
 #include "tf2_msgs.h"
@@ -20,13 +21,6 @@ namespace {
 using namespace std::chrono;
 using transport::QosProfile;
 
-struct Vendors {
-  std::string slam;
-  std::string test;
-  int domain;
-};
-void PrintTo(const Vendors& v, std::ostream* os) { *os << "tinyslam on " << v.slam << ", drivers on " << v.test; }
-
 class TinySlamProcess : public ::testing::TestWithParam<Vendors> {};
 
 TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
@@ -36,8 +30,7 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
                      "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
                      "dds.topic_qos./pose=lossless", "--set", "tinyslam.process_every_scan=true", "--set",
                      "tinyslam.map.initial_size_m=12"});
-  transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
-                                static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
+  transport::TransportConfig tc = TestTransport(v);
   // /pose lossless too: every pose must arrive, however late this reader's side of the match completes.
   tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
   transport::Node node(tc);
@@ -187,8 +180,7 @@ TEST_P(TinySlamLive, OdometryAfterEachScanAndOneBadStampFromAForeignPeerLoseNoGo
                      "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
                      "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
                      "dds.topic_qos./pose=lossless", "--set", "tinyslam.map.initial_size_m=12"});
-  transport::TransportConfig tc{v.test == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds,
-                                static_cast<uint32_t>(v.domain), transport::Discovery::kLocalhost};
+  transport::TransportConfig tc = TestTransport(v);
   tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
   transport::Node node(tc);
   auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);

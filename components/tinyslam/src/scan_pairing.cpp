@@ -36,65 +36,57 @@ Admission ScanPairing::CheckAhead(double stamp_s, const std::optional<double>& o
   return Admission::kRestart;  // the stream went on from there: follow it
 }
 
-ScanPairing::Verdict ScanPairing::AddScan(Scan scan, double now_s) {
+ScanPairing::Verdict ScanPairing::Judge(double stamp_s, const std::optional<double>& own_newest_s,
+                                        const std::optional<double>& other_newest_s, OutlierRun& run,
+                                        const std::string& stream, bool& went_back) {
   Verdict v;
-  const double stamp_s = scan.stamp_s;
-  if (newest_scan_s_ && stamp_s <= *newest_scan_s_) {
-    if (stamp_s >= *newest_scan_s_ - config_.jump_back_s) {
+  went_back = false;
+  if (own_newest_s && stamp_s <= *own_newest_s) {
+    if (stamp_s >= *own_newest_s - config_.jump_back_s) {
       v.admission = Admission::kDuplicate;
-      v.message = "stamped " + Seconds(stamp_s) + ", not after the previous one (" + Seconds(*newest_scan_s_) + ")";
+      v.message = "stamped " + Seconds(stamp_s) + ", not after the previous one (" + Seconds(*own_newest_s) + ")";
       return v;
     }
+    went_back = true;
     v.admission = Admission::kRestart;
-    v.message = "the scan stamps went back " + Seconds(*newest_scan_s_ - stamp_s) + " (to " + Seconds(stamp_s) +
-                "): a restarted driver or log; " + std::to_string(pending_.size()) + " waiting scans dropped";
-    pending_.clear();
-  } else {
-    const Admission ahead = CheckAhead(stamp_s, newest_scan_s_, newest_odometry_s_, scan_outliers_);
-    if (ahead == Admission::kOutlier) {
-      v.admission = Admission::kOutlier;
-      v.message = "stamped " + Seconds(stamp_s) + ", more than " + Seconds(config_.jump_ahead_s) +
-                  " ahead of the scans and the odometry: an outlier, dropped";
-      return v;
-    }
-    if (ahead == Admission::kRestart) {
-      v.admission = Admission::kRestart;
-      v.message = "the scan stamps jumped ahead to " + Seconds(stamp_s) + " and went on from there: following them";
-    }
+    v.message = "the " + stream + " stamps went back " + Seconds(*own_newest_s - stamp_s) + " (to " + Seconds(stamp_s) +
+                "): a restarted source or a log replayed from its start; followed from here";
+    return v;
   }
-  newest_scan_s_ = stamp_s;
+  v.admission = CheckAhead(stamp_s, own_newest_s, other_newest_s, run);
+  if (v.admission == Admission::kOutlier) {
+    v.message = "stamped " + Seconds(stamp_s) + ", more than " + Seconds(config_.jump_ahead_s) +
+                " ahead of the scans and the odometry: an outlier, dropped";
+  } else if (v.admission == Admission::kRestart) {
+    v.message =
+        "the " + stream + " stamps jumped ahead to " + Seconds(stamp_s) + " and went on from there: following them";
+  }
+  return v;
+}
+
+ScanPairing::Verdict ScanPairing::AddScan(Scan scan, double now_s) {
+  bool went_back = false;
+  Verdict v = Judge(scan.stamp_s, newest_scan_s_, newest_odometry_s_, scan_outliers_, "scan", went_back);
+  if (v.admission == Admission::kDuplicate || v.admission == Admission::kOutlier) return v;
+  if (went_back) {
+    v.message += "; " + std::to_string(pending_.size()) + " waiting scans dropped";
+    pending_.clear();
+  }
+  newest_scan_s_ = scan.stamp_s;
   pending_.push_back({std::move(scan), now_s + config_.odom_wait_s});
   return v;
 }
 
 ScanPairing::Verdict ScanPairing::AddOdometry(double stamp_s, const grid::Pose2& pose) {
-  Verdict v;
-  if (newest_odometry_s_ && stamp_s <= *newest_odometry_s_) {
-    if (stamp_s >= *newest_odometry_s_ - config_.jump_back_s) {
-      v.admission = Admission::kDuplicate;
-      v.message = "stamped " + Seconds(stamp_s) + ", not after the previous one (" + Seconds(*newest_odometry_s_) + ")";
-      return v;
-    }
-    v.admission = Admission::kRestart;
-    v.message = "the odometry stamps went back " + Seconds(*newest_odometry_s_ - stamp_s) + " (to " + Seconds(stamp_s) +
-                "): a restarted odometry source; its poses are followed from here";
+  bool went_back = false;
+  const Verdict v = Judge(stamp_s, newest_odometry_s_, newest_scan_s_, odometry_outliers_, "odometry", went_back);
+  if (v.admission == Admission::kDuplicate || v.admission == Admission::kOutlier) return v;
+  // After a restart, or across a gap longer than jump_ahead_s (the stream rejoined the scans' time),
+  // nothing interpolates between the old poses and the new.
+  if (v.admission == Admission::kRestart ||
+      (newest_odometry_s_ && stamp_s > *newest_odometry_s_ + config_.jump_ahead_s)) {
     odometry_.clear();
-  } else {
-    const Admission ahead = CheckAhead(stamp_s, newest_odometry_s_, newest_scan_s_, odometry_outliers_);
-    if (ahead == Admission::kOutlier) {
-      v.admission = Admission::kOutlier;
-      v.message = "stamped " + Seconds(stamp_s) + ", more than " + Seconds(config_.jump_ahead_s) +
-                  " ahead of the odometry and the scans: an outlier, dropped";
-      return v;
-    }
-    if (ahead == Admission::kRestart) {
-      v.admission = Admission::kRestart;
-      v.message = "the odometry stamps jumped ahead to " + Seconds(stamp_s) + " and went on from there: following them";
-      odometry_.clear();
-    }
   }
-  // A gap longer than jump_ahead_s (the stream rejoined the scans' time): nothing interpolates across it.
-  if (newest_odometry_s_ && stamp_s > *newest_odometry_s_ + config_.jump_ahead_s) odometry_.clear();
   newest_odometry_s_ = stamp_s;
   odometry_.Add(stamp_s, pose);
   return v;

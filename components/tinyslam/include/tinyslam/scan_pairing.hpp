@@ -79,6 +79,9 @@ class ScanPairing {
     Scan scan;
     double deadline_s;  // live: wall-clock time after which it is given up
   };
+  // What a sample stamped `stamp_s` is to its stream (`went_back`: a restart by a step back).
+  Verdict Judge(double stamp_s, const std::optional<double>& own_newest_s, const std::optional<double>& other_newest_s,
+                OutlierRun& run, const std::string& stream, bool& went_back);
   // kOutlier, or kQueued when `stamp_s` is within reach of the newest of either stream (or the run
   // of outliers it continues is long enough to follow).
   Admission CheckAhead(double stamp_s, const std::optional<double>& own_newest_s,
