@@ -147,8 +147,35 @@ int Run(const RunOptions& o) {
   transport.domain_id = domain;
   transport.discovery = transport::Discovery::kLocalhost;
   for (const char* topic : {"/pose", "/slam/status"}) transport.topic_qos[topic] = transport::QosProfile::kLossless;
+  // The replay graph, lossless end to end.
+  std::vector<std::string> overrides{
+      "dataset=" + o.dataset,    "slam.backend=" + o.backend,
+      "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot < 0 ? 1 : o.robot),
+      "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
+      "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
+  for (const char* topic :
+       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
+    overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
+  }
+  if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
+  // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
+  // the laser mount included.
+  overrides.push_back(o.backend == "tinyslam"
+                          ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
+                          : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static");
+  if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
+  overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
+                                              : "fastslam.process_every_message=true");
+  overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
+  const launcher::GraphContext context = DefaultGraphContext();
+  const launcher::LaunchGraph graph =
+      launcher::LoadGraph(context.root_dir + "/bringup/replay.yaml", overrides, context);
+  if (!ConfigurationsAccepted(graph, "ddslam run")) return kExitConfig;
+  // Our own participant only once every process accepted its configuration (nothing was started
+  // otherwise), and after the checks' forks.
   transport::Node node(transport);
   RunRecord record;
+  record.parameters = overrides;
   record.dataset = o.dataset;
   record.backend = o.backend;
   record.vendor = o.vendor;
@@ -191,32 +218,6 @@ int Run(const RunOptions& o) {
                                                          for (const auto& l : m.landmarks())
                                                            record.landmarks[l.id()] = {l.x_m(), l.y_m()};
                                                        });
-
-  // The replay graph, lossless end to end.
-  std::vector<std::string> overrides{
-      "dataset=" + o.dataset,    "slam.backend=" + o.backend,
-      "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot < 0 ? 1 : o.robot),
-      "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
-      "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
-  for (const char* topic :
-       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
-    overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
-  }
-  if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
-  // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
-  // the laser mount included.
-  overrides.push_back(o.backend == "tinyslam"
-                          ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
-                          : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static");
-  if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
-  overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
-                                              : "fastslam.process_every_message=true");
-  overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
-  const launcher::GraphContext context = DefaultGraphContext();
-  const launcher::LaunchGraph graph =
-      launcher::LoadGraph(context.root_dir + "/bringup/replay.yaml", overrides, context);
-  record.parameters = overrides;
-  if (!ConfigurationsAccepted(graph, "ddslam run")) return kExitConfig;
 
   std::ofstream process_log(o.out_dir + "/processes.log");
   std::mutex log_mutex;

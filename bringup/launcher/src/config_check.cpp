@@ -18,8 +18,9 @@ int RunCaptured(const std::vector<std::string>& argv_strings, const std::map<std
                 std::string& output) {
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) throw GraphError(std::string("pipe: ") + std::strerror(errno));
+  const ExecPlan plan(argv_strings, env);
   const pid_t pid = fork();
-  if (pid == 0) ExecWithOutput(argv_strings, env, out[1]);
+  if (pid == 0) plan.ExecInChild(out[1]);
   ::close(out[1]);
   if (pid < 0) {
     ::close(out[0]);

@@ -113,7 +113,7 @@ std::optional<int> Supervisor::LastExitOf(const std::string& name) const {
 void Supervisor::Spawn(Child& child) {
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) throw GraphError(std::string("pipe: ") + std::strerror(errno));
-  const std::vector<std::string> argv = CommandLine(*child.spec);
+  const ExecPlan plan(CommandLine(*child.spec), child.spec->env);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid == 0) {
@@ -126,7 +126,7 @@ void Supervisor::Spawn(Child& child) {
     sigemptyset(&none);
     sigprocmask(SIG_SETMASK, &none, nullptr);
     signal(SIGPIPE, SIG_DFL);
-    ExecWithOutput(argv, child.spec->env, out[1]);
+    plan.ExecInChild(out[1]);
   }
   ::close(out[1]);
   if (pid < 0) {
