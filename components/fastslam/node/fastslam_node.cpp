@@ -7,6 +7,7 @@
 
 #include "common/component.hpp"
 #include "common/log.hpp"
+#include "common/monotonic_clock.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/static_mounts.hpp"
 #include "common/topics.hpp"
@@ -134,7 +135,7 @@ class FastSlamNode::Impl {
   }
 
   void Admit(EventMerger::Event e, const std::string& problem, const std::string& topic) {
-    if (!problem.empty() || !merger_.Push(std::move(e), WallSeconds())) {
+    if (!problem.empty() || !merger_.Push(std::move(e), MonotonicSeconds())) {
       ++rejected_;
       bad_input_.Warn(topic, ": dropped a message: ", problem.empty() ? "stamp before the previous one" : problem);
       PublishStatus(0.0);
@@ -143,13 +144,9 @@ class FastSlamNode::Impl {
     ReleaseReady();
   }
 
-  static double WallSeconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-  }
-
   // Everything the merge lets go now, in stamp order.
   void ReleaseReady() {
-    while (const auto ready = merger_.Pop(WallSeconds())) Process(*ready, true);
+    while (const auto ready = merger_.Pop(MonotonicSeconds())) Process(*ready, true);
   }
 
   // `live`: also the status and the periodic publications (off while flushing at the end).

@@ -23,15 +23,18 @@ void AppendChunk(std::string& out, const char* type, const std::string& data) {
                            crc32(0L, reinterpret_cast<const Bytef*>(typed.data()), static_cast<uInt>(typed.size()))));
 }
 
-// Image pixel of a world point.
-Cell PixelOf(const OccupancyMap& map, int scale, Point2 p) {
+}  // namespace
+
+Point2 GridCoordinates(const OccupancyMap& map, Point2 p) {
   const double c = std::cos(map.origin.yaw_rad), s = std::sin(map.origin.yaw_rad);
   const double dx = p.x_m - map.origin.x_m, dy = p.y_m - map.origin.y_m;
-  const double gx = (c * dx + s * dy) / map.resolution_m, gy = (-s * dx + c * dy) / map.resolution_m;
-  return {static_cast<int>(std::floor(gx * scale)), static_cast<int>(std::floor((map.height - gy) * scale))};
+  return {(c * dx + s * dy) / map.resolution_m, (-s * dx + c * dy) / map.resolution_m};
 }
 
-}  // namespace
+Cell PixelOf(const OccupancyMap& map, int scale, Point2 p) {
+  const Point2 g = GridCoordinates(map, p);
+  return {static_cast<int>(std::floor(g.x_m * scale)), static_cast<int>(std::floor((map.height - g.y_m) * scale))};
+}
 
 void RgbImage::Set(int x, int y, Rgb c) {
   if (x < 0 || y < 0 || x >= width || y >= height) return;

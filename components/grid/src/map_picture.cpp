@@ -10,22 +10,9 @@
 namespace ddslam::grid {
 namespace {
 
-// Cell (column, row from the bottom) of a world point, unclamped.
-std::pair<double, double> CellOf(const OccupancyMap& map, Point2 p) {
-  const double c = std::cos(map.origin.yaw_rad), s = std::sin(map.origin.yaw_rad);
-  const double dx = p.x_m - map.origin.x_m, dy = p.y_m - map.origin.y_m;
-  return {(c * dx + s * dy) / map.resolution_m, (-s * dx + c * dy) / map.resolution_m};
-}
-
-// Image pixel of a world point in a RenderMap image at `scale`.
-std::pair<int, int> PixelOf(const OccupancyMap& map, int scale, Point2 p) {
-  const auto [gx, gy] = CellOf(map, p);
-  return {static_cast<int>(std::floor(gx * scale)), static_cast<int>(std::floor((map.height - gy) * scale))};
-}
-
-void FillSquare(RgbImage& image, int cx, int cy, int half, Rgb color) {
-  for (int y = cy - half; y <= cy + half; ++y) {
-    for (int x = cx - half; x <= cx + half; ++x) image.Set(x, y, color);
+void FillSquare(RgbImage& image, Cell centre, int half, Rgb color) {
+  for (int y = centre.y - half; y <= centre.y + half; ++y) {
+    for (int x = centre.x - half; x <= centre.x + half; ++x) image.Set(x, y, color);
   }
 }
 
@@ -140,8 +127,8 @@ RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overla
     }
     for (const auto* points : {&overlays.trajectory, &overlays.landmarks}) {
       for (const Point2& p : *points) {
-        const auto [gx, gy] = CellOf(map, p);
-        extend(std::floor(gx), std::floor(gy));
+        const Point2 g = GridCoordinates(map, p);
+        extend(std::floor(g.x_m), std::floor(g.y_m));
       }
     }
     if (x0 <= x1) {
@@ -157,10 +144,8 @@ RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overla
   for (const Point2& p : overlays.landmarks) DrawCross(image, shown, o.scale, p, 3 * o.scale + 1, {30, 90, 220});
   if (!overlays.trajectory.empty()) {
     const int half = std::max(2, o.scale + 1);
-    const auto [sx, sy] = PixelOf(shown, o.scale, overlays.trajectory.front());
-    const auto [ex, ey] = PixelOf(shown, o.scale, overlays.trajectory.back());
-    FillSquare(image, ex, ey, half, {200, 0, 0});
-    FillSquare(image, sx, sy, half, {0, 170, 0});
+    FillSquare(image, PixelOf(shown, o.scale, overlays.trajectory.back()), half, {200, 0, 0});
+    FillSquare(image, PixelOf(shown, o.scale, overlays.trajectory.front()), half, {0, 170, 0});
   }
   if (o.scale_bar) DrawScaleBar(image, shown.resolution_m / o.scale);
   return image;

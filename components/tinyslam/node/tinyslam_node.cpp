@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "common/monotonic_clock.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
 
@@ -48,10 +49,6 @@ TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
   }
 }
 
-double TinySlamNode::WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 void TinySlamNode::Finish() {
   PublishMap();
   PublishTrajectory();
@@ -75,7 +72,7 @@ void TinySlamNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg) {
     return;
   }
   const ScanPairing::Verdict verdict =
-      pairing_.AddScan(msgs::ToLaserScan(msg, mounts_.MountFor(msg.header().frame_id())), WallSeconds());
+      pairing_.AddScan(msgs::ToLaserScan(msg, mounts_.MountFor(msg.header().frame_id())), MonotonicSeconds());
   switch (verdict.admission) {
     case Admission::kQueued: break;
     case Admission::kRestart: LogWarn(config_.scan_topic, ": ", verdict.message); break;
@@ -120,7 +117,7 @@ void TinySlamNode::PublishCountersIfChanged() {
 }
 
 void TinySlamNode::ProcessReadyScans() {
-  ScanPairing::Taken taken = pairing_.Take(WallSeconds());
+  ScanPairing::Taken taken = pairing_.Take(MonotonicSeconds());
   skipped_ += taken.skipped;
   for (const std::string& why : taken.dropped) {
     ++rejected_;

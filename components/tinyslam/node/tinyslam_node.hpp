@@ -35,7 +35,6 @@ class TinySlamNode {
   void OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg);
   void OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg);
   void ProcessReadyScans();
-  static double WallSeconds();  // the monotonic clock the live wait runs on
   void Process(const Scan& scan, const grid::Pose2& odom_pose);
   void PublishCountersIfChanged();
   void PublishPose(const TinySlam::Update& update, const Time& stamp);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "grid/map_io.hpp"
+#include "grid/occupancy_grid.hpp"
 
 namespace ddslam::grid {
 
@@ -21,6 +22,11 @@ struct RgbImage {
   std::vector<uint8_t> pixels;  // width * height * 3
   void Set(int x, int y, Rgb c);
 };
+
+// Where a world point falls on the map, in cells from the origin (fractional, unclamped; x_m and
+// y_m hold cell units here), and the pixel of a RenderMap image at `scale` (rows top-down).
+Point2 GridCoordinates(const OccupancyMap& map, Point2 p);
+Cell PixelOf(const OccupancyMap& map, int scale, Point2 p);
 
 // Free white, occupied black, unknown grey, values in between shaded; `scale` pixels per cell.
 RgbImage RenderMap(const OccupancyMap& map, int scale = 1);
