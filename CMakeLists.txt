@@ -28,6 +28,7 @@ find_package(fastrtps REQUIRED)
 find_package(CycloneDDS REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
 
 if(BUILD_TESTING)
   enable_testing()

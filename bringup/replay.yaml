@@ -25,6 +25,9 @@ processes:
   - name: odometry
     executable: odometry
     config: [config/odometry.yaml]
+  - name: aruco                   # camera frames (simulated worlds with a camera, image folders) -> /landmarks
+    executable: aruco
+    config: [config/aruco.yaml]
   - name: slam
     executable: $(slam.backend)
     config: [config/$(slam.backend).yaml]
@@ -37,4 +40,4 @@ processes:
     args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --quiet]
     reads: [replay]
     required: false               # it ends with the dataset; the graph keeps running
-    requires: [lidar_ingest, odometry, slam, map_server]
+    requires: [lidar_ingest, odometry, aruco, slam, map_server]

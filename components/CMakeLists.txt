@@ -1,6 +1,8 @@
 add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(grid)
+add_subdirectory(camera)
+add_subdirectory(aruco)
 add_subdirectory(tinyslam)
 add_subdirectory(datasets)
 add_subdirectory(eval)

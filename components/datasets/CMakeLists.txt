@@ -1,6 +1,9 @@
 # datasets: readers of the bundled robotics logs into plain records (no DDS).
 ddslam_add_library(ddslam_datasets SOURCES src/carmen.cpp src/coreslam.cpp src/dataset.cpp src/mrclam.cpp src/simulator.cpp src/synthetic_clock.cpp PUBLIC_DEPS ddslam_grid
                    PRIVATE_DEPS ZLIB::ZLIB ddslam_odometry ddslam_config)
+# The simulated camera's renderer (OpenCV): a library of its own, so the readers stay free of it.
+ddslam_add_library(ddslam_sim_camera SOURCES src/camera_renderer.cpp PUBLIC_DEPS ddslam_datasets ddslam_camera
+                   opencv_core PRIVATE_DEPS opencv_imgproc ddslam_aruco)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(datasets_test SOURCES test/carmen_test.cpp test/coreslam_test.cpp test/mrclam_test.cpp

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <string>
 
+#include "aruco_verb.hpp"
 #include "common/component.hpp"
 #include "eval_verbs.hpp"
 #include "launch_verb.hpp"
@@ -18,11 +19,12 @@ void Usage() {
                "  topic list                       topics and types seen through DDS discovery\n"
                "  topic echo TOPIC [--once]        print messages of a topic as YAML\n"
                "  topic hz TOPIC                   rate, jitter and size of a topic\n"
-               "  replay DATASET [--rate R | --lossless]  publish a CARMEN log on /scan_raw and /odom_raw\n"
+               "  replay DATASET [--rate R | --lossless]  publish a dataset (log, world, images) as drivers would\n"
                "  run DATASET [--backend B] [--out DIR]  the main job: replay, SLAM, map, report\n"
                "  launch GRAPH.yaml [--set k=v]    start a process graph (bringup/*.yaml)\n"
                "  map save|info|png ...            save the served map, describe or draw a map file\n"
-               "  eval ate|rpe|relations|landmarks ...  accuracy against a reference\n\n"
+               "  eval ate|rpe|relations|landmarks ...  accuracy against a reference\n"
+               "  aruco detect IMAGE [--calibration FILE]  the ArUco markers of one image\n\n"
                "Every verb takes --config FILE, --set key=value (e.g. --set dds.vendor=fastdds) and --help.\n";
 }
 
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   if (verb == "launch") return ddslam::cli::LaunchMain(argc - 1, argv + 1);
   if (verb == "map") return ddslam::cli::MapMain(argc - 1, argv + 1);
   if (verb == "eval") return ddslam::cli::EvalMain(argc - 1, argv + 1);
+  if (verb == "aruco") return ddslam::cli::ArucoMain(argc - 1, argv + 1);
   std::cerr << "ddslam: unknown verb '" << verb << "' (see ddslam --help)\n";
   return ddslam::kExitConfig;
 }

@@ -5,6 +5,12 @@
 // MRCLAM (a directory, --robot N): /odom_raw Odometry carrying the wheel velocities in its twist
 // (the odometry process's velocity input) and /landmarks LandmarkObservationArray (the dataset's
 // sightings are already detections). Simulated worlds: /scan_raw, /odom_raw (pose), /landmarks.
+// Simulated worlds with a camera: /camera/image_raw frames rendered as they are sent,
+// /camera/camera_info with each, the camera mount on /tf_static, and each frame's ground truth
+// (markers in view, true range and bearing) on /camera/ground_truth (best effort, never waited for).
+// Image folders and video files: /camera/image_raw (or /compressed with --compressed) and
+// /camera/camera_info (--calibration FILE; uncalibrated otherwise), stamped by the files' clock
+// (--fps for folders, or --stamps FILE).
 // Datasets with ground truth (MRCLAM, simulated) also send /ground_truth PoseStamped (frame
 // `world`, best effort, never waited for: a tool's view, not an input of the graph).
 // What the dataset knows of its robot goes out with it: the laser mount on /tf_static (latched,
@@ -23,13 +29,17 @@
 #include <thread>
 #include <tuple>
 
+#include "camera/calibration_file.hpp"
+#include "camera/image_source.hpp"
 #include "cli_args.hpp"
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
+#include "datasets/camera_renderer.hpp"
 #include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
 #include "geometry_msgs.h"
+#include "image_messages.hpp"
 #include "nav_msgs.h"
 #include "progress_bar.hpp"
 #include "sensor_msgs.h"
@@ -57,7 +67,16 @@ struct ReplayOptions {
   // Topics whose subscribers must be there before sending (--wait-for a,b; empty: every topic sent).
   std::vector<std::string> wait_for;
   double synthetic_scan_period_s = 0.1;  // CARMEN logs whose stamps are degenerate replay on this clock
+  // Image folders and videos.
+  std::string calibration;  // a calibration file for their camera_info
+  bool compressed = false;  // jpeg on /camera/image_raw/compressed instead of raw frames
+  double image_fps = 10;    // folders without a stamps file
+  std::string stamps_file;
 };
+
+// The simulated camera's optical frame and its parent (the mount), as the camera process names them.
+constexpr const char* kCameraFrame = "camera_link";
+constexpr const char* kOpticalFrame = "camera_optical_frame";
 
 // "all" -> {}; "/scan_raw,/odom_raw" -> the topics.
 std::vector<std::string> TopicList(const std::string& text) {
@@ -146,7 +165,73 @@ std::unique_ptr<transport::Publisher<Message>> PublisherIf(bool needed, transpor
   return needed ? node.CreatePublisher<Message>(topic, profile) : nullptr;
 }
 
+// An image folder or a video as a dataset: its frames with their camera_info, paced by their stamps
+// (or lossless), every subscriber of the image topic waited for as for any dataset.
+int ReplayImages(const ReplayOptions& o, const std::string& path, transport::Node& node) {
+  camera::SourceSettings settings;
+  settings.fps = o.image_fps;
+  settings.stamps_file = o.stamps_file;
+  std::unique_ptr<camera::ImageSource> source;
+  camera::CameraCalibration calibration;
+  try {
+    source = camera::OpenImageSource(path, settings);
+    if (!o.calibration.empty()) calibration = camera::LoadCalibrationFile(o.calibration);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "ddslam replay: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
+  const std::string_view image_topic = o.compressed ? topics::kCameraImageCompressed : topics::kCameraImage;
+  auto raw = PublisherIf<sensor_msgs::msg::dds_::Image_>(!o.compressed, node, image_topic, profile);
+  auto jpeg = PublisherIf<sensor_msgs::msg::dds_::CompressedImage_>(o.compressed, node, image_topic, profile);
+  auto info = node.CreatePublisher<sensor_msgs::msg::dds_::CameraInfo_>(topics::kCameraInfo, profile);
+  const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
+  const auto matched = [&] { return (raw ? raw->MatchedCount() : jpeg->MatchedCount()) >= wanted; };
+  if (wanted > 0 && !node.SpinUntil(matched, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
+    std::cerr << "ddslam replay: no subscriber for " << image_topic << " within " << o.wait_s << " s\n";
+    return kExitFailure;
+  }
+  std::cerr << "ddslam replay: " << source->Describe() << (o.calibration.empty() ? ", uncalibrated" : "") << "\n";
+  const auto wall_start = steady_clock::now();
+  double first_s = -1;
+  size_t sent = 0, failed = 0;
+  bool size_warned = false;
+  while (!node.stopped()) {
+    std::optional<camera::Frame> frame = source->Next();
+    if (!frame) break;
+    if (first_s < 0) first_s = frame->stamp_s;
+    if (frame->stamp_s - first_s < o.start_s) continue;
+    if (o.duration_s > 0 && frame->stamp_s - first_s > o.start_s + o.duration_s) break;
+    if (!o.lossless) {
+      std::this_thread::sleep_until(wall_start + duration_cast<steady_clock::duration>(duration<double>(
+                                                     (frame->stamp_s - first_s - o.start_s) / o.rate)));
+    }
+    camera::CameraCalibration frame_info = calibration;
+    if (o.calibration.empty()) frame_info = {}, frame_info.d.clear();
+    if (frame_info.width_px == 0) frame_info.width_px = frame->image.cols, frame_info.height_px = frame->image.rows;
+    if (!size_warned && !o.calibration.empty()) {
+      const std::string warning = camera::CheckFrameSize(calibration, frame->image.cols, frame->image.rows);
+      if (!warning.empty()) std::cerr << "ddslam replay: " << o.calibration << ": " << warning << "\n";
+      size_warned = true;
+    }
+    bool ok = info->Publish(camera::ToCameraInfoMsg(frame_info, frame->stamp_s, kOpticalFrame));
+    ok = ok && (raw ? raw->Publish(camera::ToImageMsg(frame->image, frame->stamp_s, kOpticalFrame))
+                    : jpeg->Publish(camera::ToCompressedMsg(frame->image, frame->stamp_s, kOpticalFrame, 90)));
+    sent += ok;
+    failed += !ok;
+  }
+  if (o.lossless && !((raw ? raw->WaitForAcknowledgments(seconds(60)) : jpeg->WaitForAcknowledgments(seconds(60))) &&
+                      info->WaitForAcknowledgments(seconds(60)))) {
+    std::cerr << "ddslam replay: subscribers did not acknowledge every frame within 60 s\n";
+    ++failed;
+  }
+  std::cout << "sent " << image_topic << " " << sent << ", " << topics::kCameraInfo << " " << sent << "; failed "
+            << failed << std::endl;
+  return failed == 0 ? kExitOk : kExitFailure;
+}
+
 int Replay(const ReplayOptions& o, const std::string& path, transport::Node& node) {
+  if (camera::IsImageFolder(path) || camera::IsVideoFile(path)) return ReplayImages(o, path, node);
   datasets::Dataset log;
   try {
     log = Load(o, path);
@@ -164,13 +249,24 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     std::cerr << "ddslam replay: " << path << ": no laser, odometry or landmark records\n";
     return kExitBadInput;
   }
-  bool has_scans = false, has_odometry = false, has_landmarks = false, has_ticks = false, has_truth = false;
+  bool has_scans = false, has_odometry = false, has_landmarks = false, has_ticks = false, has_truth = false,
+       has_frames = false;
   for (const auto& r : log.records) {
     has_scans = has_scans || std::holds_alternative<datasets::LaserRecord>(r);
     has_odometry = has_odometry || std::holds_alternative<datasets::OdometryRecord>(r);
     has_landmarks = has_landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
     has_ticks = has_ticks || std::holds_alternative<datasets::WheelTicksRecord>(r);
     has_truth = has_truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
+    has_frames = has_frames || std::holds_alternative<datasets::CameraFrameRecord>(r);
+  }
+  std::optional<datasets::CameraRenderer> renderer;
+  if (has_frames) {
+    try {
+      renderer.emplace(*log.simulation);
+    } catch (const datasets::DatasetError& e) {
+      std::cerr << "ddslam replay: " << path << ": " << e.what() << "\n";
+      return kExitBadInput;
+    }
   }
   const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
   using namespace topics;
@@ -179,6 +275,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   auto landmarks =
       PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(has_landmarks, node, kLandmarks, profile);
   auto ticks = PublisherIf<sensor_msgs::msg::dds_::JointState_>(has_ticks, node, kJointStates, profile);
+  auto frames = PublisherIf<sensor_msgs::msg::dds_::Image_>(has_frames, node, kCameraImage, profile);
+  auto frame_info = PublisherIf<sensor_msgs::msg::dds_::CameraInfo_>(has_frames, node, kCameraInfo, profile);
   // Ground truth is a tool's view: waited for only when --wait-for names it, and then sent as the
   // data is (lossless with --lossless); otherwise best effort while someone listens.
   const auto named = [&o](std::string_view topic) {
@@ -186,11 +284,14 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   };
   // Ground truth and the laser mount are waited for only when named.
   const auto waited_for = [&o, &named](std::string_view topic) {
+    if (topic == kCameraGroundTruth) return false;
     return topic == kGroundTruth || topic == kTfStatic ? named(topic) : o.wait_for.empty() || named(topic);
   };
-  // The laser mount, latched: the scans' consumers look it up by the scans' frame.
-  auto mount =
-      PublisherIf<tf2_msgs::msg::dds_::TFMessage_>(has_scans, node, kTfStatic, transport::QosProfile::kLatched);
+  // The laser and camera mounts, latched: the consumers look them up by their data's frame.
+  auto mount = PublisherIf<tf2_msgs::msg::dds_::TFMessage_>(has_scans || has_frames, node, kTfStatic,
+                                                            transport::QosProfile::kLatched);
+  auto frame_truth = PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
+      has_frames, node, kCameraGroundTruth, transport::QosProfile::kSensor);
   auto truth = PublisherIf<geometry_msgs::msg::dds_::PoseStamped_>(
       has_truth, node, kGroundTruth, waited_for(kGroundTruth) ? profile : transport::QosProfile::kSensor);
   const size_t wanted = static_cast<size_t>(o.wait_subscribers >= 0 ? o.wait_subscribers : (o.lossless ? 1 : 0));
@@ -201,12 +302,15 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return !publisher || publisher->WaitForAcknowledgments(seconds(60));
   };
   const auto subscribed = [&] {
-    return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks) && matched(truth) && matched(mount);
+    return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks) && matched(truth) &&
+           matched(mount) && matched(frames) && matched(frame_info);
   };
   std::string topics;
   for (const auto& [present, topic] :
        {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw}, std::pair{has_landmarks, kLandmarks},
-        std::pair{has_ticks, kJointStates}, std::pair{has_truth, kGroundTruth}, std::pair{has_scans, kTfStatic}}) {
+        std::pair{has_ticks, kJointStates}, std::pair{has_truth, kGroundTruth},
+        std::pair{has_scans || has_frames, kTfStatic}, std::pair{has_frames, kCameraImage},
+        std::pair{has_frames, kCameraInfo}}) {
     if (present && waited_for(topic)) topics += (topics.empty() ? "" : ", ") + std::string(topic);
   }
   if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
@@ -214,8 +318,20 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return kExitFailure;
   }
   if (mount) {
-    mount->Publish(msgs::ToTfMessage(msgs::ToTransform(msgs::ToTime(datasets::StampOf(log.records.front())),
-                                                       log.frames.base, log.frames.laser, log.laser_mount)));
+    const double first_stamp_s = datasets::StampOf(log.records.front());
+    tf2_msgs::msg::dds_::TFMessage_ mounts;
+    if (has_scans) {
+      mounts = msgs::ToTfMessage(
+          msgs::ToTransform(msgs::ToTime(first_stamp_s), log.frames.base, log.frames.laser, log.laser_mount));
+    }
+    if (has_frames) {
+      const datasets::SimulatedCamera& c = log.simulation->camera;
+      const tf2_msgs::msg::dds_::TFMessage_ camera_mount =
+          camera::CameraMountTransforms(first_stamp_s, log.frames.base, kCameraFrame, kOpticalFrame, c.mount.x_m,
+                                        c.mount.y_m, c.height_m, c.mount.yaw_rad);
+      for (const auto& t : camera_mount.transforms()) mounts.transforms().push_back(t);
+    }
+    mount->Publish(mounts);
     // Lossless and waited for: the mount is with its readers before the first scan.
     if (o.lossless && waited_for(kTfStatic) && !acknowledged(mount)) {
       std::cerr << "ddslam replay: " << kTfStatic << " was not acknowledged within 60 s\n";
@@ -234,7 +350,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   ProgressBar progress(!o.quiet);
   char progress_text[96];
   const auto wall_start = steady_clock::now();
-  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, sent_truth = 0, failed = 0;
+  size_t sent_scans = 0, sent_odom = 0, sent_landmarks = 0, sent_ticks = 0, sent_truth = 0, sent_frames = 0, failed = 0;
+  const camera::CameraCalibration calibration = renderer ? renderer->Calibration() : camera::CameraCalibration{};
   size_t unheard = 0;          // samples of topics not waited for, held back while nobody subscribed
   double previous = earliest;  // the newest stamp sent so far
   size_t out_of_order = 0;
@@ -270,6 +387,13 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
       ok = send(ticks, ToMessage(*wheels, log), sent_ticks);
     } else if (const auto* reference = std::get_if<datasets::GroundTruthRecord>(&record)) {
       ok = send(truth, ToMessage(*reference), sent_truth);
+    } else if (const auto* frame = std::get_if<datasets::CameraFrameRecord>(&record)) {
+      // The camera_info first, then the frame (aruco holds frames until it has a calibration).
+      size_t info_count = 0, truth_count = 0;
+      ok = send(frame_info, camera::ToCameraInfoMsg(calibration, frame->stamp_s, kOpticalFrame), info_count) &&
+           send(frames, camera::ToImageMsg(renderer->Render(*frame), frame->stamp_s, kOpticalFrame), sent_frames);
+      datasets::LandmarkRecord seen{frame->stamp_s, frame->visible};
+      send(frame_truth, ToMessage(seen, log), truth_count);
     }
     failed += !ok;
     const double done_s = stamp - first, elapsed_s = progress.elapsed_s();
@@ -279,8 +403,9 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   }
   progress.Finish();
   // Every sample must reach the subscribers before this process (and its history) goes away.
-  if (o.lossless && !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks) &&
-                      (!waited_for(kGroundTruth) || acknowledged(truth)))) {
+  if (o.lossless &&
+      !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks) &&
+        acknowledged(frames) && acknowledged(frame_info) && (!waited_for(kGroundTruth) || acknowledged(truth)))) {
     std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
     ++failed;
   }
@@ -288,7 +413,7 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   for (const auto& [present, topic, count] :
        {std::tuple{has_scans, kScanRaw, sent_scans}, std::tuple{has_odometry, kOdomRaw, sent_odom},
         std::tuple{has_landmarks, kLandmarks, sent_landmarks}, std::tuple{has_ticks, kJointStates, sent_ticks},
-        std::tuple{has_truth, kGroundTruth, sent_truth}}) {
+        std::tuple{has_truth, kGroundTruth, sent_truth}, std::tuple{has_frames, kCameraImage, sent_frames}}) {
     if (present) sent += (sent.empty() ? " " : ", ") + std::string(topic) + " " + std::to_string(count);
   }
   std::cout << "sent" << sent << "; failed " << failed
@@ -326,6 +451,11 @@ int ReplayMain(int argc, char** argv) {
     options.sort_stamps = args.Flag("--sort-stamps");
     if (const auto topics = args.Value("--wait-for")) options.wait_for = TopicList(*topics);
     options.synthetic_scan_period_s = args.Number("--synthetic-scan-period", options.synthetic_scan_period_s);
+    options.calibration = args.Value("--calibration").value_or("");
+    options.compressed = args.Flag("--compressed");
+    options.image_fps = args.Number("--fps", options.image_fps);
+    options.stamps_file = args.Value("--stamps").value_or("");
+    if (!(options.image_fps > 0) || !std::isfinite(options.image_fps)) throw std::invalid_argument("--fps must be > 0");
     if (!(options.rate > 0) || !std::isfinite(options.rate)) throw std::invalid_argument("--rate must be > 0");
     if (!(options.synthetic_scan_period_s > 0)) throw std::invalid_argument("--synthetic-scan-period must be > 0");
     if (!(options.wait_s >= 0)) throw std::invalid_argument("--wait-s must be >= 0");
@@ -343,7 +473,8 @@ int ReplayMain(int argc, char** argv) {
        "--quiet, --skip-bad-lines (or --bad-lines stop|skip), --sort-stamps, --synthetic-scan-period S (logs "
        "with degenerate stamps; default 0.1), --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
        "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation (default: detected), "
-       "--robot N.",
+       "--robot N. Image folders and videos (/camera/image_raw + /camera/camera_info): --calibration FILE, "
+       "--compressed (jpeg on /camera/image_raw/compressed), --fps R (folders; default 10), --stamps FILE.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {
          transport::Node node(context.transport());

@@ -114,7 +114,9 @@ DatasetSummary Summarise(const RunOptions& o) {
     scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
     odometry +=
         std::holds_alternative<datasets::OdometryRecord>(r) || std::holds_alternative<datasets::WheelTicksRecord>(r);
-    sightings += std::holds_alternative<datasets::LandmarkRecord>(r) ? 1 : 0;
+    // A camera frame becomes one /landmarks message (aruco sends one per frame, empty or not).
+    sightings +=
+        std::holds_alternative<datasets::LandmarkRecord>(r) || std::holds_alternative<datasets::CameraFrameRecord>(r);
   }
   if (o.backend == "fastslam") {
     d.grid_for_fastslam = scans > 0 && sightings > 0;
@@ -153,8 +155,8 @@ int Run(const RunOptions& o) {
       "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot < 0 ? 1 : o.robot),
       "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
       "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
-  for (const char* topic :
-       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status"}) {
+  for (const char* topic : {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose",
+                            "/slam/status", "/camera/image_raw", "/camera/camera_info"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
@@ -162,7 +164,8 @@ int Run(const RunOptions& o) {
   // the laser mount included.
   overrides.push_back(o.backend == "tinyslam"
                           ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
-                          : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static");
+                          : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
+                            "/camera/image_raw,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
                                               : "fastslam.process_every_message=true");
@@ -269,7 +272,7 @@ int Run(const RunOptions& o) {
   // This node keeps taking samples meanwhile: a lossless reader that stops taking blocks its writers.
   std::atomic<bool> drained{false};
   std::thread stopper([&] {
-    for (const char* process : {"lidar_ingest", "odometry", "slam"}) supervisor.StopProcess(process);
+    for (const char* process : {"lidar_ingest", "odometry", "aruco", "slam"}) supervisor.StopProcess(process);
     drained = true;
     node.wake()->Notify();
   });

@@ -1,6 +1,8 @@
 // Format detection and dispatch (see dataset.hpp).
 #include "datasets/dataset.hpp"
 
+#include <memory>
+
 #include "common/config.hpp"
 #include "datasets/carmen.hpp"
 #include "datasets/mrclam.hpp"
@@ -87,6 +89,7 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     out.ground_truth = std::move(sim.ground_truth);
     out.landmarks = std::move(sim.landmarks);
     out.laser_mount = config.laser_mount;
+    out.simulation = std::make_shared<const SimulationConfig>(std::move(config));
   } else if (format == Format::kCoreslam) {
     CoreslamOptions options = o.coreslam;
     options.skip_bad_lines = o.skip_bad_lines;

@@ -41,16 +41,6 @@ std::optional<double> RayHitsSegment(const grid::Point2& origin, double dx, doub
   return t;
 }
 
-// The nearest wall along a ray, or +Inf.
-double CastRay(const SimulationConfig& c, const grid::Point2& origin, double yaw_rad) {
-  const double dx = std::cos(yaw_rad), dy = std::sin(yaw_rad);
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const auto& [a, b] : c.walls) {
-    if (const auto t = RayHitsSegment(origin, dx, dy, a, b)) nearest = std::min(nearest, *t);
-  }
-  return nearest;
-}
-
 // The velocity command that drives toward `target`: turn on the spot when facing away, else drive
 // while steering (omega proportional to the heading error, limited to the turn rate).
 std::pair<double, double> Steer(const SimulationConfig& c, const grid::Pose2& pose, const grid::Point2& target) {
@@ -60,7 +50,100 @@ std::pair<double, double> Steer(const SimulationConfig& c, const grid::Pose2& po
   return {v, w};
 }
 
+void LoadCamera(const ConfigSection& s, SimulationConfig& c) {
+  const ConfigSection cam = s.Sub("camera");
+  SimulatedCamera& k = c.camera;
+  cam.Get("enabled", k.enabled);
+  cam.Get("rate_hz", k.rate_hz, 0.1, 200.0);
+  cam.GetInt("width_px", k.width_px, 16, 8192);
+  cam.GetInt("height_px", k.height_px, 16, 8192);
+  k.cx_px = (k.width_px - 1) / 2.0;
+  k.cy_px = (k.height_px - 1) / 2.0;
+  cam.Get("fx_px", k.fx_px, 1.0, 1e5);
+  cam.Get("fy_px", k.fy_px, 1.0, 1e5);
+  cam.Get("cx_px", k.cx_px, 0.0, k.width_px);
+  cam.Get("cy_px", k.cy_px, 0.0, k.height_px);
+  k.mount = GetPose(cam, "mount", k.mount);
+  cam.Get("height_m", k.height_m, 0.0, 10.0);
+  cam.Get("exposure_s", k.exposure_s, 0.0, 1.0);
+  cam.Get("brightness", k.brightness, 0.0, 10.0);
+  cam.Get("noise_sigma", k.noise_sigma, 0.0, 100.0);
+  cam.Get("motion_blur", k.motion_blur);
+  cam.Get("colour", k.colour);
+  const ConfigSection m = s.Sub("markers");
+  m.Get("size_m", c.markers.size_m, 0.01, 10.0);
+  m.Get("dictionary", c.markers.dictionary);
+  m.Get("height_m", c.markers.height_m, 0.0, 10.0);
+  m.Get("max_view_angle_rad", c.markers.max_view_angle_rad, 0.0, M_PI / 2);
+  m.Get("wall_height_m", c.markers.wall_height_m, 0.01, 100.0);
+}
+
 }  // namespace
+
+double CastRay(const SimulationConfig& c, const grid::Point2& origin, double yaw_rad) {
+  const double dx = std::cos(yaw_rad), dy = std::sin(yaw_rad);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : c.walls) {
+    if (const auto t = RayHitsSegment(origin, dx, dy, a, b)) nearest = std::min(nearest, *t);
+  }
+  return nearest;
+}
+
+grid::Pose2 CameraPose(const SimulationConfig& c, const grid::Pose2& robot) {
+  return grid::Compose(robot, c.camera.mount);
+}
+
+std::vector<MarkerView> VisibleMarkers(const SimulationConfig& c, const grid::Pose2& robot) {
+  const SimulatedCamera& k = c.camera;
+  const grid::Pose2 cam = CameraPose(c, robot);
+  const double cos_yaw = std::cos(cam.yaw_rad), sin_yaw = std::sin(cam.yaw_rad);
+  const double half = c.markers.size_m / 2;
+  std::vector<MarkerView> views;
+  for (const auto& [id, p] : c.landmarks) {
+    const double to_cam_x = cam.x_m - p.x_m, to_cam_y = cam.y_m - p.y_m;
+    const double horizontal_m = std::hypot(to_cam_x, to_cam_y);
+    if (horizontal_m < 0.05) continue;
+    // The face's normal: a wall marker's own; a post's turns to the camera.
+    const auto facing = c.markers.facing_rad.find(id);
+    const double nx = facing != c.markers.facing_rad.end() ? std::cos(facing->second) : to_cam_x / horizontal_m;
+    const double ny = facing != c.markers.facing_rad.end() ? std::sin(facing->second) : to_cam_y / horizontal_m;
+    if ((nx * to_cam_x + ny * to_cam_y) / horizontal_m < std::cos(c.markers.max_view_angle_rad)) continue;
+    // Behind a wall: a wall crosses the line of sight before the marker (which sits 1 cm off its wall).
+    if (CastRay(c, {cam.x_m, cam.y_m}, std::atan2(-to_cam_y, -to_cam_x)) < horizontal_m - 0.02) continue;
+    // The black square's corners as seen: right along (-ny, nx), up along z.
+    const double tx = -ny, ty = nx;
+    const double signs[4][2] = {{-1, 1}, {1, 1}, {1, -1}, {-1, -1}};  // (right, up): TL, TR, BR, BL
+    MarkerView v;
+    v.id = id;
+    bool in_front = true;
+    for (int i = 0; i < 4; ++i) {
+      const double wx = p.x_m + signs[i][0] * half * tx, wy = p.y_m + signs[i][0] * half * ty;
+      const double wz = c.markers.height_m + signs[i][1] * half;
+      const double dx = wx - cam.x_m, dy = wy - cam.y_m;
+      const double forward = cos_yaw * dx + sin_yaw * dy, left = -sin_yaw * dx + cos_yaw * dy, up = wz - k.height_m;
+      if (forward < 0.05) in_front = false;
+      // Optical frame (REP 103 camera: x right, y down, z forward), pinhole projection.
+      v.corners_px[i][0] = k.fx_px * (-left / std::max(forward, 0.05)) + k.cx_px;
+      v.corners_px[i][1] = k.fy_px * (-up / std::max(forward, 0.05)) + k.cy_px;
+    }
+    if (!in_front) continue;
+    bool inside = true, touches = false;
+    for (const auto& corner : v.corners_px) {
+      const bool in = corner[0] >= 2 && corner[0] <= k.width_px - 3 && corner[1] >= 2 && corner[1] <= k.height_px - 3;
+      inside = inside && in;
+      touches = touches || (corner[0] > -k.width_px && corner[0] < 2 * k.width_px);
+    }
+    if (!touches) continue;
+    v.distance_m = std::hypot(horizontal_m, c.markers.height_m - k.height_m);
+    const double rx = p.x_m - robot.x_m, ry = p.y_m - robot.y_m;
+    v.truth = {id, std::hypot(rx, ry), grid::WrapAngle(std::atan2(ry, rx) - robot.yaw_rad)};
+    v.truth.id = inside ? id : -1;  // -1: partly outside the image (drawn, not in the ground truth)
+    views.push_back(v);
+  }
+  std::sort(views.begin(), views.end(),
+            [](const MarkerView& a, const MarkerView& b) { return a.distance_m > b.distance_m; });
+  return views;
+}
 
 SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
   SimulationConfig c;
@@ -109,9 +192,12 @@ SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
     const long id = std::strtol(name.c_str(), &end, 10);
     if (end == name.c_str() || *end != '\0' || id < 0 || id > 1000000) landmarks.Fail(name, "ids are integers >= 0");
     std::vector<double> xy;
-    landmarks.Get(name, xy, 2);
+    landmarks.Get(name, xy);
+    if (xy.size() != 2 && xy.size() != 3) landmarks.Fail(name, "expected [x_m, y_m] or [x_m, y_m, facing_rad]");
     c.landmarks[static_cast<int>(id)] = {xy[0], xy[1]};
+    if (xy.size() == 3) c.markers.facing_rad[static_cast<int>(id)] = xy[2];
   }
+  LoadCamera(s, c);
   return c;
 }
 
@@ -147,7 +233,9 @@ SimulationOutput Simulate(const SimulationConfig& c) {
     drive(next, goal_index);
     return grid::Interpolate(pose, next, fraction);
   };
-  double next_scan_s = 0, next_sighting_s = 0;
+  double next_scan_s = 0, next_sighting_s = 0, next_frame_s = 0;
+  double turn_radps = 0;  // the true turn rate of the last step
+  uint64_t frames = 0;
   for (long k = 0; k <= steps; ++k) {
     const double t_s = static_cast<double>(k) * dt_s;
     const double stamp_s = t0_s + t_s;
@@ -176,7 +264,19 @@ SimulationOutput Simulate(const SimulationConfig& c) {
       }
       out.records.push_back(std::move(scan));
     }
-    if (c.landmark_rate_hz > 0 && t_s + 1e-9 >= next_sighting_s) {
+    if (c.camera.enabled && t_s + 1e-9 >= next_frame_s) {
+      next_frame_s += 1.0 / c.camera.rate_hz;
+      CameraFrameRecord frame;
+      frame.stamp_s = stamp_s;
+      frame.index = frames++;
+      frame.true_pose = truth;
+      frame.true_angular_radps = turn_radps;
+      for (const MarkerView& v : VisibleMarkers(c, truth)) {
+        if (v.truth.id >= 0) frame.visible.push_back(v.truth);
+      }
+      out.records.push_back(std::move(frame));
+    }
+    if (!c.camera.enabled && c.landmark_rate_hz > 0 && t_s + 1e-9 >= next_sighting_s) {
       next_sighting_s += 1.0 / c.landmark_rate_hz;
       LandmarkRecord seen;
       seen.stamp_s = stamp_s;
@@ -192,6 +292,7 @@ SimulationOutput Simulate(const SimulationConfig& c) {
     }
     // Drive for one step: the true motion, and the robot's noisy measurement of it.
     const auto [v, w] = drive(truth, target);
+    turn_radps = w;
     const double v_measured = v * (1 + c.linear_noise_relative * unit(rng));
     const double w_measured = w * (1 + c.angular_noise_relative * unit(rng)) + c.angular_bias_rad_per_m * v;
     odom = odometry::IntegrateVelocity(odom, v_measured, w_measured, dt_s);

@@ -2,11 +2,13 @@
 // Any bundled dataset format behind one call: the format detected from the content (or named), and
 // what its reader produced in a common shape, for `ddslam replay`, `ddslam run` and the offline tools.
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "datasets/coreslam.hpp"
 #include "datasets/records.hpp"
+#include "datasets/simulator.hpp"
 
 namespace ddslam::datasets {
 
@@ -59,6 +61,8 @@ struct Dataset {
   size_t skipped_lines = 0;
   std::vector<std::string> skipped_reasons;
   std::string notes;  // what the reader dropped or changed, for the user (empty: nothing)
+  // Simulated worlds: the world itself (its camera frames are rendered when they are sent).
+  std::shared_ptr<const SimulationConfig> simulation;
 };
 
 // Throws DatasetError("FILE:LINE: ...") as the format's reader does.

@@ -46,7 +46,19 @@ struct WheelTicksRecord {
   int64_t right_ticks = 0;
 };
 
-using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord>;
+// A simulated camera frame to render (datasets/camera_renderer.hpp): where the robot truly was,
+// how fast it turned (motion blur), and the ground truth of the frame — the markers in view and
+// their true range and bearing from base_link.
+struct CameraFrameRecord {
+  double stamp_s = 0;
+  uint64_t index = 0;  // frame number (seeds the frame's pixel noise)
+  grid::Pose2 true_pose;
+  double true_angular_radps = 0;
+  std::vector<LandmarkSighting> visible;
+};
+
+using Record =
+    std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord, CameraFrameRecord>;
 
 double StampOf(const Record& record);
 

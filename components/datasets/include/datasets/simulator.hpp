@@ -17,6 +17,35 @@ class ConfigTree;
 
 namespace ddslam::datasets {
 
+// A pinhole camera on the robot (the `camera:` section): what the simulator renders in place of
+// the direct landmark sensor when enabled.
+struct SimulatedCamera {
+  bool enabled = false;
+  double rate_hz = 5;
+  int width_px = 640;
+  int height_px = 480;
+  double fx_px = 500, fy_px = 500, cx_px = 319.5, cy_px = 239.5;
+  grid::Pose2 mount;       // on the robot (x forward, y left, yaw), optical axis level with the floor
+  double height_m = 0.25;  // optical centre above the floor
+  double exposure_s = 0.01;
+  double brightness = 1.0;   // gain on every pixel (0.3: a dim room)
+  double noise_sigma = 2.0;  // Gaussian pixel noise, grey levels
+  bool motion_blur = true;   // horizontal blur of |turn rate| * exposure * fx pixels
+  bool colour = false;       // bgr8 frames, else mono8
+};
+
+// The ArUco markers at the landmarks (the `markers:` section).
+struct SimulatedMarkers {
+  double size_m = 0.25;  // side of the black square
+  std::string dictionary = "DICT_6X6_250";
+  double height_m = 0.25;           // centre above the floor
+  double max_view_angle_rad = 1.3;  // seen only this far off its face's normal
+  double wall_height_m = 1.0;       // how tall the rendered walls are
+  // id -> the direction the marker faces (a marker on a wall); a landmark not listed is a post
+  // whose marker faces the camera from every side.
+  std::map<int, double> facing_rad;
+};
+
 // Everything a world file holds (the `simulation` section; config/sim/room.yaml lists every key).
 struct SimulationConfig {
   uint64_t seed = 1;
@@ -49,6 +78,8 @@ struct SimulationConfig {
   double sighting_fov_rad = 2.0;
   double sighting_range_sigma_m = 0.05;
   double sighting_bearing_sigma_rad = 0.02;
+  SimulatedCamera camera;
+  SimulatedMarkers markers;
   // The world: wall segments (from polylines) and landmark id -> position.
   std::vector<std::pair<grid::Point2, grid::Point2>> walls;
   std::map<int, grid::Point2> landmarks;
@@ -58,13 +89,33 @@ struct SimulationConfig {
 SimulationConfig LoadSimulationConfig(const ConfigTree& tree);
 
 // What the simulation produced: records in stamp order (OdometryRecord: the noisy dead reckoning;
-// LaserRecord; LandmarkRecord), the robot's true poses at the odometry rate, the landmarks.
+// LaserRecord; LandmarkRecord, or CameraFrameRecord with the camera enabled), the robot's true poses at the odometry
+// rate, the landmarks.
 struct SimulationOutput {
   std::vector<Record> records;
   std::vector<GroundTruthRecord> ground_truth;
   std::map<int, grid::Point2> landmarks;
 };
 SimulationOutput Simulate(const SimulationConfig& config);
+
+// The simulated camera's view of one marker: its black square's corners in pixels (top-left,
+// top-right, bottom-right, bottom-left as seen, OpenCV's order) and its true range and bearing from
+// the robot's base.
+struct MarkerView {
+  int id = 0;
+  double corners_px[4][2] = {};
+  double distance_m = 0;  // from the camera
+  LandmarkSighting truth;
+};
+// The markers the camera sees from `robot` (true pose): in front, inside the image, facing the
+// camera within max_view_angle_rad, their centre not behind a wall; farthest first.
+std::vector<MarkerView> VisibleMarkers(const SimulationConfig& config, const grid::Pose2& robot);
+
+// Where the camera's optical centre is in the world (x, y, yaw) for a robot pose.
+grid::Pose2 CameraPose(const SimulationConfig& config, const grid::Pose2& robot);
+
+// The nearest wall along a ray from `origin`, or +Inf.
+double CastRay(const SimulationConfig& config, const grid::Point2& origin, double yaw_rad);
 
 // True if `path` is a YAML file with a top-level `simulation:` section.
 bool IsSimulationWorld(const std::string& path);

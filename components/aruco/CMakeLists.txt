@@ -1,0 +1,14 @@
+# aruco: the marker detector and range/bearing measurement (OpenCV aruco + calib3d, no DDS) and the
+# aruco process.
+find_package(Eigen3 REQUIRED NO_MODULE)
+ddslam_add_library(ddslam_aruco SOURCES src/dictionary.cpp src/marker_detector.cpp src/marker_measurement.cpp
+                   PUBLIC_DEPS ddslam_camera opencv_core opencv_aruco Eigen3::Eigen
+                   PRIVATE_DEPS opencv_imgproc opencv_calib3d)
+
+# The range/bearing accuracy curve on rendered markers (docs/aruco.md).
+ddslam_add_executable(aruco_accuracy SOURCES bench/aruco_accuracy.cpp DEPS ddslam_aruco ddslam_sim_camera)
+ddslam_add_library(ddslam_aruco_node_config SOURCES node/node_config.cpp INCLUDE_DIR node
+                   PUBLIC_DEPS ddslam_aruco ddslam_config PRIVATE_DEPS ddslam_runtime)
+ddslam_add_executable(aruco SOURCES node/main.cpp node/aruco_node.cpp node/optical_mounts.cpp
+                      DEPS ddslam_runtime ddslam_msg_conversions ddslam_aruco_node_config ddslam_image_messages
+                           ddslam_camera_io opencv_imgproc)

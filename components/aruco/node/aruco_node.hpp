@@ -1,0 +1,69 @@
+#pragma once
+// The aruco process: camera frames (sensor_msgs/Image or CompressedImage) and their CameraInfo (or
+// a calibration file) in; per frame, the ArUco markers seen as range/bearing observations in
+// base_link with a covariance on /landmarks (the observation message the replay and the simulator
+// send, so fastslam takes either), rviz2/Foxglove markers on /aruco/markers, an optional annotated
+// image, and a DetectorStatus with the counts.
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "aruco/marker_detector.hpp"
+#include "camera/calibration.hpp"
+#include "common/log.hpp"
+#include "ddslam_msgs.h"
+#include "node_config.hpp"
+#include "optical_mounts.hpp"
+#include "sensor_msgs.h"
+#include "tf2_msgs.h"
+#include "transport/node.hpp"
+#include "visualization_msgs.h"
+
+namespace ddslam::aruco {
+
+// Checks each frame, detects and measures its markers, publishes the observations.
+class ArucoNode {
+ public:
+  using Config = NodeConfig;
+  static constexpr const char* kName = "aruco";
+  static constexpr const char* kSummary =
+      "ArUco marker detection: /camera/image_raw (or /compressed) + /camera/camera_info -> /landmarks "
+      "(range, bearing, covariance in base_link), /aruco/markers.";
+  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
+
+  ArucoNode(const Config& config, transport::Node& node);
+  void Finish();
+
+ private:
+  // A frame waiting for the first camera_info.
+  struct Pending {
+    cv::Mat grey;
+    std_msgs::msg::dds_::Header_ header;
+    std::chrono::steady_clock::time_point arrived;
+  };
+  void OnFrame(const std::string& problem, cv::Mat grey, const std_msgs::msg::dds_::Header_& header);
+  void OnCameraInfo(const sensor_msgs::msg::dds_::CameraInfo_& info);
+  void FlushPending(bool expired_only);
+  void Process(const cv::Mat& grey, const std_msgs::msg::dds_::Header_& header);
+  Eigen::Isometry3d MountOf(const std::string& frame);
+  void Drop(const std::string& topic, const std::string& problem);
+  void PublishStatus(const std_msgs::msg::dds_::Header_& header, uint32_t markers, double detect_s);
+
+  const Config& config_;
+  MarkerDetector detector_;
+  std::optional<camera::CameraCalibration> calibration_;
+  OpticalMounts mounts_;
+  std::string mount_source_;  // what the last frame's mount came from (logged when it changes)
+  std::deque<Pending> pending_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> out_;
+  std::unique_ptr<transport::Publisher<visualization_msgs::msg::dds_::MarkerArray_>> markers_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::DetectorStatus_>> status_;
+  std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::Image_>> debug_;
+  RateLimitedLog bad_input_;
+  bool size_warned_ = false;
+  uint64_t received_ = 0, processed_ = 0, dropped_ = 0, detected_ = 0;
+  std::string last_drop_reason_;
+};
+
+}  // namespace ddslam::aruco

@@ -1,0 +1,5 @@
+// The aruco process (aruco_node.hpp).
+#include "aruco_node.hpp"
+#include "common/node_runner.hpp"
+
+int main(int argc, char** argv) { return ddslam::RunNode<ddslam::aruco::ArucoNode>(argc, argv); }

@@ -1,0 +1,11 @@
+# camera: calibration, frame sources (OpenCV videoio/imgcodecs, no DDS) and the camera driver process.
+ddslam_add_library(ddslam_camera SOURCES src/calibration.cpp)
+ddslam_add_library(ddslam_camera_io SOURCES src/calibration_file.cpp src/image_source.cpp
+                   PUBLIC_DEPS ddslam_camera opencv_core
+                   PRIVATE_DEPS yaml-cpp opencv_imgcodecs opencv_imgproc opencv_videoio ddslam_config)
+# Image / CameraInfo messages <-> OpenCV, shared by the camera and aruco processes and the replay.
+ddslam_add_library(ddslam_image_messages SOURCES node/image_messages.cpp INCLUDE_DIR node
+                   PUBLIC_DEPS ddslam_camera ddslam_msgs opencv_core PRIVATE_DEPS ddslam_msg_conversions
+                   opencv_imgcodecs opencv_imgproc)
+ddslam_add_executable(camera SOURCES node/main.cpp node/node_config.cpp node/camera_node.cpp
+                      DEPS ddslam_runtime ddslam_msg_conversions ddslam_image_messages ddslam_camera_io opencv_imgproc)

@@ -1,0 +1,5 @@
+// The camera process (camera_node.hpp).
+#include "camera_node.hpp"
+#include "common/node_runner.hpp"
+
+int main(int argc, char** argv) { return ddslam::RunNode<ddslam::camera::CameraNode>(argc, argv); }

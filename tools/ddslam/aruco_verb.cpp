@@ -1,0 +1,119 @@
+// `ddslam aruco detect` (see aruco_verb.hpp). Exit codes: 0 the image was searched, 2 bad usage,
+// 3 an unreadable image or calibration file.
+#include "aruco_verb.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "aruco/dictionary.hpp"
+#include "aruco/marker_detector.hpp"
+#include "aruco/marker_measurement.hpp"
+#include "camera/calibration_file.hpp"
+#include "cli_args.hpp"
+#include "common/component.hpp"
+
+namespace ddslam::cli {
+namespace {
+
+void Usage() {
+  std::cout << "usage: ddslam aruco detect IMAGE [--dictionary DICT_6X6_250] [--calibration FILE]\n"
+               "                                 [--marker-size-m S] [--plain]\n\n"
+               "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
+               "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing of\n"
+               "the marker's centre from the camera (x forward, bearing positive to the left) for markers of side\n"
+               "S (default 0.25 m). --plain uses cv::aruco::detectMarkers with OpenCV's default parameters\n"
+               "instead of ddslam's detector (the same as the aruco process).\n";
+}
+
+}  // namespace
+
+int ArucoMain(int argc, char** argv) {
+  CliArgs args(argc, argv);
+  if (args.Flag("--help") || argc < 2) {
+    Usage();
+    return argc < 2 ? kExitConfig : kExitOk;
+  }
+  std::string image_path, calibration_path, dictionary_name = "DICT_6X6_250";
+  double side_m = 0.25;
+  bool plain = false;
+  try {
+    dictionary_name = args.Value("--dictionary").value_or(dictionary_name);
+    calibration_path = args.Value("--calibration").value_or("");
+    side_m = args.Number("--marker-size-m", side_m);
+    plain = args.Flag("--plain");
+    const auto positional = args.Positional();
+    if (positional.size() != 2 || positional[0] != "detect") {
+      throw std::invalid_argument("expected `detect IMAGE` (see ddslam aruco --help)");
+    }
+    image_path = positional[1];
+    if (!(side_m > 0) || !std::isfinite(side_m)) throw std::invalid_argument("--marker-size-m must be > 0");
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ddslam aruco: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  const std::optional<int> dictionary = aruco::DictionaryId(dictionary_name);
+  if (!dictionary) {
+    std::cerr << "ddslam aruco: --dictionary: unknown '" << dictionary_name << "' (one of " << aruco::DictionaryNames()
+              << ")\n";
+    return kExitConfig;
+  }
+  const cv::Mat grey = access(image_path.c_str(), R_OK) == 0 ? cv::imread(image_path, cv::IMREAD_GRAYSCALE) : cv::Mat();
+  if (grey.empty()) {
+    std::cerr << "ddslam aruco: " << image_path << ": not an image OpenCV can read\n";
+    return kExitBadInput;
+  }
+  std::optional<camera::CameraCalibration> calibration;
+  if (!calibration_path.empty()) {
+    try {
+      calibration = camera::LoadCalibrationFile(calibration_path);
+    } catch (const camera::CalibrationError& e) {
+      std::cerr << "ddslam aruco: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    const std::string warning = camera::CheckFrameSize(*calibration, grey.cols, grey.rows);
+    if (!warning.empty()) std::cerr << "ddslam aruco: warning: " << calibration_path << ": " << warning << "\n";
+  }
+  aruco::DetectorConfig config;
+  config.dictionary_id = *dictionary;
+  if (plain) {
+    config.fast = config.subpixel_refinement = config.low_contrast_recovery = false;
+    config.small_marker_upscale = config.roi_tracking = false;
+  }
+  aruco::MarkerDetector detector(config);
+  // A white margin around the image: a picture cropped to the marker itself (as drawMarker writes
+  // it) has no quiet zone of its own.
+  const int margin = std::max(8, std::max(grey.cols, grey.rows) / 10);
+  cv::Mat padded;
+  cv::copyMakeBorder(grey, padded, margin, margin, margin, margin, cv::BORDER_CONSTANT, cv::Scalar(255));
+  std::vector<aruco::Detection> found = detector.Detect(padded);
+  for (aruco::Detection& d : found) {
+    for (auto& c : d.corners) c -= cv::Point2f(static_cast<float>(margin), static_cast<float>(margin));
+  }
+  std::printf("%s: %dx%d, %s, %zu marker%s\n", image_path.c_str(), grey.cols, grey.rows, dictionary_name.c_str(),
+              found.size(), found.size() == 1 ? "" : "s");
+  for (const aruco::Detection& d : found) {
+    cv::Point2f centre(0, 0);
+    for (const auto& c : d.corners) centre += c / 4;
+    std::printf("  id %4d  centre (%.1f, %.1f) px  side %.1f px", d.id, centre.x, centre.y,
+                aruco::SidePixels(d.corners));
+    if (calibration) {
+      const auto m = aruco::MeasureMarker(d, side_m, *calibration, aruco::OpticalMount(0, 0, 0, 0), {});
+      if (m) {
+        std::printf("  range %.3f m  bearing %+.2f deg  height %+.3f m", m->range_m, m->bearing_rad * 180 / M_PI,
+                    m->position_m.z());
+      } else {
+        std::printf("  (no pose)");
+      }
+    }
+    std::printf("\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace ddslam::cli
