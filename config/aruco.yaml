@@ -20,14 +20,14 @@ aruco:
   max_range_m: 10.0                   # farther sightings are not published
   calibration_wait_s: 2.0             # frames before the first camera_info wait this long (wall clock)
   detector:
-    fast: true                        # one threshold window + OpenCV's ArUco3 search (docs/aruco.md)
+    fast: true                        # one adaptive-threshold window instead of OpenCV's three (docs/aruco.md)
     fast_threshold_window_px: 13
     subpixel_refinement: true
     low_contrast_recovery: true       # dim frames: a second pass after CLAHE
     low_contrast_stddev: 30.0
-    small_marker_upscale: true        # undecoded small candidates: again in an upscaled crop
-    small_marker_side_px: 48.0
-    max_upscaled_candidates: 8
+    small_marker_upscale: true        # undecoded candidates: again in a crop of their own, upscaled when small
+    small_marker_side_px: 24.0
+    max_upscaled_candidates: 4
     roi_tracking: true                # markers of the last frames, missing now: searched around their last place
     track_frames: 5
   noise:                              # sigma_range = r^2 / (f s) * corner_sigma / sqrt 2; sigma_bearing = corner_sigma / (2 f)

@@ -12,3 +12,13 @@ ddslam_add_library(ddslam_aruco_node_config SOURCES node/node_config.cpp INCLUDE
 ddslam_add_executable(aruco SOURCES node/main.cpp node/aruco_node.cpp node/optical_mounts.cpp
                       DEPS ddslam_runtime ddslam_msg_conversions ddslam_aruco_node_config ddslam_image_messages
                            ddslam_camera_io opencv_imgproc)
+
+if(BUILD_TESTING)
+  ddslam_add_gtest(aruco_test SOURCES test/aruco_test.cpp DEPS ddslam_aruco ddslam_sim_camera opencv_imgcodecs
+                   opencv_imgproc LABELS unit)
+endif()
+
+if(BUILD_BENCHMARKS)
+  ddslam_add_executable(aruco_detect_bench SOURCES bench/aruco_detect_bench.cpp
+                        DEPS ddslam_aruco ddslam_sim_camera opencv_imgcodecs benchmark::benchmark)
+endif()

@@ -9,3 +9,10 @@ ddslam_add_library(ddslam_image_messages SOURCES node/image_messages.cpp INCLUDE
                    opencv_imgcodecs opencv_imgproc)
 ddslam_add_executable(camera SOURCES node/main.cpp node/node_config.cpp node/camera_node.cpp
                       DEPS ddslam_runtime ddslam_msg_conversions ddslam_image_messages ddslam_camera_io opencv_imgproc)
+
+if(BUILD_TESTING)
+  ddslam_add_gtest(camera_test SOURCES test/calibration_test.cpp test/image_source_test.cpp
+                   test/image_messages_test.cpp
+                   DEPS ddslam_camera_io ddslam_image_messages ddslam_msg_conversions opencv_imgcodecs opencv_videoio
+                        opencv_imgproc LABELS unit)
+endif()

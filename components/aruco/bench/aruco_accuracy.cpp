@@ -26,7 +26,7 @@ double Median(std::vector<double> v) {
 int main(int argc, char** argv) {
   double size_m = 0.25, max_m = 6.0, brightness = 1.0, blur_radps = 0.0;
   int frames = 20;
-  bool plain = false, slow = false;
+  bool plain = false, slow = false, extras = true;
   int refine = -1, window = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     if (a == "--turn-radps") blur_radps = next();
     if (a == "--plain") plain = true;  // OpenCV's default detector parameters, no extra passes
     if (a == "--not-fast") slow = true;
+    if (a == "--no-extras") extras = false;  // the fast detector without its extra passes
     if (a == "--refine") refine = static_cast<int>(next());
     if (a == "--window") window = static_cast<int>(next());
   }
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
         config.subpixel_refinement = false;
       }
       if (slow) config.fast = false;
+      if (!extras) config.low_contrast_recovery = config.small_marker_upscale = config.roi_tracking = false;
       if (refine >= 0) config.subpixel_refinement = refine > 0;
       if (window > 0) config.fast_threshold_window_px = window;
       aruco::MarkerDetector detector(config);

@@ -42,9 +42,6 @@ MarkerDetector::MarkerDetector(const DetectorConfig& config)
     full_->adaptiveThreshWinSizeMin = w;
     full_->adaptiveThreshWinSizeMax = w;
     full_->adaptiveThreshWinSizeStep = 10;
-    full_->useAruco3Detection = true;
-    full_->minSideLengthCanonicalImg = 16;
-    full_->minMarkerLengthRatioOriginalImg = 0.0f;
   }
   // Crops are small: every window size, markers may fill most of the crop.
   crop_->minMarkerPerimeterRate = 0.1;
@@ -56,9 +53,14 @@ std::vector<std::vector<cv::Point2f>> MarkerDetector::Search(const cv::Mat& imag
                                                              float scale) {
   std::vector<std::vector<cv::Point2f>> corners, rejected;
   std::vector<int> ids;
-  cv::aruco::detectMarkers(image, dictionary_, corners, ids,
-                           pass == Detection::Pass::kFull || pass == Detection::Pass::kContrast ? full_ : crop_,
-                           rejected);
+  if (image.cols < 16 || image.rows < 16) return rejected;  // nothing a marker fits in
+  try {
+    cv::aruco::detectMarkers(image, dictionary_, corners, ids,
+                             pass == Detection::Pass::kFull || pass == Detection::Pass::kContrast ? full_ : crop_,
+                             rejected);
+  } catch (const cv::Exception&) {
+    return {};  // OpenCV refusing a degenerate image: nothing found in it
+  }
   for (size_t i = 0; i < ids.size(); ++i) {
     if (Contains(out, ids[i]) || corners[i].size() != 4) continue;
     Detection d;
@@ -102,6 +104,7 @@ void MarkerDetector::Refine(const cv::Mat& grey, std::vector<Detection>& found, 
 std::vector<Detection> MarkerDetector::Detect(const cv::Mat& grey) {
   ++counters_.frames;
   std::vector<Detection> found;
+  if (grey.empty() || grey.type() != CV_8UC1 || grey.cols < 16 || grey.rows < 16) return found;
   std::vector<std::vector<cv::Point2f>> rejected = Search(grey, Detection::Pass::kFull, found);
   counters_.found_full += found.size();
   if (config_.low_contrast_recovery) {
@@ -126,7 +129,7 @@ std::vector<Detection> MarkerDetector::Detect(const cv::Mat& grey) {
     for (const auto& candidate : rejected) {
       if (crops >= config_.max_upscaled_candidates) break;
       const double side = cv::arcLength(candidate, true) / 4;
-      if (side >= config_.small_marker_side_px || side < 4) continue;
+      if (side < 4) continue;
       ++crops;
       ++counters_.upscaled_crops;
       counters_.found_upscaled +=

@@ -85,6 +85,11 @@ std::string ToGrey(const sensor_msgs::msg::dds_::CompressedImage_& m, cv::Mat& g
     return "compressed image claims " + std::to_string(width) + "x" + std::to_string(height) + ", larger than " +
            std::to_string(kMaxImageSidePx) + " px a side";
   }
+  const std::vector<uint8_t>& d = m.data();
+  const bool is_jpeg = d[0] == 0xFF && d[1] == 0xD8;
+  if (is_jpeg && !(d[d.size() - 2] == 0xFF && d[d.size() - 1] == 0xD9)) {
+    return "truncated JPEG (" + std::to_string(d.size()) + " bytes, no end-of-image marker)";
+  }
   try {
     const cv::Mat bytes(1, static_cast<int>(m.data().size()), CV_8UC1, const_cast<uint8_t*>(m.data().data()));
     grey = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);

@@ -3,6 +3,7 @@
 
 #include <dirent.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -143,6 +144,8 @@ class CaptureSource : public ImageSource {
         if (s.fps > 0) capture_.set(cv::CAP_PROP_FPS, s.fps);
       }
     } else {
+      if (access(path.c_str(), R_OK) != 0)
+        throw std::runtime_error(path + ": cannot open the video file (no such file)");
       capture_.open(path);
     }
     if (!capture_.isOpened()) {

@@ -17,22 +17,25 @@ namespace ddslam::aruco {
 struct DetectorConfig {
   int dictionary_id = cv::aruco::DICT_6X6_250;
   // Sub-pixel corners: cv::cornerSubPix on the full-resolution frame after every pass, with a
-  // window that grows with the marker (OpenCV's own refinement is skipped by its ArUco3 path).
+  // window that grows with the marker (a tenth of its side, 2 to 6 px).
   bool subpixel_refinement = true;
-  // OpenCV's defaults: adaptive thresholds with windows 3, 13, 23 (3 passes). "fast": one window
-  // (fast_threshold_window_px) and OpenCV's ArUco3 candidate search.
+  // OpenCV's defaults threshold the frame with windows of 3, 13 and 23 px (three passes); "fast"
+  // uses one window (fast_threshold_window_px): measured 2.5x faster at no loss of recall on the
+  // rendered and photographed markers (docs/aruco.md). OpenCV's ArUco3 search was measured too
+  // and dropped: it loses every marker under 16 px a side.
   bool fast = true;
   int fast_threshold_window_px = 13;
   // Dim frames: when the grey level's standard deviation is below low_contrast_stddev, the frame is
   // searched again after CLAHE (contrast-limited adaptive histogram equalisation).
   bool low_contrast_recovery = true;
   double low_contrast_stddev = 30;
-  // Small markers: candidates that were found but failed to decode, with sides under
-  // small_marker_side_px, are decoded again in a crop upscaled to that side (at most
-  // max_upscaled_candidates a frame).
+  // Second look: candidates the full pass found but could not decode (at most
+  // max_upscaled_candidates a frame, largest first) are searched again in a crop of their own with
+  // all of OpenCV's threshold windows, upscaled so a side under small_marker_side_px becomes that
+  // size (small, far markers; blurred ones).
   bool small_marker_upscale = true;
-  double small_marker_side_px = 48;
-  int max_upscaled_candidates = 8;
+  double small_marker_side_px = 24;
+  int max_upscaled_candidates = 4;
   // Tracking: a marker seen in the last track_frames frames but missing now is searched for in
   // an (upscaled) crop around its last corners.
   bool roi_tracking = true;
