@@ -30,6 +30,8 @@ fastslam:
   alphas: [0.3, 0.3, 0.05, 0.05]    # sample_motion_model_odometry: rot<-rot, rot<-trans, trans<-trans, trans<-rot
   range_variance_m2: 0.01           # Q
   bearing_variance_rad2: 0.003
+  use_observation_covariance: true  # a sighting's own covariance (aruco sends one) instead of Q; off: Q for all
+  observation_variance_floor: 0.1   # ... but at least this times Q (measured: docs/aruco.md)
   initial_landmark_variance_m2: 0.0 # floor of a new landmark's variance per axis
   outlier_gate_mahalanobis2: 0.0    # 0: off
   resample_threshold: 0.5           # resample when Neff < this * particles

@@ -51,7 +51,7 @@ add_dependencies(integration_launcher_test ddslam tinyslam map_server)
 ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
                  DEPS ddslam_test_support ddslam_runtime ddslam_map_io ddslam_datasets ddslam_msg_conversions
                  LABELS integration TIMEOUT 600 SERIAL)
-add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server fastslam_offline)
+add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server aruco fastslam_offline)
 
 # lidar_ingest reading an LDS-01 on a pseudo-terminal from an emulator.
 ddslam_add_gtest(integration_lidar_driver_test SOURCES integration/lidar_driver_test.cpp
@@ -72,8 +72,14 @@ ddslam_add_gtest(integration_robot_graph_test
                  DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_map_io ddslam_tinyslam
                  LABELS integration TIMEOUT 180 NETNS)
 target_include_directories(integration_robot_graph_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
-add_dependencies(integration_robot_graph_test ddslam tinyslam fastslam lidar_ingest odometry map_server
+add_dependencies(integration_robot_graph_test ddslam tinyslam fastslam lidar_ingest odometry map_server camera aruco
                  ddslam_stock_reader)
+
+# The camera path: camera -> aruco -> /landmarks, hostile frames, image folders replayed.
+ddslam_add_gtest(integration_camera_pipeline_test SOURCES integration/camera_pipeline_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_image_messages opencv_imgcodecs
+                 LABELS integration TIMEOUT 120)
+add_dependencies(integration_camera_pipeline_test camera aruco ddslam)
 
 # Every C++ source follows .clang-format.
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)

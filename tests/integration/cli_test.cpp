@@ -101,3 +101,43 @@ TEST_F(ConfigErrors, MissingFile) {
 
 }  // namespace
 }  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+TEST(ArucoCli, DetectPrintsTheIdsAndWithACalibrationTheirRangeAndBearing) {
+  ChildProcess plain({BinPath("ddslam"), "aruco", "detect", SourcePath("tests/data/aruco/singlemarkersoriginal.jpg")});
+  ASSERT_EQ(plain.WaitForExit(std::chrono::seconds(30)), 0) << plain.output();
+  EXPECT_NE(plain.output().find("6 markers"), std::string::npos) << plain.output();
+  for (const char* id : {"id   23", "id   40", "id   62", "id   98", "id  124", "id  203"}) {
+    EXPECT_NE(plain.output().find(id), std::string::npos) << id << "\n" << plain.output();
+  }
+  EXPECT_EQ(plain.output().find("range"), std::string::npos);  // no calibration: no range
+  ChildProcess calibrated({BinPath("ddslam"), "aruco", "detect",
+                           SourcePath("tests/data/aruco/singlemarkersoriginal.jpg"), "--calibration",
+                           SourcePath("tests/data/aruco/tutorial_camera_params.yml"), "--marker-size-m", "0.05"});
+  ASSERT_EQ(calibrated.WaitForExit(std::chrono::seconds(30)), 0) << calibrated.output();
+  EXPECT_NE(calibrated.output().find("id   23  centre (316.1, 198.5) px"), std::string::npos) << calibrated.output();
+  EXPECT_NE(calibrated.output().find("range 0.8"), std::string::npos) << calibrated.output();
+  // A bare marker image (no white margin of its own) is found too.
+  ChildProcess bare({BinPath("ddslam"), "aruco", "detect", SourcePath("tests/data/aruco/marker23.png")});
+  ASSERT_EQ(bare.WaitForExit(std::chrono::seconds(30)), 0) << bare.output();
+  EXPECT_NE(bare.output().find("1 marker\n  id   23"), std::string::npos) << bare.output();
+}
+
+TEST(ArucoCli, BadInputIsNamedWithItsExitCode) {
+  ChildProcess missing({BinPath("ddslam"), "aruco", "detect", "/nonexistent/frame.png"});
+  EXPECT_EQ(missing.WaitForExit(std::chrono::seconds(30)), 3);
+  EXPECT_NE(missing.output().find("/nonexistent/frame.png"), std::string::npos) << missing.output();
+  ChildProcess dictionary({BinPath("ddslam"), "aruco", "detect", SourcePath("tests/data/aruco/marker23.png"),
+                           "--dictionary", "DICT_9X9_1"});
+  EXPECT_EQ(dictionary.WaitForExit(std::chrono::seconds(30)), 2);
+  EXPECT_NE(dictionary.output().find("DICT_9X9_1"), std::string::npos) << dictionary.output();
+  ChildProcess calibration({BinPath("ddslam"), "aruco", "detect", SourcePath("tests/data/aruco/marker23.png"),
+                            "--calibration", SourcePath("tests/data/aruco/marker23.png")});
+  EXPECT_EQ(calibration.WaitForExit(std::chrono::seconds(30)), 3);
+  EXPECT_NE(calibration.output().find("marker23.png"), std::string::npos) << calibration.output();
+}
+
+}  // namespace
+}  // namespace ddslam::testing

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "child_process.hpp"
+#include "common/monotonic_clock.hpp"
 #include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "driver_messages.hpp"
@@ -438,6 +439,60 @@ TEST_P(TurtleBot3Graph, MapsFromTheStockDriversAndPublishesNoneOfTheirTopics) {
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TurtleBot3Graph, ::testing::Values("cyclonedds", "fastdds"),
                          [](const auto& param_info) { return param_info.param; });
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+TEST(RobotCameraGraph, MarkersSeenByTheCameraAreMappedLiveAndTheDetectorSurvivesAKill) {
+  // bringup/robot_camera.yaml as on a robot: the camera process reads a folder (the tutorial
+  // photo, looping at 5 Hz, stamped by the system clock as a device's frames are), aruco finds its
+  // six markers, fastslam maps them against live odometry (this test plays the base driver at
+  // 20 Hz, standing still). The aruco process is SIGKILLed: the launcher restarts it and the
+  // sightings go on.
+  const int domain = 107;
+  const std::string dir = FreshDir(), photos = FreshDir();
+  for (const char* name : {"a.jpg", "b.jpg"}) {
+    std::system(("cp '" + SourcePath("tests/data/aruco/singlemarkersoriginal.jpg") + "' '" + photos + "/" + name + "'")
+                    .c_str());
+  }
+  ChildProcess launch({BinPath("ddslam"), "launch", SourcePath("bringup/robot_camera.yaml"), "--set",
+                       "state_dir=" + dir, "--set", "dds.domain_id=" + std::to_string(domain), "--set",
+                       "camera.source=folder:" + photos, "--set",
+                       "camera.calibration=" + SourcePath("tests/data/aruco/tutorial_camera_params.yml"), "--set",
+                       "aruco.marker_size_m=0.05", "--set", "camera.fps=5", "--set", "camera.loop=true"});
+  const pid_t aruco = PidIn(launch.WaitForLine("[aruco] started (pid", seconds(20)));
+  ASSERT_GT(aruco, 0) << launch.output();
+  transport::Node node({transport::Vendor::kCycloneDds, static_cast<uint32_t>(domain), transport::Discovery::kLan});
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom_raw", QosProfile::kSensor);
+  std::optional<ddslam_msgs::msg::dds_::LandmarkMap_> map;
+  size_t six_sightings = 0;
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>("/landmark_map", QosProfile::kLatched,
+                                                       [&](const auto& m, const auto&) { map = m; });
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
+      "/landmarks", QosProfile::kSensor,
+      [&](const auto& m, const auto&) { six_sightings += m.observations().size() == 6; });
+  node.AddTimer(milliseconds(50), [&] {  // the base driver: standing still, stamped now
+    odom->Publish(OdometryMessage({0, 0, 0}, WallSeconds()));
+  });
+  ASSERT_TRUE(node.SpinUntil([&] { return map && map->landmarks().size() == 6 && six_sightings >= 5; }, seconds(60)))
+      << launch.output();
+  std::set<int> ids;
+  for (const auto& l : map->landmarks()) {
+    ids.insert(l.id());
+    EXPECT_GT(l.x_m(), 0.5);  // ahead of the robot: the photo's markers are 0.6-0.9 m from the camera
+  }
+  EXPECT_EQ(ids, (std::set<int>{23, 40, 62, 98, 124, 203}));
+  ASSERT_EQ(kill(aruco, SIGKILL), 0);
+  ASSERT_NE(launch.WaitForLine("[aruco] started (pid", seconds(20)), "") << launch.output();
+  const size_t before = six_sightings;
+  EXPECT_TRUE(node.SpinUntil([&] { return six_sightings >= before + 5; }, seconds(30))) << launch.output();
+  launch.Signal(SIGINT);
+  EXPECT_EQ(launch.WaitForExit(seconds(60)), 0) << launch.output();
+  std::system(("rm -rf '" + dir + "' '" + photos + "'").c_str());
+}
 
 }  // namespace
 }  // namespace ddslam::testing

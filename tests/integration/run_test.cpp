@@ -451,3 +451,48 @@ TEST(FastSlamSeeds, MeanAndWorstAteOverTenSeedsStayNearThePublishedTable) {
 
 }  // namespace
 }  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+class RunCamera : public ::testing::TestWithParam<Case> {};
+
+// The camera world as `ddslam run` reports it: (ATE rmse, landmark rmse, landmarks matched).
+std::array<double, 3> RunWorld(const std::string& world, const std::string& vendor, int domain) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_camera_XXXXXX";
+  EXPECT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", world, "--backend", "fastslam", "--vendor", vendor, "--out", dir},
+                   {{"DDSLAM_DOMAIN_ID", std::to_string(domain)}});
+  EXPECT_EQ(run.WaitForExit(seconds(400)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+  const std::array<double, 3> out = {JsonNumber(metrics, "rmse_m", "\"ate\""),
+                                     JsonNumber(metrics, "rmse_m", "\"landmarks\""), JsonNumber(metrics, "matched")};
+  std::system(("rm -rf '" + dir + "'").c_str());
+  return out;
+}
+
+TEST_P(RunCamera, FastSlamFromRenderedPixelsIsWithinOneAndAHalfTimesOfTheDirectLandmarkSensor) {
+  // config/sim/room_camera.yaml end to end: replay renders the camera's frames, the aruco process
+  // finds the markers, fastslam maps them (and its grid from the laser). The same world with the
+  // camera off gives the direct landmark sensor's sightings instead: the yardstick.
+  const Case c = GetParam();
+  const std::array<double, 3> camera = RunWorld(SourcePath("config/sim/room_camera.yaml"), c.vendor, c.domain);
+  std::string world = ReadText(SourcePath("config/sim/room_camera.yaml"));
+  world.replace(world.find("    enabled: true"), 17, "    enabled: false");
+  const std::string direct_path = ::testing::TempDir() + "room_direct_" + c.vendor + ".yaml";
+  std::ofstream(direct_path) << world;
+  const std::array<double, 3> direct = RunWorld(direct_path, c.vendor, c.domain);
+  std::printf("camera: ATE %.3f m, landmarks %.3f m (%g matched); direct sensor: ATE %.3f m, landmarks %.3f m\n",
+              camera[0], camera[1], camera[2], direct[0], direct[1]);
+  EXPECT_LT(camera[0], 1.5 * direct[0]);
+  EXPECT_LT(camera[1], 1.5 * direct[1]);
+  EXPECT_GE(camera[2], 15);    // of 18 markers: the others are seen too rarely to be kept
+  EXPECT_LT(camera[0], 0.15);  // published: 0.098 m
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds", 225}, Case{"fastdds", 174}),
+                         [](const auto& param_info) { return param_info.param.vendor; });
+
+}  // namespace
+}  // namespace ddslam::testing

@@ -123,6 +123,12 @@ TEST_F(Graph, TheBundledGraphsLoad) {
     EXPECT_GE(g.processes.size(), 3u);
     EXPECT_NE(slam_of(g).executable.find("/tinyslam"), std::string::npos);
   }
+  // The camera robot maps its markers with fastslam by default.
+  const LaunchGraph camera =
+      LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/bringup/robot_camera.yaml", {}, context);
+  EXPECT_NE(slam_of(camera).executable.find("/fastslam"), std::string::npos);
+  EXPECT_TRUE(std::any_of(camera.processes.begin(), camera.processes.end(),
+                          [](const ProcessSpec& p) { return p.executable.find("/aruco") != std::string::npos; }));
   // The backend is one key.
   const LaunchGraph fast =
       LoadGraph(std::string(DDSLAM_SOURCE_DIR_FOR_TESTS) + "/bringup/robot.yaml", {"slam.backend=fastslam"}, context);

@@ -43,7 +43,7 @@ ArucoNode::ArucoNode(const Config& config, transport::Node& node)
     node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
         topics::kTfStatic, QosProfile::kLatched, [this](const tf2_msgs::msg::dds_::TFMessage_& m, const auto&) {
           if (const size_t ignored = mounts_.Add(m); ignored > 0) {
-            bad_input_.Warn(topics::kTfStatic, ": ignored ", ignored, " non-finite or non-unit transforms");
+            bad_side_input_.Warn(topics::kTfStatic, ": ignored ", ignored, " non-finite or non-unit transforms");
           }
         });
   }
@@ -103,7 +103,7 @@ void ArucoNode::OnCameraInfo(const sensor_msgs::msg::dds_::CameraInfo_& info) {
   camera::CameraCalibration calibration;
   const std::string problem = camera::FromCameraInfoMsg(info, calibration);
   if (!problem.empty()) {
-    bad_input_.Warn(config_.camera_info_topic, ": ignored a camera_info: ", problem);
+    bad_side_input_.Warn(config_.camera_info_topic, ": ignored a camera_info: ", problem);
     return;
   }
   if (!calibration_) {

@@ -60,7 +60,8 @@ class ArucoNode {
   std::unique_ptr<transport::Publisher<visualization_msgs::msg::dds_::MarkerArray_>> markers_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::DetectorStatus_>> status_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::Image_>> debug_;
-  RateLimitedLog bad_input_;
+  RateLimitedLog bad_input_;       // frames
+  RateLimitedLog bad_side_input_;  // camera_info, /tf_static
   bool size_warned_ = false;
   uint64_t received_ = 0, processed_ = 0, dropped_ = 0, detected_ = 0;
   std::string last_drop_reason_;

@@ -203,7 +203,7 @@ class FastSlamNode::Impl {
     e.stamp_s = msgs::ToSeconds(m.header().stamp());
     e.kind = EventMerger::Kind::kObservations;
     for (const auto& o : m.observations()) {
-      e.observations.push_back({static_cast<uint32_t>(o.marker_id()), o.range_m(), o.bearing_rad()});
+      e.observations.push_back({static_cast<uint32_t>(o.marker_id()), o.range_m(), o.bearing_rad(), o.covariance()});
     }
     Admit(std::move(e), problem, config_.landmarks_topic);
   }

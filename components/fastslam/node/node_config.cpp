@@ -33,6 +33,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   }
   s.Get("range_variance_m2", c.core.range_variance_m2, 1e-12, 1e6);
   s.Get("bearing_variance_rad2", c.core.bearing_variance_rad2, 1e-12, 1e6);
+  s.Get("use_observation_covariance", c.core.use_observation_covariance);
+  s.Get("observation_variance_floor", c.core.observation_variance_floor, 0.0, 1e6);
   s.Get("initial_landmark_variance_m2", c.core.initial_landmark_variance_m2, 0.0, 1e6);
   s.Get("outlier_gate_mahalanobis2", c.core.outlier_gate_mahalanobis2, 0.0, 1e6);
   s.Get("resample_threshold", c.core.resample_threshold, 0.0, 1.0);

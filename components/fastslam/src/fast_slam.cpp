@@ -101,10 +101,21 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
     }
   }
   if (observations.empty()) return neff_;
+  // Q per observation: the sighting's own covariance where it has one (and it is wanted).
+  std::vector<Eigen::Matrix2d> noise(observations.size(), Q_);
+  for (size_t k = 0; k < observations.size(); ++k) {
+    const auto& c = observations[k].covariance;
+    const bool given = c[0] > 0 && c[3] > 0 && std::isfinite(c[0] + c[1] + c[2] + c[3]);
+    if (!config_.use_observation_covariance || !given) continue;
+    noise[k] << std::max(c[0], config_.observation_variance_floor * Q_(0, 0)), c[1], c[2],
+        std::max(c[3], config_.observation_variance_floor * Q_(1, 1));
+  }
   for (auto& p : particles_) {
-    for (const auto& z : observations) {
+    for (size_t k = 0; k < observations.size(); ++k) {
+      const Observation& z = observations[k];
+      const Eigen::Matrix2d& Q = noise[k];
       if (const LandmarkEstimate* known = p.landmarks.Find(z.id)) {
-        const EkfUpdate u = UpdateLandmark(p.pose, *known, z, Q_);
+        const EkfUpdate u = UpdateLandmark(p.pose, *known, z, Q);
         const double gate = config_.outlier_gate_mahalanobis2;
         if (gate > 0 && u.mahalanobis2 > gate) {
           p.log_weight += -0.5 * gate + u.log_normaliser;  // an outlier: no update, bounded penalty
@@ -115,7 +126,7 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
       } else {
         // Known correspondences: every particle meets a new landmark at once, so its default
         // importance factor is the same for all and is left out.
-        p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q_, config_.initial_landmark_variance_m2));
+        p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q, config_.initial_landmark_variance_m2));
       }
     }
   }

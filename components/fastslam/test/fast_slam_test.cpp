@@ -185,3 +185,30 @@ TEST(FastSlam, MeanPoseAveragesYawOnTheCircle) {
 
 }  // namespace
 }  // namespace ddslam::fastslam
+
+namespace ddslam::fastslam {
+namespace {
+
+TEST(FastSlam, ASightingsOwnCovarianceReplacesQWhenAskedAndIsFlooredAtAFractionOfQ) {
+  // One sighting of a new landmark 2 m ahead: its initial covariance follows the Q it was weighed with.
+  const auto initial_variance = [](bool use, double floor, std::array<double, 4> covariance) {
+    FastSlamConfig c = Config(1, 0.1, 0.05, {0, 0, 0, 0});
+    c.particles = 1;
+    c.use_observation_covariance = use;
+    c.observation_variance_floor = floor;
+    FastSlam slam(c);
+    slam.Predict({});
+    Observation z{7, 2.0, 0.0, covariance};
+    slam.Update({z});
+    return slam.best().landmarks.Find(7)->covariance(0, 0);  // x: along the range
+  };
+  const std::array<double, 4> tight = {1e-4, 0, 0, 1e-6};
+  EXPECT_NEAR(initial_variance(false, 0, tight), 0.01, 1e-9);                      // Q's 0.1 m range sigma
+  EXPECT_NEAR(initial_variance(true, 0, tight), 1e-4, 1e-12);                      // the sighting's 1 cm
+  EXPECT_NEAR(initial_variance(true, 0.1, tight), 0.001, 1e-12);                   // floored at 0.1 Q
+  EXPECT_NEAR(initial_variance(true, 0, {0, 0, 0, 0}), 0.01, 1e-9);                // none given: Q
+  EXPECT_NEAR(initial_variance(true, 0, {std::nan(""), 0, 0, 1e-6}), 0.01, 1e-9);  // not finite: Q
+}
+
+}  // namespace
+}  // namespace ddslam::fastslam

@@ -15,6 +15,10 @@ struct FastSlamConfig {
   // Measurement noise Q = diag(range variance m^2, bearing variance rad^2) (paper: 0.7 on the diagonal).
   double range_variance_m2 = 0.7;
   double bearing_variance_rad2 = 0.7;
+  // Per-sighting noise: when set, an observation that carries its own covariance (the aruco
+  // process sends one) is weighed with it, floored at `observation_variance_floor` times Q; others use Q.
+  bool use_observation_covariance = false;
+  double observation_variance_floor = 0.0;
   // A new landmark's covariance: the inverse measurement model's, but at least this (m^2) per axis.
   double initial_landmark_variance_m2 = 0.0;
   // Outlier gate: an observation whose innovation has nu^T S^-1 nu above this (chi-square, 2 degrees

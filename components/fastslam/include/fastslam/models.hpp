@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // The probabilistic models of FastSLAM with known correspondences (the FastSLAM / TurtleBot3 paper,
 // after Thrun, Burgard and Fox): odometry motion sampling, the range/bearing measurement model with
 // its Jacobian, the per-landmark EKF update and the Gaussian importance weight.
@@ -12,11 +13,13 @@
 
 namespace ddslam::fastslam {
 
-// One observation of a known landmark from the robot: range (m) and bearing (rad, CCW from x).
+// One observation of a known landmark from the robot: range (m) and bearing (rad, CCW from x),
+// and the detector's own covariance of (range, bearing) when it gives one (all zero: none).
 struct Observation {
   uint32_t id = 0;
   double range_m = 0;
   double bearing_rad = 0;
+  std::array<double, 4> covariance{};  // row-major 2x2
 };
 
 // sample_motion_model_odometry (Eqs. 8-17): the relative motion between two odometry poses as
