@@ -14,6 +14,9 @@ if(BUILD_BENCHMARKS)
   # Scan -> pose latency of the live graph (tools/bench_live.sh).
   ddslam_add_executable(ddslam_bench_live_latency SOURCES bench/live_latency.cpp
                         DEPS ddslam_runtime ddslam_msg_conversions)
+  # Image stamp -> /landmarks latency through the aruco process (tools/bench_aruco.sh).
+  ddslam_add_executable(ddslam_bench_aruco_latency SOURCES bench/aruco_latency.cpp
+                        DEPS ddslam_runtime ddslam_msg_conversions ddslam_image_messages opencv_imgcodecs)
   ddslam_add_executable(ddslam_bench_roundtrip SOURCES bench/roundtrip.cpp
                         DEPS ddslam_transport ddslam_msgs_fastdds_types ddslam_bench_raw_cyclone fastrtps)
 endif()

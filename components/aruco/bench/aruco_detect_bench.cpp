@@ -5,7 +5,10 @@
 
 #include <cstdlib>
 #include <opencv2/aruco.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <vector>
 
 #include "aruco/marker_detector.hpp"
 #include "datasets/camera_renderer.hpp"
@@ -67,4 +70,21 @@ void DdslamDetector(benchmark::State& state) {
 
 BENCHMARK(PlainDetectMarkers)->Arg(0)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->Repetitions(5);
 BENCHMARK(DdslamDetector)->Arg(0)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->Repetitions(5);
-BENCHMARK_MAIN();
+// --opencv-threads N: OpenCV's worker threads (1: one core; -1: OpenCV's default); the other flags are Google
+// Benchmark's.
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--opencv-threads=", 0) == 0) {
+      cv::setNumThreads(std::atoi(a.c_str() + 17));
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
