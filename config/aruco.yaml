@@ -19,6 +19,7 @@ aruco:
   marker_sizes_m: {}                  # per-id sides, e.g. {"23": 0.1}
   max_range_m: 10.0                   # farther sightings are not published
   calibration_wait_s: 2.0             # frames before the first camera_info wait this long (wall clock)
+  mount_wait_s: 2.0                   # frames wait this long for their frame's /tf_static chain, then camera_mount
   detector:
     fast: true                        # one adaptive-threshold window instead of OpenCV's three (docs/aruco.md)
     fast_threshold_window_px: 13

@@ -16,6 +16,7 @@ ddslam_add_executable(aruco SOURCES node/main.cpp node/aruco_node.cpp node/optic
 if(BUILD_TESTING)
   ddslam_add_gtest(aruco_test SOURCES test/aruco_test.cpp DEPS ddslam_aruco ddslam_sim_camera opencv_imgcodecs
                    opencv_imgproc LABELS unit)
+  ddslam_add_gtest(aruco_node_config_test SOURCES test/node_config_test.cpp DEPS ddslam_aruco_node_config LABELS unit)
 endif()
 
 if(BUILD_BENCHMARKS)

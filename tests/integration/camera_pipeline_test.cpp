@@ -84,21 +84,33 @@ TEST_P(CameraToAruco, TheTutorialPhotoGivesItsSixMarkersWithCovariancesInBaseLin
                        std::string("camera.publish_compressed=") + (c.compressed ? "true" : "false"),
                        "--set",
                        std::string("camera.publish_raw=") + (c.compressed ? "false" : "true")});
-  ChildProcess aruco(ArucoArgs(v, {"--set", std::string("aruco.input=") + (c.compressed ? "compressed" : "raw")}));
+  // The compressed cases also turn the annotated debug image on.
+  ChildProcess aruco(ArucoArgs(v, {"--set", std::string("aruco.input=") + (c.compressed ? "compressed" : "raw"),
+                                   "--set", std::string("aruco.debug_image=") + (c.compressed ? "true" : "false")}));
   transport::Node node(TestTransport(v));
   std::optional<dm::LandmarkObservationArray_> six;
   size_t marker_arrays = 0;
   std::optional<dm::DetectorStatus_> status;
+  std::optional<sensor_msgs::msg::dds_::Image_> debug;
   node.Subscribe<dm::LandmarkObservationArray_>("/landmarks", QosProfile::kSensor, [&](const auto& m, const auto&) {
     if (m.observations().size() == 6) six = m;
   });
+  node.Subscribe<sensor_msgs::msg::dds_::Image_>("/aruco/debug_image", QosProfile::kSensor,
+                                                 [&](const auto& m, const auto&) { debug = m; });
   node.Subscribe<visualization_msgs::msg::dds_::MarkerArray_>(
       "/aruco/markers", QosProfile::kSensor,
       [&](const auto& m, const auto&) { marker_arrays += m.markers().size() == 6; });
   node.Subscribe<dm::DetectorStatus_>("/aruco/status", QosProfile::kState,
                                       [&](const auto& m, const auto&) { status = m; });
-  ASSERT_TRUE(node.SpinUntil([&] { return six && marker_arrays > 0 && status; }, seconds(40)))
+  ASSERT_TRUE(
+      node.SpinUntil([&] { return six && marker_arrays > 0 && status && (debug || !c.compressed); }, seconds(40)))
       << camera.output() << aruco.output();
+  if (c.compressed) {
+    EXPECT_EQ(debug->encoding(), "bgr8");
+    EXPECT_EQ(debug->width(), 640u);
+  } else {
+    EXPECT_FALSE(debug);  // off by default
+  }
   std::set<int> ids;
   for (const auto& o : six->observations()) {
     ids.insert(o.marker_id());

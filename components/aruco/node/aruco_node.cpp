@@ -45,6 +45,7 @@ ArucoNode::ArucoNode(const Config& config, transport::Node& node)
           if (const size_t ignored = mounts_.Add(m); ignored > 0) {
             bad_side_input_.Warn(topics::kTfStatic, ": ignored ", ignored, " non-finite or non-unit transforms");
           }
+          FlushPending(false);
         });
   }
   if (config.compressed_input) {
@@ -64,7 +65,7 @@ ArucoNode::ArucoNode(const Config& config, transport::Node& node)
           OnFrame(problem, std::move(grey), m.header());
         });
   }
-  node.AddTimer(std::chrono::milliseconds(50), [this] { FlushPending(true); });
+  node.AddTimer(std::chrono::milliseconds(20), [this] { FlushPending(false); });
   LogInfo("detecting ", config.dictionary, " markers of ", config.marker_size_m, " m on ",
           config.compressed_input ? config.compressed_topic : config.image_topic, " -> ", config.output_topic);
 }
@@ -88,15 +89,27 @@ void ArucoNode::OnFrame(const std::string& problem, cv::Mat grey, const std_msgs
     PublishStatus(header, 0, 0);
     return;
   }
-  if (!calibration_) {  // held until the first camera_info (discovery order must not lose frames)
-    if (pending_.size() >= 64) {
+  // Held until the first camera_info and the camera's mount (discovery order must not lose
+  // frames, nor measure them from the wrong place); in arrival order.
+  if (!pending_.empty() || !calibration_ || !MountKnown(header.frame_id())) {
+    if (pending_.size() >= 64) {  // bounded: the oldest goes now, measured if it can be
+      if (calibration_) {
+        Process(pending_.front().grey, pending_.front().header);
+      } else {
+        Drop(topic, "no camera_info yet and 64 frames already waiting");
+        PublishStatus(pending_.front().header, 0, 0);
+      }
       pending_.pop_front();
-      Drop(topic, "no camera_info yet and 64 frames already waiting");
     }
     pending_.push_back({std::move(grey), header, std::chrono::steady_clock::now()});
+    FlushPending(false);
     return;
   }
   Process(grey, header);
+}
+
+bool ArucoNode::MountKnown(const std::string& frame) const {
+  return !config_.mount_from_tf_static || mounts_.Find(frame).has_value();
 }
 
 void ArucoNode::OnCameraInfo(const sensor_msgs::msg::dds_::CameraInfo_& info) {
@@ -117,23 +130,24 @@ void ArucoNode::OnCameraInfo(const sensor_msgs::msg::dds_::CameraInfo_& info) {
   FlushPending(false);
 }
 
-void ArucoNode::FlushPending(bool expired_only) {
+void ArucoNode::FlushPending(bool at_end) {
   const auto now = std::chrono::steady_clock::now();
   while (!pending_.empty()) {
     Pending& front = pending_.front();
-    if (calibration_) {
-      Process(front.grey, front.header);
-    } else if (!expired_only || now - front.arrived < std::chrono::duration<double>(config_.calibration_wait_s)) {
-      return;
-    } else {
+    const double waited_s = std::chrono::duration<double>(now - front.arrived).count();
+    if (!calibration_) {
+      if (!at_end && waited_s < config_.calibration_wait_s) return;
       Drop(config_.camera_info_topic, "no camera_info within calibration_wait_s (" +
                                           std::to_string(config_.calibration_wait_s) + " s) of the frame");
       PublishStatus(front.header, 0, 0);
+    } else if (MountKnown(front.header.frame_id()) || at_end || waited_s >= config_.mount_wait_s) {
+      Process(front.grey, front.header);  // past mount_wait_s: with aruco.camera_mount (logged)
+    } else {
+      return;
     }
     pending_.pop_front();
   }
 }
-
 Eigen::Isometry3d ArucoNode::MountOf(const std::string& frame) {
   std::optional<Eigen::Isometry3d> mount;
   if (config_.mount_from_tf_static) mount = mounts_.Find(frame);
@@ -230,9 +244,7 @@ void ArucoNode::PublishStatus(const std_msgs::msg::dds_::Header_& header, uint32
 }
 
 void ArucoNode::Finish() {
-  FlushPending(false);
-  for (size_t i = 0; i < pending_.size(); ++i) Drop(config_.camera_info_topic, "no camera_info before the end");
-  pending_.clear();
+  FlushPending(true);  // what waits for a mount is measured with the configured one; without a calibration, dropped
   // Lossless graphs: every observation is acknowledged before leaving.
   out_->WaitForAcknowledgments(std::chrono::seconds(30));
   const auto& c = detector_.counters();

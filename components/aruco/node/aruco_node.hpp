@@ -36,7 +36,7 @@ class ArucoNode {
   void Finish();
 
  private:
-  // A frame waiting for the first camera_info.
+  // A frame waiting for the first camera_info or its mount.
   struct Pending {
     cv::Mat grey;
     std_msgs::msg::dds_::Header_ header;
@@ -44,7 +44,10 @@ class ArucoNode {
   };
   void OnFrame(const std::string& problem, cv::Mat grey, const std_msgs::msg::dds_::Header_& header);
   void OnCameraInfo(const sensor_msgs::msg::dds_::CameraInfo_& info);
-  void FlushPending(bool expired_only);
+  // Processes the held frames that can be (calibration and mount known, or the mount's wait over),
+  // in order; drops those whose calibration wait is over; `at_end`: every wait is over.
+  void FlushPending(bool at_end);
+  bool MountKnown(const std::string& frame) const;
   void Process(const cv::Mat& grey, const std_msgs::msg::dds_::Header_& header);
   Eigen::Isometry3d MountOf(const std::string& frame);
   void Drop(const std::string& topic, const std::string& problem);

@@ -53,6 +53,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   }
   s.Get("max_range_m", c.max_range_m, 0.01, 1000.0);
   s.Get("calibration_wait_s", c.calibration_wait_s, 0.0, 3600.0);
+  s.Get("mount_wait_s", c.mount_wait_s, 0.0, 3600.0);
   const ConfigSection d = s.Sub("detector");
   d.Get("fast", c.detector.fast);
   d.GetInt("fast_threshold_window_px", c.detector.fast_threshold_window_px, 3, 99);

@@ -34,6 +34,9 @@ struct NodeConfig {
   // Images that arrive before any camera_info are held (at most this long, wall clock) so the
   // first frames of a stream are not lost to discovery order.
   double calibration_wait_s = 2.0;
+  // With mount_from_tf_static, frames wait (wall clock) at most this long for the /tf_static chain
+  // of their frame_id; then camera_mount is used, logged.
+  double mount_wait_s = 2.0;
   DetectorConfig detector;
   SightingNoiseModel noise;
 };
