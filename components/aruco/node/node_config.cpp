@@ -24,11 +24,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("base_frame", c.base_frame);
   if (c.base_frame.empty() || c.base_frame[0] == '/') s.Fail("base_frame", "a frame id, not empty, no leading '/'");
   s.Get("mount_from_tf_static", c.mount_from_tf_static);
-  std::vector<double> mount = {c.mount_x_m, c.mount_y_m, c.mount_z_m, c.mount_yaw_rad};
-  s.Get("camera_mount", mount, 4);
-  for (double v : mount)
-    if (!std::isfinite(v)) s.Fail("camera_mount", "expected 4 finite numbers [x_m, y_m, z_m, yaw_rad]");
-  c.mount_x_m = mount[0], c.mount_y_m = mount[1], c.mount_z_m = mount[2], c.mount_yaw_rad = mount[3];
+  GetCameraMount(s, "camera_mount", c.mount_x_m, c.mount_y_m, c.mount_z_m, c.mount_yaw_rad);
   s.Get("dictionary", c.dictionary);
   const std::optional<int> dictionary = DictionaryId(c.dictionary);
   if (!dictionary) s.Fail("dictionary", "unknown dictionary '" + c.dictionary + "' (one of " + DictionaryNames() + ")");

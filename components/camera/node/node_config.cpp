@@ -37,11 +37,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
     s.Fail("camera_frame", "base_frame, camera_frame and frame_id must be three different frames");
   }
   s.Get("publish_mount", c.publish_mount);
-  std::vector<double> mount = {c.mount_x_m, c.mount_y_m, c.mount_z_m, c.mount_yaw_rad};
-  s.Get("mount", mount, 4);
-  for (double v : mount)
-    if (!std::isfinite(v)) s.Fail("mount", "expected 4 finite numbers [x_m, y_m, z_m, yaw_rad]");
-  c.mount_x_m = mount[0], c.mount_y_m = mount[1], c.mount_z_m = mount[2], c.mount_yaw_rad = mount[3];
+  GetCameraMount(s, "mount", c.mount_x_m, c.mount_y_m, c.mount_z_m, c.mount_yaw_rad);
   s.GetEnum<bool>("encoding", c.mono, {{"bgr8", false}, {"mono8", true}});
   s.Get("publish_raw", c.publish_raw);
   s.Get("publish_compressed", c.publish_compressed);

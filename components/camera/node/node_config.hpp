@@ -11,7 +11,6 @@ namespace ddslam::camera {
 struct NodeConfig {
   // device:/dev/videoN (V4L2), video:FILE, folder:DIR, or a bare path (see OpenImageSource).
   std::string source;
-  SourceSettings settings;
   double playback_rate = 1.0;       // files: 1 = their own rate, 2 = twice as fast
   bool use_file_stamps = false;     // files: stamp by the files' clock; else the system clock at publish
   bool exit_at_end = true;          // files: stop the process after the last frame (unless loop)
@@ -29,6 +28,7 @@ struct NodeConfig {
   std::string image_topic = std::string(topics::kCameraImage);
   std::string compressed_topic = std::string(topics::kCameraImageCompressed);
   std::string camera_info_topic = std::string(topics::kCameraInfo);
+  SourceSettings settings;  // what the source is asked for (size, rate, stamps, loop)
 };
 
 // Reads the `camera` section; throws ConfigError naming the key.

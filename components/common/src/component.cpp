@@ -119,6 +119,16 @@ void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2&
   pose = {values[0], values[1], values[2]};
 }
 
+void GetCameraMount(const ConfigSection& section, const std::string& key, double& x_m, double& y_m, double& z_m,
+                    double& yaw_rad) {
+  std::vector<double> values = {x_m, y_m, z_m, yaw_rad};
+  section.Get(key, values, 4);
+  for (double v : values) {
+    if (!std::isfinite(v)) section.Fail(key, "expected 4 finite numbers [x_m, y_m, z_m, yaw_rad]");
+  }
+  x_m = values[0], y_m = values[1], z_m = values[2], yaw_rad = values[3];
+}
+
 void ComponentContext::OnStop(std::function<void()> callback) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (stop_requested_) {

@@ -35,6 +35,11 @@ void GetTopic(const ConfigSection& section, const std::string& key, std::string&
 // Reads a planar pose `[x_m, y_m, yaw_rad]` at `key` (if set); every component must be finite.
 void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose);
 
+// Reads a camera mount `[x_m, y_m, z_m, yaw_rad]` at `key` (if set): a level camera on the base;
+// every component must be finite.
+void GetCameraMount(const ConfigSection& section, const std::string& key, double& x_m, double& y_m, double& z_m,
+                    double& yaw_rad);
+
 // What a running component gets from the skeleton.
 class ComponentContext {
  public:
