@@ -1,7 +1,8 @@
 // Range and bearing accuracy of the aruco core on rendered single markers (the simulated camera):
 // for each distance and bearing, the detection rate over noisy frames and the median range and
 // bearing errors. Prints a table (docs/aruco.md quotes it).
-//   aruco_accuracy [--size-m 0.25] [--max-m 6] [--frames 20] [--brightness 1] [--plain]
+//   aruco_accuracy [--size-m 0.25] [--max-m 6] [--frames 20] [--brightness 1] [--turn-radps W]
+//                  [--plain | --no-extras | --no-clahe | --not-fast]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +27,7 @@ double Median(std::vector<double> v) {
 int main(int argc, char** argv) {
   double size_m = 0.25, max_m = 6.0, brightness = 1.0, blur_radps = 0.0;
   int frames = 20;
-  bool plain = false, slow = false, extras = true;
+  bool plain = false, slow = false, extras = true, clahe = true;
   int refine = -1, window = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (a == "--plain") plain = true;  // OpenCV's default detector parameters, no extra passes
     if (a == "--not-fast") slow = true;
     if (a == "--no-extras") extras = false;  // the fast detector without its extra passes
+    if (a == "--no-clahe") clahe = false;
     if (a == "--refine") refine = static_cast<int>(next());
     if (a == "--window") window = static_cast<int>(next());
   }
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
       }
       if (slow) config.fast = false;
       if (!extras) config.low_contrast_recovery = config.small_marker_upscale = config.roi_tracking = false;
+      if (!clahe) config.low_contrast_recovery = false;
       if (refine >= 0) config.subpixel_refinement = refine > 0;
       if (window > 0) config.fast_threshold_window_px = window;
       aruco::MarkerDetector detector(config);
