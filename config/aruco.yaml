@@ -14,7 +14,7 @@ aruco:
   base_frame: base_link
   mount_from_tf_static: true          # the image frame's mount from /tf_static, when it is there
   camera_mount: [0.0, 0.0, 0.2, 0.0]  # else: x_m, y_m, z_m, yaw_rad of a level camera on base_frame
-  dictionary: DICT_6X6_250
+  dictionary: DICT_6X6_250            # an OpenCV name (DICT_4X4_50 ... DICT_APRILTAG_36h11) or a dictionary file FILE.yml
   marker_size_m: 0.25                 # side of the black square
   marker_sizes_m: {}                  # per-id sides, e.g. {"23": 0.1}
   max_range_m: 10.0                   # farther sightings are not published

@@ -123,6 +123,11 @@ TEST(ArucoCli, DetectPrintsTheIdsAndWithACalibrationTheirRangeAndBearing) {
   ChildProcess bare({BinPath("ddslam"), "aruco", "detect", SourcePath("tests/data/aruco/marker23.png")});
   ASSERT_EQ(bare.WaitForExit(std::chrono::seconds(30)), 0) << bare.output();
   EXPECT_NE(bare.output().find("1 marker\n  id   23"), std::string::npos) << bare.output();
+  // A custom dictionary file: the tutorial's grid board.
+  ChildProcess board({BinPath("ddslam"), "aruco", "detect", SourcePath("tests/data/aruco/gboriginal.png"),
+                      "--dictionary", SourcePath("tests/data/aruco/tutorial_dict.yml")});
+  ASSERT_EQ(board.WaitForExit(std::chrono::seconds(30)), 0) << board.output();
+  EXPECT_NE(board.output().find("35 markers"), std::string::npos) << board.output();
 }
 
 TEST(ArucoCli, BadInputIsNamedWithItsExitCode) {

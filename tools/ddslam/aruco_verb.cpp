@@ -22,7 +22,7 @@ namespace ddslam::cli {
 namespace {
 
 void Usage() {
-  std::cout << "usage: ddslam aruco detect IMAGE [--dictionary DICT_6X6_250] [--calibration FILE]\n"
+  std::cout << "usage: ddslam aruco detect IMAGE [--dictionary DICT_6X6_250|FILE.yml] [--calibration FILE]\n"
                "                                 [--marker-size-m S] [--plain]\n\n"
                "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
                "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing of\n"
@@ -58,9 +58,17 @@ int ArucoMain(int argc, char** argv) {
     return kExitConfig;
   }
   const std::optional<int> dictionary = aruco::DictionaryId(dictionary_name);
-  if (!dictionary) {
+  cv::Ptr<cv::aruco::Dictionary> custom;
+  if (!dictionary && access(dictionary_name.c_str(), R_OK) == 0) {
+    try {
+      custom = aruco::ReadDictionaryFile(dictionary_name);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "ddslam aruco: --dictionary: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  } else if (!dictionary) {
     std::cerr << "ddslam aruco: --dictionary: unknown '" << dictionary_name << "' (one of " << aruco::DictionaryNames()
-              << ")\n";
+              << ", or a dictionary file)\n";
     return kExitConfig;
   }
   const cv::Mat grey = access(image_path.c_str(), R_OK) == 0 ? cv::imread(image_path, cv::IMREAD_GRAYSCALE) : cv::Mat();
@@ -80,7 +88,8 @@ int ArucoMain(int argc, char** argv) {
     if (!warning.empty()) std::cerr << "ddslam aruco: warning: " << calibration_path << ": " << warning << "\n";
   }
   aruco::DetectorConfig config;
-  config.dictionary_id = *dictionary;
+  if (dictionary) config.dictionary_id = *dictionary;
+  config.custom_dictionary = custom;
   if (plain) {
     config.fast = config.subpixel_refinement = config.low_contrast_recovery = false;
     config.small_marker_upscale = config.roi_tracking = false;

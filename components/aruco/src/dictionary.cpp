@@ -2,6 +2,8 @@
 #include "aruco/dictionary.hpp"
 
 #include <opencv2/aruco/dictionary.hpp>
+#include <opencv2/core/persistence.hpp>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -49,6 +51,20 @@ std::string DictionaryNames() {
   std::string out;
   for (const auto& entry : Names()) out += (out.empty() ? "" : ", ") + std::string(entry.first);
   return out;
+}
+
+cv::Ptr<cv::aruco::Dictionary> ReadDictionaryFile(const std::string& path) {
+  auto dictionary = cv::makePtr<cv::aruco::Dictionary>();
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the dictionary file");
+    if (!dictionary->readDictionary(fs.root()) || dictionary->bytesList.rows == 0) {
+      throw std::runtime_error(path + ": not a dictionary (expected nmarkers, markersize, marker_0 ...)");
+    }
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(path + ": not a dictionary OpenCV can read: " + e.err);
+  }
+  return dictionary;
 }
 
 int DictionarySize(int dictionary_id) { return cv::aruco::getPredefinedDictionary(dictionary_id)->bytesList.rows; }

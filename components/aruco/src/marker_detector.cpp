@@ -30,7 +30,8 @@ double SidePixels(const std::array<cv::Point2f, 4>& c) {
 
 MarkerDetector::MarkerDetector(const DetectorConfig& config)
     : config_(config),
-      dictionary_(cv::aruco::getPredefinedDictionary(config.dictionary_id)),
+      dictionary_(config.custom_dictionary ? config.custom_dictionary
+                                           : cv::aruco::getPredefinedDictionary(config.dictionary_id)),
       full_(cv::aruco::DetectorParameters::create()),
       crop_(cv::aruco::DetectorParameters::create()),
       clahe_(cv::createCLAHE(3.0, cv::Size(8, 8))) {

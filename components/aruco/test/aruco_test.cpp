@@ -136,6 +136,24 @@ TEST(Photos, EveryMarkerOfTheTutorialPhotoAndRecallUnderDarkBlurAndNoise) {
   EXPECT_GE(ours_total, plain_total);
 }
 
+TEST(Photos, TheGridBoardWithItsOwnDictionaryFileGivesEveryOneOfItsIds) {
+  // The tutorial's 5 x 7 board uses a custom 6x6 dictionary of 35 markers (tutorial_dict.yml).
+  DetectorConfig config;
+  config.custom_dictionary = ReadDictionaryFile(SourcePath("tests/data/aruco/tutorial_dict.yml"));
+  ASSERT_EQ(config.custom_dictionary->bytesList.rows, 35);
+  MarkerDetector detector(config);
+  std::set<int> ids;
+  for (const Detection& d :
+       detector.Detect(cv::imread(SourcePath("tests/data/aruco/gboriginal.png"), cv::IMREAD_GRAYSCALE))) {
+    ids.insert(d.id);
+  }
+  EXPECT_EQ(ids.size(), 35u);
+  EXPECT_EQ(*ids.begin(), 0);
+  EXPECT_EQ(*ids.rbegin(), 34);
+  EXPECT_THROW(ReadDictionaryFile(SourcePath("tests/data/aruco/tutorial_camera_params.yml")), std::runtime_error);
+  EXPECT_THROW(ReadDictionaryFile("/nonexistent/dict.yml"), std::runtime_error);
+}
+
 TEST(Measurement, RangeSigmaGrowsWithTheSquareOfTheRangeAboveItsFloor) {
   SightingNoiseModel noise;
   noise.min_range_sigma_m = 0;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "common/config.hpp"
 
 namespace ddslam::aruco {
@@ -46,6 +48,16 @@ TEST(ArucoConfig, ErrorsNameTheKey) {
                 .find("aruco.noise.min_range_sigma_m"),
             std::string::npos);
   EXPECT_EQ(ErrorOf("aruco:\n  marker_sizes_m: {}\n"), "");
+  // A dictionary file: the tutorial's custom one is read; anything else is named.
+  const char* root = std::getenv("DDSLAM_SOURCE_DIR");
+  const std::string dir = std::string(root != nullptr ? root : ".") + "/tests/data/aruco/";
+  EXPECT_EQ(ErrorOf("aruco:\n  dictionary: " + dir + "tutorial_dict.yml\n  marker_sizes_m:\n    \"34\": 0.04\n"), "");
+  EXPECT_NE(ErrorOf("aruco:\n  dictionary: " + dir + "tutorial_dict.yml\n  marker_sizes_m:\n    \"35\": 0.04\n")
+                .find("integers 0..34"),
+            std::string::npos);
+  const std::string bad = ErrorOf("aruco:\n  dictionary: " + dir + "tutorial_camera_params.yml\n");
+  EXPECT_NE(bad.find("aruco.dictionary"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("tutorial_camera_params.yml"), std::string::npos) << bad;
 }
 
 }  // namespace

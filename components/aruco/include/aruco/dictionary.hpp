@@ -1,6 +1,7 @@
 #pragma once
 // ArUco dictionaries by the names OpenCV and ROS aruco packages use (DICT_4X4_50 ... DICT_ARUCO_ORIGINAL,
 // DICT_APRILTAG_36h11).
+#include <opencv2/aruco/dictionary.hpp>
 #include <optional>
 #include <string>
 
@@ -12,5 +13,10 @@ std::optional<int> DictionaryId(const std::string& name);
 std::string DictionaryNames();
 // How many markers the dictionary holds (ids are 0 .. count - 1).
 int DictionarySize(int dictionary_id);
+
+// A custom dictionary from an OpenCV FileStorage file (nmarkers, markersize, marker_0 ... as
+// cv::aruco::Dictionary::writeDictionary writes it, e.g. the tutorial's tutorial_dict.yml); throws
+// std::runtime_error naming the file.
+cv::Ptr<cv::aruco::Dictionary> ReadDictionaryFile(const std::string& path);
 
 }  // namespace ddslam::aruco

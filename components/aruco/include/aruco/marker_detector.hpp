@@ -16,6 +16,7 @@ namespace ddslam::aruco {
 // How the detector searches (the `aruco.detector` keys).
 struct DetectorConfig {
   int dictionary_id = cv::aruco::DICT_6X6_250;
+  cv::Ptr<cv::aruco::Dictionary> custom_dictionary;  // when set (a dictionary file), instead of dictionary_id
   // Sub-pixel corners: cv::cornerSubPix on the full-resolution frame after every pass, with a
   // window that grows with the marker (a tenth of its side, 2 to 6 px).
   bool subpixel_refinement = true;
