@@ -1,6 +1,8 @@
 // Dictionary names (see dictionary.hpp).
 #include "aruco/dictionary.hpp"
 
+#include <unistd.h>
+
 #include <opencv2/aruco/dictionary.hpp>
 #include <opencv2/core/persistence.hpp>
 #include <stdexcept>
@@ -55,6 +57,7 @@ std::string DictionaryNames() {
 
 cv::Ptr<cv::aruco::Dictionary> ReadDictionaryFile(const std::string& path) {
   auto dictionary = cv::makePtr<cv::aruco::Dictionary>();
+  if (access(path.c_str(), R_OK) != 0) throw std::runtime_error(path + ": cannot open the dictionary file");
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the dictionary file");
