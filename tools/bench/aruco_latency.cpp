@@ -1,7 +1,7 @@
 // ddslam_bench_aruco_latency: image stamp -> /landmarks latency through DDS. Publishes the
 // tutorial photo (640x480 bgr8, six markers) with its camera_info at --rate-hz for --duration-s to
-// a running aruco process, receives /landmarks, and prints the latency percentiles from publishing
-// a frame to receiving its observations (one clock: both ends are in this process).
+// a running aruco process (the camera mount latched on /tf_static first), receives /landmarks, and prints the latency
+// percentiles from publishing a frame to receiving its observations (one clock: both ends are in this process).
 //   ddslam_bench_aruco_latency [--rate-hz 30] [--duration-s 20] [--set dds.domain_id=N] ...
 #include <algorithm>
 #include <chrono>
@@ -48,6 +48,10 @@ int Measure(const LatencyOptions& o, ComponentContext& context) {
       node.CreatePublisher<sensor_msgs::msg::dds_::Image_>(topics::kCameraImage, transport::QosProfile::kSensor);
   auto info =
       node.CreatePublisher<sensor_msgs::msg::dds_::CameraInfo_>(topics::kCameraInfo, transport::QosProfile::kSensor);
+  // The mount, latched, as the camera process sends it.
+  auto mount =
+      node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTfStatic, transport::QosProfile::kLatched);
+  mount->Publish(camera::CameraMountTransforms(0, "base_link", "camera_link", "camera_optical_frame", 0, 0, 0.2, 0));
   std::map<int64_t, Clock::time_point> sent;
   std::vector<double> latencies_ms;
   size_t markers = 0;

@@ -109,7 +109,7 @@ void ArucoNode::OnFrame(const std::string& problem, cv::Mat grey, const std_msgs
 }
 
 bool ArucoNode::MountKnown(const std::string& frame) const {
-  return !config_.mount_from_tf_static || mounts_.Find(frame).has_value();
+  return !config_.mount_from_tf_static || mounts_.Find(frame).has_value() || waited_for_mount_.count(frame) > 0;
 }
 
 void ArucoNode::OnCameraInfo(const sensor_msgs::msg::dds_::CameraInfo_& info) {
@@ -141,7 +141,9 @@ void ArucoNode::FlushPending(bool at_end) {
                                           std::to_string(config_.calibration_wait_s) + " s) of the frame");
       PublishStatus(front.header, 0, 0);
     } else if (MountKnown(front.header.frame_id()) || at_end || waited_s >= config_.mount_wait_s) {
-      Process(front.grey, front.header);  // past mount_wait_s: with aruco.camera_mount (logged)
+      // Past mount_wait_s: with aruco.camera_mount (logged), and this frame's later images wait no more.
+      if (!MountKnown(front.header.frame_id())) waited_for_mount_.insert(front.header.frame_id());
+      Process(front.grey, front.header);
     } else {
       return;
     }

@@ -8,6 +8,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "aruco/marker_detector.hpp"
 #include "camera/calibration.hpp"
@@ -57,7 +58,8 @@ class ArucoNode {
   MarkerDetector detector_;
   std::optional<camera::CameraCalibration> calibration_;
   OpticalMounts mounts_;
-  std::string mount_source_;  // what the last frame's mount came from (logged when it changes)
+  std::string mount_source_;                // what the last frame's mount came from (logged when it changes)
+  std::set<std::string> waited_for_mount_;  // frames whose mount wait ran out: not waited for again
   std::deque<Pending> pending_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> out_;
   std::unique_ptr<transport::Publisher<visualization_msgs::msg::dds_::MarkerArray_>> markers_;

@@ -44,9 +44,14 @@ MarkerDetector::MarkerDetector(const DetectorConfig& config)
     full_->adaptiveThreshWinSizeMax = w;
     full_->adaptiveThreshWinSizeStep = 10;
   }
-  // Crops are small: every window size, markers may fill most of the crop.
+  // Crops are small and upscaled: markers may fill most of the crop; two threshold windows, 13 and
+  // 23 px (measured: as much recall as OpenCV's three at two thirds of the time; 3 px adds nothing
+  // on upscaled crops, 23 alone loses small markers, 13 alone blurred ones).
   crop_->minMarkerPerimeterRate = 0.1;
   crop_->maxMarkerPerimeterRate = 4.0;
+  crop_->adaptiveThreshWinSizeMin = 13;
+  crop_->adaptiveThreshWinSizeMax = 23;
+  crop_->adaptiveThreshWinSizeStep = 10;
 }
 
 std::vector<std::vector<cv::Point2f>> MarkerDetector::Search(const cv::Mat& image, Detection::Pass pass,
@@ -130,7 +135,8 @@ std::vector<Detection> MarkerDetector::Detect(const cv::Mat& grey) {
     for (const auto& candidate : rejected) {
       if (crops >= config_.max_upscaled_candidates) break;
       const double side = cv::arcLength(candidate, true) / 4;
-      if (side < 4) continue;
+      if (side < 4 || side > 2 * config_.small_marker_side_px)
+        continue;  // big clutter (walls, paper) is no small marker
       ++crops;
       ++counters_.upscaled_crops;
       counters_.found_upscaled +=

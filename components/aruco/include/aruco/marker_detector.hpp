@@ -30,10 +30,10 @@ struct DetectorConfig {
   // searched again after CLAHE (contrast-limited adaptive histogram equalisation).
   bool low_contrast_recovery = true;
   double low_contrast_stddev = 30;
-  // Second look: candidates the full pass found but could not decode (at most
-  // max_upscaled_candidates a frame, largest first) are searched again in a crop of their own with
-  // all of OpenCV's threshold windows, upscaled so a side under small_marker_side_px becomes that
-  // size (small, far markers; blurred ones).
+  // Second look: candidates the full pass found but could not decode, with sides up to twice
+  // small_marker_side_px (at most max_upscaled_candidates a frame, largest first), are searched
+  // again in a crop of their own with threshold windows of 13 and 23 px, upscaled so a side under
+  // small_marker_side_px becomes that size (small, far markers; blurred ones).
   bool small_marker_upscale = true;
   double small_marker_side_px = 24;
   int max_upscaled_candidates = 4;
