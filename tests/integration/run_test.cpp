@@ -488,7 +488,7 @@ TEST_P(RunCamera, FastSlamFromRenderedPixelsIsWithinOneAndAHalfTimesOfTheDirectL
   EXPECT_LT(camera[0], 1.5 * direct[0]);
   EXPECT_LT(camera[1], 1.5 * direct[1]);
   EXPECT_GE(camera[2], 15);    // of 18 markers: the others are seen too rarely to be kept
-  EXPECT_LT(camera[0], 0.15);  // published: 0.098 m
+  EXPECT_LT(camera[0], 0.15);  // published: 0.053 m
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds", 225}, Case{"fastdds", 174}),
