@@ -7,7 +7,6 @@
 # --set camera.mount="[x, y, z, yaw]". Markers: --set aruco.dictionary=..., aruco.marker_size_m=...
 name: robot_camera
 arguments:
-  slam.backend: fastslam          # fastslam (landmarks + grid) | tinyslam (the laser only; the markers unused)
   slam.resume_from: ""
   vendor: cyclonedds
   state_dir: .ddslam
@@ -42,17 +41,18 @@ processes:
     set:
       aruco.dictionary: $(aruco.dictionary)
       aruco.marker_size_m: $(aruco.marker_size_m)
-  - name: slam
-    executable: $(slam.backend)
-    config: [config/dds/robot.yaml, config/$(slam.backend).yaml]
-    reads: [$(slam.backend)]
+  - name: slam                    # fastslam: the markers' backend (bringup/robot.yaml runs tinyslam on the laser alone)
+    executable: fastslam
+    config: [config/dds/robot.yaml, config/fastslam.yaml]
+    reads: [fastslam]
     respawn: true
     set:
-      $(slam.backend).checkpoint.dir: $(state_dir)/checkpoint
-      $(slam.backend).resume.from: $(slam.resume_from)
+      fastslam.grid.enabled: "true"   # the per-particle grid from the laser: /map
+      fastslam.checkpoint.dir: $(state_dir)/checkpoint
+      fastslam.resume.from: $(slam.resume_from)
     respawn_set:
-      $(slam.backend).resume.from: $(state_dir)/checkpoint
-      $(slam.backend).resume.mode: respawn
+      fastslam.resume.from: $(state_dir)/checkpoint
+      fastslam.resume.mode: respawn
   - name: map_server
     executable: map_server
     config: [config/dds/robot.yaml, config/map_server.yaml]

@@ -57,19 +57,15 @@ int ArucoMain(int argc, char** argv) {
     std::cerr << "ddslam aruco: " << e.what() << "\n";
     return kExitConfig;
   }
-  const std::optional<int> dictionary = aruco::DictionaryId(dictionary_name);
-  cv::Ptr<cv::aruco::Dictionary> custom;
-  if (!dictionary && access(dictionary_name.c_str(), R_OK) == 0) {
-    try {
-      custom = aruco::ReadDictionaryFile(dictionary_name);
-    } catch (const std::runtime_error& e) {
-      std::cerr << "ddslam aruco: --dictionary: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-  } else if (!dictionary) {
-    std::cerr << "ddslam aruco: --dictionary: unknown '" << dictionary_name << "' (one of " << aruco::DictionaryNames()
-              << ", or a dictionary file)\n";
+  aruco::DetectorConfig config;
+  try {
+    config.dictionary = aruco::LoadDictionary(dictionary_name);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ddslam aruco: --dictionary: " << e.what() << "\n";
     return kExitConfig;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "ddslam aruco: --dictionary: " << e.what() << "\n";
+    return kExitBadInput;
   }
   const cv::Mat grey = access(image_path.c_str(), R_OK) == 0 ? cv::imread(image_path, cv::IMREAD_GRAYSCALE) : cv::Mat();
   if (grey.empty()) {
@@ -87,9 +83,6 @@ int ArucoMain(int argc, char** argv) {
     const std::string warning = camera::CheckFrameSize(*calibration, grey.cols, grey.rows);
     if (!warning.empty()) std::cerr << "ddslam aruco: warning: " << calibration_path << ": " << warning << "\n";
   }
-  aruco::DetectorConfig config;
-  if (dictionary) config.dictionary_id = *dictionary;
-  config.custom_dictionary = custom;
   if (plain) {
     config.fast = config.subpixel_refinement = config.low_contrast_recovery = false;
     config.small_marker_upscale = config.roi_tracking = false;

@@ -206,9 +206,8 @@ int ReplayImages(const ReplayOptions& o, const std::string& path, transport::Nod
       std::this_thread::sleep_until(wall_start + duration_cast<steady_clock::duration>(duration<double>(
                                                      (frame->stamp_s - first_s - o.start_s) / o.rate)));
     }
-    camera::CameraCalibration frame_info = calibration;
-    if (o.calibration.empty()) frame_info = {}, frame_info.d.clear();
-    if (frame_info.width_px == 0) frame_info.width_px = frame->image.cols, frame_info.height_px = frame->image.rows;
+    const camera::CameraCalibration frame_info = camera::CalibrationForFrame(
+        o.calibration.empty() ? nullptr : &calibration, frame->image.cols, frame->image.rows);
     if (!size_warned && !o.calibration.empty()) {
       const std::string warning = camera::CheckFrameSize(calibration, frame->image.cols, frame->image.rows);
       if (!warning.empty()) std::cerr << "ddslam replay: " << o.calibration << ": " << warning << "\n";
@@ -367,8 +366,11 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     }
     // A topic nobody waits for is sent only while it has a subscriber (a lossless write with none
     // would block); ground truth goes out best effort.
+    const auto heard = [&](const auto& publisher) {
+      return waited_for(publisher->topic()) || publisher->MatchedCount() > 0;
+    };
     const auto send = [&](auto& publisher, const auto& message, size_t& count) {
-      if (!waited_for(publisher->topic()) && publisher->MatchedCount() == 0) {
+      if (!heard(publisher)) {
         ++unheard;
         return true;
       }
@@ -388,12 +390,17 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     } else if (const auto* reference = std::get_if<datasets::GroundTruthRecord>(&record)) {
       ok = send(truth, ToMessage(*reference), sent_truth);
     } else if (const auto* frame = std::get_if<datasets::CameraFrameRecord>(&record)) {
-      // The camera_info first, then the frame (aruco holds frames until it has a calibration).
+      // The camera_info first, then the frame (aruco holds frames until it has a calibration);
+      // a frame nobody receives is not rendered.
       size_t info_count = 0, truth_count = 0;
-      ok = send(frame_info, camera::ToCameraInfoMsg(calibration, frame->stamp_s, kOpticalFrame), info_count) &&
-           send(frames, camera::ToImageMsg(renderer->Render(*frame), frame->stamp_s, kOpticalFrame), sent_frames);
-      datasets::LandmarkRecord seen{frame->stamp_s, frame->visible};
-      send(frame_truth, ToMessage(seen, log), truth_count);
+      if (heard(frames)) {
+        ok = send(frame_info, camera::ToCameraInfoMsg(calibration, frame->stamp_s, kOpticalFrame), info_count) &&
+             send(frames, camera::ToImageMsg(renderer->Render(*frame), frame->stamp_s, kOpticalFrame), sent_frames);
+      } else {
+        ++unheard;
+      }
+      if (heard(frame_truth))
+        send(frame_truth, ToMessage(datasets::LandmarkRecord{frame->stamp_s, frame->visible}, log), truth_count);
     }
     failed += !ok;
     const double done_s = stamp - first, elapsed_s = progress.elapsed_s();

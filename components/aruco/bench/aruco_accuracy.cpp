@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
       const double b = bearing_deg * M_PI / 180;
       world.landmarks[7] = {range * std::cos(b), range * std::sin(b)};  // a post: faces the camera
       const auto views = datasets::VisibleMarkers(world, {});
-      if (views.empty() || views[0].truth.id < 0) {
+      if (views.empty() || !views[0].whole_in_frame) {
         std::printf("%8.1f %8.0f %9s\n", range, bearing_deg, "not_whole_in_view");
         continue;
       }

@@ -26,24 +26,13 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("mount_from_tf_static", c.mount_from_tf_static);
   GetCameraMount(s, "camera_mount", c.mount_x_m, c.mount_y_m, c.mount_z_m, c.mount_yaw_rad);
   s.Get("dictionary", c.dictionary);
-  const std::optional<int> dictionary = DictionaryId(c.dictionary);
-  const bool is_file = c.dictionary.find('/') != std::string::npos || c.dictionary.find(".yml") != std::string::npos ||
-                       c.dictionary.find(".yaml") != std::string::npos;
-  if (!dictionary && !is_file) {
-    s.Fail("dictionary", "unknown dictionary '" + c.dictionary + "' (one of " + DictionaryNames() +
-                             ", or a dictionary file FILE.yml)");
-  }
-  if (dictionary) {
-    c.detector.dictionary_id = *dictionary;
-  } else {
-    try {
-      c.detector.custom_dictionary = ReadDictionaryFile(c.dictionary);
-    } catch (const std::runtime_error& e) {
-      s.Fail("dictionary", e.what());
-    }
+  try {
+    c.detector.dictionary = LoadDictionary(c.dictionary);
+  } catch (const std::exception& e) {  // an unknown name or a file that is not a dictionary
+    s.Fail("dictionary", e.what());
   }
   s.Get("marker_size_m", c.marker_size_m, 0.005, 10.0);
-  const int ids = dictionary ? DictionarySize(*dictionary) : c.detector.custom_dictionary->bytesList.rows;
+  const int ids = c.detector.dictionary->bytesList.rows;
   // `marker_sizes_m: {}` (no per-id sizes) is a leaf of its own.
   if (const YAML::Node* sizes = tree.Find("aruco.marker_sizes_m"); sizes && !(sizes->IsMap() && sizes->size() == 0)) {
     s.Fail("marker_sizes_m", "expected a map of marker id: side in m, e.g. {\"23\": 0.1}");

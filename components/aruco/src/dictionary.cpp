@@ -70,6 +70,13 @@ cv::Ptr<cv::aruco::Dictionary> ReadDictionaryFile(const std::string& path) {
   return dictionary;
 }
 
+cv::Ptr<cv::aruco::Dictionary> LoadDictionary(const std::string& name_or_file) {
+  if (const std::optional<int> id = DictionaryId(name_or_file)) return cv::aruco::getPredefinedDictionary(*id);
+  if (access(name_or_file.c_str(), F_OK) == 0) return ReadDictionaryFile(name_or_file);
+  throw std::invalid_argument("unknown dictionary '" + name_or_file + "' (one of " + DictionaryNames() +
+                              ", or a dictionary file)");
+}
+
 int DictionarySize(int dictionary_id) { return cv::aruco::getPredefinedDictionary(dictionary_id)->bytesList.rows; }
 
 }  // namespace ddslam::aruco

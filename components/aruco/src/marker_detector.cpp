@@ -30,8 +30,7 @@ double SidePixels(const std::array<cv::Point2f, 4>& c) {
 
 MarkerDetector::MarkerDetector(const DetectorConfig& config)
     : config_(config),
-      dictionary_(config.custom_dictionary ? config.custom_dictionary
-                                           : cv::aruco::getPredefinedDictionary(config.dictionary_id)),
+      dictionary_(config.dictionary),
       full_(cv::aruco::DetectorParameters::create()),
       crop_(cv::aruco::DetectorParameters::create()),
       clahe_(cv::createCLAHE(3.0, cv::Size(8, 8))) {
@@ -94,9 +93,9 @@ size_t MarkerDetector::SearchCrop(const cv::Mat& grey, cv::Rect box, double side
   return out.size() - before;
 }
 
-void MarkerDetector::Refine(const cv::Mat& grey, std::vector<Detection>& found, size_t from) const {
+void MarkerDetector::Refine(const cv::Mat& grey, std::vector<Detection>& found) const {
   if (!config_.subpixel_refinement) return;
-  for (size_t i = from; i < found.size(); ++i) {
+  for (size_t i = 0; i < found.size(); ++i) {
     std::vector<cv::Point2f> corners(found[i].corners.begin(), found[i].corners.end());
     // A window of about a tenth of the side (at least 2 px, at most 6): inside the marker's
     // border cell, so only the corner's two edges are in it.
@@ -129,18 +128,20 @@ std::vector<Detection> MarkerDetector::Detect(const cv::Mat& grey) {
     }
   }
   if (config_.small_marker_upscale) {
-    std::sort(rejected.begin(), rejected.end(),
-              [](const auto& a, const auto& b) { return cv::arcLength(a, true) > cv::arcLength(b, true); });
-    int crops = 0;
-    for (const auto& candidate : rejected) {
-      if (crops >= config_.max_upscaled_candidates) break;
-      const double side = cv::arcLength(candidate, true) / 4;
-      if (side < 4 || side > 2 * config_.small_marker_side_px)
-        continue;  // big clutter (walls, paper) is no small marker
-      ++crops;
+    // (side, candidate), largest first; big clutter (walls, paper) is no small marker.
+    std::vector<std::pair<double, size_t>> sides;
+    for (size_t i = 0; i < rejected.size(); ++i) {
+      const double side = cv::arcLength(rejected[i], true) / 4;
+      if (side >= 4 && side <= 2 * config_.small_marker_side_px) sides.emplace_back(side, i);
+    }
+    std::sort(sides.begin(), sides.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    if (sides.size() > static_cast<size_t>(config_.max_upscaled_candidates)) {
+      sides.resize(static_cast<size_t>(config_.max_upscaled_candidates));
+    }
+    for (const auto& [side, i] : sides) {
       ++counters_.upscaled_crops;
       counters_.found_upscaled +=
-          SearchCrop(grey, BoundingBox(candidate, 0.6, grey.size()), side, Detection::Pass::kUpscaled, found);
+          SearchCrop(grey, BoundingBox(rejected[i], 0.6, grey.size()), side, Detection::Pass::kUpscaled, found);
     }
   }
   if (config_.roi_tracking) {
@@ -159,7 +160,7 @@ std::vector<Detection> MarkerDetector::Detect(const cv::Mat& grey) {
       }
     }
   }
-  Refine(grey, found, 0);
+  Refine(grey, found);
   if (config_.roi_tracking) {
     for (const Detection& d : found) tracks_[d.id] = {d.corners, 0};
   }

@@ -46,7 +46,7 @@ TEST(RenderedMarkers, RangeWithinTwoPercentAndBearingWithinHalfADegreeFromHalfAM
       const double bearing = bearing_deg * M_PI / 180;
       const datasets::SimulationConfig world = OneMarker(range_m, bearing, 0.25, 400);
       const auto views = datasets::VisibleMarkers(world, {});
-      if (views.size() != 1 || views[0].truth.id < 0) continue;  // not wholly in the frame
+      if (views.size() != 1 || !views[0].whole_in_frame) continue;
       ++cells;
       const datasets::CameraRenderer renderer(world);
       for (uint64_t frame = 0; frame < 4; ++frame) {
@@ -139,8 +139,8 @@ TEST(Photos, EveryMarkerOfTheTutorialPhotoAndRecallUnderDarkBlurAndNoise) {
 TEST(Photos, TheGridBoardWithItsOwnDictionaryFileGivesEveryOneOfItsIds) {
   // The tutorial's 5 x 7 board uses a custom 6x6 dictionary of 35 markers (tutorial_dict.yml).
   DetectorConfig config;
-  config.custom_dictionary = ReadDictionaryFile(SourcePath("tests/data/aruco/tutorial_dict.yml"));
-  ASSERT_EQ(config.custom_dictionary->bytesList.rows, 35);
+  config.dictionary = LoadDictionary(SourcePath("tests/data/aruco/tutorial_dict.yml"));
+  ASSERT_EQ(config.dictionary->bytesList.rows, 35);
   MarkerDetector detector(config);
   std::set<int> ids;
   for (const Detection& d :

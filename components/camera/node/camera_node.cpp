@@ -106,11 +106,7 @@ void CameraNode::Publish(const Frame& frame) {
   cv::Mat image = frame.image;
   if (config_.mono && image.channels() == 3) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
   if (!config_.mono && image.channels() == 1) cv::cvtColor(image, image, cv::COLOR_GRAY2BGR);
-  CameraCalibration info = calibration_;
-  if (!calibrated_) {
-    info = CameraCalibration{};
-    info.width_px = image.cols, info.height_px = image.rows, info.d.clear();
-  }
+  const CameraCalibration info = CalibrationForFrame(calibrated_ ? &calibration_ : nullptr, image.cols, image.rows);
   info_->Publish(ToCameraInfoMsg(info, stamp_s, config_.frame_id));
   if (raw_) raw_->Publish(ToImageMsg(image, stamp_s, config_.frame_id));
   if (compressed_) compressed_->Publish(ToCompressedMsg(image, stamp_s, config_.frame_id, config_.jpeg_quality));

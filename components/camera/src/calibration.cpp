@@ -48,6 +48,12 @@ std::string CheckFrameSize(const CameraCalibration& c, int width_px, int height_
          " (ranges and bearings will be wrong: recalibrate or set the camera's size)";
 }
 
+CameraCalibration CalibrationForFrame(const CameraCalibration* calibration, int width_px, int height_px) {
+  CameraCalibration c = calibration != nullptr ? *calibration : CameraCalibration{};
+  if (c.width_px == 0 || c.height_px == 0) c.width_px = width_px, c.height_px = height_px;
+  return c;
+}
+
 CameraCalibration IdealCalibration(int width_px, int height_px, double fx_px, double fy_px, double cx_px,
                                    double cy_px) {
   CameraCalibration c;

@@ -14,12 +14,12 @@ constexpr int kMarginCells = 2;
 }  // namespace
 
 CameraRenderer::CameraRenderer(const SimulationConfig& config) : config_(config) {
-  const std::optional<int> dictionary_id = aruco::DictionaryId(config.markers.dictionary);
-  if (!dictionary_id) {
-    throw DatasetError("simulation.markers.dictionary: unknown dictionary '" + config.markers.dictionary +
-                       "' (one of " + aruco::DictionaryNames() + ")");
+  cv::Ptr<cv::aruco::Dictionary> dictionary;
+  try {
+    dictionary = aruco::LoadDictionary(config.markers.dictionary);
+  } catch (const std::exception& e) {
+    throw DatasetError(std::string("simulation.markers.dictionary: ") + e.what());
   }
-  const cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(*dictionary_id);
   marker_cells_ = dictionary->markerSize + 2;  // the bits and the black border
   for (const auto& [id, position] : config.landmarks) {
     if (id >= dictionary->bytesList.rows) {

@@ -137,7 +137,7 @@ std::vector<MarkerView> VisibleMarkers(const SimulationConfig& c, const grid::Po
     v.distance_m = std::hypot(horizontal_m, c.markers.height_m - k.height_m);
     const double rx = p.x_m - robot.x_m, ry = p.y_m - robot.y_m;
     v.truth = {id, std::hypot(rx, ry), grid::WrapAngle(std::atan2(ry, rx) - robot.yaw_rad)};
-    v.truth.id = inside ? id : -1;  // -1: partly outside the image (drawn, not in the ground truth)
+    v.whole_in_frame = inside;
     views.push_back(v);
   }
   std::sort(views.begin(), views.end(),
@@ -272,7 +272,7 @@ SimulationOutput Simulate(const SimulationConfig& c) {
       frame.true_pose = truth;
       frame.true_angular_radps = turn_radps;
       for (const MarkerView& v : VisibleMarkers(c, truth)) {
-        if (v.truth.id >= 0) frame.visible.push_back(v.truth);
+        if (v.whole_in_frame) frame.visible.push_back(v.truth);
       }
       out.records.push_back(std::move(frame));
     }

@@ -35,6 +35,7 @@ TEST(SimulatedCamera, SeesWhatIsInFrontFacingItAndNotBehindAWall) {
   EXPECT_NEAR(post.truth.range_m, 1.5, 1e-12);
   EXPECT_NEAR(post.truth.bearing_rad, 0.0, 1e-12);
   EXPECT_EQ(post.truth.id, 1);
+  EXPECT_TRUE(post.whole_in_frame);
   // The post's black square, 0.25 m at 1.5 m with f = 500: 83.3 px a side around the centre.
   EXPECT_NEAR(post.corners_px[1][0] - post.corners_px[0][0], 500 * 0.25 / 1.5, 1e-9);
   EXPECT_NEAR((post.corners_px[0][0] + post.corners_px[1][0]) / 2, 319.5, 1e-9);

@@ -19,4 +19,9 @@ int DictionarySize(int dictionary_id);
 // std::runtime_error naming the file.
 cv::Ptr<cv::aruco::Dictionary> ReadDictionaryFile(const std::string& path);
 
+// What a `dictionary` setting names: a predefined dictionary by its name, else a readable
+// dictionary file. Throws std::invalid_argument for a name that is neither (listing the names),
+// std::runtime_error for a file that is not a dictionary.
+cv::Ptr<cv::aruco::Dictionary> LoadDictionary(const std::string& name_or_file);
+
 }  // namespace ddslam::aruco

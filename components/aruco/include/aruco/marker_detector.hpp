@@ -15,8 +15,8 @@ namespace ddslam::aruco {
 
 // How the detector searches (the `aruco.detector` keys).
 struct DetectorConfig {
-  int dictionary_id = cv::aruco::DICT_6X6_250;
-  cv::Ptr<cv::aruco::Dictionary> custom_dictionary;  // when set (a dictionary file), instead of dictionary_id
+  // A predefined dictionary or one read from a file (aruco/dictionary.hpp: LoadDictionary).
+  cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
   // Sub-pixel corners: cv::cornerSubPix on the full-resolution frame after every pass, with a
   // window that grows with the marker (a tenth of its side, 2 to 6 px).
   bool subpixel_refinement = true;
@@ -75,8 +75,8 @@ class MarkerDetector {
   size_t SearchCrop(const cv::Mat& grey, cv::Rect box, double side_px, Detection::Pass pass,
                     std::vector<Detection>& out);
 
-  // Sub-pixel corners of found[from..] on the full frame.
-  void Refine(const cv::Mat& grey, std::vector<Detection>& found, size_t from) const;
+  // Sub-pixel corners of every detection, on the full frame.
+  void Refine(const cv::Mat& grey, std::vector<Detection>& found) const;
 
   DetectorConfig config_;
   cv::Ptr<cv::aruco::Dictionary> dictionary_;

@@ -33,6 +33,11 @@ std::string CheckCalibration(const CameraCalibration& calibration);
 // "" when the frames are the calibrated size (or the size is unknown), else a warning naming both.
 std::string CheckFrameSize(const CameraCalibration& calibration, int width_px, int height_px);
 
+// What a frame's camera_info carries: `calibration` with its size taken from the frame when the
+// file gave none, or, without a calibration, an uncalibrated one of the frame's size (K all zero,
+// as ROS drivers publish it).
+CameraCalibration CalibrationForFrame(const CameraCalibration* calibration, int width_px, int height_px);
+
 // A calibration for frames of this size with a horizontal field of view (no distortion): what
 // the simulator's camera and a camera without a calibration file use.
 CameraCalibration IdealCalibration(int width_px, int height_px, double fx_px, double fy_px, double cx_px, double cy_px);

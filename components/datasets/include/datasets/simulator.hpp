@@ -104,7 +104,8 @@ SimulationOutput Simulate(const SimulationConfig& config);
 struct MarkerView {
   int id = 0;
   double corners_px[4][2] = {};
-  double distance_m = 0;  // from the camera
+  double distance_m = 0;        // from the camera
+  bool whole_in_frame = false;  // else partly outside the image: drawn, not in the ground truth
   LandmarkSighting truth;
 };
 // The markers the camera sees from `robot` (true pose): in front, inside the image, facing the

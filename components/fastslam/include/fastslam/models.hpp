@@ -1,10 +1,10 @@
 #pragma once
-#include <array>
 // The probabilistic models of FastSLAM with known correspondences (the FastSLAM / TurtleBot3 paper,
 // after Thrun, Burgard and Fox): odometry motion sampling, the range/bearing measurement model with
 // its Jacobian, the per-landmark EKF update and the Gaussian importance weight.
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <array>
 #include <random>
 
 #include "fastslam/config.hpp"
