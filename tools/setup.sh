@@ -24,7 +24,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  zlib1g-dev clang-format
+  zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev clang-format
   iproute2 util-linux
 )
 

@@ -148,9 +148,19 @@ class SchemaParser {
     } else if (word == "struct") {
       ++pos_;
       ParseStruct();
-    } else if (word == "const") {
-      while (Next() != ";") {
-      }
+    } else if (word == "const") {  // const TYPE NAME = VALUE ;
+      ++pos_;
+      std::vector<std::string> words;
+      while (Peek().text != ";") words.push_back(Next());
+      Expect(";");
+      const auto equals = std::find(words.begin(), words.end(), "=");
+      if (equals == words.end() || equals - words.begin() < 2 || equals + 1 == words.end())
+        Fail("expected const TYPE NAME = VALUE;");
+      Constant c;
+      for (auto it = words.begin(); it != equals - 1; ++it) c.type += (c.type.empty() ? "" : " ") + *it;
+      c.name = *(equals - 1);
+      for (auto it = equals + 1; it != words.end(); ++it) c.value += *it;
+      schema_.constants_[Scope()].push_back(std::move(c));
     } else {
       Fail("expected module, struct, const or an annotation, found '" + word + "'");
     }
@@ -319,6 +329,12 @@ std::vector<std::string> Schema::TypeNames() const {
   std::vector<std::string> names;
   for (const auto& entry : structs_) names.push_back(entry.first);
   return names;
+}
+
+const std::vector<Constant>& Schema::ConstantsIn(const std::string& scope) const {
+  static const std::vector<Constant> none;
+  const auto it = constants_.find(scope);
+  return it == constants_.end() ? none : it->second;
 }
 
 size_t PrimitiveSize(TypeKind kind) {

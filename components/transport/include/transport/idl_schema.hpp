@@ -55,6 +55,14 @@ struct StructDef {
   size_t min_serialized_size = 0;  // lower bound of its CDR size, used to bound sequence counts
 };
 
+// A constant declared in a module: `const TYPE NAME = VALUE;` (ROS 2 puts a message's constants in
+// the module `pkg::msg::Type_Constants`).
+struct Constant {
+  std::string type;  // IDL spelling, e.g. int32
+  std::string name;
+  std::string value;  // as written
+};
+
 // Thrown for IDL text the parser does not accept; names the file and line.
 class IdlError : public std::runtime_error {
  public:
@@ -71,9 +79,12 @@ class Schema {
 
   const StructDef* Find(std::string_view full_name) const;
   std::vector<std::string> TypeNames() const;
+  // The constants of a module scope, e.g. "visualization_msgs::msg::Marker_Constants::" (empty if none).
+  const std::vector<Constant>& ConstantsIn(const std::string& scope) const;
 
  private:
   std::map<std::string, std::unique_ptr<StructDef>, std::less<>> structs_;
+  std::map<std::string, std::vector<Constant>> constants_;  // by module scope
   friend class SchemaParser;
 };
 
