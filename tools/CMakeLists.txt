@@ -2,9 +2,10 @@
 ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
                       ddslam/map_verbs.cpp ddslam/eval_verbs.cpp ddslam/launch_verb.cpp
                       ddslam/map_save_client.cpp ddslam/run_verb.cpp ddslam/run_report.cpp ddslam/aruco_verb.cpp
+                      ddslam/record_verb.cpp ddslam/dataset_loader.cpp
                       DEPS ddslam_runtime ddslam_datasets ddslam_msg_conversions ddslam_map_io ddslam_eval
                            ddslam_launcher ddslam_sim_camera ddslam_image_messages ddslam_camera_io ddslam_aruco
-                           opencv_imgcodecs)
+                           opencv_imgcodecs ddslam_rosbag ddslam_bag_dataset ddslam_recorder)
 target_compile_definitions(ddslam PRIVATE DDSLAM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 
 if(BUILD_BENCHMARKS)

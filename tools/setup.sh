@@ -50,6 +50,18 @@ if ((${#missing[@]})); then
   "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# The independent checkers the tests run with node (tools/node/package.json, versions locked):
+# @mcap/core reads what `ddslam record` writes; @foxglove/ws-protocol talks to the bridge.
+node_dir="$repo_root/tools/node"
+if [[ ! -f "$node_dir/node_modules/.package-lock.json" || "$node_dir/package-lock.json" -nt "$node_dir/node_modules/.package-lock.json" ]]; then
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "setup.sh: npm is missing (Debian: nodejs npm); the tests read MCAP files and talk to the bridge with node" >&2
+    exit 1
+  fi
+  echo "setup.sh: installing the node checkers (tools/node)"
+  npm ci --prefix "$node_dir" --no-audit --no-fund --loglevel=error >/dev/null
+fi
+
 ((do_build)) || exit 0
 
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then

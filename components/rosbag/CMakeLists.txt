@@ -7,3 +7,10 @@ if(BUILD_TESTING)
   ddslam_add_gtest(rosbag_test SOURCES test/mcap_test.cpp test/bag_reader_test.cpp
                    DEPS ddslam_rosbag SQLite::SQLite3 LABELS unit)
 endif()
+
+# A bag as a dataset (decodes scans, odometry and /tf_static with the generated types).
+ddslam_add_library(ddslam_bag_dataset SOURCES dataset/bag_dataset.cpp INCLUDE_DIR dataset
+                   PUBLIC_DEPS ddslam_datasets PRIVATE_DEPS ddslam_rosbag ddslam_msg_conversions ddslam_msgs)
+# The MCAP recorder over the transport's raw readers (ddslam record, ddslam run --record).
+ddslam_add_library(ddslam_recorder SOURCES node/recorder.cpp INCLUDE_DIR node
+                   PUBLIC_DEPS ddslam_rosbag ddslam_transport PRIVATE_DEPS ddslam_log)

@@ -8,6 +8,7 @@
 #include "eval_verbs.hpp"
 #include "launch_verb.hpp"
 #include "map_verbs.hpp"
+#include "record_verb.hpp"
 #include "replay_verb.hpp"
 #include "run_verb.hpp"
 #include "topic_verbs.hpp"
@@ -15,17 +16,19 @@
 namespace {
 
 void Usage() {
-  std::cout << "usage: ddslam VERB ...\n\n"
-               "  topic list                       topics and types seen through DDS discovery\n"
-               "  topic echo TOPIC [--once]        print messages of a topic as YAML\n"
-               "  topic hz TOPIC                   rate, jitter and size of a topic\n"
-               "  replay DATASET [--rate R | --lossless]  publish a dataset (log, world, images) as drivers would\n"
-               "  run DATASET [--backend B] [--out DIR]  the main job: replay, SLAM, map, report\n"
-               "  launch GRAPH.yaml [--set k=v]    start a process graph (bringup/*.yaml)\n"
-               "  map save|info|png ...            save the served map, describe or draw a map file\n"
-               "  eval ate|rpe|relations|landmarks ...  accuracy against a reference\n"
-               "  aruco detect IMAGE [--calibration FILE]  the ArUco markers of one image\n\n"
-               "Every verb takes --config FILE, --set key=value (e.g. --set dds.vendor=fastdds) and --help.\n";
+  std::cout
+      << "usage: ddslam VERB ...\n\n"
+         "  topic list                       topics and types seen through DDS discovery\n"
+         "  topic echo TOPIC [--once]        print messages of a topic as YAML\n"
+         "  topic hz TOPIC                   rate, jitter and size of a topic\n"
+         "  replay DATASET [--rate R | --lossless]  publish a dataset (log, world, images, rosbag2) as drivers would\n"
+         "  run DATASET [--backend B] [--out DIR]  the main job: replay, SLAM, map, report\n"
+         "  record OUT.mcap [TOPIC...] [--all]  record topics into an MCAP file (Foxglove, ros2 bag)\n"
+         "  launch GRAPH.yaml [--set k=v]    start a process graph (bringup/*.yaml)\n"
+         "  map save|info|png ...            save the served map, describe or draw a map file\n"
+         "  eval ate|rpe|relations|landmarks ...  accuracy against a reference\n"
+         "  aruco detect IMAGE [--calibration FILE]  the ArUco markers of one image\n\n"
+         "Every verb takes --config FILE, --set key=value (e.g. --set dds.vendor=fastdds) and --help.\n";
 }
 
 }  // namespace
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
   if (verb == "topic") return ddslam::cli::TopicMain(argc - 1, argv + 1);
   if (verb == "replay") return ddslam::cli::ReplayMain(argc - 1, argv + 1);
   if (verb == "run") return ddslam::cli::RunMain(argc - 1, argv + 1);
+  if (verb == "record") return ddslam::cli::RecordMain(argc - 1, argv + 1);
   if (verb == "launch") return ddslam::cli::LaunchMain(argc - 1, argv + 1);
   if (verb == "map") return ddslam::cli::MapMain(argc - 1, argv + 1);
   if (verb == "eval") return ddslam::cli::EvalMain(argc - 1, argv + 1);

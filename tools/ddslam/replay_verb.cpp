@@ -35,6 +35,7 @@
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
+#include "dataset_loader.hpp"
 #include "datasets/camera_renderer.hpp"
 #include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
@@ -72,6 +73,9 @@ struct ReplayOptions {
   bool compressed = false;  // jpeg on /camera/image_raw/compressed instead of raw frames
   double image_fps = 10;    // folders without a stamps file
   std::string stamps_file;
+  // rosbag2 recordings: the topics to take (empty: chosen by type).
+  std::string scan_topic;
+  std::string odom_topic;
 };
 
 // The simulated camera's optical frame and its parent (the mount), as the camera process names them.
@@ -139,12 +143,14 @@ sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& 
 
 // Reads the dataset in the given or detected format; throws DatasetError.
 datasets::Dataset Load(const ReplayOptions& o, const std::string& path) {
-  const datasets::Format format = o.format != "auto" ? datasets::ParseFormat(o.format) : datasets::DetectFormat(path);
-  datasets::DatasetOptions options;
-  options.robot = o.robot;
-  options.skip_bad_lines = o.skip_bad_lines;
-  options.synthetic_scan_period_s = o.synthetic_scan_period_s;
-  datasets::Dataset dataset = datasets::ReadDataset(path, format, options);
+  DatasetRequest request;
+  request.format = o.format;
+  request.options.robot = o.robot;
+  request.options.skip_bad_lines = o.skip_bad_lines;
+  request.options.synthetic_scan_period_s = o.synthetic_scan_period_s;
+  request.bag.scan_topic = o.scan_topic;
+  request.bag.odom_topic = o.odom_topic;
+  datasets::Dataset dataset = LoadDataset(path, request);
   if (!dataset.notes.empty()) std::cerr << "ddslam replay: " << dataset.notes << "\n";
   if (!dataset.ground_truth.empty()) {  // into the stream by stamp (these formats are in stamp order)
     std::vector<datasets::Record> merged;
@@ -462,6 +468,10 @@ int ReplayMain(int argc, char** argv) {
     options.compressed = args.Flag("--compressed");
     options.image_fps = args.Number("--fps", options.image_fps);
     options.stamps_file = args.Value("--stamps").value_or("");
+    options.scan_topic = args.Value("--scan-topic").value_or("");
+    options.odom_topic = args.Value("--odom-topic").value_or("");
+    if (options.scan_topic == "auto") options.scan_topic.clear();
+    if (options.odom_topic == "auto") options.odom_topic.clear();
     if (!(options.image_fps > 0) || !std::isfinite(options.image_fps)) throw std::invalid_argument("--fps must be > 0");
     if (!(options.rate > 0) || !std::isfinite(options.rate)) throw std::invalid_argument("--rate must be > 0");
     if (!(options.synthetic_scan_period_s > 0)) throw std::invalid_argument("--synthetic-scan-period must be > 0");
@@ -479,8 +489,10 @@ int ReplayMain(int argc, char** argv) {
        "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
        "--quiet, --skip-bad-lines (or --bad-lines stop|skip), --sort-stamps, --synthetic-scan-period S (logs "
        "with degenerate stamps; default 0.1), --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
-       "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation (default: detected), "
-       "--robot N. Image folders and videos (/camera/image_raw + /camera/camera_info): --calibration FILE, "
+       "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation|rosbag2 (default: "
+       "detected), --robot N. rosbag2 recordings (a bag directory, .mcap or .db3): --scan-topic T, --odom-topic T "
+       "(default: chosen by type; odometry from /tf when there is no Odometry topic). Image folders and videos "
+       "(/camera/image_raw + /camera/camera_info): --calibration FILE, "
        "--compressed (jpeg on /camera/image_raw/compressed), --fps R (folders; default 10), --stamps FILE.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {

@@ -19,6 +19,7 @@
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
+#include "dataset_loader.hpp"
 #include "datasets/carmen.hpp"
 #include "datasets/dataset.hpp"
 #include "ddslam_msgs.h"
@@ -30,6 +31,7 @@
 #include "map_save_client.hpp"
 #include "nav_msgs.h"
 #include "progress_bar.hpp"
+#include "recorder.hpp"
 #include "run_report.hpp"
 
 namespace ddslam::cli {
@@ -47,6 +49,9 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool verbose = false;
   bool skip_bad_lines = false;
+  bool record = false;     // DIR/run.mcap: every topic of the run
+  std::string scan_topic;  // rosbag2 recordings: the topics to take (empty: by type)
+  std::string odom_topic;
 };
 
 std::string Absolute(const std::string& path) {
@@ -88,7 +93,8 @@ std::string FindRelations(const std::string& dataset, const std::string& out_dir
 // What the dataset holds, read once before anything starts.
 struct DatasetSummary {
   datasets::Format format = datasets::Format::kCarmen;
-  size_t events = 0;  // messages the backend will account for
+  std::string format_name;  // "rosbag2" or the datasets format
+  size_t events = 0;        // messages the backend will account for
   std::string event_name = "scans";
   bool grid_for_fastslam = false;  // scans and landmarks: fastslam maps with its per-particle grid
   double first_s = 0, last_s = 0;
@@ -101,11 +107,14 @@ struct DatasetSummary {
 // scan when its grid is on.
 DatasetSummary Summarise(const RunOptions& o) {
   DatasetSummary d;
-  d.format = datasets::DetectFormat(o.dataset);
-  datasets::DatasetOptions options;
-  options.robot = o.robot < 0 ? 1 : o.robot;
-  options.skip_bad_lines = o.skip_bad_lines;
-  const datasets::Dataset data = datasets::ReadDataset(o.dataset, d.format, options);
+  DatasetRequest request;
+  request.options.robot = o.robot < 0 ? 1 : o.robot;
+  request.options.skip_bad_lines = o.skip_bad_lines;
+  request.bag.scan_topic = o.scan_topic;
+  request.bag.odom_topic = o.odom_topic;
+  d.format_name = DatasetFormatName(o.dataset);
+  const datasets::Dataset data = LoadDataset(o.dataset, request);
+  d.format = data.format;
   for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
   for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
   d.notes = data.notes;
@@ -138,8 +147,7 @@ int Run(const RunOptions& o) {
   const DatasetSummary dataset = Summarise(o);
   const size_t expected = dataset.events;
   MakeDirectories(o.out_dir);
-  const std::string relations_path =
-      dataset.format == datasets::Format::kCarmen ? FindRelations(o.dataset, o.out_dir) : "";
+  const std::string relations_path = dataset.format_name == "carmen" ? FindRelations(o.dataset, o.out_dir) : "";
 
   // Our own DDS participant, on a domain of this run's own: poses, status, maps.
   const char* domain_env = std::getenv("DDSLAM_DOMAIN_ID");
@@ -167,6 +175,10 @@ int Run(const RunOptions& o) {
                           : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
                             "/camera/image_raw,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
+  if (!o.scan_topic.empty()) overrides.push_back("replay.scan_topic=" + o.scan_topic);
+  if (!o.odom_topic.empty()) overrides.push_back("replay.odom_topic=" + o.odom_topic);
+  // Recording: the replay also waits for the recorder on each input topic, so nothing is sent before it listens.
+  if (o.record) overrides.push_back("replay.wait_subscribers=2");
   overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
                                               : "fastslam.process_every_message=true");
   overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
@@ -177,6 +189,22 @@ int Run(const RunOptions& o) {
   // Our own participant only once every process accepted its configuration (nothing was started
   // otherwise), and after the checks' forks.
   transport::Node node(transport);
+  std::unique_ptr<rosbag::Recorder> recorder;
+  if (o.record) {
+    rosbag::RecorderOptions recording;
+    recording.all = true;
+    recorder = std::make_unique<rosbag::Recorder>(o.out_dir + "/run.mcap", recording, node);
+    // The inputs before the graph starts (the replay waits for them); the rest as discovery finds it.
+    const std::pair<std::string_view, const char*> inputs[] = {
+        {topics::kScanRaw, "sensor_msgs::msg::dds_::LaserScan_"},
+        {topics::kOdomRaw, "nav_msgs::msg::dds_::Odometry_"},
+        {topics::kJointStates, "sensor_msgs::msg::dds_::JointState_"},
+        {topics::kLandmarks, "ddslam_msgs::msg::dds_::LandmarkObservationArray_"},
+        {topics::kCameraImage, "sensor_msgs::msg::dds_::Image_"},
+        {topics::kCameraInfo, "sensor_msgs::msg::dds_::CameraInfo_"}};
+    for (const auto& [topic, type] : inputs) recorder->Add(std::string(topic), type, transport::QosProfile::kLossless);
+    recorder->Add(std::string(topics::kTfStatic), "tf2_msgs::msg::dds_::TFMessage_", transport::QosProfile::kLatched);
+  }
   RunRecord record;
   record.parameters = overrides;
   record.dataset = o.dataset;
@@ -296,20 +324,29 @@ int Run(const RunOptions& o) {
     return kExitFailure;
   }
   if (saved) record.map_yaml = saved->yaml_path();
+  if (recorder) {
+    node.SpinSome();
+    recorder->Close();
+    std::printf("ddslam run: recorded %llu messages on %zu topics to %s/run.mcap\n",
+                static_cast<unsigned long long>(recorder->recorded()), recorder->topic_count(), o.out_dir.c_str());
+  }
   const int code = WriteRunResults(record, relations_path, o.out_dir);
   return code != 0 ? code : (graph_code == 0 ? kExitOk : kExitFailure);
 }
 
 void Usage() {
   std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
-               "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose]\n\n"
+               "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
+               "                  [--scan-topic T] [--odom-topic T]\n\n"
                "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
-               "world such as config/sim/room.yaml) losslessly through the real process graph (bringup/replay.yaml),\n"
+               "world such as config/sim/room.yaml, a rosbag2 recording: a bag directory, .mcap or .db3) losslessly "
+               "through the real process graph (bringup/replay.yaml),\n"
                "drains it in order, saves the map (backends with a grid) and writes DIR/map.yaml, map.pgm, map.png,\n"
                "trajectory.tum, landmarks.csv (landmark backends), metrics.json, report.md and processes.log\n"
                "(default DIR: ddslam_run). --set goes to the graph; every process checks its configuration before\n"
                "any starts. --skip-bad-lines skips (and counts) malformed dataset lines, a line cut off at the end\n"
-               "of the file included.\n";
+               "of the file included. --record writes every topic of the run to DIR/run.mcap. Bags: --scan-topic and\n"
+               "--odom-topic choose the topics (default: by type; odometry from /tf without an Odometry topic).\n";
 }
 
 }  // namespace
@@ -328,6 +365,9 @@ int RunMain(int argc, char** argv) {
     o.robot = static_cast<int>(args.Number("--robot", -1));
     o.verbose = args.Flag("--verbose");
     o.skip_bad_lines = args.Flag("--skip-bad-lines");
+    o.record = args.Flag("--record");
+    o.scan_topic = args.Value("--scan-topic").value_or("");
+    o.odom_topic = args.Value("--odom-topic").value_or("");
     while (const auto s = args.Value("--set")) o.sets.push_back(*s);
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one DATASET (see ddslam run --help)");

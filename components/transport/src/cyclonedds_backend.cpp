@@ -203,8 +203,12 @@ class CycloneCore {
       if (ep->topic_name != nullptr && std::string_view(ep->topic_name).rfind("DCPS", 0) == 0) continue;
       dds_durability_kind_t durability = DDS_DURABILITY_VOLATILE;
       const bool has_durability = ep->qos != nullptr && dds_qget_durability(ep->qos, &durability);
+      dds_reliability_kind_t reliability = DDS_RELIABILITY_RELIABLE;
+      dds_duration_t blocking = 0;
+      const bool has_reliability = ep->qos != nullptr && dds_qget_reliability(ep->qos, &reliability, &blocking);
       out.push_back({ep->topic_name ? ep->topic_name : "", ep->type_name ? ep->type_name : "", is_writer,
-                     has_durability && durability == DDS_DURABILITY_TRANSIENT_LOCAL, GuidHex(ep->participant_key, 12)});
+                     has_durability && durability == DDS_DURABILITY_TRANSIENT_LOCAL, GuidHex(ep->participant_key, 12),
+                     !has_reliability || reliability == DDS_RELIABILITY_RELIABLE});
     }
     if (n > 0) dds_return_loan(reader, samples.data(), n);
   }

@@ -143,13 +143,15 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     Record(info.status == rtps::WriterDiscoveryInfo::DISCOVERED_WRITER,
            info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER, true,
-           info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
+           info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS,
+           info.info.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS, info.info.guid(),
            info.info.topicName().to_string(), info.info.typeName().to_string());
   }
   void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
     Record(info.status == rtps::ReaderDiscoveryInfo::DISCOVERED_READER,
            info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER, false,
-           info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS, info.info.guid(),
+           info.info.m_qos.m_durability.kind == dds::TRANSIENT_LOCAL_DURABILITY_QOS,
+           info.info.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS, info.info.guid(),
            info.info.topicName().to_string(), info.info.typeName().to_string());
   }
 
@@ -166,8 +168,8 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   }
 
  private:
-  void Record(bool discovered, bool removed, bool is_writer, bool transient_local, const rtps::GUID_t& guid,
-              std::string topic, std::string type) {
+  void Record(bool discovered, bool removed, bool is_writer, bool transient_local, bool reliable,
+              const rtps::GUID_t& guid, std::string topic, std::string type) {
     std::ostringstream key;
     key << guid;
     std::shared_ptr<WakeSignal> wake;
@@ -176,8 +178,8 @@ class DiscoveryListener : public dds::DomainParticipantListener {
       if (removed) {
         endpoints_.erase(key.str());
       } else if (discovered) {
-        endpoints_[key.str()] =
-            DiscoveredEndpoint{std::move(topic), std::move(type), is_writer, transient_local, GuidPrefixHex(guid)};
+        endpoints_[key.str()] = DiscoveredEndpoint{std::move(topic), std::move(type),     is_writer,
+                                                   transient_local,  GuidPrefixHex(guid), reliable};
       }
       wake = wake_;
     }

@@ -20,6 +20,16 @@ Node::~Node() {
   participant_.reset();
 }
 
+const SampleReader& Node::SubscribeRaw(std::string_view topic, const std::string& dds_type, const EndpointQos& qos,
+                                       RawCallback callback) {
+  auto entry = std::make_unique<RawSubscription>();
+  entry->reader = participant_->CreateReader({DdsTopicName(topic), dds_type, qos}, wake_);
+  entry->callback = std::move(callback);
+  const SampleReader& reader = *entry->reader;
+  subscriptions_.push_back(std::move(entry));
+  return reader;
+}
+
 void Node::AddTimer(std::chrono::nanoseconds period, std::function<void()> callback) {
   timers_.push_back({period, std::chrono::steady_clock::now() + period, std::move(callback)});
 }

@@ -35,6 +35,7 @@ struct DiscoveredEndpoint {
   bool is_writer = false;
   bool transient_local = false;  // durability the endpoint offers (writers) or requests (readers)
   std::string participant_key;   // identifies the participant (GUID prefix as hex)
+  bool reliable = true;          // reliability the endpoint offers (writers) or requests (readers)
 };
 
 // Writes CDR bytes to one topic.

@@ -44,6 +44,12 @@ class Node {
     return subscriber;
   }
 
+  // Raw CDR samples of any type on a ROS topic (recorders, bridges): the callback runs on the spinning
+  // thread with the bytes as received (not validated). Returns the reader for its match count.
+  using RawCallback = std::function<void(const ReceivedSample&)>;
+  const SampleReader& SubscribeRaw(std::string_view topic, const std::string& dds_type, const EndpointQos& qos,
+                                   RawCallback callback);
+
   // Calls `callback` every `period` (steady clock) while spinning.
   void AddTimer(std::chrono::nanoseconds period, std::function<void()> callback);
 
@@ -71,6 +77,18 @@ class Node {
     size_t Drain(size_t max) override { return subscriber.TakeAll(callback, max); }
     Subscriber<Message> subscriber;
     typename Subscriber<Message>::Callback callback;
+  };
+
+  struct RawSubscription : SubscriptionBase {
+    size_t Drain(size_t max) override {
+      pending.clear();
+      const size_t taken = reader->Take(pending, max);
+      for (const ReceivedSample& sample : pending) callback(sample);
+      return taken;
+    }
+    std::unique_ptr<SampleReader> reader;
+    RawCallback callback;
+    std::vector<ReceivedSample> pending;
   };
 
   struct Timer {

@@ -1,0 +1,207 @@
+// rosbag2 recording -> dataset records (see bag_dataset.hpp).
+#include "bag_dataset.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "common/msg_conversions.hpp"
+#include "nav_msgs.h"
+#include "rosbag/bag_reader.hpp"
+#include "sensor_msgs.h"
+#include "tf2_msgs.h"
+#include "transport/cdr.hpp"
+#include "transport/cdr_walker.hpp"
+
+namespace ddslam::rosbag {
+namespace {
+
+constexpr const char* kLaserScan = "sensor_msgs/msg/LaserScan";
+constexpr const char* kOdometry = "nav_msgs/msg/Odometry";
+constexpr const char* kTfMessage = "tf2_msgs/msg/TFMessage";
+
+// "sensor_msgs/msg/LaserScan" -> "sensor_msgs::msg::dds_::LaserScan_".
+std::string DdsTypeName(const std::string& ros_type) {
+  const size_t first = ros_type.find('/'), last = ros_type.rfind('/');
+  if (first == std::string::npos || first == last) return ros_type;
+  return ros_type.substr(0, first) + "::" + ros_type.substr(first + 1, last - first - 1) +
+         "::dds_::" + ros_type.substr(last + 1) + "_";
+}
+
+// A recorded message kept for the second pass (after the topics are chosen).
+struct Kept {
+  std::string topic;
+  std::string type;
+  std::vector<uint8_t> cdr;
+  size_t index = 0;  // in the bag, for errors
+};
+
+// The topic of `type` to use: the named one, else the first preferred name present, else the only one.
+std::string ChooseTopic(const std::map<std::string, std::string>& types, const std::string& type,
+                        const std::string& named, std::initializer_list<const char*> preferred,
+                        const std::string& path) {
+  std::vector<std::string> candidates;
+  for (const auto& [topic, t] : types)
+    if (t == type) candidates.push_back(topic);
+  if (!named.empty()) {
+    const auto it = types.find(named);
+    if (it == types.end()) throw datasets::DatasetError(path + ": no topic " + named + " in the bag");
+    if (it->second != type)
+      throw datasets::DatasetError(path + ": " + named + " has type " + it->second + ", expected " + type);
+    return named;
+  }
+  for (const char* p : preferred)
+    if (std::find(candidates.begin(), candidates.end(), p) != candidates.end()) return p;
+  return candidates.empty() ? "" : candidates.front();
+}
+
+template <typename Message>
+bool Decode(const Kept& m, Message& out, const std::string& path, datasets::Dataset& d, bool skip) {
+  const idl::StructDef* schema = idl::Schema::Builtin().Find(DdsTypeName(m.type));
+  const idl::WalkResult check = idl::ValidateCdr(*schema, m.cdr.data(), m.cdr.size());
+  std::string why = check.ok ? "" : check.Describe();
+  if (check.ok && !transport::DeserializeCdr(m.cdr.data(), m.cdr.size(), out, &why) && why.empty())
+    why = "cannot decode";
+  if (why.empty()) return true;
+  const std::string error =
+      path + ": message " + std::to_string(m.index) + " on " + m.topic + ": malformed " + m.type + ": " + why;
+  if (!skip) throw datasets::DatasetError(error);
+  ++d.skipped_lines;
+  if (d.skipped_reasons.size() < 10) d.skipped_reasons.push_back(error);
+  return false;
+}
+
+void AddNote(datasets::Dataset& d, const std::string& note) { d.notes += (d.notes.empty() ? "" : "; ") + note; }
+
+}  // namespace
+
+datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOptions& options) {
+  datasets::Dataset d;
+  std::vector<Kept> kept;
+  std::map<std::string, std::string> types;  // topic -> ROS type
+  std::map<std::string, size_t> unknown;     // "topic (type)" -> messages skipped
+  try {
+    BagOptions bag_options;
+    bag_options.allow_truncated = options.skip_bad_messages;
+    auto bag = OpenBag(path, bag_options);
+    size_t index = 0;
+    while (auto m = bag->Next()) {
+      ++index;
+      const BagTopic& t = *m->topic;
+      if (t.serialization_format != "cdr" || idl::Schema::Builtin().Find(DdsTypeName(t.type)) == nullptr) {
+        ++unknown[t.name + " (" + t.type + (t.serialization_format != "cdr" ? ", " + t.serialization_format : "") +
+                  ")"];
+        continue;
+      }
+      types[t.name] = t.type;
+      if (t.type == kLaserScan || t.type == kOdometry || t.type == kTfMessage)
+        kept.push_back({t.name, t.type, std::move(m->cdr), index});
+    }
+    if (!bag->Notes().empty()) AddNote(d, bag->Notes());
+  } catch (const BagError& e) {
+    throw datasets::DatasetError(e.what());
+  }
+  if (!unknown.empty()) {
+    std::string list;
+    for (const auto& [name, count] : unknown) list += (list.empty() ? "" : ", ") + name + " x" + std::to_string(count);
+    AddNote(d, "skipped topics of types ddslam has no IDL for: " + list);
+  }
+  const std::string scan_topic = ChooseTopic(types, kLaserScan, options.scan_topic, {"/scan_raw", "/scan"}, path);
+  if (scan_topic.empty()) {
+    std::string list;
+    for (const auto& [name, type] : types) list += (list.empty() ? "" : ", ") + name + " [" + type + "]";
+    throw datasets::DatasetError(path + ": no " + std::string(kLaserScan) + " topic (the bag has " +
+                                 (list.empty() ? "no topics ddslam knows" : list) + ")");
+  }
+  const std::string odom_topic = ChooseTopic(types, kOdometry, options.odom_topic, {"/odom_raw", "/odom"}, path);
+  const bool odometry_from_tf = odom_topic.empty();
+
+  // Static transforms first (the mount), then the stream.
+  std::map<std::string, std::pair<std::string, grid::Pose2>> parent_of;  // child -> (parent, pose)
+  for (const Kept& m : kept) {
+    if (m.topic != "/tf_static" || m.type != kTfMessage) continue;
+    tf2_msgs::msg::dds_::TFMessage_ msg;
+    if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+    for (const auto& t : msg.transforms()) {
+      const auto& r = t.transform().rotation();
+      const auto& v = t.transform().translation();
+      parent_of[t.child_frame_id()] = {t.header().frame_id(), grid::Pose2{v.x(), v.y(), msgs::YawOf(r)}};
+    }
+  }
+  std::vector<std::pair<int, datasets::Record>> stream;  // (rank at equal stamps, record)
+  std::string laser_frame, odom_frame, base_frame;
+  size_t scans = 0, odometry = 0;
+  for (const Kept& m : kept) {
+    if (m.topic == scan_topic) {
+      sensor_msgs::msg::dds_::LaserScan_ msg;
+      if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+      if (laser_frame.empty()) laser_frame = msg.header().frame_id();
+      stream.emplace_back(1, msgs::ToLaserScan(msg));
+      ++scans;
+    } else if (!odometry_from_tf && m.topic == odom_topic) {
+      nav_msgs::msg::dds_::Odometry_ msg;
+      if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+      if (odom_frame.empty()) {
+        odom_frame = msg.header().frame_id();
+        base_frame = msg.child_frame_id();
+      }
+      datasets::OdometryRecord r;
+      r.stamp_s = msgs::ToSeconds(msg.header().stamp());
+      r.pose = msgs::ToPose2(msg.pose().pose());
+      r.linear_mps = msg.twist().twist().linear().x();
+      r.angular_radps = msg.twist().twist().angular().z();
+      stream.emplace_back(0, r);
+      ++odometry;
+    } else if (odometry_from_tf && m.topic == "/tf") {
+      tf2_msgs::msg::dds_::TFMessage_ msg;
+      if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+      for (const auto& t : msg.transforms()) {
+        // odom -> base: the parent is the first odom-like frame seen (odom), the child the base.
+        if (odom_frame.empty() && t.header().frame_id() == "odom") {
+          odom_frame = t.header().frame_id();
+          base_frame = t.child_frame_id();
+        }
+        if (t.header().frame_id() != odom_frame || t.child_frame_id() != base_frame || odom_frame.empty()) continue;
+        datasets::OdometryRecord r;
+        r.stamp_s = msgs::ToSeconds(t.header().stamp());
+        const auto& v = t.transform().translation();
+        r.pose = {v.x(), v.y(), msgs::YawOf(t.transform().rotation())};
+        stream.emplace_back(0, r);
+        ++odometry;
+      }
+    }
+  }
+  // Stamp order; at equal stamps odometry before the scan, as a driver publishes them.
+  std::stable_sort(stream.begin(), stream.end(), [](const auto& a, const auto& b) {
+    const double sa = datasets::StampOf(a.second), sb = datasets::StampOf(b.second);
+    return sa != sb ? sa < sb : a.first < b.first;
+  });
+  for (auto& [rank, record] : stream) d.records.push_back(std::move(record));
+  d.frames.laser = laser_frame.empty() ? d.frames.laser : laser_frame;
+  if (!odom_frame.empty()) d.frames.odom = odom_frame;
+  if (!base_frame.empty()) d.frames.base = base_frame;
+  // The laser on the base through the static chain (base_footprint -> base_link -> base_scan).
+  grid::Pose2 mount;
+  std::string frame = d.frames.laser;
+  bool connected = frame == d.frames.base;
+  for (int depth = 0; depth < 32 && !connected; ++depth) {
+    const auto it = parent_of.find(frame);
+    if (it == parent_of.end()) break;
+    mount = grid::Compose(it->second.second, mount);
+    frame = it->second.first;
+    connected = frame == d.frames.base;
+  }
+  d.laser_mount = connected ? mount : grid::Pose2{};
+  AddNote(d, "rosbag2: scans from " + scan_topic + " (" + std::to_string(scans) + "), odometry from " +
+                 (odometry_from_tf ? "/tf " + d.frames.odom + " -> " + d.frames.base : odom_topic) + " (" +
+                 std::to_string(odometry) + ")" +
+                 (connected ? ""
+                            : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
+                                  ": the laser is taken to sit on the base"));
+  if (odometry == 0)
+    throw datasets::DatasetError(path + ": no odometry (no nav_msgs/msg/Odometry topic, no odom -> base on /tf)");
+  return d;
+}
+
+}  // namespace ddslam::rosbag

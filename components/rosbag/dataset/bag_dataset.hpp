@@ -1,0 +1,23 @@
+#pragma once
+// A rosbag2 recording as a dataset (datasets/dataset.hpp) for `ddslam replay` and `ddslam run`:
+// laser scans, odometry (nav_msgs/Odometry, or the odom -> base transform on /tf), the laser's mount
+// composed from /tf_static and the frame names of the recording. Topics are chosen by type (the
+// driver's topic first: /scan_raw, then /scan; /odom_raw, then /odom) unless named. Every message
+// is checked against its IDL before it is decoded; types ddslam has no IDL for are skipped and named.
+#include <string>
+
+#include "datasets/dataset.hpp"
+
+namespace ddslam::rosbag {
+
+// What to take from the bag.
+struct BagDatasetOptions {
+  std::string scan_topic;          // empty: chosen by type
+  std::string odom_topic;          // empty: chosen by type, else /tf
+  bool skip_bad_messages = false;  // malformed messages and a cut-off MCAP are skipped and counted
+};
+
+// Throws datasets::DatasetError("FILE: ...") naming the message or what is missing.
+datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOptions& options = {});
+
+}  // namespace ddslam::rosbag

@@ -1,0 +1,27 @@
+// Dataset dispatch for the CLI (see dataset_loader.hpp).
+#include "dataset_loader.hpp"
+
+#include "rosbag/bag_reader.hpp"
+
+namespace ddslam::cli {
+
+datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
+  if ((request.format == "auto" || request.format == "rosbag2") && rosbag::IsRosbag(path)) {
+    if (request.options.robot != 1) throw datasets::DatasetError(path + ": a rosbag2 recording has one robot");
+    rosbag::BagDatasetOptions bag = request.bag;
+    bag.skip_bad_messages = bag.skip_bad_messages || request.options.skip_bad_lines;
+    return rosbag::ReadBagDataset(path, bag);
+  }
+  if (request.format == "rosbag2")
+    throw datasets::DatasetError(path + ": not a rosbag2 bag (directory, .mcap or .db3)");
+  const datasets::Format format =
+      request.format != "auto" ? datasets::ParseFormat(request.format) : datasets::DetectFormat(path);
+  return datasets::ReadDataset(path, format, request.options);
+}
+
+std::string DatasetFormatName(const std::string& path, const std::string& format) {
+  if ((format == "auto" || format == "rosbag2") && rosbag::IsRosbag(path)) return "rosbag2";
+  return datasets::FormatName(format != "auto" ? datasets::ParseFormat(format) : datasets::DetectFormat(path));
+}
+
+}  // namespace ddslam::cli

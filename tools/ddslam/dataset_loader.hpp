@@ -1,0 +1,24 @@
+#pragma once
+// Any dataset the CLI replays: a rosbag2 recording (directory, .mcap or .db3) or one of the
+// datasets library's formats, read the one way for `ddslam replay` and `ddslam run`.
+#include <string>
+
+#include "bag_dataset.hpp"
+#include "datasets/dataset.hpp"
+
+namespace ddslam::cli {
+
+// How to read it: `format` is "auto" or a datasets format name (bags are detected by content).
+struct DatasetRequest {
+  std::string format = "auto";
+  datasets::DatasetOptions options;
+  rosbag::BagDatasetOptions bag;  // bag.skip_bad_messages follows options.skip_bad_lines
+};
+
+// Throws datasets::DatasetError naming the file.
+datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request);
+
+// "rosbag2" for bags, else the datasets format name.
+std::string DatasetFormatName(const std::string& path, const std::string& format = "auto");
+
+}  // namespace ddslam::cli

@@ -1,0 +1,68 @@
+// Rewrites an MCAP file with the reference TypeScript writer (@mcap/core McapWriter): the same
+// schemas, channels and messages in a layout of that writer's choosing, so ddslam's reader is
+// checked against files it did not write.
+//   node tools/node/mcap_rewrite.mjs IN OUT [--compression zstd|none] [--unchunked] [--no-index]
+import { readFile, writeFile } from "node:fs/promises";
+import { McapStreamReader, McapWriter, TempBuffer } from "@mcap/core";
+import zstd from "@foxglove/wasm-zstd";
+import lz4 from "@foxglove/wasm-lz4";
+
+const [input, output, ...flags] = process.argv.slice(2);
+if (!input || !output) {
+  console.error("usage: node mcap_rewrite.mjs IN OUT [--compression zstd|none] [--unchunked] [--no-index]");
+  process.exit(2);
+}
+const flag = (name) => flags.includes(name);
+const compressionAt = flags.indexOf("--compression");
+const compression = compressionAt >= 0 ? flags[compressionAt + 1] : "zstd";
+await zstd.isLoaded;
+await lz4.isLoaded;
+
+const reader = new McapStreamReader({
+  decompressHandlers: { zstd: (d, n) => zstd.decompress(d, Number(n)), lz4: (d, n) => lz4(d, Number(n)) },
+});
+reader.append(new Uint8Array(await readFile(input)));
+const sink = new TempBuffer();
+const indexed = !flag("--no-index");
+const writer = new McapWriter({
+  writable: sink,
+  useChunks: !flag("--unchunked"),
+  useChunkIndex: indexed,
+  useMessageIndex: indexed,
+  useStatistics: indexed,
+  useSummaryOffsets: indexed,
+  repeatSchemas: indexed,
+  repeatChannels: indexed,
+  chunkSize: 64 * 1024,
+  compressChunk:
+    compression === "zstd" ? (data) => ({ compression: "zstd", compressedData: zstd.compress(data, 3) }) : undefined,
+});
+let header;
+const schemaIds = new Map();
+const channelIds = new Map();
+let messages = 0;
+for (let record; (record = reader.nextRecord()); ) {
+  if (record.type === "Header") {
+    header = record;
+    await writer.start({ profile: record.profile, library: "mcap_rewrite.mjs" });
+  } else if (record.type === "Schema" && !schemaIds.has(record.id)) {
+    schemaIds.set(record.id, await writer.registerSchema({ name: record.name, encoding: record.encoding, data: record.data }));
+  } else if (record.type === "Channel" && !channelIds.has(record.id)) {
+    channelIds.set(
+      record.id,
+      await writer.registerChannel({
+        topic: record.topic,
+        schemaId: schemaIds.get(record.schemaId) ?? 0,
+        messageEncoding: record.messageEncoding,
+        metadata: record.metadata,
+      }),
+    );
+  } else if (record.type === "Message") {
+    await writer.addMessage({ ...record, channelId: channelIds.get(record.channelId) });
+    messages++;
+  }
+}
+if (!header) throw new Error(`${input}: no header`);
+await writer.end();
+await writeFile(output, sink.get());
+console.log(JSON.stringify({ output, messages, compression, chunked: !flag("--unchunked"), indexed }));
