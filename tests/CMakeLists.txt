@@ -84,3 +84,9 @@ add_dependencies(integration_camera_pipeline_test camera aruco ddslam)
 # Every C++ source follows .clang-format.
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 set_tests_properties(format_check PROPERTIES LABELS unit)
+
+# rosbag2 / MCAP end to end: record, the reference reader and writer (node, tools/node), sqlite3 bags.
+ddslam_add_gtest(integration_rosbag_test SOURCES integration/rosbag_test.cpp
+                 DEPS ddslam_test_support ddslam_rosbag ddslam_msg_conversions SQLite::SQLite3 yaml-cpp
+                 LABELS integration TIMEOUT 600 SERIAL)
+add_dependencies(integration_rosbag_test ddslam tinyslam lidar_ingest odometry map_server aruco)

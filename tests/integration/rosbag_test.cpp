@@ -1,0 +1,303 @@
+// rosbag2 and MCAP end to end: `ddslam run --record` writes an MCAP file that the reference
+// TypeScript reader (@mcap/core, run by node) reads whole with every CRC; replaying the recording
+// (on the other vendor), a copy the reference writer laid out its own way, and a sqlite3 bag made
+// from it all give the run's trajectory byte for byte. Topic choice, odometry from /tf, unknown
+// types, cut-off files and bags without scans; `ddslam record` stopped by Ctrl-C leaves a valid file.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <csignal>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "child_process.hpp"
+#include "common/msg_conversions.hpp"
+#include "nav_msgs.h"
+#include "rosbag/mcap_reader.hpp"
+#include "rosbag/mcap_writer.hpp"
+#include "tf2_msgs.h"
+#include "transport/cdr.hpp"
+
+namespace ddslam::testing {
+namespace {
+
+using namespace std::chrono;
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string MakeTempDir(const std::string& name) {
+  std::string dir = ::testing::TempDir() + name + "_XXXXXX";
+  if (mkdtemp(dir.data()) == nullptr) ADD_FAILURE() << "mkdtemp " << dir;
+  return dir;
+}
+
+// Runs a node checker from tools/node; its JSON output parsed (yaml-cpp reads JSON).
+YAML::Node RunNodeScript(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{"/usr/bin/env", "node"};  // node from PATH
+  for (const auto& a : args) argv.push_back(a);
+  ChildProcess node(argv);
+  const int code = node.WaitForExit(seconds(120));
+  EXPECT_EQ(code, 0) << node.output();
+  if (code != 0) return YAML::Node();
+  const std::string out = node.output();
+  return YAML::Load(out.substr(out.find('{')));
+}
+
+// `ddslam run DATASET` into `out` on `vendor`; returns the exit code (output kept in `log`).
+int RunDdslam(const std::string& dataset, const std::string& out, const std::string& vendor, int domain,
+              std::string& log, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv{BinPath("ddslam"), "run", dataset, "--out", out, "--vendor", vendor};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  ChildProcess run(argv, {{"DDSLAM_DOMAIN_ID", std::to_string(domain)}});
+  const int code = run.WaitForExit(seconds(240));
+  log = run.output() + ReadText(out + "/processes.log");
+  return code;
+}
+
+// One recorded run of the Intel log shared by the suite.
+class RosbagRun : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(MakeTempDir("ddslam_rosbag"));
+    std::string log;
+    code_ = RunDdslam(SourcePath("tests/data/carmen/intel.clf.gz"), *dir_ + "/recorded", "cyclonedds", 116, log,
+                      {"--record"});
+    log_ = new std::string(log);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete log_;
+  }
+  void SetUp() override { ASSERT_EQ(code_, 0) << *log_; }
+  static std::string Recording() { return *dir_ + "/recorded/run.mcap"; }
+  static std::string Trajectory() { return ReadText(*dir_ + "/recorded/trajectory.tum"); }
+
+  // `ddslam run` of a bag gives the recorded run's trajectory exactly.
+  static void ExpectSameTrajectory(const std::string& bag, const std::string& name, const std::string& vendor,
+                                   int domain, const std::vector<std::string>& extra = {}) {
+    const std::string out = *dir_ + "/" + name;
+    std::string log;
+    ASSERT_EQ(RunDdslam(bag, out, vendor, domain, log, extra), 0) << log;
+    EXPECT_NE(log.find("910 processed of 910"), std::string::npos) << log;
+    const std::string replayed = ReadText(out + "/trajectory.tum");
+    EXPECT_FALSE(replayed.empty());
+    EXPECT_TRUE(replayed == Trajectory()) << name << ": the trajectory differs from the recorded run's";
+  }
+
+  static std::string* dir_;
+  static std::string* log_;
+  static int code_;
+};
+std::string* RosbagRun::dir_ = nullptr;
+std::string* RosbagRun::log_ = nullptr;
+int RosbagRun::code_ = -1;
+
+TEST_F(RosbagRun, TheReferenceReaderReadsEveryRecordAndCrcOfTheRecording) {
+  const YAML::Node check = RunNodeScript({SourcePath("tools/node/mcap_check.mjs"), Recording()});
+  ASSERT_TRUE(check.IsMap());
+  EXPECT_EQ(check["profile"].as<std::string>(), "ros2");
+  EXPECT_TRUE(check["crcs"]["ok"].as<bool>()) << check["crcs"];
+  EXPECT_EQ(check["topics"]["/scan_raw"]["messages"].as<int>(), 910);
+  EXPECT_EQ(check["topics"]["/odom_raw"]["messages"].as<int>(), 910);
+  EXPECT_EQ(check["topics"]["/scan_raw"]["messageEncoding"].as<std::string>(), "cdr");
+  EXPECT_NE(
+      check["topics"]["/scan_raw"]["metadata"]["offered_qos_profiles"].as<std::string>().find("reliability: reliable"),
+      std::string::npos);
+  EXPECT_GE(check["topics"]["/pose"]["messages"].as<int>(), 900);  // outputs found through discovery
+  EXPECT_GE(check["topics"]["/map"]["messages"].as<int>(), 1);
+  EXPECT_GE(check["topics"]["/tf_static"]["messages"].as<int>(), 1);
+  // The ros2msg schema: the type's fields, then its dependencies.
+  const std::string scan = check["schemas"]["sensor_msgs/msg/LaserScan"]["text"].as<std::string>();
+  EXPECT_EQ(check["schemas"]["sensor_msgs/msg/LaserScan"]["encoding"].as<std::string>(), "ros2msg");
+  EXPECT_EQ(scan.rfind("std_msgs/Header header\nfloat32 angle_min\n", 0), 0u) << scan;
+  EXPECT_NE(scan.find("float32[] ranges\n"), std::string::npos) << scan;
+  EXPECT_NE(scan.find(std::string(80, '=') + "\nMSG: std_msgs/Header\n"), std::string::npos) << scan;
+  EXPECT_NE(scan.find("MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n"), std::string::npos) << scan;
+  // Indexed: the summary's statistics and the index give every message.
+  const int messages = check["indexed"]["messages"].as<int>();
+  EXPECT_EQ(messages, check["indexed"]["statisticsMessages"].as<int>());
+  EXPECT_EQ(messages, check["records"]["Message"].as<int>());
+  EXPECT_EQ(check["indexed"]["chunkIndexes"].as<int>(), check["records"]["Chunk"].as<int>());
+  EXPECT_EQ(check["compressions"][0].as<std::string>(), "zstd");
+}
+
+TEST_F(RosbagRun, ReplayingTheRecordingOnTheOtherVendorGivesTheSameTrajectory) {
+  ExpectSameTrajectory(Recording(), "replayed", "fastdds", 117);
+}
+
+TEST_F(RosbagRun, BagsTheReferenceWriterLaidOutGiveTheSameTrajectory) {
+  const std::string chunked = *dir_ + "/rewritten_zstd.mcap", flat = *dir_ + "/rewritten_flat.mcap";
+  RunNodeScript({SourcePath("tools/node/mcap_rewrite.mjs"), Recording(), chunked, "--compression", "zstd"});
+  RunNodeScript({SourcePath("tools/node/mcap_rewrite.mjs"), Recording(), flat, "--compression", "none", "--unchunked",
+                 "--no-index"});
+  ExpectSameTrajectory(chunked, "rewritten_zstd", "cyclonedds", 118);
+  ExpectSameTrajectory(flat, "rewritten_flat", "cyclonedds", 118);
+}
+
+// The recording's messages as rosbag2's sqlite3 storage (Humble's tables) keeps them.
+TEST_F(RosbagRun, ASqlite3BagDirectoryGivesTheSameTrajectory) {
+  const std::string bag = *dir_ + "/humble_bag";
+  ASSERT_EQ(::mkdir(bag.c_str(), 0755), 0);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((bag + "/humble_bag_0.db3").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db,
+                         "CREATE TABLE topics(id INTEGER PRIMARY KEY,name TEXT NOT NULL,type TEXT NOT NULL,"
+                         "serialization_format TEXT NOT NULL,offered_qos_profiles TEXT NOT NULL);"
+                         "CREATE TABLE messages(id INTEGER PRIMARY KEY,topic_id INTEGER NOT NULL,"
+                         "timestamp INTEGER NOT NULL,data BLOB NOT NULL);BEGIN;",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_stmt* insert = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id,timestamp,data) VALUES(?,?,?)", -1, &insert, nullptr),
+            SQLITE_OK);
+  rosbag::McapReader reader(Recording());
+  std::set<uint16_t> written_topics;
+  size_t rows = 0;
+  while (auto m = reader.Next()) {
+    const rosbag::mcap::Channel& c = *reader.FindChannel(m->channel_id);
+    if (written_topics.insert(c.id).second) {
+      const std::string sql = "INSERT INTO topics VALUES(" + std::to_string(c.id + 1) + ",'" + c.topic + "','" +
+                              reader.FindSchema(c.schema_id)->name + "','cdr','')";
+      ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql;
+    }
+    sqlite3_bind_int(insert, 1, c.id + 1);
+    sqlite3_bind_int64(insert, 2, static_cast<int64_t>(m->log_time_ns));
+    sqlite3_bind_blob(insert, 3, m->data.data(), static_cast<int>(m->data.size()), SQLITE_TRANSIENT);
+    ASSERT_EQ(sqlite3_step(insert), SQLITE_DONE);
+    sqlite3_reset(insert);
+    ++rows;
+  }
+  sqlite3_finalize(insert);
+  ASSERT_EQ(sqlite3_exec(db, "COMMIT;", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  EXPECT_GT(rows, 1820u);
+  std::ofstream(bag + "/metadata.yaml")
+      << "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n"
+         "  relative_file_paths:\n    - humble_bag_0.db3\n  compression_format: \"\"\n";
+  ExpectSameTrajectory(bag, "sqlite", "cyclonedds", 119);
+}
+
+// A bag as a TurtleBot3 records it: /scan, odometry only on /tf (odom -> base_link), and a topic
+// of a type ddslam does not know.
+TEST_F(RosbagRun, ChoosesTheScanTopicByTypeTakesOdometryFromTfAndNamesUnknownTypes) {
+  const std::string bag = *dir_ + "/robot_like.mcap";
+  {
+    rosbag::McapReader reader(Recording());
+    rosbag::McapWriter writer(bag);
+    std::map<uint16_t, uint16_t> channel_for;  // recording channel -> new channel
+    const uint16_t tf_schema = writer.AddSchema("tf2_msgs/msg/TFMessage", "ros2msg", {});
+    const uint16_t tf = writer.AddChannel(tf_schema, "/tf", "cdr", {});
+    const uint16_t mystery = writer.AddChannel(writer.AddSchema("foo/msg/Bar", "ros2msg", {}), "/mystery", "cdr", {});
+    while (auto m = reader.Next()) {
+      const rosbag::mcap::Channel& c = *reader.FindChannel(m->channel_id);
+      if (c.topic == "/odom_raw") {
+        nav_msgs::msg::dds_::Odometry_ odom;
+        ASSERT_TRUE(transport::DeserializeCdr(m->data.data(), m->data.size(), odom));
+        geometry_msgs::msg::dds_::TransformStamped_ t;
+        t.header(odom.header());
+        t.child_frame_id(odom.child_frame_id());
+        t.transform().translation().x(odom.pose().pose().position().x());
+        t.transform().translation().y(odom.pose().pose().position().y());
+        t.transform().rotation(odom.pose().pose().orientation());
+        std::vector<uint8_t> bytes;
+        transport::SerializeCdr(msgs::ToTfMessage(t), bytes);
+        writer.Write(tf, m->log_time_ns, m->publish_time_ns, bytes.data(), bytes.size());
+        writer.Write(mystery, m->log_time_ns, m->publish_time_ns, bytes.data(), 8);
+      } else if (c.topic == "/scan_raw" || c.topic == "/tf_static") {
+        auto& out = channel_for[c.id];
+        if (out == 0) {
+          const rosbag::mcap::Schema* s = reader.FindSchema(c.schema_id);
+          out = 1 + writer.AddChannel(writer.AddSchema(s->name, s->encoding, s->data),
+                                      c.topic == "/scan_raw" ? "/scan" : c.topic, "cdr", c.metadata);
+        }
+        writer.Write(out - 1, m->log_time_ns, m->publish_time_ns, m->data.data(), m->data.size());
+      }
+    }
+  }
+  const std::string out = *dir_ + "/robot_like";
+  std::string log;
+  ASSERT_EQ(RunDdslam(bag, out, "cyclonedds", 119, log), 0) << log;
+  EXPECT_NE(log.find("scans from /scan (910), odometry from /tf odom -> base_link (910)"), std::string::npos) << log;
+  EXPECT_NE(log.find("skipped topics of types ddslam has no IDL for: /mystery (foo/msg/Bar) x910"), std::string::npos)
+      << log;
+  EXPECT_TRUE(ReadText(out + "/trajectory.tum") == Trajectory());
+  // A named topic that is not there, and one of the wrong type, are errors that name it.
+  EXPECT_EQ(RunDdslam(bag, out, "cyclonedds", 119, log, {"--scan-topic", "/nope"}), 3);
+  EXPECT_NE(log.find(bag + ": no topic /nope in the bag"), std::string::npos) << log;
+  EXPECT_EQ(RunDdslam(bag, out, "cyclonedds", 119, log, {"--scan-topic", "/tf"}), 3);
+  EXPECT_NE(log.find("/tf has type tf2_msgs/msg/TFMessage, expected sensor_msgs/msg/LaserScan"), std::string::npos)
+      << log;
+}
+
+TEST_F(RosbagRun, ACutOffRecordingFailsWithItsOffsetOrMapsItsWholeRecordsWhenSkipping) {
+  const std::string whole = ReadText(Recording());
+  const std::string cut = *dir_ + "/cut.mcap";
+  std::ofstream(cut, std::ios::binary) << whole.substr(0, whole.size() * 3 / 5);
+  std::string log;
+  EXPECT_EQ(RunDdslam(cut, *dir_ + "/cut", "cyclonedds", 119, log), 3);
+  EXPECT_NE(log.find(cut + ": offset "), std::string::npos) << log;
+  EXPECT_NE(log.find("truncated"), std::string::npos) << log;
+  ASSERT_EQ(RunDdslam(cut, *dir_ + "/cut", "cyclonedds", 119, log, {"--skip-bad-lines"}), 0) << log;
+  EXPECT_NE(log.find("the file is cut off (no footer)"), std::string::npos) << log;
+  // A bag with odometry but no scan names what it has.
+  const std::string no_scans = *dir_ + "/no_scans.mcap";
+  {
+    rosbag::McapReader reader(Recording());
+    rosbag::McapWriter writer(no_scans);
+    uint16_t odom = 0;
+    bool added = false;
+    while (auto m = reader.Next()) {
+      const rosbag::mcap::Channel& c = *reader.FindChannel(m->channel_id);
+      if (c.topic != "/odom_raw") continue;
+      if (!added)
+        odom = writer.AddChannel(writer.AddSchema("nav_msgs/msg/Odometry", "ros2msg", {}), c.topic, "cdr", {});
+      added = true;
+      writer.Write(odom, m->log_time_ns, m->publish_time_ns, m->data.data(), m->data.size());
+    }
+  }
+  EXPECT_EQ(RunDdslam(no_scans, *dir_ + "/no_scans", "cyclonedds", 119, log), 3);
+  EXPECT_NE(log.find(no_scans + ": no sensor_msgs/msg/LaserScan topic (the bag has /odom_raw [nav_msgs/msg/Odometry])"),
+            std::string::npos)
+      << log;
+}
+
+// `ddslam record` of a lossless replay, stopped with Ctrl-C: every sent sample, a complete file.
+TEST(RecordCli, CtrlCLeavesACompleteFileWithEverySampleOfALosslessReplay) {
+  const std::string dir = MakeTempDir("ddslam_record");
+  const std::string path = dir + "/room.mcap";
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", "113"}};
+  ChildProcess recorder(
+      {BinPath("ddslam"), "record", path, "/scan_raw", "/odom_raw", "--set", "dds.discovery=localhost"}, env);
+  ASSERT_NE(recorder.WaitForLine("recording the named topics", seconds(20)), "") << recorder.output();
+  ChildProcess replay({BinPath("ddslam"), "replay", SourcePath("config/sim/room.yaml"), "--lossless", "--duration",
+                       "20", "--wait-for", "/scan_raw,/odom_raw", "--quiet", "--set", "dds.discovery=localhost"},
+                      env);
+  ASSERT_EQ(replay.WaitForExit(seconds(120)), 0) << replay.output();
+  const size_t at = replay.output().find("sent /scan_raw ");
+  ASSERT_NE(at, std::string::npos) << replay.output();
+  const int sent_scans = std::stoi(replay.output().substr(at + 15));
+  const int sent_odom = std::stoi(replay.output().substr(replay.output().find("/odom_raw ", at) + 10));
+  recorder.Signal(SIGINT);
+  ASSERT_EQ(recorder.WaitForExit(seconds(30)), 0) << recorder.output();
+  EXPECT_NE(recorder.output().find("recorded " + std::to_string(sent_scans + sent_odom) + " messages on 2 topics"),
+            std::string::npos)
+      << recorder.output() << replay.output();
+  const YAML::Node check = RunNodeScript({SourcePath("tools/node/mcap_check.mjs"), path});
+  ASSERT_TRUE(check.IsMap());
+  EXPECT_TRUE(check["crcs"]["ok"].as<bool>());
+  EXPECT_EQ(check["topics"]["/scan_raw"]["messages"].as<int>(), sent_scans);
+  EXPECT_EQ(check["topics"]["/odom_raw"]["messages"].as<int>(), sent_odom);
+  EXPECT_GT(sent_scans, 80);  // 20 s of a 5 Hz scanner
+}
+
+}  // namespace
+}  // namespace ddslam::testing
