@@ -43,3 +43,7 @@ processes:
     executable: map_server
     config: [config/dds/robot.yaml, config/map_server.yaml]
     respawn: true
+  - name: bridge                  # Foxglove: ws://ROBOT:8765; a browser: http://ROBOT:8765/ (docs/ros2.md)
+    executable: bridge
+    config: [config/dds/robot.yaml, config/bridge.yaml]
+    respawn: true

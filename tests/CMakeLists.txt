@@ -72,7 +72,7 @@ ddslam_add_gtest(integration_robot_graph_test
                  DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_map_io ddslam_tinyslam
                  LABELS integration TIMEOUT 180 NETNS)
 target_include_directories(integration_robot_graph_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
-add_dependencies(integration_robot_graph_test ddslam tinyslam fastslam lidar_ingest odometry map_server camera aruco
+add_dependencies(integration_robot_graph_test ddslam tinyslam fastslam lidar_ingest odometry map_server camera aruco bridge
                  ddslam_stock_reader)
 
 # The camera path: camera -> aruco -> /landmarks, hostile frames, image folders replayed.
@@ -90,3 +90,8 @@ ddslam_add_gtest(integration_rosbag_test SOURCES integration/rosbag_test.cpp
                  DEPS ddslam_test_support ddslam_rosbag ddslam_msg_conversions SQLite::SQLite3 yaml-cpp
                  LABELS integration TIMEOUT 600 SERIAL)
 add_dependencies(integration_rosbag_test ddslam tinyslam lidar_ingest odometry map_server aruco)
+
+# The Foxglove bridge live: an independent client (node) and the built-in page in headless Chromium.
+ddslam_add_gtest(integration_bridge_test SOURCES integration/bridge_test.cpp
+                 DEPS ddslam_test_support yaml-cpp opencv_imgcodecs opencv_core LABELS integration TIMEOUT 300 SERIAL)
+add_dependencies(integration_bridge_test ddslam bridge tinyslam lidar_ingest odometry map_server aruco)

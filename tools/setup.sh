@@ -26,6 +26,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev clang-format
   iproute2 util-linux
+  chromium
 )
 
 missing=()

@@ -3,6 +3,7 @@ ddslam_add_library(ddslam_transport
   SOURCES
     src/idl_schema.cpp
     src/ros2msg.cpp
+    src/topic_discovery.cpp
     src/cdr_walker.cpp
     src/qos.cpp
     src/transport_config.cpp

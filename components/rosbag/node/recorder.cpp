@@ -8,7 +8,7 @@
 #include "rosbag/bag_reader.hpp"
 #include "transport/cdr_walker.hpp"
 #include "transport/ros2msg.hpp"
-#include "transport/topic_names.hpp"
+#include "transport/topic_discovery.hpp"
 
 namespace ddslam::rosbag {
 
@@ -58,31 +58,17 @@ void Recorder::Add(const std::string& topic, const std::string& dds_type, transp
 }
 
 void Recorder::Discover() {
-  // Per topic: its type and whether every writer is latched / reliable (the reader must not ask more).
-  struct Seen {
-    std::string type;
-    bool latched = true, reliable = true;  // every writer transient local / reliable
-  };
-  std::map<std::string, Seen> writers;
-  for (const auto& e : node_.participant().DiscoveredEndpoints()) {
-    if (!e.is_writer) continue;
-    const auto topic = transport::RosTopicName(e.dds_topic);
-    if (!topic || channels_.count(*topic) > 0) continue;
+  for (const auto& [topic, writers] : transport::WrittenTopics(node_.participant())) {
+    if (channels_.count(topic) > 0) continue;
     const bool wanted =
-        options_.all || std::find(options_.topics.begin(), options_.topics.end(), *topic) != options_.topics.end();
+        options_.all || std::find(options_.topics.begin(), options_.topics.end(), topic) != options_.topics.end();
     if (!wanted) continue;
-    Seen& seen = writers[*topic];
-    seen.type = e.dds_type;
-    seen.latched = seen.latched && e.transient_local;
-    seen.reliable = seen.reliable && e.reliable;
-  }
-  for (const auto& [topic, seen] : writers) {
     // Transient-local writers (latched or lossless): a reliable transient-local keep-all reader gets
     // both kinds whole; volatile reliable writers: a reliable volatile reader; best effort: best effort.
-    const auto profile = seen.latched    ? transport::QosProfile::kLossless
-                         : seen.reliable ? transport::QosProfile::kState
-                                         : transport::QosProfile::kSensor;
-    Add(topic, seen.type, profile);
+    const auto profile = writers.all_transient_local ? transport::QosProfile::kLossless
+                         : writers.all_reliable      ? transport::QosProfile::kState
+                                                     : transport::QosProfile::kSensor;
+    Add(topic, writers.dds_type, profile);
   }
 }
 

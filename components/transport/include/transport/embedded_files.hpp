@@ -18,4 +18,7 @@ const std::vector<File>& IdlFiles();
 // config/dds/*.xml.
 const std::vector<File>& DdsProfiles();
 
+// components/bridge/web/*: the bridge's built-in page (linked into the bridge only).
+const std::vector<File>& WebFiles();
+
 }  // namespace ddslam::embedded

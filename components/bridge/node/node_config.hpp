@@ -1,0 +1,26 @@
+#pragma once
+// Everything the bridge process reads from configuration (config/bridge.yaml lists every key).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/config.hpp"
+
+namespace ddslam::bridge {
+
+struct NodeConfig {
+  std::string address = "0.0.0.0";
+  int64_t port = 8765;
+  std::string name = "ddslam";
+  std::vector<std::string> topics;  // empty: every ROS topic of a type ddslam knows
+  int64_t max_clients = 16;
+  int64_t queue_messages = 256;   // per client: the oldest are dropped beyond this
+  double queue_megabytes = 64.0;  // per client
+  bool web_page = true;           // serve the built-in view at http://HOST:PORT/
+  double discovery_period_s = 0.5;
+};
+
+// Reads the `bridge` section; throws ConfigError naming the key.
+NodeConfig LoadNodeConfig(const ConfigTree& tree);
+
+}  // namespace ddslam::bridge
