@@ -111,15 +111,15 @@ void WebSocketServer::Wake() {
 
 void WebSocketServer::Enqueue(Connection& c, Frame frame) {
   c.queued_bytes += frame.bytes.size();
+  c.queued_droppable += frame.droppable;
   c.queue.push_back(std::move(frame));
   // Over a bound: the oldest droppable frames go first (never the one being written).
-  size_t droppable = 0;
-  for (const Frame& f : c.queue) droppable += f.droppable;
-  while ((droppable > options_.queue_frames || c.queued_bytes > options_.queue_bytes) && droppable > 0) {
+  while ((c.queued_droppable > options_.queue_frames || c.queued_bytes > options_.queue_bytes) &&
+         c.queued_droppable > 0) {
     const auto oldest = std::find_if(c.queue.begin(), c.queue.end(), [](const Frame& f) { return f.droppable; });
     c.queued_bytes -= oldest->bytes.size();
     c.queue.erase(oldest);
-    --droppable;
+    --c.queued_droppable;
     ++c.stats.dropped_frames;
     ++dropped_total_;
   }
@@ -397,6 +397,7 @@ bool WebSocketServer::Write(Connection& c) {
       c.current = std::move(c.queue.front());
       c.queue.pop_front();
       c.queued_bytes -= c.current.bytes.size();
+      c.queued_droppable -= c.current.droppable;
     }
     const ssize_t n = ::send(c.fd, c.current.bytes.data() + c.current_offset, c.current.bytes.size() - c.current_offset,
                              MSG_NOSIGNAL);

@@ -28,7 +28,10 @@ int main(int argc, char** argv) {
       server.send(hdl, payload, websocketpp::frame::opcode::binary);
     }
   });
-  server.set_close_handler([&](websocketpp::connection_hdl) { server.stop_listening(); server.stop(); });
+  server.set_close_handler([&](websocketpp::connection_hdl) {
+    server.stop_listening();
+    server.stop();
+  });
   server.set_reuse_addr(true);
   server.listen(static_cast<uint16_t>(std::atoi(argv[1])));
   server.start_accept();

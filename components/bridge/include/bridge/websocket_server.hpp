@@ -85,6 +85,7 @@ class WebSocketServer {
     Frame current;  // being written
     size_t current_offset = 0;
     size_t queued_bytes = 0;
+    size_t queued_droppable = 0;  // droppable frames in `queue`
     ClientStats stats;
   };
 

@@ -1,5 +1,5 @@
-// Receives COUNT frames from ws://127.0.0.1:PORT (subprotocol foxglove.websocket.v1) and prints the
-// time from the first to the last frame and the rate.   node client.mjs PORT COUNT
+// Server-choice probe (tools/bench/websocket_server_choice): receives COUNT frames from ws://127.0.0.1:PORT (subprotocol foxglove.websocket.v1) and prints the
+// time from the first to the last frame and the rate.   node tools/node/ws_throughput.mjs PORT COUNT
 import WebSocket from "ws";
 const [port, count] = process.argv.slice(2).map(Number);
 const ws = new WebSocket(`ws://127.0.0.1:${port}/`, ["foxglove.websocket.v1"]);
