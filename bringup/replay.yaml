@@ -12,6 +12,7 @@ arguments:
   replay.bad_lines: stop          # stop | skip (and count) malformed dataset lines
   replay.scan_topic: auto         # rosbag2 recordings: the LaserScan topic (auto: /scan_raw, /scan, by type)
   replay.odom_topic: auto         # rosbag2 recordings: the Odometry topic (auto: by type, else /tf)
+  replay.image_topic: auto        # rosbag2 recordings: the camera topic (auto: Image, else CompressedImage)
   replay.wait_subscribers: "-1"   # subscribers each waited-for topic needs first (-1: 1 when lossless)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
@@ -40,7 +41,7 @@ processes:
     config: [config/map_server.yaml]
   - name: replay
     executable: ddslam
-    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --scan-topic, $(replay.scan_topic), --odom-topic, $(replay.odom_topic), --wait-subscribers, $(replay.wait_subscribers), --quiet]
+    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --scan-topic, $(replay.scan_topic), --odom-topic, $(replay.odom_topic), --image-topic, $(replay.image_topic), --wait-subscribers, $(replay.wait_subscribers), --quiet]
     reads: [replay]
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, aruco, slam, map_server]

@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -143,6 +144,26 @@ TEST_F(RosbagRun, BagsTheReferenceWriterLaidOutGiveTheSameTrajectory) {
   ExpectSameTrajectory(flat, "rewritten_flat", "cyclonedds", 118);
 }
 
+// The payloads of one topic in a recording, in order.
+std::vector<std::vector<uint8_t>> Payloads(const std::string& path, const std::string& topic) {
+  rosbag::McapReader reader(path);
+  std::vector<std::vector<uint8_t>> out;
+  while (auto m = reader.Next())
+    if (reader.FindChannel(m->channel_id)->topic == topic) out.push_back(std::move(m->data));
+  return out;
+}
+
+TEST_F(RosbagRun, AReplayedRecordingForwardsTheRecordedBytesUnchanged) {
+  const std::string out = *dir_ + "/forwarded";
+  std::string log;
+  ASSERT_EQ(RunDdslam(Recording(), out, "cyclonedds", 117, log, {"--record"}), 0) << log;
+  for (const std::string topic : {"/scan_raw", "/odom_raw"}) {
+    const auto recorded = Payloads(Recording(), topic), forwarded = Payloads(out + "/run.mcap", topic);
+    EXPECT_EQ(recorded.size(), 910u) << topic;
+    EXPECT_TRUE(forwarded == recorded) << topic << ": the replay did not send the recorded bytes";
+  }
+}
+
 // The recording's messages as rosbag2's sqlite3 storage (Humble's tables) keeps them.
 TEST_F(RosbagRun, ASqlite3BagDirectoryGivesTheSameTrajectory) {
   const std::string bag = *dir_ + "/humble_bag";
@@ -268,6 +289,26 @@ TEST_F(RosbagRun, ACutOffRecordingFailsWithItsOffsetOrMapsItsWholeRecordsWhenSki
   EXPECT_NE(log.find(no_scans + ": no sensor_msgs/msg/LaserScan topic (the bag has /odom_raw [nav_msgs/msg/Odometry])"),
             std::string::npos)
       << log;
+}
+
+// The camera world end to end from a recording: frames, camera_info and the camera's mount on
+// /tf_static come from the bag, aruco detects in the recorded pixels, fastslam maps.
+TEST(RosbagCamera, AFastSlamRunFromPixelsReplaysFromItsRecordingToTheSameTrajectory) {
+  const std::string dir = MakeTempDir("ddslam_rosbag_camera");
+  std::string log;
+  ASSERT_EQ(RunDdslam(SourcePath("config/sim/room_camera.yaml"), dir + "/recorded", "cyclonedds", 124, log,
+                      {"--backend", "fastslam", "--record"}),
+            0)
+      << log;
+  ASSERT_EQ(RunDdslam(dir + "/recorded/run.mcap", dir + "/replayed", "fastdds", 124, log, {"--backend", "fastslam"}), 0)
+      << log;
+  EXPECT_NE(log.find("camera frames from /camera/image_raw ("), std::string::npos) << log;
+  EXPECT_NE(log.find(") with /camera/camera_info"), std::string::npos) << log;
+  const std::string recorded = ReadText(dir + "/recorded/trajectory.tum");
+  EXPECT_GT(recorded.size(), 1000u);
+  EXPECT_TRUE(ReadText(dir + "/replayed/trajectory.tum") == recorded);
+  EXPECT_TRUE(ReadText(dir + "/replayed/landmarks.csv") == ReadText(dir + "/recorded/landmarks.csv"));
+  std::filesystem::remove_all(dir);  // the recording holds every frame (about 125 MB)
 }
 
 // `ddslam record` of a lossless replay, stopped with Ctrl-C: every sent sample, a complete file.

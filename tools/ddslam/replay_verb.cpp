@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <thread>
 #include <tuple>
 
@@ -45,6 +46,7 @@
 #include "progress_bar.hpp"
 #include "sensor_msgs.h"
 #include "tf2_msgs.h"
+#include "transport/cdr.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::cli {
@@ -76,6 +78,7 @@ struct ReplayOptions {
   // rosbag2 recordings: the topics to take (empty: chosen by type).
   std::string scan_topic;
   std::string odom_topic;
+  std::string image_topic;
 };
 
 // The simulated camera's optical frame and its parent (the mount), as the camera process names them.
@@ -150,6 +153,7 @@ datasets::Dataset Load(const ReplayOptions& o, const std::string& path) {
   request.options.synthetic_scan_period_s = o.synthetic_scan_period_s;
   request.bag.scan_topic = o.scan_topic;
   request.bag.odom_topic = o.odom_topic;
+  request.bag.image_topic = o.image_topic;
   datasets::Dataset dataset = LoadDataset(path, request);
   if (!dataset.notes.empty()) std::cerr << "ddslam replay: " << dataset.notes << "\n";
   if (!dataset.ground_truth.empty()) {  // into the stream by stamp (these formats are in stamp order)
@@ -255,8 +259,16 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return kExitBadInput;
   }
   bool has_scans = false, has_odometry = false, has_landmarks = false, has_ticks = false, has_truth = false,
-       has_frames = false;
+       has_frames = false, has_images = false, has_compressed = false, has_info = false;
+  using Kind = datasets::ForwardedRecord::Kind;
   for (const auto& r : log.records) {
+    if (const auto* f = std::get_if<datasets::ForwardedRecord>(&r)) {  // a recording's own bytes
+      has_scans = has_scans || f->kind == Kind::kScan;
+      has_odometry = has_odometry || f->kind == Kind::kOdometry;
+      has_images = has_images || f->kind == Kind::kImage;
+      has_compressed = has_compressed || f->kind == Kind::kCompressedImage;
+      has_info = has_info || f->kind == Kind::kCameraInfo;
+    }
     has_scans = has_scans || std::holds_alternative<datasets::LaserRecord>(r);
     has_odometry = has_odometry || std::holds_alternative<datasets::OdometryRecord>(r);
     has_landmarks = has_landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
@@ -280,8 +292,11 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   auto landmarks =
       PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(has_landmarks, node, kLandmarks, profile);
   auto ticks = PublisherIf<sensor_msgs::msg::dds_::JointState_>(has_ticks, node, kJointStates, profile);
-  auto frames = PublisherIf<sensor_msgs::msg::dds_::Image_>(has_frames, node, kCameraImage, profile);
-  auto frame_info = PublisherIf<sensor_msgs::msg::dds_::CameraInfo_>(has_frames, node, kCameraInfo, profile);
+  auto frames = PublisherIf<sensor_msgs::msg::dds_::Image_>(has_frames || has_images, node, kCameraImage, profile);
+  auto compressed_frames =
+      PublisherIf<sensor_msgs::msg::dds_::CompressedImage_>(has_compressed, node, kCameraImageCompressed, profile);
+  auto frame_info =
+      PublisherIf<sensor_msgs::msg::dds_::CameraInfo_>(has_frames || has_info, node, kCameraInfo, profile);
   // Ground truth is a tool's view: waited for only when --wait-for names it, and then sent as the
   // data is (lossless with --lossless); otherwise best effort while someone listens.
   const auto named = [&o](std::string_view topic) {
@@ -293,7 +308,8 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     return topic == kGroundTruth || topic == kTfStatic ? named(topic) : o.wait_for.empty() || named(topic);
   };
   // The laser and camera mounts, latched: the consumers look them up by their data's frame.
-  auto mount = PublisherIf<tf2_msgs::msg::dds_::TFMessage_>(has_scans || has_frames, node, kTfStatic,
+  const bool recorded_mounts = !log.static_transforms_cdr.empty();
+  auto mount = PublisherIf<tf2_msgs::msg::dds_::TFMessage_>(has_scans || has_frames || recorded_mounts, node, kTfStatic,
                                                             transport::QosProfile::kLatched);
   auto frame_truth = PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
       has_frames, node, kCameraGroundTruth, transport::QosProfile::kSensor);
@@ -308,14 +324,15 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   };
   const auto subscribed = [&] {
     return matched(scans) && matched(odom) && matched(landmarks) && matched(ticks) && matched(truth) &&
-           matched(mount) && matched(frames) && matched(frame_info);
+           matched(mount) && matched(frames) && matched(compressed_frames) && matched(frame_info);
   };
   std::string topics;
   for (const auto& [present, topic] :
        {std::pair{has_scans, kScanRaw}, std::pair{has_odometry, kOdomRaw}, std::pair{has_landmarks, kLandmarks},
         std::pair{has_ticks, kJointStates}, std::pair{has_truth, kGroundTruth},
-        std::pair{has_scans || has_frames, kTfStatic}, std::pair{has_frames, kCameraImage},
-        std::pair{has_frames, kCameraInfo}}) {
+        std::pair{has_scans || has_frames || recorded_mounts, kTfStatic},
+        std::pair{has_frames || has_images, kCameraImage}, std::pair{has_compressed, kCameraImageCompressed},
+        std::pair{has_frames || has_info, kCameraInfo}}) {
     if (present && waited_for(topic)) topics += (topics.empty() ? "" : ", ") + std::string(topic);
   }
   if (wanted > 0 && !node.SpinUntil(subscribed, duration_cast<nanoseconds>(duration<double>(o.wait_s)))) {
@@ -325,11 +342,21 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   if (mount) {
     const double first_stamp_s = datasets::StampOf(log.records.front());
     tf2_msgs::msg::dds_::TFMessage_ mounts;
-    if (has_scans) {
+    if (recorded_mounts) {
+      // A recording's static transforms, merged into one latched message (a later one of the same
+      // child replaces an earlier), as its several /tf_static publishers left them.
+      std::map<std::string, geometry_msgs::msg::dds_::TransformStamped_> by_child;
+      for (const auto& cdr : log.static_transforms_cdr) {
+        tf2_msgs::msg::dds_::TFMessage_ recorded;
+        if (!transport::DeserializeCdr(cdr->data(), cdr->size(), recorded)) continue;  // checked when read
+        for (const auto& t : recorded.transforms()) by_child[t.child_frame_id()] = t;
+      }
+      for (const auto& [child, t] : by_child) mounts.transforms().push_back(t);
+    } else if (has_scans) {
       mounts = msgs::ToTfMessage(
           msgs::ToTransform(msgs::ToTime(first_stamp_s), log.frames.base, log.frames.laser, log.laser_mount));
     }
-    if (has_frames) {
+    if (has_frames && !recorded_mounts) {
       const datasets::SimulatedCamera& c = log.simulation->camera;
       const tf2_msgs::msg::dds_::TFMessage_ camera_mount =
           camera::CameraMountTransforms(first_stamp_s, log.frames.base, kCameraFrame, kOpticalFrame, c.mount.x_m,
@@ -385,7 +412,26 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
       return sent;
     };
     bool ok = true;
-    if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
+    // A recording's message: its own bytes, on the topic of its kind.
+    const auto forward = [&](auto& publisher, const datasets::ForwardedRecord& f, size_t& count) {
+      if (!heard(publisher)) {
+        ++unheard;
+        return true;
+      }
+      const bool sent = publisher->PublishCdr(f.cdr->data(), f.cdr->size());
+      count += sent;
+      return sent;
+    };
+    size_t info_sent = 0;
+    if (const auto* f = std::get_if<datasets::ForwardedRecord>(&record)) {
+      switch (f->kind) {
+        case Kind::kScan: ok = forward(scans, *f, sent_scans); break;
+        case Kind::kOdometry: ok = forward(odom, *f, sent_odom); break;
+        case Kind::kImage: ok = forward(frames, *f, sent_frames); break;
+        case Kind::kCompressedImage: ok = forward(compressed_frames, *f, sent_frames); break;
+        case Kind::kCameraInfo: ok = forward(frame_info, *f, info_sent); break;
+      }
+    } else if (const auto* laser = std::get_if<datasets::LaserRecord>(&record)) {
       ok = send(scans, msgs::ToLaserScanMsg(*laser, log.frames.laser), sent_scans);
     } else if (const auto* pose = std::get_if<datasets::OdometryRecord>(&record)) {
       ok = send(odom, ToMessage(*pose, log), sent_odom);
@@ -416,9 +462,9 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   }
   progress.Finish();
   // Every sample must reach the subscribers before this process (and its history) goes away.
-  if (o.lossless &&
-      !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks) &&
-        acknowledged(frames) && acknowledged(frame_info) && (!waited_for(kGroundTruth) || acknowledged(truth)))) {
+  if (o.lossless && !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks) &&
+                      acknowledged(frames) && acknowledged(compressed_frames) && acknowledged(frame_info) &&
+                      (!waited_for(kGroundTruth) || acknowledged(truth)))) {
     std::cerr << "ddslam replay: subscribers did not acknowledge every sample within 60 s\n";
     ++failed;
   }
@@ -426,7 +472,9 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
   for (const auto& [present, topic, count] :
        {std::tuple{has_scans, kScanRaw, sent_scans}, std::tuple{has_odometry, kOdomRaw, sent_odom},
         std::tuple{has_landmarks, kLandmarks, sent_landmarks}, std::tuple{has_ticks, kJointStates, sent_ticks},
-        std::tuple{has_truth, kGroundTruth, sent_truth}, std::tuple{has_frames, kCameraImage, sent_frames}}) {
+        std::tuple{has_truth, kGroundTruth, sent_truth},
+        std::tuple{has_frames || has_images, kCameraImage, sent_frames},
+        std::tuple{has_compressed, kCameraImageCompressed, sent_frames}}) {
     if (present) sent += (sent.empty() ? " " : ", ") + std::string(topic) + " " + std::to_string(count);
   }
   std::cout << "sent" << sent << "; failed " << failed
@@ -470,6 +518,8 @@ int ReplayMain(int argc, char** argv) {
     options.stamps_file = args.Value("--stamps").value_or("");
     options.scan_topic = args.Value("--scan-topic").value_or("");
     options.odom_topic = args.Value("--odom-topic").value_or("");
+    options.image_topic = args.Value("--image-topic").value_or("");
+    if (options.image_topic == "auto") options.image_topic.clear();
     if (options.scan_topic == "auto") options.scan_topic.clear();
     if (options.odom_topic == "auto") options.odom_topic.clear();
     if (!(options.image_fps > 0) || !std::isfinite(options.image_fps)) throw std::invalid_argument("--fps must be > 0");
@@ -490,8 +540,9 @@ int ReplayMain(int argc, char** argv) {
        "--quiet, --skip-bad-lines (or --bad-lines stop|skip), --sort-stamps, --synthetic-scan-period S (logs "
        "with degenerate stamps; default 0.1), --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
        "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation|rosbag2 (default: "
-       "detected), --robot N. rosbag2 recordings (a bag directory, .mcap or .db3): --scan-topic T, --odom-topic T "
-       "(default: chosen by type; odometry from /tf when there is no Odometry topic). Image folders and videos "
+       "detected), --robot N. rosbag2 recordings (a bag directory, .mcap or .db3): --scan-topic T, --odom-topic T, "
+       "--image-topic T (default: chosen by type; odometry from /tf when there is no Odometry topic). Image folders "
+       "and videos "
        "(/camera/image_raw + /camera/camera_info): --calibration FILE, "
        "--compressed (jpeg on /camera/image_raw/compressed), --fps R (folders; default 10), --stamps FILE.",
        "DATASET", [&](const ConfigTree&) { return options; },

@@ -52,6 +52,7 @@ struct RunOptions {
   bool record = false;     // DIR/run.mcap: every topic of the run
   std::string scan_topic;  // rosbag2 recordings: the topics to take (empty: by type)
   std::string odom_topic;
+  std::string image_topic;
 };
 
 std::string Absolute(const std::string& path) {
@@ -112,6 +113,7 @@ DatasetSummary Summarise(const RunOptions& o) {
   request.options.skip_bad_lines = o.skip_bad_lines;
   request.bag.scan_topic = o.scan_topic;
   request.bag.odom_topic = o.odom_topic;
+  request.bag.image_topic = o.image_topic;
   d.format_name = DatasetFormatName(o.dataset);
   const datasets::Dataset data = LoadDataset(o.dataset, request);
   d.format = data.format;
@@ -126,6 +128,12 @@ DatasetSummary Summarise(const RunOptions& o) {
     // A camera frame becomes one /landmarks message (aruco sends one per frame, empty or not).
     sightings +=
         std::holds_alternative<datasets::LandmarkRecord>(r) || std::holds_alternative<datasets::CameraFrameRecord>(r);
+    if (const auto* f = std::get_if<datasets::ForwardedRecord>(&r)) {  // a recording's messages
+      using Kind = datasets::ForwardedRecord::Kind;
+      scans += f->kind == Kind::kScan;
+      odometry += f->kind == Kind::kOdometry;
+      sightings += f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
+    }
   }
   if (o.backend == "fastslam") {
     d.grid_for_fastslam = scans > 0 && sightings > 0;
@@ -163,8 +171,9 @@ int Run(const RunOptions& o) {
       "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot < 0 ? 1 : o.robot),
       "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
       "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
-  for (const char* topic : {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose",
-                            "/slam/status", "/camera/image_raw", "/camera/camera_info"}) {
+  for (const char* topic :
+       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status",
+        "/camera/image_raw", "/camera/image_raw/compressed", "/camera/camera_info"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
@@ -173,10 +182,11 @@ int Run(const RunOptions& o) {
   overrides.push_back(o.backend == "tinyslam"
                           ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
                           : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
-                            "/camera/image_raw,/camera/camera_info");
+                            "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   if (!o.scan_topic.empty()) overrides.push_back("replay.scan_topic=" + o.scan_topic);
   if (!o.odom_topic.empty()) overrides.push_back("replay.odom_topic=" + o.odom_topic);
+  if (!o.image_topic.empty()) overrides.push_back("replay.image_topic=" + o.image_topic);
   // Recording: the replay also waits for the recorder on each input topic, so nothing is sent before it listens.
   if (o.record) overrides.push_back("replay.wait_subscribers=2");
   overrides.push_back(o.backend == "tinyslam" ? "tinyslam.process_every_scan=true"
@@ -201,6 +211,7 @@ int Run(const RunOptions& o) {
         {topics::kJointStates, "sensor_msgs::msg::dds_::JointState_"},
         {topics::kLandmarks, "ddslam_msgs::msg::dds_::LandmarkObservationArray_"},
         {topics::kCameraImage, "sensor_msgs::msg::dds_::Image_"},
+        {topics::kCameraImageCompressed, "sensor_msgs::msg::dds_::CompressedImage_"},
         {topics::kCameraInfo, "sensor_msgs::msg::dds_::CameraInfo_"}};
     for (const auto& [topic, type] : inputs) recorder->Add(std::string(topic), type, transport::QosProfile::kLossless);
     recorder->Add(std::string(topics::kTfStatic), "tf2_msgs::msg::dds_::TFMessage_", transport::QosProfile::kLatched);
@@ -337,7 +348,7 @@ int Run(const RunOptions& o) {
 void Usage() {
   std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
                "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
-               "                  [--scan-topic T] [--odom-topic T]\n\n"
+               "                  [--scan-topic T] [--odom-topic T] [--image-topic T]\n\n"
                "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
                "world such as config/sim/room.yaml, a rosbag2 recording: a bag directory, .mcap or .db3) losslessly "
                "through the real process graph (bringup/replay.yaml),\n"
@@ -345,8 +356,9 @@ void Usage() {
                "trajectory.tum, landmarks.csv (landmark backends), metrics.json, report.md and processes.log\n"
                "(default DIR: ddslam_run). --set goes to the graph; every process checks its configuration before\n"
                "any starts. --skip-bad-lines skips (and counts) malformed dataset lines, a line cut off at the end\n"
-               "of the file included. --record writes every topic of the run to DIR/run.mcap. Bags: --scan-topic and\n"
-               "--odom-topic choose the topics (default: by type; odometry from /tf without an Odometry topic).\n";
+               "of the file included. --record writes every topic of the run to DIR/run.mcap. Bags: --scan-topic,\n"
+               "--odom-topic and --image-topic choose the topics (default: by type; odometry from /tf without an "
+               "Odometry topic).\n";
 }
 
 }  // namespace
@@ -368,6 +380,7 @@ int RunMain(int argc, char** argv) {
     o.record = args.Flag("--record");
     o.scan_topic = args.Value("--scan-topic").value_or("");
     o.odom_topic = args.Value("--odom-topic").value_or("");
+    o.image_topic = args.Value("--image-topic").value_or("");
     while (const auto s = args.Value("--set")) o.sets.push_back(*s);
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one DATASET (see ddslam run --help)");

@@ -20,6 +20,9 @@ namespace {
 constexpr const char* kLaserScan = "sensor_msgs/msg/LaserScan";
 constexpr const char* kOdometry = "nav_msgs/msg/Odometry";
 constexpr const char* kTfMessage = "tf2_msgs/msg/TFMessage";
+constexpr const char* kImage = "sensor_msgs/msg/Image";
+constexpr const char* kCompressedImage = "sensor_msgs/msg/CompressedImage";
+constexpr const char* kCameraInfo = "sensor_msgs/msg/CameraInfo";
 
 // "sensor_msgs/msg/LaserScan" -> "sensor_msgs::msg::dds_::LaserScan_".
 std::string DdsTypeName(const std::string& ros_type) {
@@ -33,7 +36,7 @@ std::string DdsTypeName(const std::string& ros_type) {
 struct Kept {
   std::string topic;
   std::string type;
-  std::vector<uint8_t> cdr;
+  std::shared_ptr<const std::vector<uint8_t>> cdr;
   size_t index = 0;  // in the bag, for errors
 };
 
@@ -59,9 +62,9 @@ std::string ChooseTopic(const std::map<std::string, std::string>& types, const s
 template <typename Message>
 bool Decode(const Kept& m, Message& out, const std::string& path, datasets::Dataset& d, bool skip) {
   const idl::StructDef* schema = idl::Schema::Builtin().Find(DdsTypeName(m.type));
-  const idl::WalkResult check = idl::ValidateCdr(*schema, m.cdr.data(), m.cdr.size());
+  const idl::WalkResult check = idl::ValidateCdr(*schema, m.cdr->data(), m.cdr->size());
   std::string why = check.ok ? "" : check.Describe();
-  if (check.ok && !transport::DeserializeCdr(m.cdr.data(), m.cdr.size(), out, &why) && why.empty())
+  if (check.ok && !transport::DeserializeCdr(m.cdr->data(), m.cdr->size(), out, &why) && why.empty())
     why = "cannot decode";
   if (why.empty()) return true;
   const std::string error =
@@ -95,8 +98,9 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
         continue;
       }
       types[t.name] = t.type;
-      if (t.type == kLaserScan || t.type == kOdometry || t.type == kTfMessage)
-        kept.push_back({t.name, t.type, std::move(m->cdr), index});
+      if (t.type == kLaserScan || t.type == kOdometry || t.type == kTfMessage || t.type == kImage ||
+          t.type == kCompressedImage || t.type == kCameraInfo)
+        kept.push_back({t.name, t.type, std::make_shared<const std::vector<uint8_t>>(std::move(m->cdr)), index});
     }
     if (!bag->Notes().empty()) AddNote(d, bag->Notes());
   } catch (const BagError& e) {
@@ -116,6 +120,26 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
   }
   const std::string odom_topic = ChooseTopic(types, kOdometry, options.odom_topic, {"/odom_raw", "/odom"}, path);
   const bool odometry_from_tf = odom_topic.empty();
+  // Camera topics: the named one (of either image type), else raw images, else compressed ones.
+  std::string image_topic, image_type;
+  if (!options.image_topic.empty()) {
+    const auto it = types.find(options.image_topic);
+    if (it == types.end()) throw datasets::DatasetError(path + ": no topic " + options.image_topic + " in the bag");
+    if (it->second != kImage && it->second != kCompressedImage)
+      throw datasets::DatasetError(path + ": " + options.image_topic + " has type " + it->second + ", expected " +
+                                   kImage + " or " + kCompressedImage);
+    image_topic = options.image_topic;
+    image_type = it->second;
+  } else {
+    image_topic = ChooseTopic(types, kImage, "", {"/camera/image_raw"}, path);
+    image_type = kImage;
+    if (image_topic.empty()) {
+      image_topic = ChooseTopic(types, kCompressedImage, "", {"/camera/image_raw/compressed"}, path);
+      image_type = kCompressedImage;
+    }
+  }
+  const std::string info_topic =
+      image_topic.empty() ? "" : ChooseTopic(types, kCameraInfo, "", {"/camera/camera_info"}, path);
 
   // Static transforms first (the mount), then the stream.
   std::map<std::string, std::pair<std::string, grid::Pose2>> parent_of;  // child -> (parent, pose)
@@ -128,16 +152,21 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
       const auto& v = t.transform().translation();
       parent_of[t.child_frame_id()] = {t.header().frame_id(), grid::Pose2{v.x(), v.y(), msgs::YawOf(r)}};
     }
+    d.static_transforms_cdr.push_back(m.cdr);
   }
+  using Kind = datasets::ForwardedRecord::Kind;
+  const auto forward = [](double stamp_s, Kind kind, const Kept& m) {
+    return datasets::ForwardedRecord{stamp_s, kind, m.cdr};
+  };
   std::vector<std::pair<int, datasets::Record>> stream;  // (rank at equal stamps, record)
   std::string laser_frame, odom_frame, base_frame;
-  size_t scans = 0, odometry = 0;
+  size_t scans = 0, odometry = 0, images = 0;
   for (const Kept& m : kept) {
     if (m.topic == scan_topic) {
       sensor_msgs::msg::dds_::LaserScan_ msg;
       if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
       if (laser_frame.empty()) laser_frame = msg.header().frame_id();
-      stream.emplace_back(1, msgs::ToLaserScan(msg));
+      stream.emplace_back(1, forward(msgs::ToSeconds(msg.header().stamp()), Kind::kScan, m));
       ++scans;
     } else if (!odometry_from_tf && m.topic == odom_topic) {
       nav_msgs::msg::dds_::Odometry_ msg;
@@ -146,13 +175,26 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
         odom_frame = msg.header().frame_id();
         base_frame = msg.child_frame_id();
       }
-      datasets::OdometryRecord r;
-      r.stamp_s = msgs::ToSeconds(msg.header().stamp());
-      r.pose = msgs::ToPose2(msg.pose().pose());
-      r.linear_mps = msg.twist().twist().linear().x();
-      r.angular_radps = msg.twist().twist().angular().z();
-      stream.emplace_back(0, r);
+      stream.emplace_back(0, forward(msgs::ToSeconds(msg.header().stamp()), Kind::kOdometry, m));
       ++odometry;
+    } else if (!info_topic.empty() && m.topic == info_topic) {
+      sensor_msgs::msg::dds_::CameraInfo_ msg;
+      if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+      stream.emplace_back(0, forward(msgs::ToSeconds(msg.header().stamp()), Kind::kCameraInfo, m));
+    } else if (!image_topic.empty() && m.topic == image_topic) {
+      double stamp_s = 0;
+      if (image_type == kImage) {
+        sensor_msgs::msg::dds_::Image_ msg;
+        if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+        stamp_s = msgs::ToSeconds(msg.header().stamp());
+      } else {
+        sensor_msgs::msg::dds_::CompressedImage_ msg;
+        if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+        stamp_s = msgs::ToSeconds(msg.header().stamp());
+      }
+      // After its camera_info at the same stamp (aruco holds frames until it has a calibration).
+      stream.emplace_back(1, forward(stamp_s, image_type == kImage ? Kind::kImage : Kind::kCompressedImage, m));
+      ++images;
     } else if (odometry_from_tf && m.topic == "/tf") {
       tf2_msgs::msg::dds_::TFMessage_ msg;
       if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
@@ -196,6 +238,9 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
   AddNote(d, "rosbag2: scans from " + scan_topic + " (" + std::to_string(scans) + "), odometry from " +
                  (odometry_from_tf ? "/tf " + d.frames.odom + " -> " + d.frames.base : odom_topic) + " (" +
                  std::to_string(odometry) + ")" +
+                 (images > 0 ? ", camera frames from " + image_topic + " (" + std::to_string(images) + ")" +
+                                   (info_topic.empty() ? ", no camera_info topic" : " with " + info_topic)
+                             : std::string()) +
                  (connected ? ""
                             : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
                                   ": the laser is taken to sit on the base"));

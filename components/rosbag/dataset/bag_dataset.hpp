@@ -1,9 +1,12 @@
 #pragma once
 // A rosbag2 recording as a dataset (datasets/dataset.hpp) for `ddslam replay` and `ddslam run`:
-// laser scans, odometry (nav_msgs/Odometry, or the odom -> base transform on /tf), the laser's mount
-// composed from /tf_static and the frame names of the recording. Topics are chosen by type (the
-// driver's topic first: /scan_raw, then /scan; /odom_raw, then /odom) unless named. Every message
-// is checked against its IDL before it is decoded; types ddslam has no IDL for are skipped and named.
+// laser scans, odometry (nav_msgs/Odometry, or the odom -> base transform on /tf), camera frames
+// with their camera_info, the recorded /tf_static, the laser's mount composed from it and the frame
+// names of the recording. Topics are chosen by type (the driver's topic first: /scan_raw, then
+// /scan; /odom_raw, then /odom; /camera/image_raw, then .../compressed) unless named. Every message
+// is checked against its IDL; scans, odometry messages, frames and camera_info are then forwarded
+// as their recorded bytes (datasets::ForwardedRecord), in header-stamp order. Types ddslam has no
+// IDL for are skipped and named.
 #include <string>
 
 #include "datasets/dataset.hpp"
@@ -14,6 +17,7 @@ namespace ddslam::rosbag {
 struct BagDatasetOptions {
   std::string scan_topic;          // empty: chosen by type
   std::string odom_topic;          // empty: chosen by type, else /tf
+  std::string image_topic;         // empty: chosen by type (Image, else CompressedImage)
   bool skip_bad_messages = false;  // malformed messages and a cut-off MCAP are skipped and counted
 };
 

@@ -63,6 +63,9 @@ struct Dataset {
   std::string notes;  // what the reader dropped or changed, for the user (empty: nothing)
   // Simulated worlds: the world itself (its camera frames are rendered when they are sent).
   std::shared_ptr<const SimulationConfig> simulation;
+  // rosbag2 recordings: the recorded /tf_static messages (CDR), published merged and latched in
+  // place of the laser mount alone.
+  std::vector<std::shared_ptr<const std::vector<uint8_t>>> static_transforms_cdr;
 };
 
 // Throws DatasetError("FILE:LINE: ...") as the format's reader does.

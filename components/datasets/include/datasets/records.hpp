@@ -1,6 +1,7 @@
 #pragma once
 // What dataset readers produce: time-stamped records of the kinds a robot's drivers publish.
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -57,8 +58,17 @@ struct CameraFrameRecord {
   std::vector<LandmarkSighting> visible;
 };
 
-using Record =
-    std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord, CameraFrameRecord>;
+// A recorded message to publish as it was recorded (a rosbag2 recording's CDR bytes, already checked
+// against the IDL): what it is, and its header stamp.
+struct ForwardedRecord {
+  enum class Kind { kScan, kOdometry, kImage, kCompressedImage, kCameraInfo };
+  double stamp_s = 0;
+  Kind kind = Kind::kScan;
+  std::shared_ptr<const std::vector<uint8_t>> cdr;
+};
+
+using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord,
+                            CameraFrameRecord, ForwardedRecord>;
 
 double StampOf(const Record& record);
 

@@ -32,13 +32,19 @@ class Publisher {
   // A lossless publisher with no subscriber yet waits for one (up to the QoS blocking time): with
   // nobody to acknowledge them, DDS would drop what exceeds the history.
   bool Publish(const Message& message) {
+    SerializeCdr(message, buffer_);
+    return PublishCdr(buffer_.data(), buffer_.size());
+  }
+  // Publishes bytes that already are a serialized Message (header included), e.g. a recording's,
+  // which the caller has checked against the IDL; the same waits as Publish.
+  bool PublishCdr(const uint8_t* cdr, size_t size) {
     if (lossless_ && writer_->MatchedCount() == 0) {
       wake_->WaitFor(WriterQos(QosProfile::kLossless).max_blocking_time,
                      [this] { return writer_->MatchedCount() > 0 || (cancelled_ && cancelled_()); });
       if (writer_->MatchedCount() == 0) return false;
     }
-    SerializeCdr(message, buffer_);
-    return writer_->Write(buffer_.data(), buffer_.size());
+    last_bytes_ = size;
+    return writer_->Write(cdr, size);
   }
 
   size_t MatchedCount() const { return writer_->MatchedCount(); }
@@ -46,7 +52,7 @@ class Publisher {
   bool WaitForAcknowledgments(std::chrono::milliseconds timeout) { return writer_->WaitForAcknowledgments(timeout); }
   const std::string& topic() const { return topic_; }
   // Size of the last published sample in bytes (header included).
-  size_t last_sample_bytes() const { return buffer_.size(); }
+  size_t last_sample_bytes() const { return last_bytes_; }
 
  private:
   std::string topic_;
@@ -55,6 +61,7 @@ class Publisher {
   std::function<bool()> cancelled_;
   std::unique_ptr<SampleWriter> writer_;
   std::vector<uint8_t> buffer_;
+  size_t last_bytes_ = 0;
 };
 
 }  // namespace ddslam::transport
