@@ -28,13 +28,10 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.vendor; }
 // The replay graph and a bridge on an ephemeral port, on one domain and vendor.
 class LiveBridge {
  public:
-  explicit LiveBridge(const Case& c)
+  explicit LiveBridge(const Case& c, const std::vector<std::string>& graph_sets = {})
       : env_{{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}, {"DDSLAM_DDS_VENDOR", c.vendor}},
         bridge_({BinPath("bridge"), "--set", "bridge.address=127.0.0.1", "--set", "bridge.port=0"}, env_),
-        graph_({BinPath("ddslam"), "launch", SourcePath("bringup/replay.yaml"), "--set",
-                "dataset=" + SourcePath("config/sim/room.yaml"), "--set", "replay.rate=2", "--set",
-                "vendor=" + c.vendor, "--set", "domain_id=" + std::to_string(c.domain)},
-               env_) {
+        graph_(GraphArguments(c, graph_sets), env_) {
     const std::string line = bridge_.WaitForLine("Foxglove WebSocket on ws://127.0.0.1:", seconds(20));
     const size_t at = line.find("127.0.0.1:");
     if (at != std::string::npos) port_ = std::stoi(line.substr(at + 10));
@@ -47,6 +44,25 @@ class LiveBridge {
   }
   int port() const { return port_; }
   std::string output() { return bridge_.output(); }
+
+  static std::vector<std::string> GraphArguments(const Case& c, const std::vector<std::string>& sets) {
+    std::vector<std::string> argv{BinPath("ddslam"),
+                                  "launch",
+                                  SourcePath("bringup/replay.yaml"),
+                                  "--set",
+                                  "dataset=" + SourcePath("config/sim/room.yaml"),
+                                  "--set",
+                                  "replay.rate=2",
+                                  "--set",
+                                  "vendor=" + c.vendor,
+                                  "--set",
+                                  "domain_id=" + std::to_string(c.domain)};
+    for (const auto& s : sets) {
+      argv.push_back("--set");
+      argv.push_back(s);
+    }
+    return argv;
+  }
 
  private:
   std::map<std::string, std::string> env_;
@@ -144,18 +160,26 @@ int Count(const cv::Mat& image, const std::function<bool(int b, int g, int r)>& 
   return n;
 }
 
+// Opens the page in headless Chromium and returns the screenshot, once the page has drawn a map,
+// scans and poses (with `landmarks`, also a landmark map); `got` is what the page reported.
+cv::Mat Screenshot(const LiveBridge& live, bool landmarks, YAML::Node& got) {
+  const std::string png = ::testing::TempDir() + "ddslam_page_" + std::to_string(getpid()) + ".png";
+  std::string output;
+  std::vector<std::string> args{SourcePath("tools/node/page_screenshot.mjs"),
+                                "http://127.0.0.1:" + std::to_string(live.port()) + "/", png, "90"};
+  if (landmarks) args.push_back("--landmarks");
+  got = NodeScript(args, output);
+  EXPECT_TRUE(got.IsMap()) << output;
+  return got.IsMap() ? cv::imread(png, cv::IMREAD_COLOR) : cv::Mat();
+}
+
 TEST(BridgePage, HeadlessChromiumDrawsTheLiveMapScanPoseAndTrail) {
   LiveBridge live({"cyclonedds", 123});
   ASSERT_GT(live.port(), 0) << live.output();
-  const std::string png = ::testing::TempDir() + "ddslam_page_" + std::to_string(getpid()) + ".png";
-  std::string output;
-  const YAML::Node got = NodeScript({SourcePath("tools/node/page_screenshot.mjs"),
-                                     "http://127.0.0.1:" + std::to_string(live.port()) + "/", png, "90"},
-                                    output);
-  ASSERT_TRUE(got.IsMap()) << output << live.output();
+  YAML::Node got;
+  const cv::Mat shot = Screenshot(live, false, got);
+  ASSERT_FALSE(shot.empty()) << live.output();
   EXPECT_GE(got["maps"].as<int>(), 1);
-  const cv::Mat shot = cv::imread(png, cv::IMREAD_COLOR);
-  ASSERT_FALSE(shot.empty()) << png;
   // The page's palette: occupied cells dark grey to black, unknown #c8c8c8, the scan green
   // (#12a84b), the trail red (#e0301e), the pose blue (#1f5fd6).
   const int occupied = Count(shot, [](int b, int g, int r) { return r < 90 && g < 90 && b < 90; });
@@ -168,6 +192,19 @@ TEST(BridgePage, HeadlessChromiumDrawsTheLiveMapScanPoseAndTrail) {
   EXPECT_GT(scan, 50) << "scan points";
   EXPECT_GT(trail, 10) << "trail";
   EXPECT_GT(pose, 10) << "pose arrow";
+}
+
+TEST(BridgePage, HeadlessChromiumDrawsFastSlamsLandmarksWithTheirEllipses) {
+  LiveBridge live({"cyclonedds", 126}, {"slam.backend=fastslam", "fastslam.grid.enabled=true"});
+  ASSERT_GT(live.port(), 0) << live.output();
+  YAML::Node got;
+  const cv::Mat shot = Screenshot(live, true, got);
+  ASSERT_FALSE(shot.empty()) << live.output();
+  EXPECT_GE(got["landmarks"].as<int>(), 3);
+  // Landmarks and their ellipses in the page's orange (#f08c00), and the map under them.
+  const int orange = Count(shot, [](int b, int g, int r) { return r > 220 && g > 110 && g < 170 && b < 40; });
+  EXPECT_GT(orange, 25 * got["landmarks"].as<int>()) << "landmark marks and ellipses";
+  EXPECT_GT(Count(shot, [](int b, int g, int r) { return r < 90 && g < 90 && b < 90; }), 100) << "walls";
 }
 
 }  // namespace

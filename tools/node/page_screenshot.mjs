@@ -1,13 +1,16 @@
 // Opens a page in headless Chromium through the DevTools protocol, waits until the page reports
 // (document.body.dataset) that it has drawn a map and some scans, then saves a screenshot (PNG).
-//   node tools/node/page_screenshot.mjs URL OUT.png [TIMEOUT_S]
+// With --landmarks it also waits for a landmark map.
+//   node tools/node/page_screenshot.mjs URL OUT.png [TIMEOUT_S] [--landmarks]
 import { spawn } from "node:child_process";
 import { mkdtempSync, readFileSync, existsSync, writeFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import WebSocket from "ws";
 
-const [url, output, timeoutS = "90"] = process.argv.slice(2);
+const args = process.argv.slice(2).filter((a) => a !== "--landmarks");
+const needLandmarks = process.argv.includes("--landmarks");
+const [url, output, timeoutS = "90"] = args;
 const profile = mkdtempSync(join(tmpdir(), "ddslam_chromium_"));
 const browser = spawn(
   process.env.CHROMIUM ?? "chromium",
@@ -24,7 +27,12 @@ const exited = new Promise((resolve) => browser.on("exit", resolve));
 const stop = async (code) => {
   browser.kill("SIGKILL");
   await exited;
-  rmSync(profile, { recursive: true, force: true });
+  try {
+    // Its helper processes may still be writing for a moment after the browser itself has gone.
+    rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
+  } catch (e) {
+    console.error(`page_screenshot: could not remove ${profile}: ${e.message}`);
+  }
   process.exit(code);
 };
 const fail = async (why) => {
@@ -62,13 +70,13 @@ const call = (method, params = {}) =>
 
 await call("Page.enable");
 await call("Page.navigate", { url });
-const state = await until("the page to draw a map and scans", async () => {
+const state = await until(needLandmarks ? "the page to draw a map, scans and landmarks" : "the page to draw a map and scans", async () => {
   const r = await call("Runtime.evaluate", {
-    expression: "JSON.stringify({maps: +document.body.dataset.maps || 0, scans: +document.body.dataset.scans || 0, poses: +document.body.dataset.poses || 0, status: document.getElementById('status') && document.getElementById('status').textContent})",
+    expression: "JSON.stringify({maps: +document.body.dataset.maps || 0, scans: +document.body.dataset.scans || 0, poses: +document.body.dataset.poses || 0, landmarks: +document.body.dataset.landmarks || 0, status: document.getElementById('status') && document.getElementById('status').textContent})",
     returnByValue: true,
   });
   const s = r.result?.result?.value ? JSON.parse(r.result.result.value) : null;
-  return s && s.maps > 0 && s.scans >= 5 && s.poses >= 5 ? s : null;
+  return s && s.maps > 0 && s.scans >= 5 && s.poses >= 5 && (!needLandmarks || s.landmarks >= 3) ? s : null;
 });
 // A draw after that check (the page redraws on each message), so the picture holds what was counted.
 const drawn = async () =>

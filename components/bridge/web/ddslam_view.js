@@ -174,6 +174,7 @@ function draw() {
   document.body.dataset.maps = c["/map"] || 0;
   document.body.dataset.scans = c["/scan"] || 0;
   document.body.dataset.poses = c["/pose"] || 0;
+  document.body.dataset.landmarks = state.landmarks.length;
   document.body.dataset.drawn = (Number(document.body.dataset.drawn) || 0) + 1;
 }
 
