@@ -83,7 +83,8 @@ add_dependencies(integration_camera_pipeline_test camera aruco ddslam)
 
 # Every C++ source follows .clang-format.
 add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
-set_tests_properties(format_check PROPERTIES LABELS unit)
+# Labelled "source": it checks the sources, not a build, so the sanitizer pass skips it (tools/test.sh).
+set_tests_properties(format_check PROPERTIES LABELS "unit;source")
 
 # rosbag2 / MCAP end to end: record, the reference reader and writer (node, tools/node), sqlite3 bags.
 ddslam_add_gtest(integration_rosbag_test SOURCES integration/rosbag_test.cpp

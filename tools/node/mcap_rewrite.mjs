@@ -3,7 +3,7 @@
 // checked against files it did not write.
 //   node tools/node/mcap_rewrite.mjs IN OUT [--compression zstd|none] [--unchunked] [--no-index]
 import { readFile, writeFile } from "node:fs/promises";
-import { McapStreamReader, McapWriter, TempBuffer } from "@mcap/core";
+import { McapStreamReader, McapWriter } from "@mcap/core";
 import zstd from "@foxglove/wasm-zstd";
 import lz4 from "@foxglove/wasm-lz4";
 
@@ -22,7 +22,16 @@ const reader = new McapStreamReader({
   decompressHandlers: { zstd: (d, n) => zstd.decompress(d, Number(n)), lz4: (d, n) => lz4(d, Number(n)) },
 });
 reader.append(new Uint8Array(await readFile(input)));
-const sink = new TempBuffer();
+// The output as a list of the writer's pieces (appending to one growing buffer would copy it each time).
+const pieces = [];
+let written = 0n;
+const sink = {
+  position: () => written,
+  write: async (data) => {
+    pieces.push(data.slice());
+    written += BigInt(data.byteLength);
+  },
+};
 const indexed = !flag("--no-index");
 const writer = new McapWriter({
   writable: sink,
@@ -64,5 +73,5 @@ for (let record; (record = reader.nextRecord()); ) {
 }
 if (!header) throw new Error(`${input}: no header`);
 await writer.end();
-await writeFile(output, sink.get());
+await writeFile(output, Buffer.concat(pieces));
 console.log(JSON.stringify({ output, messages, compression, chunked: !flag("--unchunked"), indexed }));
