@@ -102,9 +102,11 @@ TEST(Launch, RespawnsAKilledProcessAndStopsEverythingOnSigint) {
   EXPECT_EQ(launch.output().find("SIGKILL"), std::string::npos) << launch.output();
   EXPECT_FALSE(Alive(second)) << "slam left running";
   EXPECT_FALSE(Alive(server)) << "map_server left running";
-  // Reverse start order: map_server (started last) stops first.
-  EXPECT_LT(launch.output().find("[map_server] ", launch.output().find("SIGINT: stopping")),
-            launch.output().find("[slam] ", launch.output().find("SIGINT: stopping")));
+  // Reverse start order: map_server (started last) is stopped first (the supervisor says so as it
+  // stops each; the processes' own lines may interleave).
+  const size_t map_server_stopped = launch.output().find("[map_server] stopping (SIGINT)");
+  ASSERT_NE(map_server_stopped, std::string::npos) << launch.output();
+  EXPECT_LT(map_server_stopped, launch.output().find("[slam] stopping (SIGINT)")) << launch.output();
   std::remove(graph.c_str());
 }
 

@@ -425,7 +425,9 @@ TEST_P(TurtleBot3Graph, MapsFromTheStockDriversAndPublishesNoneOfTheirTopics) {
   EXPECT_GE(poses, 5u) << launch.output();
   const std::string mount = launch.WaitForLine("laser mount for frame 'base_scan'", seconds(10));
   EXPECT_NE(mount.find("[-0.032, 0, 0] from /tf_static"), std::string::npos) << launch.output();
-  // ddslam writes none of the robot's topics: each has one writer, the emulated driver.
+  // ddslam writes none of the robot's topics: each has one writer, the emulated driver. Discovery
+  // of lidar_ingest's writer by this participant may lag the data it already carried: waited for.
+  node.SpinUntil([&] { return !WriterParticipants(node, "rt/ddslam/scan").empty(); }, seconds(10));
   EXPECT_EQ(WriterParticipants(node, "rt/scan").size(), 1u);
   EXPECT_EQ(WriterParticipants(node, "rt/odom").size(), 1u);
   EXPECT_EQ(WriterParticipants(node, "rt/tf_static").size(), 1u);

@@ -289,6 +289,7 @@ void Supervisor::StopChild(Child& c) {
     c.respawn_at.reset();
   }
   if (c.fd < 0) return;
+  sink_(c.spec->name, "stopping (SIGINT)");  // in stop order: the reverse of the start order
   ::kill(c.pid, SIGINT);
   if (WaitForChildExit(c, ms(graph_.sigint_timeout_s))) return;
   sink_(c.spec->name, "still running " + std::to_string(graph_.sigint_timeout_s) + " s after SIGINT: SIGTERM");
