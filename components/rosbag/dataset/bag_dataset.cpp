@@ -24,14 +24,6 @@ constexpr const char* kImage = "sensor_msgs/msg/Image";
 constexpr const char* kCompressedImage = "sensor_msgs/msg/CompressedImage";
 constexpr const char* kCameraInfo = "sensor_msgs/msg/CameraInfo";
 
-// "sensor_msgs/msg/LaserScan" -> "sensor_msgs::msg::dds_::LaserScan_".
-std::string DdsTypeName(const std::string& ros_type) {
-  const size_t first = ros_type.find('/'), last = ros_type.rfind('/');
-  if (first == std::string::npos || first == last) return ros_type;
-  return ros_type.substr(0, first) + "::" + ros_type.substr(first + 1, last - first - 1) +
-         "::dds_::" + ros_type.substr(last + 1) + "_";
-}
-
 // A recorded message kept for the second pass (after the topics are chosen).
 struct Kept {
   std::string topic;
@@ -61,7 +53,7 @@ std::string ChooseTopic(const std::map<std::string, std::string>& types, const s
 
 template <typename Message>
 bool Decode(const Kept& m, Message& out, const std::string& path, datasets::Dataset& d, bool skip) {
-  const idl::StructDef* schema = idl::Schema::Builtin().Find(DdsTypeName(m.type));
+  const idl::StructDef* schema = idl::Schema::Builtin().Find(idl::DdsTypeNameOf(m.type));
   const idl::WalkResult check = idl::ValidateCdr(*schema, m.cdr->data(), m.cdr->size());
   std::string why = check.ok ? "" : check.Describe();
   if (check.ok && !transport::DeserializeCdr(m.cdr->data(), m.cdr->size(), out, &why) && why.empty())
@@ -92,7 +84,7 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
     while (auto m = bag->Next()) {
       ++index;
       const BagTopic& t = *m->topic;
-      if (t.serialization_format != "cdr" || idl::Schema::Builtin().Find(DdsTypeName(t.type)) == nullptr) {
+      if (t.serialization_format != "cdr" || idl::Schema::Builtin().Find(idl::DdsTypeNameOf(t.type)) == nullptr) {
         ++unknown[t.name + " (" + t.type + (t.serialization_format != "cdr" ? ", " + t.serialization_format : "") +
                   ")"];
         continue;

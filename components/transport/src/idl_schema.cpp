@@ -364,4 +364,13 @@ std::string RosTypeName(std::string_view dds_type_name) {
   return std::string(dds_type_name.substr(0, at)) + "/msg/" + std::string(type);
 }
 
+std::string DdsTypeNameOf(std::string_view ros_type_name) {
+  // pkg/msg/Type -> pkg::msg::dds_::Type_
+  const size_t first = ros_type_name.find('/'), last = ros_type_name.rfind('/');
+  if (first == std::string_view::npos || first == last) return std::string(ros_type_name);
+  return std::string(ros_type_name.substr(0, first)) +
+         "::" + std::string(ros_type_name.substr(first + 1, last - first - 1)) +
+         "::dds_::" + std::string(ros_type_name.substr(last + 1)) + "_";
+}
+
 }  // namespace ddslam::idl

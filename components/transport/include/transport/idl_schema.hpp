@@ -93,5 +93,7 @@ size_t PrimitiveSize(TypeKind kind);
 
 // "sensor_msgs::msg::dds_::LaserScan_" -> "sensor_msgs/msg/LaserScan" (ROS 2 spelling), else unchanged.
 std::string RosTypeName(std::string_view dds_type_name);
+// The inverse: "sensor_msgs/msg/LaserScan" -> "sensor_msgs::msg::dds_::LaserScan_", else unchanged.
+std::string DdsTypeNameOf(std::string_view ros_type_name);
 
 }  // namespace ddslam::idl
