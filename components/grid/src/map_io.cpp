@@ -200,6 +200,19 @@ OccupancyMap LoadMap(const std::string& yaml_path) {
   map.resolution_m = m.resolution_m;
   map.origin = m.origin;
   const size_t cells = static_cast<size_t>(map.width) * static_cast<size_t>(map.height);
+  // The header's size is checked against the bytes the file really has before anything is allocated:
+  // P5 needs one byte per pixel, P2 at least two (a digit and a separator) for all but the last.
+  const std::streamoff data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_end = in.tellg();
+  in.seekg(data_start);
+  const size_t data_bytes = data_start >= 0 && file_end >= data_start ? static_cast<size_t>(file_end - data_start) : 0;
+  const size_t bytes_needed = magic == "P5" ? cells : 2 * cells - 1;
+  if (data_bytes < bytes_needed) {
+    Fail(m.image_path, "image data is " + std::to_string(data_bytes) + " bytes, the header says " +
+                           std::to_string(map.width) + " x " + std::to_string(map.height) + " (" +
+                           std::to_string(bytes_needed) + " bytes at least)");
+  }
   std::vector<uint8_t> pixels(cells);
   if (magic == "P5") {
     in.read(reinterpret_cast<char*>(pixels.data()), static_cast<std::streamsize>(cells));

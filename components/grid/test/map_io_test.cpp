@@ -3,6 +3,7 @@
 #include "grid/map_io.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -153,6 +154,25 @@ TEST_F(MapIo, ImageShorterThanItsHeaderIsRejected) {
                                  "occupied_thresh: 0.65\nfree_thresh: 0.25\n");
   const std::string error = ErrorOf(yaml);
   EXPECT_NE(error.find("short.pgm: image data is 3 bytes, the header says 4 x 3"), std::string::npos) << error;
+}
+
+// A header's size is checked against the file before the pixels are allocated: a 19-byte file that claims
+// 99999 x 99999 (10 GB) is refused at once, without the process's peak memory growing.
+TEST_F(MapIo, AHugeHeaderOnATinyFileIsRefusedBeforeAnythingIsAllocated) {
+  for (const std::string magic : {"P5", "P2"}) {
+    Write("huge.pgm", magic + "\n99999 99999\n255\n\xfe\xfe");
+    const std::string yaml = Write("m.yaml",
+                                   "image: huge.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                                   "occupied_thresh: 0.65\nfree_thresh: 0.25\n");
+    rusage before{};
+    getrusage(RUSAGE_SELF, &before);
+    const std::string error = ErrorOf(yaml);
+    rusage after{};
+    getrusage(RUSAGE_SELF, &after);
+    EXPECT_NE(error.find("huge.pgm: image data is 2 bytes, the header says 99999 x 99999"), std::string::npos)
+        << magic << ": " << error;
+    EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 64 * 1024) << magic << ": peak RSS grew (KiB)";
+  }
 }
 
 TEST_F(MapIo, KeysAreChecked) {
