@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # ddslam setup: installs the Debian packages the project needs (only those missing), then configures
 # and builds Release into build/. Idempotent: a second run with nothing to do is quiet and quick.
-#   tools/setup.sh [--sanitize] [--no-build]
+#   tools/setup.sh [--sanitize | --fuzz] [--no-build]
+# --sanitize: an ASan + UBSan build in build-asan/; --fuzz: clang and libFuzzer too, and the fuzz
+# targets (tests/fuzz) in build-fuzz/ (tools/fuzz.sh runs them).
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -9,12 +11,16 @@ build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"
 build_type="Release"
 cmake_extra=()
 do_build=1
+fuzz=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
                 cmake_extra+=("-DDDSLAM_SANITIZE=ON" "-DBUILD_BENCHMARKS=OFF") ;;
+    --fuzz) fuzz=1; build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-fuzz}"; build_type="RelWithDebInfo"
+            cmake_extra+=("-DDDSLAM_FUZZ=ON" "-DBUILD_TESTING=OFF" "-DBUILD_BENCHMARKS=OFF"
+                          "-DCMAKE_C_COMPILER=clang" "-DCMAKE_CXX_COMPILER=clang++") ;;
     --no-build) do_build=0 ;;
-    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize or --no-build)" >&2; exit 2 ;;
+    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz or --no-build)" >&2; exit 2 ;;
   esac
 done
 
@@ -28,6 +34,8 @@ packages=(
   iproute2 util-linux
   chromium
 )
+# The fuzz build: clang with its libFuzzer runtime.
+((fuzz)) && packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -69,7 +77,9 @@ if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${cmake_extra[@]}" >/dev/null
 fi
 # Quiet when the build is up to date; otherwise the normal build output.
-if cmake --build "$build_dir" -- -n 2>/dev/null | grep -q '^ninja: no work to do'; then
+build_target=()
+((fuzz)) && build_target=(--target fuzz_targets)
+if cmake --build "$build_dir" "${build_target[@]}" -- -n 2>/dev/null | grep -q '^ninja: no work to do'; then
   exit 0
 fi
-cmake --build "$build_dir" --parallel "$(nproc)"
+cmake --build "$build_dir" "${build_target[@]}" --parallel "$(nproc)"

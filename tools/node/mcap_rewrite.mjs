@@ -2,6 +2,9 @@
 // schemas, channels and messages in a layout of that writer's choosing, so ddslam's reader is
 // checked against files it did not write.
 //   node tools/node/mcap_rewrite.mjs IN OUT [--compression zstd|none] [--unchunked] [--no-index]
+//                                    [--topics /a,/b] [--max-per-topic N]
+// --topics keeps only those channels and --max-per-topic the first N messages of each (small files,
+// e.g. the fuzz seeds of tests/fuzz/corpus/rosbag).
 import { readFile, writeFile } from "node:fs/promises";
 import { McapStreamReader, McapWriter } from "@mcap/core";
 import zstd from "@foxglove/wasm-zstd";
@@ -9,12 +12,17 @@ import lz4 from "@foxglove/wasm-lz4";
 
 const [input, output, ...flags] = process.argv.slice(2);
 if (!input || !output) {
-  console.error("usage: node mcap_rewrite.mjs IN OUT [--compression zstd|none] [--unchunked] [--no-index]");
+  console.error("usage: node mcap_rewrite.mjs IN OUT [--compression zstd|none] [--unchunked] [--no-index] [--topics /a,/b] [--max-per-topic N]");
   process.exit(2);
 }
 const flag = (name) => flags.includes(name);
 const compressionAt = flags.indexOf("--compression");
 const compression = compressionAt >= 0 ? flags[compressionAt + 1] : "zstd";
+const topicsAt = flags.indexOf("--topics");
+const keptTopics = topicsAt >= 0 ? new Set(flags[topicsAt + 1].split(",")) : undefined;
+const maxAt = flags.indexOf("--max-per-topic");
+const maxPerTopic = maxAt >= 0 ? Number(flags[maxAt + 1]) : Infinity;
+const perTopic = new Map();
 await zstd.isLoaded;
 await lz4.isLoaded;
 
@@ -56,7 +64,7 @@ for (let record; (record = reader.nextRecord()); ) {
     await writer.start({ profile: record.profile, library: "mcap_rewrite.mjs" });
   } else if (record.type === "Schema" && !schemaIds.has(record.id)) {
     schemaIds.set(record.id, await writer.registerSchema({ name: record.name, encoding: record.encoding, data: record.data }));
-  } else if (record.type === "Channel" && !channelIds.has(record.id)) {
+  } else if (record.type === "Channel" && !channelIds.has(record.id) && (!keptTopics || keptTopics.has(record.topic))) {
     channelIds.set(
       record.id,
       await writer.registerChannel({
@@ -66,7 +74,10 @@ for (let record; (record = reader.nextRecord()); ) {
         metadata: record.metadata,
       }),
     );
-  } else if (record.type === "Message") {
+  } else if (record.type === "Message" && channelIds.has(record.channelId)) {
+    const count = perTopic.get(record.channelId) ?? 0;
+    if (count >= maxPerTopic) continue;
+    perTopic.set(record.channelId, count + 1);
     await writer.addMessage({ ...record, channelId: channelIds.get(record.channelId) });
     messages++;
   }

@@ -24,6 +24,7 @@ void CheckKeys(const std::string& file, const YAML::Node& map, const std::string
                const std::set<std::string>& known) {
   if (!map.IsMap()) Fail(Where(file, map, what), "expected a mapping");
   for (const auto& entry : map) {
+    if (!entry.first.IsScalar()) Fail(Where(file, entry.first, what), "a key must be a plain name");
     const std::string key = entry.first.as<std::string>();
     if (known.count(key) == 0) Fail(Where(file, entry.first, what + "." + key), "unknown key");
   }
@@ -135,7 +136,9 @@ std::vector<ProcessSpec> Ordered(const std::vector<ProcessSpec>& processes, cons
 
 }  // namespace
 
-LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& overrides, const GraphContext& context) {
+// LoadGraph without its last line of defence (see there).
+static LaunchGraph ReadGraph(const std::string& path, const std::vector<std::string>& overrides,
+                             const GraphContext& context) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -261,6 +264,15 @@ LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& o
   }
   graph.processes = Ordered(specs, path);
   return graph;
+}
+
+LaunchGraph LoadGraph(const std::string& path, const std::vector<std::string>& overrides, const GraphContext& context) {
+  try {
+    return ReadGraph(path, overrides, context);
+  } catch (const YAML::Exception& e) {
+    // A node of another kind where the reader wanted a scalar (a list as an argument's value, ...).
+    throw GraphError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 std::vector<std::string> CommandLine(const ProcessSpec& process, bool respawn) {

@@ -39,6 +39,11 @@ void ConfigTree::LoadText(const std::string& text, const std::string& source) {
 
 void ConfigTree::Merge(const YAML::Node& node, const std::string& prefix, const std::string& file) {
   for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) {
+      throw ConfigError(file + ":" + std::to_string(entry.first.Mark().line + 1) + ": " +
+                        (prefix.empty() ? std::string("a section") : prefix) + ": a key must be a plain name, got " +
+                        Describe(entry.first));
+    }
     const std::string name = entry.first.as<std::string>();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
     const YAML::Node& value = entry.second;

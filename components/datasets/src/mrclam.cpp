@@ -21,9 +21,14 @@ std::string Existing(const std::string& directory, const std::string& name) {
   throw DatasetError(directory + "/" + name + ": missing (also looked for " + name + ".gz)");
 }
 
+// Whether a column holds an id: a whole number an int can hold.
+bool IsId(double v) { return v == std::floor(v) && std::fabs(v) <= 1e9; }
+
 // Reads the numeric columns of every non-comment line; `on_line` gets them with the line number.
+// The columns listed in `id_columns` must be ids (subject numbers, barcodes).
 template <typename OnLine>
-void ReadColumns(const std::string& path, size_t columns, const MrclamOptions& o, MrclamLog& log, OnLine on_line) {
+void ReadColumns(const std::string& path, size_t columns, std::initializer_list<size_t> id_columns,
+                 const MrclamOptions& o, MrclamLog& log, OnLine on_line) {
   LineReader in(path);
   std::string line;
   while (in.Next(line)) {
@@ -35,9 +40,12 @@ void ReadColumns(const std::string& path, size_t columns, const MrclamOptions& o
     for (double& v : values) ok = ok && static_cast<bool>(fields >> v) && std::isfinite(v);
     std::string rest;
     if (ok && fields >> rest) ok = false;
-    if (!ok) {
-      const std::string reason =
-          path + ":" + std::to_string(in.line_number()) + ": expected " + std::to_string(columns) + " finite numbers";
+    bool ids_ok = true;
+    for (size_t c : id_columns) ids_ok = ids_ok && (!ok || IsId(values[c]));
+    if (!ok || !ids_ok) {
+      const std::string reason = path + ":" + std::to_string(in.line_number()) + ": expected " +
+                                 std::to_string(columns) + " finite numbers" +
+                                 (ids_ok ? "" : ", and whole numbers in the id columns");
       if (!o.skip_bad_lines) throw DatasetError(reason);
       ++log.skipped_lines;
       if (log.skipped_reasons.size() < 10) log.skipped_reasons.push_back(reason);
@@ -59,18 +67,19 @@ MrclamLog ReadMrclam(const std::string& directory, const MrclamOptions& o) {
   if (o.robot < 1 || o.robot > 5) throw DatasetError(directory + ": robot " + std::to_string(o.robot) + " (1..5)");
   MrclamLog log;
   std::map<int, int> subject_of_barcode;
-  ReadColumns(Existing(directory, "Barcodes.dat"), 2, o, log, [&](const std::vector<double>& v, size_t) {
+  ReadColumns(Existing(directory, "Barcodes.dat"), 2, {0, 1}, o, log, [&](const std::vector<double>& v, size_t) {
     subject_of_barcode[static_cast<int>(v[1])] = static_cast<int>(v[0]);
   });
-  ReadColumns(Existing(directory, "Landmark_Groundtruth.dat"), 5, o, log, [&](const std::vector<double>& v, size_t) {
-    log.landmarks[static_cast<int>(v[0])] = {v[1], v[2]};
-  });
+  ReadColumns(Existing(directory, "Landmark_Groundtruth.dat"), 5, {0}, o, log,
+              [&](const std::vector<double>& v, size_t) {
+                log.landmarks[static_cast<int>(v[0])] = {v[1], v[2]};
+              });
   const std::string robot = "Robot" + std::to_string(o.robot) + "_";
   // Odometry: each (t, v, w) holds until the next stamp; the pose at each stamp is integrated exactly.
   const std::string odometry_path = Existing(directory, robot + "Odometry.dat");
   grid::Pose2 pose;
   double previous_s = -1, v_mps = 0, w_radps = 0;
-  ReadColumns(odometry_path, 3, o, log, [&](const std::vector<double>& v, size_t line) {
+  ReadColumns(odometry_path, 3, {}, o, log, [&](const std::vector<double>& v, size_t line) {
     if (previous_s >= 0) {
       if (v[0] < previous_s) {
         throw DatasetError(odometry_path + ":" + std::to_string(line) + ": stamp " + std::to_string(v[0]) +
@@ -90,20 +99,21 @@ MrclamLog ReadMrclam(const std::string& directory, const MrclamOptions& o) {
   });
   // Measurements: sightings sharing a stamp form one record.
   std::vector<LandmarkRecord> sightings;
-  ReadColumns(Existing(directory, robot + "Measurement.dat"), 4, o, log, [&](const std::vector<double>& v, size_t) {
-    const auto subject = subject_of_barcode.find(static_cast<int>(v[1]));
-    if (subject == subject_of_barcode.end()) {
-      ++log.unknown_barcodes;
-      return;
-    }
-    if (subject->second <= 5) {
-      ++log.robot_sightings;
-      return;
-    }
-    if (sightings.empty() || sightings.back().stamp_s != v[0]) sightings.push_back({v[0], {}});
-    sightings.back().sightings.push_back({subject->second, v[2], v[3]});
-  });
-  ReadColumns(Existing(directory, robot + "Groundtruth.dat"), 4, o, log, [&](const std::vector<double>& v, size_t) {
+  ReadColumns(Existing(directory, robot + "Measurement.dat"), 4, {1}, o, log,
+              [&](const std::vector<double>& v, size_t) {
+                const auto subject = subject_of_barcode.find(static_cast<int>(v[1]));
+                if (subject == subject_of_barcode.end()) {
+                  ++log.unknown_barcodes;
+                  return;
+                }
+                if (subject->second <= 5) {
+                  ++log.robot_sightings;
+                  return;
+                }
+                if (sightings.empty() || sightings.back().stamp_s != v[0]) sightings.push_back({v[0], {}});
+                sightings.back().sightings.push_back({subject->second, v[2], v[3]});
+              });
+  ReadColumns(Existing(directory, robot + "Groundtruth.dat"), 4, {}, o, log, [&](const std::vector<double>& v, size_t) {
     log.ground_truth.push_back({v[0], {v[1], v[2], v[3]}});
   });
   for (auto& s : sightings) log.records.push_back(std::move(s));

@@ -130,6 +130,9 @@ MapMetadata LoadMapMetadata(const std::string& yaml_path) {
   static const std::set<std::string> known{"image",           "mode",       "resolution", "origin", "negate",
                                            "occupied_thresh", "free_thresh"};
   for (const auto& entry : root) {
+    if (!entry.first.IsScalar()) {
+      Fail(yaml_path, "line " + std::to_string(entry.first.Mark().line + 1) + ": a key must be a plain name");
+    }
     const std::string key = entry.first.as<std::string>();
     if (known.count(key) == 0) Fail(yaml_path, key + ": unknown key");
   }
