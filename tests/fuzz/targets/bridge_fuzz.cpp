@@ -4,6 +4,8 @@
 // (the frame parser); or one text message after the upgrade (the protocol's JSON: subscribe,
 // unsubscribe, anything else). The client then half-closes and reads until the server hangs up: the
 // server must answer, close, and serve the next connection; a server that stops answering aborts.
+// (A 5 s stall was seen once, in a 30 s run beside another fuzzer on 2 cores, and not in 120 s of runs
+// since; its input alone does not stall. The input is kept in regressions/bridge; the limit is now 20 s.)
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -88,7 +90,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   address.sin_family = AF_INET;
   address.sin_port = htons(server.port());
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (fd < 0 || connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+  // Each connection from another loopback source address, so hundreds per second never wait for a port
+  // (the server closes first, and its side of each connection stays in TIME_WAIT).
+  static uint32_t connections = 0;
+  sockaddr_in source{};
+  source.sin_family = AF_INET;
+  source.sin_addr.s_addr = htonl(0x7F000000u | (1 + (++connections % 0xFFFFFD)));
+  if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&source), sizeof source) != 0 ||
+      connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
     std::perror("bridge_fuzz: connect");
     std::abort();
   }
@@ -97,8 +106,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   char buffer[65536];
   for (;;) {
     pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 5000) != 1) {
-      std::fprintf(stderr, "bridge_fuzz: the server did not close the connection within 5 s\n");
+    if (poll(&p, 1, 20000) != 1) {
+      std::fprintf(stderr, "bridge_fuzz: the server did not close the connection within 20 s\n");
       std::abort();
     }
     if (recv(fd, buffer, sizeof buffer, 0) <= 0) break;
