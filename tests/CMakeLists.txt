@@ -96,3 +96,8 @@ add_dependencies(integration_rosbag_test ddslam tinyslam lidar_ingest odometry m
 ddslam_add_gtest(integration_bridge_test SOURCES integration/bridge_test.cpp
                  DEPS ddslam_test_support yaml-cpp opencv_imgcodecs opencv_core LABELS integration TIMEOUT 300 SERIAL)
 add_dependencies(integration_bridge_test ddslam bridge tinyslam lidar_ingest odometry map_server aruco)
+
+# DDS Security: keystores from `ddslam security`, secured and unsecured peers on each vendor.
+ddslam_add_gtest(integration_security_test SOURCES integration/security_test.cpp DEPS ddslam_test_support
+                 LABELS integration TIMEOUT 120)
+add_dependencies(integration_security_test ddslam ddslam_scan_peer)

@@ -2,7 +2,7 @@
 ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
                       ddslam/map_verbs.cpp ddslam/eval_verbs.cpp ddslam/launch_verb.cpp
                       ddslam/map_save_client.cpp ddslam/run_verb.cpp ddslam/run_report.cpp ddslam/aruco_verb.cpp
-                      ddslam/record_verb.cpp ddslam/dataset_loader.cpp
+                      ddslam/record_verb.cpp ddslam/dataset_loader.cpp ddslam/keystore.cpp ddslam/security_verb.cpp
                       DEPS ddslam_runtime ddslam_datasets ddslam_msg_conversions ddslam_map_io ddslam_eval
                            ddslam_launcher ddslam_sim_camera ddslam_image_messages ddslam_camera_io ddslam_aruco
                            opencv_imgcodecs ddslam_rosbag ddslam_bag_dataset ddslam_recorder)

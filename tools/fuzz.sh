@@ -2,7 +2,8 @@
 # ddslam fuzzing: builds the libFuzzer targets of tests/fuzz (clang, ASan + UBSan; tools/setup.sh
 # --fuzz installs clang and libFuzzer) and runs each for a bounded time, from its seed corpus
 # (tests/fuzz/corpus/NAME) plus what earlier runs here found (build-fuzz/corpus/NAME).
-#   tools/fuzz.sh [--seconds N] [--jobs J] [TARGET...]     default: 30 s per target, nproc at a time
+#   tools/fuzz.sh [--seconds N] [--jobs J] [--seed S] [TARGET...]
+#   default: 30 s per target, nproc at a time, libFuzzer seed 1 (the same mutations on every machine)
 # Prints one line per target (executions, coverage, corpus, peak RSS) and a markdown table. A crash,
 # leak, timeout or sanitizer report fails the run; the input is kept in build-fuzz/artifacts/ with the
 # command that replays it. Found crashers become regression inputs in tests/fuzz/regressions/NAME/
@@ -11,12 +12,14 @@ set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=30
 jobs="$(nproc)"
+seed=1
 targets=()
 while (($#)); do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,9p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    --seed) seed="$2"; shift 2 ;;
+    -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option '$1'" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
@@ -46,7 +49,7 @@ run_one() {
   local seeds=("$repo_root/tests/fuzz/corpus/$t")
   [[ -d "$repo_root/tests/fuzz/regressions/$t" ]] && seeds+=("$repo_root/tests/fuzz/regressions/$t")
   local rc=0
-  "$build_dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=2560 -timeout=25 \
+  "$build_dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -seed="$seed" -print_final_stats=1 -rss_limit_mb=2560 -timeout=25 \
     -artifact_prefix="$build_dir/artifacts/$t-" "$build_dir/corpus/$t" "${seeds[@]}" \
     >"$results/$t.log" 2>&1 || rc=$?
   echo "$rc" >"$results/$t.rc"

@@ -7,6 +7,7 @@ ddslam_add_library(ddslam_transport
     src/cdr_walker.cpp
     src/qos.cpp
     src/transport_config.cpp
+    src/security.cpp
     src/topic_names.cpp
     src/type_name.cpp
     src/participant.cpp
@@ -16,6 +17,17 @@ ddslam_add_library(ddslam_transport
     src/fastdds_backend.cpp
   PUBLIC_DEPS ddslam_msgs ddslam_log ddslam_idl_sources ddslam_dds_profiles fastcdr
   PRIVATE_DEPS fastrtps CycloneDDS::ddsc)
+
+# Cyclone DDS's security plugins (Debian ships them in libddsc's private directory).
+find_path(DDSLAM_CYCLONE_SECURITY_DIR NAMES libdds_security_auth.so
+          PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+                /usr/local/lib /usr/lib NO_DEFAULT_PATH)
+if(NOT DDSLAM_CYCLONE_SECURITY_DIR)
+  message(WARNING "Cyclone DDS security plugins not found: dds.security will be refused on cyclonedds")
+  set(DDSLAM_CYCLONE_SECURITY_DIR "")
+endif()
+set_source_files_properties(src/cyclonedds_backend.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "DDSLAM_CYCLONE_SECURITY_DIR=\"${DDSLAM_CYCLONE_SECURITY_DIR}\"")
 
 if(BUILD_TESTING)
   ddslam_add_gtest(transport_in_process_test SOURCES test/in_process_test.cpp DEPS ddslam_transport LABELS unit)

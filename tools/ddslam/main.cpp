@@ -11,6 +11,7 @@
 #include "record_verb.hpp"
 #include "replay_verb.hpp"
 #include "run_verb.hpp"
+#include "security_verb.hpp"
 #include "topic_verbs.hpp"
 
 namespace {
@@ -27,7 +28,8 @@ void Usage() {
          "  launch GRAPH.yaml [--set k=v]    start a process graph (bringup/*.yaml)\n"
          "  map save|info|png ...            save the served map, describe or draw a map file\n"
          "  eval ate|rpe|relations|landmarks ...  accuracy against a reference\n"
-         "  aruco detect IMAGE [--calibration FILE]  the ArUco markers of one image\n\n"
+         "  aruco detect IMAGE [--calibration FILE]  the ArUco markers of one image\n"
+         "  security create-keystore|create-enclave ...  DDS Security keystores (SROS2's layout)\n\n"
          "Every verb takes --config FILE, --set key=value (e.g. --set dds.vendor=fastdds) and --help.\n";
 }
 
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
   if (verb == "map") return ddslam::cli::MapMain(argc - 1, argv + 1);
   if (verb == "eval") return ddslam::cli::EvalMain(argc - 1, argv + 1);
   if (verb == "aruco") return ddslam::cli::ArucoMain(argc - 1, argv + 1);
+  if (verb == "security") return ddslam::cli::SecurityMain(argc - 1, argv + 1);
   std::cerr << "ddslam: unknown verb '" << verb << "' (see ddslam --help)\n";
   return ddslam::kExitConfig;
 }

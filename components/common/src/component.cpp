@@ -46,9 +46,29 @@ sigset_t BlockStopSignals() {
 
 }  // namespace
 
-transport::TransportConfig LoadTransportConfig(const ConfigTree& tree) {
+transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std::string& process_name) {
   transport::TransportConfig config;
   const ConfigSection dds(tree, "dds");
+  const ConfigSection security = dds.Sub("security");
+  security.Get("enabled", config.security.enabled);
+  security.Get("keystore", config.security.keystore);
+  config.security.enclave = "/ddslam/" + process_name;
+  security.Get("enclave", config.security.enclave);
+  if (config.security.enabled) {
+    if (config.security.keystore.empty()) {
+      security.Fail("keystore", "dds.security.enabled needs a keystore (`ddslam security create-keystore DIR`)");
+    }
+    try {
+      transport::EnclaveDirectory(config.security.keystore, config.security.enclave);
+    } catch (const std::invalid_argument& e) {
+      security.Fail("enclave", e.what());
+    }
+    try {
+      transport::LocateEnclave(config.security);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(tree.SourceOf("dds.security.enabled") + ": dds.security: " + e.what());
+    }
+  }
   dds.GetEnum<transport::Vendor>(
       "vendor", config.vendor,
       {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}});
@@ -104,6 +124,25 @@ void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv) {
     const std::string value = only;
     if (value != "0" && value != "1") throw ConfigError("env ROS_LOCALHOST_ONLY: expected 0 or 1, got '" + value + "'");
     set("ROS_LOCALHOST_ONLY", "dds.discovery", value == "1" ? "localhost" : "lan");
+  }
+  // SROS2's variables: the keystore and enclave a secured ROS 2 process uses.
+  if (const char* v = getenv("ROS_SECURITY_ENABLE"); v != nullptr && *v != '\0') {
+    const std::string value = v;
+    if (value != "true" && value != "false") {
+      throw ConfigError("env ROS_SECURITY_ENABLE: expected true or false, got '" + value + "'");
+    }
+    set("ROS_SECURITY_ENABLE", "dds.security.enabled", value);
+  }
+  if (const char* v = getenv("ROS_SECURITY_KEYSTORE"); v != nullptr && *v != '\0') {
+    set("ROS_SECURITY_KEYSTORE", "dds.security.keystore", v);
+  }
+  if (const char* v = getenv("ROS_SECURITY_ENCLAVE_OVERRIDE"); v != nullptr && *v != '\0') {
+    set("ROS_SECURITY_ENCLAVE_OVERRIDE", "dds.security.enclave", v);
+  }
+  if (const char* v = getenv("ROS_SECURITY_STRATEGY"); v != nullptr && *v != '\0' && std::string(v) != "Enforce") {
+    throw ConfigError(std::string("env ROS_SECURITY_STRATEGY: '") + v +
+                      "' is not supported: with security enabled ddslam always enforces (a missing or bad "
+                      "enclave stops the process); use Enforce or unset it");
   }
   if (const char* v = getenv(kEnvVendor)) set(kEnvVendor, "dds.vendor", v);
   if (const char* v = getenv(kEnvDomain)) set(kEnvDomain, "dds.domain_id", v);
@@ -195,7 +234,7 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
     ApplyEnvironment(tree, [](const char* name) { return std::getenv(name); });
     for (const auto& s : sets) tree.Set(s);
 
-    context.transport_ = LoadTransportConfig(tree);
+    context.transport_ = LoadTransportConfig(tree, name);
     load(tree);
     tree.RejectUnknown();
     if (check_only) {

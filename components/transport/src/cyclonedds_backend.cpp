@@ -16,6 +16,44 @@
 namespace ddslam::transport {
 namespace {
 
+// The participant QoS that turns on DDS Security with the enclave's files (the plugins Cyclone ships:
+// dds_security_auth, _ac and _crypto); nullptr when security is off. The caller frees it.
+dds_qos_t* SecureParticipantQos(const SecurityConfig& security) {
+  if (!security.enabled) return nullptr;
+  EnclaveFiles files;
+  try {
+    files = LocateEnclave(security);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("cyclonedds: dds.security: ") + e.what());
+  }
+  const std::string plugins = DDSLAM_CYCLONE_SECURITY_DIR;
+  if (plugins.empty()) {
+    throw std::runtime_error(
+        "cyclonedds: dds.security: this build found no Cyclone DDS security plugins "
+        "(libdds_security_auth.so); rebuild after installing them");
+  }
+  dds_qos_t* qos = dds_create_qos();
+  const auto plugin = [&](const char* kind, const char* library, const char* init, const char* finalize) {
+    const std::string prefix = std::string("dds.sec.") + kind + ".library.";
+    dds_qset_prop(qos, (prefix + "path").c_str(), (plugins + "/lib" + library + ".so").c_str());
+    dds_qset_prop(qos, (prefix + "init").c_str(), init);
+    dds_qset_prop(qos, (prefix + "finalize").c_str(), finalize);
+  };
+  plugin("auth", "dds_security_auth", "init_authentication", "finalize_authentication");
+  plugin("crypto", "dds_security_crypto", "init_crypto", "finalize_crypto");
+  plugin("access", "dds_security_ac", "init_access_control", "finalize_access_control");
+  const auto file = [&](const char* property, const std::string& path) {
+    dds_qset_prop(qos, property, ("file:" + path).c_str());
+  };
+  file("dds.sec.auth.identity_ca", files.identity_ca);
+  file("dds.sec.auth.identity_certificate", files.certificate);
+  file("dds.sec.auth.private_key", files.private_key);
+  file("dds.sec.access.permissions_ca", files.permissions_ca);
+  file("dds.sec.access.governance", files.governance);
+  file("dds.sec.access.permissions", files.permissions);
+  return qos;
+}
+
 std::string CycloneError(const std::string& what, dds_return_t rc) {
   return "cyclonedds: " + what + ": " + dds_strretcode(rc);
 }
@@ -133,12 +171,19 @@ std::string GuidHex(const dds_guid_t& guid, size_t bytes) {
 class CycloneCore {
  public:
   explicit CycloneCore(const TransportConfig& config) : domain_id_(config.domain_id) {
+    dds_qos_t* qos = SecureParticipantQos(config.security);
     DomainRegistry::Instance().Acquire(domain_id_, config.discovery);
-    participant_ = dds_create_participant(domain_id_, nullptr, nullptr);
+    participant_ = dds_create_participant(domain_id_, qos, nullptr);
+    if (qos != nullptr) dds_delete_qos(qos);
     if (participant_ < 0) {
       const dds_return_t rc = participant_;
       DomainRegistry::Instance().Release(domain_id_);
-      throw std::runtime_error(CycloneError("cannot create a participant on domain " + std::to_string(domain_id_), rc));
+      throw std::runtime_error(
+          CycloneError("cannot create a participant on domain " + std::to_string(domain_id_) +
+                           (config.security.enabled ? " with the security of enclave " + config.security.enclave +
+                                                          " (its certificate, permissions or governance was refused)"
+                                                    : std::string()),
+                       rc));
     }
     // Builtin-topic readers get the current discovery state at creation and every change after.
     dds_listener_t* listener = dds_create_listener(&discovery_events_);

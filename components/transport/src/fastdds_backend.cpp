@@ -191,10 +191,37 @@ class DiscoveryListener : public dds::DomainParticipantListener {
   std::shared_ptr<WakeSignal> wake_;
 };
 
+// Turns on DDS Security with the enclave's files: Fast DDS's builtin PKI-DH, Access-Permissions and
+// AES-GCM-GMAC plugins.
+void AddSecurityProperties(const SecurityConfig& security, dds::DomainParticipantQos& qos) {
+  if (!security.enabled) return;
+  EnclaveFiles files;
+  try {
+    files = LocateEnclave(security);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("fastdds: dds.security: ") + e.what());
+  }
+  auto& properties = qos.properties().properties();
+  const auto set = [&](const std::string& name, const std::string& value) { properties.emplace_back(name, value); };
+  set("dds.sec.auth.plugin", "builtin.PKI-DH");
+  set("dds.sec.auth.builtin.PKI-DH.identity_ca", "file://" + files.identity_ca);
+  set("dds.sec.auth.builtin.PKI-DH.identity_certificate", "file://" + files.certificate);
+  set("dds.sec.auth.builtin.PKI-DH.private_key", "file://" + files.private_key);
+  set("dds.sec.access.plugin", "builtin.Access-Permissions");
+  set("dds.sec.access.builtin.Access-Permissions.permissions_ca", "file://" + files.permissions_ca);
+  set("dds.sec.access.builtin.Access-Permissions.governance", "file://" + files.governance);
+  set("dds.sec.access.builtin.Access-Permissions.permissions", "file://" + files.permissions);
+  set("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 // The participant and everything endpoints share; kept alive by every endpoint.
 class FastCore {
  public:
-  FastCore(const TransportConfig& config) : domain_id_(config.domain_id) {
+  FastCore(const TransportConfig& config)
+      : domain_id_(config.domain_id),
+        refusal_hint_(config.security.enabled
+                          ? " (not allowed by the permissions of enclave " + config.security.enclave + "?)"
+                          : "") {
     auto* factory = dds::DomainParticipantFactory::get_instance();
     static std::once_flag profiles_loaded;
     static bool profiles_ok = false;
@@ -205,11 +232,20 @@ class FastCore {
     if (!profiles_ok)
       throw std::runtime_error("fastdds: the embedded XML profiles (config/dds/fastdds.xml) did not load");
     const std::string profile = FastDdsParticipantProfile(config.discovery);
-    participant_ = factory->create_participant_with_profile(static_cast<dds::DomainId_t>(config.domain_id), profile,
-                                                            &discovery_, dds::StatusMask::none());
+    dds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("fastdds: no participant profile " + profile + " in config/dds/fastdds.xml");
+    }
+    AddSecurityProperties(config.security, qos);
+    participant_ = factory->create_participant(static_cast<dds::DomainId_t>(config.domain_id), qos, &discovery_,
+                                               dds::StatusMask::none());
     if (participant_ == nullptr) {
       throw std::runtime_error("fastdds: cannot create a participant on domain " + std::to_string(config.domain_id) +
-                               " with profile " + profile);
+                               " with profile " + profile +
+                               (config.security.enabled
+                                    ? " and the security of enclave " + config.security.enclave +
+                                          " (its certificate, permissions or governance was refused)"
+                                    : std::string()));
     }
     publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -254,6 +290,7 @@ class FastCore {
   dds::Subscriber* subscriber_ = nullptr;
   DiscoveryListener discovery_;
   uint32_t domain_id_;
+  std::string refusal_hint_;  // why creating an endpoint may fail: security permissions
 
  private:
   std::mutex mutex_;
@@ -273,7 +310,9 @@ class FastWriter : public SampleWriter {
     ApplyCommon(spec.qos, qos);
     qos.reliable_writer_qos().times.heartbeatPeriod = ToDuration(spec.qos.heartbeat_period);
     writer_ = core_->publisher_->create_datawriter(topic, qos, &listener_, dds::StatusMask::publication_matched());
-    if (writer_ == nullptr) throw std::runtime_error("fastdds: cannot create a writer on " + spec.dds_topic);
+    if (writer_ == nullptr) {
+      throw std::runtime_error("fastdds: cannot create a writer on " + spec.dds_topic + core_->refusal_hint_);
+    }
   }
   ~FastWriter() override {
     writer_->set_listener(nullptr);
@@ -318,7 +357,9 @@ class FastReader : public SampleReader {
     ApplyCommon(spec.qos, qos);
     reader_ = core_->subscriber_->create_datareader(
         topic, qos, &listener_, dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
-    if (reader_ == nullptr) throw std::runtime_error("fastdds: cannot create a reader on " + spec.dds_topic);
+    if (reader_ == nullptr) {
+      throw std::runtime_error("fastdds: cannot create a reader on " + spec.dds_topic + core_->refusal_hint_);
+    }
   }
   ~FastReader() override {
     reader_->set_listener(nullptr);

@@ -18,13 +18,16 @@ namespace ddslam {
 // Exit codes shared by all processes.
 enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitBadInput = 3 };
 
-// Reads the `dds:` section (vendor, domain_id, discovery).
-transport::TransportConfig LoadTransportConfig(const ConfigTree& tree);
+// Reads the `dds:` section (vendor, domain_id, discovery, topic_qos, security). The enclave defaults
+// to /ddslam/<process_name>; with security enabled, a missing keystore file is a ConfigError naming it.
+transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std::string& process_name = "ddslam");
 
 // The environment as configuration layers, lowest first: ROS 2's ROS_DOMAIN_ID and ROS_LOCALHOST_ONLY
 // (1: localhost, 0: lan) or ROS_AUTOMATIC_DISCOVERY_RANGE (LOCALHOST: localhost; SUBNET,
 // SYSTEM_DEFAULT: lan; OFF is refused), then ddslam's own DDSLAM_DDS_VENDOR, DDSLAM_DOMAIN_ID,
-// DDSLAM_DDS_DISCOVERY, which win over them; config files are below, --set above. A value a
+// DDSLAM_DDS_DISCOVERY, which win over them; SROS2's ROS_SECURITY_ENABLE, ROS_SECURITY_KEYSTORE and
+// ROS_SECURITY_ENCLAVE_OVERRIDE set dds.security (ROS_SECURITY_STRATEGY may only be Enforce);
+// config files are below, --set above. A value a
 // variable cannot have is a ConfigError naming the variable. `getenv` returns nullptr for unset.
 using EnvLookup = std::function<const char*(const char*)>;
 void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv);

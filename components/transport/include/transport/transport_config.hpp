@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "transport/qos.hpp"
+#include "transport/security.hpp"
 
 namespace ddslam::transport {
 
@@ -24,6 +25,8 @@ struct TransportConfig {
   // Per-topic QoS profile overrides (`dds.topic_qos./scan: lossless`), e.g. for a lossless replay
   // graph; topics not listed keep the profile their component chose.
   std::map<std::string, QosProfile> topic_qos;
+  // DDS Security (`dds.security`): off unless enabled with a keystore and this process's enclave.
+  SecurityConfig security;
 
   QosProfile ProfileFor(std::string_view topic, QosProfile fallback) const {
     const auto it = topic_qos.find(std::string(topic));

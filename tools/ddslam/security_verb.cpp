@@ -1,0 +1,77 @@
+// `ddslam security ...` (see security_verb.hpp).
+#include "security_verb.hpp"
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "common/component.hpp"
+#include "keystore.hpp"
+
+namespace ddslam::cli {
+namespace {
+
+void Usage() {
+  std::cout << "usage: ddslam security VERB ...\n\n"
+               "  create-keystore DIR        a CA, and the governance signed with it (SROS2's layout)\n"
+               "  create-enclave DIR NAME [--publish T1,T2] [--subscribe T1,T2] [--days N]\n"
+               "                             an identity for NAME (e.g. /ddslam/tinyslam) with its signed\n"
+               "                             permissions: ROS topics it may publish / subscribe to\n"
+               "                             (default: all, '*')\n\n"
+               "A process uses its enclave with --set dds.security.enabled=true --set dds.security.keystore=DIR\n"
+               "(or ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE=DIR); its enclave is /ddslam/<process>\n"
+               "unless dds.security.enclave or ROS_SECURITY_ENCLAVE_OVERRIDE names another.\n";
+}
+
+std::vector<std::string> Topics(const std::string& list) {
+  std::vector<std::string> topics;
+  std::istringstream parts(list);
+  for (std::string t; std::getline(parts, t, ',');) {
+    if (!t.empty()) topics.push_back(t);
+  }
+  return topics;
+}
+
+}  // namespace
+
+int SecurityMain(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help") {
+    Usage();
+    return argc < 2 ? kExitConfig : kExitOk;
+  }
+  const std::string verb = argv[1];
+  CliArgs args(argc - 1, argv + 1);
+  try {
+    if (verb == "create-keystore") {
+      const auto positional = args.Positional();
+      if (positional.size() != 1) throw std::invalid_argument("expected DIR");
+      CreateKeystore(positional[0]);
+      std::cout << positional[0] << ": keystore ready (CA in public/ and private/, enclaves/governance.p7s)\n";
+      return kExitOk;
+    }
+    if (verb == "create-enclave") {
+      EnclavePermissions permissions;
+      if (auto p = args.Value("--publish")) permissions.publish = Topics(*p);
+      if (auto s = args.Value("--subscribe")) permissions.subscribe = Topics(*s);
+      permissions.validity_days = static_cast<int>(args.Integer("--days", 3650, 1, 36500));
+      const auto positional = args.Positional();
+      if (positional.size() != 2) throw std::invalid_argument("expected DIR NAME");
+      CreateEnclave(positional[0], positional[1], permissions);
+      std::cout << positional[0] << "/enclaves" << positional[1] << ": enclave ready\n";
+      return kExitOk;
+    }
+    std::cerr << "ddslam security: unknown verb '" << verb << "'\n";
+    Usage();
+    return kExitConfig;
+  } catch (const KeystoreError& e) {
+    std::cerr << "ddslam security " << verb << ": " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ddslam security " << verb << ": " << e.what() << " (see ddslam security --help)\n";
+    return kExitConfig;
+  }
+}
+
+}  // namespace ddslam::cli
