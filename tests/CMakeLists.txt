@@ -101,3 +101,8 @@ add_dependencies(integration_bridge_test ddslam bridge tinyslam lidar_ingest odo
 ddslam_add_gtest(integration_security_test SOURCES integration/security_test.cpp DEPS ddslam_test_support
                  LABELS integration TIMEOUT 120)
 add_dependencies(integration_security_test ddslam ddslam_scan_peer)
+
+# Two hosts on a lossy link (network namespaces and tc netem the test creates; root).
+ddslam_add_gtest(integration_network_faults_test SOURCES integration/network_faults_test.cpp DEPS ddslam_test_support
+                 LABELS integration TIMEOUT 180 SERIAL)
+add_dependencies(integration_network_faults_test ddslam_scan_peer)

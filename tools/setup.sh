@@ -31,7 +31,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev clang-format
-  iproute2 util-linux openssl
+  iproute2 iptables util-linux openssl
   chromium
 )
 # The fuzz build: clang with its libFuzzer runtime.

@@ -101,5 +101,47 @@ TEST(TransportConfig, BadOverridesNameTheKey) {
   EXPECT_THROW(LoadTransportConfig(bad_topic), ConfigError);
 }
 
+// dds.security: off by default with the process's own enclave; SROS2's variables set it; a secured
+// process without a keystore, with a bad enclave path or a missing enclave stops with the key or file.
+TEST(TransportConfig, SecurityComesFromTheSectionOrSros2sVariablesAndIsCheckedBeforeAnyDdsEntity) {
+  ConfigTree plain;
+  const auto off = LoadTransportConfig(plain, "tinyslam");
+  EXPECT_FALSE(off.security.enabled);
+  EXPECT_EQ(off.security.enclave, "/ddslam/tinyslam");
+
+  ConfigTree env;
+  ApplyEnvironment(env, Env({{"ROS_SECURITY_ENABLE", "true"},
+                             {"ROS_SECURITY_KEYSTORE", "/nonexistent/keystore"},
+                             {"ROS_SECURITY_ENCLAVE_OVERRIDE", "/robot/slam"}}));
+  try {
+    LoadTransportConfig(env, "tinyslam");
+    ADD_FAILURE() << "a missing keystore was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("env ROS_SECURITY_ENABLE"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/keystore: not found"), std::string::npos) << e.what();
+  }
+  ConfigTree no_keystore;
+  no_keystore.Set("dds.security.enabled=true");
+  try {
+    LoadTransportConfig(no_keystore);
+    ADD_FAILURE() << "security without a keystore was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("dds.security.keystore"), std::string::npos) << e.what();
+  }
+  ConfigTree relative;
+  relative.LoadText("dds:\n  security:\n    enabled: true\n    keystore: /tmp\n    enclave: ddslam/x\n", "c.yaml");
+  try {
+    LoadTransportConfig(relative);
+    ADD_FAILURE() << "a relative enclave was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("dds.security.enclave"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("expected an absolute path"), std::string::npos) << e.what();
+  }
+  ConfigTree bad;
+  EXPECT_THROW(ApplyEnvironment(bad, Env({{"ROS_SECURITY_ENABLE", "yes"}})), ConfigError);
+  EXPECT_THROW(ApplyEnvironment(bad, Env({{"ROS_SECURITY_STRATEGY", "Permissive"}})), ConfigError);
+  EXPECT_NO_THROW(ApplyEnvironment(bad, Env({{"ROS_SECURITY_STRATEGY", "Enforce"}})));
+}
+
 }  // namespace
 }  // namespace ddslam

@@ -1,0 +1,198 @@
+// Two hosts on a lossy link: network namespaces the test creates (a "robot" and a "workstation"),
+// joined by a veth pair, nothing else; iptables drops 10 % of the packets each way, and tc netem adds
+// 50 ms delay and reordering where the kernel has it. The
+// peers use the lan profile (multicast discovery on the link), as a robot and a laptop on Wi-Fi do.
+// What must hold: every sample of a lossless topic arrives, in order; a latched sample reaches a
+// late joiner; sensor-QoS scans degrade (some are lost, none is corrupt, the writer never blocks);
+// after a 10 s partition discovery recovers and the late side gets the latched sample.
+// Skipped (exit 77) where namespaces cannot be created; CI runs as root, where they can.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <regex>
+
+#include "child_process.hpp"
+
+namespace ddslam::testing {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+std::string IpPath() {
+  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+    if (access(p, X_OK) == 0) return p;
+  }
+  return "";
+}
+
+// Runs a command to completion; its exit code, and its output in `output`.
+int RunCommand(const std::vector<std::string>& argv, std::string* output = nullptr) {
+  ChildProcess p(argv);
+  const int code = p.WaitForExit(seconds(30));
+  if (output != nullptr) *output = p.output();
+  return code;
+}
+
+double Field(const std::string& output, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(output, m, std::regex(key + " (-?[0-9.e+-]+)"))) return -1;
+  return std::stod(m[1]);
+}
+
+// The two namespaces and the link between them, removed when the test ends.
+class TwoHosts : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    ip_ = IpPath();
+    if (ip_.empty()) GTEST_SKIP() << "iproute2 (ip) is not installed";
+    const std::string id = std::to_string(getpid() % 100000);
+    robot_ = "ddslam_robot_" + id;
+    workstation_ = "ddslam_ws_" + id;
+    robot_link_ = "dsr" + id;
+    workstation_link_ = "dsw" + id;
+    std::string out;
+    if (RunCommand({ip_, "netns", "add", robot_}, &out) != 0)
+      GTEST_SKIP() << "cannot create network namespaces: " << out;
+    created_ = true;
+    ASSERT_EQ(RunCommand({ip_, "netns", "add", workstation_}, &out), 0) << out;
+    ASSERT_EQ(RunCommand({ip_, "link", "add", robot_link_, "type", "veth", "peer", "name", workstation_link_}, &out), 0)
+        << out;
+    ASSERT_EQ(RunCommand({ip_, "link", "set", robot_link_, "netns", robot_}, &out), 0) << out;
+    ASSERT_EQ(RunCommand({ip_, "link", "set", workstation_link_, "netns", workstation_}, &out), 0) << out;
+    for (const auto& [ns, link, address] : {std::make_tuple(robot_, robot_link_, "10.231.0.1/24"),
+                                            std::make_tuple(workstation_, workstation_link_, "10.231.0.2/24")}) {
+      ASSERT_EQ(RunCommand({ip_, "-n", ns, "addr", "add", address, "dev", link}, &out), 0) << out;
+      ASSERT_EQ(RunCommand({ip_, "-n", ns, "link", "set", "lo", "up"}, &out), 0) << out;
+      ASSERT_EQ(RunCommand({ip_, "-n", ns, "link", "set", link, "up"}, &out), 0) << out;
+      ASSERT_EQ(RunCommand({ip_, "-n", ns, "route", "add", "224.0.0.0/4", "dev", link}, &out), 0) << out;
+    }
+  }
+  void TearDown() override {
+    if (!created_) return;
+    RunCommand({ip_, "netns", "del", robot_});  // deleting a namespace removes its end of the veth pair, and the pair
+    RunCommand({ip_, "netns", "del", workstation_});
+  }
+
+  // Packet loss on both ends of the link: iptables' statistic match drops that fraction of what
+  // arrives (each direction), which every kernel with x_tables has. Delay and reordering need tc
+  // netem: applied when the kernel has it, else said so (these VMs' kernels have no sch_netem).
+  void Impair(double loss_fraction, const std::vector<std::string>& netem) {
+    const std::string iptables = Iptables();
+    for (const auto& [ns, link] :
+         {std::make_pair(robot_, robot_link_), std::make_pair(workstation_, workstation_link_)}) {
+      std::string out;
+      if (loss_fraction > 0) {
+        ASSERT_EQ(RunCommand({ip_, "netns", "exec", ns, iptables, "-A", "INPUT", "-i", link, "-m", "statistic",
+                              "--mode", "random", "--probability", std::to_string(loss_fraction), "-j", "DROP"},
+                             &out),
+                  0)
+            << out;
+      }
+      if (netem.empty()) continue;
+      std::vector<std::string> argv{ip_,   "netns", "exec", ns,     "/usr/sbin/tc", "qdisc",
+                                    "add", "dev",   link,   "root", "netem"};
+      argv.insert(argv.end(), netem.begin(), netem.end());
+      if (RunCommand(argv, &out) != 0) {
+        std::cout << "tc netem is not available on this kernel (" << out.substr(0, out.find('\n'))
+                  << "): delay and reordering not applied, loss only\n";
+      } else {
+        netem_applied_ = true;
+      }
+    }
+  }
+  // A partition as a robot out of Wi-Fi range sees it: the link stays up, nothing gets through.
+  void Partition(bool on) {
+    for (const auto& [ns, link] :
+         {std::make_pair(robot_, robot_link_), std::make_pair(workstation_, workstation_link_)}) {
+      std::string out;
+      ASSERT_EQ(
+          RunCommand({ip_, "netns", "exec", ns, Iptables(), on ? "-I" : "-D", "INPUT", "-i", link, "-j", "DROP"}, &out),
+          0)
+          << out;
+    }
+  }
+  static std::string Iptables() {
+    return access("/usr/sbin/iptables-legacy", X_OK) == 0 ? "/usr/sbin/iptables-legacy" : "/usr/sbin/iptables";
+  }
+
+  // A scan peer on one host, on this test's vendor, with the lan profile.
+  std::unique_ptr<ChildProcess> Peer(const std::string& ns, int domain, const std::vector<std::string>& sets) {
+    std::vector<std::string> argv = {ip_,
+                                     "netns",
+                                     "exec",
+                                     ns,
+                                     BinPath("ddslam_scan_peer"),
+                                     "--set",
+                                     "dds.vendor=" + GetParam(),
+                                     "--set",
+                                     "dds.domain_id=" + std::to_string(domain),
+                                     "--set",
+                                     "dds.discovery=lan"};
+    for (const auto& s : sets) {
+      argv.push_back("--set");
+      argv.push_back("peer." + s);
+    }
+    return std::make_unique<ChildProcess>(argv);
+  }
+
+  std::string ip_, robot_, workstation_, robot_link_, workstation_link_;
+  bool created_ = false;
+  bool netem_applied_ = false;
+};
+
+TEST_P(TwoHosts, OnALossyLinkLosslessTopicsLoseNothingLatchedReachesLateJoinersAndSensorScansDegrade) {
+  Impair(0.10, {"delay", "50ms", "10ms", "reorder", "25%", "50%"});
+  const int domain = 10;
+  // Lossless odometry-sized stream, full-size sensor scans (1081 beams: three IP fragments each), a latched map.
+  auto lossless_reader =
+      Peer(workstation_, domain, {"mode=subscribe", "topic=/odom", "qos=lossless", "count=200", "timeout_s=60"});
+  auto sensor_reader = Peer(workstation_, domain,
+                            {"mode=subscribe", "topic=/scan", "qos=sensor", "count=200", "beams=1081", "timeout_s=30"});
+  auto lossless_writer =
+      Peer(robot_, domain, {"topic=/odom", "qos=lossless", "count=200", "rate_hz=40", "beams=30", "subscribers=1"});
+  auto sensor_writer =
+      Peer(robot_, domain, {"topic=/scan", "qos=sensor", "count=200", "rate_hz=40", "beams=1081", "subscribers=1"});
+  auto latched_writer = Peer(robot_, domain, {"topic=/map", "qos=latched", "count=1", "subscribers=0", "linger_for=1"});
+  ASSERT_FALSE(latched_writer->WaitForLine("published", seconds(30)).empty()) << latched_writer->output();
+  auto late_reader =
+      Peer(workstation_, domain, {"mode=subscribe", "topic=/map", "qos=latched", "count=1", "timeout_s=30"});
+
+  EXPECT_EQ(lossless_reader->WaitForExit(seconds(90)), 0) << lossless_reader->output();
+  EXPECT_EQ(Field(lossless_reader->output(), "received"), 200) << lossless_reader->output();
+  EXPECT_EQ(Field(lossless_reader->output(), "gaps"), 0) << lossless_reader->output();
+  EXPECT_EQ(late_reader->WaitForExit(seconds(40)), 0) << late_reader->output();
+  EXPECT_EQ(latched_writer->WaitForExit(seconds(30)), 0) << latched_writer->output();
+
+  sensor_reader->WaitForExit(seconds(40));
+  const double received = Field(sensor_reader->output(), "received");
+  std::cout << "sensor QoS over 10 % loss" << (netem_applied_ ? " with 50 ms delay and reordering" : "") << ": "
+            << received << " of 200 full scans arrived\n";
+  EXPECT_GT(received, 40) << sensor_reader->output();   // degraded, not cut off
+  EXPECT_LT(received, 200) << sensor_reader->output();  // the loss is real: best effort does not repair it
+  EXPECT_EQ(Field(sensor_reader->output(), "corrupt"), 0) << sensor_reader->output();
+  EXPECT_EQ(sensor_writer->WaitForExit(seconds(30)), 0) << sensor_writer->output();
+  EXPECT_NE(sensor_writer->output().find("failed 0"), std::string::npos) << sensor_writer->output();  // never blocked
+  EXPECT_EQ(lossless_writer->WaitForExit(seconds(30)), 0) << lossless_writer->output();
+}
+
+TEST_P(TwoHosts, AfterATenSecondPartitionDiscoveryRecoversAndTheLateSideGetsTheLatchedMap) {
+  const int domain = 11;
+  auto latched_writer = Peer(robot_, domain, {"topic=/map", "qos=latched", "count=1", "subscribers=0", "linger_for=1"});
+  ASSERT_FALSE(latched_writer->WaitForLine("published", seconds(30)).empty()) << latched_writer->output();
+  Partition(true);
+  auto late_reader =
+      Peer(workstation_, domain, {"mode=subscribe", "topic=/map", "qos=latched", "count=1", "timeout_s=60"});
+  // The partition: for 10 s the workstation finds no publisher.
+  EXPECT_TRUE(late_reader->WaitForLine("subscribed", seconds(10)).empty()) << late_reader->output();
+  Partition(false);
+  EXPECT_EQ(late_reader->WaitForExit(seconds(60)), 0) << late_reader->output();
+  EXPECT_EQ(Field(late_reader->output(), "received"), 1) << late_reader->output();
+  EXPECT_EQ(latched_writer->WaitForExit(seconds(30)), 0) << latched_writer->output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TwoHosts, ::testing::Values("cyclonedds", "fastdds"),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace ddslam::testing
