@@ -192,7 +192,7 @@ TEST_P(TwoHosts, AfterATenSecondPartitionDiscoveryRecoversAndTheLateSideGetsTheL
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TwoHosts, ::testing::Values("cyclonedds", "fastdds"),
-                         [](const auto& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace ddslam::testing

@@ -204,7 +204,7 @@ TEST_P(Secured, AMissingEnclaveIsAConfigurationErrorNamingTheFile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, Secured, ::testing::Values("cyclonedds", "fastdds"),
-                         [](const auto& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace ddslam::testing

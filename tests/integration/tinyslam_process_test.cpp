@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -255,6 +257,103 @@ TEST_P(TinySlamLive, OdometryAfterEachScanAndOneBadStampFromAForeignPeerLoseNoGo
   EXPECT_NE(slam.output().find("ahead of the scans and the odometry: an outlier"), std::string::npos) << slam.output();
   EXPECT_NE(slam.output().find("the scan stamps went back 28.000 s"), std::string::npos) << slam.output();
 }
+
+// A foreign peer sends well-formed messages with hostile values on both inputs, between good ones:
+// every hostile message is dropped and counted, and every good scan around them is processed.
+class TinySlamHostile : public ::testing::TestWithParam<Vendors> {};
+
+TEST_P(TinySlamHostile, HostileScansAndOdometryAreDroppedAndCountedAndTheGoodOnesAroundThemProcessed) {
+  const Vendors v = GetParam();
+  ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
+                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
+                     "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
+                     "dds.topic_qos./pose=lossless", "--set", "tinyslam.process_every_scan=true", "--set",
+                     "tinyslam.map.initial_size_m=12"});
+  transport::TransportConfig tc = TestTransport(v);
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
+  size_t poses = 0;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>("/pose", QosProfile::kLossless,
+                                                                       [&](const auto&, const auto&) { ++poses; });
+  ASSERT_TRUE(node.SpinUntil([&] { return scans->MatchedCount() > 0 && odom->MatchedCount() > 0; }, seconds(20)))
+      << slam.output();
+
+  const auto world = tinyslam::testing::Room();
+  using Scan = sensor_msgs::msg::dds_::LaserScan_;
+  using Odom = nav_msgs::msg::dds_::Odometry_;
+  const std::vector<std::function<void(Scan&)>> hostile_scans = {
+      [](Scan& m) { m.angle_increment(0.0f); },
+      [](Scan& m) { m.angle_increment(std::numeric_limits<float>::quiet_NaN()); },
+      [](Scan& m) { m.angle_min(std::numeric_limits<float>::infinity()); },
+      [](Scan& m) {  // angle_min > angle_max
+        const float a = m.angle_min();
+        m.angle_min(m.angle_max());
+        m.angle_max(a);
+      },
+      [](Scan& m) { m.intensities(std::vector<float>(m.ranges().size() + 7, 1.0f)); },
+      [](Scan& m) {  // 200 000 beams
+        m.ranges(std::vector<float>(200000, 1.0f));
+        m.angle_increment(static_cast<float>((m.angle_max() - m.angle_min()) / 199999.0));
+      },
+      [](Scan& m) { m.header().frame_id(""); },
+      [](Scan& m) { m.header().frame_id(std::string(64 * 1024, 'x')); },
+      [](Scan& m) { m.range_max(std::numeric_limits<float>::quiet_NaN()); },
+  };
+  const std::vector<std::function<void(Odom&)>> hostile_odometry = {
+      [](Odom& m) { m.pose().pose().orientation({}); },  // zero quaternion
+      [](Odom& m) { m.pose().pose().orientation().w(2.0); },
+      [](Odom& m) { m.pose().pose().position().x(std::numeric_limits<double>::quiet_NaN()); },
+      [](Odom& m) { m.pose().covariance()[7] = std::numeric_limits<double>::quiet_NaN(); },
+      [](Odom& m) { m.twist().twist().angular().z(std::numeric_limits<double>::infinity()); },
+      [](Odom& m) { m.header().frame_id(""); },
+      [](Odom& m) { m.child_frame_id(std::string(64 * 1024, 'y')); },
+  };
+  const int steps = static_cast<int>(std::max(hostile_scans.size(), hostile_odometry.size())) + 4;
+  grid::Pose2 robot{3.0, 2.5, 0.3};
+  for (int i = 0; i < steps; ++i) {
+    robot = grid::Compose(robot, {0.05, 0.0, 0.02});
+    const double stamp = 10.0 + 0.1 * i;
+    ASSERT_TRUE(odom->Publish(OdometryMessage(robot, stamp)));
+    if (static_cast<size_t>(i) < hostile_odometry.size()) {
+      Odom bad = OdometryMessage(robot, stamp + 0.05);
+      hostile_odometry[static_cast<size_t>(i)](bad);
+      ASSERT_TRUE(odom->Publish(bad));
+    }
+    const Scan good = ScanMessage(world.ScanFrom(robot, 360, 2 * M_PI * 359 / 360, 12.0), stamp);
+    ASSERT_TRUE(scans->Publish(good));
+    if (static_cast<size_t>(i) < hostile_scans.size()) {
+      Scan bad = good;
+      bad.header().stamp(msgs::ToTime(stamp + 0.05));
+      hostile_scans[static_cast<size_t>(i)](bad);
+      ASSERT_TRUE(scans->Publish(bad));
+    }
+  }
+  ASSERT_TRUE(odom->Publish(OdometryMessage(robot, 10.0 + 0.1 * steps)));  // pairs the last scan
+  const bool all = node.SpinUntil([&] { return poses >= static_cast<size_t>(steps); }, seconds(60));
+  slam.Signal(SIGINT);
+  EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
+  ASSERT_TRUE(all) << poses << " poses of " << steps << "\n" << slam.output();
+  const size_t rejected = hostile_scans.size() + hostile_odometry.size();
+  EXPECT_NE(slam.output().find("processed " + std::to_string(steps) + " scans, skipped 0, rejected " +
+                               std::to_string(rejected)),
+            std::string::npos)
+      << slam.output();
+  // The warnings are rate-limited (one per 5 s for both inputs): the first of either kind is logged.
+  const bool scan_warning =
+      slam.output().find("/scan: dropped a scan: angle_min/angle_max/angle_increment must be finite") !=
+      std::string::npos;
+  const bool odometry_warning =
+      slam.output().find("/odom: dropped an odometry message: orientation is not a unit quaternion") !=
+      std::string::npos;
+  EXPECT_TRUE(scan_warning || odometry_warning) << slam.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamHostile,
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 127},
+                                           Vendors{"fastdds", "cyclonedds", 128}),
+                         [](const auto& param_info) { return param_info.param.slam + "_" + param_info.param.test; });
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLive,
                          ::testing::Values(Vendors{"cyclonedds", "fastdds", 206},

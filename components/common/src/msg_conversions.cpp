@@ -43,7 +43,27 @@ geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose) {
   return p;
 }
 
+namespace {
+
+// Frame ids are names in a tf tree: never empty on sensor data, and short (256 characters is far above
+// any real name; a 64 KB one is an attack or a bug).
+constexpr size_t kMaxFrameIdLength = 256;
+
+std::string CheckFrameId(const std::string& frame_id, const char* field, bool may_be_empty) {
+  if (frame_id.empty() && !may_be_empty) return std::string(field) + " is empty";
+  if (frame_id.size() > kMaxFrameIdLength) {
+    return std::string(field) + " is " + std::to_string(frame_id.size()) + " characters (at most " +
+           std::to_string(kMaxFrameIdLength) + ")";
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan) {
+  if (auto problem = CheckFrameId(scan.header().frame_id(), "header.frame_id", false); !problem.empty()) {
+    return problem;
+  }
   const double a0 = scan.angle_min(), a1 = scan.angle_max(), inc = scan.angle_increment();
   if (!std::isfinite(a0) || !std::isfinite(a1) || !std::isfinite(inc) || inc == 0.0) {
     return "angle_min/angle_max/angle_increment must be finite with a non-zero increment";
@@ -70,6 +90,10 @@ std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan) {
 }
 
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
+  if (auto problem = CheckFrameId(odom.header().frame_id(), "header.frame_id", false); !problem.empty()) {
+    return problem;
+  }
+  if (auto problem = CheckFrameId(odom.child_frame_id(), "child_frame_id", true); !problem.empty()) return problem;
   const auto& p = odom.pose().pose();
   const auto& q = p.orientation();
   for (double v : {p.position().x(), p.position().y(), p.position().z(), q.x(), q.y(), q.z(), q.w()}) {
@@ -77,6 +101,16 @@ std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
   }
   const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
   if (std::abs(norm - 1.0) > 1e-3) return "orientation is not a unit quaternion (norm " + std::to_string(norm) + ")";
+  const auto& t = odom.twist().twist();
+  for (double v : {t.linear().x(), t.linear().y(), t.linear().z(), t.angular().x(), t.angular().y(), t.angular().z()}) {
+    if (!std::isfinite(v)) return "twist has a NaN or infinite component";
+  }
+  for (double v : odom.pose().covariance()) {
+    if (!std::isfinite(v)) return "pose covariance has a NaN or infinite entry";
+  }
+  for (double v : odom.twist().covariance()) {
+    if (!std::isfinite(v)) return "twist covariance has a NaN or infinite entry";
+  }
   return "";
 }
 

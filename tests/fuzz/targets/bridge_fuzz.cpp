@@ -4,8 +4,8 @@
 // (the frame parser); or one text message after the upgrade (the protocol's JSON: subscribe,
 // unsubscribe, anything else). The client then half-closes and reads until the server hangs up: the
 // server must answer, close, and serve the next connection; a server that stops answering aborts.
-// (A 5 s stall was seen once, in a 30 s run beside another fuzzer on 2 cores, and not in 120 s of runs
-// since; its input alone does not stall. The input is kept in regressions/bridge; the limit is now 20 s.)
+// The limit is 60 s of wall time: a fuzzer at low priority beside compile jobs on 2 cores was starved
+// past 5 s and 20 s limits (its inputs alone never stall; they are kept in regressions/bridge).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -106,8 +106,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   char buffer[65536];
   for (;;) {
     pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 20000) != 1) {
-      std::fprintf(stderr, "bridge_fuzz: the server did not close the connection within 20 s\n");
+    if (poll(&p, 1, 60000) != 1) {
+      std::fprintf(stderr, "bridge_fuzz: the server did not close the connection within 60 s\n");
       std::abort();
     }
     if (recv(fd, buffer, sizeof buffer, 0) <= 0) break;
