@@ -70,7 +70,28 @@ class McapBag : public BagReader {
 class SqliteBag : public BagReader {
  public:
   explicit SqliteBag(const std::string& path) : path_(path) {
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) Fail("cannot open");
+    // A constructor that throws runs no destructor: what it opened is closed here (the fuzzer found the
+    // leak with a file that is only sqlite's 16-byte header).
+    try {
+      Open();
+    } catch (...) {
+      Finalize();
+      sqlite3_close(db_);
+      throw;
+    }
+  }
+  ~SqliteBag() override {
+    Finalize();
+    sqlite3_close(db_);
+  }
+  std::optional<BagMessage> Next() override;
+  std::vector<const BagTopic*> Topics() const override;
+  std::string Notes() const override { return ""; }
+
+ private:
+  // Opens the file and reads the topics table; the messages statement is left prepared.
+  void Open() {
+    if (sqlite3_open_v2(path_.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) Fail("cannot open");
     bool has_qos = false;
     Prepare("PRAGMA table_info(topics)");
     while (Step()) has_qos = has_qos || Text(1) == "offered_qos_profiles";
@@ -90,37 +111,6 @@ class SqliteBag : public BagReader {
     Finalize();
     Prepare("SELECT id, topic_id, timestamp, data FROM messages ORDER BY timestamp, id");
   }
-  ~SqliteBag() override {
-    Finalize();
-    sqlite3_close(db_);
-  }
-  std::optional<BagMessage> Next() override {
-    if (!Step()) {
-      Finalize();
-      return std::nullopt;
-    }
-    const int64_t row = sqlite3_column_int64(statement_, 0);
-    const int64_t topic_id = sqlite3_column_int64(statement_, 1);
-    const auto topic = topics_.find(topic_id);
-    if (topic == topics_.end())
-      throw BagError(path_ + ": messages row " + std::to_string(row) + ": topic_id " + std::to_string(topic_id) +
-                     " is not in the topics table");
-    BagMessage m;
-    m.topic = topic->second.get();
-    m.log_time_ns = sqlite3_column_int64(statement_, 2);
-    const auto* blob = static_cast<const uint8_t*>(sqlite3_column_blob(statement_, 3));
-    const int size = sqlite3_column_bytes(statement_, 3);
-    if (blob != nullptr && size > 0) m.cdr.assign(blob, blob + size);
-    return m;
-  }
-  std::vector<const BagTopic*> Topics() const override {
-    std::vector<const BagTopic*> out;
-    for (const auto& [id, topic] : topics_) out.push_back(topic.get());
-    return out;
-  }
-  std::string Notes() const override { return ""; }
-
- private:
   [[noreturn]] void Fail(const std::string& what) const {
     throw BagError(path_ + ": " + what + ": " + (db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory"));
   }
@@ -149,6 +139,32 @@ class SqliteBag : public BagReader {
   sqlite3_stmt* statement_ = nullptr;
   std::map<int64_t, std::unique_ptr<BagTopic>> topics_;
 };
+
+std::optional<BagMessage> SqliteBag::Next() {
+  if (!Step()) {
+    Finalize();
+    return std::nullopt;
+  }
+  const int64_t row = sqlite3_column_int64(statement_, 0);
+  const int64_t topic_id = sqlite3_column_int64(statement_, 1);
+  const auto topic = topics_.find(topic_id);
+  if (topic == topics_.end())
+    throw BagError(path_ + ": messages row " + std::to_string(row) + ": topic_id " + std::to_string(topic_id) +
+                   " is not in the topics table");
+  BagMessage m;
+  m.topic = topic->second.get();
+  m.log_time_ns = sqlite3_column_int64(statement_, 2);
+  const auto* blob = static_cast<const uint8_t*>(sqlite3_column_blob(statement_, 3));
+  const int size = sqlite3_column_bytes(statement_, 3);
+  if (blob != nullptr && size > 0) m.cdr.assign(blob, blob + size);
+  return m;
+}
+
+std::vector<const BagTopic*> SqliteBag::Topics() const {
+  std::vector<const BagTopic*> out;
+  for (const auto& [id, topic] : topics_) out.push_back(topic.get());
+  return out;
+}
 
 std::unique_ptr<BagReader> OpenFile(const std::string& path, const BagOptions& options) {
   if (IsMcapFile(path)) return std::make_unique<McapBag>(path, options);
