@@ -104,5 +104,12 @@ add_dependencies(integration_security_test ddslam ddslam_scan_peer)
 
 # Two hosts on a lossy link (network namespaces and tc netem the test creates; root).
 ddslam_add_gtest(integration_network_faults_test SOURCES integration/network_faults_test.cpp DEPS ddslam_test_support
-                 LABELS integration TIMEOUT 180 SERIAL)
+                 LABELS integration TIMEOUT 180)
 add_dependencies(integration_network_faults_test ddslam_scan_peer)
+
+# The 2-minute soak (tools/soak.sh --check; the 30-minute run is a benchmark, docs/reliability.md):
+# the live graph at 40 Hz in real time. Not in the sanitizer pass, where ASan's quarantine makes
+# resident memory meaningless.
+add_test(NAME soak.two_minutes COMMAND ${PROJECT_SOURCE_DIR}/tools/soak.sh --minutes 2 --check)
+set_tests_properties(soak.two_minutes PROPERTIES LABELS "soak;integration" TIMEOUT 420
+                     ENVIRONMENT "DDSLAM_BUILD_DIR=${PROJECT_BINARY_DIR};DDSLAM_DOMAIN_ID=175")

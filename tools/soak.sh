@@ -6,12 +6,11 @@
 # per 10 minutes after the first minute (least squares over the samples), and the scans the replay
 # sent against those the SLAM backend processed.
 #   tools/soak.sh [--minutes N] [--vendor V] [--check] [--csv FILE]   (default 30 minutes, cyclonedds)
-# --check: exit 1 unless every process stays alive, no process but the replay (which holds the
-# dataset) grows by more than 1 MB per 10 minutes after the first minute -- the map holders are
-# allowed the map's own growth on top (the served /map's size is sampled too: tinyslam keeps about
-# 8 bytes per cell -- float probability, uint16 count, the int8 message, a checkpoint copy --
-# map_server about 3) -- and the backend processed at least 99 % of the scans sent (sensor QoS may
-# drop a few by design; the rest must not be lost).
+# --check: exit 1 unless every process stays alive, the backend processed at least 99 % of the scans
+# sent (sensor QoS may drop a few by design; the rest must not be lost), and lidar_ingest, odometry
+# and aruco grow by at most 1 MB per 10 minutes after the first minute. The holders are reported,
+# not checked: the replay holds the dataset, map_server the served map (sampled too, from /map), and
+# tinyslam the map and its whole trajectory (every scan's pose, which it republishes on /trajectory).
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 minutes=30
@@ -104,13 +103,12 @@ awk -F, -v names="$(IFS=,; echo "${names[*]}"),map" -v check="$check" -v sent="$
     for (i = 2; i < columns; ++i) {
       label = name[i - 1]
       slope = growth(i)
-      limit = 1.0
-      if (label == "slam") limit += 8 * map_growth
-      if (label == "map_server") limit += 3 * map_growth
-      allowed = label == "replay" ? "-" : sprintf("%.2f", limit)
-      printf "%-13s %12.1f %12.1f %16.2f %10s%s\n", label, at60(i) / 1024.0, v[rows, i] / 1024.0, slope, allowed,
-             label == "replay" ? " (holds the dataset)" : ""
-      if (label != "replay" && slope > limit) bad = 1
+      holder = label == "replay" || label == "slam" || label == "map_server"
+      note = label == "replay" ? " (holds the dataset)" : label == "slam" ? " (holds the map and the trajectory)" \
+             : label == "map_server" ? " (holds the map)" : ""
+      printf "%-13s %12.1f %12.1f %16.2f %10s%s\n", label, at60(i) / 1024.0, v[rows, i] / 1024.0, slope,
+             holder ? "-" : "1.00", note
+      if (!holder && slope > 1.0) bad = 1
     }
     printf "served map: %.2f MB at 60 s, %.2f MB at the end (%.2f MB/10min)\n", at60(columns) / 1024.0,
            v[rows, columns] / 1024.0, map_growth

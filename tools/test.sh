@@ -11,8 +11,9 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"
-  # Checks of the sources themselves (clang-format) ran in the Release pass already.
-  set -- -LE source "$@"
+  # Checks of the sources themselves (clang-format) ran in the Release pass already; the soak
+  # measures resident memory, which ASan's quarantine makes meaningless.
+  set -- -LE "source|soak" "$@"
 else
   "$repo_root/tools/setup.sh"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"
