@@ -4,8 +4,10 @@
 // (the frame parser); or one text message after the upgrade (the protocol's JSON: subscribe,
 // unsubscribe, anything else). The client then half-closes and reads until the server hangs up: the
 // server must answer, close, and serve the next connection; a server that stops answering aborts.
-// The limit is 60 s of wall time: a fuzzer at low priority beside compile jobs on 2 cores was starved
-// past 5 s and 20 s limits (its inputs alone never stall; they are kept in regressions/bridge).
+// Open finding (docs/reliability.md): after about 100 000 connections in 3 to 4 minutes, one connection
+// stalls past the 60 s limit, with the server's thread idle in poll(2) holding no connection; the
+// inputs saved when it happened do not stall alone (they are kept in regressions/bridge). With
+// DDSLAM_FUZZ_STALL_GDB set, a stall prints every thread's stack (gdb) before aborting.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -108,6 +110,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, 60000) != 1) {
       std::fprintf(stderr, "bridge_fuzz: the server did not close the connection within 60 s\n");
+      if (std::getenv("DDSLAM_FUZZ_STALL_GDB") != nullptr) {  // where every thread is, for the report
+        std::system(("gdb -p " + std::to_string(getpid()) + " -batch -ex 'thread apply all bt' 1>&2").c_str());
+      }
       std::abort();
     }
     if (recv(fd, buffer, sizeof buffer, 0) <= 0) break;
