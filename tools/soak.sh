@@ -32,7 +32,15 @@ bin="${DDSLAM_BUILD_DIR:-$repo_root/build}/bin"
 domain="${DDSLAM_DOMAIN_ID:-216}"
 work="$(mktemp -d)"
 launch=""
-trap '[[ -n "$launch" ]] && kill -INT $launch 2>/dev/null; wait 2>/dev/null; rm -rf "$work"' EXIT
+map_probe=""
+# Under set -e a failing command in an EXIT trap becomes the script's exit status: every step may fail.
+cleanup() {
+  [[ -n "$launch" ]] && { kill -INT "$launch" 2>/dev/null || true; }
+  [[ -n "$map_probe" ]] && { kill "$map_probe" 2>/dev/null || true; }
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
 duration=$((minutes * 60 + 5))
 sed -e "s/duration_s: 150.0/duration_s: $duration/" -e 's/odometry_rate_hz: 20.0/odometry_rate_hz: 50.0/' \
     -e 's/scan_rate_hz: 5.0/scan_rate_hz: 40.0/' -e 's/beams: 360/beams: 1081/' -e 's/fov_rad: 6.2657/fov_rad: 4.7124/' \
@@ -52,7 +60,6 @@ for name in "${names[@]}"; do
 done
 "$bin/ddslam" topic hz /map --set dds.domain_id="$domain" --set dds.vendor="$vendor" > "$work/map_hz.txt" 2>&1 &
 map_probe=$!
-trap '[[ -n "$launch" ]] && kill -INT $launch 2>/dev/null; kill $map_probe 2>/dev/null; wait 2>/dev/null; rm -rf "$work"' EXIT
 map_bytes() { sed -n 's/.*size: mean [0-9]* B min [0-9]* B max \([0-9]*\) B.*/\1/p' "$work/map_hz.txt" | tail -1; }
 rss_kb() { awk '/^VmRSS:/ {print $2}' "/proc/$1/status" 2>/dev/null || echo 0; }
 out="${csv:-$work/rss.csv}"
@@ -78,7 +85,8 @@ done
 while kill -0 "${pid[replay]}" 2>/dev/null && ((alive)); do sleep 1; done
 kill -INT $launch; wait $launch || true
 launch=""
-kill $map_probe 2>/dev/null || true
+kill "$map_probe" 2>/dev/null || true
+map_probe=""
 sent=$(sed -n 's/.*\[replay\].*sent \/scan_raw \([0-9]*\).*/\1/p' "$work/launch.log" | tail -1)
 processed=$(sed -n 's/.*\[slam\].*processed \([0-9]*\) scans.*/\1/p' "$work/launch.log" | tail -1)
 awk -F, -v names="$(IFS=,; echo "${names[*]}"),map" -v check="$check" -v sent="${sent:-0}" \

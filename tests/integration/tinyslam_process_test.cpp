@@ -27,13 +27,30 @@ using transport::QosProfile;
 
 class TinySlamProcess : public ::testing::TestWithParam<Vendors> {};
 
+// The tinyslam process with lossless inputs and output, processing every scan (the paper's mode).
+std::vector<std::string> LosslessTinySlam(const Vendors& v) {
+  return {BinPath("tinyslam"),
+          "--config",
+          SourcePath("config/tinyslam.yaml"),
+          "--set",
+          "dds.vendor=" + v.slam,
+          "--set",
+          "dds.domain_id=" + std::to_string(v.domain),
+          "--set",
+          "dds.topic_qos./scan=lossless",
+          "--set",
+          "dds.topic_qos./odom=lossless",
+          "--set",
+          "dds.topic_qos./pose=lossless",
+          "--set",
+          "tinyslam.process_every_scan=true",
+          "--set",
+          "tinyslam.map.initial_size_m=12"};
+}
+
 TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   const Vendors v = GetParam();
-  ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
-                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
-                     "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
-                     "dds.topic_qos./pose=lossless", "--set", "tinyslam.process_every_scan=true", "--set",
-                     "tinyslam.map.initial_size_m=12"});
+  ChildProcess slam(LosslessTinySlam(v));
   transport::TransportConfig tc = TestTransport(v);
   // /pose lossless too: every pose must arrive, however late this reader's side of the match completes.
   tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
@@ -264,11 +281,7 @@ class TinySlamHostile : public ::testing::TestWithParam<Vendors> {};
 
 TEST_P(TinySlamHostile, HostileScansAndOdometryAreDroppedAndCountedAndTheGoodOnesAroundThemProcessed) {
   const Vendors v = GetParam();
-  ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
-                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
-                     "dds.topic_qos./scan=lossless", "--set", "dds.topic_qos./odom=lossless", "--set",
-                     "dds.topic_qos./pose=lossless", "--set", "tinyslam.process_every_scan=true", "--set",
-                     "tinyslam.map.initial_size_m=12"});
+  ChildProcess slam(LosslessTinySlam(v));
   transport::TransportConfig tc = TestTransport(v);
   tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
   transport::Node node(tc);
