@@ -12,8 +12,9 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"
   # Checks of the sources themselves (clang-format) ran in the Release pass already; the soak
-  # measures resident memory, which ASan's quarantine makes meaningless.
-  set -- -LE "source|soak" "$@"
+  # measures resident memory, which ASan's quarantine makes meaningless, and the two-host tests
+  # measure the network, whose discovery pace ASan's slowdown distorts.
+  set -- -LE "source|soak|network" "$@"
 else
   "$repo_root/tools/setup.sh"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"

@@ -145,35 +145,39 @@ TEST_P(TwoHosts, OnALossyLinkLosslessTopicsLoseNothingLatchedReachesLateJoinersA
   Impair(0.10, {"delay", "50ms", "10ms", "reorder", "25%", "50%"});
   const int domain = 10;
   // Lossless odometry-sized stream, full-size sensor scans (1081 beams: three IP fragments each), a latched map.
+  // Discovery and the peers' ready handshake cross the lossy link too (reliable, but retried at the
+  // vendors' heartbeat pace): every peer waits up to 90 s for its match.
   auto lossless_reader =
-      Peer(workstation_, domain, {"mode=subscribe", "topic=/odom", "qos=lossless", "count=200", "timeout_s=60"});
+      Peer(workstation_, domain, {"mode=subscribe", "topic=/odom", "qos=lossless", "count=200", "timeout_s=120"});
   auto sensor_reader = Peer(workstation_, domain,
-                            {"mode=subscribe", "topic=/scan", "qos=sensor", "count=200", "beams=1081", "timeout_s=30"});
+                            {"mode=subscribe", "topic=/scan", "qos=sensor", "count=200", "beams=1081", "timeout_s=90"});
   auto lossless_writer =
-      Peer(robot_, domain, {"topic=/odom", "qos=lossless", "count=200", "rate_hz=40", "beams=30", "subscribers=1"});
+      Peer(robot_, domain,
+           {"topic=/odom", "qos=lossless", "count=200", "rate_hz=40", "beams=30", "subscribers=1", "timeout_s=90"});
   auto sensor_writer =
-      Peer(robot_, domain, {"topic=/scan", "qos=sensor", "count=200", "rate_hz=40", "beams=1081", "subscribers=1"});
+      Peer(robot_, domain,
+           {"topic=/scan", "qos=sensor", "count=200", "rate_hz=40", "beams=1081", "subscribers=1", "timeout_s=90"});
   auto latched_writer = Peer(robot_, domain, {"topic=/map", "qos=latched", "count=1", "subscribers=0", "linger_for=1"});
   ASSERT_FALSE(latched_writer->WaitForLine("published", seconds(30)).empty()) << latched_writer->output();
   auto late_reader =
       Peer(workstation_, domain, {"mode=subscribe", "topic=/map", "qos=latched", "count=1", "timeout_s=30"});
 
-  EXPECT_EQ(lossless_reader->WaitForExit(seconds(90)), 0) << lossless_reader->output();
+  EXPECT_EQ(lossless_reader->WaitForExit(seconds(150)), 0) << lossless_reader->output();
   EXPECT_EQ(Field(lossless_reader->output(), "received"), 200) << lossless_reader->output();
   EXPECT_EQ(Field(lossless_reader->output(), "gaps"), 0) << lossless_reader->output();
   EXPECT_EQ(late_reader->WaitForExit(seconds(40)), 0) << late_reader->output();
   EXPECT_EQ(latched_writer->WaitForExit(seconds(30)), 0) << latched_writer->output();
 
-  sensor_reader->WaitForExit(seconds(40));
+  sensor_reader->WaitForExit(seconds(120));
   const double received = Field(sensor_reader->output(), "received");
   std::cout << "sensor QoS over 10 % loss" << (netem_applied_ ? " with 50 ms delay and reordering" : "") << ": "
             << received << " of 200 full scans arrived\n";
   EXPECT_GT(received, 40) << sensor_reader->output();   // degraded, not cut off
   EXPECT_LT(received, 200) << sensor_reader->output();  // the loss is real: best effort does not repair it
   EXPECT_EQ(Field(sensor_reader->output(), "corrupt"), 0) << sensor_reader->output();
-  EXPECT_EQ(sensor_writer->WaitForExit(seconds(30)), 0) << sensor_writer->output();
+  EXPECT_EQ(sensor_writer->WaitForExit(seconds(120)), 0) << sensor_writer->output();
   EXPECT_NE(sensor_writer->output().find("failed 0"), std::string::npos) << sensor_writer->output();  // never blocked
-  EXPECT_EQ(lossless_writer->WaitForExit(seconds(30)), 0) << lossless_writer->output();
+  EXPECT_EQ(lossless_writer->WaitForExit(seconds(120)), 0) << lossless_writer->output();
 }
 
 TEST_P(TwoHosts, AfterATenSecondPartitionDiscoveryRecoversAndTheLateSideGetsTheLatchedMap) {
