@@ -104,9 +104,10 @@ add_dependencies(integration_security_test ddslam ddslam_scan_peer)
 
 # Two hosts on a lossy link (network namespaces, iptables and tc netem the test creates; root). Not in
 # the sanitizer pass: it measures the network, and ASan's slowdown only distorts discovery's pace over
-# the lossy link (the same peers and transport run under ASan in the interop tests).
+# the lossy link (the same peers and transport run under ASan in the interop tests); tools/test.sh
+# leaves its cases (TwoHosts.*) out of that pass.
 ddslam_add_gtest(integration_network_faults_test SOURCES integration/network_faults_test.cpp DEPS ddslam_test_support
-                 LABELS "integration;network" TIMEOUT 400)
+                 LABELS integration TIMEOUT 400)
 add_dependencies(integration_network_faults_test ddslam_scan_peer)
 
 # The 2-minute soak (tools/soak.sh --check; the 30-minute run is a benchmark, docs/reliability.md):

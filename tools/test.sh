@@ -14,7 +14,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   # Checks of the sources themselves (clang-format) ran in the Release pass already; the soak
   # measures resident memory, which ASan's quarantine makes meaningless, and the two-host tests
   # measure the network, whose discovery pace ASan's slowdown distorts.
-  set -- -LE "source|soak|network" "$@"
+  set -- -LE "source|soak" -E "TwoHosts\\." "$@"
 else
   "$repo_root/tools/setup.sh"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"
