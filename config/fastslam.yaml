@@ -17,7 +17,8 @@ fastslam:
   odom_max_speed_mps: 5.0           # an odometry jump faster than this (+0.5 m): its source restarted (0: off)
   landmark_map_period_s: 1.0        # data time between /landmark_map and marker publications
   particles_period_s: 0.5           # data time between /particles publications
-  trajectory_period_s: 30.0         # data time between /trajectory publications (the whole path; and at shutdown)
+  trajectory_period_s: 30.0         # data time between /trajectory publications (and at shutdown)
+  trajectory_publish_max_poses: 5000  # /trajectory thinned to this many poses while running; every pose at shutdown; 0: all
   ellipse_sigmas: 2.0               # covariance ellipses in the markers
   map_period_s: 5.0                 # data time between /map publications (grid enabled)
   checkpoint:

@@ -9,6 +9,7 @@ tinyslam:
   use_tf_static_mount: true         # base_link -> scan frame from /tf_static (lidar_ingest) wins over laser_mount
   mount_wait_s: 2.0                 # ... the first scans wait this long (wall clock) for it, then use laser_mount
   map_publish_period_s: 5.0         # data time between /map and /trajectory publications
+  trajectory_publish_max_poses: 5000  # /trajectory thinned to this many poses while running; every pose at shutdown; 0: all
   process_every_scan: false         # true for lossless replay; false: newest scan only when behind
   odom_wait_s: 0.5                  # live: wall-clock seconds a scan waits for odometry covering its stamp
   jump_back_s: 1.0                  # a stream (scans, odometry) stepping back more than this restarted

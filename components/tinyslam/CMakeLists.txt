@@ -17,7 +17,8 @@ if(BUILD_TESTING)
 endif()
 
 ddslam_add_executable(tinyslam SOURCES node/main.cpp node/tinyslam_node.cpp
-                      DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_msg_conversions)
+                      DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_msg_conversions ddslam_trajectory_record
+                           ddslam_duration_summary)
 
 if(BUILD_BENCHMARKS)
   ddslam_add_executable(tinyslam_scan_update_bench SOURCES bench/scan_update_bench.cpp test/synthetic_world.cpp

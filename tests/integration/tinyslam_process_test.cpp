@@ -28,29 +28,37 @@ using transport::QosProfile;
 class TinySlamProcess : public ::testing::TestWithParam<Vendors> {};
 
 // The tinyslam process with lossless inputs and output, processing every scan (the paper's mode).
-std::vector<std::string> LosslessTinySlam(const Vendors& v) {
-  return {BinPath("tinyslam"),
-          "--config",
-          SourcePath("config/tinyslam.yaml"),
-          "--set",
-          "dds.vendor=" + v.slam,
-          "--set",
-          "dds.domain_id=" + std::to_string(v.domain),
-          "--set",
-          "dds.topic_qos./scan=lossless",
-          "--set",
-          "dds.topic_qos./odom=lossless",
-          "--set",
-          "dds.topic_qos./pose=lossless",
-          "--set",
-          "tinyslam.process_every_scan=true",
-          "--set",
-          "tinyslam.map.initial_size_m=12"};
+std::vector<std::string> LosslessTinySlam(const Vendors& v, const std::vector<std::string>& extra_sets = {}) {
+  std::vector<std::string> args{BinPath("tinyslam"),
+                                "--config",
+                                SourcePath("config/tinyslam.yaml"),
+                                "--set",
+                                "dds.vendor=" + v.slam,
+                                "--set",
+                                "dds.domain_id=" + std::to_string(v.domain),
+                                "--set",
+                                "dds.topic_qos./scan=lossless",
+                                "--set",
+                                "dds.topic_qos./odom=lossless",
+                                "--set",
+                                "dds.topic_qos./pose=lossless",
+                                "--set",
+                                "tinyslam.process_every_scan=true",
+                                "--set",
+                                "tinyslam.map.initial_size_m=12"};
+  for (const std::string& set : extra_sets) {
+    args.push_back("--set");
+    args.push_back(set);
+  }
+  return args;
 }
 
 TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   const Vendors v = GetParam();
-  ChildProcess slam(LosslessTinySlam(v));
+  // /map and /trajectory with every scan, the running /trajectory thinned to 8 poses.
+  constexpr size_t kMaxPublishedPoses = 8;
+  ChildProcess slam(LosslessTinySlam(v, {"tinyslam.map_publish_period_s=0", "tinyslam.trajectory_publish_max_poses=" +
+                                                                                std::to_string(kMaxPublishedPoses)}));
   transport::TransportConfig tc = TestTransport(v);
   // /pose lossless too: every pose must arrive, however late this reader's side of the match completes.
   tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
@@ -67,6 +75,9 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
     map = m;
     have_map = true;
   });
+  std::vector<nav_msgs::msg::dds_::Path_> paths;
+  node.Subscribe<nav_msgs::msg::dds_::Path_>("/trajectory", QosProfile::kState,
+                                             [&](const auto& m, const auto&) { paths.push_back(m); });
   ASSERT_TRUE(node.SpinUntil([&] { return scans->MatchedCount() > 0 && odom->MatchedCount() > 0; }, seconds(20)))
       << slam.output();
 
@@ -92,9 +103,26 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   EXPECT_GT(odom_error, 0.2);
   EXPECT_LT(slam_error, 0.08) << "odometry error " << odom_error;
   EXPECT_LT(std::abs(grid::WrapAngle(poses.back().yaw_rad - truth.yaw_rad)), 2 * M_PI / 180);
+  // While running, /trajectory is thinned but ends at the newest pose.
+  const double last_stamp_s = 10.0 + 0.1 * (kSteps - 1);
+  const auto ends_at_last_scan = [&](const nav_msgs::msg::dds_::Path_& p) {
+    return !p.poses().empty() && std::abs(msgs::ToSeconds(p.poses().back().header().stamp()) - last_stamp_s) < 1e-6;
+  };
+  ASSERT_TRUE(node.SpinUntil([&] { return !paths.empty() && ends_at_last_scan(paths.back()); }, seconds(20)))
+      << paths.size() << " paths\n"
+      << slam.output();
+  for (const auto& p : paths) EXPECT_LE(p.poses().size(), kMaxPublishedPoses);
+  const size_t running_paths = paths.size();
 
-  slam.Signal(SIGINT);  // the final map is published at shutdown
-  ASSERT_TRUE(node.SpinUntil([&] { return have_map; }, seconds(20))) << slam.output();
+  slam.Signal(SIGINT);  // the final map and the whole trajectory are published at shutdown
+  ASSERT_TRUE(node.SpinUntil([&] { return have_map && paths.size() > running_paths; }, seconds(20))) << slam.output();
+  ASSERT_EQ(paths.back().poses().size(), static_cast<size_t>(kSteps));
+  for (size_t i = 0; i < paths.back().poses().size(); ++i) {
+    EXPECT_NEAR(msgs::ToSeconds(paths.back().poses()[i].header().stamp()), 10.0 + 0.1 * i, 1e-6);
+    const grid::Pose2 p = msgs::ToPose2(paths.back().poses()[i].pose());
+    EXPECT_NEAR(p.x_m, poses[i].x_m, 1e-5);
+    EXPECT_NEAR(p.y_m, poses[i].y_m, 1e-5);
+  }
   EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
   EXPECT_FLOAT_EQ(map.info().resolution(), 0.1f);
   EXPECT_EQ(map.data().size(), static_cast<size_t>(map.info().width()) * map.info().height());

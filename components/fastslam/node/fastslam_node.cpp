@@ -15,6 +15,7 @@
 #include "common/node_runner.hpp"
 #include "common/static_mounts.hpp"
 #include "common/topics.hpp"
+#include "common/trajectory_record.hpp"
 #include "ddslam_msgs.h"
 #include "fastslam/ellipse.hpp"
 #include "fastslam/event_merger.hpp"
@@ -116,7 +117,7 @@ class FastSlamNode::Impl {
     pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
     if (grid_pub_) grid_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
-    PublishTrajectory();
+    PublishTrajectory(true);
     path_pub_->WaitForAcknowledgments(std::chrono::seconds(30));
     LogInfo("processed ", odometry_steps_, " odometry steps, ", observation_steps_, " observation sets and ",
             scan_steps_, " scans, rejected ", rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ",
@@ -148,13 +149,7 @@ class FastSlamNode::Impl {
     observation_steps_ = state.observation_steps;
     scan_steps_ = state.scan_steps;
     rejected_ = state.rejected;
-    for (const TrajectoryPoint& t : state.trajectory) {
-      gm::PoseStamped_ p;
-      p.header().stamp(msgs::ToTime(t.stamp_s));
-      p.header().frame_id(config_.map_frame);
-      p.pose(msgs::ToPose(t.pose));
-      path_.poses().push_back(p);
-    }
+    trajectory_.Assign(state.trajectory);
     checkpointed_steps_ = Steps();
     LogInfo("resumed the session of ", path, ": ", slam_.best().landmarks.size(), " landmarks, ", Steps(), " events, ",
             respawn ? "odometry continues" : "odometry anchored anew");
@@ -181,9 +176,7 @@ class FastSlamNode::Impl {
     state.observation_steps = observation_steps_;
     state.scan_steps = scan_steps_;
     state.rejected = rejected_;
-    for (const gm::PoseStamped_& p : path_.poses()) {
-      state.trajectory.push_back({msgs::ToSeconds(p.header().stamp()), msgs::ToPose2(p.pose())});
-    }
+    state.trajectory = trajectory_.Points();
     CaptureFilter(slam_, state);
     checkpoint_->Submit(EncodeCheckpoint(state, checkpoint_->TakeSpare()), std::move(after_write));
   }
@@ -281,7 +274,7 @@ class FastSlamNode::Impl {
     if (!live) return;
     PublishPose();
     PublishStatus(took_s);
-    if (Due(last_path_s_, stamp_s_, config_.trajectory_period_s)) PublishTrajectory();
+    if (Due(last_path_s_, stamp_s_, config_.trajectory_period_s)) PublishTrajectory(false);
     if (Due(last_particles_s_, stamp_s_, config_.particles_period_s)) PublishParticles();
     const bool landmarks_due = Due(last_map_s_, stamp_s_, config_.landmark_map_period_s);
     const bool grid_due =
@@ -328,20 +321,14 @@ class FastSlamNode::Impl {
     return msgs::ToOccupancyGridMsg(map, config_.map_frame, stamp_s_, session_start_s_);
   }
 
-  void AppendToTrajectory() {
-    gm::PoseStamped_ p;
-    p.header().stamp(msgs::ToTime(stamp_s_));
-    p.header().frame_id(config_.map_frame);
-    p.pose(msgs::ToPose(slam_.MeanPose()));
-    path_.poses().push_back(p);
-  }
+  void AppendToTrajectory() { trajectory_.Append(stamp_s_, slam_.MeanPose()); }
 
   // The weighted mean pose after every odometry step so far (nav_msgs/Path).
-  void PublishTrajectory() {
+  // `whole`: every pose (at shutdown); otherwise thinned to trajectory_publish_max_poses.
+  void PublishTrajectory(bool whole) {
     last_path_s_ = stamp_s_;
-    path_.header().stamp(msgs::ToTime(stamp_s_));
-    path_.header().frame_id(config_.map_frame);
-    path_pub_->Publish(path_);
+    path_pub_->Publish(
+        trajectory_.ToPath(config_.map_frame, stamp_s_, whole ? 0 : config_.trajectory_publish_max_poses));
   }
 
   void PublishPose() {
@@ -438,7 +425,7 @@ class FastSlamNode::Impl {
   std::unique_ptr<transport::Publisher<visualization_msgs::msg::dds_::MarkerArray_>> markers_pub_;
   std::unique_ptr<transport::Publisher<gm::PoseArray_>> particles_pub_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Path_>> path_pub_;
-  nav_msgs::msg::dds_::Path_ path_;
+  TrajectoryRecord trajectory_;  // the mean pose after every odometry step
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::OccupancyGrid_>> grid_pub_;  // grid enabled only
   StaticMounts mounts_;

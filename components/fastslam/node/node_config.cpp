@@ -23,6 +23,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("landmark_map_period_s", c.landmark_map_period_s, 0.0, 3600.0);
   s.Get("particles_period_s", c.particles_period_s, 0.0, 3600.0);
   s.Get("trajectory_period_s", c.trajectory_period_s, 0.0, 3600.0);
+  s.GetInt<size_t>("trajectory_publish_max_poses", c.trajectory_publish_max_poses, 0, 100000000);
   s.Get("ellipse_sigmas", c.ellipse_sigmas, 0.1, 10.0);
   s.GetInt("particles", c.core.particles, 1, 1000000);
   std::vector<double> alphas(c.core.alphas.begin(), c.core.alphas.end());

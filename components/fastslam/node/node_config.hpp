@@ -34,9 +34,12 @@ struct NodeConfig {
   double odom_max_speed_mps = 5.0;
   double landmark_map_period_s = 1.0;  // data time between /landmark_map (+ markers) publications
   double particles_period_s = 0.5;     // ... and between /particles publications
-  double trajectory_period_s = 30.0;   // ... and between /trajectory publications (the whole path)
-  double ellipse_sigmas = 2.0;         // covariance ellipses drawn at this many standard deviations
-  double map_period_s = 5.0;           // data time between /map publications (the best particle's grid)
+  double trajectory_period_s = 30.0;   // ... and between /trajectory publications
+  // /trajectory while running carries at most this many poses (evenly thinned, always the newest);
+  // the one at shutdown carries every pose. 0: all.
+  size_t trajectory_publish_max_poses = 5000;
+  double ellipse_sigmas = 2.0;  // covariance ellipses drawn at this many standard deviations
+  double map_period_s = 5.0;    // data time between /map publications (the best particle's grid)
   // Checkpoints (checkpoint.dir, checkpoint.period_s) and resuming from one (resume.from, resume.mode).
   CheckpointConfig checkpoint;
 };

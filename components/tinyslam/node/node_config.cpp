@@ -52,6 +52,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("use_tf_static_mount", c.use_tf_static_mount);
   s.Get("mount_wait_s", c.mount_wait_s, 0.0, 600.0);
   s.Get("map_publish_period_s", c.map_publish_period_s, 0.0, 3600.0);
+  s.GetInt<size_t>("trajectory_publish_max_poses", c.trajectory_publish_max_poses, 0, 100000000);
   s.Get("process_every_scan", c.pairing.process_every_scan);
   s.Get("odom_wait_s", c.pairing.odom_wait_s, 0.0, 60.0);
   s.Get("jump_back_s", c.pairing.jump_back_s, 0.0, 1e9);

@@ -28,6 +28,9 @@ struct NodeConfig {
   double mount_wait_s = 2.0;
   // /map is published every this many seconds of data time (scan stamps), and at shutdown.
   double map_publish_period_s = 5.0;
+  // /trajectory with each /map carries at most this many poses (evenly thinned, always the newest),
+  // so a viewer's path stays bounded on a long run; the one at shutdown carries every pose. 0: all.
+  size_t trajectory_publish_max_poses = 5000;
   // process_every_scan (true: every scan in order, lossless replay; false: when scans queue up behind
   // the matcher, only the newest is processed, live 40 Hz), odom_wait_s (live, wall clock),
   // jump_back_s and jump_ahead_s (stamp jumps per stream).

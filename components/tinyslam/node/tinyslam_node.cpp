@@ -48,7 +48,6 @@ TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
         PublishCountersIfChanged();
       });
   mounts_.Subscribe(node, bad_input_);
-  path_.header().frame_id(config.map_frame);
   if (config.use_tf_static_mount && config.mount_wait_s > 0) {
     // The first scans wait for their mount even when nothing else arrives.
     node.AddTimer(std::chrono::milliseconds(50), [this] {
@@ -89,18 +88,12 @@ void TinySlamNode::ResumeFrom(const CheckpointConfig& checkpoint) {
   skipped_ = state.skipped;
   rejected_ = state.rejected;
   checkpointed_scans_ = processed_;
-  for (const TrajectoryPoint& p : state.trajectory) {
-    gm::PoseStamped_ pose;
-    pose.header().stamp(msgs::ToTime(p.stamp_s));
-    pose.header().frame_id(config_.map_frame);
-    pose.pose(msgs::ToPose(p.pose));
-    path_.poses().push_back(pose);
-  }
+  trajectory_.Assign(state.trajectory);
   if (state.map) {
     // A respawn goes on in the odometry frame it had; a new session anchors odometry at its first scan.
     slam_.Restore(state.pose, respawn ? state.last_odom : std::nullopt, state.scans_inserted, std::move(*state.map));
     PublishMap();
-    PublishTrajectory();
+    PublishTrajectory(false);
   }
   LogInfo("resumed the session of ", path, ": ", state.scans_inserted, " scans, pose (", state.pose.x_m, ", ",
           state.pose.y_m, ", ", state.pose.yaw_rad, "), ", respawn ? "odometry continues" : "odometry anchored anew");
@@ -122,10 +115,7 @@ void TinySlamNode::SubmitCheckpoint(std::function<void()> after_write) {
   state.processed = processed_;
   state.skipped = skipped_;
   state.rejected = rejected_;
-  state.trajectory.reserve(path_.poses().size());
-  for (const gm::PoseStamped_& p : path_.poses()) {
-    state.trajectory.push_back({msgs::ToSeconds(p.header().stamp()), msgs::ToPose2(p.pose())});
-  }
+  state.trajectory = trajectory_.Points();
   checkpoint_->Submit(EncodeCheckpoint(state, slam_.map(), checkpoint_->TakeSpare()), std::move(after_write));
 }
 
@@ -142,17 +132,15 @@ void TinySlamNode::Finish() {
     LogInfo("wrote ", checkpoint_->written(), " checkpoints, the last to ", checkpoint_->path());
   }
   PublishMap();
-  PublishTrajectory();
+  PublishTrajectory(true);
   // The final map must reach the map server (and anyone saving it) before the process leaves.
   map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
   path_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
   pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
   status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
-  std::vector<double> times = update_times_s_;
-  std::sort(times.begin(), times.end());
-  const auto pct = [&](double q) { return times.empty() ? 0.0 : times[static_cast<size_t>(q * (times.size() - 1))]; };
   LogInfo("processed ", processed_, " scans, skipped ", skipped_, ", rejected ", rejected_, "; update time median ",
-          pct(0.5) * 1e3, " ms, p95 ", pct(0.95) * 1e3, " ms, max ", pct(1.0) * 1e3, " ms");
+          update_times_.Quantile(0.5) * 1e3, " ms, p95 ", update_times_.Quantile(0.95) * 1e3, " ms, max ",
+          update_times_.max_s() * 1e3, " ms");
 }
 
 void TinySlamNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg) {
@@ -259,21 +247,17 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
     return;
   }
   ++processed_;
-  update_times_s_.push_back(took_s);
+  update_times_.Add(took_s);
   last_stamp_s_ = scan.stamp_s;
   const auto stamp = msgs::ToTime(scan.stamp_s);
   PublishPose(update, stamp);
   tf_pub_->Publish(msgs::ToTfMessage(
       msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, odom_pose))));
   PublishStatus(stamp, took_s, update.match_score);
-  gm::PoseStamped_ pose;
-  pose.header().stamp(stamp);
-  pose.header().frame_id(config_.map_frame);
-  pose.pose(msgs::ToPose(update.pose));
-  path_.poses().push_back(pose);
+  trajectory_.Append(scan.stamp_s, update.pose);
   if (!last_map_stamp_s_ || scan.stamp_s - *last_map_stamp_s_ >= config_.map_publish_period_s) {
     last_map_stamp_s_ = scan.stamp_s;
-    PublishTrajectory();
+    PublishTrajectory(false);
     if (checkpoint_ && slam_.map() != nullptr) {
       // The map goes out once the checkpoint holding it is on disk: the map server never holds a
       // map newer than the checkpoint a restart resumes from.
@@ -322,9 +306,9 @@ void TinySlamNode::PublishMap() {
   map_pub_->Publish(msgs::ToOccupancyGridMsg(*grid, config_.map_frame, last_stamp_s_, session_start_s_));
 }
 
-void TinySlamNode::PublishTrajectory() {
-  path_.header().stamp(msgs::ToTime(last_stamp_s_));
-  path_pub_->Publish(path_);
+void TinySlamNode::PublishTrajectory(bool whole) {
+  path_pub_->Publish(
+      trajectory_.ToPath(config_.map_frame, last_stamp_s_, whole ? 0 : config_.trajectory_publish_max_poses));
 }
 
 }  // namespace ddslam::tinyslam

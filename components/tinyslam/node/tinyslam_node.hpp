@@ -8,8 +8,10 @@
 
 #include "checkpoint.hpp"
 #include "common/checkpoint_file.hpp"
+#include "common/duration_summary.hpp"
 #include "common/log.hpp"
 #include "common/static_mounts.hpp"
+#include "common/trajectory_record.hpp"
 #include "ddslam_msgs.h"
 #include "nav_msgs.h"
 #include "node_config.hpp"
@@ -49,7 +51,8 @@ class TinySlamNode {
   void PublishPose(const TinySlam::Update& update, const Time& stamp);
   void PublishStatus(const Time& stamp, double took_s, double match_score);
   void PublishMap();
-  void PublishTrajectory();
+  // /trajectory: thinned to trajectory_publish_max_poses while running, every pose when `whole`.
+  void PublishTrajectory(bool whole);
   void ResumeFrom(const CheckpointConfig& checkpoint);
   // Hands the current state to the checkpoint writer (if checkpoints are on and anything changed);
   // `after_write` runs once it is on disk.
@@ -63,13 +66,13 @@ class TinySlamNode {
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Path_>> path_pub_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::OccupancyGrid_>> map_pub_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SlamStatus_>> status_pub_;
-  nav_msgs::msg::dds_::Path_ path_;
+  TrajectoryRecord trajectory_;             // every processed scan's pose
   double last_stamp_s_ = 0;                 // the newest processed scan's stamp
   std::optional<double> last_map_stamp_s_;  // when /map was last sent (data time)
   size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
   size_t published_events_ = 0;  // processed + skipped + rejected in the last status
   StaticMounts mounts_;
-  std::vector<double> update_times_s_;
+  DurationSummary update_times_;
   RateLimitedLog bad_input_;
   double session_start_s_;  // names this mapping session (kept by a resume)
   std::unique_ptr<CheckpointWriter> checkpoint_;
