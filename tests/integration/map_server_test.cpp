@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <functional>
+#include <limits>
+
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
 #include "grid/map_io.hpp"
@@ -132,6 +135,69 @@ INSTANTIATE_TEST_SUITE_P(Vendors, MapServer,
                          ::testing::Values(Vendors{"cyclonedds", "cyclonedds", 190},
                                            Vendors{"fastdds", "cyclonedds", 191},
                                            Vendors{"cyclonedds", "fastdds", 192}),
+                         [](const auto& param_info) {
+                           return "server_" + param_info.param.server + "_test_" + param_info.param.test;
+                         });
+
+// Well-formed maps with hostile values, sent losslessly in order with a good map last: each is dropped
+// with its reason and counted, the good one is served, and the server lives on.
+class MapServerHostile : public ::testing::TestWithParam<Vendors> {};
+
+TEST_P(MapServerHostile, DropsAndCountsEveryMalformedMapAndServesTheGoodOne) {
+  const Vendors v = GetParam();
+  ChildProcess server(ServerArgs(
+      v, {"dds.topic_qos./map=lossless", "map_server.output_topic=/map_served", "map_server.save_on_shutdown=false"}));
+  transport::TransportConfig tc = Transport(v);
+  tc.topic_qos = {{"/map", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto pub = node.CreatePublisher<OccupancyGridMsg>("/map", QosProfile::kLatched);
+  std::optional<OccupancyGridMsg> served;
+  node.Subscribe<OccupancyGridMsg>("/map_served", QosProfile::kLatched,
+                                   [&](const auto& m, const auto&) { served = m; });
+  ASSERT_TRUE(node.SpinUntil([&] { return pub->MatchedCount() > 0; }, seconds(20))) << server.output();
+
+  const grid::OccupancyMap good = TestMap();
+  const auto base = [&] { return msgs::ToOccupancyGridMsg(good, "map", 12.0, 1.0); };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::pair<std::string, OccupancyGridMsg>> hostile;
+  const auto add = [&](const std::string& reason, const std::function<void(OccupancyGridMsg&)>& spoil) {
+    OccupancyGridMsg m = base();
+    spoil(m);
+    hostile.emplace_back(reason, m);
+  };
+  add("600 cells for 30 x 21", [](auto& m) { m.info().height(21); });
+  add("10 cells for 30 x 20", [](auto& m) { m.data().resize(10); });
+  add("600 cells for 65536 x 65536", [](auto& m) {
+    m.info().width(65536);
+    m.info().height(65536);
+  });
+  add("the map is empty", [](auto& m) { m.info().width(0); });
+  add("resolution must be finite and > 0", [](auto& m) { m.info().resolution(0.0f); });
+  add("resolution must be finite and > 0", [&](auto& m) { m.info().resolution(static_cast<float>(nan)); });
+  add("resolution must be finite and > 0", [](auto& m) { m.info().resolution(-0.05f); });
+  add("outside -1..100", [](auto& m) { m.data()[5] = 101; });
+  add("origin has a NaN", [&](auto& m) { m.info().origin().position().x(nan); });
+  add("not a unit quaternion", [](auto& m) { m.info().origin().orientation().w(0.0); });
+  add("header.frame_id is empty", [](auto& m) { m.header().frame_id(""); });
+  add("header.frame_id is 65536 characters", [](auto& m) { m.header().frame_id(std::string(65536, 'f')); });
+  for (const auto& [reason, m] : hostile) ASSERT_TRUE(pub->Publish(m)) << reason;
+  ASSERT_TRUE(pub->Publish(msgs::ToOccupancyGridMsg(good, "map", 12.5, 1.0)));
+  ASSERT_TRUE(pub->WaitForAcknowledgments(milliseconds(20000))) << server.output();
+  ASSERT_TRUE(node.SpinUntil([&] { return served.has_value(); }, seconds(20))) << server.output();
+  EXPECT_EQ(served->data(), good.data);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(served->header().stamp()), 12.5);
+  server.Signal(SIGINT);
+  ASSERT_EQ(server.WaitForExit(seconds(20)), 0) << server.output();
+  EXPECT_NE(server.output().find("received 1 maps, rejected " + std::to_string(hostile.size()) + " malformed"),
+            std::string::npos)
+      << server.output();
+  // The first warnings name their reasons (later ones may be rate-limited).
+  EXPECT_NE(server.output().find("/map: dropped a map: " + hostile[0].first), std::string::npos) << server.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, MapServerHostile,
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 129},
+                                           Vendors{"fastdds", "cyclonedds", 130}),
                          [](const auto& param_info) {
                            return "server_" + param_info.param.server + "_test_" + param_info.param.test;
                          });

@@ -115,6 +115,7 @@ std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
 }
 
 std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map) {
+  if (auto problem = CheckFrameId(map.header().frame_id(), "header.frame_id", false); !problem.empty()) return problem;
   const auto& info = map.info();
   if (!std::isfinite(info.resolution()) || info.resolution() <= 0) return "resolution must be finite and > 0";
   const uint64_t cells = static_cast<uint64_t>(info.width()) * info.height();

@@ -61,7 +61,7 @@ MapServerNode::MapServerNode(const Config& config, transport::Node& node)
 
 void MapServerNode::Finish() {
   if (config_.save_on_shutdown) SaveConfigured("shutdown");
-  LogInfo("received ", maps_received_, " maps");
+  LogInfo("received ", maps_received_, " maps, rejected ", maps_rejected_, " malformed");
 }
 
 // Publishes the map of a nav2 map file (throws grid::MapIoError).
@@ -87,6 +87,7 @@ void MapServerNode::SaveConfigured(const char* why) {
 void MapServerNode::OnMap(const OccupancyGridMsg& m) {
   const std::string problem = msgs::CheckOccupancyGrid(m);
   if (!problem.empty()) {
+    ++maps_rejected_;
     bad_input_.Warn(config_.input_topic, ": dropped a map: ", problem);
     return;
   }

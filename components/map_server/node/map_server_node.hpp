@@ -46,6 +46,7 @@ class MapServerNode {
   bool newest_from_file_ = false;            // loaded from load_map_yaml: any SLAM session replaces it
   std::optional<double> ignored_session_s_;  // on_new_session: keep, the session warned about
   uint64_t maps_received_ = 0;
+  uint64_t maps_rejected_ = 0;  // malformed maps dropped
   RateLimitedLog bad_input_;
 };
 

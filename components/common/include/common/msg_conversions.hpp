@@ -31,8 +31,8 @@ geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose);
 std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan);
 // Empty if the odometry pose is finite with a unit quaternion; otherwise the reason.
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom);
-// Empty if the map is consistent: finite resolution > 0, width * height cells, values -1..100, a
-// finite origin with a unit quaternion; otherwise the reason.
+// Empty if the map is consistent: a frame id (1..256 characters), finite resolution > 0, width * height cells, values
+// -1..100, a finite origin with a unit quaternion; otherwise the reason.
 std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map);
 
 // A checked LaserScan message as the project's scan type (mount: the laser's pose on the robot), and
