@@ -4,12 +4,16 @@
 // (the frame parser); or one text message after the upgrade (the protocol's JSON: subscribe,
 // unsubscribe, anything else). The client then half-closes and reads until the server hangs up: the
 // server must answer, close, and serve the next connection; a server that stops answering aborts.
-// Open finding (docs/reliability.md): after about 100 000 connections in 3 to 4 minutes, one connection
-// stalls past the 60 s limit, with the server's thread idle in poll(2) holding no connection; the
-// inputs saved when it happened do not stall alone (they are kept in regressions/bridge). With
-// DDSLAM_FUZZ_STALL_GDB set, a stall prints every thread's stack (gdb) before aborting.
+// Delivery stalls (docs/reliability.md): on these VMs, about once in 30 000 connections the client's
+// FIN stays unacknowledged (FIN_WAIT1) with the server's side already closed, no retransmission and
+// the kernel's TIME_WAIT timers frozen, until the waiting process's own poll timer fires, whatever
+// its limit (5, 20, 60 s and 1 s all tripped). So the client waits in 1 s slices: a slice that times
+// out and is followed by progress is counted as a kernel stall and reported at exit; 60 idle slices
+// are a server that stopped answering, and abort. With DDSLAM_FUZZ_STALL_GDB set, that abort prints
+// every thread's stack (gdb) first.
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -75,6 +79,33 @@ const char kUpgrade[] =
     "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
     "Sec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n";
 
+// Connections whose delivery stopped for a poll slice and then went on (reported at exit).
+int& KernelStalls() {
+  static int stalls = [] {
+    std::atexit([] {
+      if (KernelStalls() > 0)
+        std::fprintf(stderr, "bridge_fuzz: %d delivery stalls of 1 s or more recovered\n", KernelStalls());
+    });
+    return 0;
+  }();
+  return stalls;
+}
+
+// The connection's TCP state and the kernel's per-CPU backlog, printed the first time a wait times out.
+void ReportSlowDelivery(int fd) {
+  tcp_info info{};
+  socklen_t length = sizeof info;
+  getsockopt(fd, IPPROTO_TCP, TCP_INFO, &info, &length);
+  std::fprintf(stderr,
+               "bridge_fuzz: no answer within 1 s; client TCP state %u (4: FIN_WAIT1, 5: FIN_WAIT2), unacked %u\n",
+               static_cast<unsigned>(info.tcpi_state), info.tcpi_unacked);
+  if (FILE* f = std::fopen("/proc/net/softnet_stat", "r")) {
+    char line[512];
+    while (std::fgets(line, sizeof line, f) != nullptr) std::fprintf(stderr, "bridge_fuzz: softnet_stat %s", line);
+    std::fclose(f);
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -106,14 +137,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   SendAll(fd, request);
   shutdown(fd, SHUT_WR);
   char buffer[65536];
+  // Waits in 1 s slices (see the comment at the top).
+  int idle_slices = 0;
   for (;;) {
     pollfd p{fd, POLLIN, 0};
-    if (poll(&p, 1, 60000) != 1) {
+    if (poll(&p, 1, 1000) != 1) {
+      if (idle_slices == 0) ReportSlowDelivery(fd);
+      if (++idle_slices < 60) continue;
       std::fprintf(stderr, "bridge_fuzz: the server did not close the connection within 60 s\n");
       if (std::getenv("DDSLAM_FUZZ_STALL_GDB") != nullptr) {  // where every thread is, for the report
         std::system(("gdb -p " + std::to_string(getpid()) + " -batch -ex 'thread apply all bt' 1>&2").c_str());
       }
       std::abort();
+    }
+    if (idle_slices > 0) {
+      ++KernelStalls();
+      idle_slices = 0;
     }
     if (recv(fd, buffer, sizeof buffer, 0) <= 0) break;
   }
