@@ -4,7 +4,8 @@
 // peers use the lan profile (multicast discovery on the link), as a robot and a laptop on Wi-Fi do.
 // What must hold: every sample of a lossless topic arrives, in order; a latched sample reaches a
 // late joiner; sensor-QoS scans degrade (some are lost, none is corrupt, the writer never blocks);
-// after a 10 s partition discovery recovers and the late side gets the latched sample.
+// after a 10 s partition discovery recovers and the late side gets the latched sample; the whole
+// replay graph on the robot processes every scan while a workstation watches over the link.
 // Skipped (exit 77) where namespaces cannot be created; CI runs as root, where they can.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -43,6 +44,8 @@ double Field(const std::string& output, const std::string& key) {
 // The two namespaces and the link between them, removed when the test ends.
 class TwoHosts : public ::testing::TestWithParam<std::string> {
  protected:
+  static constexpr const char* kRobotAddress = "10.231.0.1";
+  static constexpr const char* kWorkstationAddress = "10.231.0.2";
   void SetUp() override {
     ip_ = IpPath();
     if (ip_.empty()) GTEST_SKIP() << "iproute2 (ip) is not installed";
@@ -60,9 +63,9 @@ class TwoHosts : public ::testing::TestWithParam<std::string> {
         << out;
     ASSERT_EQ(RunCommand({ip_, "link", "set", robot_link_, "netns", robot_}, &out), 0) << out;
     ASSERT_EQ(RunCommand({ip_, "link", "set", workstation_link_, "netns", workstation_}, &out), 0) << out;
-    for (const auto& [ns, link, address] : {std::make_tuple(robot_, robot_link_, "10.231.0.1/24"),
-                                            std::make_tuple(workstation_, workstation_link_, "10.231.0.2/24")}) {
-      ASSERT_EQ(RunCommand({ip_, "-n", ns, "addr", "add", address, "dev", link}, &out), 0) << out;
+    for (const auto& [ns, link, address] : {std::make_tuple(robot_, robot_link_, kRobotAddress),
+                                            std::make_tuple(workstation_, workstation_link_, kWorkstationAddress)}) {
+      ASSERT_EQ(RunCommand({ip_, "-n", ns, "addr", "add", std::string(address) + "/24", "dev", link}, &out), 0) << out;
       ASSERT_EQ(RunCommand({ip_, "-n", ns, "link", "set", "lo", "up"}, &out), 0) << out;
       ASSERT_EQ(RunCommand({ip_, "-n", ns, "link", "set", link, "up"}, &out), 0) << out;
       ASSERT_EQ(RunCommand({ip_, "-n", ns, "route", "add", "224.0.0.0/4", "dev", link}, &out), 0) << out;
@@ -79,14 +82,17 @@ class TwoHosts : public ::testing::TestWithParam<std::string> {
   // netem: applied when the kernel has it, else said so (these VMs' kernels have no sch_netem).
   void Impair(double loss_fraction, const std::vector<std::string>& netem) {
     const std::string iptables = Iptables();
-    for (const auto& [ns, link] :
-         {std::make_pair(robot_, robot_link_), std::make_pair(workstation_, workstation_link_)}) {
+    // Only what comes from the other host: a host's own multicast, looped back to it on the same
+    // interface, never crosses the air and is never lost there.
+    for (const auto& [ns, link, other_host] : {std::make_tuple(robot_, robot_link_, kWorkstationAddress),
+                                               std::make_tuple(workstation_, workstation_link_, kRobotAddress)}) {
       std::string out;
       if (loss_fraction > 0) {
-        ASSERT_EQ(RunCommand({ip_, "netns", "exec", ns, iptables, "-A", "INPUT", "-i", link, "-m", "statistic",
-                              "--mode", "random", "--probability", std::to_string(loss_fraction), "-j", "DROP"},
-                             &out),
-                  0)
+        ASSERT_EQ(
+            RunCommand({ip_, "netns", "exec", ns, iptables, "-A", "INPUT", "-i", link, "-s", other_host, "-m",
+                        "statistic", "--mode", "random", "--probability", std::to_string(loss_fraction), "-j", "DROP"},
+                       &out),
+            0)
             << out;
       }
       if (netem.empty()) continue;
@@ -103,12 +109,13 @@ class TwoHosts : public ::testing::TestWithParam<std::string> {
   }
   // A partition as a robot out of Wi-Fi range sees it: the link stays up, nothing gets through.
   void Partition(bool on) {
-    for (const auto& [ns, link] :
-         {std::make_pair(robot_, robot_link_), std::make_pair(workstation_, workstation_link_)}) {
+    for (const auto& [ns, link, other_host] : {std::make_tuple(robot_, robot_link_, kWorkstationAddress),
+                                               std::make_tuple(workstation_, workstation_link_, kRobotAddress)}) {
       std::string out;
-      ASSERT_EQ(
-          RunCommand({ip_, "netns", "exec", ns, Iptables(), on ? "-I" : "-D", "INPUT", "-i", link, "-j", "DROP"}, &out),
-          0)
+      ASSERT_EQ(RunCommand({ip_, "netns", "exec", ns, Iptables(), on ? "-I" : "-D", "INPUT", "-i", link, "-s",
+                            other_host, "-j", "DROP"},
+                           &out),
+                0)
           << out;
     }
   }
@@ -193,6 +200,53 @@ TEST_P(TwoHosts, AfterATenSecondPartitionDiscoveryRecoversAndTheLateSideGetsTheL
   EXPECT_EQ(late_reader->WaitForExit(seconds(60)), 0) << late_reader->output();
   EXPECT_EQ(Field(late_reader->output(), "received"), 1) << late_reader->output();
   EXPECT_EQ(latched_writer->WaitForExit(seconds(30)), 0) << latched_writer->output();
+}
+
+// The whole replay graph on the robot (the same processes a robot runs, with the replay for the
+// drivers), a workstation watching over the lossy link: the graph processes every scan it was sent,
+// as it does alone, and the workstation, joining after the data ended, gets the served map.
+TEST_P(TwoHosts, TheRobotGraphProcessesEveryScanWhileAWorkstationWatchesOverALossyLink) {
+  Impair(0.10, {"delay", "50ms", "10ms", "reorder", "25%", "50%"});
+  const int domain = 12;
+  // The simulated room for 20 s (100 scans at 5 Hz), replayed in real time.
+  std::string world_dir = ::testing::TempDir() + "ddslam_two_hosts_XXXXXX";
+  ASSERT_NE(mkdtemp(world_dir.data()), nullptr);
+  const std::string world = world_dir + "/room.yaml";
+  ASSERT_EQ(RunCommand({"/bin/sh", "-c",
+                        "sed 's/duration_s: 150.0/duration_s: 20.0/' '" + SourcePath("config/sim/room.yaml") + "' > '" +
+                            world + "' && grep -q 'duration_s: 20.0' '" + world + "'"}),
+            0);
+  const auto on = [&](const std::string& ns, std::vector<std::string> argv) {
+    argv.insert(argv.begin(), {ip_, "netns", "exec", ns, "/usr/bin/env", "DDSLAM_DDS_DISCOVERY=lan"});
+    return std::make_unique<ChildProcess>(argv);
+  };
+  auto graph = on(robot_, {BinPath("ddslam"), "launch", SourcePath("bringup/replay.yaml"), "--set", "dataset=" + world,
+                           "--set", "domain_id=" + std::to_string(domain), "--set", "vendor=" + GetParam(),
+                           // the replay starts once the graph's front ends subscribe, as drivers start
+                           // into a running graph: no scan goes out before its reader matched
+                           "--set", "replay.wait_subscribers=1", "--set", "replay.wait_for=/scan_raw,/odom_raw"});
+  const std::string sent_line = graph->WaitForLine("sent /scan_raw", seconds(120));
+  ASSERT_FALSE(sent_line.empty()) << graph->output();
+  const double sent = Field(sent_line, "sent /scan_raw");
+  EXPECT_GE(sent, 100) << sent_line;
+
+  // The workstation joins now, after the data: the latched map crosses the lossy link.
+  auto map_echo =
+      on(workstation_, {BinPath("ddslam"), "topic", "echo", "/map", "--once", "--wait-s", "60", "--array-limit", "4",
+                        "--set", "dds.vendor=" + GetParam(), "--set", "dds.domain_id=" + std::to_string(domain)});
+  EXPECT_EQ(map_echo->WaitForExit(seconds(120)), 0) << map_echo->output();
+  EXPECT_NE(map_echo->output().find("resolution:"), std::string::npos) << map_echo->output();
+  EXPECT_NE(map_echo->output().find("frame_id: map"), std::string::npos) << map_echo->output();
+
+  graph->Signal(SIGINT);
+  EXPECT_EQ(graph->WaitForExit(seconds(150)), 0) << graph->output();
+  const std::string& log = graph->output();
+  std::smatch processed;
+  ASSERT_TRUE(std::regex_search(log, processed, std::regex(R"(\[slam\].*processed ([0-9]+) scans, skipped ([0-9]+))")))
+      << log;
+  EXPECT_EQ(std::stod(processed[1]), sent) << log;  // unaffected by the link: every scan processed
+  EXPECT_EQ(std::stoi(processed[2]), 0) << log;
+  std::system(("rm -rf '" + world_dir + "'").c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TwoHosts, ::testing::Values("cyclonedds", "fastdds"),

@@ -84,6 +84,8 @@ struct ReplayOptions {
 // The simulated camera's optical frame and its parent (the mount), as the camera process names them.
 constexpr const char* kCameraFrame = "camera_link";
 constexpr const char* kOpticalFrame = "camera_optical_frame";
+// How long a real-time replay stays after its last sample (see the end of Replay).
+constexpr milliseconds kBestEffortLinger{1000};
 
 // "all" -> {}; "/scan_raw,/odom_raw" -> the topics.
 std::vector<std::string> TopicList(const std::string& text) {
@@ -461,6 +463,11 @@ int Replay(const ReplayOptions& o, const std::string& path, transport::Node& nod
     progress.Update(last > first ? done_s / (last - first) : 1.0, progress_text);
   }
   progress.Finish();
+  // Best effort has no acknowledgment to wait for, and a reader drops the samples of a writer whose
+  // participant it has heard leave: the vendors receive discovery and data on separate threads, so
+  // leaving at once can lose the last samples still queued at a reader (seen: the last /odom_raw of
+  // a real-time replay, 1 run in 15). A real-time replay stays a moment before it leaves.
+  if (!o.lossless) node.SpinUntil([] { return false; }, kBestEffortLinger);
   // Every sample must reach the subscribers before this process (and its history) goes away.
   if (o.lossless && !(acknowledged(scans) && acknowledged(odom) && acknowledged(landmarks) && acknowledged(ticks) &&
                       acknowledged(frames) && acknowledged(compressed_frames) && acknowledged(frame_info) &&
