@@ -117,6 +117,11 @@ TEST(RunErrors, AnUnknownBackendAndAMissingDatasetAreNamed) {
                        {{"DDSLAM_DOMAIN_ID", "198"}});
   EXPECT_EQ(backend.WaitForExit(seconds(60)), 2) << backend.output();
   EXPECT_NE(backend.output().find("--backend: tinyslam or fastslam"), std::string::npos) << backend.output();
+  ChildProcess domain({BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel.clf.gz"), "--set",
+                       "dds.domain_id=999", "--out", ::testing::TempDir() + "ddslam_run_unused"});
+  EXPECT_EQ(domain.WaitForExit(seconds(60)), 2) << domain.output();
+  EXPECT_NE(domain.output().find("--set dds.domain_id=999: a DDS domain id is an integer 0..230"), std::string::npos)
+      << domain.output();
   ChildProcess missing({BinPath("ddslam"), "run", "/nonexistent/log.clf"});
   EXPECT_EQ(missing.WaitForExit(seconds(60)), 3) << missing.output();
   EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
@@ -294,9 +299,11 @@ TEST(RunSimulation, LosslessIsLosslessAndDeterministicWithFastOdometryAndSlowSca
 TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   std::string dir = ::testing::TempDir() + "ddslam_run_sim_tiny_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
-  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/room.yaml"), "--out", dir, "--vendor", "fastdds"},
-                   {{"DDSLAM_DOMAIN_ID", "228"}});
+  // The vendor and domain as any verb takes them: the run's own participant follows them.
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/room.yaml"), "--out", dir, "--set",
+                    "dds.vendor=fastdds", "--set", "dds.domain_id=228"});
   ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+  EXPECT_NE(run.output().find("tinyslam on fastdds, domain 228"), std::string::npos) << run.output();
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
   EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.012) << metrics;  // published 0.004 m; dead reckoning ~1.4 m

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "cli_args.hpp"
@@ -45,6 +46,7 @@ struct RunOptions {
   std::string backend = "tinyslam";
   std::string out_dir;
   std::string vendor = "cyclonedds";
+  std::optional<int> domain;  // from --set dds.domain_id (or the graph's domain_id); else chosen
   int robot = -1;
   std::vector<std::string> sets;
   bool verbose = false;
@@ -159,7 +161,8 @@ int Run(const RunOptions& o) {
 
   // Our own DDS participant, on a domain of this run's own: poses, status, maps.
   const char* domain_env = std::getenv("DDSLAM_DOMAIN_ID");
-  const int domain = domain_env != nullptr ? std::atoi(domain_env) : 101 + static_cast<int>(getpid() % 120);
+  const int domain =
+      o.domain ? *o.domain : (domain_env != nullptr ? std::atoi(domain_env) : 101 + static_cast<int>(getpid() % 120));
   transport::TransportConfig transport;
   transport.vendor = o.vendor == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds;
   transport.domain_id = domain;
@@ -382,6 +385,19 @@ int RunMain(int argc, char** argv) {
     o.odom_topic = args.Value("--odom-topic").value_or("");
     o.image_topic = args.Value("--image-topic").value_or("");
     while (const auto s = args.Value("--set")) o.sets.push_back(*s);
+    // The run's own participant follows a vendor or domain set for the graph (the last one wins), so
+    // it hears what the processes publish.
+    for (const std::string& set : o.sets) {
+      const std::string key = set.substr(0, set.find('=')), value = set.substr(std::min(set.size(), key.size() + 1));
+      if (key == "dds.vendor" || key == "vendor") o.vendor = value;
+      if (key == "dds.domain_id" || key == "domain_id") {
+        char* end = nullptr;
+        const long id = std::strtol(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || id < 0 || id > 230)
+          throw std::invalid_argument("--set " + set + ": a DDS domain id is an integer 0..230");
+        o.domain = static_cast<int>(id);
+      }
+    }
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one DATASET (see ddslam run --help)");
     o.dataset = Absolute(positional[0]);
