@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 #include "common/config.hpp"
@@ -140,6 +142,63 @@ TEST(Simulator, WorldFileErrorsNameTheKey) {
   EXPECT_EQ(d.ground_truth.size(), 201u);
   std::ofstream(path) << "simulation:\n  duration_s: -1\n";
   EXPECT_THROW(ReadDataset(path, Format::kSimulation), DatasetError);
+}
+
+}  // namespace
+}  // namespace ddslam::datasets
+
+namespace ddslam::datasets {
+namespace {
+
+// A bundled world from config/sim, loaded as `ddslam run` loads it.
+SimulationOutput SimulateBundled(const std::string& name) {
+  const char* root = std::getenv("DDSLAM_SOURCE_DIR");
+  ConfigTree tree;
+  tree.LoadFile(std::string(root != nullptr ? root : ".") + "/config/sim/" + name);
+  SimulationConfig c = LoadSimulationConfig(tree);
+  tree.RejectUnknown();
+  return Simulate(c);
+}
+
+// The round room: the robot laps between the pillar ring (3 m from the centre) and the wall (5.5 m),
+// and every 3.5 m scan sees the wall or a pillar.
+TEST(BundledWorlds, TheRoundRoomKeepsTheRobotBetweenThePillarsAndTheWall) {
+  const SimulationOutput out = SimulateBundled("round_room.yaml");
+  ASSERT_GT(out.ground_truth.size(), 1000u);
+  double swept_rad = 0, last_angle = std::atan2(out.ground_truth[0].pose.y_m - 6.0, out.ground_truth[0].pose.x_m - 6.0);
+  for (const GroundTruthRecord& g : out.ground_truth) {
+    const double r = std::hypot(g.pose.x_m - 6.0, g.pose.y_m - 6.0);
+    ASSERT_GT(r, 3.4) << "at " << g.stamp_s;
+    ASSERT_LT(r, 5.2) << "at " << g.stamp_s;
+    const double angle = std::atan2(g.pose.y_m - 6.0, g.pose.x_m - 6.0);
+    swept_rad += std::remainder(angle - last_angle, 2 * M_PI);
+    last_angle = angle;
+  }
+  EXPECT_GT(std::abs(swept_rad), 2 * 2 * M_PI * 0.9);  // about two laps
+  size_t scans = 0;
+  for (const Record& r : out.records) {
+    const auto* scan = std::get_if<LaserRecord>(&r);
+    if (scan == nullptr) continue;
+    ++scans;
+    EXPECT_EQ(scan->ranges_m.size(), 360u);
+    const auto seen = std::count_if(scan->ranges_m.begin(), scan->ranges_m.end(), [](float m) { return m < 3.5f; });
+    EXPECT_GT(seen, 20) << "a scan at " << scan->stamp_s << " sees almost nothing";
+  }
+  EXPECT_EQ(scans, 1201u);
+}
+
+// The corridor: end to end inside its 2 m width.
+TEST(BundledWorlds, TheCorridorIsDrivenEndToEndInsideItsWidth) {
+  const SimulationOutput out = SimulateBundled("corridor.yaml");
+  double min_x = 1e9, max_x = -1e9;
+  for (const GroundTruthRecord& g : out.ground_truth) {
+    ASSERT_GT(g.pose.y_m, 0.2) << "at " << g.stamp_s;
+    ASSERT_LT(g.pose.y_m, 1.8) << "at " << g.stamp_s;
+    min_x = std::min(min_x, g.pose.x_m);
+    max_x = std::max(max_x, g.pose.x_m);
+  }
+  EXPECT_LT(min_x, 1.5);
+  EXPECT_GT(max_x, 38.5);
 }
 
 }  // namespace
