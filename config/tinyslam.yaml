@@ -52,3 +52,21 @@ tinyslam:
     coarse_xy_window_m: 0.2
     coarse_xy_step_m: 0.1
     coarse_sweep_beams: 60          # the sweep scores about this many beams, evenly spread
+  odometry_fusion:                  # weigh the match against odometry by the scan's curvature (docs/tinyslam.md)
+    enabled: true
+    score_temperature: 0.004        # information = -(score curvature) / this: smaller trusts the match more
+    curvature_step_cells: 3.0       # central differences of the score over this x/y step ...
+    curvature_step_rad: 0.05        # ... and this yaw step
+    xy_sigma_min_m: 0.001           # odometry step: sigma_xy = min + per_m * d + per_rad * |dyaw|
+    xy_sigma_per_m: 0.05
+    xy_sigma_per_rad: 0.02
+    yaw_sigma_min_rad: 0.0005       # ... sigma_yaw = min + per_m * d + per_rad * |dyaw|
+    yaw_sigma_per_m: 0.02
+    yaw_sigma_per_rad: 0.05
+    disagreement_scale: 2.0         # odometry this many sigmas from the match gets half its weight
+    noise_scale_initial: 1.0        # the sigmas' scale (on the variances) is learned from the disagreements:
+    judging_information_ratio: 0.3  # ... in directions where the match has this fraction of odometry's information
+    noise_increase_rate: 0.2        # ... quickly up (odometry worse than assumed)
+    noise_decrease_rate: 0.02       # ... slowly down (0 and 0: fixed)
+    noise_scale_min: 0.01           # ... within these bounds
+    noise_scale_max: 100.0

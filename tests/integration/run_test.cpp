@@ -296,6 +296,39 @@ TEST(RunSimulation, LosslessIsLosslessAndDeterministicWithFastOdometryAndSlowSca
   EXPECT_TRUE(trajectories[0] == trajectories[1]) << "the two runs' trajectories differ";
 }
 
+// The two worlds where a scan constrains the pose poorly in one direction (a round room with
+// pillars, a featureless corridor): with the default odometry fusion tinySLAM beats the odometry it
+// starts from, by more than a factor of 4 (measured 0.034 vs 0.318 m and 0.018 vs 2.782 m; the
+// matcher alone is worse than odometry on both, 0.802 and 7.619 m).
+TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak) {
+  const auto ate_of = [](const std::string& world, bool matcher, const char* domain) {
+    std::string dir = ::testing::TempDir() + "ddslam_run_weak_XXXXXX";
+    EXPECT_NE(mkdtemp(dir.data()), nullptr);
+    std::vector<std::string> args = {BinPath("ddslam"), "run", SourcePath(world), "--out", dir};
+    if (!matcher) {
+      for (const char* off : {"tinyslam.matcher.max_iterations=0", "tinyslam.matcher.coarse_yaw_window_rad=0",
+                              "tinyslam.matcher.coarse_xy_window_m=0"}) {
+        args.insert(args.end(), {"--set", off});
+      }
+    }
+    ChildProcess run(args, {{"DDSLAM_DOMAIN_ID", domain}});
+    EXPECT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+    const std::string metrics = ReadText(dir + "/metrics.json");
+    std::system(("rm -rf '" + dir + "'").c_str());
+    return JsonNumber(metrics, "rmse_m", "\"ate\"");
+  };
+  const double round_room_slam = ate_of("config/sim/round_room.yaml", true, "166");
+  const double round_room_odometry = ate_of("config/sim/round_room.yaml", false, "167");
+  const double corridor_slam = ate_of("config/sim/corridor.yaml", true, "168");
+  const double corridor_odometry = ate_of("config/sim/corridor.yaml", false, "169");
+  std::printf("round room ATE %.3f m (odometry alone %.3f m); corridor %.3f m (%.3f m)\n", round_room_slam,
+              round_room_odometry, corridor_slam, corridor_odometry);
+  EXPECT_LT(round_room_slam, 0.25 * round_room_odometry);
+  EXPECT_LT(corridor_slam, 0.25 * corridor_odometry);
+  EXPECT_LT(round_room_slam, 0.08);
+  EXPECT_LT(corridor_slam, 0.05);
+}
+
 TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   std::string dir = ::testing::TempDir() + "ddslam_run_sim_tiny_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
@@ -306,30 +339,42 @@ TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   EXPECT_NE(run.output().find("tinyslam on fastdds, domain 228"), std::string::npos) << run.output();
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.012) << metrics;  // published 0.004 m; dead reckoning ~1.4 m
+  // 0.010 m with the default odometry fusion (0.004 m matcher alone); dead reckoning ~1.4 m.
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.015) << metrics;
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 // A 5 Hz spinning lidar (beams swept over the scan period, time_increment > 0) on a robot turning at
 // 1.5 rad/s: with the default deskew every scan is processed and the trajectory error is a fraction
-// of what the same scans give used as they are.
+// of what the same scans give used as they are: the matcher alone (odometry fusion off) and, by less,
+// with the default fusion, whose odometry weight (this world's odometry is 5 % noisy) costs accuracy
+// where every scan is well constrained.
 TEST(RunSimulation, DeskewCorrectsTheSweepOfAFastTurningSpinningLidar) {
-  double ate_m[2] = {0, 0};
-  for (const bool deskew : {true, false}) {
-    std::string dir = ::testing::TempDir() + "ddslam_run_deskew_XXXXXX";
-    ASSERT_NE(mkdtemp(dir.data()), nullptr);
-    ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/fast_turns.yaml"), "--out", dir, "--set",
-                      std::string("tinyslam.deskew=") + (deskew ? "true" : "false")},
-                     {{"DDSLAM_DOMAIN_ID", deskew ? "229" : "230"}});
-    ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
-    const std::string metrics = ReadText(dir + "/metrics.json");
-    EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
-    ate_m[deskew ? 0 : 1] = JsonNumber(metrics, "rmse_m", "\"ate\"");
-    std::system(("rm -rf '" + dir + "'").c_str());
+  double ate_m[2][2] = {{0, 0}, {0, 0}};  // [fusion][deskew]
+  const char* domains[2][2] = {{"164", "165"}, {"230", "229"}};
+  for (const bool fusion : {false, true}) {
+    for (const bool deskew : {true, false}) {
+      std::string dir = ::testing::TempDir() + "ddslam_run_deskew_XXXXXX";
+      ASSERT_NE(mkdtemp(dir.data()), nullptr);
+      ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/fast_turns.yaml"), "--out", dir, "--set",
+                        std::string("tinyslam.deskew=") + (deskew ? "true" : "false"), "--set",
+                        std::string("tinyslam.odometry_fusion.enabled=") + (fusion ? "true" : "false")},
+                       {{"DDSLAM_DOMAIN_ID", domains[fusion][deskew]}});
+      ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+      const std::string metrics = ReadText(dir + "/metrics.json");
+      EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
+      ate_m[fusion][deskew] = JsonNumber(metrics, "rmse_m", "\"ate\"");
+      std::system(("rm -rf '" + dir + "'").c_str());
+    }
   }
-  std::printf("fast turns, 5 Hz sweep: ATE %.4f m with deskew, %.4f m without\n", ate_m[0], ate_m[1]);
-  EXPECT_LT(ate_m[0], 0.012);
-  EXPECT_LT(ate_m[0], 0.3 * ate_m[1]);
+  std::printf(
+      "fast turns, 5 Hz sweep: ATE %.4f m with deskew, %.4f m without (matcher alone); %.4f / %.4f m with the "
+      "odometry fusion\n",
+      ate_m[0][1], ate_m[0][0], ate_m[1][1], ate_m[1][0]);
+  EXPECT_LT(ate_m[0][1], 0.012);
+  EXPECT_LT(ate_m[0][1], 0.3 * ate_m[0][0]);
+  EXPECT_LT(ate_m[1][1], 0.035);
+  EXPECT_LT(ate_m[1][1], 0.8 * ate_m[1][0]);
 }
 
 }  // namespace

@@ -100,9 +100,12 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   }
   const double odom_error = std::hypot(reported.x_m - truth.x_m, reported.y_m - truth.y_m);
   const double slam_error = std::hypot(poses.back().x_m - truth.x_m, poses.back().y_m - truth.y_m);
+  // The match is weighed against the odometry (tinyslam/odometry_fusion.hpp): a heading drift of
+  // 17 degrees per metre pulls the pose by about 2 degrees until the learned odometry noise has
+  // grown (matcher alone: 0.05 m, 1 degree).
   EXPECT_GT(odom_error, 0.2);
-  EXPECT_LT(slam_error, 0.08) << "odometry error " << odom_error;
-  EXPECT_LT(std::abs(grid::WrapAngle(poses.back().yaw_rad - truth.yaw_rad)), 2 * M_PI / 180);
+  EXPECT_LT(slam_error, 0.12) << "odometry error " << odom_error;
+  EXPECT_LT(std::abs(grid::WrapAngle(poses.back().yaw_rad - truth.yaw_rad)), 3 * M_PI / 180);
   // While running, /trajectory is thinned but ends at the newest pose.
   const double last_stamp_s = 10.0 + 0.1 * (kSteps - 1);
   const auto ends_at_last_scan = [&](const nav_msgs::msg::dds_::Path_& p) {

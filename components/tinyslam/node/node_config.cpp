@@ -43,6 +43,26 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   m.Get("odometry_prior_yaw_per_rad2", c.core.matcher.odometry_prior_yaw_per_rad2, 0.0, 1e6);
   m.GetInt<uint64_t>("seed", c.core.matcher.seed, 0, std::numeric_limits<int64_t>::max());
 
+  const ConfigSection f = s.Sub("odometry_fusion");
+  OdometryFusionConfig& fusion = c.core.odometry_fusion;
+  f.Get("enabled", fusion.enabled);
+  f.Get("score_temperature", fusion.score_temperature, 1e-9, 1e6);
+  f.Get("curvature_step_cells", fusion.curvature_step_cells, 0.01, 100.0);
+  f.Get("curvature_step_rad", fusion.curvature_step_rad, 1e-5, 1.0);
+  f.Get("disagreement_scale", fusion.disagreement_scale, 1e-3, 1e6);
+  f.Get("noise_scale_initial", fusion.noise_scale_initial, 1e-6, 1e6);
+  f.Get("judging_information_ratio", fusion.judging_information_ratio, 0.0, 1e6);
+  f.Get("noise_increase_rate", fusion.noise_increase_rate, 0.0, 1.0);
+  f.Get("noise_decrease_rate", fusion.noise_decrease_rate, 0.0, 0.5);
+  f.Get("noise_scale_min", fusion.noise_scale_min, 1e-6, 1.0);
+  f.Get("noise_scale_max", fusion.noise_scale_max, 1.0, 1e6);
+  f.Get("xy_sigma_min_m", fusion.xy_sigma_min_m, 1e-6, 100.0);
+  f.Get("xy_sigma_per_m", fusion.xy_sigma_per_m, 0.0, 100.0);
+  f.Get("xy_sigma_per_rad", fusion.xy_sigma_per_rad, 0.0, 100.0);
+  f.Get("yaw_sigma_min_rad", fusion.yaw_sigma_min_rad, 1e-6, 100.0);
+  f.Get("yaw_sigma_per_m", fusion.yaw_sigma_per_m, 0.0, 100.0);
+  f.Get("yaw_sigma_per_rad", fusion.yaw_sigma_per_rad, 0.0, 100.0);
+
   GetTopic(s, "scan_topic", c.scan_topic);
   GetTopic(s, "odom_topic", c.odom_topic);
   s.Get("map_frame", c.map_frame);

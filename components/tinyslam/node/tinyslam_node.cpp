@@ -141,6 +141,9 @@ void TinySlamNode::Finish() {
   LogInfo("processed ", processed_, " scans, skipped ", skipped_, ", rejected ", rejected_, "; update time median ",
           update_times_.Quantile(0.5) * 1e3, " ms, p95 ", update_times_.Quantile(0.95) * 1e3, " ms, max ",
           update_times_.max_s() * 1e3, " ms");
+  if (config_.core.odometry_fusion.enabled) {
+    LogInfo("odometry noise learned: ", slam_.odometry_noise_scale(), " x the configured variances");
+  }
 }
 
 void TinySlamNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg) {
@@ -275,11 +278,13 @@ void TinySlamNode::PublishPose(const TinySlam::Update& update, const Time& stamp
   msg.header().stamp(stamp);
   msg.header().frame_id(config_.map_frame);
   msg.pose().pose(msgs::ToPose(update.pose));
-  // Nominal uncertainty of a grid match: one cell in x and y, half a degree in yaw.
-  const double r = config_.core.map.resolution_m;
-  msg.pose().covariance()[0] = r * r;
-  msg.pose().covariance()[7] = r * r;
-  msg.pose().covariance()[35] = std::pow(0.5 * M_PI / 180.0, 2);
+  // The pose's covariance against the map (x, y, yaw of the row-major 6 x 6, the others 0 as in 2D
+  // SLAM): the match weighed against the odometry step (tinyslam/odometry_fusion.hpp).
+  static constexpr int kRow[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      msg.pose().covariance()[static_cast<size_t>(kRow[i] * 6 + kRow[j])] = update.covariance(i, j);
+  }
   pose_pub_->Publish(msg);
 }
 

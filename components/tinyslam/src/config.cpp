@@ -34,6 +34,25 @@ void TinySlamConfig::Validate() const {
   if (matcher.match_beams < 1) fail("matcher.match_beams", "must be >= 1");
   if (matcher.coarse_sweep_beams < 1) fail("matcher.coarse_sweep_beams", "must be >= 1");
   if (matcher.coarse_match_beams < 1) fail("matcher.coarse_match_beams", "must be >= 1");
+  const OdometryFusionConfig& f = odometry_fusion;
+  if (!(f.score_temperature > 0)) fail("odometry_fusion.score_temperature", "must be > 0");
+  if (!(f.curvature_step_cells > 0 && f.curvature_step_rad > 0)) {
+    fail("odometry_fusion.curvature_step_cells", "curvature steps must be > 0");
+  }
+  if (!(f.xy_sigma_min_m > 0 && f.yaw_sigma_min_rad > 0)) {
+    fail("odometry_fusion.xy_sigma_min_m", "the minimum sigmas must be > 0 (the odometry covariance is inverted)");
+  }
+  if (!(f.xy_sigma_per_m >= 0 && f.xy_sigma_per_rad >= 0 && f.yaw_sigma_per_m >= 0 && f.yaw_sigma_per_rad >= 0)) {
+    fail("odometry_fusion.xy_sigma_per_m", "sigma growth rates must be >= 0");
+  }
+  if (!(f.disagreement_scale > 0)) fail("odometry_fusion.disagreement_scale", "must be > 0");
+  if (!(f.noise_increase_rate >= 0 && f.noise_decrease_rate >= 0 && f.noise_decrease_rate < 1)) {
+    fail("odometry_fusion.noise_decrease_rate", "learning rates must be >= 0 (the decrease rate < 1)");
+  }
+  if (!(f.noise_scale_min > 0 && f.noise_scale_min <= f.noise_scale_initial &&
+        f.noise_scale_initial <= f.noise_scale_max)) {
+    fail("odometry_fusion.noise_scale_initial", "must lie in [noise_scale_min, noise_scale_max], noise_scale_min > 0");
+  }
 }
 
 }  // namespace ddslam::tinyslam

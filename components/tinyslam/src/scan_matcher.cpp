@@ -7,7 +7,7 @@
 namespace ddslam::tinyslam {
 
 double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-                          const grid::Pose2& pose, int stride_beams) const {
+                          const grid::Pose2& pose, int stride_beams) {
   const grid::Pose2 laser = grid::Compose(pose, mount);
   const double c = std::cos(laser.yaw_rad), s = std::sin(laser.yaw_rad);
   double sum = 0;

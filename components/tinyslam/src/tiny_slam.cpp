@@ -2,10 +2,15 @@
 #include "tinyslam/tiny_slam.hpp"
 
 #include "tinyslam/deskew.hpp"
+#include "tinyslam/odometry_fusion.hpp"
 
 namespace ddslam::tinyslam {
 
-TinySlam::TinySlam(const TinySlamConfig& config) : config_(config), inserter_(config.map), matcher_(config.matcher) {
+TinySlam::TinySlam(const TinySlamConfig& config)
+    : config_(config),
+      inserter_(config.map),
+      matcher_(config.matcher),
+      odometry_noise_scale_(config.odometry_fusion.noise_scale_initial) {
   config_.Validate();
 }
 
@@ -27,11 +32,30 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
                                                   grid::Point2{pose_.x_m - size / 2, pose_.y_m - size / 2},
                                                   config_.map.growable, config_.map.unknown_match_value);
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, config_.map.insert_quality);
+    update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
-    const grid::Pose2 predicted = last_odom_ ? grid::Compose(pose_, grid::Between(*last_odom_, odom_pose)) : pose_;
+    const grid::Pose2 odometry_step = last_odom_ ? grid::Between(*last_odom_, odom_pose) : grid::Pose2{};
+    const grid::Pose2 predicted = grid::Compose(pose_, odometry_step);
     const ScanMatcher::Result match = matcher_.Match(*grid_, ends, scan.mount, predicted);
-    pose_ = match.pose;
+    // Right after an odometry restart the motion since the last scan is unknown: a wide prior.
+    const Eigen::Matrix3d odometry_covariance =
+        last_odom_ ? (odometry_noise_scale_ * OdometryStepCovariance(config_.odometry_fusion, odometry_step)).eval()
+                   : Eigen::Matrix3d::Identity().eval();
+    if (config_.odometry_fusion.enabled) {
+      const int stride = ScanMatcher::BeamStride(ends.size(), config_.matcher.match_beams);
+      const Eigen::Matrix3d information =
+          MatchInformation(*grid_, ends, scan.mount, match.pose, stride, config_.odometry_fusion);
+      const FusedPose fused =
+          FuseWithOdometry(match.pose, information, predicted, odometry_covariance, config_.odometry_fusion);
+      pose_ = fused.pose;
+      update.covariance = fused.covariance;
+      if (last_odom_)
+        odometry_noise_scale_ = AdaptOdometryNoiseScale(odometry_noise_scale_, fused, config_.odometry_fusion);
+    } else {
+      pose_ = match.pose;
+      update.covariance = odometry_covariance;
+    }
     update.match_score = match.score;
     update.iterations = match.iterations;
     update.corrected = match.improved;

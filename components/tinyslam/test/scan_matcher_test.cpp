@@ -33,6 +33,7 @@ TEST_P(MatcherUndoesOffset, SecondScanLandsOnTheTruePose) {
     const auto world = testing::Room();
     TinySlamConfig config = Config();
     config.matcher.seed = seed;
+    config.odometry_fusion.enabled = false;  // the matcher alone
     TinySlam slam(config);
     const grid::Pose2 first{3.0, 2.5, 0.3};
     // Build the map from a few poses close to the first one, with exact odometry.
@@ -50,6 +51,36 @@ TEST_P(MatcherUndoesOffset, SecondScanLandsOnTheTruePose) {
     EXPECT_NEAR(update.pose.y_m, truth.y_m, kCell);
     EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad), 0.0, kDegree);
     EXPECT_LE(update.iterations, Config().matcher.max_iterations);
+  }
+}
+
+TEST_P(MatcherUndoesOffset, WeighedAgainstOdometryTheSlipCostsAtMostTwoCells) {
+  // The same offsets through the odometry fusion (odometry_fusion.hpp): a 0.1 m error on a 0.2 m
+  // step is 8 sigma of the default odometry noise, so the Cauchy weight leaves the odometry a
+  // little pull, and the noise scale starts at 1 (nothing learned yet on a 4-scan map).
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto world = testing::Room();
+    TinySlamConfig config = Config();
+    config.matcher.seed = seed;
+    config.odometry_fusion.enabled = true;
+    TinySlam slam(config);
+    for (const grid::Pose2& p :
+         {grid::Pose2{3.0, 2.5, 0.3}, grid::Pose2{3.1, 2.5, 0.35}, grid::Pose2{3.2, 2.55, 0.4}}) {
+      ASSERT_TRUE(slam.AddScan(world.ScanFrom(p, 360, 2 * M_PI * 359 / 360, 12.0), p).accepted);
+    }
+    const grid::Pose2 truth{3.4, 2.6, 0.45};
+    const Offset o = GetParam();
+    const grid::Pose2 reported{truth.x_m + o.dx_m, truth.y_m + o.dy_m, truth.yaw_rad + o.dyaw_rad};
+    const auto update = slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), reported);
+    ASSERT_TRUE(update.accepted);
+    EXPECT_NEAR(update.pose.x_m, truth.x_m, 2 * kCell);
+    EXPECT_NEAR(update.pose.y_m, truth.y_m, 2 * kCell);
+    EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad), 0.0, 2 * kDegree);
+    // Closer to the truth than the odometry was.
+    EXPECT_LT(std::hypot(update.pose.x_m - truth.x_m, update.pose.y_m - truth.y_m) +
+                  std::abs(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad)),
+              std::hypot(o.dx_m, o.dy_m) + std::abs(o.dyaw_rad));
   }
 }
 
@@ -118,7 +149,8 @@ testing::SyntheticWorld Corridor() {
 
 TEST(ScanMatcher, OdometryPriorHoldsTheFlatDirectionOfACorridor) {
   // The second scan sees 0.5 m of wall the map does not hold yet; without the prior the search
-  // slides back along the corridor to put those end points on known wall.
+  // slides back along the corridor to put those end points on known wall. (The map's end 4 m ahead
+  // is a real feature here, so the odometry fusion would follow the slide as well.)
   const auto world = Corridor();
   const grid::Pose2 first{5.0, 1.0, 0.0};
   const grid::Pose2 truth{5.5, 1.02, 0.01};
@@ -126,6 +158,7 @@ TEST(ScanMatcher, OdometryPriorHoldsTheFlatDirectionOfACorridor) {
     TinySlamConfig c = Config();
     c.matcher.seed = seed;
     c.matcher.odometry_prior_xy_per_m2 = prior_xy_per_m2;
+    c.odometry_fusion.enabled = false;  // the matcher's own prior, alone
     TinySlam slam(c);
     EXPECT_TRUE(slam.AddScan(world.ScanFrom(first, 360, 2 * M_PI * 359 / 360, 4.0), first).accepted);
     return slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 4.0), truth);

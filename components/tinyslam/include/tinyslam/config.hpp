@@ -59,9 +59,39 @@ struct MatcherConfig {
   int coarse_sweep_beams = 60;  // the sweep scores about this many beams, evenly spread
 };
 
+// Weighing the match against the odometry prediction (tinyslam/odometry_fusion.hpp, Eqs. 1-3).
+struct OdometryFusionConfig {
+  bool enabled = true;
+  // Eq. (1): the score difference worth one unit of log-likelihood (the smaller, the more the match
+  // outweighs odometry), and the central differences' steps.
+  double score_temperature = 0.004;
+  double curvature_step_cells = 3.0;
+  double curvature_step_rad = 0.05;
+  // The odometry step's standard deviations Q_0, Eq. (2).
+  double xy_sigma_min_m = 0.001;
+  double xy_sigma_per_m = 0.05;
+  double xy_sigma_per_rad = 0.02;
+  double yaw_sigma_min_rad = 0.0005;
+  double yaw_sigma_per_m = 0.02;
+  double yaw_sigma_per_rad = 0.05;
+  // Eq. (3): a disagreement of this many standard deviations halves the odometry's weight.
+  double disagreement_scale = 2.0;
+  // Eq. (4): the odometry noise scale at the start, its learning rates up and down (both 0: fixed)
+  // and its bounds.
+  double noise_scale_initial = 1.0;
+  // Only directions where the match's information is at least this fraction of the odometry's
+  // (lambda_i of Eq. 3) judge the odometry; where the scan says nothing, d_i is 0 whatever Q is.
+  double judging_information_ratio = 0.3;
+  double noise_increase_rate = 0.2;
+  double noise_decrease_rate = 0.02;
+  double noise_scale_min = 0.01;
+  double noise_scale_max = 100.0;
+};
+
 struct TinySlamConfig {
   MapConfig map;
   MatcherConfig matcher;
+  OdometryFusionConfig odometry_fusion;
 
   // Throws std::invalid_argument naming the key (e.g. "map.resolution_m") for a bad combination.
   void Validate() const;

@@ -31,16 +31,17 @@ class ScanMatcher {
                const grid::Pose2& prediction);
 
   // How well every `stride`-th end point fits the map from robot pose `pose` (higher is better).
-  double Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-               const grid::Pose2& pose, int stride = 1) const;
+  static double Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                      const grid::Pose2& pose, int stride = 1);
+
+  // Every n-th beam, so that about `target_beams` of `beams` are scored (all if fewer).
+  static int BeamStride(size_t beams, int target_beams);
 
  private:
   // The best pose of the optional coarse sweep (yaw, then x/y), or `guess` if nothing beats it.
   grid::Pose2 CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                            const grid::Pose2& guess) const;
 
-  // Every n-th beam, so that about `target_beams` of `beams` are scored (all if fewer).
-  static int BeamStride(size_t beams, int target_beams);
   // The odometry prior's penalty for moving `candidate` away from `prediction`.
   double OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate) const;
 

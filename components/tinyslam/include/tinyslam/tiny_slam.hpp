@@ -1,9 +1,11 @@
 #pragma once
 // tinySLAM (Huletski, Kartashov, Krinkin, "The tinySLAM improvements"): a single-hypothesis grid SLAM.
 // Each scan: predict the pose from the odometry delta (no robot model), correct it with the
-// Monte-Carlo matcher, insert the scan at the corrected pose with the lower refined quality if the
-// matcher moved it. Scans are not interpolated between poses (the paper); a scan with a time
-// increment is deskewed with the odometry's motion over its sweep (an addition to the paper).
+// Monte-Carlo matcher, weigh the match against the odometry by how well the scan constrains each
+// direction (tinyslam/odometry_fusion.hpp, an addition to the paper), insert the scan at the corrected pose with the
+// lower refined quality if the matcher moved it. Scans are not interpolated between poses (the paper); a scan with a
+// time increment is deskewed with the odometry's motion over its sweep (an addition to the paper).
+#include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <string>
@@ -28,6 +30,9 @@ class TinySlam {
     double match_score = 0;
     int iterations = 0;
     bool corrected = false;
+    // The pose's covariance (x, y, yaw) against the map: the fused match and odometry step
+    // (odometry_fusion.hpp Eq. 3), or the odometry step alone when the fusion is off.
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   };
 
   // `odom_pose` is the robot's odometry pose at the scan's stamp; `sweep_motion`, when given, the
@@ -48,6 +53,8 @@ class TinySlam {
   // The map, once the first scan is in.
   const grid::OccupancyGrid* map() const { return grid_.get(); }
   size_t scans_inserted() const { return scans_inserted_; }
+  // The learned scale of the odometry noise (odometry_fusion.hpp Eq. 4).
+  double odometry_noise_scale() const { return odometry_noise_scale_; }
 
  private:
   TinySlamConfig config_;
@@ -57,6 +64,7 @@ class TinySlam {
   grid::Pose2 pose_;
   std::optional<grid::Pose2> last_odom_;
   size_t scans_inserted_ = 0;
+  double odometry_noise_scale_;
 };
 
 }  // namespace ddslam::tinyslam
