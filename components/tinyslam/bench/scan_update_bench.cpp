@@ -26,6 +26,7 @@ void ScanUpdate(benchmark::State& state) {
     scans.push_back(world.ScanFrom(path.back(), beams, fov, 30.0));
   }
   tinyslam::TinySlamConfig config;
+  config.odometry_fusion.enabled = state.range(1) != 0;  // the baseline: the matcher alone
   config.map.growable = false;
   config.map.initial_size_m = 4000 * config.map.resolution_m;  // 4000 x 4000 cells
   tinyslam::TinySlam slam(config);
@@ -47,7 +48,8 @@ void ScanUpdate(benchmark::State& state) {
   state.counters["map_MB"] = static_cast<double>(slam.map()->MemoryBytes()) / 1e6;
 }
 
-BENCHMARK(ScanUpdate)->Arg(682)->Arg(1081)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Args: beams, odometry fusion (1: on, the default; 0: the matcher alone, the baseline).
+BENCHMARK(ScanUpdate)->Args({682, 1})->Args({1081, 1})->Args({1081, 0})->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
