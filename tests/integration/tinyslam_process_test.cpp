@@ -2,6 +2,7 @@
 // drifting odometry of a known path) and checks the poses and the map that come back.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -66,9 +67,12 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
   auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
   std::vector<grid::Pose2> poses;
+  std::vector<std::array<double, 36>> covariances;
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
-      "/pose", QosProfile::kState,
-      [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
+      "/pose", QosProfile::kState, [&](const auto& m, const auto&) {
+        poses.push_back(msgs::ToPose2(m.pose().pose()));
+        covariances.push_back(m.pose().covariance());
+      });
   nav_msgs::msg::dds_::OccupancyGrid_ map;
   bool have_map = false;
   node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>("/map", QosProfile::kLatched, [&](const auto& m, const auto&) {
@@ -106,6 +110,21 @@ TEST_P(TinySlamProcess, CorrectsDriftingOdometryAndPublishesTheMap) {
   EXPECT_GT(odom_error, 0.2);
   EXPECT_LT(slam_error, 0.12) << "odometry error " << odom_error;
   EXPECT_LT(std::abs(grid::WrapAngle(poses.back().yaw_rad - truth.yaw_rad)), 3 * M_PI / 180);
+  // /pose carries the fused match's covariance (x, y, yaw of the row-major 6 x 6): symmetric, positive
+  // on the diagonal, a few centimetres and under a few degrees here, z / roll / pitch left 0.
+  for (const auto& c : covariances) {
+    EXPECT_GT(c[0], 0.0);
+    EXPECT_GT(c[7], 0.0);
+    EXPECT_GT(c[35], 0.0);
+    EXPECT_LT(std::sqrt(c[0]), 0.05);
+    EXPECT_LT(std::sqrt(c[35]), 3 * M_PI / 180);
+    EXPECT_DOUBLE_EQ(c[1], c[6]);
+    EXPECT_DOUBLE_EQ(c[5], c[30]);
+    EXPECT_DOUBLE_EQ(c[11], c[31]);
+    EXPECT_GT(c[0] * c[7], c[1] * c[1]);  // a positive determinant of the x / y block
+    EXPECT_EQ(c[14], 0.0);
+    EXPECT_EQ(c[21], 0.0);
+  }
   // While running, /trajectory is thinned but ends at the newest pose.
   const double last_stamp_s = 10.0 + 0.1 * (kSteps - 1);
   const auto ends_at_last_scan = [&](const nav_msgs::msg::dds_::Path_& p) {

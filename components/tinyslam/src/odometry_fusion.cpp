@@ -84,7 +84,8 @@ FusedPose FuseWithOdometry(const grid::Pose2& matched, const Eigen::Matrix3d& ma
   }
   const Eigen::Matrix3d weighted =
       lower * eigen.eigenvectors() * weights.asDiagonal() * eigen.eigenvectors().transpose() * lower.transpose();
-  const Eigen::Matrix3d covariance = (match_information + weighted).inverse();
+  const Eigen::Matrix3d inverse = (match_information + weighted).inverse();
+  const Eigen::Matrix3d covariance = 0.5 * (inverse + inverse.transpose());  // exactly symmetric, as /pose's
   const Eigen::Vector3d step = covariance * weighted * disagreement;
   const double mean_innovation = innovation_directions > 0 ? innovation_sum / innovation_directions : 0.0;
   return {{matched.x_m + step.x(), matched.y_m + step.y(), grid::WrapAngle(matched.yaw_rad + step.z())},
