@@ -127,6 +127,29 @@ TEST(RunErrors, AnUnknownBackendAndAMissingDatasetAreNamed) {
   EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
 }
 
+// A log whose stamps cannot be replayed (all zero, as many Radish logs) runs on the synthetic clock,
+// 0.1 s per scan. Every third scan of the Intel log is 1-2 m from the one before: at 0.1 s that is
+// faster than the odometry speed check allows, which would take each step for a restarted
+// odometry source and drop the scans waiting for it (4 of 33 processed with the check on). `ddslam
+// run` switches the check off on a synthetic clock: every scan is processed.
+TEST(RunSyntheticClock, ALogWithoutUsableStampsLosesNoScanToTheOdometrySpeedCheck) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_synthetic_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::string log = dir + "/zero_stamps.clf";
+  ASSERT_EQ(std::system(("zcat '" + SourcePath("tests/data/carmen/intel-first100.clf.gz") +
+                         "' | awk '$1 == \"FLASER\" { if (++n % 3 == 0) { $(NF) = 0; $(NF - 2) = 0; print } }' > '" +
+                         log + "'")
+                            .c_str()),
+            0);
+  ChildProcess run({BinPath("ddslam"), "run", log, "--out", dir + "/out"}, {{"DDSLAM_DOMAIN_ID", "179"}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/out/processes.log");
+  EXPECT_NE(run.output().find("synthetic clock"), std::string::npos) << run.output();
+  const std::string metrics = ReadText(dir + "/out/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 33) << metrics;
+  EXPECT_EQ(JsonNumber(metrics, "rejected"), 0) << metrics;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 TEST(RunErrors, ALogCutOffMidLineStopsUnlessSkipBadLinesIsGiven) {
   // A log whose last line was cut off at power-off: without --skip-bad-lines the run stops before
   // anything starts, naming the file and line; with it the line is skipped, counted and said.

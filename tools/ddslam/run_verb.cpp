@@ -100,6 +100,7 @@ struct DatasetSummary {
   size_t events = 0;        // messages the backend will account for
   std::string event_name = "scans";
   bool grid_for_fastslam = false;  // scans and landmarks: fastslam maps with its per-particle grid
+  bool synthetic_clock = false;    // replayed on the synthetic clock: no speed can be judged from stamps
   double first_s = 0, last_s = 0;
   std::string notes;  // what the reader dropped or changed
   eval::Trajectory ground_truth;
@@ -122,6 +123,7 @@ DatasetSummary Summarise(const RunOptions& o) {
   for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
   for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
   d.notes = data.notes;
+  d.synthetic_clock = data.synthetic_clock;
   size_t scans = 0, odometry = 0, sightings = 0;
   for (const auto& r : data.records) {
     scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
@@ -180,6 +182,11 @@ int Run(const RunOptions& o) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
+  // On a synthetic clock a robot moving 1 m between scans 0.1 s apart looks like an odometry
+  // restart to the backends' speed check, which then drops the odometry and the scans waiting for it.
+  if (dataset.synthetic_clock) {
+    overrides.push_back(o.backend == "tinyslam" ? "tinyslam.odom_max_speed_mps=0" : "fastslam.odom_max_speed_mps=0");
+  }
   // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
   // the laser mount included.
   overrides.push_back(o.backend == "tinyslam"

@@ -115,6 +115,7 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     if (const auto why = DegenerateStamps(out.records)) {
       if (!(o.synthetic_scan_period_s > 0)) throw DatasetError(path + ": the synthetic scan period must be > 0");
       ApplySyntheticClock(out.records, o.synthetic_scan_period_s);
+      out.synthetic_clock = true;
       AddNote(out, "the log's stamps cannot be replayed (" + *why + "): using a synthetic clock, scan k at (k + 1) * " +
                        std::to_string(o.synthetic_scan_period_s) + " s");
     }

@@ -78,6 +78,7 @@ TEST(SyntheticClock, ReadDatasetRestampsAnAllZeroCarmenLogAndSaysSo) {
   }
   EXPECT_NE(d.notes.find("all 3 scans are stamped 0 s"), std::string::npos) << d.notes;
   EXPECT_NE(d.notes.find("synthetic clock"), std::string::npos) << d.notes;
+  EXPECT_TRUE(d.synthetic_clock);
 }
 
 }  // namespace

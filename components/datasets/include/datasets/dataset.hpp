@@ -61,6 +61,9 @@ struct Dataset {
   size_t skipped_lines = 0;
   std::vector<std::string> skipped_reasons;
   std::string notes;  // what the reader dropped or changed, for the user (empty: nothing)
+  // The stamps are the synthetic clock's (DatasetOptions::synthetic_scan_period_s), not the
+  // robot's: speeds computed from them mean nothing (a robot 1 m from scan to scan "moves" at 10 m/s).
+  bool synthetic_clock = false;
   // Simulated worlds: the world itself (its camera frames are rendered when they are sent).
   std::shared_ptr<const SimulationConfig> simulation;
   // rosbag2 recordings: the recorded /tf_static messages (CDR), published merged and latched in
