@@ -1,0 +1,73 @@
+#pragma once
+// A global-capable scan matcher for loop closure and relocalisation (Olson's multi-resolution
+// correlative scan matching, as Cartographer's fast correlative matcher does it): every pose of a
+// window in x, y and yaw is scored, exactly, by branch and bound over a precomputed pyramid of
+// max-pooled maps instead of one by one.
+//   level 0:  the map's match values, one per cell;
+//   level d:  L_d(x, y) = max of L_0 over the 2^d x 2^d cells from (x, y) up,
+// so a candidate offset (ox, oy) at depth d bounds from above the score of every offset in
+// [ox, ox + 2^d) x [oy, oy + 2^d): the search scores the coarsest candidates, expands the best first
+// and cuts every branch whose bound is below the best full-resolution score found so far. The
+// angular step is the one that moves the farthest end point by one cell,
+//   dyaw = acos(1 - r^2 / (2 d_max^2)).
+// A score is the mean match value of the cells the end points fall in (no interpolation).
+#include <optional>
+#include <vector>
+
+#include "grid/occupancy_grid.hpp"
+#include "tinyslam/scan.hpp"
+
+namespace ddslam::tinyslam {
+
+// The pyramid of max-pooled maps over one grid (copied: the grid may change afterwards). Memory:
+// depth x cells x 4 bytes (a 20 m submap at 0.05 m and depth 7: 4.5 MB).
+class MaxPooledPyramid {
+ public:
+  MaxPooledPyramid(const grid::OccupancyGrid& grid, int depth);
+
+  int depth() const { return static_cast<int>(levels_.size()); }
+  double resolution_m() const { return resolution_m_; }
+  // L_level at cell (x, y); 0 where the whole block lies outside the grid (a block starting left of
+  // or below the grid still holds the cells it reaches: the levels are padded on that side).
+  float Value(int level, int x, int y) const {
+    if (x < -pad_ || y < -pad_ || x >= width_ || y >= height_) return 0.0f;
+    return levels_[static_cast<size_t>(level)]
+                  [static_cast<size_t>(y + pad_) * static_cast<size_t>(width_ + pad_) + static_cast<size_t>(x + pad_)];
+  }
+  // The cell containing world point (x, y) (may lie outside).
+  void CellOf(double x_m, double y_m, int& x, int& y) const;
+
+ private:
+  double resolution_m_;
+  grid::Point2 origin_;
+  int width_, height_;
+  int pad_;  // 2^(depth-1) - 1 cells before x = 0 and y = 0
+  std::vector<std::vector<float>> levels_;
+};
+
+// The search window around the centre pose.
+struct CorrelativeWindow {
+  double linear_m = 1.0;     // +- in x and y
+  double angular_rad = 0.5;  // +- in yaw
+};
+
+// The best pose in the window and its score, in [0, 1].
+struct CorrelativeMatch {
+  grid::Pose2 pose;
+  double score = 0;
+  size_t candidates_scored = 0;  // how much work the bound saved (the window has far more)
+};
+
+// The best robot pose for `ends` (laser frame, the laser at `mount` on the robot) within `window` of
+// `centre`, or nullopt when no pose scores at least `min_score`.
+std::optional<CorrelativeMatch> MatchInWindow(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
+                                              const grid::Pose2& mount, const grid::Pose2& centre,
+                                              const CorrelativeWindow& window, double min_score);
+
+// The same search scoring every pose of the window one by one (the reference for tests).
+std::optional<CorrelativeMatch> MatchInWindowExhaustively(const MaxPooledPyramid& pyramid,
+                                                          const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                                          const grid::Pose2& centre, const CorrelativeWindow& window,
+                                                          double min_score);
+
+}  // namespace ddslam::tinyslam

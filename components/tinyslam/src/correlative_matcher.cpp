@@ -1,0 +1,174 @@
+// Branch-and-bound correlative matching over a max-pooled pyramid (see correlative_matcher.hpp).
+#include "tinyslam/correlative_matcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ddslam::tinyslam {
+
+MaxPooledPyramid::MaxPooledPyramid(const grid::OccupancyGrid& grid, int depth)
+    : resolution_m_(grid.resolution_m()),
+      origin_(grid.origin()),
+      width_(grid.width()),
+      height_(grid.height()),
+      pad_(0) {
+  if (depth < 1 || depth > 16) throw std::invalid_argument("max-pooled pyramid: depth must be in [1, 16]");
+  pad_ = (1 << (depth - 1)) - 1;
+  const size_t row = static_cast<size_t>(width_ + pad_);
+  levels_.assign(static_cast<size_t>(depth), std::vector<float>(row * static_cast<size_t>(height_ + pad_), 0.0f));
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      levels_[0][static_cast<size_t>(y + pad_) * row + static_cast<size_t>(x + pad_)] = grid.MatchValue({x, y});
+    }
+  }
+  // L_d(x, y) = max of L_{d-1} at (x, y), (x + s, y), (x, y + s), (x + s, y + s), s = 2^(d-1).
+  for (int d = 1; d < depth; ++d) {
+    const int s = 1 << (d - 1);
+    std::vector<float>& level = levels_[static_cast<size_t>(d)];
+    for (int y = -pad_; y < height_; ++y) {
+      for (int x = -pad_; x < width_; ++x) {
+        level[static_cast<size_t>(y + pad_) * row + static_cast<size_t>(x + pad_)] =
+            std::max(std::max(Value(d - 1, x, y), Value(d - 1, x + s, y)),
+                     std::max(Value(d - 1, x, y + s), Value(d - 1, x + s, y + s)));
+      }
+    }
+  }
+}
+
+void MaxPooledPyramid::CellOf(double x_m, double y_m, int& x, int& y) const {
+  x = static_cast<int>(std::floor((x_m - origin_.x_m) / resolution_m_));
+  y = static_cast<int>(std::floor((y_m - origin_.y_m) / resolution_m_));
+}
+
+namespace {
+
+// The end points' cells for each searched yaw, with the window in cells.
+struct SearchSpace {
+  std::vector<double> yaws_rad;
+  std::vector<std::vector<std::pair<int, int>>> cells;  // per yaw: each end point's cell at offset 0
+  int linear_cells = 0;
+};
+
+SearchSpace Discretise(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                       const grid::Pose2& centre, const CorrelativeWindow& window) {
+  SearchSpace space;
+  const double r = pyramid.resolution_m();
+  double farthest_m = r;
+  for (const BeamEnd& e : ends) {
+    const grid::Point2 p = grid::Transform(mount, e.point);
+    farthest_m = std::max(farthest_m, std::hypot(p.x_m, p.y_m));
+  }
+  const double step_rad = std::acos(1.0 - r * r / (2.0 * farthest_m * farthest_m));
+  const int yaw_steps = static_cast<int>(std::ceil(window.angular_rad / step_rad));
+  space.linear_cells = static_cast<int>(std::ceil(window.linear_m / r));
+  for (int k = -yaw_steps; k <= yaw_steps; ++k) {
+    const double yaw = grid::WrapAngle(centre.yaw_rad + k * step_rad);
+    const grid::Pose2 laser = grid::Compose({centre.x_m, centre.y_m, yaw}, mount);
+    std::vector<std::pair<int, int>> cells;
+    cells.reserve(ends.size());
+    for (const BeamEnd& e : ends) {
+      const grid::Point2 p = grid::Transform(laser, e.point);
+      int x = 0, y = 0;
+      pyramid.CellOf(p.x_m, p.y_m, x, y);
+      cells.emplace_back(x, y);
+    }
+    space.yaws_rad.push_back(yaw);
+    space.cells.push_back(std::move(cells));
+  }
+  return space;
+}
+
+struct Candidate {
+  int yaw_index = 0, x = 0, y = 0;  // offsets in cells
+  double score = 0;
+};
+
+double ScoreAt(const MaxPooledPyramid& pyramid, int level, const std::vector<std::pair<int, int>>& cells, int dx,
+               int dy) {
+  double sum = 0;
+  for (const auto& [x, y] : cells) sum += pyramid.Value(level, x + dx, y + dy);
+  return cells.empty() ? 0.0 : sum / static_cast<double>(cells.size());
+}
+
+// Depth first, best bound first; `best` holds the best full-resolution candidate so far.
+void Branch(const MaxPooledPyramid& pyramid, const SearchSpace& space, int level, std::vector<Candidate> candidates,
+            Candidate& best, size_t& scored) {
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  for (const Candidate& c : candidates) {
+    if (c.score <= best.score) break;  // sorted: no later one can beat the best either
+    if (level == 0) {
+      best = c;
+      continue;
+    }
+    const int half = 1 << (level - 1);
+    std::vector<Candidate> children;
+    for (const int dx : {0, half}) {
+      for (const int dy : {0, half}) {
+        if (c.x + dx > space.linear_cells || c.y + dy > space.linear_cells) continue;
+        Candidate child{c.yaw_index, c.x + dx, c.y + dy, 0.0};
+        child.score = ScoreAt(pyramid, level - 1, space.cells[static_cast<size_t>(c.yaw_index)], child.x, child.y);
+        ++scored;
+        children.push_back(child);
+      }
+    }
+    Branch(pyramid, space, level - 1, std::move(children), best, scored);
+  }
+}
+
+CorrelativeMatch ToMatch(const MaxPooledPyramid& pyramid, const SearchSpace& space, const grid::Pose2& centre,
+                         const Candidate& c, size_t scored) {
+  const double r = pyramid.resolution_m();
+  return {
+      {centre.x_m + c.x * r, centre.y_m + c.y * r, space.yaws_rad[static_cast<size_t>(c.yaw_index)]}, c.score, scored};
+}
+
+}  // namespace
+
+std::optional<CorrelativeMatch> MatchInWindow(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
+                                              const grid::Pose2& mount, const grid::Pose2& centre,
+                                              const CorrelativeWindow& window, double min_score) {
+  if (ends.empty()) return std::nullopt;
+  const SearchSpace space = Discretise(pyramid, ends, mount, centre, window);
+  const int top = pyramid.depth() - 1;
+  const int stride = 1 << top;
+  std::vector<Candidate> candidates;
+  size_t scored = 0;
+  for (size_t k = 0; k < space.yaws_rad.size(); ++k) {
+    for (int x = -space.linear_cells; x <= space.linear_cells; x += stride) {
+      for (int y = -space.linear_cells; y <= space.linear_cells; y += stride) {
+        candidates.push_back({static_cast<int>(k), x, y, ScoreAt(pyramid, top, space.cells[k], x, y)});
+        ++scored;
+      }
+    }
+  }
+  Candidate best{0, 0, 0, min_score - 1e-12};
+  best.yaw_index = -1;
+  Branch(pyramid, space, top, std::move(candidates), best, scored);
+  if (best.yaw_index < 0) return std::nullopt;
+  return ToMatch(pyramid, space, centre, best, scored);
+}
+
+std::optional<CorrelativeMatch> MatchInWindowExhaustively(const MaxPooledPyramid& pyramid,
+                                                          const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                                          const grid::Pose2& centre, const CorrelativeWindow& window,
+                                                          double min_score) {
+  if (ends.empty()) return std::nullopt;
+  const SearchSpace space = Discretise(pyramid, ends, mount, centre, window);
+  Candidate best{-1, 0, 0, min_score - 1e-12};
+  size_t scored = 0;
+  for (size_t k = 0; k < space.yaws_rad.size(); ++k) {
+    for (int x = -space.linear_cells; x <= space.linear_cells; ++x) {
+      for (int y = -space.linear_cells; y <= space.linear_cells; ++y) {
+        const double score = ScoreAt(pyramid, 0, space.cells[k], x, y);
+        ++scored;
+        if (score > best.score) best = {static_cast<int>(k), x, y, score};
+      }
+    }
+  }
+  if (best.yaw_index < 0) return std::nullopt;
+  return ToMatch(pyramid, space, centre, best, scored);
+}
+
+}  // namespace ddslam::tinyslam

@@ -1,0 +1,83 @@
+// The branch-and-bound correlative matcher: the pyramid holds block maxima, the search finds the
+// pose the exhaustive search finds with a fraction of the scoring, and recovers a pose 0.7 m and
+// 17 degrees away from where it was asked to look.
+#include "tinyslam/correlative_matcher.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "synthetic_world.hpp"
+#include "tinyslam/scan_inserter.hpp"
+
+namespace ddslam::tinyslam {
+namespace {
+
+TEST(MaxPooledPyramid, EachLevelHoldsTheMaximumOfItsBlock) {
+  grid::OccupancyGrid g(0.1, 37, 29, {-1.0, 2.0}, false, 0.0f);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<float> value(0.0f, 1.0f);
+  std::uniform_int_distribution<int> col(0, 36), row(0, 28);
+  for (int i = 0; i < 200; ++i) g.Observe({col(rng), row(rng)}, value(rng), 1.0f, grid::CellModel::kModified);
+  const MaxPooledPyramid pyramid(g, 5);
+  for (int d = 0; d < 5; ++d) {
+    for (int y = -2; y < 31; y += 3) {
+      for (int x = -2; x < 39; x += 2) {
+        float expected = 0.0f;
+        for (int dy = 0; dy < (1 << d); ++dy) {
+          for (int dx = 0; dx < (1 << d); ++dx) {
+            const bool inside = x + dx >= 0 && y + dy >= 0 && x + dx < 37 && y + dy < 29;
+            if (inside) expected = std::max(expected, g.MatchValue({x + dx, y + dy}));
+          }
+        }
+        ASSERT_FLOAT_EQ(pyramid.Value(d, x, y), expected) << "level " << d << " cell " << x << ", " << y;
+      }
+    }
+  }
+}
+
+// The room mapped from a few exact poses, 0.05 m cells.
+grid::OccupancyGrid MappedRoom(const testing::SyntheticWorld& world) {
+  MapConfig config;
+  grid::OccupancyGrid grid(0.05, 180, 140, {-0.5, -0.5}, false, 0.0f);
+  for (const grid::Pose2& p : {grid::Pose2{3.0, 2.5, 0.3}, grid::Pose2{5.0, 3.5, 2.0}, grid::Pose2{2.0, 4.0, -1.0}}) {
+    const Scan scan = world.ScanFrom(p, 360, 2 * M_PI * 359 / 360, 12.0);
+    ScanInserter(config).Insert(grid, p, scan, UsableReturns(scan), 0.9f);
+  }
+  return grid;
+}
+
+TEST(CorrelativeMatcher, BranchAndBoundFindsWhatTheExhaustiveSearchFinds) {
+  const auto world = testing::Room();
+  const MaxPooledPyramid pyramid(MappedRoom(world), 6);
+  const grid::Pose2 truth{3.6, 2.9, 0.8};
+  const Scan scan = world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0);
+  const std::vector<BeamEnd> ends = UsableReturns(scan);
+  const grid::Pose2 guess{truth.x_m - 0.6, truth.y_m + 0.35, truth.yaw_rad - 0.3};  // 0.7 m, 17 degrees off
+  const CorrelativeWindow window{1.0, 0.5};
+  const auto fast = MatchInWindow(pyramid, ends, {}, guess, window, 0.3);
+  const auto full = MatchInWindowExhaustively(pyramid, ends, {}, guess, window, 0.3);
+  ASSERT_TRUE(fast && full);
+  EXPECT_NEAR(fast->score, full->score, 1e-12);
+  EXPECT_NEAR(fast->pose.x_m, truth.x_m, 0.075);
+  EXPECT_NEAR(fast->pose.y_m, truth.y_m, 0.075);
+  EXPECT_NEAR(grid::WrapAngle(fast->pose.yaw_rad - truth.yaw_rad), 0.0, 0.02);
+  EXPECT_GT(fast->score, 0.45);
+  // The bound saves most of the work: the window has 41 x 41 offsets at each of the yaws.
+  EXPECT_LT(fast->candidates_scored * 20, full->candidates_scored)
+      << fast->candidates_scored << " of " << full->candidates_scored;
+}
+
+TEST(CorrelativeMatcher, NothingAboveTheMinimumScoreIsNoMatch) {
+  const auto world = testing::Room();
+  const MaxPooledPyramid pyramid(MappedRoom(world), 4);
+  const Scan scan = world.ScanFrom({3.6, 2.9, 0.8}, 180, 2 * M_PI * 179 / 180, 12.0);
+  // Searched far from where the scan was taken, the best pose scores low: refused above 0.5.
+  EXPECT_FALSE(MatchInWindow(pyramid, UsableReturns(scan), {}, {7.5, 0.3, 2.5}, {0.3, 0.1}, 0.5));
+  EXPECT_FALSE(MatchInWindow(pyramid, {}, {}, {3.6, 2.9, 0.8}, {0.3, 0.1}, 0.0));
+  EXPECT_THROW(MaxPooledPyramid(grid::OccupancyGrid(0.1, 4, 4, {0, 0}, false), 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ddslam::tinyslam
