@@ -25,31 +25,36 @@ struct Offset {
   double dx_m, dy_m, dyaw_rad;
 };
 
-class MatcherUndoesOffset : public ::testing::TestWithParam<Offset> {};
+class MatcherUndoesOffset : public ::testing::TestWithParam<Offset> {
+ protected:
+  const grid::Pose2 truth_{3.4, 2.6, 0.45};
+  // Maps the room from three poses close to the first one with exact odometry; then the robot moves
+  // to truth_ and odometry reports the move with the parameter's error. Returns that scan's update.
+  TinySlam::Update SecondMove(uint64_t seed, bool fusion) const {
+    const auto world = testing::Room();
+    TinySlamConfig config = Config();
+    config.matcher.seed = seed;
+    config.odometry_fusion.enabled = fusion;
+    TinySlam slam(config);
+    for (const grid::Pose2& p :
+         {grid::Pose2{3.0, 2.5, 0.3}, grid::Pose2{3.1, 2.5, 0.35}, grid::Pose2{3.2, 2.55, 0.4}}) {
+      EXPECT_TRUE(slam.AddScan(world.ScanFrom(p, 360, 2 * M_PI * 359 / 360, 12.0), p).accepted);
+    }
+    const Offset o = GetParam();
+    const grid::Pose2 reported{truth_.x_m + o.dx_m, truth_.y_m + o.dy_m, truth_.yaw_rad + o.dyaw_rad};
+    return slam.AddScan(world.ScanFrom(truth_, 360, 2 * M_PI * 359 / 360, 12.0), reported);
+  }
+};
 
 TEST_P(MatcherUndoesOffset, SecondScanLandsOnTheTruePose) {
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto world = testing::Room();
-    TinySlamConfig config = Config();
-    config.matcher.seed = seed;
-    config.odometry_fusion.enabled = false;  // the matcher alone
-    TinySlam slam(config);
-    const grid::Pose2 first{3.0, 2.5, 0.3};
-    // Build the map from a few poses close to the first one, with exact odometry.
-    for (const grid::Pose2& p : {first, grid::Pose2{3.1, 2.5, 0.35}, grid::Pose2{3.2, 2.55, 0.4}}) {
-      ASSERT_TRUE(slam.AddScan(world.ScanFrom(p, 360, 2 * M_PI * 359 / 360, 12.0), p).accepted);
-    }
-    // The robot moves to `truth`; odometry reports the move with an error of `offset`.
-    const grid::Pose2 truth{3.4, 2.6, 0.45};
-    const Offset o = GetParam();
-    const grid::Pose2 reported{truth.x_m + o.dx_m, truth.y_m + o.dy_m, truth.yaw_rad + o.dyaw_rad};
-    const auto update = slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), reported);
+    const auto update = SecondMove(seed, false);  // the matcher alone
     ASSERT_TRUE(update.accepted);
     EXPECT_TRUE(update.corrected);
-    EXPECT_NEAR(update.pose.x_m, truth.x_m, kCell);
-    EXPECT_NEAR(update.pose.y_m, truth.y_m, kCell);
-    EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad), 0.0, kDegree);
+    EXPECT_NEAR(update.pose.x_m, truth_.x_m, kCell);
+    EXPECT_NEAR(update.pose.y_m, truth_.y_m, kCell);
+    EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth_.yaw_rad), 0.0, kDegree);
     EXPECT_LE(update.iterations, Config().matcher.max_iterations);
   }
 }
@@ -60,26 +65,15 @@ TEST_P(MatcherUndoesOffset, WeighedAgainstOdometryTheSlipCostsAtMostTwoCells) {
   // little pull, and the noise scale starts at 1 (nothing learned yet on a 4-scan map).
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto world = testing::Room();
-    TinySlamConfig config = Config();
-    config.matcher.seed = seed;
-    config.odometry_fusion.enabled = true;
-    TinySlam slam(config);
-    for (const grid::Pose2& p :
-         {grid::Pose2{3.0, 2.5, 0.3}, grid::Pose2{3.1, 2.5, 0.35}, grid::Pose2{3.2, 2.55, 0.4}}) {
-      ASSERT_TRUE(slam.AddScan(world.ScanFrom(p, 360, 2 * M_PI * 359 / 360, 12.0), p).accepted);
-    }
-    const grid::Pose2 truth{3.4, 2.6, 0.45};
-    const Offset o = GetParam();
-    const grid::Pose2 reported{truth.x_m + o.dx_m, truth.y_m + o.dy_m, truth.yaw_rad + o.dyaw_rad};
-    const auto update = slam.AddScan(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0), reported);
+    const auto update = SecondMove(seed, true);
     ASSERT_TRUE(update.accepted);
-    EXPECT_NEAR(update.pose.x_m, truth.x_m, 2 * kCell);
-    EXPECT_NEAR(update.pose.y_m, truth.y_m, 2 * kCell);
-    EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad), 0.0, 2 * kDegree);
+    EXPECT_NEAR(update.pose.x_m, truth_.x_m, 2 * kCell);
+    EXPECT_NEAR(update.pose.y_m, truth_.y_m, 2 * kCell);
+    EXPECT_NEAR(grid::WrapAngle(update.pose.yaw_rad - truth_.yaw_rad), 0.0, 2 * kDegree);
     // Closer to the truth than the odometry was.
-    EXPECT_LT(std::hypot(update.pose.x_m - truth.x_m, update.pose.y_m - truth.y_m) +
-                  std::abs(grid::WrapAngle(update.pose.yaw_rad - truth.yaw_rad)),
+    const Offset o = GetParam();
+    EXPECT_LT(std::hypot(update.pose.x_m - truth_.x_m, update.pose.y_m - truth_.y_m) +
+                  std::abs(grid::WrapAngle(update.pose.yaw_rad - truth_.yaw_rad)),
               std::hypot(o.dx_m, o.dy_m) + std::abs(o.dyaw_rad));
   }
 }
