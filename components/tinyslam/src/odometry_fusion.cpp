@@ -13,7 +13,7 @@ namespace ddslam::tinyslam {
 
 Eigen::Matrix3d MatchInformation(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                                  const grid::Pose2& mount, const grid::Pose2& pose, int stride,
-                                 const OdometryFusionConfig& config) {
+                                 const OdometryFusionConfig& config, std::optional<double> score_at_pose) {
   const double step_m = config.curvature_step_cells * grid.resolution_m();
   const double step[3] = {step_m, step_m, config.curvature_step_rad};
   // The score at pose + a * e_i * h_i + b * e_j * h_j.
@@ -24,7 +24,7 @@ Eigen::Matrix3d MatchInformation(const grid::OccupancyGrid& grid, const std::vec
     const grid::Pose2 moved{pose.x_m + offset[0], pose.y_m + offset[1], grid::WrapAngle(pose.yaw_rad + offset[2])};
     return ScanMatcher::Score(grid, ends, mount, moved, stride);
   };
-  const double centre = ScanMatcher::Score(grid, ends, mount, pose, stride);
+  const double centre = score_at_pose ? *score_at_pose : ScanMatcher::Score(grid, ends, mount, pose, stride);
   Eigen::Matrix3d hessian;
   for (int i = 0; i < 3; ++i) {
     hessian(i, i) = (score_at(i, 1, i, 0) - 2 * centre + score_at(i, -1, i, 0)) / (step[i] * step[i]);

@@ -43,9 +43,10 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
         last_odom_ ? (odometry_noise_scale_ * OdometryStepCovariance(config_.odometry_fusion, odometry_step)).eval()
                    : Eigen::Matrix3d::Identity().eval();
     if (config_.odometry_fusion.enabled) {
+      // The matcher's reported score is the plain score with the final beams: the curvature's centre.
       const int stride = ScanMatcher::BeamStride(ends.size(), config_.matcher.match_beams);
       const Eigen::Matrix3d information =
-          MatchInformation(*grid_, ends, scan.mount, match.pose, stride, config_.odometry_fusion);
+          MatchInformation(*grid_, ends, scan.mount, match.pose, stride, config_.odometry_fusion, match.score);
       const FusedPose fused =
           FuseWithOdometry(match.pose, information, predicted, odometry_covariance, config_.odometry_fusion);
       pose_ = fused.pose;

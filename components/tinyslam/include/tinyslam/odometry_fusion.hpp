@@ -27,6 +27,7 @@
 // follows the odometry; where walls constrain the scan it follows the match. P is the covariance
 // reported on /pose.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "grid/occupancy_grid.hpp"
@@ -36,9 +37,11 @@
 namespace ddslam::tinyslam {
 
 // Eq. (1): the information of the match at robot pose `pose`, scoring every `stride`-th beam end.
+// `score_at_pose`: that score at `pose` when the caller has it (the matcher reports it), else computed.
 Eigen::Matrix3d MatchInformation(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                                  const grid::Pose2& mount, const grid::Pose2& pose, int stride,
-                                 const OdometryFusionConfig& config);
+                                 const OdometryFusionConfig& config,
+                                 std::optional<double> score_at_pose = std::nullopt);
 
 // Eq. (2): the covariance (map frame, x / y / yaw) of the odometry step `delta` (robot frame).
 Eigen::Matrix3d OdometryStepCovariance(const OdometryFusionConfig& config, const grid::Pose2& delta);
