@@ -33,7 +33,7 @@ Admission ScanPairing::CheckAhead(double stamp_s, const std::optional<double>& o
   const auto near = [&](const std::optional<double>& newest) {
     return newest && stamp_s <= *newest + config_.jump_ahead_s;
   };
-  if ((!own_newest_s && !other_newest_s) || near(own_newest_s) || near(other_newest_s)) {
+  if (config_.process_every_scan || (!own_newest_s && !other_newest_s) || near(own_newest_s) || near(other_newest_s)) {
     run.count = 0;
     return Admission::kQueued;
   }
@@ -101,10 +101,12 @@ ScanPairing::Verdict ScanPairing::AddOdometry(double stamp_s, const grid::Pose2&
                                     "predicted at the current pose"};
     }
   }
-  // After a restart, or across a gap longer than jump_ahead_s (the stream rejoined the scans' time),
-  // nothing interpolates between the old poses and the new.
+  // After a restart, or live across a gap longer than jump_ahead_s (the stream rejoined the scans'
+  // time), nothing interpolates between the old poses and the new. Lossless, the poses before a gap
+  // in the log stay for the scans still on their way (the odometry stream can run far ahead of the
+  // scans'); no scan falls inside the gap.
   if (v.admission == Admission::kRestart ||
-      (newest_odometry_s_ && stamp_s > *newest_odometry_s_ + config_.jump_ahead_s)) {
+      (!config_.process_every_scan && newest_odometry_s_ && stamp_s > *newest_odometry_s_ + config_.jump_ahead_s)) {
     odometry_.clear();
   }
   newest_odometry_s_ = stamp_s;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace ddslam::tinyslam {
 namespace {
 
@@ -224,9 +226,9 @@ TEST(ScanPairing, AnOdometrySourceThatRestartsIsFollowed) {
 }
 
 TEST(ScanPairing, BothStreamsJumpingAheadTogetherAreFollowed) {
-  // A log whose clock jumps an hour ahead in both streams: after a few consistent samples the
+  // A live clock that jumps an hour ahead in both streams: after a few consistent samples the
   // streams follow the new time instead of dropping everything for ever.
-  ScanPairing pairing(Lossless());
+  ScanPairing pairing(Live());
   pairing.AddOdometry(10.0, {});
   ASSERT_EQ(pairing.AddScan(At(10.0), 0).admission, Admission::kQueued);
   pairing.Take(0);
@@ -238,6 +240,38 @@ TEST(ScanPairing, BothStreamsJumpingAheadTogetherAreFollowed) {
   const auto taken = pairing.Take(0);
   ASSERT_EQ(taken.ready.size(), 1u);
   EXPECT_NEAR(taken.ready[0].odom_pose.x_m, 3.1, 1e-9);  // from the new odometry only, not across the gap
+}
+
+// A recorded log with a 37 s pause (aces has two): replayed losslessly, nothing is dropped whichever
+// stream's first sample after the pause arrives first, and no pose is interpolated across it.
+// Also when the odometry stream is past the pause before the scans from before it have arrived.
+TEST(ScanPairing, LosslessFollowsAGapInTheLogWhicheverStreamArrivesFirst) {
+  for (const bool scan_first : {true, false}) {
+    ScanPairing pairing(Lossless());
+    pairing.AddOdometry(109.0, {1, 0, 0});
+    ASSERT_EQ(pairing.AddScan(At(109.0), 0).admission, Admission::kQueued);
+    ASSERT_EQ(pairing.Take(0).ready.size(), 1u);
+    std::vector<Admission> admissions;
+    for (int i = 0; i < 3; ++i) {
+      const double t = 146.0 + i;
+      if (scan_first) admissions.push_back(pairing.AddScan(At(t), 0).admission);
+      admissions.push_back(pairing.AddOdometry(t, {2.0 + i, 0, 0}).admission);
+      if (!scan_first) admissions.push_back(pairing.AddScan(At(t), 0).admission);
+    }
+    for (const Admission a : admissions) EXPECT_EQ(a, Admission::kQueued) << "scan first: " << scan_first;
+    const auto taken = pairing.Take(0);
+    EXPECT_TRUE(taken.dropped.empty());
+    ASSERT_EQ(taken.ready.size(), 3u) << "scan first: " << scan_first;
+    EXPECT_NEAR(taken.ready[0].odom_pose.x_m, 2.0, 1e-12);  // the pose after the gap, not between
+  }
+  ScanPairing pairing(Lossless());
+  for (int i = 0; i <= 10; ++i) pairing.AddOdometry(100.0 + i, {static_cast<double>(i), 0, 0});
+  for (int i = 0; i < 3; ++i) pairing.AddOdometry(150.0 + i, {20.0 + i, 0, 0});
+  for (int i = 0; i <= 10; ++i) ASSERT_EQ(pairing.AddScan(At(100.5 + i * 0.9), 0).admission, Admission::kQueued);
+  const auto taken = pairing.Take(0);
+  EXPECT_TRUE(taken.dropped.empty()) << taken.dropped.front();
+  ASSERT_EQ(taken.ready.size(), 11u);
+  EXPECT_NEAR(taken.ready[0].odom_pose.x_m, 0.5, 1e-12);
 }
 
 }  // namespace

@@ -26,8 +26,11 @@ struct ScanPairingConfig {
   size_t max_pending_live = 50;     // live: waiting scans beyond this drop the oldest
   size_t max_odometry_live = 2000;  // live: odometry poses kept (lossless keeps what scans still need)
   double jump_back_s = 1.0;         // a stream stepping back more than this restarted
-  double jump_ahead_s = 30.0;       // ahead of its stream and the other by more than this: an outlier
-  int outliers_to_follow = 3;       // ... unless this many in a row go on from there
+  // Live: ahead of its stream and the other by more than this, an outlier, unless outliers_to_follow
+  // in a row go on from there. Lossless (a recorded log, in order): a gap in the log, followed at once
+  // (which stream's sample comes first after a gap depends on the processes' timing).
+  double jump_ahead_s = 30.0;
+  int outliers_to_follow = 3;
   // An odometry pose farther from the previous one than this speed (plus 0.5 m) allows: the source
   // restarted its dead reckoning (a respawned odometry process starts again at zero); 0: off.
   double odom_max_speed_mps = 5.0;
@@ -97,7 +100,7 @@ class ScanPairing {
   Verdict Judge(double stamp_s, const std::optional<double>& own_newest_s, const std::optional<double>& other_newest_s,
                 OutlierRun& run, const std::string& stream, bool& went_back);
   // kOutlier, or kQueued when `stamp_s` is within reach of the newest of either stream (or the run
-  // of outliers it continues is long enough to follow).
+  // of outliers it continues is long enough to follow, or the pairing is lossless).
   Admission CheckAhead(double stamp_s, const std::optional<double>& own_newest_s,
                        const std::optional<double>& other_newest_s, OutlierRun& run) const;
 
