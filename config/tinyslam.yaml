@@ -70,3 +70,38 @@ tinyslam:
     noise_decrease_rate: 0.02       # ... slowly down (0 and 0: fixed)
     noise_scale_min: 0.01           # ... within these bounds
     noise_scale_max: 100.0
+  loop_closure:                     # submaps + pose graph in a background thread (docs/tinyslam.md)
+    enabled: true
+    node_min_travel_m: 0.2          # a scan becomes a graph node after this much travel ...
+    node_min_turn_rad: 0.2          # ... or turn since the last node
+    submap_nodes: 30                # a submap is frozen after this many nodes ...
+    submap_max_travel_m: 6.0        # ... or this much travel
+    max_range_m: 15.0               # returns beyond this are left out of submaps and searches
+    search_every_nodes: 2           # a closure search every this many nodes
+    max_submaps_per_search: 3       # ... against the nearest frozen submaps
+    search_reach_m: 4.0             # ... with a node within the window + this of the estimate
+    skip_recent_nodes: 60           # ... not holding one of the last this many nodes
+    window_m: 1.0                   # search window +- in x and y right after a closure,
+    window_growth_per_m: 0.05       # ... growing by this per metre driven since,
+    window_max_m: 5.0               # ... up to this
+    window_rad: 0.5                 # +- in yaw
+    search_beams: 120               # about this many returns scored
+    min_score: 0.5                  # a match scoring less is no closure
+    pyramid_depth: 6                # max-pooled levels (the coarsest block 2^(depth-1) cells)
+    pyramid_cache: 8                # pyramids of frozen submaps kept built
+    verify_m: 0.3                   # accepted when the implied pose agrees with the graph's within these,
+    verify_rad: 0.1                 # ... or the implied relative pose with another closure's
+    verify_nodes: 20                # ... found within this many nodes
+    step_sigma_xy_m: 0.01           # consecutive nodes: sigma = this + per_m * distance
+    step_sigma_xy_per_m: 0.02
+    step_sigma_yaw_rad: 0.005
+    step_sigma_yaw_per_m: 0.01
+    submap_sigma_xy_m: 0.02         # a submap's tie to each of its nodes
+    submap_sigma_yaw_rad: 0.005
+    closure_score_temperature: 0.01 # closure information = score curvature / this ...
+    closure_curvature_step_m: 0.2   # ... by central differences over these steps
+    closure_curvature_step_rad: 0.05
+    closure_sigma_xy_m: 0.02        # ... capped at these sigmas
+    closure_sigma_yaw_rad: 0.005
+    optimize_every_nodes: 10        # at most one optimisation per this many nodes
+    apply_lag_nodes: 10             # lossless replay: a correction found at node n lands at node n + this

@@ -70,10 +70,17 @@ std::vector<grid::Point2> OccupiedCells(const grid::OccupancyMap& map) {
   return cells;
 }
 
-bool OccupiedAt(const grid::OccupancyMap& map, grid::Point2 p) {
-  const int x = static_cast<int>(std::floor((p.x_m - map.origin.x_m) / map.resolution_m));
-  const int y = static_cast<int>(std::floor((p.y_m - map.origin.y_m) / map.resolution_m));
-  return x >= 0 && y >= 0 && x < map.width && y < map.height && map.data[static_cast<size_t>(y * map.width + x)] >= 65;
+// Occupied at `p`, or with `tolerance_cells` > 0 in one of the cells that close.
+bool OccupiedAt(const grid::OccupancyMap& map, grid::Point2 p, int tolerance_cells = 0) {
+  const int cx = static_cast<int>(std::floor((p.x_m - map.origin.x_m) / map.resolution_m));
+  const int cy = static_cast<int>(std::floor((p.y_m - map.origin.y_m) / map.resolution_m));
+  for (int y = cy - tolerance_cells; y <= cy + tolerance_cells; ++y) {
+    for (int x = cx - tolerance_cells; x <= cx + tolerance_cells; ++x) {
+      if (x >= 0 && y >= 0 && x < map.width && y < map.height && map.data[static_cast<size_t>(y * map.width + x)] >= 65)
+        return true;
+    }
+  }
+  return false;
 }
 
 TEST(RobotGraph, TheSlamBackendKilledMidMappingResumesItsMapAndPose) {
@@ -134,9 +141,9 @@ TEST(RobotGraph, TheSlamBackendKilledMidMappingResumesItsMapAndPose) {
 
   // The restarted backend's first map is the checkpoint's: it holds the map the server had before
   // the kill (the checkpoint is written with every /map), in the same map frame.
-  const auto kept_in = [&](const grid::OccupancyMap& later) {
+  const auto kept_in = [&](const grid::OccupancyMap& later, int tolerance_cells = 0) {
     size_t kept = 0;
-    for (const grid::Point2& p : occupied_before) kept += OccupiedAt(later, p) ? 1 : 0;
+    for (const grid::Point2& p : occupied_before) kept += OccupiedAt(later, p, tolerance_cells) ? 1 : 0;
     return static_cast<double>(kept) / static_cast<double>(occupied_before.size());
   };
   ASSERT_FALSE(occupied_before.empty());
@@ -146,11 +153,12 @@ TEST(RobotGraph, TheSlamBackendKilledMidMappingResumesItsMapAndPose) {
   ASSERT_NE(restored, maps_after_kill.end());
   EXPECT_GE(kept_in(msgs::ToOccupancyMap(*restored)), 0.97);
   EXPECT_EQ(restored->info().map_load_time().sec(), map_before_session.sec()) << "the session changed";
-  // The saved map at the end has at least as many occupied cells, in the same frame (later scans
-  // may clear some cells, as in any run).
+  // The saved map at the end has at least as many occupied cells, in the same frame to within a cell
+  // (later scans refine the walls, and may clear some cells, as in any run; loop closure moves
+  // the scans after the restart by its corrections).
   const grid::OccupancyMap after = grid::LoadMap(dir + "/map.yaml");
   EXPECT_GE(OccupiedCells(after).size(), occupied_before.size());
-  EXPECT_GE(kept_in(after), 0.7);
+  EXPECT_GE(kept_in(after, 1), 0.8);
 
   // The pose goes on from where it was, moved by the odometry of the downtime: the first pose after
   // the restart is within 0.2 m of the last one before it composed with that odometry.
@@ -161,9 +169,11 @@ TEST(RobotGraph, TheSlamBackendKilledMidMappingResumesItsMapAndPose) {
       grid::Between(Nearest(odometry, last_before.stamp_s).pose, Nearest(odometry, first_after.stamp_s).pose);
   const grid::Pose2 expected = grid::Compose(last_before.pose, moved);
   const double jump_m = std::hypot(first_after.pose.x_m - expected.x_m, first_after.pose.y_m - expected.y_m);
-  std::printf("restored map keeps %.3f of %zu occupied cells, final map %.3f; pose jump %.3f m over %.1f s of data\n",
-              kept_in(msgs::ToOccupancyMap(*restored)), occupied_before.size(), kept_in(after), jump_m,
-              first_after.stamp_s - last_before.stamp_s);
+  std::printf(
+      "restored map keeps %.3f of %zu occupied cells, final map %.3f (%.3f within a cell); pose jump %.3f m "
+      "over %.1f s of data\n",
+      kept_in(msgs::ToOccupancyMap(*restored)), occupied_before.size(), kept_in(after), kept_in(after, 1), jump_m,
+      first_after.stamp_s - last_before.stamp_s);
   EXPECT_LT(jump_m, 0.2) << "before (" << last_before.pose.x_m << ", " << last_before.pose.y_m << ") after ("
                          << first_after.pose.x_m << ", " << first_after.pose.y_m << ") expected (" << expected.x_m
                          << ", " << expected.y_m << ")";

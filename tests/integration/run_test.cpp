@@ -76,9 +76,10 @@ TEST_P(RunIntel, MeetsTheAccuracyBoundAndTheMapReloads) {
   // Every relation was evaluated: 2983 in all, 97 between scan stamps (none matching scores 0).
   EXPECT_EQ(JsonNumber(metrics, "count", "\"relations\""), 2983) << metrics;
   EXPECT_EQ(JsonNumber(metrics, "exact_count", "\"relations\""), 97) << metrics;
-  // Published: 0.125 m over all relations, 0.024 m between scan stamps.
+  // Published: 0.128 m over all relations, 0.030 m between scan stamps with loop closure (0.125 and
+  // 0.026 m without; the reference poses themselves score 0.126 and 0.036 m).
   EXPECT_NEAR(JsonNumber(metrics, "translation_m", "\"relations\""), 0.125, 0.012) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "exact_translation_m"), 0.030) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "exact_translation_m"), 0.035) << metrics;
   EXPECT_GT(JsonNumber(metrics, "p50"), 0) << metrics;
   for (const char* file : {"/map.pgm", "/map.png", "/trajectory.tum", "/report.md"}) {
     EXPECT_EQ(access((dir + file).c_str(), R_OK), 0) << file;
@@ -311,7 +312,8 @@ TEST(RunSimulation, LosslessIsLosslessAndDeterministicWithFastOdometryAndSlowSca
     const std::string metrics = ReadText(dir + "/metrics.json");
     EXPECT_EQ(JsonNumber(metrics, "processed"), 2001) << metrics;
     EXPECT_EQ(JsonNumber(metrics, "rejected"), 0) << metrics;
-    EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.012) << metrics;
+    // With loop closure (its corrections land at fixed nodes: the runs must still agree exactly).
+    EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.03) << metrics;
     trajectories.push_back(ReadText(dir + "/trajectory.tum"));
     std::system(("rm -rf '" + dir + "'").c_str());
   }
@@ -320,9 +322,10 @@ TEST(RunSimulation, LosslessIsLosslessAndDeterministicWithFastOdometryAndSlowSca
 }
 
 // The two worlds where a scan constrains the pose poorly in one direction (a round room with
-// pillars, a featureless corridor): with the default odometry fusion tinySLAM beats the odometry it
-// starts from, by more than a factor of 4 (measured 0.034 vs 0.318 m and 0.018 vs 2.782 m; the
-// matcher alone is worse than odometry on both, 0.802 and 7.619 m).
+// pillars, a featureless corridor): with the defaults (odometry fusion and loop closure) tinySLAM
+// beats the odometry it starts from, by more than a factor of 4 (measured 0.036 vs 0.318 m and
+// 0.027 vs 2.782 m; without loop closure 0.034 and 0.018 m; the matcher alone is worse than odometry
+// on both, 0.802 and 7.619 m). "Odometry alone" is the matcher and loop closure off.
 TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak) {
   const auto ate_of = [](const std::string& world, bool matcher, const char* domain) {
     std::string dir = ::testing::TempDir() + "ddslam_run_weak_XXXXXX";
@@ -330,7 +333,7 @@ TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak)
     std::vector<std::string> args = {BinPath("ddslam"), "run", SourcePath(world), "--out", dir};
     if (!matcher) {
       for (const char* off : {"tinyslam.matcher.max_iterations=0", "tinyslam.matcher.coarse_yaw_window_rad=0",
-                              "tinyslam.matcher.coarse_xy_window_m=0"}) {
+                              "tinyslam.matcher.coarse_xy_window_m=0", "tinyslam.loop_closure.enabled=false"}) {
         args.insert(args.end(), {"--set", off});
       }
     }
@@ -362,8 +365,9 @@ TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   EXPECT_NE(run.output().find("tinyslam on fastdds, domain 228"), std::string::npos) << run.output();
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
-  // 0.010 m with the default odometry fusion (0.004 m matcher alone); dead reckoning ~1.4 m.
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.015) << metrics;
+  // 0.024 m with the defaults (loop closure costs this small, well-seen room 1.4 cm: docs/tinyslam.md),
+  // 0.010 m without loop closure, 0.004 m with the matcher alone; dead reckoning ~1.4 m.
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.03) << metrics;
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
@@ -371,7 +375,7 @@ TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
 // 1.5 rad/s: with the default deskew every scan is processed and the trajectory error is a fraction
 // of what the same scans give used as they are: the matcher alone (odometry fusion off) and, by less,
 // with the default fusion, whose odometry weight (this world's odometry is 5 % noisy) costs accuracy
-// where every scan is well constrained.
+// where every scan is well constrained. Loop closure is off: the comparison is of the front end.
 TEST(RunSimulation, DeskewCorrectsTheSweepOfAFastTurningSpinningLidar) {
   double ate_m[2][2] = {{0, 0}, {0, 0}};  // [fusion][deskew]
   const char* domains[2][2] = {{"164", "165"}, {"230", "229"}};
@@ -381,7 +385,8 @@ TEST(RunSimulation, DeskewCorrectsTheSweepOfAFastTurningSpinningLidar) {
       ASSERT_NE(mkdtemp(dir.data()), nullptr);
       ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/fast_turns.yaml"), "--out", dir, "--set",
                         std::string("tinyslam.deskew=") + (deskew ? "true" : "false"), "--set",
-                        std::string("tinyslam.odometry_fusion.enabled=") + (fusion ? "true" : "false")},
+                        std::string("tinyslam.odometry_fusion.enabled=") + (fusion ? "true" : "false"), "--set",
+                        "tinyslam.loop_closure.enabled=false"},
                        {{"DDSLAM_DOMAIN_ID", domains[fusion][deskew]}});
       ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
       const std::string metrics = ReadText(dir + "/metrics.json");
@@ -478,19 +483,34 @@ TEST_P(LaunchEqualsRun, TheReplayGraphWithTheRunsParametersGivesTheRunsTrajector
         const grid::Pose2 p = msgs::ToPose2(m.pose().pose());
         poses.push_back({msgs::ToSeconds(m.header().stamp()), p.x_m, p.y_m});
       });
+  // The run writes the backend's last /trajectory (loop closure corrects it after the poses went
+  // out): the launch's last one is compared with it.
+  std::vector<std::array<double, 3>> final_path;
+  node.Subscribe<nav_msgs::msg::dds_::Path_>(
+      "/trajectory", transport::QosProfile::kState, [&](const nav_msgs::msg::dds_::Path_& m, const auto&) {
+        final_path.clear();
+        for (const auto& p : m.poses()) {
+          const grid::Pose2 q = msgs::ToPose2(p.pose());
+          final_path.push_back({msgs::ToSeconds(p.header().stamp()), q.x_m, q.y_m});
+        }
+      });
   ChildProcess launch(launch_args);
   const bool all = node.SpinUntil([&] { return poses.size() >= expected.size(); }, seconds(300));
   launch.Signal(SIGINT);
-  EXPECT_EQ(launch.WaitForExit(seconds(150)), 0) << launch.output();
+  while (launch.WaitForExit(milliseconds(1)) < 0) node.SpinUntil([] { return false; }, milliseconds(50));
+  EXPECT_EQ(launch.WaitForExit(seconds(1)), 0) << launch.output();
   ASSERT_TRUE(all) << poses.size() << " of " << expected.size() << " poses, " << statuses << " statuses\n"
                    << launch.output();
   ASSERT_EQ(poses.size(), expected.size());
+  ASSERT_EQ(final_path.size(), expected.size()) << launch.output();
   double worst_m = 0;
-  for (size_t i = 0; i < poses.size(); ++i) {
+  for (size_t i = 0; i < final_path.size(); ++i) {
     EXPECT_NEAR(poses[i][0], expected[i][0], 1e-6) << i;
-    worst_m = std::max(worst_m, std::hypot(poses[i][1] - expected[i][1], poses[i][2] - expected[i][2]));
+    EXPECT_NEAR(final_path[i][0], expected[i][0], 1e-6) << i;
+    // trajectory.tum has 9 decimals; /trajectory carries floats (8 um at 100 m).
+    worst_m = std::max(worst_m, std::hypot(final_path[i][1] - expected[i][1], final_path[i][2] - expected[i][2]));
   }
-  EXPECT_LT(worst_m, 1e-6) << "the launch's trajectory departs from the run's by " << worst_m << " m";
+  EXPECT_LT(worst_m, 1e-5) << "the launch's trajectory departs from the run's by " << worst_m << " m";
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

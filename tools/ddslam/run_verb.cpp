@@ -329,7 +329,9 @@ int Run(const RunOptions& o) {
   stopper.join();
   node.SpinUntil([&] { return events >= expected; }, seconds(10));
   record.wall_s = duration<double>(steady_clock::now() - start).count();
-  if (final_path.size() > record.trajectory.size()) record.trajectory = final_path;
+  // The final path is the backend's last word: it also holds what loop closure corrected after the
+  // poses went out.
+  if (!final_path.empty() && final_path.size() >= record.trajectory.size()) record.trajectory = final_path;
   progress.Finish();
   if (events < expected) {
     std::cerr << "ddslam run: " << expected - events << " of " << expected << " " << dataset.event_name

@@ -1,6 +1,7 @@
 // tinyslam checkpoint encoding (see checkpoint.hpp).
 #include "checkpoint.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "common/checkpoint_file.hpp"
@@ -34,6 +35,7 @@ std::vector<uint8_t> EncodeCheckpoint(const TinySlamCheckpoint& s, const grid::O
     w.PutVector(map->probability_cells());
     w.PutVector(map->count_cells());
   }
+  w.Put(s.odometry_noise_scale);
   return std::move(w.bytes());
 }
 
@@ -66,7 +68,12 @@ TinySlamCheckpoint DecodeCheckpoint(const std::vector<uint8_t>& payload, const s
       r.Fail("map", e.what());
     }
   }
-  if (!r.AtEnd()) r.Fail("end", "bytes after the map");
+  if (!r.AtEnd()) {
+    s.odometry_noise_scale = r.Get<double>("odometry noise scale");
+    if (!(std::isfinite(s.odometry_noise_scale) && s.odometry_noise_scale > 0))
+      r.Fail("odometry noise scale", "not a finite positive number");
+  }
+  if (!r.AtEnd()) r.Fail("end", "bytes after the odometry noise scale");
   return s;
 }
 

@@ -23,6 +23,9 @@ struct TinySlamCheckpoint {
   uint64_t processed = 0, skipped = 0, rejected = 0;
   std::vector<TrajectoryPoint> trajectory;
   std::optional<grid::OccupancyGrid> map;  // none before the first scan
+  // The learned odometry noise scale (tinyslam/odometry_fusion.hpp Eq. 4); 1 in checkpoints written
+  // before it was kept (it is the payload's last field).
+  double odometry_noise_scale = 1.0;
 };
 
 inline constexpr const char* kCheckpointKind = "tinyslam";

@@ -63,6 +63,44 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   f.Get("yaw_sigma_per_m", fusion.yaw_sigma_per_m, 0.0, 100.0);
   f.Get("yaw_sigma_per_rad", fusion.yaw_sigma_per_rad, 0.0, 100.0);
 
+  const ConfigSection l = s.Sub("loop_closure");
+  LoopClosureConfig& loop = c.core.loop_closure;
+  l.Get("enabled", loop.enabled);
+  l.Get("node_min_travel_m", loop.node_min_travel_m, 0.0, 1000.0);
+  l.Get("node_min_turn_rad", loop.node_min_turn_rad, 0.0, 6.3);
+  l.GetInt("submap_nodes", loop.submap_nodes, 2, 100000);
+  l.Get("submap_max_travel_m", loop.submap_max_travel_m, 0.01, 10000.0);
+  l.Get("max_range_m", loop.max_range_m, 0.1, 1000.0);
+  l.GetInt("search_every_nodes", loop.search_every_nodes, 1, 100000);
+  l.GetInt("max_submaps_per_search", loop.max_submaps_per_search, 1, 1000);
+  l.Get("search_reach_m", loop.search_reach_m, 0.0, 1000.0);
+  l.GetInt("skip_recent_nodes", loop.skip_recent_nodes, 0, 1000000);
+  l.Get("window_m", loop.window_m, 0.01, 1000.0);
+  l.Get("window_growth_per_m", loop.window_growth_per_m, 0.0, 10.0);
+  l.Get("window_max_m", loop.window_max_m, 0.01, 1000.0);
+  l.Get("window_rad", loop.window_rad, 0.0, 3.2);
+  l.GetInt("search_beams", loop.search_beams, 1, 100000);
+  l.Get("min_score", loop.min_score, 0.001, 0.999);
+  l.GetInt("pyramid_depth", loop.pyramid_depth, 1, 10);
+  l.GetInt("pyramid_cache", loop.pyramid_cache, 1, 100000);
+  l.Get("verify_m", loop.verify_m, 0.0, 100.0);
+  l.Get("verify_rad", loop.verify_rad, 0.0, 3.2);
+  l.GetInt("verify_nodes", loop.verify_nodes, 0, 1000000);
+  l.Get("step_sigma_xy_m", loop.step_sigma_xy_m, 1e-6, 100.0);
+  l.Get("step_sigma_xy_per_m", loop.step_sigma_xy_per_m, 0.0, 100.0);
+  l.Get("step_sigma_yaw_rad", loop.step_sigma_yaw_rad, 1e-6, 100.0);
+  l.Get("step_sigma_yaw_per_m", loop.step_sigma_yaw_per_m, 0.0, 100.0);
+  l.Get("closure_score_temperature", loop.closure_score_temperature, 1e-9, 1e6);
+  l.Get("closure_curvature_step_m", loop.closure_curvature_step_m, 1e-4, 10.0);
+  l.Get("closure_curvature_step_rad", loop.closure_curvature_step_rad, 1e-5, 1.0);
+  l.Get("submap_sigma_xy_m", loop.submap_sigma_xy_m, 1e-6, 100.0);
+  l.Get("submap_sigma_yaw_rad", loop.submap_sigma_yaw_rad, 1e-6, 100.0);
+  l.Get("closure_min_information_ratio", loop.closure_min_information_ratio, 0.0, 1.0);
+  l.Get("closure_sigma_xy_m", loop.closure_sigma_xy_m, 1e-6, 100.0);
+  l.Get("closure_sigma_yaw_rad", loop.closure_sigma_yaw_rad, 1e-6, 100.0);
+  l.GetInt("optimize_every_nodes", loop.optimize_every_nodes, 1, 1000000);
+  l.GetInt("apply_lag_nodes", loop.apply_lag_nodes, 0, 1000000);
+
   GetTopic(s, "scan_topic", c.scan_topic);
   GetTopic(s, "odom_topic", c.odom_topic);
   s.Get("map_frame", c.map_frame);
@@ -74,6 +112,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("map_publish_period_s", c.map_publish_period_s, 0.0, 3600.0);
   s.GetInt<size_t>("trajectory_publish_max_poses", c.trajectory_publish_max_poses, 0, 100000000);
   s.Get("process_every_scan", c.pairing.process_every_scan);
+  // A lossless replay gives the same trajectory every run: corrections land at fixed nodes.
+  loop.deterministic = c.pairing.process_every_scan;
   s.Get("odom_wait_s", c.pairing.odom_wait_s, 0.0, 60.0);
   s.Get("jump_back_s", c.pairing.jump_back_s, 0.0, 1e9);
   s.Get("jump_ahead_s", c.pairing.jump_ahead_s, 0.001, 1e9);

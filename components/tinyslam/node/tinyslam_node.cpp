@@ -91,7 +91,8 @@ void TinySlamNode::ResumeFrom(const CheckpointConfig& checkpoint) {
   trajectory_.Assign(state.trajectory);
   if (state.map) {
     // A respawn goes on in the odometry frame it had; a new session anchors odometry at its first scan.
-    slam_.Restore(state.pose, respawn ? state.last_odom : std::nullopt, state.scans_inserted, std::move(*state.map));
+    slam_.Restore(state.pose, respawn ? state.last_odom : std::nullopt, state.scans_inserted, std::move(*state.map),
+                  state.odometry_noise_scale);
     PublishMap();
     PublishTrajectory(false);
   }
@@ -116,6 +117,7 @@ void TinySlamNode::SubmitCheckpoint(std::function<void()> after_write) {
   state.skipped = skipped_;
   state.rejected = rejected_;
   state.trajectory = trajectory_.Points();
+  state.odometry_noise_scale = slam_.odometry_noise_scale();
   checkpoint_->Submit(EncodeCheckpoint(state, slam_.map(), checkpoint_->TakeSpare()), std::move(after_write));
 }
 
@@ -126,6 +128,17 @@ void TinySlamNode::Finish() {
   rejected_ += rest.dropped.size();
   for (const std::string& why : rest.dropped) bad_input_.Warn(config_.scan_topic, ": dropped a ", why);
   for (const ScanPairing::Pair& pair : rest.ready) Process(pair);
+  if (slam_.Finish()) {
+    CorrectTrajectory();
+    checkpointed_scans_.reset();  // the corrected map and trajectory go into the last checkpoint
+  }
+  if (const auto loop = slam_.loop_closure_stats()) {
+    LogInfo("loop closure: ", loop->nodes, " nodes, ", loop->submaps, " submaps, ", loop->closures, " closures of ",
+            loop->candidates, " candidates (", loop->degenerate_candidates, " unconstrained) in ", loop->searches,
+            " searches, ", loop->optimisations, " optimisations (slowest ", loop->max_optimisation_s * 1e3, " ms), ",
+            loop->corrections, " corrections applied, ", loop->skipped_searches, " nodes not searched; ",
+            loop->memory_bytes / 1024, " KiB");
+  }
   if (checkpoint_) {
     SubmitCheckpoint();
     checkpoint_->Flush();
@@ -258,7 +271,10 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
       msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, odom_pose))));
   PublishStatus(stamp, took_s, update.match_score);
   trajectory_.Append(scan.stamp_s, update.pose);
-  if (!last_map_stamp_s_ || scan.stamp_s - *last_map_stamp_s_ >= config_.map_publish_period_s) {
+  if (update.trajectory_corrected) CorrectTrajectory();
+  // A loop closure rebuilt the map: it goes out now.
+  if (update.trajectory_corrected || !last_map_stamp_s_ ||
+      scan.stamp_s - *last_map_stamp_s_ >= config_.map_publish_period_s) {
     last_map_stamp_s_ = scan.stamp_s;
     PublishTrajectory(false);
     if (checkpoint_ && slam_.map() != nullptr) {
@@ -271,6 +287,16 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
       PublishMap();
     }
   }
+}
+
+void TinySlamNode::CorrectTrajectory() {
+  const std::vector<grid::Pose2> corrected = slam_.ScanPoses();
+  // The poses before a resume are the checkpoint's; the core's cover the scans since.
+  if (corrected.size() > trajectory_.size()) return;
+  std::vector<TrajectoryPoint> points = trajectory_.Points();
+  const size_t first = points.size() - corrected.size();
+  for (size_t i = 0; i < corrected.size(); ++i) points[first + i].pose = corrected[i];
+  trajectory_.Assign(points);
 }
 
 void TinySlamNode::PublishPose(const TinySlam::Update& update, const Time& stamp) {

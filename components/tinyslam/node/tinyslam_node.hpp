@@ -53,6 +53,8 @@ class TinySlamNode {
   void PublishMap();
   // /trajectory: thinned to trajectory_publish_max_poses while running, every pose when `whole`.
   void PublishTrajectory(bool whole);
+  // Takes loop closure's corrected poses into the trajectory.
+  void CorrectTrajectory();
   void ResumeFrom(const CheckpointConfig& checkpoint);
   // Hands the current state to the checkpoint writer (if checkpoints are on and anything changed);
   // `after_write` runs once it is on disk.

@@ -53,6 +53,31 @@ void TinySlamConfig::Validate() const {
         f.noise_scale_initial <= f.noise_scale_max)) {
     fail("odometry_fusion.noise_scale_initial", "must lie in [noise_scale_min, noise_scale_max], noise_scale_min > 0");
   }
+  const LoopClosureConfig& l = loop_closure;
+  if (!(l.node_min_travel_m >= 0 && l.node_min_turn_rad >= 0)) fail("loop_closure.node_min_travel_m", "must be >= 0");
+  if (l.submap_nodes < 2) fail("loop_closure.submap_nodes", "must be >= 2");
+  if (!(l.submap_max_travel_m > 0)) fail("loop_closure.submap_max_travel_m", "must be > 0");
+  if (!(l.max_range_m > 0)) fail("loop_closure.max_range_m", "must be > 0");
+  if (l.search_every_nodes < 1) fail("loop_closure.search_every_nodes", "must be >= 1");
+  if (l.max_submaps_per_search < 1) fail("loop_closure.max_submaps_per_search", "must be >= 1");
+  if (!(l.window_m > 0 && l.window_max_m >= l.window_m)) {
+    fail("loop_closure.window_max_m", "must be >= loop_closure.window_m > 0");
+  }
+  if (!(l.window_growth_per_m >= 0 && l.window_rad >= 0)) fail("loop_closure.window_rad", "must be >= 0");
+  if (l.search_beams < 1) fail("loop_closure.search_beams", "must be >= 1");
+  if (!(l.min_score > 0 && l.min_score < 1)) fail("loop_closure.min_score", "must be in (0, 1)");
+  if (l.pyramid_depth < 1 || l.pyramid_depth > 10) fail("loop_closure.pyramid_depth", "must be in [1, 10]");
+  if (l.pyramid_cache < 1) fail("loop_closure.pyramid_cache", "must be >= 1");
+  if (!(l.step_sigma_xy_m > 0 && l.step_sigma_yaw_rad > 0 && l.closure_sigma_xy_m > 0 && l.closure_sigma_yaw_rad > 0 &&
+        l.submap_sigma_xy_m > 0 && l.submap_sigma_yaw_rad > 0 && l.step_sigma_xy_per_m >= 0 &&
+        l.step_sigma_yaw_per_m >= 0)) {
+    fail("loop_closure.step_sigma_xy_m", "edge sigmas must be > 0 (growth rates >= 0)");
+  }
+  if (!(l.closure_score_temperature > 0 && l.closure_curvature_step_m > 0 && l.closure_curvature_step_rad > 0)) {
+    fail("loop_closure.closure_score_temperature", "the temperature and curvature steps must be > 0");
+  }
+  if (l.optimize_every_nodes < 1) fail("loop_closure.optimize_every_nodes", "must be >= 1");
+  if (l.apply_lag_nodes < 0) fail("loop_closure.apply_lag_nodes", "must be >= 0");
 }
 
 }  // namespace ddslam::tinyslam

@@ -4,26 +4,50 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace ddslam::tinyslam {
 
-MaxPooledPyramid::MaxPooledPyramid(const grid::OccupancyGrid& grid, int depth)
-    : resolution_m_(grid.resolution_m()),
-      origin_(grid.origin()),
-      width_(grid.width()),
-      height_(grid.height()),
-      pad_(0) {
+MaxPooledPyramid::MaxPooledPyramid(double resolution_m, grid::Point2 origin, int width, int height, int depth)
+    : resolution_m_(resolution_m), origin_(origin), width_(width), height_(height), pad_(0) {
   if (depth < 1 || depth > 16) throw std::invalid_argument("max-pooled pyramid: depth must be in [1, 16]");
   pad_ = (1 << (depth - 1)) - 1;
   const size_t row = static_cast<size_t>(width_ + pad_);
   levels_.assign(static_cast<size_t>(depth), std::vector<float>(row * static_cast<size_t>(height_ + pad_), 0.0f));
+}
+
+MaxPooledPyramid::MaxPooledPyramid(const grid::OccupancyGrid& grid, int depth)
+    : MaxPooledPyramid(grid.resolution_m(), grid.origin(), grid.width(), grid.height(), depth) {
+  const size_t row = static_cast<size_t>(width_ + pad_);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
       levels_[0][static_cast<size_t>(y + pad_) * row + static_cast<size_t>(x + pad_)] = grid.MatchValue({x, y});
     }
   }
+  Pool();
+}
+
+MaxPooledPyramid::MaxPooledPyramid(double resolution_m, grid::Point2 origin, int width, int height,
+                                   const std::vector<uint8_t>& match_values, int depth)
+    : MaxPooledPyramid(resolution_m, origin, width, height, depth) {
+  if (match_values.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) {
+    throw std::invalid_argument("max-pooled pyramid: " + std::to_string(match_values.size()) + " values for " +
+                                std::to_string(width) + " x " + std::to_string(height) + " cells");
+  }
+  const size_t row = static_cast<size_t>(width_ + pad_);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      levels_[0][static_cast<size_t>(y + pad_) * row + static_cast<size_t>(x + pad_)] =
+          match_values[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)] / 255.0f;
+    }
+  }
+  Pool();
+}
+
+void MaxPooledPyramid::Pool() {
+  const size_t row = static_cast<size_t>(width_ + pad_);
   // L_d(x, y) = max of L_{d-1} at (x, y), (x + s, y), (x, y + s), (x + s, y + s), s = 2^(d-1).
-  for (int d = 1; d < depth; ++d) {
+  for (int d = 1; d < depth(); ++d) {
     const int s = 1 << (d - 1);
     std::vector<float>& level = levels_[static_cast<size_t>(d)];
     for (int y = -pad_; y < height_; ++y) {
@@ -41,6 +65,63 @@ void MaxPooledPyramid::CellOf(double x_m, double y_m, int& x, int& y) const {
   y = static_cast<int>(std::floor((y_m - origin_.y_m) / resolution_m_));
 }
 
+double MaxPooledPyramid::InterpolatedValue(double x_m, double y_m) const {
+  const double gx = (x_m - origin_.x_m) / resolution_m_ - 0.5, gy = (y_m - origin_.y_m) / resolution_m_ - 0.5;
+  const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
+  const double fx = gx - x0, fy = gy - y0;
+  return (1 - fy) * ((1 - fx) * Value(0, x0, y0) + fx * Value(0, x0 + 1, y0)) +
+         fy * ((1 - fx) * Value(0, x0, y0 + 1) + fx * Value(0, x0 + 1, y0 + 1));
+}
+
+double AngularStep(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount) {
+  const double r = pyramid.resolution_m();
+  double farthest_m = r;
+  for (const BeamEnd& e : ends) {
+    const grid::Point2 p = grid::Transform(mount, e.point);
+    farthest_m = std::max(farthest_m, std::hypot(p.x_m, p.y_m));
+  }
+  return std::acos(1.0 - r * r / (2.0 * farthest_m * farthest_m));
+}
+
+double InterpolatedScore(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                         const grid::Pose2& pose) {
+  if (ends.empty()) return 0.0;
+  const grid::Pose2 laser = grid::Compose(pose, mount);
+  double sum = 0;
+  for (const BeamEnd& e : ends) {
+    const grid::Point2 p = grid::Transform(laser, e.point);
+    sum += pyramid.InterpolatedValue(p.x_m, p.y_m);
+  }
+  return sum / static_cast<double>(ends.size());
+}
+
+CorrelativeMatch RefineMatch(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
+                             const grid::Pose2& mount, const grid::Pose2& start, double angular_step_rad,
+                             int halvings) {
+  CorrelativeMatch best{start, InterpolatedScore(pyramid, ends, mount, start), 1};
+  double step_m = pyramid.resolution_m() / 2, step_rad = angular_step_rad / 2;
+  for (int h = 0; h <= halvings; ++h, step_m /= 2, step_rad /= 2) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      const grid::Pose2 around = best.pose;
+      const grid::Pose2 moves[6] = {{step_m, 0, 0},  {-step_m, 0, 0},  {0, step_m, 0},
+                                    {0, -step_m, 0}, {0, 0, step_rad}, {0, 0, -step_rad}};
+      for (const grid::Pose2& m : moves) {
+        const grid::Pose2 candidate{around.x_m + m.x_m, around.y_m + m.y_m,
+                                    grid::WrapAngle(around.yaw_rad + m.yaw_rad)};
+        const double score = InterpolatedScore(pyramid, ends, mount, candidate);
+        ++best.candidates_scored;
+        if (score > best.score + 1e-12) {
+          best.pose = candidate;
+          best.score = score;
+          improved = true;
+        }
+      }
+    }
+  }
+  return best;
+}
+
 namespace {
 
 // The end points' cells for each searched yaw, with the window in cells.
@@ -54,12 +135,7 @@ SearchSpace Discretise(const MaxPooledPyramid& pyramid, const std::vector<BeamEn
                        const grid::Pose2& centre, const CorrelativeWindow& window) {
   SearchSpace space;
   const double r = pyramid.resolution_m();
-  double farthest_m = r;
-  for (const BeamEnd& e : ends) {
-    const grid::Point2 p = grid::Transform(mount, e.point);
-    farthest_m = std::max(farthest_m, std::hypot(p.x_m, p.y_m));
-  }
-  const double step_rad = std::acos(1.0 - r * r / (2.0 * farthest_m * farthest_m));
+  const double step_rad = AngularStep(pyramid, ends, mount);
   const int yaw_steps = static_cast<int>(std::ceil(window.angular_rad / step_rad));
   space.linear_cells = static_cast<int>(std::ceil(window.linear_m / r));
   for (int k = -yaw_steps; k <= yaw_steps; ++k) {

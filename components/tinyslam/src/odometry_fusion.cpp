@@ -11,20 +11,17 @@
 
 namespace ddslam::tinyslam {
 
-Eigen::Matrix3d MatchInformation(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
-                                 const grid::Pose2& mount, const grid::Pose2& pose, int stride,
-                                 const OdometryFusionConfig& config, std::optional<double> score_at_pose) {
-  const double step_m = config.curvature_step_cells * grid.resolution_m();
-  const double step[3] = {step_m, step_m, config.curvature_step_rad};
+Eigen::Matrix3d CurvatureInformation(const std::function<double(const grid::Pose2&)>& score, const grid::Pose2& pose,
+                                     double step_m, double step_rad, double temperature, double score_at_pose) {
+  const double step[3] = {step_m, step_m, step_rad};
   // The score at pose + a * e_i * h_i + b * e_j * h_j.
   const auto score_at = [&](int i, double a, int j, double b) {
     double offset[3] = {0, 0, 0};
     offset[i] += a * step[i];
     offset[j] += b * step[j];
-    const grid::Pose2 moved{pose.x_m + offset[0], pose.y_m + offset[1], grid::WrapAngle(pose.yaw_rad + offset[2])};
-    return ScanMatcher::Score(grid, ends, mount, moved, stride);
+    return score({pose.x_m + offset[0], pose.y_m + offset[1], grid::WrapAngle(pose.yaw_rad + offset[2])});
   };
-  const double centre = score_at_pose ? *score_at_pose : ScanMatcher::Score(grid, ends, mount, pose, stride);
+  const double centre = score_at_pose;
   Eigen::Matrix3d hessian;
   for (int i = 0; i < 3; ++i) {
     hessian(i, i) = (score_at(i, 1, i, 0) - 2 * centre + score_at(i, -1, i, 0)) / (step[i] * step[i]);
@@ -38,7 +35,15 @@ Eigen::Matrix3d MatchInformation(const grid::OccupancyGrid& grid, const std::vec
   // pose is not its maximum at this scale) carries none.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(-hessian);
   const Eigen::Vector3d clamped = eigen.eigenvalues().cwiseMax(0.0);
-  return eigen.eigenvectors() * clamped.asDiagonal() * eigen.eigenvectors().transpose() / config.score_temperature;
+  return eigen.eigenvectors() * clamped.asDiagonal() * eigen.eigenvectors().transpose() / temperature;
+}
+
+Eigen::Matrix3d MatchInformation(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
+                                 const grid::Pose2& mount, const grid::Pose2& pose, int stride,
+                                 const OdometryFusionConfig& config, std::optional<double> score_at_pose) {
+  const auto score = [&](const grid::Pose2& p) { return ScanMatcher::Score(grid, ends, mount, p, stride); };
+  return CurvatureInformation(score, pose, config.curvature_step_cells * grid.resolution_m(), config.curvature_step_rad,
+                              config.score_temperature, score_at_pose ? *score_at_pose : score(pose));
 }
 
 Eigen::Matrix3d OdometryStepCovariance(const OdometryFusionConfig& config, const grid::Pose2& delta) {

@@ -15,15 +15,26 @@ using grid::Point2;
 
 void ScanInserter::Insert(grid::OccupancyGrid& grid, const grid::Pose2& laser_pose, const Scan& scan,
                           const std::vector<BeamEnd>& ends, float quality) const {
+  Insert(grid, laser_pose, ends, NoReturnAngles(scan), quality);
+}
+
+void ScanInserter::Insert(grid::OccupancyGrid& grid, const grid::Pose2& laser_pose, const std::vector<BeamEnd>& ends,
+                          const std::vector<float>& no_return_angles_rad, float quality) const {
   for (const BeamEnd& end : ends) InsertBeam(grid, laser_pose, end, quality);
   if (config_.no_return_free_range_m > 0) {
-    for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
-      if (std::isinf(scan.ranges_m[i]) && scan.ranges_m[i] > 0) {
-        const double angle = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
-        InsertFreeRay(grid, laser_pose, angle, config_.no_return_free_range_m, quality);
-      }
-    }
+    for (const float angle : no_return_angles_rad)
+      InsertFreeRay(grid, laser_pose, angle, config_.no_return_free_range_m, quality);
   }
+}
+
+std::vector<float> ScanInserter::NoReturnAngles(const Scan& scan) const {
+  std::vector<float> angles;
+  if (config_.no_return_free_range_m <= 0) return angles;
+  for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (std::isinf(scan.ranges_m[i]) && scan.ranges_m[i] > 0)
+      angles.push_back(static_cast<float>(scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad));
+  }
+  return angles;
 }
 
 void ScanInserter::InsertBeam(grid::OccupancyGrid& grid, const grid::Pose2& laser_pose, const BeamEnd& end,

@@ -1,6 +1,8 @@
 // The tinySLAM loop (see tiny_slam.hpp).
 #include "tinyslam/tiny_slam.hpp"
 
+#include <algorithm>
+
 #include "tinyslam/deskew.hpp"
 #include "tinyslam/odometry_fusion.hpp"
 
@@ -12,6 +14,7 @@ TinySlam::TinySlam(const TinySlamConfig& config)
       matcher_(config.matcher),
       odometry_noise_scale_(config.odometry_fusion.noise_scale_initial) {
   config_.Validate();
+  if (config_.loop_closure.enabled) loop_closure_ = std::make_unique<LoopClosure>(config_.loop_closure, config_.map);
 }
 
 TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pose,
@@ -32,6 +35,7 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
                                                   grid::Point2{pose_.x_m - size / 2, pose_.y_m - size / 2},
                                                   config_.map.growable, config_.map.unknown_match_value);
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, config_.map.insert_quality);
+    update.trajectory_corrected = RecordForLoopClosure(scan, ends, config_.map.insert_quality);
     update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
@@ -62,6 +66,7 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     update.corrected = match.improved;
     const float quality = match.improved ? config_.map.refined_insert_quality : config_.map.insert_quality;
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, quality);
+    update.trajectory_corrected = RecordForLoopClosure(scan, ends, quality);
   }
   last_odom_ = odom_pose;
   ++scans_inserted_;
@@ -70,12 +75,51 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
   return update;
 }
 
+bool TinySlam::RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends, float quality) {
+  if (!loop_closure_) return false;
+  std::optional<LoopClosure::Correction> correction =
+      loop_closure_->AddScan(pose_, scan, ends, quality, inserter_.NoReturnAngles(scan));
+  if (!correction) return false;
+  Apply(std::move(*correction));
+  return true;
+}
+
+void TinySlam::Apply(LoopClosure::Correction correction) {
+  pose_ = grid::Compose(correction.transform, pose_);
+  grid_ = std::move(correction.map);
+}
+
+bool TinySlam::Finish() {
+  if (!loop_closure_) return false;
+  std::optional<LoopClosure::Correction> correction = loop_closure_->Finish();
+  if (!correction) return false;
+  Apply(std::move(*correction));
+  return true;
+}
+
+std::vector<grid::Pose2> TinySlam::ScanPoses() const {
+  return loop_closure_ ? loop_closure_->ScanPoses() : std::vector<grid::Pose2>{};
+}
+
+std::optional<LoopClosureStats> TinySlam::loop_closure_stats() const {
+  if (!loop_closure_) return std::nullopt;
+  return loop_closure_->stats();
+}
+
 void TinySlam::Restore(const grid::Pose2& pose, const std::optional<grid::Pose2>& last_odom, size_t scans_inserted,
-                       grid::OccupancyGrid map) {
+                       grid::OccupancyGrid map, double odometry_noise_scale) {
+  odometry_noise_scale_ = std::clamp(odometry_noise_scale, config_.odometry_fusion.noise_scale_min,
+                                     config_.odometry_fusion.noise_scale_max);
   pose_ = pose;
   last_odom_ = last_odom;
   scans_inserted_ = scans_inserted;
   grid_ = std::make_unique<grid::OccupancyGrid>(std::move(map));
+  // The graph starts anew at the restored pose (it is not checkpointed); maps it rebuilds start from
+  // the restored one, which holds the scans before the restore.
+  if (loop_closure_) {
+    loop_closure_ = std::make_unique<LoopClosure>(config_.loop_closure, config_.map,
+                                                  std::make_shared<const grid::OccupancyGrid>(*grid_));
+  }
 }
 
 }  // namespace ddslam::tinyslam

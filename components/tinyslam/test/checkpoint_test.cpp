@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "common/checkpoint_file.hpp"
 
 namespace ddslam::tinyslam {
@@ -20,6 +22,7 @@ TinySlamCheckpoint SampleState() {
   s.skipped = 2;
   s.rejected = 1;
   s.trajectory = {{40.0, {0.0, 0.0, 0.0}}, {42.5, {1.0, -2.0, 0.5}}};
+  s.odometry_noise_scale = 3.9;
   return s;
 }
 
@@ -48,6 +51,11 @@ TEST(TinySlamCheckpoint, RoundTripsEveryField) {
   EXPECT_EQ(back.map->probability_cells(), map.probability_cells());
   EXPECT_EQ(back.map->count_cells(), map.count_cells());
   EXPECT_EQ(back.map->Probability({3, 4}), map.Probability({3, 4}));
+  EXPECT_EQ(back.odometry_noise_scale, 3.9);
+  // A checkpoint written before the scale was kept (no last field) resumes with 1.
+  std::vector<uint8_t> older = EncodeCheckpoint(SampleState(), &map);
+  older.resize(older.size() - sizeof(double));
+  EXPECT_EQ(DecodeCheckpoint(older, "old.ckpt").odometry_noise_scale, 1.0);
 
   TinySlamCheckpoint empty = SampleState();
   empty.last_odom.reset();
@@ -72,7 +80,7 @@ TEST(TinySlamCheckpoint, ADamagedPayloadIsAnErrorNamingTheSource) {
       CheckpointError);
   // A probability outside [0, 1] (the last float of the probabilities before the counts).
   std::vector<uint8_t> bad = payload;
-  const size_t counts_bytes = 8 + 600 * sizeof(uint16_t);
+  const size_t counts_bytes = 8 + 600 * sizeof(uint16_t) + sizeof(double);  // and the noise scale after them
   const float two = 2.0f;
   std::memcpy(bad.data() + bad.size() - counts_bytes - sizeof(float), &two, sizeof two);
   try {
@@ -80,6 +88,15 @@ TEST(TinySlamCheckpoint, ADamagedPayloadIsAnErrorNamingTheSource) {
     FAIL() << "no error";
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("outside [0, 1]"), std::string::npos) << e.what();
+  }
+  std::vector<uint8_t> nan_scale = payload;
+  const double nan = std::nan("");
+  std::memcpy(nan_scale.data() + nan_scale.size() - sizeof(double), &nan, sizeof nan);
+  try {
+    DecodeCheckpoint(nan_scale, "robot.ckpt");
+    FAIL() << "no error";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("odometry noise scale"), std::string::npos) << e.what();
   }
 }
 

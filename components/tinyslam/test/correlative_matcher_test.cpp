@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "synthetic_world.hpp"
@@ -67,6 +68,47 @@ TEST(CorrelativeMatcher, BranchAndBoundFindsWhatTheExhaustiveSearchFinds) {
   // The bound saves most of the work: the window has 41 x 41 offsets at each of the yaws.
   EXPECT_LT(fast->candidates_scored * 20, full->candidates_scored)
       << fast->candidates_scored << " of " << full->candidates_scored;
+}
+
+// The search lies on the cell and angle grid; the refinement moves it off the grid towards the truth.
+TEST(CorrelativeMatcher, RefinementMovesTheMatchOffTheGridTowardsTheTruth) {
+  const auto world = testing::Room();
+  const MaxPooledPyramid pyramid(MappedRoom(world), 6);
+  double search_error_m = 0, refined_error_m = 0;
+  for (const grid::Pose2& truth :
+       {grid::Pose2{3.63, 2.91, 0.8}, grid::Pose2{4.37, 3.12, -0.4}, grid::Pose2{2.52, 3.58, 2.2}}) {
+    const std::vector<BeamEnd> ends = UsableReturns(world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0));
+    // Off the truth by fractions of a cell, so that no searched pose is the true one.
+    const grid::Pose2 guess{truth.x_m + 0.323, truth.y_m - 0.214, truth.yaw_rad + 0.1013};
+    const auto found = MatchInWindow(pyramid, ends, {}, guess, {0.5, 0.2}, 0.3);
+    ASSERT_TRUE(found);
+    const CorrelativeMatch refined = RefineMatch(pyramid, ends, {}, found->pose, AngularStep(pyramid, ends, {}));
+    EXPECT_GE(refined.score, InterpolatedScore(pyramid, ends, {}, found->pose));
+    search_error_m += std::hypot(found->pose.x_m - truth.x_m, found->pose.y_m - truth.y_m);
+    refined_error_m += std::hypot(refined.pose.x_m - truth.x_m, refined.pose.y_m - truth.y_m);
+    EXPECT_NEAR(grid::WrapAngle(refined.pose.yaw_rad - truth.yaw_rad), 0.0, 0.01);
+  }
+  std::printf("mean position error: search %.4f m, refined %.4f m\n", search_error_m / 3, refined_error_m / 3);
+  EXPECT_LT(refined_error_m / 3, 0.025);
+  EXPECT_LT(refined_error_m, search_error_m);
+}
+
+// Frozen submaps are stored as one byte a cell; their pyramid is the grid's to within 1/510.
+TEST(MaxPooledPyramid, FromStoredBytesMatchesTheGridsWithinTheirRounding) {
+  const grid::OccupancyGrid g = MappedRoom(testing::Room());
+  std::vector<uint8_t> bytes;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) bytes.push_back(static_cast<uint8_t>(std::lround(255 * g.MatchValue({x, y}))));
+  }
+  const MaxPooledPyramid from_grid(g, 4), from_bytes(g.resolution_m(), g.origin(), g.width(), g.height(), bytes, 4);
+  for (int d = 0; d < 4; ++d) {
+    for (int y = -3; y < g.height(); y += 7) {
+      for (int x = -3; x < g.width(); x += 5)
+        ASSERT_NEAR(from_bytes.Value(d, x, y), from_grid.Value(d, x, y), 1.0 / 510);
+    }
+  }
+  bytes.pop_back();
+  EXPECT_THROW(MaxPooledPyramid(g.resolution_m(), g.origin(), g.width(), g.height(), bytes, 4), std::invalid_argument);
 }
 
 TEST(CorrelativeMatcher, NothingAboveTheMinimumScoreIsNoMatch) {

@@ -56,6 +56,7 @@ class PoseGraph {
 
   size_t node_count() const { return poses_.size(); }
   size_t edge_count() const { return edges_.size(); }
+  const std::vector<Edge>& edges() const { return edges_; }
   const grid::Pose2& pose(size_t i) const { return poses_.at(i); }
   const std::vector<grid::Pose2>& poses() const { return poses_; }
 

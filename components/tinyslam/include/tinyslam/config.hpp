@@ -88,10 +88,70 @@ struct OdometryFusionConfig {
   double noise_scale_max = 100.0;
 };
 
+// Loop closure: submaps, the closure search and the pose graph (tinyslam/loop_closure.hpp).
+struct LoopClosureConfig {
+  bool enabled = true;
+  // A scan becomes a graph node when the robot moved or turned this much since the last node.
+  double node_min_travel_m = 0.2;
+  double node_min_turn_rad = 0.2;
+  // A submap is finished (frozen) after this many nodes or this much travel, whichever comes first.
+  int submap_nodes = 30;
+  double submap_max_travel_m = 6.0;
+  // Returns farther than this are left out of the submaps and the closure search.
+  double max_range_m = 15.0;
+  // The search: every search_every_nodes nodes, the nearest max_submaps_per_search frozen submaps
+  // with a node within the window plus search_reach_m of the estimate, excluding submaps holding
+  // one of the last skip_recent_nodes nodes (the front end already matches against those).
+  int search_every_nodes = 2;
+  int max_submaps_per_search = 3;
+  double search_reach_m = 4.0;
+  int skip_recent_nodes = 60;
+  // The window: +- window_m in x and y right after a closure, growing with the distance driven since,
+  // up to window_max_m; +- window_rad in yaw.
+  double window_m = 1.0;
+  double window_growth_per_m = 0.05;
+  double window_max_m = 5.0;
+  double window_rad = 0.5;
+  int search_beams = 120;  // about this many returns scored, evenly spread
+  double min_score = 0.5;
+  int pyramid_depth = 6;
+  int pyramid_cache = 8;  // pyramids of frozen submaps kept built (the others are rebuilt when searched)
+  // Verification: a closure is accepted when the pose it implies agrees with the graph's estimate
+  // within these, or with the relative pose implied by another closure found within verify_nodes.
+  double verify_m = 0.3;
+  double verify_rad = 0.1;
+  int verify_nodes = 20;
+  // Edge standard deviations: between consecutive nodes (growing with their distance) and of a closure.
+  double step_sigma_xy_m = 0.01;
+  double step_sigma_xy_per_m = 0.02;
+  double step_sigma_yaw_rad = 0.005;
+  double step_sigma_yaw_per_m = 0.01;
+  // A closure's information is its score's curvature (Eq. 1 of tinyslam/odometry_fusion.hpp, over
+  // these steps and at this temperature) on the submap, capped at these sigmas: along a corridor a
+  // closure says nothing.
+  double closure_score_temperature = 0.01;
+  double closure_curvature_step_m = 0.2;
+  double closure_curvature_step_rad = 0.05;
+  // A submap's tie to each of its nodes.
+  double submap_sigma_xy_m = 0.02;
+  double submap_sigma_yaw_rad = 0.005;
+  // A closure with less than this fraction of the capped information in some direction is refused.
+  double closure_min_information_ratio = 0.01;
+  double closure_sigma_xy_m = 0.02;
+  double closure_sigma_yaw_rad = 0.005;
+  // At most one optimisation per this many nodes (the first closure is optimised at once).
+  int optimize_every_nodes = 10;
+  // Deterministic mode (lossless replay): a correction found at node n is applied at node n + this,
+  // the front end waiting for the back end if it has not finished; otherwise as soon as it is ready.
+  bool deterministic = false;
+  int apply_lag_nodes = 10;
+};
+
 struct TinySlamConfig {
   MapConfig map;
   MatcherConfig matcher;
   OdometryFusionConfig odometry_fusion;
+  LoopClosureConfig loop_closure;
 
   // Throws std::invalid_argument naming the key (e.g. "map.resolution_m") for a bad combination.
   void Validate() const;

@@ -11,6 +11,7 @@
 // angular step is the one that moves the farthest end point by one cell,
 //   dyaw = acos(1 - r^2 / (2 d_max^2)).
 // A score is the mean match value of the cells the end points fall in (no interpolation).
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,9 @@ namespace ddslam::tinyslam {
 class MaxPooledPyramid {
  public:
   MaxPooledPyramid(const grid::OccupancyGrid& grid, int depth);
+  // From match values stored as bytes (value = byte / 255), row-major from cell (0, 0) at `origin`.
+  MaxPooledPyramid(double resolution_m, grid::Point2 origin, int width, int height,
+                   const std::vector<uint8_t>& match_values, int depth);
 
   int depth() const { return static_cast<int>(levels_.size()); }
   double resolution_m() const { return resolution_m_; }
@@ -36,8 +40,14 @@ class MaxPooledPyramid {
   }
   // The cell containing world point (x, y) (may lie outside).
   void CellOf(double x_m, double y_m, int& x, int& y) const;
+  // Level 0 interpolated bilinearly between cell centres at world point (x, y).
+  double InterpolatedValue(double x_m, double y_m) const;
 
  private:
+  MaxPooledPyramid(double resolution_m, grid::Point2 origin, int width, int height, int depth);
+  // Levels 1.. from level 0.
+  void Pool();
+
   double resolution_m_;
   grid::Point2 origin_;
   int width_, height_;
@@ -63,6 +73,20 @@ struct CorrelativeMatch {
 std::optional<CorrelativeMatch> MatchInWindow(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
                                               const grid::Pose2& mount, const grid::Pose2& centre,
                                               const CorrelativeWindow& window, double min_score);
+
+// Sub-cell refinement of a match (the branch-and-bound result lies on the cell and angle grid):
+// hill climbing on the bilinearly interpolated level-0 score, from steps of half a cell and half
+// the angular step, halved `halvings` times. Returns the refined pose and its interpolated score.
+CorrelativeMatch RefineMatch(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
+                             const grid::Pose2& mount, const grid::Pose2& start, double angular_step_rad,
+                             int halvings = 4);
+
+// The mean interpolated level-0 value at the end points, the robot at `pose`.
+double InterpolatedScore(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                         const grid::Pose2& pose);
+
+// The angular step of the search for `ends`: the yaw that moves the farthest end point by one cell.
+double AngularStep(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount);
 
 // The same search scoring every pose of the window one by one (the reference for tests).
 std::optional<CorrelativeMatch> MatchInWindowExhaustively(const MaxPooledPyramid& pyramid,

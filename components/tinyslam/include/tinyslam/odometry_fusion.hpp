@@ -27,6 +27,7 @@
 // follows the odometry; where walls constrain the scan it follows the match. P is the covariance
 // reported on /pose.
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,11 @@
 #include "tinyslam/scan.hpp"
 
 namespace ddslam::tinyslam {
+
+// Eq. (1) for any score: -(its Hessian at `pose` by central differences over step_m / step_rad) /
+// temperature, negative eigenvalues clamped to 0; `score_at_pose` is score(pose).
+Eigen::Matrix3d CurvatureInformation(const std::function<double(const grid::Pose2&)>& score, const grid::Pose2& pose,
+                                     double step_m, double step_rad, double temperature, double score_at_pose);
 
 // Eq. (1): the information of the match at robot pose `pose`, scoring every `stride`-th beam end.
 // `score_at_pose`: that score at `pose` when the caller has it (the matcher reports it), else computed.

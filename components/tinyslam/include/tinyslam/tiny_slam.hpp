@@ -12,6 +12,7 @@
 
 #include "grid/occupancy_grid.hpp"
 #include "tinyslam/config.hpp"
+#include "tinyslam/loop_closure.hpp"
 #include "tinyslam/scan.hpp"
 #include "tinyslam/scan_inserter.hpp"
 #include "tinyslam/scan_matcher.hpp"
@@ -33,6 +34,8 @@ class TinySlam {
     // The pose's covariance (x, y, yaw) against the map: the fused match and odometry step
     // (odometry_fusion.hpp Eq. 3), or the odometry step alone when the fusion is off.
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    // Loop closure corrected the trajectory and rebuilt the map with this scan (ScanPoses changed).
+    bool trajectory_corrected = false;
   };
 
   // `odom_pose` is the robot's odometry pose at the scan's stamp; `sweep_motion`, when given, the
@@ -43,10 +46,15 @@ class TinySlam {
   // pose (no odometry delta) and matched from there; later deltas are taken from the new poses.
   void ResetOdometry() { last_odom_.reset(); }
 
+  // The end of the data: the loop closure's last optimisation, if any is due; true when it
+  // corrected the trajectory and the map.
+  bool Finish();
+
   // Continues from a checkpoint: the pose, the odometry pose of the last scan (nullopt: the next scan
-  // is predicted at `pose`, as after ResetOdometry), the scan count and the map.
+  // is predicted at `pose`, as after ResetOdometry), the scan count, the map and the learned odometry
+  // noise scale (clamped to the configured bounds).
   void Restore(const grid::Pose2& pose, const std::optional<grid::Pose2>& last_odom, size_t scans_inserted,
-               grid::OccupancyGrid map);
+               grid::OccupancyGrid map, double odometry_noise_scale = 1.0);
   const std::optional<grid::Pose2>& last_odometry() const { return last_odom_; }
 
   const grid::Pose2& pose() const { return pose_; }
@@ -55,6 +63,11 @@ class TinySlam {
   size_t scans_inserted() const { return scans_inserted_; }
   // The learned scale of the odometry noise (odometry_fusion.hpp Eq. 4).
   double odometry_noise_scale() const { return odometry_noise_scale_; }
+  // Every scan's pose since construction or Restore, as loop closure corrected it; empty when loop
+  // closure is off (the poses are then the ones AddScan returned).
+  std::vector<grid::Pose2> ScanPoses() const;
+  // nullopt when loop closure is off.
+  std::optional<LoopClosureStats> loop_closure_stats() const;
 
  private:
   TinySlamConfig config_;
@@ -65,6 +78,11 @@ class TinySlam {
   std::optional<grid::Pose2> last_odom_;
   size_t scans_inserted_ = 0;
   double odometry_noise_scale_;
+  std::unique_ptr<LoopClosure> loop_closure_;  // null when off
+  // Applies a loop closure's correction to the pose and swaps in the rebuilt map.
+  void Apply(LoopClosure::Correction correction);
+  // Hands the scan just inserted to the loop closure.
+  bool RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends, float quality);
 };
 
 }  // namespace ddslam::tinyslam

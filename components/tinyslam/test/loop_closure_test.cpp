@@ -1,0 +1,232 @@
+// Loop closure on a drifted loop: a robot drives around a block twice with odometry that turns a
+// little too far every metre (metres off after a lap); tinySLAM's matcher is off, so the front end is the odometry and
+// only loop closure can take the drift out. Also: the same run twice gives the same poses, live mode applies its
+// corrections without being waited for, and kept scans are thinned evenly.
+#include "tinyslam/loop_closure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "synthetic_world.hpp"
+#include "tinyslam/tiny_slam.hpp"
+
+namespace ddslam::tinyslam {
+namespace {
+
+// A 24 m x 14 m building: a 4 m wide corridor around a 16 m x 6 m block, with niches and pillars at
+// irregular places so that no stretch of corridor looks like another.
+testing::SyntheticWorld LoopWorld() {
+  const int cols = 240, rows = 140;  // 0.1 m cells
+  std::vector<std::string> grid(rows, std::string(cols, '.'));
+  const auto fill = [&](int x0, int y0, int x1, int y1) {  // from the bottom-left, inclusive
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) grid[static_cast<size_t>(rows - 1 - y)][static_cast<size_t>(x)] = '#';
+    }
+  };
+  fill(0, 0, cols - 1, 1);
+  fill(0, rows - 2, cols - 1, rows - 1);
+  fill(0, 0, 1, rows - 1);
+  fill(cols - 2, 0, cols - 1, rows - 1);
+  fill(40, 40, 199, 99);  // the block
+  // Pillars and niches (the block's edges dented, boxes on the outer walls).
+  fill(70, 36, 73, 39);
+  fill(120, 2, 126, 6);
+  fill(160, 30, 162, 32);
+  fill(205, 60, 209, 75);
+  fill(225, 100, 237, 103);
+  fill(150, 100, 165, 104);
+  fill(90, 125, 93, 137);
+  fill(55, 110, 57, 112);
+  fill(2, 80, 8, 84);
+  fill(30, 20, 32, 22);
+  return testing::SyntheticWorld(grid, 0.1);
+}
+
+// The true path: twice around the corridor's centre line (2 m from the walls), 0.25 m steps, turning
+// on the spot at the corners in 0.3 rad steps.
+std::vector<grid::Pose2> LoopPath() {
+  const double corners[4][2] = {{2.0, 2.0}, {22.0, 2.0}, {22.0, 12.0}, {2.0, 12.0}};
+  std::vector<grid::Pose2> path;
+  double yaw = 0;
+  for (int lap = 0; lap < 2; ++lap) {
+    for (int c = 0; c < 4; ++c) {
+      const double* a = corners[c];
+      const double* b = corners[(c + 1) % 4];
+      const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+      const int steps = static_cast<int>(length / 0.25);
+      for (int i = 0; i < steps; ++i)
+        path.push_back({a[0] + (b[0] - a[0]) * i / steps, a[1] + (b[1] - a[1]) * i / steps, yaw});
+      const double target = grid::WrapAngle(yaw + M_PI / 2);
+      for (int i = 1; i <= 5; ++i) path.push_back({b[0], b[1], grid::WrapAngle(yaw + M_PI / 2 * i / 5)});
+      yaw = target;
+    }
+  }
+  return path;
+}
+
+// Odometry: the true steps, 2 % too long and turning 0.15 degrees per metre too far.
+std::vector<grid::Pose2> DriftedOdometry(const std::vector<grid::Pose2>& path) {
+  std::vector<grid::Pose2> odometry{path.front()};
+  for (size_t i = 1; i < path.size(); ++i) {
+    const grid::Pose2 step = grid::Between(path[i - 1], path[i]);
+    const double d = std::hypot(step.x_m, step.y_m);
+    odometry.push_back(
+        grid::Compose(odometry.back(), {step.x_m * 1.02, step.y_m * 1.02, step.yaw_rad + 0.15 * M_PI / 180 * d}));
+  }
+  return odometry;
+}
+
+TinySlamConfig OdometryFrontEnd(bool loop_closure, bool deterministic) {
+  TinySlamConfig config;
+  config.matcher.max_iterations = 0;
+  config.matcher.coarse_yaw_window_rad = 0;
+  config.matcher.coarse_xy_window_m = 0;
+  config.odometry_fusion.enabled = false;
+  config.map.initial_size_m = 30;
+  config.loop_closure.enabled = loop_closure;
+  config.loop_closure.deterministic = deterministic;
+  config.loop_closure.submap_max_travel_m = 3.0;
+  config.loop_closure.window_max_m = 8.0;
+  return config;
+}
+
+struct LoopRun {
+  std::vector<grid::Pose2> poses;  // the trajectory, corrected
+  LoopClosureStats stats;
+  double rmse_m = 0;
+};
+
+LoopRun RunLoop(const TinySlamConfig& config) {
+  const auto world = LoopWorld();
+  const std::vector<grid::Pose2> path = LoopPath();
+  const std::vector<grid::Pose2> odometry = DriftedOdometry(path);
+  TinySlam slam(config);
+  LoopRun run;
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t i = 0; i < path.size(); ++i) {
+    // Live, the scans come at the sensor's rate (100 Hz here), not as fast as the front end takes them.
+    if (!config.loop_closure.deterministic) std::this_thread::sleep_until(start + std::chrono::milliseconds(10 * i));
+    Scan scan = world.ScanFrom(path[i], 360, 2 * M_PI * 359 / 360, 8.0);
+    scan.stamp_s = 0.2 * static_cast<double>(i);
+    const TinySlam::Update update = slam.AddScan(scan, odometry[i]);
+    EXPECT_TRUE(update.accepted) << update.rejection;
+    run.poses.push_back(update.pose);
+  }
+  slam.Finish();
+  if (config.loop_closure.enabled) {
+    run.poses = slam.ScanPoses();
+    run.stats = *slam.loop_closure_stats();
+  }
+  double sum = 0;
+  for (size_t i = 0; i < path.size(); ++i)
+    sum += std::pow(run.poses[i].x_m - path[i].x_m, 2) + std::pow(run.poses[i].y_m - path[i].y_m, 2);
+  run.rmse_m = std::sqrt(sum / static_cast<double>(path.size()));
+  return run;
+}
+
+TEST(LoopClosure, TakesTheDriftOutOfATwiceDrivenLoop) {
+  const LoopRun odometry = RunLoop(OdometryFrontEnd(false, true));
+  const LoopRun closed = RunLoop(OdometryFrontEnd(true, true));
+  std::printf(
+      "position rmse: odometry %.3f m, loop closure %.3f m (%zu nodes, %zu submaps, %zu closures of %zu "
+      "candidates, %zu optimisations, %zu corrections)\n",
+      odometry.rmse_m, closed.rmse_m, closed.stats.nodes, closed.stats.submaps, closed.stats.closures,
+      closed.stats.candidates, closed.stats.optimisations, closed.stats.corrections);
+  ASSERT_EQ(closed.poses.size(), odometry.poses.size());
+  EXPECT_GT(odometry.rmse_m, 1.0);  // the case needs loop closure
+  EXPECT_LT(closed.rmse_m, 0.15 * odometry.rmse_m);
+  EXPECT_GT(closed.stats.closures, 10u);
+  EXPECT_GT(closed.stats.corrections, 0u);
+  // The second lap ends where it started: the loop is closed.
+  const grid::Pose2& end = closed.poses.back();
+  EXPECT_LT(std::hypot(end.x_m - 2.0, end.y_m - 2.0), 0.2) << end.x_m << ", " << end.y_m;
+}
+
+TEST(LoopClosure, ADeterministicRunGivesTheSamePosesEveryTime) {
+  const LoopRun first = RunLoop(OdometryFrontEnd(true, true));
+  const LoopRun second = RunLoop(OdometryFrontEnd(true, true));
+  ASSERT_EQ(first.poses.size(), second.poses.size());
+  for (size_t i = 0; i < first.poses.size(); ++i) {
+    ASSERT_EQ(first.poses[i].x_m, second.poses[i].x_m) << i;
+    ASSERT_EQ(first.poses[i].y_m, second.poses[i].y_m) << i;
+    ASSERT_EQ(first.poses[i].yaw_rad, second.poses[i].yaw_rad) << i;
+  }
+  EXPECT_EQ(first.stats.closures, second.stats.closures);
+}
+
+// Live: the front end never waits; whatever the back end finishes is applied when it is ready, and
+// Finish applies the last optimisation. (When the back end falls behind, nodes go unsearched: the
+// bound is looser than the deterministic one.)
+TEST(LoopClosure, LiveModeAppliesCorrectionsWhenReady) {
+  const LoopRun odometry = RunLoop(OdometryFrontEnd(false, true));
+  const LoopRun live = RunLoop(OdometryFrontEnd(true, false));
+  std::printf("live: rmse %.3f m, %zu closures, %zu corrections, %zu nodes not searched\n", live.rmse_m,
+              live.stats.closures, live.stats.corrections, live.stats.skipped_searches);
+  EXPECT_LT(live.rmse_m, 0.3 * odometry.rmse_m);
+  EXPECT_GT(live.stats.corrections, 0u);
+}
+
+// A resumed session's graph starts at the restore; the maps it rebuilds keep the restored map (the
+// scans before the restore are in no graph). Marked here by cells outside the building that no
+// later scan can reach.
+TEST(LoopClosure, MapsRebuiltAfterAResumeKeepTheRestoredMap) {
+  const auto world = LoopWorld();
+  const std::vector<grid::Pose2> path = LoopPath();
+  const std::vector<grid::Pose2> odometry = DriftedOdometry(path);
+  const TinySlamConfig config = OdometryFrontEnd(true, true);
+  const size_t restart = 120;
+  TinySlam before(config);
+  for (size_t i = 0; i < restart; ++i)
+    before.AddScan(world.ScanFrom(path[i], 360, 2 * M_PI * 359 / 360, 8.0), odometry[i]);
+  grid::OccupancyGrid restored = *before.map();
+  std::vector<grid::Cell> marks;
+  const grid::Cell corner = restored.CellOf({-10.0, -10.0});
+  for (int i = 0; i < 20; ++i) marks.push_back({corner.x + i, corner.y});
+  for (const grid::Cell& c : marks) restored.Observe(c, 0.95f, 1.0f, grid::CellModel::kModified);
+  TinySlam after(config);
+  after.Restore(before.pose(), before.last_odometry(), before.scans_inserted(), restored);
+  for (size_t i = restart; i < path.size(); ++i)
+    after.AddScan(world.ScanFrom(path[i], 360, 2 * M_PI * 359 / 360, 8.0), odometry[i]);
+  after.Finish();
+  ASSERT_GT(after.loop_closure_stats()->corrections, 0u);
+  for (const grid::Cell& c : marks) {
+    const grid::Cell in_after = after.map()->CellOf(restored.CellCenter(c));
+    EXPECT_EQ(after.map()->Count(in_after), 1) << c.x << ", " << c.y;
+    EXPECT_NEAR(after.map()->Probability(in_after), 0.95f, 1e-6);
+  }
+  EXPECT_EQ(after.ScanPoses().size(), path.size() - restart);
+}
+
+TEST(KeptScan, ThinsItsReturnsEvenlyAndKeepsTheirGeometry) {
+  KeptScan scan;
+  for (int i = 0; i < 100; ++i) scan.ends_xy_m.push_back({static_cast<float>(i), 1.0f});
+  EXPECT_EQ(scan.Ends().size(), 100u);
+  const std::vector<BeamEnd> thinned = scan.Ends(30);
+  EXPECT_EQ(thinned.size(), 25u);  // every 4th
+  EXPECT_DOUBLE_EQ(thinned[1].point.x_m, 4.0);
+  EXPECT_NEAR(thinned[1].range_m, std::hypot(4.0, 1.0), 1e-12);
+  EXPECT_NEAR(thinned[1].angle_rad, std::atan2(1.0, 4.0), 1e-12);
+}
+
+TEST(LoopClosure, ConfigErrorsNameTheKey) {
+  TinySlamConfig config;
+  config.loop_closure.min_score = 1.5;
+  try {
+    config.Validate();
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("loop_closure.min_score"), std::string::npos) << e.what();
+  }
+  config = TinySlamConfig{};
+  config.loop_closure.window_max_m = 0.5;
+  EXPECT_THROW(config.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ddslam::tinyslam
