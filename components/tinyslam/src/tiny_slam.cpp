@@ -25,6 +25,8 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
   if (!update.rejection.empty()) return update;
   std::vector<BeamEnd> ends = UsableReturns(scan);
   if (sweep_motion) DeskewReturns(ends, scan, *sweep_motion);
+  // Taken once: the insertion and loop closure's kept scan both use them.
+  const std::vector<float> no_return_angles = inserter_.NoReturnAngles(scan);
 
   if (!grid_) {
     // The map frame starts where odometry is at the first scan.
@@ -34,8 +36,8 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     grid_ = std::make_unique<grid::OccupancyGrid>(config_.map.resolution_m, cells, cells,
                                                   grid::Point2{pose_.x_m - size / 2, pose_.y_m - size / 2},
                                                   config_.map.growable, config_.map.unknown_match_value);
-    inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, config_.map.insert_quality);
-    update.trajectory_corrected = RecordForLoopClosure(scan, ends, config_.map.insert_quality);
+    inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), ends, no_return_angles, config_.map.insert_quality);
+    update.trajectory_corrected = RecordForLoopClosure(scan, ends, no_return_angles, config_.map.insert_quality);
     update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
@@ -65,8 +67,8 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     update.iterations = match.iterations;
     update.corrected = match.improved;
     const float quality = match.improved ? config_.map.refined_insert_quality : config_.map.insert_quality;
-    inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), scan, ends, quality);
-    update.trajectory_corrected = RecordForLoopClosure(scan, ends, quality);
+    inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), ends, no_return_angles, quality);
+    update.trajectory_corrected = RecordForLoopClosure(scan, ends, no_return_angles, quality);
   }
   last_odom_ = odom_pose;
   ++scans_inserted_;
@@ -75,10 +77,11 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
   return update;
 }
 
-bool TinySlam::RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends, float quality) {
+bool TinySlam::RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends,
+                                    const std::vector<float>& no_return_angles_rad, float quality) {
   if (!loop_closure_) return false;
   std::optional<LoopClosure::Correction> correction =
-      loop_closure_->AddScan(pose_, scan, ends, quality, inserter_.NoReturnAngles(scan));
+      loop_closure_->AddScan(pose_, scan, ends, quality, no_return_angles_rad);
   if (!correction) return false;
   Apply(std::move(*correction));
   return true;

@@ -82,7 +82,8 @@ class TinySlam {
   // Applies a loop closure's correction to the pose and swaps in the rebuilt map.
   void Apply(LoopClosure::Correction correction);
   // Hands the scan just inserted to the loop closure.
-  bool RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends, float quality);
+  bool RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends,
+                            const std::vector<float>& no_return_angles_rad, float quality);
 };
 
 }  // namespace ddslam::tinyslam
