@@ -78,6 +78,20 @@ void TinySlamConfig::Validate() const {
   }
   if (l.optimize_every_nodes < 1) fail("loop_closure.optimize_every_nodes", "must be >= 1");
   if (l.apply_lag_nodes < 0) fail("loop_closure.apply_lag_nodes", "must be >= 0");
+  const LocalizationConfig& z = localization;
+  if (!(z.lost_score >= 0 && z.lost_score < 1)) fail("localization.lost_score", "must be in [0, 1)");
+  if (!(z.lost_score_ratio >= 0 && z.lost_score_ratio < 1)) fail("localization.lost_score_ratio", "must be in [0, 1)");
+  if (z.lost_after_scans < 1) fail("localization.lost_after_scans", "must be >= 1");
+  if (!(z.relocalise_min_score > 0 && z.relocalise_min_score < 1)) {
+    fail("localization.relocalise_min_score", "must be in (0, 1)");
+  }
+  if (z.confirm_scans < 0) fail("localization.confirm_scans", "must be >= 0");
+  if (!(z.initial_window_m > 0 && z.initial_window_max_m >= z.initial_window_m && z.initial_window_rad >= 0)) {
+    fail("localization.initial_window_max_m", "must be >= localization.initial_window_m > 0");
+  }
+  if (!(z.map_blur_sigma_m >= 0)) fail("localization.map_blur_sigma_m", "must be >= 0");
+  if (z.search_beams < 1) fail("localization.search_beams", "must be >= 1");
+  if (z.pyramid_depth < 1 || z.pyramid_depth > 10) fail("localization.pyramid_depth", "must be in [1, 10]");
 }
 
 }  // namespace ddslam::tinyslam

@@ -5,6 +5,7 @@
 
 #include "tinyslam/deskew.hpp"
 #include "tinyslam/odometry_fusion.hpp"
+#include "tinyslam/scan_tracking.hpp"
 
 namespace ddslam::tinyslam {
 
@@ -41,28 +42,13 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
-    const grid::Pose2 odometry_step = last_odom_ ? grid::Between(*last_odom_, odom_pose) : grid::Pose2{};
-    const grid::Pose2 predicted = grid::Compose(pose_, odometry_step);
-    const ScanMatcher::Result match = matcher_.Match(*grid_, ends, scan.mount, predicted);
-    // Right after an odometry restart the motion since the last scan is unknown: a wide prior.
-    const Eigen::Matrix3d odometry_covariance =
-        last_odom_ ? (odometry_noise_scale_ * OdometryStepCovariance(config_.odometry_fusion, odometry_step)).eval()
-                   : Eigen::Matrix3d::Identity().eval();
-    if (config_.odometry_fusion.enabled) {
-      // The matcher's reported score is the plain score with the final beams: the curvature's centre.
-      const int stride = ScanMatcher::BeamStride(ends.size(), config_.matcher.match_beams);
-      const Eigen::Matrix3d information =
-          MatchInformation(*grid_, ends, scan.mount, match.pose, stride, config_.odometry_fusion, match.score);
-      const FusedPose fused =
-          FuseWithOdometry(match.pose, information, predicted, odometry_covariance, config_.odometry_fusion);
-      pose_ = fused.pose;
-      update.covariance = fused.covariance;
-      if (last_odom_)
-        odometry_noise_scale_ = AdaptOdometryNoiseScale(odometry_noise_scale_, fused, config_.odometry_fusion);
-    } else {
-      pose_ = match.pose;
-      update.covariance = odometry_covariance;
-    }
+    const std::optional<grid::Pose2> odometry_step =
+        last_odom_ ? std::optional<grid::Pose2>(grid::Between(*last_odom_, odom_pose)) : std::nullopt;
+    const TrackedPose tracked =
+        TrackScan(*grid_, matcher_, config_, ends, scan.mount, pose_, odometry_step, odometry_noise_scale_);
+    const ScanMatcher::Result& match = tracked.match;
+    pose_ = tracked.pose;
+    update.covariance = tracked.covariance;
     update.match_score = match.score;
     update.iterations = match.iterations;
     update.corrected = match.improved;

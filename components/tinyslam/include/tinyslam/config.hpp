@@ -147,11 +147,40 @@ struct LoopClosureConfig {
   int apply_lag_nodes = 10;
 };
 
+// Localization on a fixed map (tinyslam/localization.hpp): when tracking is lost and how the pose
+// is found again.
+struct LocalizationConfig {
+  // The loaded map's occupied cells are spread over their neighbours with this sigma
+  // (MatchGridFromMap, tinyslam/localization.hpp); 0: matched as loaded.
+  double map_blur_sigma_m = 0.05;
+  // A tracked scan whose match scores below lost_score, or below lost_score_ratio of the running
+  // mean of the good matches' scores (a wrong pose still fits part of a scan), is a poor match;
+  // lost_after_scans poor matches in a row and the pose is lost.
+  double lost_score = 0.3;
+  double lost_score_ratio = 0.75;
+  int lost_after_scans = 5;
+  // A relocalisation (branch and bound, tinyslam/correlative_matcher.hpp) must score at least this;
+  // it is confirmed (relocalised -> tracking) by confirm_scans good matches in a row.
+  double relocalise_min_score = 0.55;
+  int confirm_scans = 5;
+  // An initial pose (configured or on /initialpose) is searched within these of it: at least
+  // initial_window_m / initial_window_rad, or 3 sigma of the pose's covariance, at most
+  // initial_window_max_m / pi.
+  double initial_window_m = 1.0;
+  double initial_window_rad = 0.5;
+  double initial_window_max_m = 5.0;
+  // Returns scored by a relocalisation (about this many, evenly spread) and the depth of the map's
+  // max-pooled pyramid.
+  int search_beams = 180;
+  int pyramid_depth = 7;
+};
+
 struct TinySlamConfig {
   MapConfig map;
   MatcherConfig matcher;
   OdometryFusionConfig odometry_fusion;
   LoopClosureConfig loop_closure;
+  LocalizationConfig localization;
 
   // Throws std::invalid_argument naming the key (e.g. "map.resolution_m") for a bad combination.
   void Validate() const;

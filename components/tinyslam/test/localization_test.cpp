@@ -1,0 +1,232 @@
+// Localization on a fixed map: a saved map of the room (trinary cells, as map_server writes them),
+// the robot driven around it with drifting odometry, started from a wrong pose, from no pose, and
+// kidnapped mid-run. The map never changes.
+#include "tinyslam/localization.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "synthetic_world.hpp"
+#include "tinyslam/scan_inserter.hpp"
+
+namespace ddslam::tinyslam {
+namespace {
+
+constexpr double kFovRad = 2 * M_PI * 359 / 360;
+
+// The room mapped from exact poses at 0.05 m cells and saved as a trinary map (100 occupied, 0 free,
+// -1 unknown), as `ddslam map save` writes it.
+grid::OccupancyMap SavedRoomMap(const testing::SyntheticWorld& world) {
+  MapConfig config;
+  grid::OccupancyGrid grid(0.05, 180, 140, {-0.5, -0.5}, false, 0.0f);
+  for (const grid::Pose2& p : {grid::Pose2{3.0, 2.5, 0.3}, grid::Pose2{5.0, 3.5, 2.0}, grid::Pose2{2.0, 4.0, -1.0},
+                               grid::Pose2{6.5, 1.0, 1.5}, grid::Pose2{1.0, 1.0, 0.0}}) {
+    const Scan scan = world.ScanFrom(p, 360, kFovRad, 12.0);
+    ScanInserter(config).Insert(grid, p, scan, UsableReturns(scan), 0.9f);
+  }
+  grid::OccupancyMap map;
+  map.resolution_m = grid.resolution_m();
+  map.width = grid.width();
+  map.height = grid.height();
+  map.origin = {grid.origin().x_m, grid.origin().y_m, 0.0};
+  for (const int8_t v : grid.ToOccupancyData()) map.data.push_back(v < 0 ? -1 : v >= 65 ? 100 : v <= 19 ? 0 : -1);
+  return map;
+}
+
+// Twice around an ellipse through the room, facing along it.
+std::vector<grid::Pose2> EllipsePath(const testing::SyntheticWorld& world) {
+  std::vector<grid::Pose2> path;
+  for (int i = 0; i < 240; ++i) {
+    const double t = 2 * M_PI * i / 120;
+    const grid::Pose2 p{4.3 + 2.0 * std::cos(t), 2.7 + 0.9 * std::sin(t),
+                        std::atan2(0.9 * std::cos(t), -2.0 * std::sin(t))};
+    EXPECT_FALSE(world.Occupied(static_cast<int>(p.x_m / world.cell_m()), static_cast<int>(p.y_m / world.cell_m())));
+    path.push_back(p);
+  }
+  return path;
+}
+
+// Odometry from the true steps, 3 % too long and turning 0.5 degrees per metre too far, starting at 0.
+std::vector<grid::Pose2> DriftedOdometry(const std::vector<grid::Pose2>& path) {
+  std::vector<grid::Pose2> odometry{grid::Pose2{}};
+  for (size_t i = 1; i < path.size(); ++i) {
+    const grid::Pose2 step = grid::Between(path[i - 1], path[i]);
+    const double d = std::hypot(step.x_m, step.y_m);
+    odometry.push_back(
+        grid::Compose(odometry.back(), {step.x_m * 1.03, step.y_m * 1.03, step.yaw_rad + 0.5 * M_PI / 180 * d}));
+  }
+  return odometry;
+}
+
+// The saved map as the localizer matches it (the default blur).
+grid::OccupancyGrid RoomMatchGrid(const testing::SyntheticWorld& world) {
+  return MatchGridFromMap(SavedRoomMap(world), 0.0f, LocalizationConfig{}.map_blur_sigma_m);
+}
+
+double PositionError(const grid::Pose2& a, const grid::Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }
+
+struct Drive {
+  std::vector<Localizer::Update> updates;
+  double max_error_m = 0;  // over the scans with a pose, from the first one on
+  size_t localized = 0;
+};
+
+// Drives `localizer` along `truth` with `odometry`; the laser on the robot's centre.
+Drive DriveAlong(Localizer& localizer, const testing::SyntheticWorld& world, const std::vector<grid::Pose2>& truth,
+                 const std::vector<grid::Pose2>& odometry, size_t first_judged = 0) {
+  Drive drive;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const Scan scan = world.ScanFrom(truth[i], 360, kFovRad, 8.0);
+    drive.updates.push_back(localizer.AddScan(scan, odometry[i]));
+    const Localizer::Update& u = drive.updates.back();
+    EXPECT_TRUE(u.accepted) << u.rejection;
+    if (!u.localized) continue;
+    ++drive.localized;
+    if (i >= first_judged) drive.max_error_m = std::max(drive.max_error_m, PositionError(u.pose, truth[i]));
+  }
+  return drive;
+}
+
+TinySlamConfig Config() {
+  TinySlamConfig config;
+  config.map.resolution_m = 0.05;
+  return config;
+}
+
+TEST(MatchGridFromMap, KeepsValuesAndUnknownsAndRefusesWhatItCannotUse) {
+  grid::OccupancyMap map;
+  map.resolution_m = 0.1;
+  map.width = 3;
+  map.height = 2;
+  map.origin = {-1.0, 2.0, 0.0};
+  map.data = {0, 100, -1, 50, 0, 100};
+  const grid::OccupancyGrid g = MatchGridFromMap(map, 0.0f);
+  EXPECT_DOUBLE_EQ(g.resolution_m(), 0.1);
+  EXPECT_DOUBLE_EQ(g.origin().x_m, -1.0);
+  EXPECT_FLOAT_EQ(g.MatchValue({1, 0}), 1.0f);
+  EXPECT_FLOAT_EQ(g.MatchValue({0, 1}), 0.5f);
+  EXPECT_EQ(g.Count({2, 0}), 0);  // unknown
+  EXPECT_FLOAT_EQ(g.MatchValue({2, 0}), 0.0f);
+  EXPECT_FALSE(g.growable());
+  EXPECT_EQ(g.ToOccupancyData(), map.data);
+
+  grid::OccupancyMap rotated = map;
+  rotated.origin.yaw_rad = 0.1;
+  EXPECT_THROW(MatchGridFromMap(rotated, 0.0f), std::invalid_argument);
+  grid::OccupancyMap short_data = map;
+  short_data.data.pop_back();
+  EXPECT_THROW(MatchGridFromMap(short_data, 0.0f), std::invalid_argument);
+  grid::OccupancyMap bad_value = map;
+  bad_value.data[0] = 101;
+  EXPECT_THROW(MatchGridFromMap(bad_value, 0.0f), std::invalid_argument);
+}
+
+TEST(Localizer, RecoversFromAnInitialPose2MetresAnd90DegreesOffAndTracksDriftingOdometry) {
+  const auto world = testing::Room();
+  const grid::OccupancyGrid map = RoomMatchGrid(world);
+  Localizer localizer(Config(), map);
+  const std::vector<grid::Pose2> truth = EllipsePath(world);
+  const grid::Pose2 wrong{truth[0].x_m - 2.0, truth[0].y_m, truth[0].yaw_rad + M_PI / 2};
+  ASSERT_FALSE(world.Occupied(static_cast<int>(wrong.x_m / 0.2), static_cast<int>(wrong.y_m / 0.2)));
+  localizer.SetInitialPose(wrong, Eigen::Matrix3d::Zero());
+  const Drive drive = DriveAlong(localizer, world, truth, DriftedOdometry(truth));
+  // Not found near the wrong pose: found on the whole map at the first scan, confirmed, kept.
+  ASSERT_TRUE(drive.updates[0].relocalised);
+  EXPECT_LT(PositionError(drive.updates[0].pose, truth[0]), 0.05);
+  EXPECT_EQ(drive.updates[0].state, LocalizationState::kRelocalised);
+  EXPECT_EQ(drive.updates[10].state, LocalizationState::kTracking);
+  EXPECT_EQ(drive.localized, truth.size());
+  EXPECT_EQ(localizer.relocalisations(), 1u);
+  EXPECT_EQ(localizer.losses(), 0u);
+  EXPECT_LT(drive.max_error_m, 0.05);
+  // The odometry alone ends far from the truth: the map did the work.
+  const std::vector<grid::Pose2> odometry = DriftedOdometry(truth);
+  const grid::Pose2 dead_reckoned = grid::Compose(truth[0], odometry.back());
+  EXPECT_GT(PositionError(dead_reckoned, truth.back()), 0.3);
+  // Nothing was inserted.
+  EXPECT_EQ(localizer.map().probability_cells(), map.probability_cells());
+  EXPECT_EQ(localizer.map().count_cells(), map.count_cells());
+}
+
+TEST(Localizer, WithoutAnInitialPoseSearchesTheWholeMapAtTheFirstScan) {
+  const auto world = testing::Room();
+  Localizer localizer(Config(), RoomMatchGrid(world));
+  EXPECT_EQ(localizer.state(), LocalizationState::kLost);
+  std::vector<grid::Pose2> truth = EllipsePath(world);
+  truth.resize(40);
+  const Drive drive = DriveAlong(localizer, world, truth, DriftedOdometry(truth));
+  EXPECT_TRUE(drive.updates[0].relocalised);
+  EXPECT_EQ(drive.localized, 40u);
+  EXPECT_LT(drive.max_error_m, 0.05);
+}
+
+TEST(Localizer, AnInitialPoseNearTheTruthIsRefinedWithinItsCovariance) {
+  const auto world = testing::Room();
+  Localizer localizer(Config(), RoomMatchGrid(world));
+  const std::vector<grid::Pose2> truth = EllipsePath(world);
+  const grid::Pose2 near{truth[0].x_m + 0.4, truth[0].y_m - 0.3, truth[0].yaw_rad + 0.2};
+  localizer.SetInitialPose(near, Eigen::Vector3d(0.25, 0.25, 0.04).asDiagonal());
+  const Localizer::Update u = localizer.AddScan(world.ScanFrom(truth[0], 360, kFovRad, 8.0), grid::Pose2{});
+  ASSERT_TRUE(u.relocalised);
+  EXPECT_LT(PositionError(u.pose, truth[0]), 0.05);
+  EXPECT_LT(std::abs(grid::WrapAngle(u.pose.yaw_rad - truth[0].yaw_rad)), 0.02);
+  EXPECT_GT(u.covariance(0, 0), 0.0);
+}
+
+TEST(Localizer, AKidnappedRobotIsLostThenRelocalised) {
+  const auto world = testing::Room();
+  TinySlamConfig config = Config();
+  Localizer localizer(config, RoomMatchGrid(world));
+  const std::vector<grid::Pose2> truth = EllipsePath(world);
+  // After scan 59 the robot is carried 40 scans further along the ellipse; its odometry notices
+  // nothing (it goes on from scan 59 by the steps after the jump).
+  std::vector<grid::Pose2> carried(truth.begin(), truth.begin() + 60);
+  carried.insert(carried.end(), truth.begin() + 100, truth.end());
+  std::vector<grid::Pose2> carried_odometry = DriftedOdometry(carried);
+  for (size_t i = 60; i < carried.size(); ++i) {
+    carried_odometry[i] = grid::Compose(carried_odometry[59], grid::Between(carried[60], carried[i]));
+  }
+  const Drive drive = DriveAlong(localizer, world, carried, carried_odometry);
+  ASSERT_GE(localizer.losses(), 1u);
+  EXPECT_EQ(localizer.relocalisations(), 2u);
+  // Lost within lost_after_scans of the kidnapping, found again at once (a search every scan while lost).
+  size_t lost_at = 0;
+  for (size_t i = 60; i < drive.updates.size(); ++i) {
+    if (!drive.updates[i].localized) {
+      lost_at = i;
+      break;
+    }
+  }
+  ASSERT_GT(lost_at, 0u);
+  EXPECT_LE(lost_at, 60u + static_cast<size_t>(config.localization.lost_after_scans));
+  EXPECT_TRUE(drive.updates[lost_at + 1].relocalised);
+  for (size_t i = lost_at + 1; i < drive.updates.size(); ++i) {
+    ASSERT_TRUE(drive.updates[i].localized) << "scan " << i;
+    EXPECT_LT(PositionError(drive.updates[i].pose, carried[i]), 0.05) << "scan " << i;
+  }
+}
+
+TEST(LocalizationState, NamesAreTheStatusStrings) {
+  EXPECT_STREQ(LocalizationStateName(LocalizationState::kLost), "lost");
+  EXPECT_STREQ(LocalizationStateName(LocalizationState::kRelocalised), "relocalised");
+  EXPECT_STREQ(LocalizationStateName(LocalizationState::kTracking), "tracking");
+}
+
+TEST(LocalizationConfig, BadValuesNameTheirKey) {
+  TinySlamConfig config;
+  config.localization.lost_after_scans = 0;
+  try {
+    config.Validate();
+    FAIL() << "accepted lost_after_scans 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("localization.lost_after_scans"), std::string::npos) << e.what();
+  }
+  config = TinySlamConfig{};
+  config.localization.relocalise_min_score = 1.0;
+  EXPECT_THROW(config.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ddslam::tinyslam
