@@ -1,6 +1,8 @@
 # The live graph on a robot: the lidar driver publishes /scan_raw, the odometry source /odom_raw
 # (or wheel input, see config/odometry.yaml); these processes turn them into a map.
 #   ddslam launch bringup/robot.yaml [--set slam.backend=fastslam] [--set vendor=fastdds]
+# Localize on a saved map instead of mapping (tinyslam; rviz2 "2D Pose Estimate" sets the pose):
+#   ddslam launch bringup/robot.yaml --set slam.mode=localization --set map_server.load_map_yaml=MAP.yaml
 # Discovery is ROS 2's default (config/dds/robot.yaml: the network, multicast), so `ros2 topic echo
 # /map` on the robot or a laptop sees the topics; ROS_DOMAIN_ID, ROS_LOCALHOST_ONLY and
 # ROS_AUTOMATIC_DISCOVERY_RANGE are honoured (--set dds.domain_id=N too).
@@ -11,6 +13,7 @@
 name: robot
 arguments:
   slam.backend: tinyslam          # tinyslam | fastslam
+  slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map, docs/tinyslam.md)
   slam.resume_from: ""            # a checkpoint directory to continue mapping from ("": a new session)
   vendor: cyclonedds
   state_dir: .ddslam              # checkpoints (relative: to the launch's working directory)
@@ -33,6 +36,7 @@ processes:
     set:
       $(slam.backend).checkpoint.dir: $(state_dir)/checkpoint
       $(slam.backend).resume.from: $(slam.resume_from)
+      $(slam.backend).mode: $(slam.mode)
     respawn_set:                  # a restart continues this run from its newest checkpoint
       $(slam.backend).resume.from: $(state_dir)/checkpoint
       $(slam.backend).resume.mode: respawn

@@ -3,6 +3,7 @@
 # the paper's values (30 particles, alphas 0.00008 0.00008 0.00001 0.00001, Q diagonal 0.7) leave
 # the filter to dead reckoning on that data.
 fastslam:
+  mode: mapping                     # the only mode (localization: tinyslam)
   odom_topic: /odom
   landmarks_topic: /landmarks
   scan_topic: /scan                 # read only with the grid enabled

@@ -1,5 +1,6 @@
 # tinyslam defaults (every key; units in the names). Layer overrides with --config or --set.
 tinyslam:
+  mode: mapping                     # mapping | localization (track on a fixed map, see localization: below)
   scan_topic: /scan
   odom_topic: /odom
   map_frame: map
@@ -105,3 +106,19 @@ tinyslam:
     closure_sigma_yaw_rad: 0.005
     optimize_every_nodes: 10        # at most one optimisation per this many nodes
     apply_lag_nodes: 10             # lossless replay: a correction found at node n lands at node n + this
+  localization:                     # mode: localization (docs/tinyslam.md): the map is never changed, no checkpoints
+    map_yaml: ""                    # a nav2 map.yaml to localize on ("": the map on map_topic, e.g. map_server's)
+    map_topic: /map                 # ... latched (map_server.load_map_yaml publishes it)
+    initial_pose: []                # [x m, y m, yaw rad] in map_frame; []: searched over the whole map at the first scan
+    initial_pose_topic: /initialpose  # geometry_msgs/PoseWithCovarianceStamped (rviz2 "2D Pose Estimate", nav2)
+    map_blur_sigma_m: 0.05          # occupied cells spread over their neighbours (a likelihood field); 0: as loaded
+    lost_score: 0.3                 # a match below this ...
+    lost_score_ratio: 0.75          # ... or below this fraction of the good matches' running mean is poor
+    lost_after_scans: 5             # poor matches in a row: lost (no pose), and searched over the whole map
+    relocalise_min_score: 0.55      # a relocalisation search must score this (branch and bound)
+    confirm_scans: 5                # good matches in a row after a search: relocalised -> tracking
+    initial_window_m: 1.0           # an initial pose is searched within max(this, 3 sigma) ...
+    initial_window_rad: 0.5         # ... and max(this, 3 sigma) in yaw
+    initial_window_max_m: 5.0       # ... at most this
+    search_beams: 180               # returns scored by a search
+    pyramid_depth: 7                # max-pooled levels over the map (depth x cells x 4 bytes)

@@ -19,7 +19,7 @@ if(BUILD_TESTING)
   ddslam_add_gtest(tinyslam_checkpoint_test SOURCES test/checkpoint_test.cpp DEPS ddslam_tinyslam_node_config LABELS unit)
 endif()
 
-ddslam_add_executable(tinyslam SOURCES node/main.cpp node/tinyslam_node.cpp
+ddslam_add_executable(tinyslam SOURCES node/main.cpp node/tinyslam_node.cpp node/tinyslam_node_localization.cpp
                       DEPS ddslam_tinyslam_node_config ddslam_runtime ddslam_msg_conversions ddslam_trajectory_record
                            ddslam_duration_summary)
 

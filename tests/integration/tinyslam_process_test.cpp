@@ -2,6 +2,7 @@
 // drifting odometry of a known path) and checks the poses and the map that come back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -12,7 +13,9 @@
 
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
+#include "ddslam_msgs.h"
 #include "driver_messages.hpp"
+#include "grid/map_io.hpp"
 #include "nav_msgs.h"
 #include "process_vendors.hpp"
 #include "sensor_msgs.h"
@@ -161,6 +164,135 @@ INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamProcess,
                          [](const auto& param_info) {
                            return "slam_" + param_info.param.slam + "_drivers_" + param_info.param.test;
                          });
+
+// Localization mode over real DDS: scans that come before the map wait for it; the map comes on /map
+// (latched, as map_server serves it); the first scan is found by a search over the whole map; a
+// robot carried elsewhere is found again at once from an /initialpose (rviz2's "2D Pose Estimate"),
+// and initial poses in the wrong frame or not finite are refused, naming the topic.
+class TinySlamLocalization : public ::testing::TestWithParam<Vendors> {};
+
+// The room as a nav_msgs/OccupancyGrid at 0.05 m: its walls occupied (100), everything else free.
+nav_msgs::msg::dds_::OccupancyGrid_ RoomMapMessage(const tinyslam::testing::SyntheticWorld& world) {
+  grid::OccupancyMap map;
+  map.resolution_m = 0.05;
+  map.width = static_cast<int>(std::round(world.width_m() / map.resolution_m));
+  map.height = static_cast<int>(std::round(world.height_m() / map.resolution_m));
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      const double cx = (x + 0.5) * map.resolution_m, cy = (y + 0.5) * map.resolution_m;
+      map.data.push_back(
+          world.Occupied(static_cast<int>(cx / world.cell_m()), static_cast<int>(cy / world.cell_m())) ? 100 : 0);
+    }
+  }
+  return msgs::ToOccupancyGridMsg(map, "map", 1.0, 1.0);
+}
+
+TEST_P(TinySlamLocalization, WaitsForTheMapFindsThePoseAndFollowsAnInitialPose) {
+  const Vendors v = GetParam();
+  ChildProcess slam(LosslessTinySlam(v, {"tinyslam.mode=localization", "tinyslam.map_publish_period_s=0"}));
+  transport::TransportConfig tc = TestTransport(v);
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
+  auto initial =
+      node.CreatePublisher<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>("/initialpose", QosProfile::kState);
+  std::vector<grid::Pose2> poses;
+  node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
+      "/pose", QosProfile::kState,
+      [&](const auto& m, const auto&) { poses.push_back(msgs::ToPose2(m.pose().pose())); });
+  std::vector<std::string> states;  // of the processed scans
+  node.Subscribe<ddslam_msgs::msg::dds_::SlamStatus_>("/slam/status", QosProfile::kState,
+                                                      [&](const auto& m, const auto&) {
+                                                        if (m.update_time_s() > 0) states.push_back(m.state());
+                                                      });
+  ASSERT_TRUE(node.SpinUntil(
+      [&] { return scans->MatchedCount() > 0 && odom->MatchedCount() > 0 && initial->MatchedCount() > 0; },
+      seconds(20)))
+      << slam.output();
+
+  const auto world = tinyslam::testing::Room();
+  std::vector<grid::Pose2> truth;
+  // Odometry in its own frame, which has nothing to do with the map's.
+  grid::Pose2 at{2.0, 1.5, 0.2}, reported{5.0, -3.0, 1.0};
+  double stamp = 10.0;
+  const auto drive = [&](int steps, const grid::Pose2& step) {
+    for (int i = 0; i < steps; ++i) {
+      at = grid::Compose(at, step);
+      reported = grid::Compose(reported, {step.x_m * 1.05, 0.0, step.yaw_rad + 0.5 * M_PI / 180});
+      truth.push_back(at);
+      stamp += 0.1;
+      ASSERT_TRUE(odom->Publish(OdometryMessage(reported, stamp)));
+      ASSERT_TRUE(scans->Publish(ScanMessage(world.ScanFrom(at, 360, 2 * M_PI * 359 / 360, 12.0), stamp)));
+    }
+  };
+  const auto expect_near_truth = [&](size_t from) {
+    ASSERT_EQ(poses.size(), truth.size());
+    for (size_t i = from; i < poses.size(); ++i) {
+      EXPECT_LT(std::hypot(poses[i].x_m - truth[i].x_m, poses[i].y_m - truth[i].y_m), 0.05) << "scan " << i;
+      EXPECT_LT(std::abs(grid::WrapAngle(poses[i].yaw_rad - truth[i].yaw_rad)), 0.03) << "scan " << i;
+    }
+  };
+
+  // Ten scans before any map: they are received and wait.
+  drive(10, {0.06, 0.0, 0.015});
+  ASSERT_TRUE(scans->WaitForAcknowledgments(seconds(10)));
+  auto map = node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>("/map", QosProfile::kLatched);
+  ASSERT_TRUE(map->Publish(RoomMapMessage(world)));
+  ASSERT_NE(slam.WaitForLine("localizing on /map: 160 x 120 cells at 0.05 m", seconds(20)), "") << slam.output();
+  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 10; }, seconds(30))) << poses.size() << slam.output();
+  drive(20, {0.06, 0.0, 0.015});
+  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 30 && states.size() >= 30; }, seconds(30)))
+      << poses.size() << slam.output();
+  expect_near_truth(0);
+  ASSERT_EQ(states.size(), 30u);
+  EXPECT_EQ(states.front(), "relocalised");
+  EXPECT_EQ(states.back(), "tracking");
+
+  // Refused: an initial pose that is not finite, and one in the odometry frame (its warning is
+  // rate-limited away: it must simply have no effect).
+  geometry_msgs::msg::dds_::PoseWithCovarianceStamped_ pose_msg;
+  pose_msg.header().frame_id("map");
+  pose_msg.pose().pose(msgs::ToPose({1.0, 1.0, 0.0}));
+  pose_msg.pose().pose().position().x(std::numeric_limits<double>::quiet_NaN());
+  ASSERT_TRUE(initial->Publish(pose_msg));
+  ASSERT_NE(slam.WaitForLine("/initialpose: dropped an initial pose: not finite", seconds(20)), "") << slam.output();
+  pose_msg.header().frame_id("odom");
+  pose_msg.pose().pose(msgs::ToPose({1.0, 1.0, 0.0}));
+  ASSERT_TRUE(initial->Publish(pose_msg));
+  pose_msg.header().frame_id("map");
+  // The robot is carried to the other side of the room; odometry notices nothing. The operator's
+  // estimate is 0.3 m and 0.1 rad off, with a covariance saying so.
+  at = {6.0, 2.0, 2.5};
+  pose_msg.pose().pose(msgs::ToPose({at.x_m + 0.3, at.y_m - 0.2, at.yaw_rad + 0.1}));
+  pose_msg.pose().covariance()[0] = pose_msg.pose().covariance()[7] = 0.1;
+  pose_msg.pose().covariance()[35] = 0.05;
+  ASSERT_TRUE(initial->Publish(pose_msg));
+  ASSERT_NE(slam.WaitForLine("searched around at the next scan", seconds(20)), "") << slam.output();
+  truth.push_back(at);
+  stamp += 0.1;
+  ASSERT_TRUE(odom->Publish(OdometryMessage(reported, stamp)));
+  ASSERT_TRUE(scans->Publish(ScanMessage(world.ScanFrom(at, 360, 2 * M_PI * 359 / 360, 12.0), stamp)));
+  drive(10, {0.05, 0.0, 0.02});
+  ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 41 && states.size() >= 41; }, seconds(30)))
+      << poses.size() << slam.output();
+  // Found at the first scan after the estimate: no scan went without a pose.
+  expect_near_truth(0);
+  ASSERT_EQ(states.size(), 41u);
+  EXPECT_EQ(states[30], "relocalised");
+  EXPECT_EQ(states.back(), "tracking");
+  EXPECT_EQ(std::count(states.begin(), states.end(), "lost"), 0);
+
+  slam.Signal(SIGINT);
+  EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
+  EXPECT_EQ(slam.output().find("initial pose (1, 1, 0)"), std::string::npos) << slam.output();
+  EXPECT_NE(slam.output().find("localization: 2 relocalisations, 0 times lost"), std::string::npos) << slam.output();
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLocalization,
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 131},
+                                           Vendors{"fastdds", "cyclonedds", 132}),
+                         [](const auto& param_info) { return param_info.param.slam + "_" + param_info.param.test; });
 
 // Resuming from a checkpoint that is not there (a new session asked for it) or is damaged is an error
 // naming the key and the file (exit 3), before any DDS entity exists; a respawn with no checkpoint

@@ -361,6 +361,7 @@ class FastSlamNode::Impl {
     s.landmark_count(static_cast<uint32_t>(slam_.best().landmarks.size()));
     s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
     s.resample_count(static_cast<uint32_t>(slam_.resample_count()));
+    s.state("mapping");
     status_pub_->Publish(s);
   }
 

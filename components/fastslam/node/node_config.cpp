@@ -11,6 +11,13 @@ namespace ddslam::fastslam {
 NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   NodeConfig c;
   const ConfigSection s(tree, "fastslam");
+  // The key a launch's slam.mode sets for either backend: FastSLAM maps (localizing on a saved landmark
+  // map is not built).
+  std::string mode = "mapping";
+  s.Get("mode", mode);
+  if (mode != "mapping") {
+    s.Fail("mode", "fastslam only maps ('" + mode + "' is not supported; tinyslam has mode: localization)");
+  }
   GetTopic(s, "odom_topic", c.odom_topic);
   GetTopic(s, "landmarks_topic", c.landmarks_topic);
   s.Get("map_frame", c.map_frame);

@@ -1,7 +1,9 @@
 // The one place the tinyslam parameters are read from configuration.
 #include "node_config.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "common/component.hpp"
 
@@ -100,6 +102,34 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   l.Get("closure_sigma_yaw_rad", loop.closure_sigma_yaw_rad, 1e-6, 100.0);
   l.GetInt("optimize_every_nodes", loop.optimize_every_nodes, 1, 1000000);
   l.GetInt("apply_lag_nodes", loop.apply_lag_nodes, 0, 1000000);
+
+  s.GetEnum<NodeConfig::Mode>(
+      "mode", c.mode, {{"mapping", NodeConfig::Mode::kMapping}, {"localization", NodeConfig::Mode::kLocalization}});
+  const ConfigSection z = s.Sub("localization");
+  LocalizationConfig& localization = c.core.localization;
+  z.Get("map_yaml", c.localization_map_yaml);
+  GetTopic(z, "map_topic", c.localization_map_topic);
+  std::vector<double> initial_pose;
+  z.Get("initial_pose", initial_pose);
+  if (!initial_pose.empty()) {
+    if (initial_pose.size() != 3 || !std::isfinite(initial_pose[0]) || !std::isfinite(initial_pose[1]) ||
+        !std::isfinite(initial_pose[2])) {
+      z.Fail("initial_pose", "expected [] (unknown) or three finite numbers [x_m, y_m, yaw_rad]");
+    }
+    c.localization_initial_pose = grid::Pose2{initial_pose[0], initial_pose[1], initial_pose[2]};
+  }
+  GetTopic(z, "initial_pose_topic", c.initial_pose_topic);
+  z.Get("map_blur_sigma_m", localization.map_blur_sigma_m, 0.0, 10.0);
+  z.Get("lost_score", localization.lost_score, 0.0, 0.999);
+  z.Get("lost_score_ratio", localization.lost_score_ratio, 0.0, 0.999);
+  z.GetInt("lost_after_scans", localization.lost_after_scans, 1, 1000000);
+  z.Get("relocalise_min_score", localization.relocalise_min_score, 0.001, 0.999);
+  z.GetInt("confirm_scans", localization.confirm_scans, 0, 1000000);
+  z.Get("initial_window_m", localization.initial_window_m, 0.01, 1000.0);
+  z.Get("initial_window_rad", localization.initial_window_rad, 0.0, 3.2);
+  z.Get("initial_window_max_m", localization.initial_window_max_m, 0.01, 1000.0);
+  z.GetInt("search_beams", localization.search_beams, 1, 100000);
+  z.GetInt("pyramid_depth", localization.pyramid_depth, 1, 10);
 
   GetTopic(s, "scan_topic", c.scan_topic);
   GetTopic(s, "odom_topic", c.odom_topic);

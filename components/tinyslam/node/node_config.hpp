@@ -1,6 +1,7 @@
 #pragma once
 // Everything the tinyslam process reads from configuration: the core's parameters plus topics,
 // frames and publishing (config/tinyslam.yaml lists every key).
+#include <optional>
 #include <string>
 
 #include "common/checkpoint_file.hpp"
@@ -14,6 +15,16 @@ namespace ddslam::tinyslam {
 
 struct NodeConfig {
   TinySlamConfig core;
+  // mapping: SLAM. localization: track the pose on a fixed map (tinyslam/localization.hpp), the
+  // map from localization.map_yaml or, when that is empty, from localization.map_topic (map_server's
+  // latched /map); nothing is inserted, checkpoints are off.
+  enum class Mode { kMapping, kLocalization } mode = Mode::kMapping;
+  std::string localization_map_yaml;
+  std::string localization_map_topic = std::string(topics::kMap);
+  // The initial pose in map_frame (nullopt: searched over the whole map at the first scan), and the
+  // topic that sets it at any time (geometry_msgs/PoseWithCovarianceStamped: rviz2's "2D Pose Estimate").
+  std::optional<grid::Pose2> localization_initial_pose;
+  std::string initial_pose_topic = std::string(topics::kInitialPose);
   std::string scan_topic = std::string(topics::kScan);
   std::string odom_topic = std::string(topics::kOdom);
   std::string map_frame = "map";

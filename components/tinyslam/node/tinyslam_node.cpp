@@ -22,12 +22,19 @@ TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
       pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(topics::kPose, QosProfile::kState)),
       tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTf, QosProfile::kState)),
       path_pub_(node.CreatePublisher<nav_msgs::msg::dds_::Path_>(topics::kTrajectory, QosProfile::kState)),
-      map_pub_(node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(topics::kMap, QosProfile::kLatched)),
       status_pub_(node.CreatePublisher<ddslam_msgs::msg::dds_::SlamStatus_>(topics::kSlamStatus, QosProfile::kState)),
       mounts_(config.base_frame, config.laser_mount, "tinyslam.laser_mount", config.use_tf_static_mount),
       session_start_s_(WallSeconds()) {
-  if (!config.checkpoint.resume_from.empty()) ResumeFrom(config.checkpoint);
-  if (!config.checkpoint.dir.empty()) {
+  const bool localization = config.mode == NodeConfig::Mode::kLocalization;
+  // In localization mode the map is someone else's, unless it came from a file.
+  if (!localization || !config.localization_map_yaml.empty())
+    map_pub_ = node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>(topics::kMap, QosProfile::kLatched);
+  if (localization) {
+    SetUpLocalization(node);
+  } else if (!config.checkpoint.resume_from.empty()) {
+    ResumeFrom(config.checkpoint);
+  }
+  if (!config.checkpoint.dir.empty() && !localization) {
     checkpoint_ =
         std::make_unique<CheckpointWriter>(config.checkpoint.CheckpointPath(kCheckpointKind), kCheckpointKind);
     node.AddTimer(
@@ -128,6 +135,7 @@ void TinySlamNode::Finish() {
   rejected_ += rest.dropped.size();
   for (const std::string& why : rest.dropped) bad_input_.Warn(config_.scan_topic, ": dropped a ", why);
   for (const ScanPairing::Pair& pair : rest.ready) Process(pair);
+  RejectScansWaitingForMap();
   if (slam_.Finish()) {
     CorrectTrajectory();
     checkpointed_scans_.reset();  // the corrected map and trajectory go into the last checkpoint
@@ -144,10 +152,15 @@ void TinySlamNode::Finish() {
     checkpoint_->Flush();
     LogInfo("wrote ", checkpoint_->written(), " checkpoints, the last to ", checkpoint_->path());
   }
-  PublishMap();
+  if (localizer_) {
+    LogInfo("localization: ", localizer_->relocalisations(), " relocalisations, ", localizer_->losses(),
+            " times lost, ", localizer_->failed_searches(), " searches found nothing; ", state_, " at the end");
+  } else {
+    PublishMap();
+  }
   PublishTrajectory(true);
   // The final map must reach the map server (and anyone saving it) before the process leaves.
-  map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
+  if (map_pub_) map_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
   path_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
   pose_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
   status_pub_->WaitForAcknowledgments(std::chrono::seconds(10));
@@ -252,6 +265,10 @@ void TinySlamNode::ProcessReadyScans() {
 }
 
 void TinySlamNode::Process(const ScanPairing::Pair& pair) {
+  if (config_.mode == NodeConfig::Mode::kLocalization) {
+    ProcessLocalized(pair);
+    return;
+  }
   const Scan& scan = pair.scan;
   const grid::Pose2& odom_pose = pair.odom_pose;
   const auto start = std::chrono::steady_clock::now();
@@ -266,7 +283,7 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
   update_times_.Add(took_s);
   last_stamp_s_ = scan.stamp_s;
   const auto stamp = msgs::ToTime(scan.stamp_s);
-  PublishPose(update, stamp);
+  PublishPose(update.pose, update.covariance, stamp);
   tf_pub_->Publish(msgs::ToTfMessage(
       msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, odom_pose))));
   PublishStatus(stamp, took_s, update.match_score);
@@ -299,17 +316,16 @@ void TinySlamNode::CorrectTrajectory() {
   trajectory_.Assign(points);
 }
 
-void TinySlamNode::PublishPose(const TinySlam::Update& update, const Time& stamp) {
+void TinySlamNode::PublishPose(const grid::Pose2& pose, const Eigen::Matrix3d& covariance, const Time& stamp) {
   gm::PoseWithCovarianceStamped_ msg;
   msg.header().stamp(stamp);
   msg.header().frame_id(config_.map_frame);
-  msg.pose().pose(msgs::ToPose(update.pose));
+  msg.pose().pose(msgs::ToPose(pose));
   // The pose's covariance against the map (x, y, yaw of the row-major 6 x 6, the others 0 as in 2D
   // SLAM): the match weighed against the odometry step (tinyslam/odometry_fusion.hpp).
   static constexpr int kRow[3] = {0, 1, 5};
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      msg.pose().covariance()[static_cast<size_t>(kRow[i] * 6 + kRow[j])] = update.covariance(i, j);
+    for (int j = 0; j < 3; ++j) msg.pose().covariance()[static_cast<size_t>(kRow[i] * 6 + kRow[j])] = covariance(i, j);
   }
   pose_pub_->Publish(msg);
 }
@@ -327,11 +343,18 @@ void TinySlamNode::PublishStatus(const Time& stamp, double took_s, double match_
   s.skipped_count(static_cast<uint32_t>(skipped_));
   s.rejected_count(static_cast<uint32_t>(rejected_));
   s.particle_count(1);
+  s.state(state_);
   status_pub_->Publish(s);
   published_events_ = processed_ + skipped_ + rejected_;
 }
 
 void TinySlamNode::PublishMap() {
+  if (!map_pub_) return;
+  if (localization_map_) {
+    // The fixed map, as loaded (not as blurred for matching).
+    map_pub_->Publish(msgs::ToOccupancyGridMsg(*localization_map_, config_.map_frame, last_stamp_s_, session_start_s_));
+    return;
+  }
   const grid::OccupancyGrid* grid = slam_.map();
   if (grid == nullptr) return;
   map_pub_->Publish(msgs::ToOccupancyGridMsg(*grid, config_.map_frame, last_stamp_s_, session_start_s_));

@@ -1,6 +1,9 @@
 #pragma once
 // The tinyslam process: /scan + /odom in; /pose, tf map->odom, /trajectory, /map and /slam/status out.
 // Thin glue: checks every message, converts it, hands it to the pairing and the core, publishes.
+// In localization mode (tinyslam.mode) the core is the Localizer on a fixed map (from a file, or
+// /map in) with /initialpose in; /map goes out only when the map came from a file.
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -17,6 +20,7 @@
 #include "node_config.hpp"
 #include "sensor_msgs.h"
 #include "tf2_msgs.h"
+#include "tinyslam/localization.hpp"
 #include "tinyslam/scan_pairing.hpp"
 #include "tinyslam/tiny_slam.hpp"
 #include "transport/node.hpp"
@@ -48,7 +52,16 @@ class TinySlamNode {
   void ProcessReadyScans();
   void Process(const ScanPairing::Pair& pair);
   void PublishCountersIfChanged();
-  void PublishPose(const TinySlam::Update& update, const Time& stamp);
+  void PublishPose(const grid::Pose2& pose, const Eigen::Matrix3d& covariance, const Time& stamp);
+  // Localization mode (tinyslam_node_localization.cpp): the map's source, a map in, an initial pose
+  // in, one scan tracked.
+  void SetUpLocalization(transport::Node& node);
+  void OnMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg);
+  void StartLocalization(const grid::OccupancyMap& map, const std::string& source);
+  void OnInitialPose(const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& msg);
+  void ProcessLocalized(const ScanPairing::Pair& pair);
+  // Scans that are not processed at the end: what Finish says about them.
+  void RejectScansWaitingForMap();
   void PublishStatus(const Time& stamp, double took_s, double match_score);
   void PublishMap();
   // /trajectory: thinned to trajectory_publish_max_poses while running, every pose when `whole`.
@@ -82,6 +95,12 @@ class TinySlamNode {
   std::vector<sensor_msgs::msg::dds_::LaserScan_> held_;  // the first scans, waiting for their mount
   std::optional<double> first_scan_wall_s_;               // when the first scan arrived (monotonic)
   bool mount_wait_over_ = false;
+  // Localization mode: the tracker (null until the map is known), the map it was built from, and the
+  // scans that came before the map (at most 1000, the oldest dropped as skipped).
+  std::unique_ptr<Localizer> localizer_;
+  std::optional<grid::OccupancyMap> localization_map_;
+  std::deque<ScanPairing::Pair> waiting_for_map_;
+  std::string state_ = "mapping";  // SlamStatus.state
 };
 
 }  // namespace ddslam::tinyslam

@@ -100,8 +100,7 @@ CorrelativeWindow Localizer::WholeMap() const {
 std::optional<CorrelativeMatch> Localizer::Search(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                                                   const grid::Pose2& centre, const CorrelativeWindow& window) {
   std::vector<BeamEnd> thinned;
-  const size_t stride =
-      static_cast<size_t>(ScanMatcher::BeamStride(ends.size(), config_.localization.search_beams));
+  const size_t stride = static_cast<size_t>(ScanMatcher::BeamStride(ends.size(), config_.localization.search_beams));
   for (size_t i = 0; i < ends.size(); i += stride) thinned.push_back(ends[i]);
   std::optional<CorrelativeMatch> match =
       MatchInWindow(pyramid_, thinned, mount, centre, window, config_.localization.relocalise_min_score);
@@ -153,15 +152,12 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
     update.match_score = tracked.match.score;
     const LocalizationConfig& c = config_.localization;
     const double score = tracked.match.score;
-    const bool good =
-        score >= c.lost_score && (!good_score_mean_ || score >= c.lost_score_ratio * *good_score_mean_);
+    const bool good = score >= c.lost_score && (!good_score_mean_ || score >= c.lost_score_ratio * *good_score_mean_);
     if (good) good_score_mean_ = good_score_mean_ ? 0.9 * *good_score_mean_ + 0.1 * score : score;
     poor_in_row_ = good ? 0 : poor_in_row_ + 1;
     good_in_row_ = good ? good_in_row_ + 1 : 0;
     // A relocalisation that the next scans do not confirm was wrong.
-    const bool lost = state_ == LocalizationState::kRelocalised
-                          ? poor_in_row_ > 0
-                          : poor_in_row_ >= c.lost_after_scans;
+    const bool lost = state_ == LocalizationState::kRelocalised ? poor_in_row_ > 0 : poor_in_row_ >= c.lost_after_scans;
     if (lost) {
       state_ = LocalizationState::kLost;
       ++losses_;

@@ -28,7 +28,8 @@ TrackedPose TrackScan(const grid::OccupancyGrid& map, ScanMatcher& matcher, cons
       FuseWithOdometry(tracked.match.pose, information, predicted, odometry_covariance, config.odometry_fusion);
   tracked.pose = fused.pose;
   tracked.covariance = fused.covariance;
-  if (odometry_step) odometry_noise_scale = AdaptOdometryNoiseScale(odometry_noise_scale, fused, config.odometry_fusion);
+  if (odometry_step)
+    odometry_noise_scale = AdaptOdometryNoiseScale(odometry_noise_scale, fused, config.odometry_fusion);
   return tracked;
 }
 

@@ -21,6 +21,7 @@ inline constexpr std::string_view kLandmarks = "/landmarks";
 inline constexpr std::string_view kArucoMarkers = "/aruco/markers";
 inline constexpr std::string_view kGroundTruth = "/ground_truth";
 inline constexpr std::string_view kPose = "/pose";
+inline constexpr std::string_view kInitialPose = "/initialpose";
 inline constexpr std::string_view kTrajectory = "/trajectory";
 inline constexpr std::string_view kMap = "/map";
 inline constexpr std::string_view kLandmarkMap = "/landmark_map";

@@ -67,6 +67,7 @@ class Localizer {
   void ResetOdometry() { last_odom_.reset(); }
 
   LocalizationState state() const { return state_; }
+  const grid::Pose2& pose() const { return pose_; }  // the last pose (meaningless while lost)
   const grid::OccupancyGrid& map() const { return map_; }
   size_t relocalisations() const { return relocalisations_; }
   size_t losses() const { return losses_; }

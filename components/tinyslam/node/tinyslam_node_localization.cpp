@@ -1,0 +1,179 @@
+// The tinyslam process in localization mode (see tinyslam_node.hpp): the fixed map from a file or
+// /map, initial poses from config and /initialpose, each scan tracked by the Localizer.
+#include <cmath>
+
+#include "common/msg_conversions.hpp"
+#include "common/node_runner.hpp"
+#include "common/topics.hpp"
+#include "tinyslam_node.hpp"
+
+namespace ddslam::tinyslam {
+
+using transport::QosProfile;
+namespace gm = geometry_msgs::msg::dds_;
+
+namespace {
+// At most this many scans wait for the map; older ones are dropped (counted as skipped).
+constexpr size_t kMaxScansWaitingForMap = 1000;
+}  // namespace
+
+void TinySlamNode::SetUpLocalization(transport::Node& node) {
+  state_ = LocalizationStateName(LocalizationState::kLost);
+  LogInfo("localization mode: the map is not changed; checkpoints and resume are off (a restart relocalises)");
+  node.Subscribe<gm::PoseWithCovarianceStamped_>(
+      config_.initial_pose_topic, QosProfile::kState,
+      [this](const gm::PoseWithCovarianceStamped_& m, const transport::MessageInfo&) { OnInitialPose(m); });
+  if (!config_.localization_map_yaml.empty()) {
+    grid::OccupancyMap map;
+    try {
+      map = grid::LoadMap(config_.localization_map_yaml);
+    } catch (const grid::MapIoError& e) {
+      throw InputError(std::string("tinyslam.localization.map_yaml: ") + e.what());
+    }
+    StartLocalization(map, config_.localization_map_yaml);
+    return;
+  }
+  LogInfo("localization mode: waiting for the map on ", config_.localization_map_topic,
+          " (map_server.load_map_yaml publishes one; or set tinyslam.localization.map_yaml)");
+  node.Subscribe<nav_msgs::msg::dds_::OccupancyGrid_>(
+      config_.localization_map_topic, QosProfile::kLatched,
+      [this](const nav_msgs::msg::dds_::OccupancyGrid_& m, const transport::MessageInfo&) {
+        OnMap(m);
+        PublishCountersIfChanged();
+      });
+}
+
+void TinySlamNode::OnMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg) {
+  const std::string problem = msgs::CheckOccupancyGrid(msg);
+  if (!problem.empty()) {
+    bad_input_.Warn(config_.localization_map_topic, ": dropped a map: ", problem);
+    return;
+  }
+  if (msg.header().frame_id() != config_.map_frame) {
+    bad_input_.Warn(config_.localization_map_topic, ": dropped a map in frame '", msg.header().frame_id(),
+                    "' (tinyslam.map_frame is '", config_.map_frame, "')");
+    return;
+  }
+  const grid::OccupancyMap map = msgs::ToOccupancyMap(msg);
+  if (localization_map_ && localization_map_->data == map.data && localization_map_->width == map.width &&
+      localization_map_->height == map.height && localization_map_->resolution_m == map.resolution_m &&
+      localization_map_->origin.x_m == map.origin.x_m && localization_map_->origin.y_m == map.origin.y_m) {
+    return;  // the same map again (map_server republishes it)
+  }
+  StartLocalization(map, config_.localization_map_topic);
+}
+
+void TinySlamNode::StartLocalization(const grid::OccupancyMap& map, const std::string& source) {
+  TinySlamConfig core = config_.core;
+  core.map.resolution_m = map.resolution_m;
+  std::unique_ptr<Localizer> localizer;
+  try {
+    localizer = std::make_unique<Localizer>(
+        core, MatchGridFromMap(map, core.map.unknown_match_value, core.localization.map_blur_sigma_m));
+  } catch (const std::invalid_argument& e) {
+    if (localizer_ || source == config_.localization_map_topic) {
+      bad_input_.Warn(source, ": cannot localize on this map: ", e.what());
+      return;
+    }
+    throw InputError(source + ": cannot localize on this map: " + e.what());
+  }
+  // A new map: the pose goes on from where it was, searched around; otherwise the configured one.
+  if (localizer_ && localizer_->state() != LocalizationState::kLost) {
+    localizer->SetInitialPose(localizer_->pose(), Eigen::Matrix3d::Zero());
+  } else if (config_.localization_initial_pose) {
+    localizer->SetInitialPose(*config_.localization_initial_pose, Eigen::Matrix3d::Zero());
+  }
+  localizer_ = std::move(localizer);
+  localization_map_ = map;
+  state_ = LocalizationStateName(localizer_->state());
+  LogInfo("localizing on ", source, ": ", map.width, " x ", map.height, " cells at ", map.resolution_m, " m, ",
+          config_.localization_initial_pose ? "searched around the configured initial pose"
+                                            : "searched over the whole map at the first scan");
+  if (map_pub_) PublishMap();
+  std::deque<ScanPairing::Pair> waiting = std::move(waiting_for_map_);
+  waiting_for_map_.clear();
+  for (const ScanPairing::Pair& pair : waiting) ProcessLocalized(pair);
+}
+
+void TinySlamNode::OnInitialPose(const gm::PoseWithCovarianceStamped_& msg) {
+  const auto& p = msg.pose().pose();
+  const auto& c = msg.pose().covariance();
+  bool finite = std::isfinite(p.position().x()) && std::isfinite(p.position().y()) &&
+                std::isfinite(p.orientation().z()) && std::isfinite(p.orientation().w());
+  for (double v : c) finite = finite && std::isfinite(v);
+  const double norm = std::hypot(p.orientation().z(), p.orientation().w());
+  if (!finite || norm < 1e-6) {
+    bad_input_.Warn(config_.initial_pose_topic, ": dropped an initial pose: not finite or no orientation");
+    return;
+  }
+  if (msg.header().frame_id() != config_.map_frame) {
+    bad_input_.Warn(config_.initial_pose_topic, ": dropped an initial pose in frame '", msg.header().frame_id(),
+                    "' (tinyslam.map_frame is '", config_.map_frame, "')");
+    return;
+  }
+  const grid::Pose2 pose = msgs::ToPose2(p);
+  Eigen::Matrix3d covariance;
+  static constexpr int kRow[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) covariance(i, j) = c[static_cast<size_t>(kRow[i] * 6 + kRow[j])];
+  }
+  LogInfo(config_.initial_pose_topic, ": initial pose (", pose.x_m, ", ", pose.y_m, ", ", pose.yaw_rad,
+          "): searched around at the next scan");
+  if (localizer_) {
+    localizer_->SetInitialPose(pose, covariance);
+  } else {
+    config_.localization_initial_pose = pose;  // for the map when it comes
+  }
+}
+
+void TinySlamNode::ProcessLocalized(const ScanPairing::Pair& pair) {
+  if (!localizer_) {
+    if (waiting_for_map_.size() >= kMaxScansWaitingForMap) {
+      waiting_for_map_.pop_front();
+      ++skipped_;
+    }
+    waiting_for_map_.push_back(pair);
+    return;
+  }
+  const Scan& scan = pair.scan;
+  const auto start = std::chrono::steady_clock::now();
+  const Localizer::Update update = localizer_->AddScan(scan, pair.odom_pose, pair.sweep_motion);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!update.accepted) {
+    ++rejected_;
+    bad_input_.Warn(config_.scan_topic, ": scan not used: ", update.rejection);
+    return;
+  }
+  ++processed_;
+  update_times_.Add(took_s);
+  last_stamp_s_ = scan.stamp_s;
+  const std::string state = LocalizationStateName(update.state);
+  if (state != state_) {
+    LogInfo("localization: ", state_, " -> ", state, " at the scan of ", scan.stamp_s, " s",
+            update.localized ? ", pose (" + std::to_string(update.pose.x_m) + ", " + std::to_string(update.pose.y_m) +
+                                   ", " + std::to_string(update.pose.yaw_rad) + ")"
+                             : std::string());
+    state_ = state;
+  }
+  const auto stamp = msgs::ToTime(scan.stamp_s);
+  if (update.localized) {
+    PublishPose(update.pose, update.covariance, stamp);
+    tf_pub_->Publish(msgs::ToTfMessage(
+        msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, pair.odom_pose))));
+    trajectory_.Append(scan.stamp_s, update.pose);
+  }
+  PublishStatus(stamp, took_s, update.match_score);
+  if (!last_map_stamp_s_ || scan.stamp_s - *last_map_stamp_s_ >= config_.map_publish_period_s) {
+    last_map_stamp_s_ = scan.stamp_s;
+    PublishTrajectory(false);
+  }
+}
+
+void TinySlamNode::RejectScansWaitingForMap() {
+  if (waiting_for_map_.empty()) return;
+  LogWarn(waiting_for_map_.size(), " scans not used: no map came on ", config_.localization_map_topic);
+  rejected_ += waiting_for_map_.size();
+  waiting_for_map_.clear();
+}
+
+}  // namespace ddslam::tinyslam
