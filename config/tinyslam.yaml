@@ -111,7 +111,7 @@ tinyslam:
     map_topic: /map                 # ... latched (map_server.load_map_yaml publishes it)
     initial_pose: []                # [x m, y m, yaw rad] in map_frame; []: searched over the whole map at the first scan
     initial_pose_topic: /initialpose  # geometry_msgs/PoseWithCovarianceStamped (rviz2 "2D Pose Estimate", nav2)
-    map_blur_sigma_m: 0.05          # occupied cells spread over their neighbours (a likelihood field); 0: as loaded
+    map_blur_sigma_cells: 1.5       # occupied cells spread over their neighbours with this sigma (a likelihood field); 0: as loaded
     lost_score: 0.3                 # a match below this ...
     lost_score_ratio: 0.75          # ... or below this fraction of the good matches' running mean is poor
     lost_after_scans: 5             # poor matches in a row: lost (no pose), and searched over the whole map

@@ -589,5 +589,94 @@ TEST_P(RunCamera, FastSlamFromRenderedPixelsIsWithinOneAndAHalfTimesOfTheDirectL
 INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds", 225}, Case{"fastdds", 174}),
                          [](const auto& param_info) { return param_info.param.vendor; });
 
+// Localization mode end to end (docs/tinyslam.md): the room's first pass (80 s of the bundled world)
+// mapped with the defaults, then the whole world driven again with other noise (seed 2: other
+// odometry, other laser noise) localized on that saved map, starting from a pose 2 m and 90 degrees
+// off. Cyclone DDS takes the map from the file and the wrong pose from config; Fast DDS from
+// map_server (map_server.load_map_yaml) with no initial pose (a search over the whole map).
+// Measured: ATE 0.028 m on both (the map's own first pass 0.029 m; target 0.05 m).
+class RunLocalization : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RunLocalization, TheSecondPassIsLocalizedOnTheFirstPassesMapFromAWrongInitialPose) {
+  const Case c = GetParam();
+  const auto world_with = [](const std::string& from, const std::string& to, const std::string& name) {
+    std::string world = ReadText(SourcePath("config/sim/room.yaml"));
+    const size_t at = world.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    world.replace(at, from.size(), to);
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path) << world;
+    return path;
+  };
+  const std::string first_pass = world_with("duration_s: 150.0", "duration_s: 80.0", "room_first_pass.yaml");
+  const std::string other_noise = world_with("seed: 1\n", "seed: 2\n", "room_seed2.yaml");
+  std::string dir = ::testing::TempDir() + "ddslam_run_localize_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}};
+  ChildProcess mapping({BinPath("ddslam"), "run", first_pass, "--out", dir + "/mapping", "--vendor", c.vendor}, env);
+  ASSERT_EQ(mapping.WaitForExit(seconds(300)), 0) << mapping.output() << ReadText(dir + "/mapping/processes.log");
+  const auto mapped = ReadTum(dir + "/mapping/trajectory.tum");
+  ASSERT_EQ(mapped.size(), 401u);
+
+  // Both runs start at the same place in the world: the map frame's first pose.
+  std::vector<std::string> args{BinPath("ddslam"),       "run",      other_noise, "--out",
+                                dir + "/localize",       "--vendor", c.vendor,    "--set",
+                                "slam.mode=localization"};
+  if (c.vendor == "cyclonedds") {
+    char wrong[96];
+    std::snprintf(wrong, sizeof wrong, "tinyslam.localization.initial_pose=[%.3f, %.3f, %.4f]", mapped[0][1] + 2.0,
+                  mapped[0][2], M_PI / 2);
+    args.insert(args.end(), {"--set", "tinyslam.localization.map_yaml=" + dir + "/mapping/map.yaml", "--set", wrong});
+  } else {
+    args.insert(args.end(), {"--set", "map_server.load_map_yaml=" + dir + "/mapping/map.yaml"});
+  }
+  ChildProcess localize(args, env);
+  ASSERT_EQ(localize.WaitForExit(seconds(300)), 0) << localize.output() << ReadText(dir + "/localize/processes.log");
+  const std::string log = ReadText(dir + "/localize/processes.log");
+  const std::string metrics = ReadText(dir + "/localize/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
+  EXPECT_NE(log.find("localization: lost -> relocalised at the scan of 1000 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("localization: 1 relocalisations, 0 times lost"), std::string::npos) << log;
+  // Every scan has a pose, from the first.
+  const auto localized = ReadTum(dir + "/localize/trajectory.tum");
+  ASSERT_EQ(localized.size(), 751u);
+  EXPECT_DOUBLE_EQ(localized[0][0], 1000.0);
+  EXPECT_LT(std::hypot(localized[0][1] - mapped[0][1], localized[0][2] - mapped[0][2]), 0.1);
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.05) << metrics;
+  // The saved map is the loaded one: localization changes nothing.
+  EXPECT_EQ(ReadText(dir + "/localize/map.pgm"), ReadText(dir + "/mapping/map.pgm"));
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RunLocalization, ::testing::Values(Case{"cyclonedds", 133}, Case{"fastdds", 134}),
+                         [](const auto& param_info) { return param_info.param.vendor; });
+
+// Real data: Intel mapped with the defaults, then the same log (raw odometry) localized on the saved
+// map with no initial pose. The first scan's best pose over the whole map is wrong (the first scans
+// see one corner of a room) and the next scan refuses it; the second scan's is right and holds to
+// the end. Measured: 2 relocalisations, relations error 0.142 m (0.049 m between scan stamps;
+// mapping itself 0.128 / 0.030 m).
+TEST(RunLocalizationIntel, FindsItselfOnTheSavedMapWithoutAnInitialPoseAndTracksTheWholeLog) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_localize_intel_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", "135"}};
+  const std::string log = SourcePath("tests/data/carmen/intel.clf.gz");
+  ChildProcess mapping({BinPath("ddslam"), "run", log, "--out", dir + "/mapping"}, env);
+  ASSERT_EQ(mapping.WaitForExit(seconds(300)), 0) << mapping.output() << ReadText(dir + "/mapping/processes.log");
+  ChildProcess localize({BinPath("ddslam"), "run", log, "--out", dir + "/localize", "--set", "slam.mode=localization",
+                         "--set", "tinyslam.localization.map_yaml=" + dir + "/mapping/map.yaml"},
+                        env);
+  ASSERT_EQ(localize.WaitForExit(seconds(300)), 0) << localize.output() << ReadText(dir + "/localize/processes.log");
+  const std::string processes = ReadText(dir + "/localize/processes.log");
+  const std::string metrics = ReadText(dir + "/localize/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 910) << metrics;
+  EXPECT_NE(processes.find("tracking at the end"), std::string::npos) << processes;
+  EXPECT_EQ(processes.find("tracking -> lost"), std::string::npos) << processes;
+  EXPECT_GE(ReadTum(dir + "/localize/trajectory.tum").size(), 905u);
+  EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.2) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.07) << metrics;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 }  // namespace
 }  // namespace ddslam::testing

@@ -119,7 +119,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
     c.localization_initial_pose = grid::Pose2{initial_pose[0], initial_pose[1], initial_pose[2]};
   }
   GetTopic(z, "initial_pose_topic", c.initial_pose_topic);
-  z.Get("map_blur_sigma_m", localization.map_blur_sigma_m, 0.0, 10.0);
+  z.Get("map_blur_sigma_cells", localization.map_blur_sigma_cells, 0.0, 10.0);
   z.Get("lost_score", localization.lost_score, 0.0, 0.999);
   z.Get("lost_score_ratio", localization.lost_score_ratio, 0.0, 0.999);
   z.GetInt("lost_after_scans", localization.lost_after_scans, 1, 1000000);

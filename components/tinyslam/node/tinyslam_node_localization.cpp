@@ -69,7 +69,8 @@ void TinySlamNode::StartLocalization(const grid::OccupancyMap& map, const std::s
   std::unique_ptr<Localizer> localizer;
   try {
     localizer = std::make_unique<Localizer>(
-        core, MatchGridFromMap(map, core.map.unknown_match_value, core.localization.map_blur_sigma_m));
+        core,
+        MatchGridFromMap(map, core.map.unknown_match_value, core.localization.map_blur_sigma_cells * map.resolution_m));
   } catch (const std::invalid_argument& e) {
     if (localizer_ || source == config_.localization_map_topic) {
       bad_input_.Warn(source, ": cannot localize on this map: ", e.what());

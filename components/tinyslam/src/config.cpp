@@ -89,7 +89,7 @@ void TinySlamConfig::Validate() const {
   if (!(z.initial_window_m > 0 && z.initial_window_max_m >= z.initial_window_m && z.initial_window_rad >= 0)) {
     fail("localization.initial_window_max_m", "must be >= localization.initial_window_m > 0");
   }
-  if (!(z.map_blur_sigma_m >= 0)) fail("localization.map_blur_sigma_m", "must be >= 0");
+  if (!(z.map_blur_sigma_cells >= 0)) fail("localization.map_blur_sigma_cells", "must be >= 0");
   if (z.search_beams < 1) fail("localization.search_beams", "must be >= 1");
   if (z.pyramid_depth < 1 || z.pyramid_depth > 10) fail("localization.pyramid_depth", "must be in [1, 10]");
 }

@@ -62,7 +62,7 @@ std::vector<grid::Pose2> DriftedOdometry(const std::vector<grid::Pose2>& path) {
 
 // The saved map as the localizer matches it (the default blur).
 grid::OccupancyGrid RoomMatchGrid(const testing::SyntheticWorld& world) {
-  return MatchGridFromMap(SavedRoomMap(world), 0.0f, LocalizationConfig{}.map_blur_sigma_m);
+  return MatchGridFromMap(SavedRoomMap(world), 0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
 }
 
 double PositionError(const grid::Pose2& a, const grid::Pose2& b) { return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m); }

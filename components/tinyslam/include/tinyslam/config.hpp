@@ -150,9 +150,11 @@ struct LoopClosureConfig {
 // Localization on a fixed map (tinyslam/localization.hpp): when tracking is lost and how the pose
 // is found again.
 struct LocalizationConfig {
-  // The loaded map's occupied cells are spread over their neighbours with this sigma
-  // (MatchGridFromMap, tinyslam/localization.hpp); 0: matched as loaded.
-  double map_blur_sigma_m = 0.05;
+  // The loaded map's occupied cells are spread over their neighbours with this sigma, in cells
+  // (MatchGridFromMap, tinyslam/localization.hpp); 0: matched as loaded. Measured on Intel's saved
+  // 0.1 m map, tracked from the right pose: 0.5 cells loses the robot in the long corridor, 1.2 to
+  // 2 cells track it (relations 0.139 m), 3 cells starts to cost (0.143 m).
+  double map_blur_sigma_cells = 1.5;
   // A tracked scan whose match scores below lost_score, or below lost_score_ratio of the running
   // mean of the good matches' scores (a wrong pose still fits part of a scan), is a poor match;
   // lost_after_scans poor matches in a row and the pose is lost.
