@@ -13,13 +13,14 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"
   # Checks of the sources themselves (clang-format) ran in the Release pass already; the soak
   # measures resident memory, which ASan's quarantine makes meaningless, and the two-host tests
-  # measure the network, whose discovery pace ASan's slowdown distorts. Four accuracy cases whose
+  # measure the network, whose discovery pace ASan's slowdown distorts. Five accuracy cases whose
   # code paths other cases here run as well are left to the Release pass, to keep .ci/run within its
   # time: the tinyslam runs on the weak worlds and the fast-turn deskew comparison (the same
   # processes as RunSimulation.TinySlamFollowsTheSimulatedLaser), fastslam's 10-seed statistics (the
-  # core under RunMrclam) and the camera run on Fast DDS (its Cyclone DDS twin stays).
+  # core under RunMrclam), the camera run on Fast DDS (its Cyclone DDS twin stays) and localization
+  # on Intel (two whole-log runs; RunLocalization runs the same code on the simulated room).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds|RunLocalizationIntel\\." \
     "$@"
 else
   "$repo_root/tools/setup.sh"

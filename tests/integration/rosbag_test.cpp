@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -53,11 +54,16 @@ YAML::Node RunNodeScript(const std::vector<std::string>& args) {
   return YAML::Load(out.substr(out.find('{')));
 }
 
-// `ddslam run DATASET` into `out` on `vendor`; returns the exit code (output kept in `log`).
+// `ddslam run DATASET` into `out` on `vendor`; returns the exit code (output kept in `log`). These
+// cases test the recorder and the bag readers, not the backend: loop closure, whose background
+// optimisations are most of an Intel run's time under the sanitizers, is off (tinyslam runs).
 int RunDdslam(const std::string& dataset, const std::string& out, const std::string& vendor, int domain,
               std::string& log, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> argv{BinPath("ddslam"), "run", dataset, "--out", out, "--vendor", vendor};
   argv.insert(argv.end(), extra.begin(), extra.end());
+  if (std::find(argv.begin(), argv.end(), "fastslam") == argv.end()) {
+    argv.insert(argv.end(), {"--set", "tinyslam.loop_closure.enabled=false"});
+  }
   ChildProcess run(argv, {{"DDSLAM_DOMAIN_ID", std::to_string(domain)}});
   const int code = run.WaitForExit(seconds(240));
   log = run.output() + ReadText(out + "/processes.log");

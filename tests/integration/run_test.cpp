@@ -594,7 +594,7 @@ INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds"
 // odometry, other laser noise) localized on that saved map, starting from a pose 2 m and 90 degrees
 // off. Cyclone DDS takes the map from the file and the wrong pose from config; Fast DDS from
 // map_server (map_server.load_map_yaml) with no initial pose (a search over the whole map).
-// Measured: ATE 0.028 m on both (the map's own first pass 0.029 m; target 0.05 m).
+// Measured: ATE 0.029 m on both (the map's own first pass 0.029 m; target 0.05 m).
 class RunLocalization : public ::testing::TestWithParam<Case> {};
 
 TEST_P(RunLocalization, TheSecondPassIsLocalizedOnTheFirstPassesMapFromAWrongInitialPose) {
