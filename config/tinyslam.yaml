@@ -122,3 +122,4 @@ tinyslam:
     initial_window_max_m: 5.0       # ... at most this
     search_beams: 180               # returns scored by a search
     pyramid_depth: 7                # max-pooled levels over the map (depth x cells x 4 bytes)
+    max_map_cells: 16777216         # a larger map is refused (match grid + pyramid: 34 bytes per cell)

@@ -289,6 +289,51 @@ TEST_P(TinySlamLocalization, WaitsForTheMapFindsThePoseAndFollowsAnInitialPose) 
   EXPECT_NE(slam.output().find("localization: 2 relocalisations, 0 times lost"), std::string::npos) << slam.output();
 }
 
+// Maps it cannot use are refused with a warning naming the topic, and the process keeps waiting; at
+// the end the waiting scans are counted rejected, not lost silently.
+TEST_P(TinySlamLocalization, RefusesMapsInAnotherFrameOrTooLargeAndCountsTheScansThatWaited) {
+  const Vendors v = GetParam();
+  ChildProcess slam(LosslessTinySlam(v, {"tinyslam.mode=localization", "tinyslam.localization.max_map_cells=10000"}));
+  transport::TransportConfig tc = TestTransport(v);
+  tc.topic_qos = {{"/scan", QosProfile::kLossless}, {"/odom", QosProfile::kLossless}};
+  transport::Node node(tc);
+  auto scans = node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>("/scan", QosProfile::kSensor);
+  auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
+  auto map = node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>("/map", QosProfile::kLatched);
+  std::optional<ddslam_msgs::msg::dds_::SlamStatus_> status;
+  node.Subscribe<ddslam_msgs::msg::dds_::SlamStatus_>("/slam/status", QosProfile::kState,
+                                                      [&](const auto& m, const auto&) { status = m; });
+  ASSERT_TRUE(node.SpinUntil(
+      [&] { return scans->MatchedCount() > 0 && odom->MatchedCount() > 0 && map->MatchedCount() > 0; }, seconds(20)))
+      << slam.output();
+  const auto world = tinyslam::testing::Room();
+  for (int i = 0; i < 5; ++i) {
+    const grid::Pose2 at{2.0 + 0.05 * i, 1.5, 0.2};
+    ASSERT_TRUE(odom->Publish(OdometryMessage(at, 10.0 + 0.1 * i)));
+    ASSERT_TRUE(scans->Publish(ScanMessage(world.ScanFrom(at, 360, 2 * M_PI * 359 / 360, 12.0), 10.0 + 0.1 * i)));
+  }
+  nav_msgs::msg::dds_::OccupancyGrid_ room = RoomMapMessage(world);  // 160 x 120 = 19 200 cells
+  room.header().frame_id("odom");
+  ASSERT_TRUE(map->Publish(room));
+  ASSERT_NE(slam.WaitForLine("/map: dropped a map: it is in frame 'odom' (tinyslam.map_frame is 'map')", seconds(20)),
+            "")
+      << slam.output();
+  room.header().frame_id("map");
+  ASSERT_TRUE(map->Publish(room));
+  ASSERT_NE(slam.WaitForLine("/map: dropped a map: 160 x 120 cells is more than tinyslam.localization.max_map_cells "
+                             "(10000)",
+                             seconds(20)),
+            "")
+      << slam.output();
+  slam.Signal(SIGINT);
+  EXPECT_EQ(slam.WaitForExit(seconds(20)), 0) << slam.output();
+  EXPECT_NE(slam.output().find("5 scans not used: no map came on /map"), std::string::npos) << slam.output();
+  EXPECT_EQ(slam.output().find("localizing on"), std::string::npos) << slam.output();
+  ASSERT_TRUE(node.SpinUntil([&] { return status && status->rejected_count() == 5; }, seconds(10)))
+      << (status ? status->rejected_count() : 0);
+  EXPECT_EQ(status->processed_count(), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLocalization,
                          ::testing::Values(Vendors{"cyclonedds", "fastdds", 131},
                                            Vendors{"fastdds", "cyclonedds", 132}),

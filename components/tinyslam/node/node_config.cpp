@@ -130,6 +130,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   z.Get("initial_window_max_m", localization.initial_window_max_m, 0.01, 1000.0);
   z.GetInt("search_beams", localization.search_beams, 1, 100000);
   z.GetInt("pyramid_depth", localization.pyramid_depth, 1, 10);
+  z.GetInt<int64_t>("max_map_cells", localization.max_map_cells, 1, int64_t{1} << 40);
 
   GetTopic(s, "scan_topic", c.scan_topic);
   GetTopic(s, "odom_topic", c.odom_topic);

@@ -136,6 +136,8 @@ void TinySlamNode::Finish() {
   for (const std::string& why : rest.dropped) bad_input_.Warn(config_.scan_topic, ": dropped a ", why);
   for (const ScanPairing::Pair& pair : rest.ready) Process(pair);
   RejectScansWaitingForMap();
+  // The counts of what the end of the data dropped reach a lossless driver too.
+  PublishCountersIfChanged();
   if (slam_.Finish()) {
     CorrectTrajectory();
     checkpointed_scans_.reset();  // the corrected map and trajectory go into the last checkpoint

@@ -57,6 +57,7 @@ class TinySlamNode {
   // in, one scan tracked.
   void SetUpLocalization(transport::Node& node);
   void OnMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg);
+  void RefuseMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg, const std::string& problem);
   void StartLocalization(const grid::OccupancyMap& map, const std::string& source);
   void OnInitialPose(const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& msg);
   void ProcessLocalized(const ScanPairing::Pair& pair);
@@ -100,6 +101,7 @@ class TinySlamNode {
   std::unique_ptr<Localizer> localizer_;
   std::optional<grid::OccupancyMap> localization_map_;
   std::deque<ScanPairing::Pair> waiting_for_map_;
+  std::string last_refused_map_;   // stamp, size and frame of the last map refused
   std::string state_ = "mapping";  // SlamStatus.state
 };
 

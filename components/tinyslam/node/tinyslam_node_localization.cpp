@@ -44,14 +44,12 @@ void TinySlamNode::SetUpLocalization(transport::Node& node) {
 }
 
 void TinySlamNode::OnMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg) {
-  const std::string problem = msgs::CheckOccupancyGrid(msg);
-  if (!problem.empty()) {
-    bad_input_.Warn(config_.localization_map_topic, ": dropped a map: ", problem);
-    return;
+  std::string problem = msgs::CheckOccupancyGrid(msg);
+  if (problem.empty() && msg.header().frame_id() != config_.map_frame) {
+    problem = "it is in frame '" + msg.header().frame_id() + "' (tinyslam.map_frame is '" + config_.map_frame + "')";
   }
-  if (msg.header().frame_id() != config_.map_frame) {
-    bad_input_.Warn(config_.localization_map_topic, ": dropped a map in frame '", msg.header().frame_id(),
-                    "' (tinyslam.map_frame is '", config_.map_frame, "')");
+  if (!problem.empty()) {
+    RefuseMap(msg, problem);
     return;
   }
   const grid::OccupancyMap map = msgs::ToOccupancyMap(msg);
@@ -68,15 +66,20 @@ void TinySlamNode::StartLocalization(const grid::OccupancyMap& map, const std::s
   core.map.resolution_m = map.resolution_m;
   std::unique_ptr<Localizer> localizer;
   try {
+    const int64_t cells = static_cast<int64_t>(map.width) * map.height;
+    if (cells > core.localization.max_map_cells) {
+      throw std::invalid_argument(std::to_string(map.width) + " x " + std::to_string(map.height) +
+                                  " cells is more than tinyslam.localization.max_map_cells (" +
+                                  std::to_string(core.localization.max_map_cells) + ")");
+    }
     localizer = std::make_unique<Localizer>(
         core,
         MatchGridFromMap(map, core.map.unknown_match_value, core.localization.map_blur_sigma_cells * map.resolution_m));
   } catch (const std::invalid_argument& e) {
-    if (localizer_ || source == config_.localization_map_topic) {
-      bad_input_.Warn(source, ": cannot localize on this map: ", e.what());
-      return;
-    }
-    throw InputError(source + ": cannot localize on this map: " + e.what());
+    if (source != config_.localization_map_topic)
+      throw InputError(source + ": cannot localize on this map: " + e.what());
+    LogWarn(source, ": dropped a map: ", e.what());
+    return;
   }
   // A new map: the pose goes on from where it was, searched around; otherwise the configured one.
   if (localizer_ && localizer_->state() != LocalizationState::kLost) {
@@ -94,6 +97,17 @@ void TinySlamNode::StartLocalization(const grid::OccupancyMap& map, const std::s
   std::deque<ScanPairing::Pair> waiting = std::move(waiting_for_map_);
   waiting_for_map_.clear();
   for (const ScanPairing::Pair& pair : waiting) ProcessLocalized(pair);
+}
+
+// Maps are few and each refusal matters, so each is logged, but a map published again unchanged
+// (same stamp and size) only once.
+void TinySlamNode::RefuseMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg, const std::string& problem) {
+  const std::string key = std::to_string(msg.header().stamp().sec()) + "." +
+                          std::to_string(msg.header().stamp().nanosec()) + " " + std::to_string(msg.info().width()) +
+                          "x" + std::to_string(msg.info().height()) + " " + msg.header().frame_id();
+  if (key == last_refused_map_) return;
+  last_refused_map_ = key;
+  LogWarn(config_.localization_map_topic, ": dropped a map: ", problem);
 }
 
 void TinySlamNode::OnInitialPose(const gm::PoseWithCovarianceStamped_& msg) {

@@ -90,6 +90,7 @@ void TinySlamConfig::Validate() const {
     fail("localization.initial_window_max_m", "must be >= localization.initial_window_m > 0");
   }
   if (!(z.map_blur_sigma_cells >= 0)) fail("localization.map_blur_sigma_cells", "must be >= 0");
+  if (z.max_map_cells < 1) fail("localization.max_map_cells", "must be >= 1");
   if (z.search_beams < 1) fail("localization.search_beams", "must be >= 1");
   if (z.pyramid_depth < 1 || z.pyramid_depth > 10) fail("localization.pyramid_depth", "must be in [1, 10]");
 }

@@ -175,6 +175,9 @@ struct LocalizationConfig {
   // max-pooled pyramid.
   int search_beams = 180;
   int pyramid_depth = 7;
+  // A larger map is refused: the match grid and the pyramid take (6 + 4 x pyramid_depth) bytes per
+  // cell (16 M cells, the paper's 4000 x 4000: 570 MB).
+  int64_t max_map_cells = 16 * 1024 * 1024;
 };
 
 struct TinySlamConfig {
