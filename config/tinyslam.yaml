@@ -72,6 +72,10 @@ tinyslam:
     noise_scale_min: 0.01           # ... within these bounds
     noise_scale_max: 100.0
   loop_closure:                     # submaps + pose graph in a background thread (docs/tinyslam.md)
+    local_front_end: true           # match scans against local submaps of the last scans, not the global grid
+    local_submap_scans: 200         # ... a local submap is full after this many scans
+    local_submap_travel_m: 20.0     # ... or this much travel (two overlap: the next starts at half)
+    local_submap_min_scans: 3       # ... and is matched once it holds this many (before: the global grid)
     enabled: true
     node_min_travel_m: 0.2          # a scan becomes a graph node after this much travel ...
     node_min_turn_rad: 0.2          # ... or turn since the last node
@@ -120,6 +124,7 @@ tinyslam:
     initial_window_m: 1.0           # an initial pose is searched within max(this, 3 sigma) ...
     initial_window_rad: 0.5         # ... and max(this, 3 sigma) in yaw
     initial_window_max_m: 5.0       # ... at most this
+    initial_pose_score_ratio: 0.9   # the pose matched from the initial pose wins unless the search's fits better than 1/this
     search_beams: 180               # returns scored by a search
     pyramid_depth: 7                # max-pooled levels over the map (depth x cells x 4 bytes)
     max_map_cells: 16777216         # a larger map is refused (match grid + pyramid: 34 bytes per cell)

@@ -312,6 +312,8 @@ TEST_P(TinySlamLocalization, RefusesMapsInAnotherFrameOrTooLargeAndCountsTheScan
     ASSERT_TRUE(odom->Publish(OdometryMessage(at, 10.0 + 0.1 * i)));
     ASSERT_TRUE(scans->Publish(ScanMessage(world.ScanFrom(at, 360, 2 * M_PI * 359 / 360, 12.0), 10.0 + 0.1 * i)));
   }
+  ASSERT_TRUE(scans->WaitForAcknowledgments(seconds(10)));
+  ASSERT_TRUE(odom->WaitForAcknowledgments(seconds(10)));
   nav_msgs::msg::dds_::OccupancyGrid_ room = RoomMapMessage(world);  // 160 x 120 = 19 200 cells
   room.header().frame_id("odom");
   ASSERT_TRUE(map->Publish(room));

@@ -68,6 +68,10 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   const ConfigSection l = s.Sub("loop_closure");
   LoopClosureConfig& loop = c.core.loop_closure;
   l.Get("enabled", loop.enabled);
+  l.Get("local_front_end", loop.local_front_end);
+  l.GetInt("local_submap_scans", loop.local_submap_scans, 2, 1000000);
+  l.Get("local_submap_travel_m", loop.local_submap_travel_m, 0.01, 100000.0);
+  l.GetInt("local_submap_min_scans", loop.local_submap_min_scans, 1, 1000000);
   l.Get("node_min_travel_m", loop.node_min_travel_m, 0.0, 1000.0);
   l.Get("node_min_turn_rad", loop.node_min_turn_rad, 0.0, 6.3);
   l.GetInt("submap_nodes", loop.submap_nodes, 2, 100000);
@@ -128,6 +132,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   z.Get("initial_window_m", localization.initial_window_m, 0.01, 1000.0);
   z.Get("initial_window_rad", localization.initial_window_rad, 0.0, 3.2);
   z.Get("initial_window_max_m", localization.initial_window_max_m, 0.01, 1000.0);
+  z.Get("initial_pose_score_ratio", localization.initial_pose_score_ratio, 0.0, 1.0);
   z.GetInt("search_beams", localization.search_beams, 1, 100000);
   z.GetInt("pyramid_depth", localization.pyramid_depth, 1, 10);
   z.GetInt<int64_t>("max_map_cells", localization.max_map_cells, 1, int64_t{1} << 40);

@@ -142,7 +142,7 @@ void TinySlamNode::Finish() {
     CorrectTrajectory();
     checkpointed_scans_.reset();  // the corrected map and trajectory go into the last checkpoint
   }
-  if (const auto loop = slam_.loop_closure_stats()) {
+  if (const auto loop = slam_.loop_closure_stats(); loop && !localizer_) {
     LogInfo("loop closure: ", loop->nodes, " nodes, ", loop->submaps, " submaps, ", loop->closures, " closures of ",
             loop->candidates, " candidates (", loop->degenerate_candidates, " unconstrained) in ", loop->searches,
             " searches, ", loop->optimisations, " optimisations (slowest ", loop->max_optimisation_s * 1e3, " ms), ",

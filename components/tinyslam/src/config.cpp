@@ -55,6 +55,9 @@ void TinySlamConfig::Validate() const {
   }
   const LoopClosureConfig& l = loop_closure;
   if (!(l.node_min_travel_m >= 0 && l.node_min_turn_rad >= 0)) fail("loop_closure.node_min_travel_m", "must be >= 0");
+  if (l.local_submap_scans < 2) fail("loop_closure.local_submap_scans", "must be >= 2");
+  if (!(l.local_submap_travel_m > 0)) fail("loop_closure.local_submap_travel_m", "must be > 0");
+  if (l.local_submap_min_scans < 1) fail("loop_closure.local_submap_min_scans", "must be >= 1");
   if (l.submap_nodes < 2) fail("loop_closure.submap_nodes", "must be >= 2");
   if (!(l.submap_max_travel_m > 0)) fail("loop_closure.submap_max_travel_m", "must be > 0");
   if (!(l.max_range_m > 0)) fail("loop_closure.max_range_m", "must be > 0");
@@ -91,6 +94,9 @@ void TinySlamConfig::Validate() const {
   }
   if (!(z.map_blur_sigma_cells >= 0)) fail("localization.map_blur_sigma_cells", "must be >= 0");
   if (z.max_map_cells < 1) fail("localization.max_map_cells", "must be >= 1");
+  if (!(z.initial_pose_score_ratio >= 0 && z.initial_pose_score_ratio <= 1)) {
+    fail("localization.initial_pose_score_ratio", "must be in [0, 1]");
+  }
   if (z.search_beams < 1) fail("localization.search_beams", "must be >= 1");
   if (z.pyramid_depth < 1 || z.pyramid_depth > 10) fail("localization.pyramid_depth", "must be in [1, 10]");
 }

@@ -129,6 +129,20 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
   std::optional<CorrelativeMatch> found;
   if (initial_) {
     found = Search(ends, scan.mount, initial_->first, initial_->second);
+    // The initial pose is a prior: when the search finds the robot near it, the pose matched from the
+    // initial pose (the matcher stays near it) is kept unless the search's fits clearly better (along
+    // a corridor many poses fit).
+    if (found) {
+      double scale = odometry_noise_scale_;
+      const TrackedPose near =
+          TrackScan(map_, matcher_, config_, ends, scan.mount, initial_->first, std::nullopt, scale);
+      const double near_score = ScanMatcher::Score(map_, ends, scan.mount, near.pose);
+      const double found_score = ScanMatcher::Score(map_, ends, scan.mount, found->pose);
+      const LocalizationConfig& c = config_.localization;
+      if (near_score >= c.lost_score && near_score >= c.initial_pose_score_ratio * found_score) {
+        found = CorrelativeMatch{near.pose, near_score, 0};
+      }
+    }
     initial_.reset();
     if (!found) state_ = LocalizationState::kLost;
   }

@@ -16,6 +16,10 @@ TinySlam::TinySlam(const TinySlamConfig& config)
       odometry_noise_scale_(config.odometry_fusion.noise_scale_initial) {
   config_.Validate();
   if (config_.loop_closure.enabled) loop_closure_ = std::make_unique<LoopClosure>(config_.loop_closure, config_.map);
+  if (config_.loop_closure.enabled && config_.loop_closure.local_front_end) {
+    local_ = std::make_unique<LocalSubmaps>(config_.map, config_.loop_closure.local_submap_scans,
+                                            config_.loop_closure.local_submap_travel_m);
+  }
 }
 
 TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pose,
@@ -38,22 +42,34 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
                                                   grid::Point2{pose_.x_m - size / 2, pose_.y_m - size / 2},
                                                   config_.map.growable, config_.map.unknown_match_value);
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), ends, no_return_angles, config_.map.insert_quality);
+    if (local_) local_->Insert(inserter_, pose_, scan.mount, ends, no_return_angles, config_.map.insert_quality);
     update.trajectory_corrected = RecordForLoopClosure(scan, ends, no_return_angles, config_.map.insert_quality);
     update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
     const std::optional<grid::Pose2> odometry_step =
         last_odom_ ? std::optional<grid::Pose2>(grid::Between(*last_odom_, odom_pose)) : std::nullopt;
+    // Matched against the local submap (in its frame) when there is one, else the global grid.
+    const grid::OccupancyGrid* local_grid =
+        local_ ? local_->MatchGrid(config_.loop_closure.local_submap_min_scans) : nullptr;
+    const grid::Pose2 frame = local_grid != nullptr ? local_->MatchFrame() : grid::Pose2{};
     const TrackedPose tracked =
-        TrackScan(*grid_, matcher_, config_, ends, scan.mount, pose_, odometry_step, odometry_noise_scale_);
+        TrackScan(local_grid != nullptr ? *local_grid : *grid_, matcher_, config_, ends, scan.mount,
+                  grid::Between(frame, pose_), odometry_step, odometry_noise_scale_);
     const ScanMatcher::Result& match = tracked.match;
-    pose_ = tracked.pose;
-    update.covariance = tracked.covariance;
+    pose_ = grid::Compose(frame, tracked.pose);
+    // The covariance from the submap's frame to the map's.
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    rotation.topLeftCorner<2, 2>() << std::cos(frame.yaw_rad), -std::sin(frame.yaw_rad), std::sin(frame.yaw_rad),
+        std::cos(frame.yaw_rad);
+    const Eigen::Matrix3d rotated = rotation * tracked.covariance * rotation.transpose();
+    update.covariance = 0.5 * (rotated + rotated.transpose());  // exactly symmetric
     update.match_score = match.score;
     update.iterations = match.iterations;
     update.corrected = match.improved;
     const float quality = match.improved ? config_.map.refined_insert_quality : config_.map.insert_quality;
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), ends, no_return_angles, quality);
+    if (local_) local_->Insert(inserter_, pose_, scan.mount, ends, no_return_angles, quality);
     update.trajectory_corrected = RecordForLoopClosure(scan, ends, no_return_angles, quality);
   }
   last_odom_ = odom_pose;
@@ -75,6 +91,7 @@ bool TinySlam::RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>
 
 void TinySlam::Apply(LoopClosure::Correction correction) {
   pose_ = grid::Compose(correction.transform, pose_);
+  if (local_) local_->ApplyCorrection(correction.transform);
   grid_ = std::move(correction.map);
 }
 
@@ -109,6 +126,9 @@ void TinySlam::Restore(const grid::Pose2& pose, const std::optional<grid::Pose2>
     loop_closure_ = std::make_unique<LoopClosure>(config_.loop_closure, config_.map,
                                                   std::make_shared<const grid::OccupancyGrid>(*grid_));
   }
+  // A resumed session's front end matches the restored map: the graph that would close loops onto
+  // it is not checkpointed, so local submaps would let the new scans drift away from it.
+  local_.reset();
 }
 
 }  // namespace ddslam::tinyslam

@@ -14,10 +14,14 @@ namespace {
 constexpr double kCell = 0.05;
 constexpr double kDegree = M_PI / 180.0;
 
+// The paper's front end: every scan matched against the one global grid (with loop closure's local
+// front end the three-scan map would be drawn in a grid turned by the first pose's 0.3 rad, whose
+// stair-stepped walls are what these bounds would then measure).
 TinySlamConfig Config() {
   TinySlamConfig c;
   c.map.resolution_m = kCell;
   c.map.initial_size_m = 12.0;
+  c.loop_closure.local_front_end = false;
   return c;
 }
 

@@ -91,6 +91,13 @@ struct OdometryFusionConfig {
 // Loop closure: submaps, the closure search and the pose graph (tinyslam/loop_closure.hpp).
 struct LoopClosureConfig {
   bool enabled = true;
+  // The front end matches against local submaps of the last scans instead of the global grid
+  // (tinyslam/local_submaps.hpp); a local submap is full after local_submap_scans scans or
+  // local_submap_travel_m, and is matched once it holds local_submap_min_scans.
+  bool local_front_end = true;
+  int local_submap_scans = 200;
+  double local_submap_travel_m = 20.0;
+  int local_submap_min_scans = 3;
   // A scan becomes a graph node when the robot moved or turned this much since the last node.
   double node_min_travel_m = 0.2;
   double node_min_turn_rad = 0.2;
@@ -171,6 +178,9 @@ struct LocalizationConfig {
   double initial_window_m = 1.0;
   double initial_window_rad = 0.5;
   double initial_window_max_m = 5.0;
+  // The pose matched from the initial pose is kept when it scores at least this fraction of the
+  // search's best (both scored on every return, interpolated).
+  double initial_pose_score_ratio = 0.9;
   // Returns scored by a relocalisation (about this many, evenly spread) and the depth of the map's
   // max-pooled pyramid.
   int search_beams = 180;

@@ -12,6 +12,7 @@
 
 #include "grid/occupancy_grid.hpp"
 #include "tinyslam/config.hpp"
+#include "tinyslam/local_submaps.hpp"
 #include "tinyslam/loop_closure.hpp"
 #include "tinyslam/scan.hpp"
 #include "tinyslam/scan_inserter.hpp"
@@ -79,6 +80,7 @@ class TinySlam {
   size_t scans_inserted_ = 0;
   double odometry_noise_scale_;
   std::unique_ptr<LoopClosure> loop_closure_;  // null when off
+  std::unique_ptr<LocalSubmaps> local_;        // the front end's local submaps; null unless local_front_end
   // Applies a loop closure's correction to the pose and swaps in the rebuilt map.
   void Apply(LoopClosure::Correction correction);
   // Hands the scan just inserted to the loop closure.
