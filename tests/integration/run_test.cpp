@@ -76,8 +76,8 @@ TEST_P(RunIntel, MeetsTheAccuracyBoundAndTheMapReloads) {
   // Every relation was evaluated: 2983 in all, 97 between scan stamps (none matching scores 0).
   EXPECT_EQ(JsonNumber(metrics, "count", "\"relations\""), 2983) << metrics;
   EXPECT_EQ(JsonNumber(metrics, "exact_count", "\"relations\""), 97) << metrics;
-  // Published: 0.128 m over all relations, 0.030 m between scan stamps with loop closure (0.125 and
-  // 0.026 m without; the reference poses themselves score 0.126 and 0.036 m).
+  // Published: 0.125 m over all relations, 0.025 m between scan stamps with loop closure and its
+  // local front end (0.125 and 0.026 m without; the reference poses themselves score 0.126 and 0.036 m).
   EXPECT_NEAR(JsonNumber(metrics, "translation_m", "\"relations\""), 0.125, 0.012) << metrics;
   EXPECT_LT(JsonNumber(metrics, "exact_translation_m"), 0.035) << metrics;
   EXPECT_GT(JsonNumber(metrics, "p50"), 0) << metrics;
@@ -323,8 +323,8 @@ TEST(RunSimulation, LosslessIsLosslessAndDeterministicWithFastOdometryAndSlowSca
 
 // The two worlds where a scan constrains the pose poorly in one direction (a round room with
 // pillars, a featureless corridor): with the defaults (odometry fusion and loop closure) tinySLAM
-// beats the odometry it starts from, by more than a factor of 4 (measured 0.036 vs 0.318 m and
-// 0.027 vs 2.782 m; without loop closure 0.034 and 0.018 m; the matcher alone is worse than odometry
+// beats the odometry it starts from, by more than a factor of 4 (measured 0.048 vs 0.318 m and
+// 0.029 vs 2.782 m; without loop closure 0.034 and 0.018 m; the matcher alone is worse than odometry
 // on both, 0.802 and 7.619 m). "Odometry alone" is the matcher and loop closure off.
 TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak) {
   const auto ate_of = [](const std::string& world, bool matcher, const char* domain) {
@@ -365,7 +365,7 @@ TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   EXPECT_NE(run.output().find("tinyslam on fastdds, domain 228"), std::string::npos) << run.output();
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
-  // 0.024 m with the defaults (loop closure costs this small, well-seen room 1.4 cm: docs/tinyslam.md),
+  // 0.027 m with the defaults (loop closure costs this small, well-seen room 1.7 cm: docs/tinyslam.md),
   // 0.010 m without loop closure, 0.004 m with the matcher alone; dead reckoning ~1.4 m.
   EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.03) << metrics;
   std::system(("rm -rf '" + dir + "'").c_str());
