@@ -290,8 +290,11 @@ TEST_P(TinySlamLocalization, WaitsForTheMapFindsThePoseAndFollowsAnInitialPose) 
 }
 
 // Maps it cannot use are refused with a warning naming the topic, and the process keeps waiting; at
-// the end the waiting scans are counted rejected, not lost silently.
-TEST_P(TinySlamLocalization, RefusesMapsInAnotherFrameOrTooLargeAndCountsTheScansThatWaited) {
+// the end the waiting scans are counted rejected, not lost silently. (A suite of its own: each
+// suite's cases share their domains, and ctest runs cases in parallel.)
+class TinySlamLocalizationRefusal : public ::testing::TestWithParam<Vendors> {};
+
+TEST_P(TinySlamLocalizationRefusal, RefusesMapsInAnotherFrameOrTooLargeAndCountsTheScansThatWaited) {
   const Vendors v = GetParam();
   ChildProcess slam(LosslessTinySlam(v, {"tinyslam.mode=localization", "tinyslam.localization.max_map_cells=10000"}));
   transport::TransportConfig tc = TestTransport(v);
@@ -339,6 +342,10 @@ TEST_P(TinySlamLocalization, RefusesMapsInAnotherFrameOrTooLargeAndCountsTheScan
 INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLocalization,
                          ::testing::Values(Vendors{"cyclonedds", "fastdds", 131},
                                            Vendors{"fastdds", "cyclonedds", 132}),
+                         [](const auto& param_info) { return param_info.param.slam + "_" + param_info.param.test; });
+INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLocalizationRefusal,
+                         ::testing::Values(Vendors{"cyclonedds", "fastdds", 136},
+                                           Vendors{"fastdds", "cyclonedds", 139}),
                          [](const auto& param_info) { return param_info.param.slam + "_" + param_info.param.test; });
 
 // Resuming from a checkpoint that is not there (a new session asked for it) or is damaged is an error

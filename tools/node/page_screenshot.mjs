@@ -76,7 +76,7 @@ const state = await until(needLandmarks ? "the page to draw a map, scans and lan
     returnByValue: true,
   });
   const s = r.result?.result?.value ? JSON.parse(r.result.result.value) : null;
-  return s && s.maps > 0 && s.scans >= 5 && s.poses >= 5 && (!needLandmarks || s.landmarks >= 3) ? s : null;
+  return s && s.maps > 0 && s.scans >= 5 && s.poses >= 15 && (!needLandmarks || s.landmarks >= 3) ? s : null;
 });
 // A draw after that check (the page redraws on each message), so the picture holds what was counted.
 const drawn = async () =>

@@ -275,15 +275,8 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
   const grid::Pose2& odom_pose = pair.odom_pose;
   const auto start = std::chrono::steady_clock::now();
   const TinySlam::Update update = slam_.AddScan(scan, odom_pose, pair.sweep_motion);
-  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!update.accepted) {
-    ++rejected_;
-    bad_input_.Warn(config_.scan_topic, ": scan not used: ", update.rejection);
-    return;
-  }
-  ++processed_;
-  update_times_.Add(took_s);
-  last_stamp_s_ = scan.stamp_s;
+  const double took_s = SecondsSince(start);
+  if (!Count(update.accepted, update.rejection, took_s, scan.stamp_s)) return;
   const auto stamp = msgs::ToTime(scan.stamp_s);
   PublishPose(update.pose, update.covariance, stamp);
   tf_pub_->Publish(msgs::ToTfMessage(
@@ -306,6 +299,22 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
       PublishMap();
     }
   }
+}
+
+double TinySlamNode::SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+bool TinySlamNode::Count(bool accepted, const std::string& rejection, double took_s, double stamp_s) {
+  if (!accepted) {
+    ++rejected_;
+    bad_input_.Warn(config_.scan_topic, ": scan not used: ", rejection);
+    return false;
+  }
+  ++processed_;
+  update_times_.Add(took_s);
+  last_stamp_s_ = stamp_s;
+  return true;
 }
 
 void TinySlamNode::CorrectTrajectory() {

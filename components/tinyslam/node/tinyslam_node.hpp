@@ -3,6 +3,7 @@
 // Thin glue: checks every message, converts it, hands it to the pairing and the core, publishes.
 // In localization mode (tinyslam.mode) the core is the Localizer on a fixed map (from a file, or
 // /map in) with /initialpose in; /map goes out only when the map came from a file.
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -52,6 +53,10 @@ class TinySlamNode {
   void ProcessReadyScans();
   void Process(const ScanPairing::Pair& pair);
   void PublishCountersIfChanged();
+  static double SecondsSince(std::chrono::steady_clock::time_point start);
+  // Counts one core update: rejected (warning why) or processed (its time, the newest stamp); true
+  // when processed.
+  bool Count(bool accepted, const std::string& rejection, double took_s, double stamp_s);
   void PublishPose(const grid::Pose2& pose, const Eigen::Matrix3d& covariance, const Time& stamp);
   // Localization mode (tinyslam_node_localization.cpp): the map's source, a map in, an initial pose
   // in, one scan tracked.

@@ -153,15 +153,8 @@ void TinySlamNode::ProcessLocalized(const ScanPairing::Pair& pair) {
   const Scan& scan = pair.scan;
   const auto start = std::chrono::steady_clock::now();
   const Localizer::Update update = localizer_->AddScan(scan, pair.odom_pose, pair.sweep_motion);
-  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!update.accepted) {
-    ++rejected_;
-    bad_input_.Warn(config_.scan_topic, ": scan not used: ", update.rejection);
-    return;
-  }
-  ++processed_;
-  update_times_.Add(took_s);
-  last_stamp_s_ = scan.stamp_s;
+  const double took_s = SecondsSince(start);
+  if (!Count(update.accepted, update.rejection, took_s, scan.stamp_s)) return;
   const std::string state = LocalizationStateName(update.state);
   if (state != state_) {
     LogInfo("localization: ", state_, " -> ", state, " at the scan of ", scan.stamp_s, " s",
