@@ -15,9 +15,19 @@ namespace ddslam::tinyslam {
 using transport::QosProfile;
 namespace gm = geometry_msgs::msg::dds_;
 
+namespace {
+// The mapping core's parameters: in localization mode it maps nothing, so loop closure (and its
+// background thread) stays off.
+TinySlamConfig MappingCore(const NodeConfig& config) {
+  TinySlamConfig core = config.core;
+  if (config.mode == NodeConfig::Mode::kLocalization) core.loop_closure.enabled = false;
+  return core;
+}
+}  // namespace
+
 TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
     : config_(config),
-      slam_(config.core),
+      slam_(MappingCore(config)),
       pairing_(config.pairing),
       pose_pub_(node.CreatePublisher<gm::PoseWithCovarianceStamped_>(topics::kPose, QosProfile::kState)),
       tf_pub_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTf, QosProfile::kState)),
@@ -142,7 +152,7 @@ void TinySlamNode::Finish() {
     CorrectTrajectory();
     checkpointed_scans_.reset();  // the corrected map and trajectory go into the last checkpoint
   }
-  if (const auto loop = slam_.loop_closure_stats(); loop && !localizer_) {
+  if (const auto loop = slam_.loop_closure_stats()) {
     LogInfo("loop closure: ", loop->nodes, " nodes, ", loop->submaps, " submaps, ", loop->closures, " closures of ",
             loop->candidates, " candidates (", loop->degenerate_candidates, " unconstrained) in ", loop->searches,
             " searches, ", loop->optimisations, " optimisations (slowest ", loop->max_optimisation_s * 1e3, " ms), ",
