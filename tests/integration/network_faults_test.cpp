@@ -244,14 +244,16 @@ TEST_P(TwoHosts, TheRobotGraphProcessesEveryScanWhileAWorkstationWatchesOverALos
   std::smatch processed;
   ASSERT_TRUE(std::regex_search(log, processed, std::regex(R"(\[slam\].*processed ([0-9]+) scans, skipped ([0-9]+))")))
       << log;
-  // Unaffected by the link: every scan lidar_ingest forwarded is processed, none skipped. Between
-  // the replay and lidar_ingest (both on the robot) the first sample can miss a reader that its
-  // writer had matched a moment before the reader matched it (volatile, startup; seen once in CI:
-  // 100 of 101), so that hop is allowed one scan.
+  // Unaffected by the link: at most the first scan of each robot-side hop is lost, none skipped.
+  // Both hops (replay -> lidar_ingest, lidar_ingest -> slam) are sensor QoS, volatile, on
+  // loopback: a writer that matched its reader a moment before the reader matched it sends the
+  // first sample to a reader that drops it (seen in CI on either hop, 100 of 101), so each hop is
+  // allowed one scan.
   std::smatch forwarded;
   ASSERT_TRUE(std::regex_search(log, forwarded, std::regex(R"(\[lidar_ingest\].*forwarded ([0-9]+) scans)"))) << log;
-  EXPECT_EQ(std::stod(processed[1]), std::stod(forwarded[1])) << log;
   EXPECT_GE(std::stod(forwarded[1]), sent - 1) << log;
+  EXPECT_GE(std::stod(processed[1]), std::stod(forwarded[1]) - 1) << log;
+  EXPECT_LE(std::stod(processed[1]), std::stod(forwarded[1])) << log;
   EXPECT_EQ(std::stoi(processed[2]), 0) << log;
   std::system(("rm -rf '" + world_dir + "'").c_str());
 }

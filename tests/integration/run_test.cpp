@@ -635,7 +635,7 @@ TEST_P(RunLocalization, TheSecondPassIsLocalizedOnTheFirstPassesMapFromAWrongIni
   const std::string log = ReadText(dir + "/localize/processes.log");
   const std::string metrics = ReadText(dir + "/localize/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 751) << metrics;
-  EXPECT_NE(log.find("localization: lost -> relocalised at the scan of 1000 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("localization: lost -> relocalised at the scan of 1000.000 s"), std::string::npos) << log;
   EXPECT_NE(log.find("localization: 1 relocalisations, 0 times lost"), std::string::npos) << log;
   // Every scan has a pose, from the first.
   const auto localized = ReadTum(dir + "/localize/trajectory.tum");
@@ -652,11 +652,15 @@ INSTANTIATE_TEST_SUITE_P(Vendors, RunLocalization, ::testing::Values(Case{"cyclo
                          [](const auto& param_info) { return param_info.param.vendor; });
 
 // Real data: Intel mapped with the defaults, then the same log (raw odometry) localized on the saved
-// map from the mapping's first pose. The robot starts in a corridor, where the search's best pose
-// lies 1 m along it (measured): the pose matched from the initial pose is kept. Measured: 906 of
-// 910 scans localized, lost once mid-run and found again by the whole-map search, relations error
-// 0.150 m (0.038 m between scan stamps; mapping itself 0.125 / 0.025 m).
-TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPose) {
+// map, from the mapping's first pose and from no pose at all. The robot starts in a corridor, where
+// the search's best pose lies 1 m along it (measured): the pose matched from the initial pose is
+// kept. Without one, the first scan (180 degrees) fits 7 places; they are tracked until one is left.
+// Scans come about 3 s apart: after a badly predicted step the window around the prediction is
+// searched again. Measured, from the initial pose / from none: 904 / 903 of 910 scans localized,
+// lost once mid-run (a corridor whose wall the map holds twice) and found again, 98 % of the poses
+// within 0.3 m of the mapping's, relations error 0.139 m (0.037 m between scan stamps; mapping
+// itself 0.125 / 0.025 m).
+TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPoseAndFromNone) {
   std::string dir = ::testing::TempDir() + "ddslam_run_localize_intel_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
   const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", "135"}};
@@ -665,6 +669,8 @@ TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPose) {
   ASSERT_EQ(mapping.WaitForExit(seconds(300)), 0) << mapping.output() << ReadText(dir + "/mapping/processes.log");
   const auto mapped = ReadTum(dir + "/mapping/trajectory.tum");
   ASSERT_FALSE(mapped.empty());
+  std::map<double, std::array<double, 3>> mapped_at;
+  for (const auto& p : mapped) mapped_at[p[0]] = p;
   const auto first_yaw = [&] {  // the first line's yaw from its quaternion (z, w)
     std::istringstream line(ReadText(dir + "/mapping/trajectory.tum"));
     double t, x, y, z, qx, qy, qz, qw;
@@ -674,20 +680,47 @@ TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPose) {
   char initial[96];
   std::snprintf(initial, sizeof initial, "tinyslam.localization.initial_pose=[%.4f, %.4f, %.4f]", mapped[0][1],
                 mapped[0][2], first_yaw());
-  ChildProcess localize({BinPath("ddslam"), "run", log, "--out", dir + "/localize", "--set", "slam.mode=localization",
-                         "--set", "tinyslam.localization.map_yaml=" + dir + "/mapping/map.yaml", "--set", initial},
-                        env);
-  ASSERT_EQ(localize.WaitForExit(seconds(300)), 0) << localize.output() << ReadText(dir + "/localize/processes.log");
-  const std::string processes = ReadText(dir + "/localize/processes.log");
-  const std::string metrics = ReadText(dir + "/localize/metrics.json");
-  EXPECT_EQ(JsonNumber(metrics, "processed"), 910) << metrics;
-  EXPECT_NE(processes.find("tracking at the end"), std::string::npos) << processes;
-  const auto localized = ReadTum(dir + "/localize/trajectory.tum");
-  ASSERT_GE(localized.size(), 890u);
-  EXPECT_DOUBLE_EQ(localized[0][0], mapped[0][0]);
-  EXPECT_LT(std::hypot(localized[0][1] - mapped[0][1], localized[0][2] - mapped[0][2]), 0.1);
-  EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.2) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.06) << metrics;
+  for (const bool from_initial_pose : {true, false}) {
+    SCOPED_TRACE(from_initial_pose ? "from the initial pose" : "from no pose");
+    const std::string out = dir + (from_initial_pose ? "/from_pose" : "/from_none");
+    std::vector<std::string> argv{BinPath("ddslam"),
+                                  "run",
+                                  log,
+                                  "--out",
+                                  out,
+                                  "--set",
+                                  "slam.mode=localization",
+                                  "--set",
+                                  "tinyslam.localization.map_yaml=" + dir + "/mapping/map.yaml"};
+    if (from_initial_pose) argv.insert(argv.end(), {"--set", initial});
+    ChildProcess localize(argv, env);
+    ASSERT_EQ(localize.WaitForExit(seconds(300)), 0) << localize.output() << ReadText(out + "/processes.log");
+    const std::string processes = ReadText(out + "/processes.log");
+    const std::string metrics = ReadText(out + "/metrics.json");
+    EXPECT_EQ(JsonNumber(metrics, "processed"), 910) << metrics;
+    EXPECT_NE(processes.find("tracking at the end"), std::string::npos) << processes;
+    if (!from_initial_pose) {
+      EXPECT_NE(processes.find("places; lost until the scans tell them apart"), std::string::npos) << processes;
+    }
+    const auto localized = ReadTum(out + "/trajectory.tum");
+    ASSERT_GE(localized.size(), 890u);
+    if (from_initial_pose) {
+      EXPECT_DOUBLE_EQ(localized[0][0], mapped[0][0]);
+    }
+    // Where the mapping put the robot at the same stamps.
+    size_t near = 0;
+    for (const auto& p : localized) {
+      const auto at = mapped_at.find(p[0]);
+      ASSERT_NE(at, mapped_at.end()) << "a localized stamp the mapping does not have: " << p[0];
+      if (std::hypot(p[1] - at->second[1], p[2] - at->second[2]) < 0.3) ++near;
+    }
+    EXPECT_GE(static_cast<double>(near), 0.95 * static_cast<double>(localized.size())) << near << " near";
+    EXPECT_LT(
+        std::hypot(localized[0][1] - mapped_at[localized[0][0]][1], localized[0][2] - mapped_at[localized[0][0]][2]),
+        0.1);
+    EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.2) << metrics;
+    EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.06) << metrics;
+  }
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

@@ -231,7 +231,7 @@ int ComponentRunner::Run(int argc, char** argv, const std::string& name, const s
     if (usage_arguments.empty() && !context.arguments_.empty()) {
       throw ConfigError("unexpected argument '" + context.arguments_.front() + "' (see --help)");
     }
-    ApplyEnvironment(tree, [](const char* name) { return std::getenv(name); });
+    ApplyEnvironment(tree, [](const char* variable) { return std::getenv(variable); });
     for (const auto& s : sets) tree.Set(s);
 
     context.transport_ = LoadTransportConfig(tree, name);

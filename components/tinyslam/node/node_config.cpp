@@ -133,6 +133,12 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   z.Get("initial_window_rad", localization.initial_window_rad, 0.0, 3.2);
   z.Get("initial_window_max_m", localization.initial_window_max_m, 0.01, 1000.0);
   z.Get("initial_pose_score_ratio", localization.initial_pose_score_ratio, 0.0, 1.0);
+  z.Get("poor_match_search", localization.poor_match_search);
+  z.GetInt("hypotheses", localization.hypotheses, 1, 1000);
+  z.Get("hypothesis_separation_m", localization.hypothesis_separation_m, 0.0, 1000.0);
+  z.Get("hypothesis_separation_rad", localization.hypothesis_separation_rad, 0.0, 3.2);
+  z.Get("hypothesis_score_ratio", localization.hypothesis_score_ratio, 0.0, 1.0);
+  z.GetInt("hypothesis_min_scans", localization.hypothesis_min_scans, 1, 1000000);
   z.GetInt("search_beams", localization.search_beams, 1, 100000);
   z.GetInt("pyramid_depth", localization.pyramid_depth, 1, 10);
   z.GetInt<int64_t>("max_map_cells", localization.max_map_cells, 1, int64_t{1} << 40);

@@ -166,7 +166,9 @@ void TinySlamNode::Finish() {
   }
   if (localizer_) {
     LogInfo("localization: ", localizer_->relocalisations(), " relocalisations, ", localizer_->losses(),
-            " times lost, ", localizer_->failed_searches(), " searches found nothing; ", state_, " at the end");
+            " times lost, ", localizer_->failed_searches(), " searches found nothing, ",
+            localizer_->recovered_matches(), " poor matches replaced by the search around the prediction; ", state_,
+            " at the end");
   } else {
     PublishMap();
   }

@@ -108,6 +108,8 @@ class TinySlamNode {
   std::deque<ScanPairing::Pair> waiting_for_map_;
   std::string last_refused_map_;   // stamp, size and frame of the last map refused
   std::string state_ = "mapping";  // SlamStatus.state
+  size_t last_hypotheses_ = 0;     // localization: the places the last scan left open
+  RateLimitedLog hypotheses_log_;
 };
 
 }  // namespace ddslam::tinyslam

@@ -1,6 +1,7 @@
 // The tinyslam process in localization mode (see tinyslam_node.hpp): the fixed map from a file or
 // /map, initial poses from config and /initialpose, each scan tracked by the Localizer.
 #include <cmath>
+#include <cstdio>
 
 #include "common/msg_conversions.hpp"
 #include "common/node_runner.hpp"
@@ -141,6 +142,15 @@ void TinySlamNode::OnInitialPose(const gm::PoseWithCovarianceStamped_& msg) {
   }
 }
 
+namespace {
+// A stamp in seconds with milliseconds, in full (a log's 9.76e+08 hides which scan it was).
+std::string StampText(double stamp_s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", stamp_s);
+  return text;
+}
+}  // namespace
+
 void TinySlamNode::ProcessLocalized(const ScanPairing::Pair& pair) {
   if (!localizer_) {
     if (waiting_for_map_.size() >= kMaxScansWaitingForMap) {
@@ -156,8 +166,13 @@ void TinySlamNode::ProcessLocalized(const ScanPairing::Pair& pair) {
   const double took_s = SecondsSince(start);
   if (!Count(update.accepted, update.rejection, took_s, scan.stamp_s)) return;
   const std::string state = LocalizationStateName(update.state);
+  if (update.hypotheses > 1 && last_hypotheses_ == 0) {
+    hypotheses_log_.Info("localization: the whole-map search at the scan of ", StampText(scan.stamp_s), " s fits ",
+                         update.hypotheses, " places; lost until the scans tell them apart");
+  }
+  last_hypotheses_ = update.hypotheses;
   if (state != state_) {
-    LogInfo("localization: ", state_, " -> ", state, " at the scan of ", scan.stamp_s, " s",
+    LogInfo("localization: ", state_, " -> ", state, " at the scan of ", StampText(scan.stamp_s), " s",
             update.localized ? ", pose (" + std::to_string(update.pose.x_m) + ", " + std::to_string(update.pose.y_m) +
                                    ", " + std::to_string(update.pose.yaw_rad) + ")"
                              : std::string());

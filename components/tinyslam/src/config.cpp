@@ -97,6 +97,14 @@ void TinySlamConfig::Validate() const {
   if (!(z.initial_pose_score_ratio >= 0 && z.initial_pose_score_ratio <= 1)) {
     fail("localization.initial_pose_score_ratio", "must be in [0, 1]");
   }
+  if (z.hypotheses < 1) fail("localization.hypotheses", "must be >= 1");
+  if (!(z.hypothesis_separation_m >= 0 && z.hypothesis_separation_rad >= 0)) {
+    fail("localization.hypothesis_separation_m", "the separations must be >= 0");
+  }
+  if (!(z.hypothesis_score_ratio >= 0 && z.hypothesis_score_ratio <= 1)) {
+    fail("localization.hypothesis_score_ratio", "must be in [0, 1]");
+  }
+  if (z.hypothesis_min_scans < 1) fail("localization.hypothesis_min_scans", "must be >= 1");
   if (z.search_beams < 1) fail("localization.search_beams", "must be >= 1");
   if (z.pyramid_depth < 1 || z.pyramid_depth > 10) fail("localization.pyramid_depth", "must be in [1, 10]");
 }

@@ -167,15 +167,58 @@ double ScoreAt(const MaxPooledPyramid& pyramid, int level, const std::vector<std
   return cells.empty() ? 0.0 : sum / static_cast<double>(cells.size());
 }
 
-// Depth first, best bound first; `best` holds the best full-resolution candidate so far.
+// The best full-resolution candidates found so far, best first: at most `count`, no two within the
+// separation of each other (the best of each neighbourhood stands for it). A candidate must score
+// above Bound() to enter: min_score until `count` are held, then the worst held.
+class Leaders {
+ public:
+  Leaders(const SearchSpace& space, size_t count, int separation_cells, double separation_rad, double min_score)
+      : space_(space),
+        count_(count),
+        separation_cells_(separation_cells),
+        separation_rad_(separation_rad),
+        min_score_(min_score - 1e-12) {}
+
+  double Bound() const { return held_.size() < count_ ? min_score_ : held_.back().score; }
+  void Offer(const Candidate& c) {
+    if (c.score <= Bound()) return;
+    for (const Candidate& h : held_) {
+      if (Near(h, c) && h.score >= c.score) return;
+    }
+    held_.erase(std::remove_if(held_.begin(), held_.end(), [&](const Candidate& h) { return Near(h, c); }),
+                held_.end());
+    held_.insert(std::upper_bound(held_.begin(), held_.end(), c,
+                                  [](const Candidate& a, const Candidate& b) { return a.score > b.score; }),
+                 c);
+    if (held_.size() > count_) held_.pop_back();
+  }
+  const std::vector<Candidate>& held() const { return held_; }
+
+ private:
+  bool Near(const Candidate& a, const Candidate& b) const {
+    if (std::abs(a.x - b.x) > separation_cells_ || std::abs(a.y - b.y) > separation_cells_) return false;
+    const double yaw_a = space_.yaws_rad[static_cast<size_t>(a.yaw_index)];
+    const double yaw_b = space_.yaws_rad[static_cast<size_t>(b.yaw_index)];
+    return a.yaw_index == b.yaw_index || std::abs(grid::WrapAngle(yaw_a - yaw_b)) <= separation_rad_;
+  }
+
+  const SearchSpace& space_;
+  size_t count_;
+  int separation_cells_;
+  double separation_rad_;
+  double min_score_;
+  std::vector<Candidate> held_;
+};
+
+// Depth first, best bound first, into `leaders`.
 void Branch(const MaxPooledPyramid& pyramid, const SearchSpace& space, int level, std::vector<Candidate> candidates,
-            Candidate& best, size_t& scored) {
+            Leaders& leaders, size_t& scored) {
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   for (const Candidate& c : candidates) {
-    if (c.score <= best.score) break;  // sorted: no later one can beat the best either
+    if (c.score <= leaders.Bound()) break;  // sorted: no later one can enter either
     if (level == 0) {
-      best = c;
+      leaders.Offer(c);
       continue;
     }
     const int half = 1 << (level - 1);
@@ -189,7 +232,7 @@ void Branch(const MaxPooledPyramid& pyramid, const SearchSpace& space, int level
         children.push_back(child);
       }
     }
-    Branch(pyramid, space, level - 1, std::move(children), best, scored);
+    Branch(pyramid, space, level - 1, std::move(children), leaders, scored);
   }
 }
 
@@ -205,7 +248,17 @@ CorrelativeMatch ToMatch(const MaxPooledPyramid& pyramid, const SearchSpace& spa
 std::optional<CorrelativeMatch> MatchInWindow(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
                                               const grid::Pose2& mount, const grid::Pose2& centre,
                                               const CorrelativeWindow& window, double min_score) {
-  if (ends.empty()) return std::nullopt;
+  std::vector<CorrelativeMatch> best =
+      BestMatchesInWindow(pyramid, ends, mount, centre, window, min_score, 1, CorrelativeWindow{0.0, 0.0});
+  if (best.empty()) return std::nullopt;
+  return best.front();
+}
+
+std::vector<CorrelativeMatch> BestMatchesInWindow(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
+                                                  const grid::Pose2& mount, const grid::Pose2& centre,
+                                                  const CorrelativeWindow& window, double min_score, size_t count,
+                                                  const CorrelativeWindow& separation) {
+  if (ends.empty() || count == 0) return {};
   const SearchSpace space = Discretise(pyramid, ends, mount, centre, window);
   const int top = pyramid.depth() - 1;
   const int stride = 1 << top;
@@ -219,11 +272,12 @@ std::optional<CorrelativeMatch> MatchInWindow(const MaxPooledPyramid& pyramid, c
       }
     }
   }
-  Candidate best{0, 0, 0, min_score - 1e-12};
-  best.yaw_index = -1;
-  Branch(pyramid, space, top, std::move(candidates), best, scored);
-  if (best.yaw_index < 0) return std::nullopt;
-  return ToMatch(pyramid, space, centre, best, scored);
+  Leaders leaders(space, count, static_cast<int>(std::floor(separation.linear_m / pyramid.resolution_m())),
+                  separation.angular_rad, min_score);
+  Branch(pyramid, space, top, std::move(candidates), leaders, scored);
+  std::vector<CorrelativeMatch> matches;
+  for (const Candidate& c : leaders.held()) matches.push_back(ToMatch(pyramid, space, centre, c, scored));
+  return matches;
 }
 
 std::optional<CorrelativeMatch> MatchInWindowExhaustively(const MaxPooledPyramid& pyramid,

@@ -113,6 +113,69 @@ std::optional<CorrelativeMatch> Localizer::Search(const std::vector<BeamEnd>& en
   return match;
 }
 
+void Localizer::SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount) {
+  const LocalizationConfig& c = config_.localization;
+  std::vector<BeamEnd> thinned;
+  const size_t stride = static_cast<size_t>(ScanMatcher::BeamStride(ends.size(), c.search_beams));
+  for (size_t i = 0; i < ends.size(); i += stride) thinned.push_back(ends[i]);
+  const std::vector<CorrelativeMatch> peaks =
+      BestMatchesInWindow(pyramid_, thinned, mount, MapCentre(), WholeMap(), c.relocalise_min_score,
+                          static_cast<size_t>(c.hypotheses), {c.hypothesis_separation_m, c.hypothesis_separation_rad});
+  if (peaks.empty()) ++failed_searches_;
+  const double step_rad = AngularStep(pyramid_, ends, mount);
+  std::vector<Hypothesis> found;
+  for (const CorrelativeMatch& peak : peaks) {
+    Hypothesis h;
+    h.pose = RefineMatch(pyramid_, ends, mount, peak.pose, step_rad).pose;
+    h.odometry_noise_scale = odometry_noise_scale_;
+    h.search_score = peak.score;
+    // The search's resolution: a cell in x and y, one angular step in yaw.
+    const double r = map_.resolution_m();
+    h.covariance = Eigen::Vector3d(r * r, r * r, step_rad * step_rad).asDiagonal();
+    // Scored as a tracked match is, so that the means compare.
+    h.score_sum = ScanMatcher::Score(map_, ends, mount, h.pose);
+    h.scans = 1;
+    found.push_back(h);
+  }
+  hypotheses_ = std::move(found);
+  PruneHypotheses();
+}
+
+void Localizer::PruneHypotheses() {
+  const LocalizationConfig& c = config_.localization;
+  std::sort(hypotheses_.begin(), hypotheses_.end(),
+            [](const Hypothesis& a, const Hypothesis& b) { return a.MeanScore() > b.MeanScore(); });
+  std::vector<Hypothesis> kept;
+  for (const Hypothesis& h : hypotheses_) {
+    if (h.last_score < c.lost_score && h.scans > 1) continue;
+    if (!kept.empty() && h.scans >= c.hypothesis_min_scans &&
+        h.MeanScore() < c.hypothesis_score_ratio * kept.front().MeanScore()) {
+      continue;
+    }
+    const bool twin = std::any_of(kept.begin(), kept.end(), [&](const Hypothesis& k) {
+      return std::abs(k.pose.x_m - h.pose.x_m) <= c.hypothesis_separation_m &&
+             std::abs(k.pose.y_m - h.pose.y_m) <= c.hypothesis_separation_m &&
+             std::abs(grid::WrapAngle(k.pose.yaw_rad - h.pose.yaw_rad)) <= c.hypothesis_separation_rad;
+    });
+    if (!twin) kept.push_back(h);
+  }
+  hypotheses_ = std::move(kept);
+}
+
+void Localizer::TrackHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                const std::optional<grid::Pose2>& odometry_step) {
+  for (Hypothesis& h : hypotheses_) {
+    const TrackedPose tracked =
+        TrackScan(map_, matcher_, config_, ends, mount, h.pose, odometry_step, h.odometry_noise_scale);
+    h.pose = tracked.pose;
+    h.covariance = tracked.covariance;
+    h.last_score = tracked.match.score;
+    h.score_sum += tracked.match.score;
+    ++h.scans;
+  }
+  PruneHypotheses();
+}
+
 Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_pose,
                                      const std::optional<grid::Pose2>& sweep_motion) {
   Update update;
@@ -128,6 +191,7 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
   // An initial pose, then (when it was not found there, or nothing is known) the whole map.
   std::optional<CorrelativeMatch> found;
   if (initial_) {
+    hypotheses_.clear();
     found = Search(ends, scan.mount, initial_->first, initial_->second);
     // The initial pose is a prior: when the search finds the robot near it, the pose matched from the
     // initial pose (the matcher stays near it) is kept unless the search's fits clearly better (along
@@ -146,8 +210,25 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
     initial_.reset();
     if (!found) state_ = LocalizationState::kLost;
   }
-  if (!found && state_ == LocalizationState::kLost) found = Search(ends, scan.mount, MapCentre(), WholeMap());
+  std::optional<Eigen::Matrix3d> found_covariance;
+  if (!found && state_ == LocalizationState::kLost) {
+    // The whole map: a search, or the hypotheses of the last one tracked through this scan.
+    if (hypotheses_.empty()) {
+      SearchHypotheses(ends, scan.mount);
+    } else {
+      TrackHypotheses(ends, scan.mount, odometry_step);
+    }
+    if (hypotheses_.size() == 1) {
+      const Hypothesis& h = hypotheses_.front();
+      found = CorrelativeMatch{h.pose, h.scans == 1 ? h.search_score : h.last_score, 0};
+      found_covariance = h.covariance;
+      odometry_noise_scale_ = h.odometry_noise_scale;
+    }
+    update.hypotheses = hypotheses_.size();
+  }
   if (found) {
+    hypotheses_.clear();
+    update.hypotheses = 0;
     pose_ = found->pose;
     state_ = LocalizationState::kRelocalised;
     poor_in_row_ = good_in_row_ = 0;
@@ -155,18 +236,42 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
     ++relocalisations_;
     update.relocalised = true;
     update.match_score = found->score;
-    // The search's resolution: a cell in x and y, one angular step in yaw.
-    const double r = map_.resolution_m(), a = AngularStep(pyramid_, ends, scan.mount);
-    update.covariance = Eigen::Vector3d(r * r, r * r, a * a).asDiagonal();
+    if (found_covariance) {
+      update.covariance = *found_covariance;
+    } else {
+      // The search's resolution: a cell in x and y, one angular step in yaw.
+      const double r = map_.resolution_m(), a = AngularStep(pyramid_, ends, scan.mount);
+      update.covariance = Eigen::Vector3d(r * r, r * r, a * a).asDiagonal();
+    }
   } else if (state_ != LocalizationState::kLost) {
-    const TrackedPose tracked =
+    TrackedPose tracked =
         TrackScan(map_, matcher_, config_, ends, scan.mount, pose_, odometry_step, odometry_noise_scale_);
+    const LocalizationConfig& c = config_.localization;
+    const auto is_good = [&](double score) {
+      return score >= c.lost_score && (!good_score_mean_ || score >= c.lost_score_ratio * *good_score_mean_);
+    };
+    if (!is_good(tracked.match.score) && c.poor_match_search) {
+      // The matcher's walk stays in its basin; a step the odometry got badly wrong (a turn between
+      // scans seconds apart) lies outside it. The window around the prediction is searched exactly.
+      const grid::Pose2 predicted = odometry_step ? grid::Compose(pose_, *odometry_step) : pose_;
+      const std::optional<CorrelativeMatch> near =
+          Search(ends, scan.mount, predicted, {c.initial_window_m, c.initial_window_rad});
+      if (near) {
+        const double near_score = ScanMatcher::Score(map_, ends, scan.mount, near->pose);
+        if (near_score > ScanMatcher::Score(map_, ends, scan.mount, tracked.pose)) {
+          tracked.pose = near->pose;
+          tracked.match.score = near_score;
+          const double r = map_.resolution_m(), a = AngularStep(pyramid_, ends, scan.mount);
+          tracked.covariance = Eigen::Vector3d(r * r, r * r, a * a).asDiagonal();
+          ++recovered_matches_;
+        }
+      }
+    }
     pose_ = tracked.pose;
     update.covariance = tracked.covariance;
     update.match_score = tracked.match.score;
-    const LocalizationConfig& c = config_.localization;
     const double score = tracked.match.score;
-    const bool good = score >= c.lost_score && (!good_score_mean_ || score >= c.lost_score_ratio * *good_score_mean_);
+    const bool good = is_good(score);
     if (good) good_score_mean_ = good_score_mean_ ? 0.9 * *good_score_mean_ + 0.1 * score : score;
     poor_in_row_ = good ? 0 : poor_in_row_ + 1;
     good_in_row_ = good ? good_in_row_ + 1 : 0;

@@ -70,6 +70,41 @@ TEST(CorrelativeMatcher, BranchAndBoundFindsWhatTheExhaustiveSearchFinds) {
       << fast->candidates_scored << " of " << full->candidates_scored;
 }
 
+// The best few poses: the first is MatchInWindow's, each scores what it says, best first, none below
+// the minimum, no two within the separation of each other.
+TEST(CorrelativeMatcher, TheBestFewAreDistinctPeaksBestFirst) {
+  const auto world = testing::Room();
+  const MaxPooledPyramid pyramid(MappedRoom(world), 6);
+  const grid::Pose2 truth{3.6, 2.9, 0.8};
+  const std::vector<BeamEnd> ends = UsableReturns(world.ScanFrom(truth, 180, M_PI, 12.0));
+  const CorrelativeWindow window{2.0, M_PI}, separation{0.5, 0.3};
+  const auto best = MatchInWindow(pyramid, ends, {}, truth, window, 0.2);
+  const std::vector<CorrelativeMatch> few = BestMatchesInWindow(pyramid, ends, {}, truth, window, 0.2, 5, separation);
+  ASSERT_TRUE(best);
+  ASSERT_GE(few.size(), 2u);
+  ASSERT_LE(few.size(), 5u);
+  EXPECT_NEAR(few[0].score, best->score, 1e-12);
+  EXPECT_NEAR(few[0].pose.x_m, best->pose.x_m, 1e-9);
+  EXPECT_NEAR(few[0].pose.y_m, best->pose.y_m, 1e-9);
+  for (size_t i = 0; i < few.size(); ++i) {
+    EXPECT_GE(few[i].score, 0.2);
+    if (i > 0) {
+      EXPECT_LE(few[i].score, few[i - 1].score);
+    }
+    // Scored exactly: the exhaustive search over that one pose gives the same score.
+    const auto at = MatchInWindowExhaustively(pyramid, ends, {}, few[i].pose, {0.0, 0.0}, 0.0);
+    ASSERT_TRUE(at);
+    EXPECT_NEAR(at->score, few[i].score, 1e-9) << "match " << i;
+    for (size_t j = 0; j < i; ++j) {
+      const bool apart = std::abs(few[i].pose.x_m - few[j].pose.x_m) > separation.linear_m - 1e-9 ||
+                         std::abs(few[i].pose.y_m - few[j].pose.y_m) > separation.linear_m - 1e-9 ||
+                         std::abs(grid::WrapAngle(few[i].pose.yaw_rad - few[j].pose.yaw_rad)) > separation.angular_rad;
+      EXPECT_TRUE(apart) << "matches " << j << " and " << i;
+    }
+  }
+  EXPECT_TRUE(BestMatchesInWindow(pyramid, ends, {}, truth, window, 0.2, 0, separation).empty());
+}
+
 // The search lies on the cell and angle grid; the refinement moves it off the grid towards the truth.
 TEST(CorrelativeMatcher, RefinementMovesTheMatchOffTheGridTowardsTheTruth) {
   const auto world = testing::Room();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "synthetic_world.hpp"
@@ -16,13 +17,13 @@ namespace {
 
 constexpr double kFovRad = 2 * M_PI * 359 / 360;
 
-// The room mapped from exact poses at 0.05 m cells and saved as a trinary map (100 occupied, 0 free,
-// -1 unknown), as `ddslam map save` writes it.
-grid::OccupancyMap SavedRoomMap(const testing::SyntheticWorld& world) {
+// A world mapped from exact poses at 0.05 m cells (`width` x `height` from (-0.5, -0.5)) and saved
+// as a trinary map (100 occupied, 0 free, -1 unknown), as `ddslam map save` writes it.
+grid::OccupancyMap SavedMap(const testing::SyntheticWorld& world, int width, int height,
+                            const std::vector<grid::Pose2>& mapped_from) {
   MapConfig config;
-  grid::OccupancyGrid grid(0.05, 180, 140, {-0.5, -0.5}, false, 0.0f);
-  for (const grid::Pose2& p : {grid::Pose2{3.0, 2.5, 0.3}, grid::Pose2{5.0, 3.5, 2.0}, grid::Pose2{2.0, 4.0, -1.0},
-                               grid::Pose2{6.5, 1.0, 1.5}, grid::Pose2{1.0, 1.0, 0.0}}) {
+  grid::OccupancyGrid grid(0.05, width, height, {-0.5, -0.5}, false, 0.0f);
+  for (const grid::Pose2& p : mapped_from) {
     const Scan scan = world.ScanFrom(p, 360, kFovRad, 12.0);
     ScanInserter(config).Insert(grid, p, scan, UsableReturns(scan), 0.9f);
   }
@@ -33,6 +34,31 @@ grid::OccupancyMap SavedRoomMap(const testing::SyntheticWorld& world) {
   map.origin = {grid.origin().x_m, grid.origin().y_m, 0.0};
   for (const int8_t v : grid.ToOccupancyData()) map.data.push_back(v < 0 ? -1 : v >= 65 ? 100 : v <= 19 ? 0 : -1);
   return map;
+}
+
+grid::OccupancyMap SavedRoomMap(const testing::SyntheticWorld& world) {
+  return SavedMap(world, 180, 140,
+                  {{3.0, 2.5, 0.3}, {5.0, 3.5, 2.0}, {2.0, 4.0, -1.0}, {6.5, 1.0, 1.5}, {1.0, 1.0, 0.0}});
+}
+
+// Two closed 4.8 m x 3.6 m rooms side by side (0.2 m cells), alike in their east halves (a pillar and
+// an L-shaped wall); only the west one has a 1.8 m wall across its west half. Looking east, a robot
+// cannot tell which room it is in.
+testing::SyntheticWorld TwinRooms() {
+  constexpr int kCols = 51, kRows = 20;
+  std::vector<std::string> rows(kRows, std::string(kCols, '.'));
+  const auto wall = [&](int col, int row_from_bottom) {
+    rows[static_cast<size_t>(kRows - 1 - row_from_bottom)][static_cast<size_t>(col)] = '#';
+  };
+  for (int c = 0; c < kCols; ++c) wall(c, 0), wall(c, kRows - 1);
+  for (int r = 0; r < kRows; ++r) wall(0, r), wall(25, r), wall(50, r);
+  for (const int room : {0, 25}) {
+    for (int c = 18; c <= 19; ++c) wall(room + c, 12), wall(room + c, 13);  // the pillar
+    for (int c = 15; c <= 20; ++c) wall(room + c, 4);                       // the L
+    for (int r = 5; r <= 7; ++r) wall(room + 20, r);
+  }
+  for (int r = 4; r <= 12; ++r) wall(5, r);  // the west room's own wall
+  return testing::SyntheticWorld(rows, 0.2);
 }
 
 // Twice around an ellipse through the room, facing along it.
@@ -206,6 +232,81 @@ TEST(Localizer, AKidnappedRobotIsLostThenRelocalised) {
     ASSERT_TRUE(drive.updates[i].localized) << "scan " << i;
     EXPECT_LT(PositionError(drive.updates[i].pose, carried[i]), 0.05) << "scan " << i;
   }
+}
+
+// One odometry step 0.6 m and 25 degrees wrong (a wheel slip, or a turn between scans seconds apart):
+// the matcher's walk stays in its basin around the wrong prediction, the search of the window around
+// it finds the pose at that scan. Without the search the tracker is lost.
+TEST(Localizer, APoorMatchAfterABadOdometryStepIsSearchedAroundThePrediction) {
+  const auto world = testing::Room();
+  const std::vector<grid::Pose2> truth = EllipsePath(world);
+  std::vector<grid::Pose2> odometry = DriftedOdometry(truth);
+  const grid::Pose2 at_59 = odometry[59];
+  for (size_t i = 60; i < odometry.size(); ++i) {
+    odometry[i] = grid::Compose(grid::Compose(at_59, {0.6, 0.0, 0.44}), grid::Between(at_59, odometry[i]));
+  }
+  for (const bool search : {true, false}) {
+    TinySlamConfig config = Config();
+    config.localization.poor_match_search = search;
+    Localizer localizer(config, RoomMatchGrid(world));
+    localizer.SetInitialPose(truth[0], Eigen::Matrix3d::Zero());
+    const Drive drive = DriveAlong(localizer, world, truth, odometry);
+    std::printf(
+        "poor-match search %s: %zu of %zu scans localized, %zu losses, %zu matches replaced, max error %.3f m\n",
+        search ? "on" : "off", drive.localized, truth.size(), localizer.losses(), localizer.recovered_matches(),
+        drive.max_error_m);
+    if (search) {
+      EXPECT_EQ(drive.localized, truth.size());
+      EXPECT_EQ(localizer.losses(), 0u);
+      EXPECT_GE(localizer.recovered_matches(), 1u);
+      EXPECT_LT(drive.max_error_m, 0.05);
+    } else {
+      EXPECT_GE(localizer.losses() + (drive.max_error_m > 0.3 ? 1 : 0), 1u)
+          << "the matcher alone took the bad step: the case tests nothing";
+    }
+  }
+}
+
+// The robot wakes up in the west twin room looking east, then turns round on the spot: a 180-degree
+// scan (Intel's laser) sees the room's east half only, which both rooms share. The whole-map search
+// keeps both rooms as hypotheses, and no pose is given until the west wall comes into view and tells
+// them apart; from then on the pose is the true one. (Measured: 4 hypotheses, then 2 from scan 7, the
+// west room alone from scan 24; with `hypotheses: 1` the search's best is the east room.)
+TEST(Localizer, TwinRoomsStayHypothesesUntilAScanTellsThemApart) {
+  const testing::SyntheticWorld world = TwinRooms();
+  const grid::OccupancyGrid map = MatchGridFromMap(SavedMap(world, 215, 90,
+                                                            {{2.6, 1.9, 0.0},
+                                                             {1.0, 3.0, 0.0},
+                                                             {7.6, 1.9, 0.0},
+                                                             {6.0, 3.0, 0.0},
+                                                             {4.6, 0.6, 2.0},
+                                                             {9.6, 0.6, 2.0},
+                                                             {0.6, 0.6, 1.0},
+                                                             {5.6, 0.6, 1.0}}),
+                                                   0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
+  Localizer localizer(Config(), map);
+  std::vector<grid::Pose2> truth;
+  for (int i = 0; i < 60; ++i) truth.push_back({2.6, 1.9, grid::WrapAngle(i * M_PI / 30)});  // 6 degrees a scan
+  size_t first_localized = truth.size();
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const Localizer::Update u = localizer.AddScan(world.ScanFrom(truth[i], 181, M_PI, 8.0), truth[i]);
+    ASSERT_TRUE(u.accepted) << u.rejection;
+    if (i == 0) {
+      // Both rooms fit the first scan: a single best pose would have been a guess.
+      EXPECT_GE(u.hypotheses, 2u);
+      EXPECT_FALSE(u.localized);
+    }
+    if (!u.localized) continue;
+    first_localized = std::min(first_localized, i);
+    EXPECT_LT(PositionError(u.pose, truth[i]), 0.1) << "scan " << i;  // never the twin room
+    EXPECT_LT(std::abs(grid::WrapAngle(u.pose.yaw_rad - truth[i].yaw_rad)), 0.05) << "scan " << i;
+  }
+  // Facing east (the first 10 scans, within 60 degrees of east) the rooms look alike: no pose.
+  EXPECT_GE(first_localized, 10u);
+  EXPECT_LT(first_localized, 45u);
+  EXPECT_EQ(localizer.state(), LocalizationState::kTracking);
+  EXPECT_EQ(localizer.relocalisations(), 1u);
+  EXPECT_EQ(localizer.losses(), 0u);
 }
 
 TEST(LocalizationState, NamesAreTheStatusStrings) {

@@ -53,6 +53,16 @@ class RateLimitedLog {
 
   template <typename... Args>
   void Warn(const Args&... args) {
+    Emit(LogLevel::kWarn, args...);
+  }
+  template <typename... Args>
+  void Info(const Args&... args) {
+    Emit(LogLevel::kInfo, args...);
+  }
+
+ private:
+  template <typename... Args>
+  void Emit(LogLevel level, const Args&... args) {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto now = std::chrono::steady_clock::now();
     if (emitted_ && now - last_ < period_) {
@@ -60,16 +70,15 @@ class RateLimitedLog {
       return;
     }
     if (suppressed_ > 0) {
-      LogWarn(args..., " (", suppressed_, " similar messages suppressed)");
+      Log(level, args..., " (", suppressed_, " similar messages suppressed)");
     } else {
-      LogWarn(args...);
+      Log(level, args...);
     }
     suppressed_ = 0;
     last_ = now;
     emitted_ = true;
   }
 
- private:
   std::mutex mutex_;
   std::chrono::steady_clock::duration period_;
   std::chrono::steady_clock::time_point last_{};

@@ -74,6 +74,15 @@ std::optional<CorrelativeMatch> MatchInWindow(const MaxPooledPyramid& pyramid, c
                                               const grid::Pose2& mount, const grid::Pose2& centre,
                                               const CorrelativeWindow& window, double min_score);
 
+// The best `count` poses within `window` of `centre` scoring at least `min_score`, best first, no two
+// within `separation` of each other in both position (x and y) and yaw: the peaks of the score, for
+// hypotheses to be told apart by the scans that follow (an ambiguous scan fits several places).
+// The bound of the search is the count-th score held, so it prunes less than MatchInWindow.
+std::vector<CorrelativeMatch> BestMatchesInWindow(const MaxPooledPyramid& pyramid, const std::vector<BeamEnd>& ends,
+                                                  const grid::Pose2& mount, const grid::Pose2& centre,
+                                                  const CorrelativeWindow& window, double min_score, size_t count,
+                                                  const CorrelativeWindow& separation);
+
 // Sub-cell refinement of a match (the branch-and-bound result lies on the cell and angle grid):
 // hill climbing on the bilinearly interpolated level-0 score, from steps of half a cell and half
 // the angular step, halved `halvings` times. Returns the refined pose and its interpolated score.

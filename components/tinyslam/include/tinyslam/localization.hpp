@@ -4,8 +4,12 @@
 // Monte-Carlo matcher weighed against the odometry), and nothing is inserted. The pose is found, and
 // found again when tracking is lost, by the branch-and-bound correlative search
 // (correlative_matcher.hpp) over a max-pooled pyramid of the whole map: within a window of an
-// initial pose when one is given (configured or /initialpose), over the whole map otherwise.
-//   lost        -> relocalised  a search scored at least relocalise_min_score
+// initial pose when one is given (configured or /initialpose), over the whole map otherwise. A scan
+// can fit several places of a map (a corridor, twin rooms): a whole-map search keeps the score's
+// peaks as hypotheses, tracks each through the following scans and gives a pose only once one is
+// left (a multi-hypothesis start, as AMCL's particles spread over the map).
+//   lost        -> relocalised  a search scored at least relocalise_min_score, and no other
+//                               hypothesis is left
 //   relocalised -> tracking     confirm_scans good matches in a row   (a poor one: lost)
 //   tracking    -> lost         lost_after_scans poor matches in a row
 // A poor match scores below lost_score or below lost_score_ratio of the running mean of the good
@@ -55,6 +59,7 @@ class Localizer {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // x, y, yaw
     double match_score = 0;                                // the tracking match's, or the search's
     bool relocalised = false;                              // a search found the pose at this scan
+    size_t hypotheses = 0;  // while lost: the poses still tracked since a whole-map search
   };
 
   // `odom_pose` is the robot's odometry pose at the scan's stamp; `sweep_motion` as in TinySlam::AddScan.
@@ -72,6 +77,8 @@ class Localizer {
   size_t relocalisations() const { return relocalisations_; }
   size_t losses() const { return losses_; }
   size_t failed_searches() const { return failed_searches_; }
+  size_t recovered_matches() const { return recovered_matches_; }  // poor matches a local search replaced
+  size_t hypotheses() const { return hypotheses_.size(); }
   double odometry_noise_scale() const { return odometry_noise_scale_; }
 
  private:
@@ -80,6 +87,25 @@ class Localizer {
   std::optional<CorrelativeMatch> Search(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                                          const grid::Pose2& centre, const CorrelativeWindow& window);
   CorrelativeWindow WholeMap() const;
+  // A place the robot may be, after a whole-map search: tracked as the pose is, until told apart.
+  struct Hypothesis {
+    grid::Pose2 pose;
+    double odometry_noise_scale = 1;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    double search_score = 0;  // the branch-and-bound score that found it
+    double last_score = 0;    // the last tracked match's
+    double score_sum = 0;     // the match scores since the search (the search's pose scored as a match)
+    int scans = 0;
+    double MeanScore() const { return score_sum / scans; }
+  };
+  // The whole map's peaks (localization.hypotheses), refined, as the hypotheses, best first.
+  void SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount);
+  // Drops the hypotheses the scan tells apart (a poor match, a mean below the ratio of the best's, a
+  // twin of a better one) and keeps the rest best first.
+  void PruneHypotheses();
+  // Tracks every hypothesis through a scan, then prunes.
+  void TrackHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                       const std::optional<grid::Pose2>& odometry_step);
   grid::Pose2 MapCentre() const;
 
   TinySlamConfig config_;
@@ -94,7 +120,8 @@ class Localizer {
   std::optional<double> good_score_mean_;  // running mean of the good matches' scores since the last search
   // An initial pose waiting for the next scan, and the window to search around it.
   std::optional<std::pair<grid::Pose2, CorrelativeWindow>> initial_;
-  size_t relocalisations_ = 0, losses_ = 0, failed_searches_ = 0;
+  std::vector<Hypothesis> hypotheses_;  // while lost, since the last whole-map search
+  size_t relocalisations_ = 0, losses_ = 0, failed_searches_ = 0, recovered_matches_ = 0;
 };
 
 }  // namespace ddslam::tinyslam
