@@ -4,8 +4,10 @@ function(ddslam_set_warnings target)
                                            -Woverloaded-virtual -Wcast-align -Wno-missing-field-initializers)
 endfunction()
 
+# -g1 (line tables) after the build type's -g: a sanitizer report needs functions, files and lines,
+# not variables. Measured on loop_closure.cpp: 18.9 s and a 3.8 MB object against 25.5 s and 12 MB.
 if(DDSLAM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -16,6 +18,6 @@ if(DDSLAM_FUZZ)
     message(FATAL_ERROR "DDSLAM_FUZZ needs clang (CC=clang CXX=clang++; tools/fuzz.sh sets them)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -18,9 +18,12 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   # time: the tinyslam runs on the weak worlds and the fast-turn deskew comparison (the same
   # processes as RunSimulation.TinySlamFollowsTheSimulatedLaser), fastslam's 10-seed statistics (the
   # core under RunMrclam), the camera run on Fast DDS (its Cyclone DDS twin stays) and localization
-  # on Intel (two whole-log runs; RunLocalization runs the same code on the simulated room).
+  # on Intel (two whole-log runs; RunLocalization runs the same code on the simulated room). So are
+  # the rosbag runs (whole pipeline runs recorded and replayed: the bag readers and writer run here
+  # under the rosbag unit tests, RecordCli, RosbagCamera and the rosbag fuzz target) and the loop
+  # closure determinism case (two drives; LoopClosure.TakesTheDriftOut drives the same code once).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds|RunLocalizationIntel\\." \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds|RunLocalizationIntel\\.|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
     "$@"
 else
   "$repo_root/tools/setup.sh"

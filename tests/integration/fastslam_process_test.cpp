@@ -3,6 +3,8 @@
 // that the filter still takes them in stamp order (its /pose stamps never go back).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "child_process.hpp"
 #include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
@@ -38,6 +40,13 @@ TEST_P(FastSlamLive, ASightingThatArrivesAfterLaterOdometryIsStillTakenInStampOr
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
       "/pose", QosProfile::kLossless,
       [&](const auto& m, const auto&) { pose_stamps.push_back(msgs::ToSeconds(m.header().stamp())); });
+  // What the merge holds, as the status says it (a lossless driver counts it as received).
+  uint32_t most_waiting = 0, last_waiting = 0;
+  node.Subscribe<ddslam_msgs::msg::dds_::SlamStatus_>("/slam/status", QosProfile::kState,
+                                                      [&](const auto& m, const auto&) {
+                                                        most_waiting = std::max(most_waiting, m.waiting_count());
+                                                        last_waiting = m.waiting_count();
+                                                      });
   ASSERT_TRUE(node.SpinUntil([&] { return odom->MatchedCount() > 0 && sightings->MatchedCount() > 0; }, seconds(20)))
       << slam.output();
 
@@ -54,6 +63,8 @@ TEST_P(FastSlamLive, ASightingThatArrivesAfterLaterOdometryIsStillTakenInStampOr
   ASSERT_TRUE(sightings->Publish(seen));
   // 14 s is released by the wall-clock wait (no sighting after it comes).
   const bool all = node.SpinUntil([&] { return pose_stamps.size() >= 4; }, seconds(30));
+  // The status after the last release says the merge is empty (it follows the pose).
+  const bool emptied = node.SpinUntil([&] { return last_waiting == 0; }, seconds(10));
   slam.Signal(SIGINT);
   EXPECT_EQ(slam.WaitForExit(seconds(30)), 0) << slam.output();
   ASSERT_TRUE(all) << pose_stamps.size() << " poses\n" << slam.output();
@@ -62,6 +73,9 @@ TEST_P(FastSlamLive, ASightingThatArrivesAfterLaterOdometryIsStillTakenInStampOr
   EXPECT_EQ(pose_stamps[2], 12.0);
   EXPECT_EQ(pose_stamps[3], 14.0);
   EXPECT_NE(slam.output().find("processed 3 odometry steps, 1 observation sets"), std::string::npos) << slam.output();
+  // 12 s and 14 s waited a second in the merge after the sighting released 10 s and 11 s.
+  EXPECT_GE(most_waiting, 2u);
+  EXPECT_TRUE(emptied) << last_waiting << " still waiting";
 }
 
 TEST_P(FastSlamLive, AnOdometrySourceThatStartsOverIsFollowedWithoutAJump) {

@@ -317,6 +317,10 @@ TEST_P(TinySlamLocalizationRefusal, RefusesMapsInAnotherFrameOrTooLargeAndCounts
   }
   ASSERT_TRUE(scans->WaitForAcknowledgments(seconds(10)));
   ASSERT_TRUE(odom->WaitForAcknowledgments(seconds(10)));
+  // The status says the scans arrived and wait (what a lossless driver counts before it stops the backend).
+  ASSERT_TRUE(node.SpinUntil([&] { return status && status->waiting_count() == 5; }, seconds(10)))
+      << (status ? status->waiting_count() : 0) << slam.output();
+  EXPECT_EQ(status->processed_count() + status->rejected_count(), 0u);
   nav_msgs::msg::dds_::OccupancyGrid_ room = RoomMapMessage(world);  // 160 x 120 = 19 200 cells
   room.header().frame_id("odom");
   ASSERT_TRUE(map->Publish(room));
@@ -337,6 +341,7 @@ TEST_P(TinySlamLocalizationRefusal, RefusesMapsInAnotherFrameOrTooLargeAndCounts
   ASSERT_TRUE(node.SpinUntil([&] { return status && status->rejected_count() == 5; }, seconds(10)))
       << (status ? status->rejected_count() : 0);
   EXPECT_EQ(status->processed_count(), 0u);
+  EXPECT_EQ(status->waiting_count(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, TinySlamLocalization,

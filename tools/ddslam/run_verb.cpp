@@ -237,6 +237,7 @@ int Run(const RunOptions& o) {
   record.ground_truth = dataset.ground_truth;
   record.landmark_truth = dataset.landmarks;
   size_t events = 0;
+  size_t waiting = 0;  // received by the backend, not yet accounted for
   bool have_map = false;
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
       topics::kPose, transport::QosProfile::kLossless,
@@ -251,6 +252,7 @@ int Run(const RunOptions& o) {
         record.skipped = s.skipped_count();
         record.rejected = s.rejected_count();
         events = static_cast<size_t>(s.processed_count()) + s.skipped_count() + s.rejected_count();
+        waiting = s.waiting_count();
       });
   // The backend's whole trajectory, which it publishes last: it also holds poses that a backend
   // computes while stopping (fastslam's merge tail) and does not send one by one.
@@ -315,18 +317,40 @@ int Run(const RunOptions& o) {
     return kExitFailure;
   }
   // Then the graph drains in order: each front end, stopped, forwards what it has received and
-  // waits until the backend acknowledged it; the backend, stopped, processes everything it has
-  // received and still holds (fastslam's stamp merge), publishes its final results and waits until
-  // its subscribers acknowledged them. The counts, poses and maps here are then final.
+  // waits until the backend acknowledged it. A backend slower than the replay (loop closure on a
+  // long log) still holds much of the data: a Cyclone DDS reader is unbounded (transport.md), so
+  // the replay did not wait for it. The backend is stopped once it has received everything (its
+  // status counts every scan accounted for or waiting), as long as it keeps making progress.
+  // Stopped, it processes what it still holds (fastslam's stamp merge, scans waiting for
+  // odometry), publishes its final results and waits until its subscribers acknowledged them. The
+  // counts, poses and maps here are then final.
   // This node keeps taking samples meanwhile: a lossless reader that stops taking blocks its writers.
-  std::atomic<bool> drained{false};
-  std::thread stopper([&] {
-    for (const char* process : {"lidar_ingest", "odometry", "aruco", "slam"}) supervisor.StopProcess(process);
-    drained = true;
-    node.wake()->Notify();
-  });
-  node.SpinUntil([&] { return drained.load(); }, minutes(10));
-  stopper.join();
+  const auto stop_in_background = [&](std::vector<std::string> processes) {
+    std::atomic<bool> stopped{false};
+    std::thread stopper([&] {
+      for (const std::string& process : processes) supervisor.StopProcess(process);
+      stopped = true;
+      node.wake()->Notify();
+    });
+    node.SpinUntil([&] { return stopped.load(); }, minutes(10));
+    stopper.join();
+  };
+  stop_in_background({"lidar_ingest", "odometry", "aruco"});
+  constexpr auto kBackendStall = seconds(60);
+  for (size_t seen = events + waiting; events + waiting < expected && !supervisor.WaitFor(milliseconds(0));) {
+    const bool progressed = node.SpinUntil([&] { return events + waiting != seen; }, kBackendStall);
+    if (!progressed) {
+      std::cerr << "ddslam run: the backend made no progress for " << kBackendStall.count() << " s with "
+                << expected - events << " " << dataset.event_name << " not accounted for; stopping it\n";
+      break;
+    }
+    seen = events + waiting;
+    const double wall_s = duration<double>(steady_clock::now() - start).count();
+    char text[96];
+    std::snprintf(text, sizeof text, "%zu/%zu  %.1f s  (the backend catching up)", events, expected, wall_s);
+    progress.Update(expected == 0 ? 1.0 : static_cast<double>(events) / static_cast<double>(expected), text);
+  }
+  stop_in_background({"slam"});
   node.SpinUntil([&] { return events >= expected; }, seconds(10));
   record.wall_s = duration<double>(steady_clock::now() - start).count();
   // The final path is the backend's last word: it also holds what loop closure corrected after the

@@ -226,6 +226,9 @@ class FastSlamNode::Impl {
       if (odometry) odometry_restarted_ = true;
     }
     ReleaseReady();
+    // Held by the merge, nothing processed: the status still says it arrived (a lossless driver
+    // counts what the backend has received).
+    if (merger_.queued() != published_waiting_) PublishStatus(0.0);
   }
 
   // Everything the merge lets go now, in stamp order.
@@ -362,7 +365,9 @@ class FastSlamNode::Impl {
     s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
     s.resample_count(static_cast<uint32_t>(slam_.resample_count()));
     s.state("mapping");
+    s.waiting_count(static_cast<uint32_t>(merger_.queued()));
     status_pub_->Publish(s);
+    published_waiting_ = merger_.queued();
   }
 
   // The best particle's landmarks, and rviz2 markers: a sphere per landmark and its covariance
@@ -420,6 +425,7 @@ class FastSlamNode::Impl {
   const NodeConfig& config_;
   FastSlam slam_;
   EventMerger merger_;
+  size_t published_waiting_ = 0;  // merger_.queued() in the last status
   std::unique_ptr<transport::Publisher<gm::PoseWithCovarianceStamped_>> pose_pub_;
   std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_pub_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkMap_>> map_pub_;

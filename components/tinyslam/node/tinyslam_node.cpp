@@ -16,6 +16,9 @@ using transport::QosProfile;
 namespace gm = geometry_msgs::msg::dds_;
 
 namespace {
+// Lossless: scans waiting for odometry beyond which no more are taken (see the scan subscription).
+constexpr size_t kMaxScansAheadLossless = 16;
+
 // The mapping core's parameters: in localization mode it maps nothing, so loop closure (and its
 // background thread) stays off.
 TinySlamConfig MappingCore(const NodeConfig& config) {
@@ -52,12 +55,16 @@ TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
         [this] { SubmitCheckpoint(); });
     LogInfo("checkpoints to ", checkpoint_->path(), " every ", config.checkpoint.period_s, " s and with every /map");
   }
+  // Lossless: scans are not taken while many already wait for odometry. The executor takes both
+  // topics in turn, and scans (5 to 40 Hz) would otherwise run far ahead of the odometry (20 to
+  // 100 Hz) that covers them, piling up here instead of in the reader.
   node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
       config.scan_topic, QosProfile::kSensor,
       [this](const sensor_msgs::msg::dds_::LaserScan_& m, const transport::MessageInfo&) {
         OnScan(m);
         PublishCountersIfChanged();
-      });
+      },
+      [this] { return config_.pairing.process_every_scan && pairing_.pending() >= kMaxScansAheadLossless; });
   node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
       config.odom_topic, QosProfile::kSensor,
       [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
@@ -264,7 +271,7 @@ void TinySlamNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
 // sent has been processed, skipped or rejected: scans that were not processed get a counters-only
 // status (update_time_s 0).
 void TinySlamNode::PublishCountersIfChanged() {
-  if (processed_ + skipped_ + rejected_ == published_events_) return;
+  if (processed_ + skipped_ + rejected_ == published_events_ && WaitingScans() == published_waiting_) return;
   PublishStatus(msgs::ToTime(pairing_.newest_scan_stamp_s().value_or(0.0)), 0.0, 0.0);
 }
 
@@ -353,6 +360,8 @@ void TinySlamNode::PublishPose(const grid::Pose2& pose, const Eigen::Matrix3d& c
   pose_pub_->Publish(msg);
 }
 
+size_t TinySlamNode::WaitingScans() const { return pairing_.pending() + held_.size() + waiting_for_map_.size(); }
+
 // The status after a scan event; `took_s` 0 when no scan was processed.
 void TinySlamNode::PublishStatus(const Time& stamp, double took_s, double match_score) {
   ddslam_msgs::msg::dds_::SlamStatus_ s;
@@ -367,8 +376,10 @@ void TinySlamNode::PublishStatus(const Time& stamp, double took_s, double match_
   s.rejected_count(static_cast<uint32_t>(rejected_));
   s.particle_count(1);
   s.state(state_);
+  s.waiting_count(static_cast<uint32_t>(WaitingScans()));
   status_pub_->Publish(s);
   published_events_ = processed_ + skipped_ + rejected_;
+  published_waiting_ = WaitingScans();
 }
 
 void TinySlamNode::PublishMap() {

@@ -53,6 +53,8 @@ class TinySlamNode {
   void ProcessReadyScans();
   void Process(const ScanPairing::Pair& pair);
   void PublishCountersIfChanged();
+  // Scans received and held: waiting for odometry, the laser mount or (localization) the map.
+  size_t WaitingScans() const;
   static double SecondsSince(std::chrono::steady_clock::time_point start);
   // Counts one core update: rejected (warning why) or processed (its time, the newest stamp); true
   // when processed.
@@ -91,7 +93,8 @@ class TinySlamNode {
   double last_stamp_s_ = 0;                 // the newest processed scan's stamp
   std::optional<double> last_map_stamp_s_;  // when /map was last sent (data time)
   size_t processed_ = 0, skipped_ = 0, rejected_ = 0;
-  size_t published_events_ = 0;  // processed + skipped + rejected in the last status
+  size_t published_events_ = 0;   // processed + skipped + rejected in the last status
+  size_t published_waiting_ = 0;  // WaitingScans() in the last status
   StaticMounts mounts_;
   DurationSummary update_times_;
   RateLimitedLog bad_input_;

@@ -48,9 +48,12 @@ std::chrono::steady_clock::time_point Node::RunDueTimers() {
   return next;
 }
 
-size_t Node::SpinSome() {
+size_t Node::SpinSome(bool include_paused) {
   size_t taken = 0;
-  for (auto& s : subscriptions_) taken += s->Drain(kBatchPerSubscription);
+  for (auto& s : subscriptions_) {
+    if (!include_paused && s->paused && s->paused()) continue;
+    taken += s->Drain(kBatchPerSubscription);
+  }
   return taken;
 }
 

@@ -51,6 +51,37 @@ TEST_P(InProcessTest, ScanArrivesIntact) {
   EXPECT_EQ(sub.rejected_count(), 0u);
 }
 
+// A paused subscription takes nothing: its samples wait in the reader until the pause lifts, and the
+// final drain takes them even while paused.
+TEST_P(InProcessTest, APausedSubscriptionLeavesItsSamplesInTheReader) {
+  const uint32_t domain = 140 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
+  Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});
+  Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
+  auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kLossless);
+  bool paused = true;
+  std::vector<LaserScan_> received;
+  auto& sub = reader_node.Subscribe<LaserScan_>(
+      "/scan", QosProfile::kLossless, [&](const LaserScan_& s, const MessageInfo&) { received.push_back(s); },
+      [&] { return paused; });
+  ASSERT_TRUE(writer_node.SpinUntil([&] { return pub->MatchedCount() > 0; }, std::chrono::seconds(10)));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(pub->Publish(MakeScan(10 + i)));
+  // Acknowledged: the samples are in the reader (reliable), not taken.
+  ASSERT_TRUE(pub->WaitForAcknowledgments(std::chrono::seconds(10)));
+  EXPECT_EQ(reader_node.SpinSome(), 0u);
+  EXPECT_TRUE(received.empty());
+  paused = false;
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return received.size() == 5; }, std::chrono::seconds(10)));
+  EXPECT_EQ(received[4].ranges().size(), 14u);  // in order
+  paused = true;
+  ASSERT_TRUE(pub->Publish(MakeScan(20)));
+  ASSERT_TRUE(pub->WaitForAcknowledgments(std::chrono::seconds(10)));
+  EXPECT_EQ(reader_node.SpinSome(), 0u);
+  EXPECT_EQ(reader_node.SpinSome(/*include_paused=*/true), 1u);
+  ASSERT_EQ(received.size(), 6u);
+  EXPECT_EQ(received[5].ranges().size(), 20u);
+}
+
 TEST_P(InProcessTest, MalformedSamplesFromTheWireAreCountedAndDropped) {
   const uint32_t domain = 50 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
   Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});

@@ -37,7 +37,7 @@ int RunNode(int argc, char** argv) {
                  transport::ToString(context.transport().vendor), ")");
          node.Spin();
          // What has already arrived is handled before the end (lossless graphs).
-         while (node.SpinSome() > 0) {
+         while (node.SpinSome(/*include_paused=*/true) > 0) {
          }
          process.Finish();
          return static_cast<int>(kExitOk);

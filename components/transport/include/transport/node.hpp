@@ -33,12 +33,17 @@ class Node {
   }
 
   // The callback runs on the spinning thread. The returned subscriber stays owned by the node
-  // (for its counters); it lives as long as the node.
+  // (for its counters); it lives as long as the node. While `paused()` holds, nothing is taken from
+  // the subscription: its samples wait in the reader (a lossless writer then blocks, or, on an
+  // unbounded reader, they queue there), so a callback can keep one stream from running ahead of
+  // another it is paired with. The drain at the end takes them all the same.
   template <typename Message>
   Subscriber<Message>& Subscribe(std::string_view topic, QosProfile profile,
-                                 typename Subscriber<Message>::Callback callback) {
+                                 typename Subscriber<Message>::Callback callback,
+                                 std::function<bool()> paused = nullptr) {
     auto entry = std::make_unique<TypedSubscription<Message>>(*participant_, topic, config_.ProfileFor(topic, profile),
                                                               wake_, std::move(callback));
+    entry->paused = std::move(paused);
     Subscriber<Message>& subscriber = entry->subscriber;
     subscriptions_.push_back(std::move(entry));
     return subscriber;
@@ -57,8 +62,9 @@ class Node {
   void Spin();
   // Runs callbacks until `done()` holds (checked after each round) or the timeout; returns done().
   bool SpinUntil(const std::function<bool()>& done, std::chrono::nanoseconds timeout);
-  // Runs what is pending now, without waiting; returns the number of samples taken.
-  size_t SpinSome();
+  // Runs what is pending now, without waiting; returns the number of samples taken. The final
+  // drain (`include_paused`) also takes from paused subscriptions.
+  size_t SpinSome(bool include_paused = false);
 
   void Stop();
   bool stopped() const { return stopped_.load(); }
@@ -67,6 +73,7 @@ class Node {
   struct SubscriptionBase {
     virtual ~SubscriptionBase() = default;
     virtual size_t Drain(size_t max) = 0;
+    std::function<bool()> paused;  // nullptr: never
   };
 
   template <typename Message>
