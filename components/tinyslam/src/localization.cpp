@@ -113,6 +113,12 @@ std::optional<CorrelativeMatch> Localizer::Search(const std::vector<BeamEnd>& en
   return match;
 }
 
+Eigen::Matrix3d Localizer::SearchCovariance(const std::vector<BeamEnd>& ends, const grid::Pose2& mount) const {
+  // The search's resolution: a cell in x and y, one angular step in yaw.
+  const double r = map_.resolution_m(), a = AngularStep(pyramid_, ends, mount);
+  return Eigen::Vector3d(r * r, r * r, a * a).asDiagonal();
+}
+
 void Localizer::SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount) {
   const LocalizationConfig& c = config_.localization;
   std::vector<BeamEnd> thinned;
@@ -129,9 +135,7 @@ void Localizer::SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::P
     h.pose = RefineMatch(pyramid_, ends, mount, peak.pose, step_rad).pose;
     h.odometry_noise_scale = odometry_noise_scale_;
     h.search_score = peak.score;
-    // The search's resolution: a cell in x and y, one angular step in yaw.
-    const double r = map_.resolution_m();
-    h.covariance = Eigen::Vector3d(r * r, r * r, step_rad * step_rad).asDiagonal();
+    h.covariance = SearchCovariance(ends, mount);
     // Scored as a tracked match is, so that the means compare.
     h.score_sum = ScanMatcher::Score(map_, ends, mount, h.pose);
     h.scans = 1;
@@ -239,9 +243,7 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
     if (found_covariance) {
       update.covariance = *found_covariance;
     } else {
-      // The search's resolution: a cell in x and y, one angular step in yaw.
-      const double r = map_.resolution_m(), a = AngularStep(pyramid_, ends, scan.mount);
-      update.covariance = Eigen::Vector3d(r * r, r * r, a * a).asDiagonal();
+      update.covariance = SearchCovariance(ends, scan.mount);
     }
   } else if (state_ != LocalizationState::kLost) {
     TrackedPose tracked =
@@ -261,8 +263,7 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
         if (near_score > ScanMatcher::Score(map_, ends, scan.mount, tracked.pose)) {
           tracked.pose = near->pose;
           tracked.match.score = near_score;
-          const double r = map_.resolution_m(), a = AngularStep(pyramid_, ends, scan.mount);
-          tracked.covariance = Eigen::Vector3d(r * r, r * r, a * a).asDiagonal();
+          tracked.covariance = SearchCovariance(ends, scan.mount);
           ++recovered_matches_;
         }
       }

@@ -87,6 +87,8 @@ class Localizer {
   std::optional<CorrelativeMatch> Search(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                                          const grid::Pose2& centre, const CorrelativeWindow& window);
   CorrelativeWindow WholeMap() const;
+  // A searched pose's covariance: the search's resolution (a cell, one angular step).
+  Eigen::Matrix3d SearchCovariance(const std::vector<BeamEnd>& ends, const grid::Pose2& mount) const;
   // A place the robot may be, after a whole-map search: tracked as the pose is, until told apart.
   struct Hypothesis {
     grid::Pose2 pose;
