@@ -20,10 +20,12 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   # core under RunMrclam), the camera run on Fast DDS (its Cyclone DDS twin stays) and localization
   # on Intel (two whole-log runs; RunLocalization runs the same code on the simulated room). So are
   # the rosbag runs (whole pipeline runs recorded and replayed: the bag readers and writer run here
-  # under the rosbag unit tests, RecordCli, RosbagCamera and the rosbag fuzz target) and the loop
-  # closure determinism case (two drives; LoopClosure.TakesTheDriftOut drives the same code once).
+  # under the rosbag unit tests, RecordCli and the rosbag fuzz target), the loop closure
+  # determinism case (two drives; LoopClosure.TakesTheDriftOut drives the same code once), Intel's
+  # whole-log mapping on Fast DDS (its Cyclone DDS twin stays) and RosbagCamera (the camera run
+  # recorded and replayed; RunCamera stays): 204 s and 134 s under ASan, 19 s and 38 s in Release.
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds|RunLocalizationIntel\\.|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds|RunLocalizationIntel\\.|RosbagRun\\.|RosbagCamera\\.|LoopClosure\\.ADeterministicRun|RunIntel\\..*/fastdds" \
     "$@"
 else
   "$repo_root/tools/setup.sh"
