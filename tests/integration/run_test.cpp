@@ -656,9 +656,9 @@ INSTANTIATE_TEST_SUITE_P(Vendors, RunLocalization, ::testing::Values(Case{"cyclo
 // the search's best pose lies 1 m along it (measured): the pose matched from the initial pose is
 // kept. Without one, the first scan (180 degrees) fits 7 places; they are tracked until one is left.
 // Scans come about 3 s apart: after a badly predicted step the window around the prediction is
-// searched again. Measured, from the initial pose / from none: 904 / 903 of 910 scans localized,
-// lost once mid-run (a corridor whose wall the map holds twice) and found again, 98 % of the poses
-// within 0.3 m of the mapping's, relations error 0.139 m (0.037 m between scan stamps; mapping
+// searched again. Measured, from the initial pose / from none: 908 / 903 of 910 scans localized,
+// lost once mid-run (a corridor whose wall the map holds twice) and found again, 97 to 98 % of the poses
+// within 0.3 m of the mapping's, relations error 0.139 m (0.038 / 0.037 m between scan stamps; mapping
 // itself 0.125 / 0.025 m).
 TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPoseAndFromNone) {
   std::string dir = ::testing::TempDir() + "ddslam_run_localize_intel_XXXXXX";
