@@ -15,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 
 #include "cli_args.hpp"
 #include "common/component.hpp"
@@ -337,14 +338,16 @@ int Run(const RunOptions& o) {
   };
   stop_in_background({"lidar_ingest", "odometry", "aruco"});
   constexpr auto kBackendStall = seconds(60);
-  for (size_t seen = events + waiting; events + waiting < expected && !supervisor.WaitFor(milliseconds(0));) {
-    const bool progressed = node.SpinUntil([&] { return events + waiting != seen; }, kBackendStall);
+  // Progress: a scan taken (waiting grows) or accounted for (events grow, waiting may shrink).
+  for (auto seen = std::make_pair(events, waiting);
+       events + waiting < expected && !supervisor.WaitFor(milliseconds(0));) {
+    const bool progressed = node.SpinUntil([&] { return std::make_pair(events, waiting) != seen; }, kBackendStall);
     if (!progressed) {
       std::cerr << "ddslam run: the backend made no progress for " << kBackendStall.count() << " s with "
                 << expected - events << " " << dataset.event_name << " not accounted for; stopping it\n";
       break;
     }
-    seen = events + waiting;
+    seen = std::make_pair(events, waiting);
     const double wall_s = duration<double>(steady_clock::now() - start).count();
     char text[96];
     std::snprintf(text, sizeof text, "%zu/%zu  %.1f s  (the backend catching up)", events, expected, wall_s);

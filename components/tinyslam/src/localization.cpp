@@ -97,20 +97,25 @@ CorrelativeWindow Localizer::WholeMap() const {
   return window;
 }
 
-std::optional<CorrelativeMatch> Localizer::Search(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-                                                  const grid::Pose2& centre, const CorrelativeWindow& window) {
+std::vector<CorrelativeMatch> Localizer::SearchPeaks(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                                     const grid::Pose2& centre, const CorrelativeWindow& window,
+                                                     size_t count, const CorrelativeWindow& separation) {
   std::vector<BeamEnd> thinned;
   const size_t stride = static_cast<size_t>(ScanMatcher::BeamStride(ends.size(), config_.localization.search_beams));
   for (size_t i = 0; i < ends.size(); i += stride) thinned.push_back(ends[i]);
-  std::optional<CorrelativeMatch> match =
-      MatchInWindow(pyramid_, thinned, mount, centre, window, config_.localization.relocalise_min_score);
-  if (!match) {
-    ++failed_searches_;
-    return std::nullopt;
-  }
-  const CorrelativeMatch refined = RefineMatch(pyramid_, ends, mount, match->pose, AngularStep(pyramid_, ends, mount));
-  match->pose = refined.pose;
-  return match;
+  std::vector<CorrelativeMatch> peaks = BestMatchesInWindow(
+      pyramid_, thinned, mount, centre, window, config_.localization.relocalise_min_score, count, separation);
+  if (peaks.empty()) ++failed_searches_;
+  const double step_rad = AngularStep(pyramid_, ends, mount);
+  for (CorrelativeMatch& peak : peaks) peak.pose = RefineMatch(pyramid_, ends, mount, peak.pose, step_rad).pose;
+  return peaks;
+}
+
+std::optional<CorrelativeMatch> Localizer::Search(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                                  const grid::Pose2& centre, const CorrelativeWindow& window) {
+  std::vector<CorrelativeMatch> best = SearchPeaks(ends, mount, centre, window, 1, {0.0, 0.0});
+  if (best.empty()) return std::nullopt;
+  return best.front();
 }
 
 Eigen::Matrix3d Localizer::SearchCovariance(const std::vector<BeamEnd>& ends, const grid::Pose2& mount) const {
@@ -121,21 +126,17 @@ Eigen::Matrix3d Localizer::SearchCovariance(const std::vector<BeamEnd>& ends, co
 
 void Localizer::SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount) {
   const LocalizationConfig& c = config_.localization;
-  std::vector<BeamEnd> thinned;
-  const size_t stride = static_cast<size_t>(ScanMatcher::BeamStride(ends.size(), c.search_beams));
-  for (size_t i = 0; i < ends.size(); i += stride) thinned.push_back(ends[i]);
   const std::vector<CorrelativeMatch> peaks =
-      BestMatchesInWindow(pyramid_, thinned, mount, MapCentre(), WholeMap(), c.relocalise_min_score,
-                          static_cast<size_t>(c.hypotheses), {c.hypothesis_separation_m, c.hypothesis_separation_rad});
-  if (peaks.empty()) ++failed_searches_;
-  const double step_rad = AngularStep(pyramid_, ends, mount);
+      SearchPeaks(ends, mount, MapCentre(), WholeMap(), static_cast<size_t>(c.hypotheses),
+                  {c.hypothesis_separation_m, c.hypothesis_separation_rad});
+  const Eigen::Matrix3d covariance = SearchCovariance(ends, mount);
   std::vector<Hypothesis> found;
   for (const CorrelativeMatch& peak : peaks) {
     Hypothesis h;
-    h.pose = RefineMatch(pyramid_, ends, mount, peak.pose, step_rad).pose;
+    h.pose = peak.pose;
     h.odometry_noise_scale = odometry_noise_scale_;
     h.search_score = peak.score;
-    h.covariance = SearchCovariance(ends, mount);
+    h.covariance = covariance;
     // Scored as a tracked match is, so that the means compare.
     h.score_sum = ScanMatcher::Score(map_, ends, mount, h.pose);
     h.scans = 1;

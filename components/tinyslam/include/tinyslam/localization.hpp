@@ -82,8 +82,12 @@ class Localizer {
   double odometry_noise_scale() const { return odometry_noise_scale_; }
 
  private:
-  // The best pose within `window` of `centre` scoring at least relocalise_min_score, refined off the
-  // search grid.
+  // The best `count` poses within `window` of `centre` scoring at least relocalise_min_score (no two
+  // within `separation`), searched on search_beams returns and refined off the search grid on all.
+  std::vector<CorrelativeMatch> SearchPeaks(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                            const grid::Pose2& centre, const CorrelativeWindow& window, size_t count,
+                                            const CorrelativeWindow& separation);
+  // The best of them.
   std::optional<CorrelativeMatch> Search(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                                          const grid::Pose2& centre, const CorrelativeWindow& window);
   CorrelativeWindow WholeMap() const;
