@@ -32,4 +32,10 @@ else
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"
 fi
 cd "$build_dir"
+# Every file a test writes goes under one directory per build (GoogleTest's TempDir() reads
+# TEST_TMPDIR), emptied before the run and removed after a passing one, so repeated runs leave
+# nothing in /tmp; a failing run's files stay there to be looked at.
+export TEST_TMPDIR="$build_dir/test-tmp"
+rm -rf "$TEST_TMPDIR" && mkdir -p "$TEST_TMPDIR"
 ctest --output-on-failure -j "$(nproc)" "$@"
+rm -rf "$TEST_TMPDIR"

@@ -81,6 +81,7 @@ class RosbagRun : public ::testing::Test {
     log_ = new std::string(log);
   }
   static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);  // the recording and the runs from it (about 180 MB)
     delete dir_;
     delete log_;
   }

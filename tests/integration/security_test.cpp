@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -54,7 +55,7 @@ class Secured : public ::testing::TestWithParam<std::string> {
         << out;
   }
   static void TearDownTestSuite() {
-    std::system(("rm -rf '" + *keystore_ + "/..'").c_str());
+    std::filesystem::remove_all(std::filesystem::path(*keystore_).parent_path());
     delete keystore_;
   }
 
@@ -128,7 +129,7 @@ TEST(Keystore, HasSros2sLayoutAndOpensslVerifiesItsCertificatesAndSignedDocument
   // A bad enclave name is refused with the reason.
   EXPECT_NE(RunDdslamSecurity({"create-enclave", ks, "ddslam/relative"}, out), 0);
   EXPECT_NE(out.find("expected an absolute path"), std::string::npos) << out;
-  std::system(("rm -rf '" + dir + "'").c_str());
+  std::filesystem::remove_all(dir);
 }
 
 TEST_P(Secured, PeersWithTheirEnclavesExchangeEveryScan) {
