@@ -11,21 +11,24 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0:detect_leaks=1:abort_on_error=0}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"
-  # Checks of the sources themselves (clang-format) ran in the Release pass already; the soak
-  # measures resident memory, which ASan's quarantine makes meaningless, and the two-host tests
-  # measure the network, whose discovery pace ASan's slowdown distorts. Five accuracy cases whose
-  # code paths other cases here run as well are left to the Release pass, to keep .ci/run within its
-  # time: the tinyslam runs on the weak worlds and the fast-turn deskew comparison (the same
-  # processes as RunSimulation.TinySlamFollowsTheSimulatedLaser), fastslam's 10-seed statistics (the
-  # core under RunMrclam), the camera run on Fast DDS (its Cyclone DDS twin stays) and localization
-  # on Intel (two whole-log runs; RunLocalization runs the same code on the simulated room). So are
-  # the rosbag runs (whole pipeline runs recorded and replayed: the bag readers and writer run here
-  # under the rosbag unit tests, RecordCli and the rosbag fuzz target), the loop closure
-  # determinism case (two drives; LoopClosure.TakesTheDriftOut drives the same code once), Intel's
-  # whole-log mapping on Fast DDS (its Cyclone DDS twin stays) and RosbagCamera (the camera run
-  # recorded and replayed; RunCamera stays): 204 s and 134 s under ASan, 19 s and 38 s in Release.
+  # Left to the Release pass, to keep .ci/run within its time:
+  # - checks of the sources (clang-format) and the soak, whose resident memory ASan's quarantine
+  #   makes meaningless (labels source, soak); the two-host tests, which measure the network, whose
+  #   discovery pace ASan's slowdown distorts (TwoHosts.*);
+  # - whole-log runs whose processes and code other cases here run under ASan as well: tinyslam on
+  #   the weak worlds and the fast-turn deskew (RunSimulation.TinySlamFollowsTheSimulatedLaser runs
+  #   those processes), Intel's whole-log mapping (RobotGraphLive/intel20x runs tinyslam with loop
+  #   closure on the same log, live), localization on Intel (RunLocalization runs that code on the
+  #   simulated room), fastslam's 10-seed statistics and MRCLAM on Fast DDS (RunMrclam on Cyclone DDS
+  #   stays), the camera runs from pixels (the camera and aruco processes run here in the camera
+  #   pipeline and robot camera graph cases, fastslam in RunMrclam), the launch/run equality on the
+  #   simulated world (its CoreSLAM twin stays), the localization run on Fast DDS (its Cyclone DDS twin
+  #   stays), the rosbag runs (the bag readers and writer run here in the rosbag unit tests, RecordCli
+  #   and the rosbag fuzz target) and the loop closure determinism case (LoopClosure.TakesTheDriftOut
+  #   drives the same code). Each costs 5 to 10 times its Release time under ASan: RunIntel 166 s,
+  #   RunCamera 120 s, RosbagCamera 134 s.
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|FastSlamSeeds\\.|RunCamera\\..*/fastdds|RunLocalizationIntel\\.|RosbagRun\\.|RosbagCamera\\.|LoopClosure\\.ADeterministicRun|RunIntel\\..*/fastdds" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunIntel\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
     "$@"
 else
   "$repo_root/tools/setup.sh"
