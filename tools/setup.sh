@@ -29,7 +29,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libceres-dev
   zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev clang-format
   iproute2 iptables util-linux openssl
   chromium

@@ -80,6 +80,9 @@ void TinySlamConfig::Validate() const {
     fail("loop_closure.closure_score_temperature", "the temperature and curvature steps must be > 0");
   }
   if (l.optimize_every_nodes < 1) fail("loop_closure.optimize_every_nodes", "must be >= 1");
+  if (!(l.optimize_every_fraction >= 0 && l.optimize_every_fraction <= 1)) {
+    fail("loop_closure.optimize_every_fraction", "must be in [0, 1]");
+  }
   if (l.apply_lag_nodes < 0) fail("loop_closure.apply_lag_nodes", "must be >= 0");
   const LocalizationConfig& z = localization;
   if (!(z.lost_score >= 0 && z.lost_score < 1)) fail("localization.lost_score", "must be in [0, 1)");

@@ -229,8 +229,9 @@ class LoopClosure::Backend {
     } else if (k % static_cast<size_t>(config_.search_every_nodes) == 0) {
       Search(k);
     }
-    const bool due = working_stats_.optimisations == 0 ||
-                     k >= last_optimised_node_ + static_cast<size_t>(config_.optimize_every_nodes);
+    const size_t interval = std::max(static_cast<size_t>(config_.optimize_every_nodes),
+                                     static_cast<size_t>(config_.optimize_every_fraction * static_cast<double>(k + 1)));
+    const bool due = working_stats_.optimisations == 0 || k >= last_optimised_node_ + interval;
     if (closures_since_optimisation_ > 0 && due) return OptimizeAndRebuild(k);
     return std::nullopt;
   }
@@ -366,7 +367,8 @@ class LoopClosure::Backend {
 
   BackendResult OptimizeAndRebuild(size_t k) {
     const auto start = std::chrono::steady_clock::now();
-    graph_.Optimize();
+    const posegraph::SolverSummary solved = graph_.Optimize();
+    const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     BackendResult result;
     result.last_node = k;
     result.poses.reserve(k + 1);
@@ -381,6 +383,9 @@ class LoopClosure::Backend {
     ++working_stats_.optimisations;
     working_stats_.last_optimisation_s = took_s;
     working_stats_.max_optimisation_s = std::max(working_stats_.max_optimisation_s, took_s);
+    working_stats_.total_optimisation_s += took_s;
+    working_stats_.max_solve_s = std::max(working_stats_.max_solve_s, solve_s);
+    working_stats_.max_solver_iterations = std::max(working_stats_.max_solver_iterations, solved.iterations);
     return result;
   }
 

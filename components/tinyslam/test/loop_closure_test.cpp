@@ -48,13 +48,13 @@ testing::SyntheticWorld LoopWorld() {
   return testing::SyntheticWorld(grid, 0.1);
 }
 
-// The true path: twice around the corridor's centre line (2 m from the walls), 0.25 m steps, turning
-// on the spot at the corners in 0.3 rad steps.
-std::vector<grid::Pose2> LoopPath() {
+// The true path: `laps` times around the corridor's centre line (2 m from the walls), 0.25 m steps,
+// turning on the spot at the corners in 0.3 rad steps.
+std::vector<grid::Pose2> LoopPath(int laps = 2) {
   const double corners[4][2] = {{2.0, 2.0}, {22.0, 2.0}, {22.0, 12.0}, {2.0, 12.0}};
   std::vector<grid::Pose2> path;
   double yaw = 0;
-  for (int lap = 0; lap < 2; ++lap) {
+  for (int lap = 0; lap < laps; ++lap) {
     for (int c = 0; c < 4; ++c) {
       const double* a = corners[c];
       const double* b = corners[(c + 1) % 4];
@@ -102,9 +102,9 @@ struct LoopRun {
   double rmse_m = 0;
 };
 
-LoopRun RunLoop(const TinySlamConfig& config) {
+LoopRun RunLoop(const TinySlamConfig& config, int laps = 2) {
   const auto world = LoopWorld();
-  const std::vector<grid::Pose2> path = LoopPath();
+  const std::vector<grid::Pose2> path = LoopPath(laps);
   const std::vector<grid::Pose2> odometry = DriftedOdometry(path);
   TinySlam slam(config);
   LoopRun run;
@@ -158,6 +158,35 @@ TEST(LoopClosure, ADeterministicRunGivesTheSamePosesEveryTime) {
     ASSERT_EQ(first.poses[i].yaw_rad, second.poses[i].yaw_rad) << i;
   }
   EXPECT_EQ(first.stats.closures, second.stats.closures);
+}
+
+// An optimisation costs about the graph's size: at a fixed interval a long run's optimisations
+// would cost the square of its length. At a fraction of the graph's size they stay few, each
+// correction comes a little later, and the loop stays closed.
+TEST(LoopClosure, OptimisingAtAFractionOfTheGraphKeepsOptimisationsFewAndTheLoopClosed) {
+  const int laps = 3;
+  TinySlamConfig fixed = OdometryFrontEnd(true, true);
+  fixed.loop_closure.optimize_every_fraction = 0;
+  TinySlamConfig growing = fixed;
+  growing.loop_closure.optimize_every_fraction = 0.1;
+  const LoopRun odometry = RunLoop(OdometryFrontEnd(false, true), laps);
+  const LoopRun every = RunLoop(fixed, laps);
+  const LoopRun fewer = RunLoop(growing, laps);
+  std::printf(
+      "%d laps, odometry %.3f m; every %d nodes: %.3f m, %zu optimisations; at 10 %% of the graph: %.3f m, "
+      "%zu optimisations (%zu nodes)\n",
+      laps, odometry.rmse_m, fixed.loop_closure.optimize_every_nodes, every.rmse_m, every.stats.optimisations,
+      fewer.rmse_m, fewer.stats.optimisations, fewer.stats.nodes);
+  EXPECT_LT(fewer.stats.optimisations * 3, every.stats.optimisations);
+  // The interval is 10 nodes up to 100 nodes, then 10 % of the graph: the graph grows by a tenth
+  // between two optimisations.
+  const size_t bound = 10 + static_cast<size_t>(std::log(fewer.stats.nodes / 100.0) / std::log(1.1)) + 2;
+  EXPECT_LE(fewer.stats.optimisations, bound);
+  EXPECT_GE(fewer.stats.closures, every.stats.closures - every.stats.closures / 20);  // the same searches
+  EXPECT_LT(fewer.rmse_m, 0.15 * odometry.rmse_m);
+  EXPECT_LT(fewer.rmse_m, every.rmse_m + 0.03);
+  const grid::Pose2& end = fewer.poses.back();
+  EXPECT_LT(std::hypot(end.x_m - 2.0, end.y_m - 2.0), 0.2) << end.x_m << ", " << end.y_m;
 }
 
 // Live: the front end never waits; whatever the back end finishes is applied when it is ready, and
@@ -226,6 +255,14 @@ TEST(LoopClosure, ConfigErrorsNameTheKey) {
   config = TinySlamConfig{};
   config.loop_closure.window_max_m = 0.5;
   EXPECT_THROW(config.Validate(), std::invalid_argument);
+  config = TinySlamConfig{};
+  config.loop_closure.optimize_every_fraction = 1.5;
+  try {
+    config.Validate();
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("loop_closure.optimize_every_fraction"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

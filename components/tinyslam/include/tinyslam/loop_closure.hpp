@@ -54,7 +54,10 @@ struct LoopClosureStats {
   size_t skipped_searches = 0;     // live: nodes not searched because the back end was behind
   double last_optimisation_s = 0;  // solve + map rebuild, wall clock
   double max_optimisation_s = 0;
-  size_t memory_bytes = 0;  // kept scans + frozen submaps + cached pyramids
+  double total_optimisation_s = 0;
+  double max_solve_s = 0;         // ... of it the pose graph's solve
+  int max_solver_iterations = 0;  // Levenberg-Marquardt iterations of one solve, every stage
+  size_t memory_bytes = 0;        // kept scans + frozen submaps + cached pyramids
 };
 
 class LoopClosure {
