@@ -167,11 +167,36 @@ void Localizer::PruneHypotheses() {
   hypotheses_ = std::move(kept);
 }
 
+bool Localizer::SearchAroundPrediction(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+                                       const grid::Pose2& previous, const std::optional<grid::Pose2>& odometry_step,
+                                       double& noise_scale, TrackedPose& tracked) {
+  const LocalizationConfig& c = config_.localization;
+  if (!c.poor_match_search) return false;
+  const grid::Pose2 predicted = odometry_step ? grid::Compose(previous, *odometry_step) : previous;
+  const std::optional<CorrelativeMatch> near =
+      Search(ends, mount, predicted, {c.initial_window_m, c.initial_window_rad});
+  if (!near) return false;
+  const double near_score = ScanMatcher::Score(map_, ends, mount, near->pose);
+  if (near_score <= ScanMatcher::Score(map_, ends, mount, tracked.match.pose)) return false;
+  ScanMatcher::Result match = tracked.match;
+  match.pose = near->pose;
+  match.score = near_score;
+  tracked = FuseMatch(map_, config_, ends, mount, match, previous, odometry_step, noise_scale);
+  ++recovered_matches_;
+  return true;
+}
+
 void Localizer::TrackHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                                 const std::optional<grid::Pose2>& odometry_step) {
   for (Hypothesis& h : hypotheses_) {
-    const TrackedPose tracked =
+    const double scale_before = h.odometry_noise_scale;
+    TrackedPose tracked =
         TrackScan(map_, matcher_, config_, ends, mount, h.pose, odometry_step, h.odometry_noise_scale);
+    double scale = scale_before;
+    if (tracked.match.score < config_.localization.lost_score &&
+        SearchAroundPrediction(ends, mount, h.pose, odometry_step, scale, tracked)) {
+      h.odometry_noise_scale = scale;
+    }
     h.pose = tracked.pose;
     h.covariance = tracked.covariance;
     h.last_score = tracked.match.score;
@@ -247,27 +272,17 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
       update.covariance = SearchCovariance(ends, scan.mount);
     }
   } else if (state_ != LocalizationState::kLost) {
+    const double scale_before = odometry_noise_scale_;
     TrackedPose tracked =
         TrackScan(map_, matcher_, config_, ends, scan.mount, pose_, odometry_step, odometry_noise_scale_);
     const LocalizationConfig& c = config_.localization;
     const auto is_good = [&](double score) {
       return score >= c.lost_score && (!good_score_mean_ || score >= c.lost_score_ratio * *good_score_mean_);
     };
-    if (!is_good(tracked.match.score) && c.poor_match_search) {
-      // The matcher's walk stays in its basin; a step the odometry got badly wrong (a turn between
-      // scans seconds apart) lies outside it. The window around the prediction is searched exactly.
-      const grid::Pose2 predicted = odometry_step ? grid::Compose(pose_, *odometry_step) : pose_;
-      const std::optional<CorrelativeMatch> near =
-          Search(ends, scan.mount, predicted, {c.initial_window_m, c.initial_window_rad});
-      if (near) {
-        const double near_score = ScanMatcher::Score(map_, ends, scan.mount, near->pose);
-        if (near_score > ScanMatcher::Score(map_, ends, scan.mount, tracked.pose)) {
-          tracked.pose = near->pose;
-          tracked.match.score = near_score;
-          tracked.covariance = SearchCovariance(ends, scan.mount);
-          ++recovered_matches_;
-        }
-      }
+    double scale = scale_before;
+    if (tracked.match.score < c.lost_score &&
+        SearchAroundPrediction(ends, scan.mount, pose_, odometry_step, scale, tracked)) {
+      odometry_noise_scale_ = scale;
     }
     pose_ = tracked.pose;
     update.covariance = tracked.covariance;

@@ -8,9 +8,17 @@ namespace ddslam::tinyslam {
 TrackedPose TrackScan(const grid::OccupancyGrid& map, ScanMatcher& matcher, const TinySlamConfig& config,
                       const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
                       const std::optional<grid::Pose2>& odometry_step, double& odometry_noise_scale) {
+  const grid::Pose2 predicted = grid::Compose(previous, odometry_step.value_or(grid::Pose2{}));
+  return FuseMatch(map, config, ends, mount, matcher.Match(map, ends, mount, predicted), previous, odometry_step,
+                   odometry_noise_scale);
+}
+
+TrackedPose FuseMatch(const grid::OccupancyGrid& map, const TinySlamConfig& config, const std::vector<BeamEnd>& ends,
+                      const grid::Pose2& mount, const ScanMatcher::Result& match, const grid::Pose2& previous,
+                      const std::optional<grid::Pose2>& odometry_step, double& odometry_noise_scale) {
   TrackedPose tracked;
   const grid::Pose2 predicted = grid::Compose(previous, odometry_step.value_or(grid::Pose2{}));
-  tracked.match = matcher.Match(map, ends, mount, predicted);
+  tracked.match = match;
   // Right after an odometry restart the motion since the last scan is unknown: a wide prior.
   const Eigen::Matrix3d odometry_covariance =
       odometry_step ? (odometry_noise_scale * OdometryStepCovariance(config.odometry_fusion, *odometry_step)).eval()

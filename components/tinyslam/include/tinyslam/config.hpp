@@ -185,8 +185,9 @@ struct LocalizationConfig {
   // The pose matched from the initial pose is kept when it scores at least this fraction of the
   // search's best (both scored on every return, interpolated).
   double initial_pose_score_ratio = 0.9;
-  // A poor tracked match is searched again by branch and bound within initial_window_m and
-  // initial_window_rad of the odometry's prediction; the better fitting pose is kept.
+  // A tracked match scoring under lost_score is searched again by branch and bound within
+  // initial_window_m and initial_window_rad of the odometry's prediction; a better fitting pose is
+  // weighed against the odometry as a match is, and kept.
   bool poor_match_search = true;
   // A whole-map search keeps up to `hypotheses` poses: the score's peaks, no two within
   // hypothesis_separation_m and hypothesis_separation_rad of each other. Each is tracked by the
@@ -195,7 +196,7 @@ struct LocalizationConfig {
   // at the search already), when its mean score falls below hypothesis_score_ratio of the best
   // hypothesis' mean. The robot stays lost until one is left: an ambiguous scan fits several places
   // (a corridor, twin rooms). 1: the search's best pose is taken at once.
-  int hypotheses = 8;
+  int hypotheses = 12;
   double hypothesis_separation_m = 1.0;
   double hypothesis_separation_rad = 0.5;
   double hypothesis_score_ratio = 0.9;

@@ -26,6 +26,7 @@
 #include "tinyslam/correlative_matcher.hpp"
 #include "tinyslam/scan.hpp"
 #include "tinyslam/scan_matcher.hpp"
+#include "tinyslam/scan_tracking.hpp"
 
 namespace ddslam::tinyslam {
 
@@ -109,7 +110,17 @@ class Localizer {
   // Drops the hypotheses the scan tells apart (a poor match, a mean below the ratio of the best's, a
   // twin of a better one) and keeps the rest best first.
   void PruneHypotheses();
-  // Tracks every hypothesis through a scan, then prunes.
+  // When poor_match_search is on: the window of initial_window_m / _rad around the prediction from
+  // `previous` is searched, and when its pose fits better than the tracked match's, it is weighed
+  // against the odometry as a match is (FuseMatch) and replaces `tracked`. The matcher's walk stays
+  // in its basin; a step the odometry got badly wrong (a turn between scans seconds apart) lies
+  // outside it. Along a corridor the search's best pose may lie anywhere on it: the fusion keeps
+  // what the odometry says there. `noise_scale` is the odometry noise scale the tracking started
+  // from, and becomes the one the fusion leaves. Whether it replaced.
+  bool SearchAroundPrediction(const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
+                              const std::optional<grid::Pose2>& odometry_step, double& noise_scale,
+                              TrackedPose& tracked);
+  // Tracks every hypothesis through a scan (a poor match searched around its prediction), then prunes.
   void TrackHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                        const std::optional<grid::Pose2>& odometry_step);
   grid::Pose2 MapCentre() const;

@@ -27,4 +27,10 @@ TrackedPose TrackScan(const grid::OccupancyGrid& map, ScanMatcher& matcher, cons
                       const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
                       const std::optional<grid::Pose2>& odometry_step, double& odometry_noise_scale);
 
+// The fusion half of TrackScan for a match found some other way (a search): `match` weighed against
+// the odometry's prediction from `previous` as TrackScan weighs its own.
+TrackedPose FuseMatch(const grid::OccupancyGrid& map, const TinySlamConfig& config, const std::vector<BeamEnd>& ends,
+                      const grid::Pose2& mount, const ScanMatcher::Result& match, const grid::Pose2& previous,
+                      const std::optional<grid::Pose2>& odometry_step, double& odometry_noise_scale);
+
 }  // namespace ddslam::tinyslam
