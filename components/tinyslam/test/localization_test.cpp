@@ -267,6 +267,46 @@ TEST(Localizer, APoorMatchAfterABadOdometryStepIsSearchedAroundThePrediction) {
   }
 }
 
+// A featureless corridor 30 m long and 2 m wide, its ends beyond the laser's 8 m: a scan fixes the
+// robot across the corridor and in heading, and says nothing about where along it. One odometry
+// step 0.5 m sideways and 20 degrees wrong defeats the matcher; the search around the prediction
+// fits every place along the corridor in its window about equally, so its pose is taken as a match
+// and weighed against the odometry, which pulls the position along the corridor back toward the
+// odometry's (exact here). Measured: 0.12 m off along it at worst; 0.23 m with the searched pose
+// taken as it is (its best lay 0.23 m ahead).
+TEST(Localizer, ASearchedPoseAlongAFeaturelessCorridorKeepsTheOdometrysPositionAlongIt) {
+  constexpr int kCols = 150, kRows = 12;  // 0.2 m cells
+  std::vector<std::string> rows(kRows, std::string(kCols, '.'));
+  for (int c = 0; c < kCols; ++c) rows[0][static_cast<size_t>(c)] = rows[kRows - 1][static_cast<size_t>(c)] = '#';
+  for (int r = 0; r < kRows; ++r) rows[static_cast<size_t>(r)][0] = rows[static_cast<size_t>(r)][kCols - 1] = '#';
+  const testing::SyntheticWorld world(rows, 0.2);
+  std::vector<grid::Pose2> mapped, truth;
+  for (double x = 1.0; x < 29.5; x += 1.0) mapped.push_back({x, 1.2, 0.0});
+  for (int i = 0; i < 32; ++i) truth.push_back({11.0 + 0.25 * i, 1.2, 0.0});
+  std::vector<grid::Pose2> odometry = truth;
+  for (size_t i = 16; i < odometry.size(); ++i) {
+    odometry[i] = grid::Compose(grid::Compose(truth[15], {0.25, 0.5, 0.35}), grid::Between(truth[16], truth[i]));
+  }
+  const grid::OccupancyGrid map =
+      MatchGridFromMap(SavedMap(world, 620, 60, mapped), 0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
+  TinySlamConfig config = Config();
+  Localizer localizer(config, map);
+  localizer.SetInitialPose(truth[0], Eigen::Matrix3d::Zero());
+  const Drive drive = DriveAlong(localizer, world, truth, odometry);
+  double worst_along_m = 0, worst_across_m = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    if (!drive.updates[i].localized) continue;
+    worst_along_m = std::max(worst_along_m, std::abs(drive.updates[i].pose.x_m - truth[i].x_m));
+    worst_across_m = std::max(worst_across_m, std::abs(drive.updates[i].pose.y_m - truth[i].y_m));
+  }
+  std::printf("corridor: %zu of %zu localized, %zu matches replaced by the search, worst along %.3f m, across %.3f m\n",
+              drive.localized, truth.size(), localizer.recovered_matches(), worst_along_m, worst_across_m);
+  EXPECT_GE(localizer.recovered_matches(), 1u);  // the bad step did defeat the matcher
+  EXPECT_EQ(drive.localized, truth.size());
+  EXPECT_LT(worst_across_m, 0.05);
+  EXPECT_LT(worst_along_m, 0.15);
+}
+
 // The robot wakes up in the west twin room looking east, then turns round on the spot: a 180-degree
 // scan (Intel's laser) sees the room's east half only, which both rooms share. The whole-map search
 // keeps both rooms as hypotheses, and no pose is given until the west wall comes into view and tells
