@@ -17,7 +17,9 @@ const browser = spawn(
   ["--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking",
    "--disable-component-update", "--disable-dev-shm-usage", "--hide-scrollbars", "--window-size=900,700",
    `--user-data-dir=${profile}`, "--remote-debugging-port=0", "about:blank"],
-  { stdio: ["ignore", "ignore", "pipe"] },
+  // Chromium's own temporary files (its singleton socket) go into the profile, removed with it.
+  // Its own process group, so that stopping it stops its helper processes too.
+  { stdio: ["ignore", "ignore", "pipe"], env: { ...process.env, TMPDIR: profile }, detached: true },
 );
 let stderr = "";
 browser.stderr.on("data", (d) => { stderr += d; });
@@ -25,10 +27,14 @@ const deadline = Date.now() + Number(timeoutS) * 1000;
 const exited = new Promise((resolve) => browser.on("exit", resolve));
 // Stops the browser and removes its profile once it has exited.
 const stop = async (code) => {
-  browser.kill("SIGKILL");
+  try {
+    process.kill(-browser.pid, "SIGKILL");
+  } catch {
+    browser.kill("SIGKILL");
+  }
   await exited;
   try {
-    // Its helper processes may still be writing for a moment after the browser itself has gone.
+    // A helper process may still be writing for a moment after the browser itself has gone.
     rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
   } catch (e) {
     console.error(`page_screenshot: could not remove ${profile}: ${e.message}`);
