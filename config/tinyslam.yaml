@@ -109,7 +109,8 @@ tinyslam:
     closure_sigma_xy_m: 0.02        # ... capped at these sigmas
     closure_sigma_yaw_rad: 0.005
     optimize_every_nodes: 10        # at most one optimisation per this many nodes
-    optimize_every_fraction: 0.05   # ... or per this fraction of the graph's nodes, if more (keeps a long run linear)
+    optimize_every_fraction: 0.05   # ... lossless replay: or per this fraction of the graph's nodes, if more (keeps a long run linear)
+    live_optimisation_duty: 0.3     # ... live: or when waiting since the last keeps optimising to this share of the back end's time
     apply_lag_nodes: 10             # lossless replay: a correction found at node n lands at node n + this
   localization:                     # mode: localization (docs/tinyslam.md): the map is never changed, no checkpoints
     map_yaml: ""                    # a nav2 map.yaml to localize on ("": the map on map_topic, e.g. map_server's)

@@ -106,6 +106,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   l.Get("closure_sigma_yaw_rad", loop.closure_sigma_yaw_rad, 1e-6, 100.0);
   l.GetInt("optimize_every_nodes", loop.optimize_every_nodes, 1, 1000000);
   l.Get("optimize_every_fraction", loop.optimize_every_fraction, 0.0, 1.0);
+  l.Get("live_optimisation_duty", loop.live_optimisation_duty, 0.01, 1.0);
   l.GetInt("apply_lag_nodes", loop.apply_lag_nodes, 0, 1000000);
 
   s.GetEnum<NodeConfig::Mode>(

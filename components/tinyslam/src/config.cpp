@@ -83,6 +83,9 @@ void TinySlamConfig::Validate() const {
   if (!(l.optimize_every_fraction >= 0 && l.optimize_every_fraction <= 1)) {
     fail("loop_closure.optimize_every_fraction", "must be in [0, 1]");
   }
+  if (!(l.live_optimisation_duty > 0 && l.live_optimisation_duty <= 1)) {
+    fail("loop_closure.live_optimisation_duty", "must be in (0, 1]");
+  }
   if (l.apply_lag_nodes < 0) fail("loop_closure.apply_lag_nodes", "must be >= 0");
   const LocalizationConfig& z = localization;
   if (!(z.lost_score >= 0 && z.lost_score < 1)) fail("localization.lost_score", "must be in [0, 1)");

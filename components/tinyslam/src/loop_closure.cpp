@@ -48,6 +48,18 @@ void InsertKept(const ScanInserter& inserter, grid::OccupancyGrid& grid, const g
 
 }  // namespace
 
+bool OptimisationDue(const LoopClosureConfig& config, size_t node, size_t last_optimised_node, size_t optimisations,
+                     double since_last_s, double last_took_s) {
+  if (optimisations == 0) return true;
+  if (node < last_optimised_node + static_cast<size_t>(config.optimize_every_nodes)) return false;
+  if (config.deterministic) {
+    const auto fraction = static_cast<size_t>(config.optimize_every_fraction * static_cast<double>(node + 1));
+    return node >= last_optimised_node + fraction;
+  }
+  // Optimising for last_took_s, then waiting since_last_s: a duty of last_took / (last_took + wait).
+  return since_last_s >= last_took_s * (1 / config.live_optimisation_duty - 1);
+}
+
 std::vector<BeamEnd> KeptScan::Ends(size_t max_count) const {
   const size_t stride =
       max_count == 0 || ends_xy_m.size() <= max_count ? 1 : (ends_xy_m.size() + max_count - 1) / max_count;
@@ -229,10 +241,13 @@ class LoopClosure::Backend {
     } else if (k % static_cast<size_t>(config_.search_every_nodes) == 0) {
       Search(k);
     }
-    const size_t interval = std::max(static_cast<size_t>(config_.optimize_every_nodes),
-                                     static_cast<size_t>(config_.optimize_every_fraction * static_cast<double>(k + 1)));
-    const bool due = working_stats_.optimisations == 0 || k >= last_optimised_node_ + interval;
-    if (closures_since_optimisation_ > 0 && due) return OptimizeAndRebuild(k);
+    if (closures_since_optimisation_ == 0) return std::nullopt;
+    const double since_last_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_optimisation_end_).count();
+    if (OptimisationDue(config_, k, last_optimised_node_, working_stats_.optimisations, since_last_s,
+                        working_stats_.last_optimisation_s)) {
+      return OptimizeAndRebuild(k);
+    }
     return std::nullopt;
   }
 
@@ -379,7 +394,8 @@ class LoopClosure::Backend {
     for (size_t i = 0; i <= k; ++i) InsertKept(inserter_, *result.map, result.poses[i], *scans_[i]);
     closures_since_optimisation_ = 0;
     last_optimised_node_ = k;
-    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    last_optimisation_end_ = std::chrono::steady_clock::now();
+    const double took_s = std::chrono::duration<double>(last_optimisation_end_ - start).count();
     ++working_stats_.optimisations;
     working_stats_.last_optimisation_s = took_s;
     working_stats_.max_optimisation_s = std::max(working_stats_.max_optimisation_s, took_s);
@@ -407,6 +423,7 @@ class LoopClosure::Backend {
   std::deque<Candidate> pending_;
   size_t closures_since_optimisation_ = 0;
   size_t last_optimised_node_ = 0;
+  std::chrono::steady_clock::time_point last_optimisation_end_;
   double last_closure_travel_m_ = 0;
   LoopClosureStats working_stats_;
 

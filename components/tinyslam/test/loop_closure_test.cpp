@@ -189,6 +189,24 @@ TEST(LoopClosure, OptimisingAtAFractionOfTheGraphKeepsOptimisationsFewAndTheLoop
   EXPECT_LT(std::hypot(end.x_m - 2.0, end.y_m - 2.0), 0.2) << end.x_m << ", " << end.y_m;
 }
 
+// The schedule itself: the first closure at once; never twice within optimize_every_nodes; in
+// deterministic mode at 5 % of the graph; live when the wait since the last optimisation keeps
+// optimising to 30 % of the back end's time (a 7 s solve: 16.3 s of waiting).
+TEST(LoopClosure, OptimisationsAreDueByTheGraphsSizeInAReplayAndByTheirOwnCostLive) {
+  LoopClosureConfig config;
+  config.deterministic = true;
+  EXPECT_TRUE(OptimisationDue(config, 3, 0, 0, 0.0, 0.0));
+  EXPECT_FALSE(OptimisationDue(config, 109, 100, 5, 1e9, 0.0));       // within 10 nodes
+  EXPECT_TRUE(OptimisationDue(config, 110, 100, 5, 0.0, 1e9));        // 10 nodes, 5 % of 111 is 5
+  EXPECT_FALSE(OptimisationDue(config, 10600, 10100, 50, 1e9, 0.0));  // 5 % of 10601 is 530
+  EXPECT_TRUE(OptimisationDue(config, 10640, 10100, 50, 0.0, 1e9));   // 5 % of 10641 is 532
+  config.deterministic = false;
+  EXPECT_TRUE(OptimisationDue(config, 10110, 10100, 50, 16.4, 7.0));  // 7 / (7 + 16.4) < 0.3
+  EXPECT_FALSE(OptimisationDue(config, 10110, 10100, 50, 16.0, 7.0));
+  EXPECT_FALSE(OptimisationDue(config, 10109, 10100, 50, 1e9, 0.0));  // within 10 nodes, live too
+  EXPECT_TRUE(OptimisationDue(config, 10110, 10100, 50, 0.0, 0.0));   // fast solves: every 10 nodes
+}
+
 // Live: the front end never waits; whatever the back end finishes is applied when it is ready, and
 // Finish applies the last optimisation. (When the back end falls behind, nodes go unsearched: the
 // bound is looser than the deterministic one.)
@@ -257,11 +275,14 @@ TEST(LoopClosure, ConfigErrorsNameTheKey) {
   EXPECT_THROW(config.Validate(), std::invalid_argument);
   config = TinySlamConfig{};
   config.loop_closure.optimize_every_fraction = 1.5;
+  EXPECT_THROW(config.Validate(), std::invalid_argument);
+  config = TinySlamConfig{};
+  config.loop_closure.live_optimisation_duty = 0;
   try {
     config.Validate();
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("loop_closure.optimize_every_fraction"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("loop_closure.live_optimisation_duty"), std::string::npos) << e.what();
   }
 }
 

@@ -146,12 +146,15 @@ struct LoopClosureConfig {
   double closure_min_information_ratio = 0.01;
   double closure_sigma_xy_m = 0.02;
   double closure_sigma_yaw_rad = 0.005;
-  // At most one optimisation per this many nodes, or per this fraction of the graph's nodes if more
-  // (the first closure is optimised at once). An optimisation costs about the graph's size, so a
-  // fixed interval makes a long run's total quadratic in its length; a fraction of the graph keeps
-  // it linear.
+  // At most one optimisation per this many nodes (the first closure is optimised at once), and: in
+  // deterministic mode, per optimize_every_fraction of the graph's nodes if more (an optimisation
+  // costs about the graph's size, so a fixed interval makes a long run's total quadratic in its
+  // length; a fraction of the graph keeps it linear); live, not before the back end has waited
+  // long enough since the last one for optimising to take at most live_optimisation_duty of its
+  // time (corrections as often as that allows, the cost bounded to that share of a core).
   int optimize_every_nodes = 10;
   double optimize_every_fraction = 0.05;
+  double live_optimisation_duty = 0.3;
   // Deterministic mode (lossless replay): a correction found at node n is applied at node n + this,
   // the front end waiting for the back end if it has not finished; otherwise as soon as it is ready.
   bool deterministic = false;

@@ -41,6 +41,12 @@ struct KeptScan {
   size_t MemoryBytes() const;
 };
 
+// Whether the back end optimises after node `node`, with closures waiting (see LoopClosureConfig:
+// optimize_every_nodes, optimize_every_fraction in deterministic mode, live_optimisation_duty live).
+// `since_last_s`: wall time since the last optimisation ended; `last_took_s`: what it took.
+bool OptimisationDue(const LoopClosureConfig& config, size_t node, size_t last_optimised_node, size_t optimisations,
+                     double since_last_s, double last_took_s);
+
 // What the loop closure has done so far.
 struct LoopClosureStats {
   size_t nodes = 0;
