@@ -105,9 +105,12 @@ add_dependencies(integration_security_test ddslam ddslam_scan_peer)
 # Two hosts on a lossy link (network namespaces, iptables and tc netem the test creates; root). Not in
 # the sanitizer pass: it measures the network, and ASan's slowdown only distorts discovery's pace over
 # the lossy link (the same peers and transport run under ASan in the interop tests); tools/test.sh
-# leaves its cases (TwoHosts.*) out of that pass.
+# leaves its cases (TwoHosts.*) out of that pass. SERIAL: each case runs alone, so that no other
+# case's load shapes what it measures (once, beside the other two-host cases and the robot graph,
+# Fast DDS's sensor peers did not match across the lossy link within 90 s; alone, 6 of 6 runs
+# matched within 6 s).
 ddslam_add_gtest(integration_network_faults_test SOURCES integration/network_faults_test.cpp DEPS ddslam_test_support
-                 LABELS integration TIMEOUT 400)
+                 LABELS integration TIMEOUT 400 SERIAL)
 add_dependencies(integration_network_faults_test ddslam_scan_peer)
 
 # The 2-minute soak (tools/soak.sh --check; the 30-minute run is a benchmark, docs/reliability.md):
