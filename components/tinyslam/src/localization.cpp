@@ -169,7 +169,7 @@ void Localizer::PruneHypotheses() {
 
 bool Localizer::SearchAroundPrediction(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                                        const grid::Pose2& previous, const std::optional<grid::Pose2>& odometry_step,
-                                       double& noise_scale, TrackedPose& tracked) {
+                                       double scale_before, double& noise_scale, TrackedPose& tracked) {
   const LocalizationConfig& c = config_.localization;
   if (!c.poor_match_search) return false;
   const grid::Pose2 predicted = odometry_step ? grid::Compose(previous, *odometry_step) : previous;
@@ -181,6 +181,7 @@ bool Localizer::SearchAroundPrediction(const std::vector<BeamEnd>& ends, const g
   ScanMatcher::Result match = tracked.match;
   match.pose = near->pose;
   match.score = near_score;
+  noise_scale = scale_before;
   tracked = FuseMatch(map_, config_, ends, mount, match, previous, odometry_step, noise_scale);
   ++recovered_matches_;
   return true;
@@ -192,10 +193,8 @@ void Localizer::TrackHypotheses(const std::vector<BeamEnd>& ends, const grid::Po
     const double scale_before = h.odometry_noise_scale;
     TrackedPose tracked =
         TrackScan(map_, matcher_, config_, ends, mount, h.pose, odometry_step, h.odometry_noise_scale);
-    double scale = scale_before;
-    if (tracked.match.score < config_.localization.lost_score &&
-        SearchAroundPrediction(ends, mount, h.pose, odometry_step, scale, tracked)) {
-      h.odometry_noise_scale = scale;
+    if (tracked.match.score < config_.localization.lost_score) {
+      SearchAroundPrediction(ends, mount, h.pose, odometry_step, scale_before, h.odometry_noise_scale, tracked);
     }
     h.pose = tracked.pose;
     h.covariance = tracked.covariance;
@@ -279,10 +278,8 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
     const auto is_good = [&](double score) {
       return score >= c.lost_score && (!good_score_mean_ || score >= c.lost_score_ratio * *good_score_mean_);
     };
-    double scale = scale_before;
-    if (tracked.match.score < c.lost_score &&
-        SearchAroundPrediction(ends, scan.mount, pose_, odometry_step, scale, tracked)) {
-      odometry_noise_scale_ = scale;
+    if (tracked.match.score < c.lost_score) {
+      SearchAroundPrediction(ends, scan.mount, pose_, odometry_step, scale_before, odometry_noise_scale_, tracked);
     }
     pose_ = tracked.pose;
     update.covariance = tracked.covariance;

@@ -115,10 +115,10 @@ class Localizer {
   // against the odometry as a match is (FuseMatch) and replaces `tracked`. The matcher's walk stays
   // in its basin; a step the odometry got badly wrong (a turn between scans seconds apart) lies
   // outside it. Along a corridor the search's best pose may lie anywhere on it: the fusion keeps
-  // what the odometry says there. `noise_scale` is the odometry noise scale the tracking started
-  // from, and becomes the one the fusion leaves. Whether it replaced.
+  // what the odometry says there. On a replacement `noise_scale` becomes what the fusion learns from
+  // `scale_before`, the scale the tracking started from. Whether it replaced.
   bool SearchAroundPrediction(const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
-                              const std::optional<grid::Pose2>& odometry_step, double& noise_scale,
+                              const std::optional<grid::Pose2>& odometry_step, double scale_before, double& noise_scale,
                               TrackedPose& tracked);
   // Tracks every hypothesis through a scan (a poor match searched around its prediction), then prunes.
   void TrackHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
