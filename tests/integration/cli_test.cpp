@@ -2,7 +2,9 @@
 // errors every process reports before it creates any DDS entity.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <regex>
 
 #include "child_process.hpp"
 
@@ -142,6 +144,105 @@ TEST(ArucoCli, BadInputIsNamedWithItsExitCode) {
                             "--calibration", SourcePath("tests/data/aruco/marker23.png")});
   EXPECT_EQ(calibration.WaitForExit(std::chrono::seconds(30)), 3);
   EXPECT_NE(calibration.output().find("marker23.png"), std::string::npos) << calibration.output();
+}
+
+}  // namespace
+}  // namespace ddslam::testing
+
+namespace ddslam::testing {
+namespace {
+
+// A CARMEN log of 40 scans (181 beams over 180 deg, FLASER) taken inside the room [0, 8] x [0, 5]
+// along a loop, and TUM files of the true poses and of poses off by `error(k)`.
+struct RoomLog {
+  std::string log, truth, bent, half;
+};
+
+// A planar pose (the test needs no more of the geometry library).
+struct Pose {
+  double x_m, y_m, yaw_rad;
+};
+
+Pose LoopPose(int k) {
+  const double t = 2 * M_PI * k / 40;
+  return {4 + 2.5 * std::cos(t), 2.5 + 1.2 * std::sin(t), t + M_PI / 2};
+}
+
+void WriteTum(std::ofstream& out, double stamp_s, const Pose& p) {
+  out << stamp_s << " " << p.x_m << " " << p.y_m << " 0 0 0 " << std::sin(p.yaw_rad / 2) << " "
+      << std::cos(p.yaw_rad / 2) << "\n";
+}
+
+RoomLog WriteRoomLog(const std::string& name) {
+  const std::string base = ::testing::TempDir() + name;
+  RoomLog files{base + ".clf", base + "-truth.tum", base + "-bent.tum", base + "-half.tum"};
+  std::ofstream log(files.log), truth(files.truth), bent(files.bent), half(files.half);
+  for (int k = 0; k < 40; ++k) {
+    const Pose p = LoopPose(k);
+    log << "FLASER 181";
+    for (int i = 0; i < 181; ++i) {
+      const double a = p.yaw_rad - M_PI / 2 + M_PI * i / 180, dx = std::cos(a), dy = std::sin(a);
+      double range = 1e9;
+      if (dx > 1e-9) range = std::min(range, (8 - p.x_m) / dx);
+      if (dx < -1e-9) range = std::min(range, -p.x_m / dx);
+      if (dy > 1e-9) range = std::min(range, (5 - p.y_m) / dy);
+      if (dy < -1e-9) range = std::min(range, -p.y_m / dy);
+      log << " " << range;
+    }
+    const double stamp_s = 100.0 + k;
+    for (int i = 0; i < 2; ++i) log << " " << p.x_m << " " << p.y_m << " " << p.yaw_rad;
+    log << " " << stamp_s << " host " << stamp_s << "\n";
+    WriteTum(truth, stamp_s, p);
+    // The second half of the loop drifts away: 5 cm and 1 deg more at every scan.
+    const double drift = k < 20 ? 0.0 : (k - 19);
+    WriteTum(bent, stamp_s, {p.x_m + 0.05 * drift, p.y_m, p.yaw_rad + 0.0175 * drift});
+    if (k < 20) WriteTum(half, stamp_s, p);
+  }
+  return files;
+}
+
+// The mean of `ddslam eval consistency ... --json`, which must exit 0.
+double ConsistencyMean(const std::vector<std::string>& args, std::string* output = nullptr) {
+  std::vector<std::string> command{BinPath("ddslam"), "eval", "consistency"};
+  command.insert(command.end(), args.begin(), args.end());
+  command.push_back("--json");
+  ChildProcess eval(command);
+  EXPECT_EQ(eval.WaitForExit(seconds(60)), 0) << eval.output();
+  if (output) *output = eval.output();
+  std::smatch m;
+  const std::string text = eval.output();
+  if (!std::regex_search(text, m, std::regex("\"mean_m\": ([0-9.]+)"))) {
+    ADD_FAILURE() << "no mean in: " << text;
+    return NAN;
+  }
+  return std::stod(m[1]);
+}
+
+TEST(EvalCli, ConsistencyScoresTheTruePosesOfALogBelowDriftedOnesWithoutAReference) {
+  const RoomLog files = WriteRoomLog("consistency_room");
+  const double truth_m = ConsistencyMean({files.log, files.truth});
+  const double bent_m = ConsistencyMean({files.log, files.bent});
+  EXPECT_LT(truth_m, 0.03);
+  EXPECT_GT(bent_m, truth_m + 0.02) << "truth " << truth_m << " bent " << bent_m;
+  // Scans outside the trajectory's span are left out and counted.
+  std::string output;
+  ConsistencyMean({files.log, files.half, "--near", "5"}, &output);
+  EXPECT_NE(output.find("\"scans\": 20, \"outside\": 20"), std::string::npos) << output;
+}
+
+TEST(EvalCli, ConsistencyNamesAMissingFileABadOptionAndATrajectoryThatMissesTheLog) {
+  const RoomLog files = WriteRoomLog("consistency_errors");
+  ChildProcess missing({BinPath("ddslam"), "eval", "consistency", files.log, "/nonexistent/trajectory.tum"});
+  EXPECT_EQ(missing.WaitForExit(seconds(30)), 3);
+  EXPECT_NE(missing.output().find("/nonexistent/trajectory.tum"), std::string::npos) << missing.output();
+  ChildProcess cap({BinPath("ddslam"), "eval", "consistency", files.log, files.truth, "--cap", "-1"});
+  EXPECT_EQ(cap.WaitForExit(seconds(30)), 2);
+  EXPECT_NE(cap.output().find("--cap must be"), std::string::npos) << cap.output();
+  const std::string elsewhere = ::testing::TempDir() + "consistency_elsewhere.tum";
+  std::ofstream(elsewhere) << "5000 0 0 0 0 0 0 1\n5001 1 0 0 0 0 0 1\n";
+  ChildProcess disjoint({BinPath("ddslam"), "eval", "consistency", files.log, elsewhere});
+  EXPECT_EQ(disjoint.WaitForExit(seconds(30)), 3);
+  EXPECT_NE(disjoint.output().find("no pose at any scan stamp"), std::string::npos) << disjoint.output();
 }
 
 }  // namespace

@@ -1,13 +1,18 @@
 // `ddslam eval` (see eval_verbs.hpp). Exit codes: 0 done, 2 bad usage, 3 unreadable input.
 #include "eval_verbs.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <variant>
 
 #include "cli_args.hpp"
 #include "common/component.hpp"
+#include "datasets/dataset.hpp"
 #include "eval/landmarks.hpp"
+#include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 
 namespace ddslam::cli {
@@ -109,12 +114,62 @@ int Landmarks(CliArgs& args, bool json) {
   return kExitOk;
 }
 
+// Eq. (1) of eval/scan_consistency.hpp: the dataset's scans placed by the trajectory (interpolated at
+// each scan's stamp; scans outside its span are left out and counted).
+int Consistency(CliArgs& args, bool json) {
+  eval::ConsistencyOptions options;
+  options.near_m = args.Number("--near", options.near_m);
+  options.cap_m = args.Number("--cap", options.cap_m);
+  if (!(std::isfinite(options.near_m) && options.near_m > 0))
+    throw std::invalid_argument("--near must be a distance > 0 (near_m)");
+  if (!(std::isfinite(options.cap_m) && options.cap_m > 0))
+    throw std::invalid_argument("--cap must be a distance > 0 (cap_m)");
+  const auto files = args.Positional();
+  if (files.size() != 2)
+    throw std::invalid_argument("usage: ddslam eval consistency DATASET TRAJ.tum [--near M] [--cap M] [--json]");
+  const eval::Trajectory trajectory = eval::ReadTum(files[1]);
+  const datasets::Dataset dataset = datasets::ReadDataset(files[0], datasets::DetectFormat(files[0]));
+  std::vector<eval::PlacedScan> scans;
+  size_t outside = 0;
+  for (const datasets::Record& record : dataset.records) {
+    const auto* scan = std::get_if<datasets::LaserRecord>(&record);
+    if (scan == nullptr) continue;
+    const std::optional<grid::Pose2> pose = eval::PoseAt(trajectory, scan->stamp_s);
+    if (!pose) {
+      ++outside;
+      continue;
+    }
+    eval::PlacedScan placed{*pose, {}};
+    for (const grid::BeamEnd& end : grid::UsableReturns(*scan))
+      placed.returns_m.push_back(grid::Transform(scan->mount, end.point));
+    scans.push_back(std::move(placed));
+  }
+  if (scans.empty())
+    throw std::runtime_error(files[1] + ": no pose at any scan stamp of " + files[0] + " (" + std::to_string(outside) +
+                             " scans)");
+  const eval::ConsistencyResult r = eval::EvaluateScanConsistency(scans, options);
+  if (json) {
+    std::printf(
+        "{\"metric\": \"consistency\", \"scans\": %zu, \"outside\": %zu, \"returns\": %zu, \"near_m\": %.6f, "
+        "\"cap_m\": %.6f, \"mean_m\": %.6f}\n",
+        r.scans, outside, r.returns, options.near_m, options.cap_m, r.mean_m);
+  } else {
+    std::printf(
+        "scan consistency over %zu scans (%zu outside the trajectory), %zu returns: mean nearest-return "
+        "distance %.4f m (scans within %.2f m, capped at %.2f m)\n",
+        r.scans, outside, r.returns, r.mean_m, options.near_m, options.cap_m);
+  }
+  return kExitOk;
+}
+
 void Usage() {
   std::cout << "usage: ddslam eval METRIC ... [--json]\n\n"
                "  ate EST.tum REF.tum [--per-pose]     absolute trajectory error after SE(2) alignment\n"
                "  rpe EST.tum REF.tum [--delta D]      relative pose error over D metres (m/m, rad/m)\n"
                "  relations EST.tum RELATIONS          Kuemmerle et al. 2009 relations error\n"
-               "  landmarks EST.csv REF                landmark SSE/RMSE after Kabsch alignment\n";
+               "  landmarks EST.csv REF                landmark SSE/RMSE after Kabsch alignment\n"
+               "  consistency DATASET TRAJ.tum [--near M] [--cap M]\n"
+               "                                       how well the scans placed by TRAJ agree (no reference)\n";
 }
 
 }  // namespace
@@ -132,6 +187,7 @@ int EvalMain(int argc, char** argv) {
     if (metric == "rpe") return Rpe(args, json);
     if (metric == "relations") return Relations(args, json);
     if (metric == "landmarks") return Landmarks(args, json);
+    if (metric == "consistency") return Consistency(args, json);
     std::cerr << "ddslam eval: unknown metric '" << metric << "'\n";
     Usage();
     return kExitConfig;
