@@ -6,7 +6,7 @@ name: replay
 arguments:
   dataset: tests/data/carmen/intel.clf.gz
   slam.backend: tinyslam          # tinyslam | fastslam
-  slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map, docs/tinyslam.md)
+  slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map; fastslam: on fastslam.localization.landmark_map)
   replay.rate: "1"                # 1 = real time; lossless = as fast as the slowest subscriber
   replay.robot: "1"               # which robot of a multi-robot dataset (MRCLAM)
   replay.wait_for: all            # topics whose subscribers the replay waits for (all, or /a,/b)

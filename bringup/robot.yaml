@@ -13,7 +13,7 @@
 name: robot
 arguments:
   slam.backend: tinyslam          # tinyslam | fastslam
-  slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map, docs/tinyslam.md)
+  slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map; fastslam: on fastslam.localization.landmark_map)
   slam.resume_from: ""            # a checkpoint directory to continue mapping from ("": a new session)
   vendor: cyclonedds
   state_dir: .ddslam              # checkpoints (relative: to the launch's working directory)

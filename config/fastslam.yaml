@@ -3,7 +3,16 @@
 # the paper's values (30 particles, alphas 0.00008 0.00008 0.00001 0.00001, Q diagonal 0.7) leave
 # the filter to dead reckoning on that data.
 fastslam:
-  mode: mapping                     # the only mode (localization: tinyslam)
+  mode: mapping                     # mapping | localization (on localization.landmark_map, never changing it; docs/fastslam.md)
+  localization:
+    landmark_map: ""                # id,x_m,y_m CSV (the landmarks.csv of ddslam run) or MRCLAM's Landmark_Groundtruth.dat
+    landmark_sigma_m: 0.05          # each loaded landmark's position sigma per axis (the files give none)
+    initial_pose: []                # [x m, y m, yaw rad] in map_frame; []: global localization over the map
+    initial_sigma_xy_m: 0.1         # ... particles spread around it with these sigmas
+    initial_sigma_yaw_rad: 0.1
+    global_margin_m: 2.0            # global: particles over the landmarks' bounding box grown by this, any heading
+    converged_sigma_m: 0.5          # /slam/status says tracking once the particles' position sigma is under this (else lost)
+    initial_pose_topic: /initialpose  # geometry_msgs/PoseWithCovarianceStamped (rviz2 "2D Pose Estimate"): particles re-seeded around it
   odom_topic: /odom
   landmarks_topic: /landmarks
   scan_topic: /scan                 # read only with the grid enabled

@@ -22,13 +22,13 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   simulated room), fastslam's 10-seed statistics and MRCLAM on Fast DDS (RunMrclam on Cyclone DDS
   #   stays), the camera runs from pixels (the camera and aruco processes run here in the camera
   #   pipeline and robot camera graph cases, fastslam in RunMrclam), the launch/run equality on the
-  #   simulated world (its CoreSLAM twin stays), the localization run on Fast DDS (its Cyclone DDS twin
-  #   stays), the rosbag runs (the bag readers and writer run here in the rosbag unit tests, RecordCli
-  #   and the rosbag fuzz target) and the loop closure determinism case (LoopClosure.TakesTheDriftOut
+  #   simulated world (its CoreSLAM twin stays), the localization runs on Fast DDS (their Cyclone DDS
+  #   twins stay: RunLocalization, RunFastSlamLocalization), the rosbag runs (the bag readers and
+  #   writer run here in the rosbag unit tests, RecordCli and the rosbag fuzz target) and the loop closure determinism case (LoopClosure.TakesTheDriftOut
   #   drives the same code). Each costs 5 to 10 times its Release time under ASan: RunIntel 166 s,
   #   RunCamera 120 s, RosbagCamera 134 s.
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunIntel\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunIntel\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RunFastSlamLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
     "$@"
 else
   "$repo_root/tools/setup.sh"

@@ -6,7 +6,8 @@ ddslam_add_library(ddslam_fastslam SOURCES src/landmark_map.cpp src/models.cpp s
 ddslam_add_library(ddslam_fastslam_node_config SOURCES node/node_config.cpp node/checkpoint.cpp INCLUDE_DIR node
                    PUBLIC_DEPS ddslam_fastslam ddslam_runtime ddslam_checkpoint)
 ddslam_add_executable(fastslam SOURCES node/main.cpp node/fastslam_node.cpp
-                      DEPS ddslam_fastslam_node_config ddslam_runtime ddslam_msg_conversions ddslam_trajectory_record)
+                      DEPS ddslam_fastslam_node_config ddslam_runtime ddslam_msg_conversions ddslam_trajectory_record
+                           ddslam_eval)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(fastslam_test SOURCES test/landmark_map_test.cpp test/models_test.cpp test/resampling_test.cpp

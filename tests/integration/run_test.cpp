@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -436,6 +437,68 @@ std::vector<std::array<double, 3>> ReadTum(const std::string& path) {
   }
   return out;
 }
+
+// FastSLAM's localization mode on MRCLAM Dataset 6, robot 1: the landmarks.csv of a mapping run
+// (Cyclone DDS), then the same data localized on it (the case's vendor) from the mapping's first
+// pose and with no pose at all, and on the surveyed landmarks (Landmark_Groundtruth.dat) from the
+// motion capture's first pose. Measured (seeds 1-5): from the pose 0.180-0.191 m, global
+// 0.194-0.240 m, found 4.7-6.9 s into the data; on the surveyed landmarks 0.154 m; mapping 0.184 m.
+class RunFastSlamLocalization : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RunFastSlamLocalization, ASavedLandmarkMapLocalizesTheRobotFromItsPoseOrFromNoneAndStaysAsLoaded) {
+  const Case c = GetParam();
+  std::string dir = ::testing::TempDir() + "ddslam_run_fastslam_localize_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::string dataset = SourcePath("tests/data/mrclam/Dataset6");
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}};
+  const auto run = [&](const std::string& out, const std::vector<std::string>& sets, const std::string& vendor) {
+    std::vector<std::string> args{BinPath("ddslam"), "run",           dataset,    "--backend", "fastslam",
+                                  "--out",           dir + "/" + out, "--vendor", vendor};
+    for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
+    ChildProcess process(args, env);
+    EXPECT_EQ(process.WaitForExit(seconds(300)), 0) << process.output() << ReadText(dir + "/" + out + "/processes.log");
+    return ReadText(dir + "/" + out + "/metrics.json");
+  };
+  run("mapping", {}, "cyclonedds");
+  const std::string map = dir + "/mapping/landmarks.csv";
+  const std::string mapped = ReadText(map);
+  ASSERT_EQ(std::count(mapped.begin(), mapped.end(), '\n'), 16) << mapped;  // header + 15
+
+  const std::string localize = "fastslam.localization.landmark_map=" + map;
+  const std::string from_pose =
+      run("from_pose", {"slam.mode=localization", localize, "fastslam.localization.initial_pose=[0, 0, 0]"}, c.vendor);
+  EXPECT_EQ(JsonNumber(from_pose, "processed"), JsonNumber(from_pose, "in_dataset")) << from_pose;
+  EXPECT_LT(JsonNumber(from_pose, "rmse_m", "\"ate\""), 0.21) << from_pose;
+  EXPECT_EQ(ReadText(dir + "/from_pose/landmarks.csv"), mapped);  // localization changes no landmark
+  const std::string log = ReadText(dir + "/from_pose/processes.log");
+  EXPECT_NE(log.find("localization mode: 15 landmarks of " + map + " (never changed)"), std::string::npos) << log;
+  EXPECT_NE(log.find("tracking at the end"), std::string::npos) << log;
+
+  const std::string global = run("global", {"slam.mode=localization", localize}, c.vendor);
+  EXPECT_EQ(JsonNumber(global, "processed"), JsonNumber(global, "in_dataset")) << global;
+  EXPECT_LT(JsonNumber(global, "rmse_m", "\"ate\""), 0.26) << global;
+  // No pose while the particles disagree: the trajectory starts once they agree, seconds in.
+  const auto located = ReadTum(dir + "/global/trajectory.tum");
+  const auto tracked = ReadTum(dir + "/from_pose/trajectory.tum");
+  ASSERT_FALSE(located.empty());
+  EXPECT_LT(located.size(), tracked.size());
+  EXPECT_GT(located.front()[0], tracked.front()[0]);
+  EXPECT_LT(located.front()[0], tracked.front()[0] + 10.0);
+  EXPECT_NE(ReadText(dir + "/global/processes.log").find("localization: lost -> tracking at"), std::string::npos);
+
+  const std::string surveyed =
+      run("surveyed",
+          {"slam.mode=localization", "fastslam.localization.landmark_map=" + dataset + "/Landmark_Groundtruth.dat",
+           "fastslam.localization.initial_pose=[1.4128, -3.8911, 2.2696]"},
+          c.vendor);
+  EXPECT_LT(JsonNumber(surveyed, "rmse_m", "\"ate\""), 0.17) << surveyed;
+  EXPECT_LT(JsonNumber(surveyed, "rmse_m", "\"landmarks\""), 1e-6) << surveyed;  // the survey, as loaded
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vendors, RunFastSlamLocalization,
+                         ::testing::Values(Case{"cyclonedds", 210}, Case{"fastdds", 211}),
+                         [](const auto& param_info) { return param_info.param.vendor; });
 
 struct LaunchCase {
   std::string dataset;

@@ -89,6 +89,28 @@ std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan) {
   return "";
 }
 
+std::string CheckInitialPose(const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& msg,
+                             const std::string& map_frame, const std::string& map_frame_key) {
+  const auto& p = msg.pose().pose();
+  bool finite = std::isfinite(p.position().x()) && std::isfinite(p.position().y()) &&
+                std::isfinite(p.orientation().z()) && std::isfinite(p.orientation().w());
+  for (double v : msg.pose().covariance()) finite = finite && std::isfinite(v);
+  if (!finite || std::hypot(p.orientation().z(), p.orientation().w()) < 1e-6) return "not finite or no orientation";
+  if (msg.header().frame_id() != map_frame) {
+    return "in frame '" + msg.header().frame_id() + "' (" + map_frame_key + " is '" + map_frame + "')";
+  }
+  return "";
+}
+
+std::array<double, 9> PlanarCovariance(const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& msg) {
+  static constexpr size_t kRow[3] = {0, 1, 5};  // x, y, yaw of x y z roll pitch yaw
+  std::array<double, 9> planar{};
+  for (size_t i = 0; i < 3; ++i) {
+    for (size_t j = 0; j < 3; ++j) planar[i * 3 + j] = msg.pose().covariance()[kRow[i] * 6 + kRow[j]];
+  }
+  return planar;
+}
+
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
   if (auto problem = CheckFrameId(odom.header().frame_id(), "header.frame_id", false); !problem.empty()) {
     return problem;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
 
@@ -17,6 +18,7 @@
 #include "common/topics.hpp"
 #include "common/trajectory_record.hpp"
 #include "ddslam_msgs.h"
+#include "eval/landmarks.hpp"
 #include "fastslam/ellipse.hpp"
 #include "fastslam/event_merger.hpp"
 #include "fastslam/fast_slam.hpp"
@@ -81,6 +83,7 @@ class FastSlamNode::Impl {
       node.AddTimer(std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(period_s)),
                     [this] { ReleaseReady(); });
     }
+    if (config.localization) StartLocalization(node);
     if (!config.checkpoint.resume_from.empty()) ResumeFrom(config.checkpoint);
     if (!config.checkpoint.dir.empty()) {
       checkpoint_ =
@@ -122,9 +125,78 @@ class FastSlamNode::Impl {
     LogInfo("processed ", odometry_steps_, " odometry steps, ", observation_steps_, " observation sets and ",
             scan_steps_, " scans, rejected ", rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ",
             slam_.resample_count(), " resamplings");
+    if (config_.localization) {
+      LogInfo("localization: ", slam_.unknown_sightings(), " sightings of landmarks the map does not hold (ignored), ",
+              reseeds_, " initial poses from ", config_.localize.initial_pose_topic, "; ", State(), " at the end");
+    }
   }
 
  private:
+  // mode: localization: the particles on the saved landmark map, around the initial pose or over
+  // the whole map; /initialpose re-seeds them.
+  void StartLocalization(transport::Node& node) {
+    const std::string& path = config_.localize.landmark_map;
+    eval::LandmarkPositions positions;
+    try {
+      positions = eval::ReadLandmarks(path);
+    } catch (const std::exception& e) {
+      throw InputError(std::string("fastslam.localization.landmark_map: ") + e.what());
+    }
+    for (const auto& [id, p] : positions) {
+      if (id < 0)
+        throw InputError("fastslam.localization.landmark_map: " + path + ": landmark id " + std::to_string(id) +
+                         " is negative");
+      LandmarkEstimate e;
+      e.mean = {p.x_m, p.y_m};
+      e.covariance =
+          Eigen::Matrix2d::Identity() * config_.localize.landmark_sigma_m * config_.localize.landmark_sigma_m;
+      map_.Set(static_cast<uint32_t>(id), e);
+    }
+    if (map_.size() == 0) throw InputError("fastslam.localization.landmark_map: " + path + " holds no landmark");
+    slam_.StartLocalization(map_, config_.localize.initial_pose, config_.localize.initial_sigma_xy_m,
+                            config_.localize.initial_sigma_yaw_rad, config_.localize.global_margin_m);
+    node.Subscribe<gm::PoseWithCovarianceStamped_>(
+        config_.localize.initial_pose_topic, QosProfile::kState,
+        [this](const gm::PoseWithCovarianceStamped_& m, const transport::MessageInfo&) { OnInitialPose(m); });
+    LogInfo("localization mode: ", map_.size(), " landmarks of ", path, " (never changed), ",
+            config_.localize.initial_pose ? "particles around the configured initial pose"
+                                          : "particles over the whole map (global localization)",
+            "; no grid, checkpoints or resume in this mode");
+    PublishLandmarks();
+  }
+
+  void OnInitialPose(const gm::PoseWithCovarianceStamped_& m) {
+    if (const std::string problem = msgs::CheckInitialPose(m, config_.map_frame, "fastslam.map_frame");
+        !problem.empty()) {
+      bad_input_.Warn(config_.localize.initial_pose_topic, ": dropped an initial pose: ", problem);
+      return;
+    }
+    const grid::Pose2 pose = msgs::ToPose2(m.pose().pose());
+    const std::array<double, 9> c = msgs::PlanarCovariance(m);
+    // The particles spread by the pose's own sigmas (rviz2 sends 0.5 m and 0.26 rad), at least the configured ones.
+    const double sigma_xy_m = std::max(config_.localize.initial_sigma_xy_m, std::sqrt(std::max({c[0], c[4], 0.0})));
+    const double sigma_yaw_rad = std::max(config_.localize.initial_sigma_yaw_rad, std::sqrt(std::max(c[8], 0.0)));
+    slam_.StartLocalization(map_, pose, sigma_xy_m, sigma_yaw_rad, config_.localize.global_margin_m);
+    ++reseeds_;
+    LogInfo(config_.localize.initial_pose_topic, ": initial pose (", pose.x_m, ", ", pose.y_m, ", ", pose.yaw_rad,
+            "): particles re-seeded around it (sigmas ", sigma_xy_m, " m, ", sigma_yaw_rad, " rad)");
+    PublishPose();
+    PublishStatus(0.0);
+  }
+
+  // What /slam/status says: mapping, or (localization) tracking once the particles agree on where
+  // the robot is, else lost.
+  std::string State() const {
+    if (!config_.localization) return "mapping";
+    Eigen::Matrix3d covariance;
+    slam_.MeanPose(&covariance);
+    // The larger eigenvalue of the symmetric 2x2 position block.
+    const double a = covariance(0, 0), b = covariance(0, 1), d = covariance(1, 1);
+    const double largest = (a + d) / 2 + std::sqrt((a - d) * (a - d) / 4 + b * b);
+    const double sigma_m = std::sqrt(std::max(0.0, largest));
+    return sigma_m < config_.localize.converged_sigma_m ? "tracking" : "lost";
+  }
+
   void ResumeFrom(const CheckpointConfig& checkpoint) {
     const std::string path = checkpoint.ResumePath(kCheckpointKind);
     const bool respawn = checkpoint.resume_mode == CheckpointConfig::ResumeMode::kRespawn;
@@ -324,7 +396,12 @@ class FastSlamNode::Impl {
     return msgs::ToOccupancyGridMsg(map, config_.map_frame, stamp_s_, session_start_s_);
   }
 
-  void AppendToTrajectory() { trajectory_.Append(stamp_s_, slam_.MeanPose()); }
+  // Localization publishes no pose while the particles do not agree on one (lost), as tinyslam's.
+  bool PoseKnown() const { return !config_.localization || State() != "lost"; }
+
+  void AppendToTrajectory() {
+    if (PoseKnown()) trajectory_.Append(stamp_s_, slam_.MeanPose());
+  }
 
   // The weighted mean pose after every odometry step so far (nav_msgs/Path).
   // `whole`: every pose (at shutdown); otherwise thinned to trajectory_publish_max_poses.
@@ -335,6 +412,7 @@ class FastSlamNode::Impl {
   }
 
   void PublishPose() {
+    if (!PoseKnown()) return;
     Eigen::Matrix3d cov;
     const grid::Pose2 mean = slam_.MeanPose(&cov);
     gm::PoseWithCovarianceStamped_ p;
@@ -364,7 +442,14 @@ class FastSlamNode::Impl {
     s.landmark_count(static_cast<uint32_t>(slam_.best().landmarks.size()));
     s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
     s.resample_count(static_cast<uint32_t>(slam_.resample_count()));
-    s.state("mapping");
+    const std::string state = State();
+    if (config_.localization && state != last_state_) {
+      char stamp[32];
+      std::snprintf(stamp, sizeof stamp, "%.3f", stamp_s_);
+      LogInfo("localization: ", last_state_, " -> ", state, " at ", stamp, " s");
+      last_state_ = state;
+    }
+    s.state(state);
     s.waiting_count(static_cast<uint32_t>(merger_.queued()));
     status_pub_->Publish(s);
     published_waiting_ = merger_.queued();
@@ -424,6 +509,9 @@ class FastSlamNode::Impl {
 
   const NodeConfig& config_;
   FastSlam slam_;
+  LandmarkMap map_;                  // localization: the loaded map every particle holds
+  size_t reseeds_ = 0;               // localization: initial poses taken from the topic
+  std::string last_state_ = "lost";  // localization: the state the status last said
   EventMerger merger_;
   size_t published_waiting_ = 0;  // merger_.queued() in the last status
   std::unique_ptr<transport::Publisher<gm::PoseWithCovarianceStamped_>> pose_pub_;

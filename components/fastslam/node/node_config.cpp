@@ -1,6 +1,7 @@
 // The one place the fastslam parameters are read from configuration.
 #include "node_config.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -11,13 +12,31 @@ namespace ddslam::fastslam {
 NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   NodeConfig c;
   const ConfigSection s(tree, "fastslam");
-  // The key a launch's slam.mode sets for either backend: FastSLAM maps (localizing on a saved landmark
-  // map is not built).
+  // The key a launch's slam.mode sets for either backend.
   std::string mode = "mapping";
   s.Get("mode", mode);
-  if (mode != "mapping") {
-    s.Fail("mode", "fastslam only maps ('" + mode + "' is not supported; tinyslam has mode: localization)");
+  if (mode != "mapping" && mode != "localization")
+    s.Fail("mode", "expected mapping or localization, not '" + mode + "'");
+  c.localization = mode == "localization";
+  const ConfigSection z = s.Sub("localization");
+  z.Get("landmark_map", c.localize.landmark_map);
+  if (c.localization && c.localize.landmark_map.empty())
+    z.Fail("landmark_map", "mode: localization needs the landmark map to localize on (a landmarks.csv of ddslam run)");
+  z.Get("landmark_sigma_m", c.localize.landmark_sigma_m, 1e-6, 100.0);
+  std::vector<double> initial_pose;
+  z.Get("initial_pose", initial_pose);
+  if (!initial_pose.empty()) {
+    if (initial_pose.size() != 3 || !std::isfinite(initial_pose[0]) || !std::isfinite(initial_pose[1]) ||
+        !std::isfinite(initial_pose[2])) {
+      z.Fail("initial_pose", "expected [] (unknown: global localization) or three finite numbers [x_m, y_m, yaw_rad]");
+    }
+    c.localize.initial_pose = grid::Pose2{initial_pose[0], initial_pose[1], initial_pose[2]};
   }
+  z.Get("initial_sigma_xy_m", c.localize.initial_sigma_xy_m, 0.0, 1000.0);
+  z.Get("initial_sigma_yaw_rad", c.localize.initial_sigma_yaw_rad, 0.0, 10.0);
+  z.Get("global_margin_m", c.localize.global_margin_m, 0.0, 1000.0);
+  z.Get("converged_sigma_m", c.localize.converged_sigma_m, 1e-6, 1000.0);
+  GetTopic(z, "initial_pose_topic", c.localize.initial_pose_topic);
   GetTopic(s, "odom_topic", c.odom_topic);
   GetTopic(s, "landmarks_topic", c.landmarks_topic);
   s.Get("map_frame", c.map_frame);
@@ -65,6 +84,12 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   g.GetInt("behind_hit_reset_count", grid.behind_hit_reset_count, 1, 65535);
   g.GetInt("beams", grid.beams, 1, 100000);
   g.GetInt("update_every_n_scans", grid.update_every_n_scans, 1, 100000);
+  if (c.localization) {
+    // Localization maps nothing and keeps no session: a respawned process localizes anew.
+    c.core.grid.enabled = false;
+    c.checkpoint.dir.clear();
+    c.checkpoint.resume_from.clear();
+  }
   try {
     c.core.Validate();
   } catch (const std::invalid_argument& e) {

@@ -1,6 +1,7 @@
 #pragma once
 // Everything the fastslam process reads from configuration: the core's parameters plus topics,
 // frames, publishing periods and the input merge (config/fastslam.yaml lists every key).
+#include <optional>
 #include <string>
 
 #include "common/checkpoint_file.hpp"
@@ -10,8 +11,22 @@
 
 namespace ddslam::fastslam {
 
+// Localization on a saved landmark map (mode: localization; FastSlam::StartLocalization).
+struct LocalizationConfig {
+  std::string landmark_map;        // `id,x_m,y_m` CSV (ddslam run's landmarks.csv) or MRCLAM's Landmark_Groundtruth.dat
+  double landmark_sigma_m = 0.05;  // each loaded landmark's position sigma per axis (the files give none)
+  std::optional<grid::Pose2> initial_pose;  // none: global localization over the map
+  double initial_sigma_xy_m = 0.1;
+  double initial_sigma_yaw_rad = 0.1;
+  double global_margin_m = 2.0;    // global: particles over the landmarks' bounding box grown by this
+  double converged_sigma_m = 0.5;  // the status says tracking once the particles' position sigma is under this
+  std::string initial_pose_topic = "/initialpose";  // geometry_msgs/PoseWithCovarianceStamped re-seeds the particles
+};
+
 struct NodeConfig {
   FastSlamConfig core;
+  bool localization = false;  // mode: localization (else mapping)
+  LocalizationConfig localize;
   std::string odom_topic = std::string(topics::kOdom);
   std::string landmarks_topic = std::string(topics::kLandmarks);
   std::string scan_topic = std::string(topics::kScan);  // subscribed only with the grid enabled

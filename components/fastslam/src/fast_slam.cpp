@@ -40,7 +40,7 @@ FastSlam::FastSlam(const FastSlamConfig& config)
 }
 
 bool FastSlam::AddScan(const LaserRays& rays, double stamp_s) {
-  if (!config_.grid.enabled) return false;
+  if (!config_.grid.enabled || localizing_) return false;  // localization maps nothing
   if (!first_scan_s_) first_scan_s_ = stamp_s;
   if (scans_seen_++ % static_cast<size_t>(config_.grid.update_every_n_scans) != 0) return false;
   const double now_s = GridTime(stamp_s);
@@ -86,6 +86,54 @@ void FastSlam::set_initial_landmarks(const LandmarkMap& landmarks) {
   for (auto& p : particles_) p.landmarks = landmarks;
 }
 
+void FastSlam::StartLocalization(const LandmarkMap& map, const std::optional<grid::Pose2>& initial, double sigma_xy_m,
+                                 double sigma_yaw_rad, double margin_m) {
+  if (map.size() == 0) throw std::invalid_argument("the landmark map to localize on holds no landmark");
+  for (const double v : {sigma_xy_m, sigma_yaw_rad, margin_m}) {
+    if (!(std::isfinite(v) && v >= 0))
+      throw std::invalid_argument("localization sigmas and margin must be finite and >= 0");
+  }
+  if (initial && !(std::isfinite(initial->x_m) && std::isfinite(initial->y_m) && std::isfinite(initial->yaw_rad)))
+    throw std::invalid_argument("the initial pose must be finite");
+  double min_x = INFINITY, min_y = INFINITY, max_x = -INFINITY, max_y = -INFINITY;
+  map.ForEach([&](uint32_t, const LandmarkEstimate& e) {
+    min_x = std::min(min_x, e.mean.x());
+    max_x = std::max(max_x, e.mean.x());
+    min_y = std::min(min_y, e.mean.y());
+    max_y = std::max(max_y, e.mean.y());
+  });
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> x_range(min_x - margin_m, max_x + margin_m);
+  std::uniform_real_distribution<double> y_range(min_y - margin_m, max_y + margin_m);
+  std::uniform_real_distribution<double> heading(-M_PI, M_PI);
+  for (auto& p : particles_) {
+    p.landmarks = map;
+    p.log_weight = 0;
+    if (initial) {
+      p.pose = {initial->x_m + sigma_xy_m * normal(rng_), initial->y_m + sigma_xy_m * normal(rng_),
+                grid::WrapAngle(initial->yaw_rad + sigma_yaw_rad * normal(rng_))};
+    } else {
+      p.pose = {x_range(rng_), y_range(rng_), heading(rng_)};
+    }
+  }
+  neff_ = static_cast<double>(particles_.size());
+  localizing_ = true;
+  awaiting_first_sighting_ = !initial;
+}
+
+void FastSlam::DrawOnSighting(const Observation& z, const LandmarkEstimate& landmark, const Eigen::Matrix2d& Q) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> around(-M_PI, M_PI);
+  const double range_sigma_m = std::sqrt(Q(0, 0)), bearing_sigma_rad = std::sqrt(Q(1, 1));
+  for (auto& p : particles_) {
+    const double phi = around(rng_);
+    const double range_m = std::max(0.0, z.range_m + range_sigma_m * normal(rng_));
+    p.pose = {landmark.mean.x() + range_m * std::cos(phi), landmark.mean.y() + range_m * std::sin(phi),
+              grid::WrapAngle(phi + M_PI - (z.bearing_rad + bearing_sigma_rad * normal(rng_)))};
+    p.log_weight = 0;
+  }
+}
+
 void FastSlam::Predict(const grid::Pose2& odom_pose) {
   if (last_odom_) {
     for (auto& p : particles_) p.pose = SampleMotionOdometry(p.pose, *last_odom_, odom_pose, config_.alphas, rng_);
@@ -110,6 +158,18 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
     noise[k] << std::max(c[0], config_.observation_variance_floor * Q_(0, 0)), c[1], c[2],
         std::max(c[3], config_.observation_variance_floor * Q_(1, 1));
   }
+  if (localizing_) {
+    // The map is every particle's (shared): an id it lacks, no particle has.
+    for (size_t k = 0; k < observations.size(); ++k) {
+      const LandmarkEstimate* known = particles_.front().landmarks.Find(observations[k].id);
+      if (known == nullptr) {
+        ++unknown_sightings_;
+      } else if (awaiting_first_sighting_) {
+        DrawOnSighting(observations[k], *known, noise[k]);
+        awaiting_first_sighting_ = false;
+      }
+    }
+  }
   for (auto& p : particles_) {
     for (size_t k = 0; k < observations.size(); ++k) {
       const Observation& z = observations[k];
@@ -121,9 +181,9 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
           p.log_weight += -0.5 * gate + u.log_normaliser;  // an outlier: no update, bounded penalty
           continue;
         }
-        p.landmarks.Set(z.id, u.estimate);
+        if (!localizing_) p.landmarks.Set(z.id, u.estimate);  // localization: the map stays as loaded
         p.log_weight += u.log_likelihood;
-      } else {
+      } else if (!localizing_) {
         // Known correspondences: every particle meets a new landmark at once, so its default
         // importance factor is the same for all and is left out.
         p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q, config_.initial_landmark_variance_m2));

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace ddslam::fastslam {
 namespace {
@@ -208,6 +209,102 @@ TEST(FastSlam, ASightingsOwnCovarianceReplacesQWhenAskedAndIsFlooredAtAFractionO
   EXPECT_NEAR(initial_variance(true, 0.1, tight), 0.001, 1e-12);                   // floored at 0.1 Q
   EXPECT_NEAR(initial_variance(true, 0, {0, 0, 0, 0}), 0.01, 1e-9);                // none given: Q
   EXPECT_NEAR(initial_variance(true, 0, {std::nan(""), 0, 0, 1e-6}), 0.01, 1e-9);  // not finite: Q
+}
+
+// The world's landmarks as a fixed map, each with a 5 cm sigma, plus one the robot never sees.
+LandmarkMap KnownMap() {
+  LandmarkMap map;
+  for (size_t i = 0; i < kLandmarks.size(); ++i) {
+    LandmarkEstimate e;
+    e.mean = kLandmarks[i];
+    e.covariance = Eigen::Matrix2d::Identity() * 0.05 * 0.05;
+    map.Set(static_cast<uint32_t>(10 + i), e);
+  }
+  return map;
+}
+
+// Two laps of odometry drifting 2 cm and 10 mrad per step, the filter localizing on KnownMap();
+// sightings also of an id the map does not hold (99). Returns the largest position error of the
+// mean pose over the second lap.
+double LocalizeTwoLaps(FastSlam& slam, uint64_t seed) {
+  std::mt19937_64 rng(200 + seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  grid::Pose2 odom = TruePose(0);
+  double worst_m = 0;
+  for (int step = 0; step <= 126; ++step) {
+    if (step > 0) {
+      const grid::Pose2 motion = grid::Between(TruePose(step - 1), TruePose(step));
+      odom = grid::Compose(odom, {motion.x_m + 0.02 * unit(rng), motion.y_m + 0.02 * unit(rng),
+                                  motion.yaw_rad + 0.01 + 0.01 * unit(rng)});
+    }
+    slam.Predict(odom);
+    std::vector<Observation> seen = Observe(TruePose(step), 0.05, 0.02, rng);
+    seen.push_back({99, 1.0, 0.0});
+    slam.Update(seen);
+    if (step >= 63) {
+      const grid::Pose2 mean = slam.MeanPose();
+      worst_m = std::max(worst_m, std::hypot(mean.x_m - TruePose(step).x_m, mean.y_m - TruePose(step).y_m));
+    }
+  }
+  return worst_m;
+}
+
+TEST(FastSlamLocalization, TracksFromAKnownPoseAndNeverChangesTheMap) {
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    FastSlam slam(Config(seed, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1}));
+    const LandmarkMap map = KnownMap();
+    slam.StartLocalization(map, TruePose(0), 0.1, 0.05, 0.0);
+    EXPECT_TRUE(slam.localizing());
+    const double worst_m = LocalizeTwoLaps(slam, seed);
+    std::printf("seed %d: second lap at most %.3f m off\n", static_cast<int>(seed), worst_m);
+    EXPECT_LT(worst_m, 0.15);
+    // Every particle still holds the loaded map, and nothing was added for id 99.
+    for (const Particle& p : slam.particles()) {
+      ASSERT_EQ(p.landmarks.size(), kLandmarks.size());
+      EXPECT_EQ(p.landmarks.Find(99), nullptr);
+      p.landmarks.ForEach([&](uint32_t id, const LandmarkEstimate& e) {
+        EXPECT_EQ(e.mean, kLandmarks[id - 10]);
+        EXPECT_EQ(e.observations, 0u);
+      });
+    }
+    EXPECT_EQ(slam.unknown_sightings(), 127u);
+    EXPECT_GT(slam.resample_count(), 0u);
+  }
+}
+
+TEST(FastSlamLocalization, FindsThePoseWithoutAnInitialOneAndDriftsWithoutTheMap) {
+  // Global: 2000 particles spread over the landmarks' box (+1 m) with any heading; after the
+  // first lap the mean is where the robot is.
+  FastSlamConfig config = Config(4, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1});
+  config.particles = 2000;
+  FastSlam global(config);
+  global.StartLocalization(KnownMap(), std::nullopt, 0.0, 0.0, 1.0);
+  double min_x = 1e9, max_x = -1e9;
+  for (const Particle& p : global.particles()) {
+    min_x = std::min(min_x, p.pose.x_m);
+    max_x = std::max(max_x, p.pose.x_m);
+  }
+  EXPECT_LT(min_x, -3.5);  // the box is x in [-4, 5]
+  EXPECT_GT(max_x, 4.5);
+  const double global_m = LocalizeTwoLaps(global, 4);
+  // The same drive on dead reckoning alone (a map of one landmark nobody sees): metres off.
+  LandmarkMap elsewhere;
+  elsewhere.Set(1000, LandmarkEstimate{});
+  FastSlam blind(Config(4, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1}));
+  blind.StartLocalization(elsewhere, TruePose(0), 0.0, 0.0, 0.0);
+  const double blind_m = LocalizeTwoLaps(blind, 4);
+  std::printf("second lap at most %.3f m off from no initial pose, %.3f m on dead reckoning\n", global_m, blind_m);
+  EXPECT_LT(global_m, 0.15);
+  EXPECT_GT(blind_m, 0.5);
+}
+
+TEST(FastSlamLocalization, AnEmptyMapOrABadSigmaIsRefused) {
+  FastSlam slam(Config(1, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1}));
+  EXPECT_THROW(slam.StartLocalization(LandmarkMap{}, std::nullopt, 0.1, 0.1, 1.0), std::invalid_argument);
+  EXPECT_THROW(slam.StartLocalization(KnownMap(), TruePose(0), -0.1, 0.1, 1.0), std::invalid_argument);
+  EXPECT_THROW(slam.StartLocalization(KnownMap(), grid::Pose2{NAN, 0, 0}, 0.1, 0.1, 1.0), std::invalid_argument);
+  EXPECT_FALSE(slam.localizing());
 }
 
 }  // namespace

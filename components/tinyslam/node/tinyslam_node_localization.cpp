@@ -112,27 +112,14 @@ void TinySlamNode::RefuseMap(const nav_msgs::msg::dds_::OccupancyGrid_& msg, con
 }
 
 void TinySlamNode::OnInitialPose(const gm::PoseWithCovarianceStamped_& msg) {
-  const auto& p = msg.pose().pose();
-  const auto& c = msg.pose().covariance();
-  bool finite = std::isfinite(p.position().x()) && std::isfinite(p.position().y()) &&
-                std::isfinite(p.orientation().z()) && std::isfinite(p.orientation().w());
-  for (double v : c) finite = finite && std::isfinite(v);
-  const double norm = std::hypot(p.orientation().z(), p.orientation().w());
-  if (!finite || norm < 1e-6) {
-    bad_input_.Warn(config_.initial_pose_topic, ": dropped an initial pose: not finite or no orientation");
+  if (const std::string problem = msgs::CheckInitialPose(msg, config_.map_frame, "tinyslam.map_frame");
+      !problem.empty()) {
+    bad_input_.Warn(config_.initial_pose_topic, ": dropped an initial pose: ", problem);
     return;
   }
-  if (msg.header().frame_id() != config_.map_frame) {
-    bad_input_.Warn(config_.initial_pose_topic, ": dropped an initial pose in frame '", msg.header().frame_id(),
-                    "' (tinyslam.map_frame is '", config_.map_frame, "')");
-    return;
-  }
-  const grid::Pose2 pose = msgs::ToPose2(p);
-  Eigen::Matrix3d covariance;
-  static constexpr int kRow[3] = {0, 1, 5};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) covariance(i, j) = c[static_cast<size_t>(kRow[i] * 6 + kRow[j])];
-  }
+  const grid::Pose2 pose = msgs::ToPose2(msg.pose().pose());
+  const Eigen::Matrix3d covariance =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(msgs::PlanarCovariance(msg).data());
   LogInfo(config_.initial_pose_topic, ": initial pose (", pose.x_m, ", ", pose.y_m, ", ", pose.yaw_rad,
           "): searched around at the next scan");
   if (localizer_) {

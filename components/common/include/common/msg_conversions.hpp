@@ -1,6 +1,7 @@
 #pragma once
 // Conversions between the ROS 2 message classes and the cores' plain types, and the checks every
 // node applies to a received message before a core sees it.
+#include <array>
 #include <string>
 
 #include "builtin_interfaces.h"
@@ -31,6 +32,13 @@ geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose);
 std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan);
 // Empty if the odometry pose is finite with a unit quaternion; otherwise the reason.
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom);
+// An initial pose (geometry_msgs/PoseWithCovarianceStamped, as rviz2's "2D Pose Estimate" and nav2
+// send it): empty if it can be used in `map_frame` (finite, with an orientation, in that frame),
+// else why not, naming `map_frame_key` (the config key that sets the frame).
+std::string CheckInitialPose(const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& msg,
+                             const std::string& map_frame, const std::string& map_frame_key);
+// The x, y, yaw rows and columns of its 6x6 covariance, row-major.
+std::array<double, 9> PlanarCovariance(const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& msg);
 // Empty if the map is consistent: a frame id (1..256 characters), finite resolution > 0, width * height cells, values
 // -1..100, a finite origin with a unit quaternion; otherwise the reason.
 std::string CheckOccupancyGrid(const nav_msgs::msg::dds_::OccupancyGrid_& map);

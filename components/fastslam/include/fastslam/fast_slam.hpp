@@ -46,6 +46,23 @@ class FastSlam {
   void set_initial_pose(const grid::Pose2& pose);
   // Starts every particle from a known landmark map (shared, not copied), e.g. a saved one.
   void set_initial_landmarks(const LandmarkMap& landmarks);
+  // Localization on a fixed landmark map (Monte Carlo localization with known correspondences,
+  // Probabilistic Robotics Table 8.2 with the landmark model of Table 6.4): every particle holds
+  // `map` (shared, never changed), and a sighting of a landmark it holds weighs the particle by
+  // N(z; h(x, m), H Sigma_m H^T + Q), Eq. 21 with the map landmark's own covariance Sigma_m. A
+  // sighting of an id the map does not hold is ignored (counted). The particles start Gaussian
+  // around `initial` with these sigmas or, with none (global localization), uniform over the
+  // landmarks' bounding box grown by margin_m, with a uniform heading, and at the first sighting of
+  // a map landmark they are drawn anew on the poses that sighting allows (sensor resetting: with
+  // range r and bearing b of landmark m, the robot stands at m + r (cos phi, sin phi) facing
+  // phi + pi - b, phi uniform, r and b with their noise), so that no particle count has to cover
+  // the whole map. Throws std::invalid_argument
+  // for an empty map or a sigma or margin that is not finite and >= 0.
+  void StartLocalization(const LandmarkMap& map, const std::optional<grid::Pose2>& initial, double sigma_xy_m,
+                         double sigma_yaw_rad, double margin_m);
+  bool localizing() const { return localizing_; }
+  // Localization: sightings of ids the map does not hold, since the start.
+  size_t unknown_sightings() const { return unknown_sightings_; }
   const std::vector<Particle>& particles() const { return particles_; }
 
   // What a checkpoint keeps of the filter beyond the particles.
@@ -70,6 +87,9 @@ class FastSlam {
 
  private:
   void Resample(const std::vector<double>& weights);
+  // Global localization's first sighting `z` of `landmark` (noise Q): every particle drawn on the
+  // poses it allows (see StartLocalization).
+  void DrawOnSighting(const Observation& z, const LandmarkEstimate& landmark, const Eigen::Matrix2d& Q);
 
   FastSlamConfig config_;
   Eigen::Matrix2d Q_;
@@ -80,6 +100,9 @@ class FastSlam {
   size_t scans_seen_ = 0;
   double neff_;
   size_t resamples_ = 0;
+  bool localizing_ = false;
+  bool awaiting_first_sighting_ = false;  // global localization before any map landmark was seen
+  size_t unknown_sightings_ = 0;
 };
 
 }  // namespace ddslam::fastslam
