@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -29,6 +30,10 @@ LandmarkPositions ReadLandmarks(const std::string& path) {
     double id = 0, x = 0, y = 0;
     if (!(fields >> id >> x >> y) || !std::isfinite(x) || !std::isfinite(y) || id != std::floor(id)) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'id x y ...' with an integer id");
+    }
+    if (std::abs(id) > std::numeric_limits<int>::max()) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": landmark id out of range (at most " +
+                               std::to_string(std::numeric_limits<int>::max()) + " in magnitude)");
     }
     if (!out.emplace(static_cast<int>(id), grid::Point2{x, y}).second) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": landmark " +

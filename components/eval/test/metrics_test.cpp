@@ -121,6 +121,15 @@ TEST(Landmarks, ReadsCsvAndMrclamAndNamesBadLines) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(bad + ":3: expected"), std::string::npos) << e.what();
   }
+  // An id no int holds is named, not wrapped round to another landmark's.
+  const std::string huge = std::string(dir) + "/huge.csv";
+  std::ofstream(huge) << "id,x_m,y_m\n1,2,3\n99999999999,1,1\n";
+  try {
+    ReadLandmarks(huge);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(huge + ":3: landmark id out of range"), std::string::npos) << e.what();
+  }
   std::system((std::string("rm -rf ") + dir).c_str());
 }
 
