@@ -25,19 +25,33 @@ using transport::QosProfile;
 
 class FastSlamLive : public ::testing::TestWithParam<Vendors> {};
 
+// The fastslam process on the case's vendor and domain with /odom, /landmarks and /pose lossless,
+// and `sets` (key=value) on top.
+std::vector<std::string> LosslessFastSlam(const Vendors& v, const std::vector<std::string>& sets) {
+  std::vector<std::string> args{BinPath("fastslam"), "--config", SourcePath("config/fastslam.yaml")};
+  for (const std::string& set : std::vector<std::string>{
+           "dds.vendor=" + v.slam, "dds.domain_id=" + std::to_string(v.domain), "dds.topic_qos./odom=lossless",
+           "dds.topic_qos./landmarks=lossless", "dds.topic_qos./pose=lossless"})
+    args.insert(args.end(), {"--set", set});
+  for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
+  return args;
+}
+
+// The drivers' side of LosslessFastSlam: the same topics lossless.
+transport::TransportConfig LosslessDrivers(const Vendors& v) {
+  transport::TransportConfig tc = TestTransport(v);
+  tc.topic_qos = {
+      {"/odom", QosProfile::kLossless}, {"/landmarks", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
+  return tc;
+}
+
 TEST_P(FastSlamLive, ASightingThatArrivesAfterLaterOdometryIsStillTakenInStampOrder) {
   // Odometry at 10, 12 and 14 s of data arrives at once; the sighting of 11 s comes 30 ms later
   // (another topic, another driver). A merge that judged "waited long enough" by data stamps let the
   // odometry of 12 s through before the sighting; by the wall clock (merge_wait_s) it waits.
   const Vendors v = GetParam();
-  ChildProcess slam({BinPath("fastslam"), "--config", SourcePath("config/fastslam.yaml"), "--set",
-                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
-                     "dds.topic_qos./odom=lossless", "--set", "dds.topic_qos./landmarks=lossless", "--set",
-                     "dds.topic_qos./pose=lossless", "--set", "fastslam.merge_wait_s=1.0"});
-  transport::TransportConfig tc = TestTransport(v);
-  tc.topic_qos = {
-      {"/odom", QosProfile::kLossless}, {"/landmarks", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
-  transport::Node node(tc);
+  ChildProcess slam(LosslessFastSlam(v, {"fastslam.merge_wait_s=1.0"}));
+  transport::Node node(LosslessDrivers(v));
   auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
   auto sightings =
       node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>("/landmarks", QosProfile::kSensor);
@@ -150,15 +164,9 @@ TEST_P(FastSlamLive, LocalizesOnALandmarkFileFromNoPoseAndFollowsAnInitialPoseFr
     out << "id,x_m,y_m\n";
     for (const auto& [id, x, y] : landmarks) out << id << "," << x << "," << y << "\n";
   }
-  ChildProcess slam({BinPath("fastslam"), "--config", SourcePath("config/fastslam.yaml"), "--set",
-                     "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
-                     "dds.topic_qos./odom=lossless", "--set", "dds.topic_qos./landmarks=lossless", "--set",
-                     "dds.topic_qos./pose=lossless", "--set", "fastslam.merge_wait_s=0.1", "--set",
-                     "fastslam.mode=localization", "--set", "fastslam.localization.landmark_map=" + map});
-  transport::TransportConfig tc = TestTransport(v);
-  tc.topic_qos = {
-      {"/odom", QosProfile::kLossless}, {"/landmarks", QosProfile::kLossless}, {"/pose", QosProfile::kLossless}};
-  transport::Node node(tc);
+  ChildProcess slam(LosslessFastSlam(
+      v, {"fastslam.merge_wait_s=0.1", "fastslam.mode=localization", "fastslam.localization.landmark_map=" + map}));
+  transport::Node node(LosslessDrivers(v));
   auto odom = node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>("/odom", QosProfile::kSensor);
   auto sightings =
       node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>("/landmarks", QosProfile::kSensor);
@@ -241,7 +249,7 @@ TEST(FastSlamLocalizationConfig, AMissingOrBadMapOrAnUnknownModeIsNamedBeforeAny
       << out;
   std::tie(code, out) = run({"fastslam.mode=relocate"});
   EXPECT_EQ(code, 2);
-  EXPECT_NE(out.find("expected mapping or localization, not 'relocate'"), std::string::npos) << out;
+  EXPECT_NE(out.find("fastslam.mode: expected one of mapping, localization, got 'relocate'"), std::string::npos) << out;
   std::tie(code, out) = run({"fastslam.mode=localization", "fastslam.localization.landmark_map=/nonexistent/l.csv"});
   EXPECT_EQ(code, 3);
   EXPECT_NE(out.find("fastslam.localization.landmark_map: /nonexistent/l.csv: cannot open"), std::string::npos) << out;
@@ -252,7 +260,7 @@ TEST(FastSlamLocalizationConfig, AMissingOrBadMapOrAnUnknownModeIsNamedBeforeAny
   EXPECT_NE(out.find(bad + ":3:"), std::string::npos) << out;
   std::tie(code, out) = run({"fastslam.localization.initial_pose=[1, 2]"});
   EXPECT_EQ(code, 2);
-  EXPECT_NE(out.find("fastslam.localization.initial_pose: expected [] (unknown: global localization)"),
+  EXPECT_NE(out.find("fastslam.localization.initial_pose: expected [] (unknown) or three finite numbers"),
             std::string::npos)
       << out;
 }

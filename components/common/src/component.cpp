@@ -158,6 +158,19 @@ void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2&
   pose = {values[0], values[1], values[2]};
 }
 
+void GetOptionalPose2(const ConfigSection& section, const std::string& key, std::optional<grid::Pose2>& pose) {
+  std::vector<double> values;
+  if (pose) values = {pose->x_m, pose->y_m, pose->yaw_rad};
+  section.Get(key, values);
+  if (values.empty()) {
+    pose.reset();
+    return;
+  }
+  if (values.size() != 3 || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
+    section.Fail(key, "expected [] (unknown) or three finite numbers [x_m, y_m, yaw_rad]");
+  pose = grid::Pose2{values[0], values[1], values[2]};
+}
+
 void GetCameraMount(const ConfigSection& section, const std::string& key, double& x_m, double& y_m, double& z_m,
                     double& yaw_rad) {
   std::vector<double> values = {x_m, y_m, z_m, yaw_rad};

@@ -13,25 +13,13 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   NodeConfig c;
   const ConfigSection s(tree, "fastslam");
   // The key a launch's slam.mode sets for either backend.
-  std::string mode = "mapping";
-  s.Get("mode", mode);
-  if (mode != "mapping" && mode != "localization")
-    s.Fail("mode", "expected mapping or localization, not '" + mode + "'");
-  c.localization = mode == "localization";
+  s.GetEnum<bool>("mode", c.localization, {{"mapping", false}, {"localization", true}});
   const ConfigSection z = s.Sub("localization");
   z.Get("landmark_map", c.localize.landmark_map);
   if (c.localization && c.localize.landmark_map.empty())
     z.Fail("landmark_map", "mode: localization needs the landmark map to localize on (a landmarks.csv of ddslam run)");
   z.Get("landmark_sigma_m", c.localize.landmark_sigma_m, 1e-6, 100.0);
-  std::vector<double> initial_pose;
-  z.Get("initial_pose", initial_pose);
-  if (!initial_pose.empty()) {
-    if (initial_pose.size() != 3 || !std::isfinite(initial_pose[0]) || !std::isfinite(initial_pose[1]) ||
-        !std::isfinite(initial_pose[2])) {
-      z.Fail("initial_pose", "expected [] (unknown: global localization) or three finite numbers [x_m, y_m, yaw_rad]");
-    }
-    c.localize.initial_pose = grid::Pose2{initial_pose[0], initial_pose[1], initial_pose[2]};
-  }
+  GetOptionalPose2(z, "initial_pose", c.localize.initial_pose);  // []: global localization
   z.Get("initial_sigma_xy_m", c.localize.initial_sigma_xy_m, 0.0, 1000.0);
   z.Get("initial_sigma_yaw_rad", c.localize.initial_sigma_yaw_rad, 0.0, 10.0);
   z.Get("global_margin_m", c.localize.global_margin_m, 0.0, 1000.0);

@@ -115,15 +115,7 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   LocalizationConfig& localization = c.core.localization;
   z.Get("map_yaml", c.localization_map_yaml);
   GetTopic(z, "map_topic", c.localization_map_topic);
-  std::vector<double> initial_pose;
-  z.Get("initial_pose", initial_pose);
-  if (!initial_pose.empty()) {
-    if (initial_pose.size() != 3 || !std::isfinite(initial_pose[0]) || !std::isfinite(initial_pose[1]) ||
-        !std::isfinite(initial_pose[2])) {
-      z.Fail("initial_pose", "expected [] (unknown) or three finite numbers [x_m, y_m, yaw_rad]");
-    }
-    c.localization_initial_pose = grid::Pose2{initial_pose[0], initial_pose[1], initial_pose[2]};
-  }
+  GetOptionalPose2(z, "initial_pose", c.localization_initial_pose);
   GetTopic(z, "initial_pose_topic", c.initial_pose_topic);
   z.Get("map_blur_sigma_cells", localization.map_blur_sigma_cells, 0.0, 10.0);
   z.Get("lost_score", localization.lost_score, 0.0, 0.999);

@@ -6,6 +6,7 @@
 // a signal handler; a stop request wakes whatever the component waits on at once.
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ void GetTopic(const ConfigSection& section, const std::string& key, std::string&
 
 // Reads a planar pose `[x_m, y_m, yaw_rad]` at `key` (if set); every component must be finite.
 void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose);
+// Reads `[]` (none: `pose` left empty) or a planar pose `[x_m, y_m, yaw_rad]` at `key` (if set),
+// e.g. an initial pose that may be unknown.
+void GetOptionalPose2(const ConfigSection& section, const std::string& key, std::optional<grid::Pose2>& pose);
 
 // Reads a camera mount `[x_m, y_m, z_m, yaw_rad]` at `key` (if set): a level camera on the base;
 // every component must be finite.
