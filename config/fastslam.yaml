@@ -13,6 +13,8 @@ fastslam:
     global_margin_m: 2.0            # global: particles over the landmarks' bounding box grown by this, any heading
     converged_sigma_m: 0.5          # /slam/status says tracking once the particles' position sigma is under this (else lost)
     initial_pose_topic: /initialpose  # geometry_msgs/PoseWithCovarianceStamped (rviz2 "2D Pose Estimate"): particles re-seeded around it
+    relocalise_mahalanobis2: 25.0   # a sighting this many squared sigmas from every particle's prediction ...
+    relocalise_after_sets: 3        # ... in this many observation sets in a row: particles drawn anew on it (0 above: off)
   odom_topic: /odom
   landmarks_topic: /landmarks
   scan_topic: /scan                 # read only with the grid enabled

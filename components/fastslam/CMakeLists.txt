@@ -15,6 +15,8 @@ if(BUILD_TESTING)
                    ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
                    DEPS ddslam_fastslam ddslam_tinyslam LABELS unit)
   ddslam_add_gtest(fastslam_checkpoint_test SOURCES test/checkpoint_test.cpp DEPS ddslam_fastslam_node_config LABELS unit)
+  ddslam_add_gtest(fastslam_node_config_test SOURCES test/node_config_test.cpp DEPS ddslam_fastslam_node_config
+                   LABELS unit)
 endif()
 if(BUILD_BENCHMARKS)
   ddslam_add_executable(fastslam_update_bench SOURCES bench/update_bench.cpp DEPS ddslam_fastslam benchmark::benchmark)

@@ -230,7 +230,8 @@ TEST_P(FastSlamLive, LocalizesOnALandmarkFileFromNoPoseAndFollowsAnInitialPoseFr
   EXPECT_TRUE(followed) << poses.size() << " poses, the last at " << (poses.empty() ? 0.0 : poses.back().first)
                         << " (placed at " << placed_at << ")\n"
                         << slam.output();
-  EXPECT_NE(slam.output().find("1 initial poses from /initialpose; tracking at the end"), std::string::npos)
+  EXPECT_NE(slam.output().find("1 initial poses from /initialpose, 0 relocalisations; tracking at the end"),
+            std::string::npos)
       << slam.output();
 }
 

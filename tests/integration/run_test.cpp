@@ -486,6 +486,13 @@ TEST_P(RunFastSlamLocalization, ASavedLandmarkMapLocalizesTheRobotFromItsPoseOrF
   EXPECT_LT(located.front()[0], tracked.front()[0] + 10.0);
   EXPECT_NE(ReadText(dir + "/global/processes.log").find("localization: lost -> tracking at"), std::string::npos);
 
+  // Started 2.8 m and 1.5 rad from where the robot is: the sightings no particle explains redraw them.
+  const std::string wrong =
+      run("wrong", {"slam.mode=localization", localize, "fastslam.localization.initial_pose=[2, -2, 1.5]"}, c.vendor);
+  EXPECT_LT(JsonNumber(wrong, "rmse_m", "\"ate\""), 0.30) << wrong;
+  EXPECT_EQ(ReadText(dir + "/wrong/processes.log").find(", 0 relocalisations;"), std::string::npos);
+  EXPECT_NE(ReadText(dir + "/from_pose/processes.log").find(", 0 relocalisations;"), std::string::npos);
+
   const std::string surveyed =
       run("surveyed",
           {"slam.mode=localization", "fastslam.localization.landmark_map=" + dataset + "/Landmark_Groundtruth.dat",

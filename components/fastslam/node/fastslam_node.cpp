@@ -127,7 +127,8 @@ class FastSlamNode::Impl {
             slam_.resample_count(), " resamplings");
     if (config_.localization) {
       LogInfo("localization: ", slam_.unknown_sightings(), " sightings of landmarks the map does not hold (ignored), ",
-              reseeds_, " initial poses from ", config_.localize.initial_pose_topic, "; ", State(), " at the end");
+              reseeds_, " initial poses from ", config_.localize.initial_pose_topic, ", ", slam_.relocalisations(),
+              " relocalisations; ", State(), " at the end");
     }
   }
 
@@ -155,11 +156,13 @@ class FastSlamNode::Impl {
     if (map_.size() == 0) throw InputError("fastslam.localization.landmark_map: " + path + " holds no landmark");
     slam_.StartLocalization(map_, config_.localize.initial_pose, config_.localize.initial_sigma_xy_m,
                             config_.localize.initial_sigma_yaw_rad, config_.localize.global_margin_m);
+    slam_.set_relocalisation(config_.localize.relocalise_mahalanobis2, config_.localize.relocalise_after_sets);
     node.Subscribe<gm::PoseWithCovarianceStamped_>(
         config_.localize.initial_pose_topic, QosProfile::kState,
         [this](const gm::PoseWithCovarianceStamped_& m, const transport::MessageInfo&) { OnInitialPose(m); });
     LogInfo("localization mode: ", map_.size(), " landmarks of ", path, " (never changed), ",
             config_.localize.initial_pose ? "particles around the configured initial pose"
+            : config_.localize.restarted  ? "a restart: particles over the whole map (global localization)"
                                           : "particles over the whole map (global localization)",
             "; no grid, checkpoints or resume in this mode");
     PublishLandmarks();

@@ -25,6 +25,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   z.Get("global_margin_m", c.localize.global_margin_m, 0.0, 1000.0);
   z.Get("converged_sigma_m", c.localize.converged_sigma_m, 1e-6, 1000.0);
   GetTopic(z, "initial_pose_topic", c.localize.initial_pose_topic);
+  z.Get("relocalise_mahalanobis2", c.localize.relocalise_mahalanobis2, 0.0, 1e6);
+  z.GetInt("relocalise_after_sets", c.localize.relocalise_after_sets, 1, 1000000);
   GetTopic(s, "odom_topic", c.odom_topic);
   GetTopic(s, "landmarks_topic", c.landmarks_topic);
   s.Get("map_frame", c.map_frame);
@@ -73,7 +75,10 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   g.GetInt("beams", grid.beams, 1, 100000);
   g.GetInt("update_every_n_scans", grid.update_every_n_scans, 1, 100000);
   if (c.localization) {
-    // Localization maps nothing and keeps no session: a respawned process localizes anew.
+    // Localization maps nothing and keeps no session: a respawned process localizes anew, globally.
+    c.localize.restarted =
+        !c.checkpoint.resume_from.empty() && c.checkpoint.resume_mode == CheckpointConfig::ResumeMode::kRespawn;
+    if (c.localize.restarted) c.localize.initial_pose.reset();
     c.core.grid.enabled = false;
     c.checkpoint.dir.clear();
     c.checkpoint.resume_from.clear();

@@ -21,6 +21,13 @@ struct LocalizationConfig {
   double global_margin_m = 2.0;    // global: particles over the landmarks' bounding box grown by this
   double converged_sigma_m = 0.5;  // the status says tracking once the particles' position sigma is under this
   std::string initial_pose_topic = "/initialpose";  // geometry_msgs/PoseWithCovarianceStamped re-seeds the particles
+  // Recovery (FastSlam::set_relocalisation): a sighting this many squared sigmas from every
+  // particle's prediction, in this many observation sets in a row, redraws the particles on it. 0: off.
+  double relocalise_mahalanobis2 = 25.0;
+  int relocalise_after_sets = 3;
+  // A respawned process (resume.mode: respawn) localizes globally: the configured initial pose is
+  // where the robot started, not where it is.
+  bool restarted = false;
 };
 
 struct NodeConfig {

@@ -121,6 +121,13 @@ void FastSlam::StartLocalization(const LandmarkMap& map, const std::optional<gri
   awaiting_first_sighting_ = !initial;
 }
 
+void FastSlam::set_relocalisation(double mahalanobis2, int after_sets) {
+  if (!(std::isfinite(mahalanobis2) && mahalanobis2 >= 0) || after_sets < 1)
+    throw std::invalid_argument("relocalisation: the Mahalanobis bound must be finite and >= 0, the set count >= 1");
+  relocalise_mahalanobis2_ = mahalanobis2;
+  relocalise_after_sets_ = after_sets;
+}
+
 void FastSlam::DrawOnSighting(const Observation& z, const LandmarkEstimate& landmark, const Eigen::Matrix2d& Q) {
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> around(-M_PI, M_PI);
@@ -170,12 +177,15 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
       }
     }
   }
+  // Localization: each sighting's smallest Mahalanobis distance over the particles.
+  std::vector<double> best_mahalanobis2(observations.size(), INFINITY);
   for (auto& p : particles_) {
     for (size_t k = 0; k < observations.size(); ++k) {
       const Observation& z = observations[k];
       const Eigen::Matrix2d& Q = noise[k];
       if (const LandmarkEstimate* known = p.landmarks.Find(z.id)) {
         const EkfUpdate u = UpdateLandmark(p.pose, *known, z, Q);
+        best_mahalanobis2[k] = std::min(best_mahalanobis2[k], u.mahalanobis2);
         const double gate = config_.outlier_gate_mahalanobis2;
         if (gate > 0 && u.mahalanobis2 > gate) {
           p.log_weight += -0.5 * gate + u.log_normaliser;  // an outlier: no update, bounded penalty
@@ -188,6 +198,23 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
         // importance factor is the same for all and is left out.
         p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q, config_.initial_landmark_variance_m2));
       }
+    }
+  }
+  if (localizing_ && relocalise_mahalanobis2_ > 0) {
+    // The sighting no particle explains (the worst), if any: where the robot is, none of them is.
+    size_t worst = observations.size();
+    for (size_t k = 0; k < observations.size(); ++k) {
+      if (std::isfinite(best_mahalanobis2[k]) && best_mahalanobis2[k] > relocalise_mahalanobis2_ &&
+          (worst == observations.size() || best_mahalanobis2[k] > best_mahalanobis2[worst]))
+        worst = k;
+    }
+    surprising_sets_ = worst < observations.size() ? surprising_sets_ + 1 : 0;
+    if (surprising_sets_ >= relocalise_after_sets_) {
+      DrawOnSighting(observations[worst], *particles_.front().landmarks.Find(observations[worst].id), noise[worst]);
+      surprising_sets_ = 0;
+      ++relocalisations_;
+      neff_ = static_cast<double>(particles_.size());
+      return neff_;
     }
   }
   std::vector<double> log_weights(particles_.size());

@@ -225,8 +225,8 @@ LandmarkMap KnownMap() {
 
 // Two laps of odometry drifting 2 cm and 10 mrad per step, the filter localizing on KnownMap();
 // sightings also of an id the map does not hold (99). Returns the largest position error of the
-// mean pose over the second lap.
-double LocalizeTwoLaps(FastSlam& slam, uint64_t seed) {
+// mean pose over the second lap; `errors`, if given, gets the error at every step.
+double LocalizeTwoLaps(FastSlam& slam, uint64_t seed, std::vector<double>* errors = nullptr) {
   std::mt19937_64 rng(200 + seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   grid::Pose2 odom = TruePose(0);
@@ -241,10 +241,10 @@ double LocalizeTwoLaps(FastSlam& slam, uint64_t seed) {
     std::vector<Observation> seen = Observe(TruePose(step), 0.05, 0.02, rng);
     seen.push_back({99, 1.0, 0.0});
     slam.Update(seen);
-    if (step >= 63) {
-      const grid::Pose2 mean = slam.MeanPose();
-      worst_m = std::max(worst_m, std::hypot(mean.x_m - TruePose(step).x_m, mean.y_m - TruePose(step).y_m));
-    }
+    const grid::Pose2 mean = slam.MeanPose();
+    const double error_m = std::hypot(mean.x_m - TruePose(step).x_m, mean.y_m - TruePose(step).y_m);
+    if (errors) errors->push_back(error_m);
+    if (step >= 63) worst_m = std::max(worst_m, error_m);
   }
   return worst_m;
 }
@@ -297,6 +297,42 @@ TEST(FastSlamLocalization, FindsThePoseWithoutAnInitialOneAndDriftsWithoutTheMap
   std::printf("second lap at most %.3f m off from no initial pose, %.3f m on dead reckoning\n", global_m, blind_m);
   EXPECT_LT(global_m, 0.15);
   EXPECT_GT(blind_m, 0.5);
+}
+
+// The first step from which the error stays under 0.2 m.
+size_t TrackedFrom(const std::vector<double>& errors_m) {
+  size_t from = errors_m.size();
+  while (from > 0 && errors_m[from - 1] < 0.2) --from;
+  return from;
+}
+
+TEST(FastSlamLocalization, AWrongInitialPoseIsLeftAtOnceWithRelocalisationOn) {
+  // Started 3.6 m and 3 rad from the truth: no particle explains the sightings. With relocalisation
+  // the particles are drawn anew on a sighting after 3 such sets and the robot is found within a
+  // few steps; without it, only the motion noise's spread of the particles finds it, much later.
+  const grid::Pose2 wrong{TruePose(0).x_m - 3.0, TruePose(0).y_m + 2.0, TruePose(0).yaw_rad + 3.0};
+  FastSlam recovering(Config(5, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1}));
+  recovering.StartLocalization(KnownMap(), wrong, 0.1, 0.05, 0.0);
+  recovering.set_relocalisation(25.0, 3);
+  std::vector<double> recovering_m, stuck_m;
+  LocalizeTwoLaps(recovering, 5, &recovering_m);
+  FastSlam stuck(Config(5, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1}));
+  stuck.StartLocalization(KnownMap(), wrong, 0.1, 0.05, 0.0);
+  LocalizeTwoLaps(stuck, 5, &stuck_m);
+  std::printf("from a wrong pose: %zu relocalisations, tracked from step %zu; without: from step %zu\n",
+              recovering.relocalisations(), TrackedFrom(recovering_m), TrackedFrom(stuck_m));
+  EXPECT_GE(recovering.relocalisations(), 1u);
+  EXPECT_LE(TrackedFrom(recovering_m), 6u);
+  EXPECT_EQ(stuck.relocalisations(), 0u);
+  EXPECT_GT(TrackedFrom(stuck_m), 2 * TrackedFrom(recovering_m) + 5);
+  // From the right pose nothing is surprising: no relocalisation.
+  FastSlam right(Config(5, 0.05, 0.02, {0.1, 0.1, 0.1, 0.1}));
+  right.StartLocalization(KnownMap(), TruePose(0), 0.1, 0.05, 0.0);
+  right.set_relocalisation(25.0, 3);
+  LocalizeTwoLaps(right, 5);
+  EXPECT_EQ(right.relocalisations(), 0u);
+  EXPECT_THROW(right.set_relocalisation(-1.0, 3), std::invalid_argument);
+  EXPECT_THROW(right.set_relocalisation(25.0, 0), std::invalid_argument);
 }
 
 TEST(FastSlamLocalization, AnEmptyMapOrABadSigmaIsRefused) {

@@ -61,6 +61,12 @@ class FastSlam {
   void StartLocalization(const LandmarkMap& map, const std::optional<grid::Pose2>& initial, double sigma_xy_m,
                          double sigma_yaw_rad, double margin_m);
   bool localizing() const { return localizing_; }
+  // Localization's recovery from a wrong pose (a stale initial pose, a carried robot; sensor
+  // resetting): when, for `after_sets` observation sets in a row, some sighting of a map landmark
+  // lies farther than `mahalanobis2` (nu^T S^-1 nu) from its prediction under every particle, the
+  // particles are drawn anew on the poses that sighting allows, as at a global start. 0: off.
+  void set_relocalisation(double mahalanobis2, int after_sets);
+  size_t relocalisations() const { return relocalisations_; }
   // Localization: sightings of ids the map does not hold, since the start.
   size_t unknown_sightings() const { return unknown_sightings_; }
   const std::vector<Particle>& particles() const { return particles_; }
@@ -103,6 +109,10 @@ class FastSlam {
   bool localizing_ = false;
   bool awaiting_first_sighting_ = false;  // global localization before any map landmark was seen
   size_t unknown_sightings_ = 0;
+  double relocalise_mahalanobis2_ = 0;
+  int relocalise_after_sets_ = 1;
+  int surprising_sets_ = 0;  // observation sets in a row that no particle explains
+  size_t relocalisations_ = 0;
 };
 
 }  // namespace ddslam::fastslam
