@@ -128,7 +128,7 @@ class FastSlamNode::Impl {
     if (config_.localization) {
       LogInfo("localization: ", slam_.unknown_sightings(), " sightings of landmarks the map does not hold (ignored), ",
               reseeds_, " initial poses from ", config_.localize.initial_pose_topic, ", ", slam_.relocalisations(),
-              " relocalisations; ", State(), " at the end");
+              " relocalisations; ", state_, " at the end");
     }
   }
 
@@ -157,6 +157,7 @@ class FastSlamNode::Impl {
     slam_.StartLocalization(map_, config_.localize.initial_pose, config_.localize.initial_sigma_xy_m,
                             config_.localize.initial_sigma_yaw_rad, config_.localize.global_margin_m);
     slam_.set_relocalisation(config_.localize.relocalise_mahalanobis2, config_.localize.relocalise_after_sets);
+    UpdateLocalizationState(false);
     node.Subscribe<gm::PoseWithCovarianceStamped_>(
         config_.localize.initial_pose_topic, QosProfile::kState,
         [this](const gm::PoseWithCovarianceStamped_& m, const transport::MessageInfo&) { OnInitialPose(m); });
@@ -181,23 +182,31 @@ class FastSlamNode::Impl {
     const double sigma_yaw_rad = std::max(config_.localize.initial_sigma_yaw_rad, std::sqrt(std::max(c[8], 0.0)));
     slam_.StartLocalization(map_, pose, sigma_xy_m, sigma_yaw_rad, config_.localize.global_margin_m);
     ++reseeds_;
+    UpdateLocalizationState();
     LogInfo(config_.localize.initial_pose_topic, ": initial pose (", pose.x_m, ", ", pose.y_m, ", ", pose.yaw_rad,
             "): particles re-seeded around it (sigmas ", sigma_xy_m, " m, ", sigma_yaw_rad, " rad)");
     PublishPose();
     PublishStatus(0.0);
   }
 
-  // What /slam/status says: mapping, or (localization) tracking once the particles agree on where
-  // the robot is, else lost.
-  std::string State() const {
-    if (!config_.localization) return "mapping";
+  // Localization, after the particles changed: tracking once they agree on where the robot is,
+  // else lost (what /slam/status says; mapping says mapping). A change is logged, except the first
+  // state a start sets (`log_change` false).
+  void UpdateLocalizationState(bool log_change = true) {
+    if (!config_.localization) return;
     Eigen::Matrix3d covariance;
     slam_.MeanPose(&covariance);
     // The larger eigenvalue of the symmetric 2x2 position block.
     const double a = covariance(0, 0), b = covariance(0, 1), d = covariance(1, 1);
     const double largest = (a + d) / 2 + std::sqrt((a - d) * (a - d) / 4 + b * b);
-    const double sigma_m = std::sqrt(std::max(0.0, largest));
-    return sigma_m < config_.localize.converged_sigma_m ? "tracking" : "lost";
+    const std::string state =
+        std::sqrt(std::max(0.0, largest)) < config_.localize.converged_sigma_m ? "tracking" : "lost";
+    if (log_change && state != state_) {
+      char stamp[32];
+      std::snprintf(stamp, sizeof stamp, "%.3f", stamp_s_);
+      LogInfo("localization: ", state_, " -> ", state, " at ", stamp, " s");
+    }
+    state_ = state;
   }
 
   void ResumeFrom(const CheckpointConfig& checkpoint) {
@@ -346,8 +355,9 @@ class FastSlamNode::Impl {
         ++scan_steps_;
         break;
     }
-    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stamp_s_ = e.stamp_s;
+    if (e.kind != EventMerger::Kind::kScan) UpdateLocalizationState();  // the particles moved or were weighed
+    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (e.kind == EventMerger::Kind::kOdometry) AppendToTrajectory();
     if (!live) return;
     PublishPose();
@@ -400,7 +410,7 @@ class FastSlamNode::Impl {
   }
 
   // Localization publishes no pose while the particles do not agree on one (lost), as tinyslam's.
-  bool PoseKnown() const { return !config_.localization || State() != "lost"; }
+  bool PoseKnown() const { return state_ != "lost"; }
 
   void AppendToTrajectory() {
     if (PoseKnown()) trajectory_.Append(stamp_s_, slam_.MeanPose());
@@ -445,14 +455,7 @@ class FastSlamNode::Impl {
     s.landmark_count(static_cast<uint32_t>(slam_.best().landmarks.size()));
     s.particle_count(static_cast<uint32_t>(slam_.particles().size()));
     s.resample_count(static_cast<uint32_t>(slam_.resample_count()));
-    const std::string state = State();
-    if (config_.localization && state != last_state_) {
-      char stamp[32];
-      std::snprintf(stamp, sizeof stamp, "%.3f", stamp_s_);
-      LogInfo("localization: ", last_state_, " -> ", state, " at ", stamp, " s");
-      last_state_ = state;
-    }
-    s.state(state);
+    s.state(state_);
     s.waiting_count(static_cast<uint32_t>(merger_.queued()));
     status_pub_->Publish(s);
     published_waiting_ = merger_.queued();
@@ -512,9 +515,9 @@ class FastSlamNode::Impl {
 
   const NodeConfig& config_;
   FastSlam slam_;
-  LandmarkMap map_;                  // localization: the loaded map every particle holds
-  size_t reseeds_ = 0;               // localization: initial poses taken from the topic
-  std::string last_state_ = "lost";  // localization: the state the status last said
+  LandmarkMap map_;                // localization: the loaded map every particle holds
+  size_t reseeds_ = 0;             // localization: initial poses taken from the topic
+  std::string state_ = "mapping";  // mapping, or localization's tracking / lost (UpdateLocalizationState)
   EventMerger merger_;
   size_t published_waiting_ = 0;  // merger_.queued() in the last status
   std::unique_ptr<transport::Publisher<gm::PoseWithCovarianceStamped_>> pose_pub_;

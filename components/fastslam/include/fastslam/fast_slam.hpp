@@ -56,8 +56,8 @@ class FastSlam {
   // a map landmark they are drawn anew on the poses that sighting allows (sensor resetting: with
   // range r and bearing b of landmark m, the robot stands at m + r (cos phi, sin phi) facing
   // phi + pi - b, phi uniform, r and b with their noise), so that no particle count has to cover
-  // the whole map. Throws std::invalid_argument
-  // for an empty map or a sigma or margin that is not finite and >= 0.
+  // the whole map. Throws std::invalid_argument for an empty map or a sigma or margin that is not
+  // finite and >= 0.
   void StartLocalization(const LandmarkMap& map, const std::optional<grid::Pose2>& initial, double sigma_xy_m,
                          double sigma_yaw_rad, double margin_m);
   bool localizing() const { return localizing_; }
