@@ -112,6 +112,7 @@ tinyslam:
     optimize_every_fraction: 0.05   # ... lossless replay: or per this fraction of the graph's nodes, if more (keeps a long run linear)
     live_optimisation_duty: 0.3     # ... live: or when waiting since the last keeps optimising to this share of the back end's time
     apply_lag_nodes: 10             # lossless replay: a correction found at node n lands at node n + this
+    map_rebuild: auto               # /map rebuilt after an optimisation from: submaps (frozen cells at their poses) | nodes (every node's scan) | auto (submaps with the local front end, nodes when the front end matches the rebuilt map)
   localization:                     # mode: localization (docs/tinyslam.md): the map is never changed, no checkpoints
     map_yaml: ""                    # a nav2 map.yaml to localize on ("": the map on map_topic, e.g. map_server's)
     map_topic: /map                 # ... latched (map_server.load_map_yaml publishes it)

@@ -110,6 +110,20 @@ void OccupancyGrid::Observe(Cell c, float value, float quality, CellModel model)
   }
 }
 
+void OccupancyGrid::Merge(Cell c, float probability, uint16_t count) {
+  if (!Contains(c) || count == 0) return;
+  const size_t i = Index(c);
+  const uint32_t n = count_[i];
+  if (n == 0) {
+    probability_[i] = probability;
+    count_[i] = count;
+    return;
+  }
+  const float own = static_cast<float>(n), added = static_cast<float>(count);
+  probability_[i] = (probability_[i] * own + probability * added) / (own + added);
+  count_[i] = static_cast<uint16_t>(std::min<uint32_t>(n + count, UINT16_MAX));
+}
+
 std::vector<int8_t> OccupancyGrid::ToOccupancyData() const {
   std::vector<int8_t> data(probability_.size());
   for (size_t i = 0; i < data.size(); ++i) {

@@ -108,6 +108,9 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   l.Get("optimize_every_fraction", loop.optimize_every_fraction, 0.0, 1.0);
   l.Get("live_optimisation_duty", loop.live_optimisation_duty, 0.01, 1.0);
   l.GetInt("apply_lag_nodes", loop.apply_lag_nodes, 0, 1000000);
+  l.GetEnum<MapRebuild>(
+      "map_rebuild", loop.map_rebuild,
+      {{"auto", MapRebuild::kAuto}, {"submaps", MapRebuild::kSubmaps}, {"nodes", MapRebuild::kNodes}});
 
   s.GetEnum<NodeConfig::Mode>(
       "mode", c.mode, {{"mapping", NodeConfig::Mode::kMapping}, {"localization", NodeConfig::Mode::kLocalization}});

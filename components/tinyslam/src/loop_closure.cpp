@@ -12,6 +12,7 @@
 #include <thread>
 #include <utility>
 
+#include "grid/cell_block.hpp"
 #include "posegraph/pose_graph.hpp"
 #include "tinyslam/correlative_matcher.hpp"
 #include "tinyslam/odometry_fusion.hpp"
@@ -44,6 +45,13 @@ std::unique_ptr<grid::OccupancyGrid> EmptyGrid(const MapConfig& map, double size
 void InsertKept(const ScanInserter& inserter, grid::OccupancyGrid& grid, const grid::Pose2& robot_pose,
                 const KeptScan& scan) {
   inserter.Insert(grid, grid::Compose(robot_pose, scan.mount), scan.Ends(), scan.no_return_angles_rad, scan.quality);
+}
+
+// map_rebuild resolved: auto rebuilds from submaps only when the front end matches its local submaps
+// (a resumed session's matches the rebuilt map: TinySlam::Restore).
+bool RebuildsFromSubmaps(const LoopClosureConfig& config, bool resumed) {
+  if (config.map_rebuild != MapRebuild::kAuto) return config.map_rebuild == MapRebuild::kSubmaps;
+  return config.local_front_end && !resumed;
 }
 
 }  // namespace
@@ -94,6 +102,7 @@ class LoopClosure::Backend {
         map_config_(map_config),
         inserter_(map_config),
         base_map_(std::move(base_map)),
+        from_submaps_(RebuildsFromSubmaps(config, base_map_ != nullptr)),
         thread_([this] { Run(); }) {}
 
   ~Backend() {
@@ -161,6 +170,9 @@ class LoopClosure::Backend {
     grid::Point2 origin;
     int width, height;
     std::vector<uint8_t> match_values;  // round(255 * MatchValue), row-major
+    // For the map rebuild: the cells of its nodes but the last, which is the next submap's first,
+    // so every node is merged once (map_rebuild: submaps only).
+    grid::CellBlock map_cells;
   };
   // A closure the search found: the pose of scan node `node` (graph node `scan_graph`) in the frame of
   // the submap with graph node `anchor`.
@@ -263,14 +275,16 @@ class LoopClosure::Backend {
     const grid::Pose2 frame = ScanPose((first + last) / 2);
     const size_t graph_node = graph_.AddNode(frame);
     const std::unique_ptr<grid::OccupancyGrid> grid = EmptyGrid(map_config_, 2 * config_.max_range_m, {0, 0});
+    grid::CellBlock map_cells;
     for (size_t i = first; i <= last; ++i) {
+      if (i == last && from_submaps_) map_cells = grid::CropObserved(*grid);
       const grid::Pose2 in_submap = grid::Between(frame, ScanPose(i));
       InsertKept(inserter_, *grid, in_submap, *scans_[i]);
       graph_.AddEdge({graph_node, scan_graph_[i], in_submap,
                       Information(config_.submap_sigma_xy_m, config_.submap_sigma_yaw_rad), false});
     }
-    FrozenSubmap submap{first,          last,          graph_node,     grid->resolution_m(),
-                        grid->origin(), grid->width(), grid->height(), {}};
+    FrozenSubmap submap{first,         last,           graph_node, grid->resolution_m(), grid->origin(),
+                        grid->width(), grid->height(), {},         std::move(map_cells)};
     submap.match_values.resize(static_cast<size_t>(grid->width()) * static_cast<size_t>(grid->height()));
     for (int y = 0; y < grid->height(); ++y) {
       for (int x = 0; x < grid->width(); ++x) {
@@ -278,7 +292,7 @@ class LoopClosure::Backend {
             static_cast<uint8_t>(std::lround(255.0f * grid->MatchValue({x, y})));
       }
     }
-    working_stats_.memory_bytes += submap.match_values.capacity();
+    working_stats_.memory_bytes += submap.match_values.capacity() + submap.map_cells.MemoryBytes();
     submaps_.push_back(std::move(submap));
     working_stats_.submaps = submaps_.size();
   }
@@ -388,10 +402,19 @@ class LoopClosure::Backend {
     result.last_node = k;
     result.poses.reserve(k + 1);
     for (size_t i = 0; i <= k; ++i) result.poses.push_back(ScanPose(i));
+    const auto rebuild_start = std::chrono::steady_clock::now();
     result.map = base_map_
                      ? std::make_unique<grid::OccupancyGrid>(*base_map_)
                      : EmptyGrid(map_config_, map_config_.initial_size_m, {result.poses[0].x_m, result.poses[0].y_m});
-    for (size_t i = 0; i <= k; ++i) InsertKept(inserter_, *result.map, result.poses[i], *scans_[i]);
+    size_t first_inserted = 0;
+    if (from_submaps_) {
+      // Frozen submaps cover nodes [0, active_first_), each node once.
+      for (const FrozenSubmap& submap : submaps_)
+        grid::MergeBlock(*result.map, graph_.pose(submap.graph_node), submap.map_cells);
+      first_inserted = active_first_;
+    }
+    for (size_t i = first_inserted; i <= k; ++i) InsertKept(inserter_, *result.map, result.poses[i], *scans_[i]);
+    const double rebuild_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - rebuild_start).count();
     closures_since_optimisation_ = 0;
     last_optimised_node_ = k;
     last_optimisation_end_ = std::chrono::steady_clock::now();
@@ -401,6 +424,8 @@ class LoopClosure::Backend {
     working_stats_.max_optimisation_s = std::max(working_stats_.max_optimisation_s, took_s);
     working_stats_.total_optimisation_s += took_s;
     working_stats_.max_solve_s = std::max(working_stats_.max_solve_s, solve_s);
+    working_stats_.max_rebuild_s = std::max(working_stats_.max_rebuild_s, rebuild_s);
+    working_stats_.total_rebuild_s += rebuild_s;
     working_stats_.max_solver_iterations = std::max(working_stats_.max_solver_iterations, solved.iterations);
     return result;
   }
@@ -411,6 +436,7 @@ class LoopClosure::Backend {
   const MapConfig map_config_;
   const ScanInserter inserter_;
   const std::shared_ptr<const grid::OccupancyGrid> base_map_;
+  const bool from_submaps_;  // the map rebuild (map_rebuild, resolved)
 
   // The worker's own state.
   posegraph::PoseGraph graph_;

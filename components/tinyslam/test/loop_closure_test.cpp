@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -100,6 +101,7 @@ struct LoopRun {
   std::vector<grid::Pose2> poses;  // the trajectory, corrected
   LoopClosureStats stats;
   double rmse_m = 0;
+  std::optional<grid::OccupancyGrid> map;  // at the end
 };
 
 LoopRun RunLoop(const TinySlamConfig& config, int laps = 2) {
@@ -119,6 +121,7 @@ LoopRun RunLoop(const TinySlamConfig& config, int laps = 2) {
     run.poses.push_back(update.pose);
   }
   slam.Finish();
+  run.map = *slam.map();
   if (config.loop_closure.enabled) {
     run.poses = slam.ScanPoses();
     run.stats = *slam.loop_closure_stats();
@@ -158,6 +161,83 @@ TEST(LoopClosure, ADeterministicRunGivesTheSamePosesEveryTime) {
     ASSERT_EQ(first.poses[i].yaw_rad, second.poses[i].yaw_rad) << i;
   }
   EXPECT_EQ(first.stats.closures, second.stats.closures);
+}
+
+// The cells of `map` above `threshold` (occupied).
+std::vector<grid::Cell> OccupiedCells(const grid::OccupancyGrid& map, float threshold = 0.7f) {
+  std::vector<grid::Cell> cells;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      if (map.Count({x, y}) > 0 && map.Probability({x, y}) > threshold) cells.push_back({x, y});
+    }
+  }
+  return cells;
+}
+
+// The fraction of `from`'s occupied cells with an occupied cell of `to` within `reach` cells.
+double OccupiedFoundWithin(const grid::OccupancyGrid& from, const grid::OccupancyGrid& to, int reach) {
+  const std::vector<grid::Cell> cells = OccupiedCells(from);
+  size_t found = 0;
+  for (const grid::Cell& c : cells) {
+    const grid::Cell at = to.CellOf(from.CellCenter(c));
+    bool hit = false;
+    for (int dy = -reach; dy <= reach && !hit; ++dy) {
+      for (int dx = -reach; dx <= reach && !hit; ++dx) {
+        const grid::Cell n{at.x + dx, at.y + dy};
+        hit = to.Count(n) > 0 && to.Probability(n) > 0.7f;
+      }
+    }
+    found += hit;
+  }
+  return cells.empty() ? 0.0 : static_cast<double>(found) / static_cast<double>(cells.size());
+}
+
+// The map rebuilt from the frozen submaps at their optimised poses (the default with the local front end) against the
+// one rebuilt from every node's scan: the same trajectory (the front end matches its local submaps, not the rebuilt
+// map), the same walls within a cell, and those walls where the world's are.
+TEST(LoopClosure, TheMapRebuiltFromSubmapsHoldsTheWallsTheNodesDo) {
+  TinySlamConfig by_nodes = OdometryFrontEnd(true, true);
+  by_nodes.loop_closure.map_rebuild = MapRebuild::kNodes;
+  TinySlamConfig by_submaps = by_nodes;
+  by_submaps.loop_closure.map_rebuild = MapRebuild::kSubmaps;
+  const LoopRun nodes = RunLoop(by_nodes);
+  const LoopRun submaps = RunLoop(by_submaps);
+  ASSERT_GT(submaps.stats.corrections, 0u);
+  ASSERT_GT(submaps.stats.submaps, 10u);
+  ASSERT_EQ(nodes.poses.size(), submaps.poses.size());
+  for (size_t i = 0; i < nodes.poses.size(); ++i) {
+    ASSERT_EQ(nodes.poses[i].x_m, submaps.poses[i].x_m) << i;
+    ASSERT_EQ(nodes.poses[i].yaw_rad, submaps.poses[i].yaw_rad) << i;
+  }
+  const double nodes_in_submaps = OccupiedFoundWithin(*nodes.map, *submaps.map, 1);
+  const double submaps_in_nodes = OccupiedFoundWithin(*submaps.map, *nodes.map, 1);
+  // The world's walls, drawn as a map of the same cells.
+  const auto world = LoopWorld();
+  grid::OccupancyGrid walls(0.1, 240, 140, {0, 0}, false);
+  for (int y = 0; y < 140; ++y) {
+    for (int x = 0; x < 240; ++x) {
+      if (world.Occupied(x, y)) walls.Observe({x, y}, 1.0f, 1.0f, grid::CellModel::kModified);
+    }
+  }
+  const double submaps_on_walls = OccupiedFoundWithin(*submaps.map, walls, 2);
+  std::printf(
+      "occupied cells: by nodes %zu, by submaps %zu; within a cell of the other: %.3f / %.3f; submaps' within 2 "
+      "cells of the world's walls: %.3f (by nodes %.3f)\n",
+      OccupiedCells(*nodes.map).size(), OccupiedCells(*submaps.map).size(), nodes_in_submaps, submaps_in_nodes,
+      submaps_on_walls, OccupiedFoundWithin(*nodes.map, walls, 2));
+  EXPECT_GT(nodes_in_submaps, 0.95);
+  EXPECT_GT(submaps_in_nodes, 0.95);
+  EXPECT_GT(submaps_on_walls, 0.95);
+  // Nothing observed is lost: the submaps' map knows the cells the nodes' map knows.
+  size_t known = 0, known_in_both = 0;
+  for (int y = 0; y < nodes.map->height(); ++y) {
+    for (int x = 0; x < nodes.map->width(); ++x) {
+      if (nodes.map->Count({x, y}) == 0) continue;
+      ++known;
+      known_in_both += submaps.map->Count(submaps.map->CellOf(nodes.map->CellCenter({x, y}))) > 0;
+    }
+  }
+  EXPECT_GT(static_cast<double>(known_in_both), 0.98 * static_cast<double>(known));
 }
 
 // An optimisation costs about the graph's size: at a fixed interval a long run's optimisations

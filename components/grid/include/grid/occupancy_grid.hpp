@@ -67,6 +67,11 @@ class OccupancyGrid {
 
   // Applies one observation `value` of quality `quality` to cell `c` (ignored outside the grid).
   void Observe(Cell c, float value, float quality, CellModel model);
+  // Merges a summary of `count` observations whose mean is `probability` into cell `c` (ignored
+  // outside the grid or for count 0): the count-weighted mean of the two, the counts added
+  // (saturating). Exact for the modified cell model, whose cell is the mean of its effective values
+  // (paper Eq. 2); for the base model, whose cell is an exponential blend, it is the mean of the blends.
+  void Merge(Cell c, float probability, uint16_t count);
 
   // nav_msgs/OccupancyGrid data: row-major from the bottom-left cell, -1 for never observed cells,
   // otherwise round(100 p).

@@ -89,6 +89,14 @@ struct OdometryFusionConfig {
 };
 
 // Loop closure: submaps, the closure search and the pose graph (tinyslam/loop_closure.hpp).
+// What loop closure rebuilds the map from after an optimisation.
+enum class MapRebuild {
+  kAuto,     // submaps when the front end matches its local submaps; nodes when it matches the rebuilt
+             // map (local_front_end off, or a resumed session), which must then be exact
+  kSubmaps,  // the frozen submaps' cells at their optimised poses, then the unfrozen nodes' scans
+  kNodes,    // every node's scan at its own optimised pose (exact, a ray trace per scan)
+};
+
 struct LoopClosureConfig {
   bool enabled = true;
   // The front end matches against local submaps of the last scans instead of the global grid
@@ -159,6 +167,7 @@ struct LoopClosureConfig {
   // the front end waiting for the back end if it has not finished; otherwise as soon as it is ready.
   bool deterministic = false;
   int apply_lag_nodes = 10;
+  MapRebuild map_rebuild = MapRebuild::kAuto;
 };
 
 // Localization on a fixed map (tinyslam/localization.hpp): when tracking is lost and how the pose

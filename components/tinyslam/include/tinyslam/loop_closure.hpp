@@ -9,8 +9,9 @@
 //     since the last closure,
 //   - verifies each closure found: the pose it implies agrees with the graph's estimate, or with the
 //     relative pose another recent closure implies,
-//   - optimises the graph with a robust loss on the closures and rebuilds the map from the corrected
-//     node poses.
+//   - optimises the graph with a robust loss on the closures and rebuilds the map: the frozen
+//     submaps' cells merged at their optimised poses, then the scans of the nodes not yet in a frozen
+//     submap (or, with map_rebuild: nodes, every node's scan at its own optimised pose).
 // The front end hands over one node per keyframe and takes back corrections (a rigid transform for
 // the poses after the optimised ones, and the rebuilt map); it never waits for the back end, except in
 // deterministic mode (lossless replay), where a correction found at node n is applied at node
@@ -61,9 +62,11 @@ struct LoopClosureStats {
   double last_optimisation_s = 0;  // solve + map rebuild, wall clock
   double max_optimisation_s = 0;
   double total_optimisation_s = 0;
-  double max_solve_s = 0;         // ... of it the pose graph's solve
+  double max_solve_s = 0;    // ... of it the pose graph's solve
+  double max_rebuild_s = 0;  // ... of it the map rebuild
+  double total_rebuild_s = 0;
   int max_solver_iterations = 0;  // Levenberg-Marquardt iterations of one solve, every stage
-  size_t memory_bytes = 0;        // kept scans + frozen submaps + cached pyramids
+  size_t memory_bytes = 0;        // kept scans + frozen submaps (match values, map cells) + cached pyramids
 };
 
 class LoopClosure {
@@ -79,7 +82,7 @@ class LoopClosure {
   // A correction from the back end, for the front end to apply.
   struct Correction {
     grid::Pose2 transform;                     // the current pose becomes Compose(transform, pose)
-    std::unique_ptr<grid::OccupancyGrid> map;  // rebuilt from the corrected node poses
+    std::unique_ptr<grid::OccupancyGrid> map;  // rebuilt from the corrected submap and node poses
   };
 
   // After the front end put a scan into its map at `pose` (robot, map frame) from `ends` (deskewed
