@@ -5,6 +5,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,64 @@ double PoseGraph::CostAt(const std::vector<grid::Pose2>& poses, double cauchy_sc
 
 double PoseGraph::Cost(double cauchy_scale) const { return CostAt(poses_, cauchy_scale); }
 
+// The normal equations' sparsity, fixed for one Optimize: the unknowns are nodes 1..n-1 (node 0 is
+// the gauge), three each, and every edge adds a full 3 x 3 block for each pair of its non-gauge
+// nodes. Built once, so each iteration adds into the stored values instead of sorting triplets
+// again, and the fill-reducing ordering is computed once for every stage.
+struct PoseGraph::Workspace {
+  Eigen::SparseMatrix<double> hessian;
+  // Per edge, per (p, q) in {from, to}^2: where the block's column c starts in the value array
+  // (its 3 rows follow), or -1 when a node is the gauge.
+  std::vector<std::array<std::array<int, 3>, 4>> block_starts;
+  std::vector<int> diagonal;           // the value index of each unknown's diagonal entry
+  Eigen::SparseMatrix<double> damped;  // the hessian's pattern, the values damped
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+
+  Workspace(const std::vector<Edge>& edges, int unknowns) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(edges.size() * 36 + static_cast<size_t>(unknowns));
+    for (int i = 0; i < unknowns; ++i) triplets.emplace_back(i, i, 0.0);
+    for (const Edge& edge : edges) {
+      for (const size_t a : {edge.from, edge.to}) {
+        for (const size_t b : {edge.from, edge.to}) {
+          if (a == 0 || b == 0) continue;
+          for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c)
+              triplets.emplace_back(3 * static_cast<int>(a - 1) + r, 3 * static_cast<int>(b - 1) + c, 0.0);
+          }
+        }
+      }
+    }
+    hessian.resize(unknowns, unknowns);
+    hessian.setFromTriplets(triplets.begin(), triplets.end());
+    hessian.makeCompressed();
+    const auto index_of = [&](int row, int col) {
+      const int* rows = hessian.innerIndexPtr();
+      const int* found =
+          std::lower_bound(rows + hessian.outerIndexPtr()[col], rows + hessian.outerIndexPtr()[col + 1], row);
+      return static_cast<int>(found - rows);
+    };
+    block_starts.resize(edges.size());
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const size_t nodes[2] = {edges[k].from, edges[k].to};
+      for (int p = 0; p < 2; ++p) {
+        for (int q = 0; q < 2; ++q) {
+          for (int c = 0; c < 3; ++c) {
+            block_starts[k][static_cast<size_t>(2 * p + q)][static_cast<size_t>(c)] =
+                nodes[p] == 0 || nodes[q] == 0
+                    ? -1
+                    : index_of(3 * static_cast<int>(nodes[p] - 1), 3 * static_cast<int>(nodes[q] - 1) + c);
+          }
+        }
+      }
+    }
+    diagonal.resize(static_cast<size_t>(unknowns));
+    for (int i = 0; i < unknowns; ++i) diagonal[static_cast<size_t>(i)] = index_of(i, i);
+    damped = hessian;
+    solver.analyzePattern(damped);
+  }
+};
+
 SolverSummary PoseGraph::Optimize(const SolverOptions& options) {
   // Graduated non-convexity: a robust closure far from the dead-reckoned estimate (metres of drift
   // against centimetres of closure sigma) would get no weight at the target scale from the start.
@@ -89,36 +148,36 @@ SolverSummary PoseGraph::Optimize(const SolverOptions& options) {
   }
   SolverSummary summary;
   summary.initial_cost = CostAt(poses_, options.cauchy_scale);
+  if (poses_.size() < 2 || edges_.empty()) {
+    summary.final_cost = summary.initial_cost;
+    summary.converged = true;
+    return summary;
+  }
+  Workspace workspace(edges_, 3 * static_cast<int>(poses_.size() - 1));
   for (double c = std::max(options.cauchy_scale, 2 * std::sqrt(widest_s)); c > options.cauchy_scale;) {
-    const SolverSummary stage = OptimizeAtScale(options, c, 10);
+    const SolverSummary stage = OptimizeAtScale(options, c, 10, workspace);
     summary.iterations += stage.iterations;
     c = std::max(options.cauchy_scale, c / 2);
     if (c == options.cauchy_scale) break;
   }
-  const SolverSummary last = OptimizeAtScale(options, options.cauchy_scale, options.max_iterations);
+  const SolverSummary last = OptimizeAtScale(options, options.cauchy_scale, options.max_iterations, workspace);
   summary.iterations += last.iterations;
   summary.final_cost = last.final_cost;
   summary.converged = last.converged;
   return summary;
 }
 
-SolverSummary PoseGraph::OptimizeAtScale(const SolverOptions& options, double c, int max_iterations) {
+SolverSummary PoseGraph::OptimizeAtScale(const SolverOptions& options, double c, int max_iterations,
+                                         Workspace& normal) {
   SolverSummary summary;
   summary.initial_cost = summary.final_cost = CostAt(poses_, c);
-  if (poses_.size() < 2 || edges_.empty()) {
-    summary.converged = true;
-    return summary;
-  }
-  // Node 0 is the gauge: the unknowns are nodes 1..n-1, three each.
   const int unknowns = 3 * static_cast<int>(poses_.size() - 1);
+  double* values = normal.hessian.valuePtr();
   double damping = options.initial_damping;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  bool analysed = false;
+  double cost_before = summary.initial_cost;
   for (summary.iterations = 0; summary.iterations < max_iterations;) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(edges_.size() * 36 + static_cast<size_t>(unknowns));
+    std::fill(values, values + normal.hessian.nonZeros(), 0.0);
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(unknowns);
-    for (int i = 0; i < unknowns; ++i) triplets.emplace_back(i, i, 0.0);  // the same pattern every time
     for (size_t k = 0; k < edges_.size(); ++k) {
       const Edge& edge = edges_[k];
       const Linearised l = Linearise(edge, poses_);
@@ -129,37 +188,31 @@ SolverSummary PoseGraph::OptimizeAtScale(const SolverOptions& options, double c,
       const Eigen::Matrix3d* jacobians[2] = {&l.d_from, &l.d_to};
       for (int p = 0; p < 2; ++p) {
         if (nodes[p] == 0) continue;
-        const int row = 3 * static_cast<int>(nodes[p] - 1);
-        gradient.segment<3>(row) += jacobians[p]->transpose() * omega * l.error;
+        const Eigen::Matrix3d weighted = jacobians[p]->transpose() * omega;  // J_p^T Omega
+        gradient.segment<3>(3 * static_cast<Eigen::Index>(nodes[p] - 1)) += weighted * l.error;
         for (int q = 0; q < 2; ++q) {
           if (nodes[q] == 0) continue;
-          const int col = 3 * static_cast<int>(nodes[q] - 1);
-          const Eigen::Matrix3d block = jacobians[p]->transpose() * omega * *jacobians[q];
-          for (int r = 0; r < 3; ++r) {
-            for (int cc = 0; cc < 3; ++cc) triplets.emplace_back(row + r, col + cc, block(r, cc));
+          const Eigen::Matrix3d block = weighted * *jacobians[q];
+          const std::array<int, 3>& starts = normal.block_starts[k][static_cast<size_t>(2 * p + q)];
+          for (int col = 0; col < 3; ++col) {
+            double* column = values + starts[static_cast<size_t>(col)];
+            for (int r = 0; r < 3; ++r) column[r] += block(r, col);
           }
         }
       }
     }
-    Eigen::SparseMatrix<double> hessian(unknowns, unknowns);
-    hessian.setFromTriplets(triplets.begin(), triplets.end());
-    const Eigen::VectorXd diagonal = hessian.diagonal();
-    const double cost_before = CostAt(poses_, c);
     bool improved = false;
     // Levenberg-Marquardt: raise the damping until a step lowers the cost.
     for (int attempt = 0; attempt < 10 && !improved; ++attempt) {
-      Eigen::SparseMatrix<double> damped = hessian;
-      for (int i = 0; i < unknowns; ++i) damped.coeffRef(i, i) += damping * (diagonal(i) + 1e-9);
-      if (!analysed) {
-        solver.analyzePattern(damped);
-        analysed = true;
-      }
-      solver.factorize(damped);
-      if (solver.info() != Eigen::Success) {
+      double* damped_values = normal.damped.valuePtr();
+      std::copy(values, values + normal.hessian.nonZeros(), damped_values);
+      for (const int i : normal.diagonal) damped_values[i] += damping * (values[i] + 1e-9);
+      normal.solver.factorize(normal.damped);
+      if (normal.solver.info() != Eigen::Success) {
         damping *= 10;
         continue;
       }
-      const Eigen::VectorXd step = solver.solve(-gradient);
+      const Eigen::VectorXd step = normal.solver.solve(-gradient);
       std::vector<grid::Pose2> trial = poses_;
       for (size_t n = 1; n < trial.size(); ++n) {
         const Eigen::Index at = 3 * static_cast<Eigen::Index>(n - 1);
@@ -174,7 +227,10 @@ SolverSummary PoseGraph::OptimizeAtScale(const SolverOptions& options, double c,
         improved = true;
         ++summary.iterations;
         summary.final_cost = cost_after;
-        if (cost_before - cost_after <= options.relative_tolerance * cost_before || cost_after < 1e-20) {
+        const bool converged =
+            cost_before - cost_after <= options.relative_tolerance * cost_before || cost_after < 1e-20;
+        cost_before = cost_after;
+        if (converged) {
           summary.converged = true;
           return summary;
         }

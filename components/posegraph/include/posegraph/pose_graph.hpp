@@ -68,8 +68,10 @@ class PoseGraph {
   };
   Linearised Linearise(const Edge& edge, const std::vector<grid::Pose2>& poses) const;
   double CostAt(const std::vector<grid::Pose2>& poses, double cauchy_scale) const;
+  // The normal equations' sparsity and the factorisation's ordering, built once per Optimize.
+  struct Workspace;
   // Levenberg-Marquardt at one Cauchy scale `c`.
-  SolverSummary OptimizeAtScale(const SolverOptions& options, double c, int max_iterations);
+  SolverSummary OptimizeAtScale(const SolverOptions& options, double c, int max_iterations, Workspace& workspace);
 
   std::vector<grid::Pose2> poses_;
   std::vector<Edge> edges_;
