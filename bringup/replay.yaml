@@ -15,6 +15,7 @@ arguments:
   replay.odom_topic: auto         # rosbag2 recordings: the Odometry topic (auto: by type, else /tf)
   replay.image_topic: auto        # rosbag2 recordings: the camera topic (auto: Image, else CompressedImage)
   replay.wait_subscribers: "-1"   # subscribers each waited-for topic needs first (-1: 1 when lossless)
+  replay.laser_mount: dataset     # CARMEN / CoreSLAM logs: X,Y,YAW of the laser on base_link in place of the log's (ddslam eval mount)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
 sigint_timeout_s: 120             # a backend stopped at the end of the data finishes and publishes its results
@@ -44,7 +45,7 @@ processes:
     config: [config/map_server.yaml]
   - name: replay
     executable: ddslam
-    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --scan-topic, $(replay.scan_topic), --odom-topic, $(replay.odom_topic), --image-topic, $(replay.image_topic), --wait-subscribers, $(replay.wait_subscribers), --quiet]
+    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --scan-topic, $(replay.scan_topic), --odom-topic, $(replay.odom_topic), --image-topic, $(replay.image_topic), --wait-subscribers, $(replay.wait_subscribers), --laser-mount, $(replay.laser_mount), --quiet]
     reads: [replay]
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, aruco, slam, map_server]

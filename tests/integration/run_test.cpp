@@ -129,6 +129,87 @@ TEST(RunErrors, AnUnknownBackendAndAMissingDatasetAreNamed) {
   EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
 }
 
+// The `"mount": [x, y, yaw]` of `ddslam eval mount ... --json`, which must exit 0.
+std::array<double, 3> EvalMount(const std::string& dataset, const std::string& trajectory) {
+  ChildProcess eval({BinPath("ddslam"), "eval", "mount", dataset, trajectory, "--json"});
+  EXPECT_EQ(eval.WaitForExit(seconds(60)), 0) << eval.output();
+  const std::string text = eval.output();
+  const size_t at = text.find("\"mount\": [");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no mount in: " << text;
+    return {NAN, NAN, NAN};
+  }
+  std::array<double, 3> mount{};
+  std::istringstream in(text.substr(at + 10));
+  char separator = 0;
+  in >> mount[0] >> separator >> mount[1] >> separator >> mount[2];
+  return mount;
+}
+
+// A log that does not record its laser's mount (CARMEN: the poses are taken as the laser's),
+// calibrated from itself: a run with the matcher alone (odometry fusion off), `ddslam eval mount`
+// on its trajectory against the log's odometry, then a run with the mount found. The Intel robot's
+// laser sits about 9 cm ahead of its rotation centre (the ground-truth relations of its turns in
+// place say 0.096 m, docs/accuracy.md): with the mount given, a turn in place no longer pulls the
+// fused pose toward "no motion", and the relations between scan stamps, scored on the laser's
+// poses, come under 2 cm (0.0236 m without; 0.017-0.0195 m over matcher seeds 1-5).
+TEST(RunLaserMount, CalibratedFromTheIntelLogItselfTheErrorBetweenScanStampsIsUnderTwoCentimetres) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_mount_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", "141"}};
+  const std::string log = SourcePath("tests/data/carmen/intel.clf.gz");
+  ChildProcess matcher(
+      {BinPath("ddslam"), "run", log, "--out", dir + "/matcher", "--set", "tinyslam.odometry_fusion.enabled=false"},
+      env);
+  ASSERT_EQ(matcher.WaitForExit(seconds(240)), 0) << matcher.output();
+  const std::array<double, 3> mount = EvalMount(log, dir + "/matcher/trajectory.tum");
+  EXPECT_NEAR(mount[0], 0.093, 0.01);
+  EXPECT_NEAR(mount[1], 0.0, 0.01);
+  EXPECT_NEAR(mount[2], -0.029, 0.01);
+  char given[96];
+  std::snprintf(given, sizeof given, "%.4f,%.4f,%.4f", mount[0], mount[1], mount[2]);
+  ChildProcess mounted({BinPath("ddslam"), "run", log, "--out", dir + "/mounted", "--laser-mount", given}, env);
+  ASSERT_EQ(mounted.WaitForExit(seconds(240)), 0) << mounted.output();
+  EXPECT_NE(mounted.output().find("of the laser's poses"), std::string::npos) << mounted.output();
+  const std::string metrics = ReadText(dir + "/mounted/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 910) << metrics;
+  EXPECT_EQ(JsonNumber(metrics, "exact_count", "\"relations\""), 97) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.02) << metrics;
+  EXPECT_NEAR(JsonNumber(metrics, "translation_m", "\"relations\""), 0.125, 0.012) << metrics;
+  EXPECT_NE(metrics.find("replay.laser_mount=" + std::string(given).substr(0, 4)), std::string::npos) << metrics;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+// The simulated room's laser sits at [0.1, 0, 0] on the robot: `ddslam eval mount` finds it from a
+// default run's trajectory and the world's noisy odometry. A mount is refused where the dataset has
+// its own (a simulated world) or none to have (MRCLAM's velocity odometry), and a malformed one is named.
+TEST(RunLaserMount, TheSimulatedRoomsMountIsFoundAndAMountIsRefusedWhereItCannotApply) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_mount_sim_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::map<std::string, std::string> env{{"DDSLAM_DOMAIN_ID", "142"}};
+  const std::string world = SourcePath("config/sim/room.yaml");
+  ChildProcess run({BinPath("ddslam"), "run", world, "--out", dir}, env);
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output();
+  const std::array<double, 3> mount = EvalMount(world, dir + "/trajectory.tum");
+  EXPECT_NEAR(mount[0], 0.1, 0.005);
+  EXPECT_NEAR(mount[1], 0.0, 0.005);
+  EXPECT_NEAR(mount[2], 0.0, 0.01);
+
+  ChildProcess own({BinPath("ddslam"), "run", world, "--out", dir + "/unused", "--laser-mount", "0.1,0,0"}, env);
+  EXPECT_EQ(own.WaitForExit(seconds(60)), 3) << own.output();
+  EXPECT_NE(own.output().find("laser.mount"), std::string::npos) << own.output();
+  ChildProcess malformed({BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel.clf.gz"), "--out",
+                          dir + "/unused", "--laser-mount", "0.1,0"},
+                         env);
+  EXPECT_EQ(malformed.WaitForExit(seconds(60)), 2) << malformed.output();
+  EXPECT_NE(malformed.output().find("--laser-mount: '0.1,0' is not X,Y,YAW"), std::string::npos) << malformed.output();
+  ChildProcess velocities(
+      {BinPath("ddslam"), "eval", "mount", SourcePath("tests/data/mrclam/Dataset6"), dir + "/trajectory.tum"});
+  EXPECT_EQ(velocities.WaitForExit(seconds(60)), 3) << velocities.output();
+  EXPECT_NE(velocities.output().find("its odometry carries no pose"), std::string::npos) << velocities.output();
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 // A log whose stamps cannot be replayed (all zero, as many Radish logs) runs on the synthetic clock,
 // 0.1 s per scan. Every third scan of the Intel log is 1-2 m from the one before: at 0.1 s that is
 // faster than the odometry speed check allows, which would take each step for a restarted

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "grid/geometry.hpp"
+
 namespace ddslam::cli {
 
 class CliArgs {
@@ -50,6 +52,22 @@ class CliArgs {
       throw std::invalid_argument(name + ": '" + text + "' is not a finite number");
     }
     return x;
+  }
+  // `--name X,Y,YAW` (metres, metres, radians) as a planar pose; nullopt when absent or equal to
+  // `unset` (the launch graph's spelling of "not given").
+  std::optional<grid::Pose2> Pose(const std::string& name, const std::string& unset = "") {
+    const auto v = Value(name);
+    if (!v || (!unset.empty() && *v == unset)) return std::nullopt;
+    std::vector<double> xs;
+    size_t start = 0;
+    while (true) {
+      const size_t comma = v->find(',', start);
+      xs.push_back(ParseNumber(name, v->substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (xs.size() != 3) throw std::invalid_argument(name + ": '" + *v + "' is not X,Y,YAW (metres, metres, radians)");
+    return grid::Pose2{xs[0], xs[1], xs[2]};
   }
   // `--name N` as a whole number in [min, max].
   int64_t Integer(const std::string& name, int64_t fallback, int64_t min, int64_t max) {

@@ -8,6 +8,8 @@ namespace ddslam::cli {
 datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
   if ((request.format == "auto" || request.format == "rosbag2") && rosbag::IsRosbag(path)) {
     if (request.options.robot != 1) throw datasets::DatasetError(path + ": a rosbag2 recording has one robot");
+    if (request.options.laser_mount)
+      throw datasets::DatasetError(path + ": a rosbag2 recording's laser mount is its own /tf_static");
     rosbag::BagDatasetOptions bag = request.bag;
     bag.skip_bad_messages = bag.skip_bad_messages || request.options.skip_bad_lines;
     return rosbag::ReadBagDataset(path, bag);

@@ -1,6 +1,7 @@
 // `ddslam eval` (see eval_verbs.hpp). Exit codes: 0 done, 2 bad usage, 3 unreadable input.
 #include "eval_verbs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "common/component.hpp"
 #include "datasets/dataset.hpp"
 #include "eval/landmarks.hpp"
+#include "eval/mount_calibration.hpp"
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 
@@ -27,11 +29,23 @@ std::string Json(const eval::ErrorStats& s) {
   return buffer;
 }
 
+// EST.tum read, each pose composed with `--mount X,Y,YAW` when given: the poses of a frame mounted on
+// the estimate's, for a reference of that frame (a CARMEN log's laser).
+eval::Trajectory ReadEstimate(const std::string& path, const std::optional<grid::Pose2>& mount) {
+  eval::Trajectory trajectory = eval::ReadTum(path);
+  if (mount) {
+    for (eval::StampedPose& p : trajectory) p.pose = grid::Compose(p.pose, *mount);
+  }
+  return trajectory;
+}
+
 int Ate(CliArgs& args, bool json) {
   const bool per_pose = args.Flag("--per-pose");
+  const std::optional<grid::Pose2> mount = args.Pose("--mount");
   const auto files = args.Positional();
-  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval ate EST.tum REF.tum [--per-pose] [--json]");
-  const auto r = eval::EvaluateAte(eval::ReadTum(files[0]), eval::ReadTum(files[1]));
+  if (files.size() != 2)
+    throw std::invalid_argument("usage: ddslam eval ate EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]");
+  const auto r = eval::EvaluateAte(ReadEstimate(files[0], mount), eval::ReadTum(files[1]));
   if (json) {
     std::printf(
         "{\"metric\": \"ate\", \"pairs\": %zu, \"rmse_m\": %.6f, \"mean_m\": %.6f, \"max_m\": %.6f, "
@@ -73,9 +87,11 @@ int Rpe(CliArgs& args, bool json) {
 }
 
 int Relations(CliArgs& args, bool json) {
+  const std::optional<grid::Pose2> mount = args.Pose("--mount");
   const auto files = args.Positional();
-  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval relations EST.tum RELATIONS [--json]");
-  const auto r = eval::EvaluateRelations(eval::ReadTum(files[0]), eval::ReadRelations(files[1]));
+  if (files.size() != 2)
+    throw std::invalid_argument("usage: ddslam eval relations EST.tum RELATIONS [--mount X,Y,YAW] [--json]");
+  const auto r = eval::EvaluateRelations(ReadEstimate(files[0], mount), eval::ReadRelations(files[1]));
   if (json) {
     std::printf(
         "{\"metric\": \"relations\", \"outside\": %zu, \"translation_m\": %s, \"rotation_deg\": %s, "
@@ -162,14 +178,73 @@ int Consistency(CliArgs& args, bool json) {
   return kExitOk;
 }
 
+// eval/mount_calibration.hpp: the laser's mount on the base that best explains TRAJ's laser motion
+// against the dataset's odometry, over the steps between TRAJ's consecutive poses.
+int Mount(CliArgs& args, bool json) {
+  const auto files = args.Positional();
+  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval mount DATASET TRAJ.tum [--json]");
+  const eval::Trajectory trajectory = eval::ReadTum(files[1]);
+  const datasets::Dataset dataset = datasets::ReadDataset(files[0], datasets::DetectFormat(files[0]));
+  if (dataset.odometry != datasets::OdometryKind::kPose) {
+    throw std::runtime_error(files[0] + ": its odometry carries no pose (" +
+                             datasets::OdometryKindName(dataset.odometry) +
+                             "); the mount needs the base's dead-reckoned pose");
+  }
+  eval::Trajectory odometry;
+  for (const datasets::Record& record : dataset.records) {
+    if (const auto* o = std::get_if<datasets::OdometryRecord>(&record)) odometry.push_back({o->stamp_s, o->pose});
+  }
+  std::stable_sort(odometry.begin(), odometry.end(),
+                   [](const eval::StampedPose& a, const eval::StampedPose& b) { return a.stamp_s < b.stamp_s; });
+  odometry.erase(
+      std::unique(odometry.begin(), odometry.end(),
+                  [](const eval::StampedPose& a, const eval::StampedPose& b) { return a.stamp_s == b.stamp_s; }),
+      odometry.end());
+  // TRAJ holds the base's poses; the laser's are those composed with the dataset's declared mount.
+  std::vector<eval::MountStep> steps;
+  for (size_t i = 1; i < trajectory.size(); ++i) {
+    const std::optional<grid::Pose2> from = eval::PoseAt(odometry, trajectory[i - 1].stamp_s);
+    const std::optional<grid::Pose2> to = eval::PoseAt(odometry, trajectory[i].stamp_s);
+    if (!from || !to) continue;
+    steps.push_back(
+        {grid::Between(*from, *to), grid::Between(grid::Compose(trajectory[i - 1].pose, dataset.laser_mount),
+                                                  grid::Compose(trajectory[i].pose, dataset.laser_mount))});
+  }
+  if (steps.size() < 3) {
+    throw std::runtime_error(files[1] + ": " + std::to_string(steps.size()) + " steps within the odometry of " +
+                             files[0] + " (at least 3 needed)");
+  }
+  const eval::MountCalibration c = eval::EstimateLaserMount(steps);
+  if (json) {
+    std::printf(
+        "{\"metric\": \"mount\", \"steps\": %zu, \"downweighted_steps\": %zu, \"turned_rad\": %.6f, "
+        "\"mount\": [%.6f, %.6f, %.6f], \"sigma\": [%.6f, %.6f, %.6f], \"odometry_scale\": %.6f, "
+        "\"residual_rms_m\": %.6f}\n",
+        c.steps, c.downweighted_steps, c.turned_rad, c.mount.x_m, c.mount.y_m, c.mount.yaw_rad, c.sigma_x_m,
+        c.sigma_y_m, c.sigma_yaw_rad, c.odometry_scale, c.residual_rms_m);
+  } else {
+    std::printf(
+        "laser mount on %s from %zu steps (%.1f rad turned, %zu down-weighted): x %.4f +- %.4f m, y %.4f +- %.4f m, "
+        "yaw %.4f +- %.4f rad; odometry scale %.4f (its distance per distance driven); residual rms %.4f m\n"
+        "  replay with it: --laser-mount %.4f,%.4f,%.4f\n",
+        dataset.frames.base.c_str(), c.steps, c.turned_rad, c.downweighted_steps, c.mount.x_m, c.sigma_x_m, c.mount.y_m,
+        c.sigma_y_m, c.mount.yaw_rad, c.sigma_yaw_rad, c.odometry_scale, c.residual_rms_m, c.mount.x_m, c.mount.y_m,
+        c.mount.yaw_rad);
+  }
+  return kExitOk;
+}
+
 void Usage() {
-  std::cout << "usage: ddslam eval METRIC ... [--json]\n\n"
-               "  ate EST.tum REF.tum [--per-pose]     absolute trajectory error after SE(2) alignment\n"
-               "  rpe EST.tum REF.tum [--delta D]      relative pose error over D metres (m/m, rad/m)\n"
-               "  relations EST.tum RELATIONS          Kuemmerle et al. 2009 relations error\n"
-               "  landmarks EST.csv REF                landmark SSE/RMSE after Kabsch alignment\n"
-               "  consistency DATASET TRAJ.tum [--near M] [--cap M]\n"
-               "                                       how well the scans placed by TRAJ agree (no reference)\n";
+  std::cout
+      << "usage: ddslam eval METRIC ... [--json]\n\n"
+         "  ate EST.tum REF.tum [--per-pose]     absolute trajectory error after SE(2) alignment\n"
+         "  rpe EST.tum REF.tum [--delta D]      relative pose error over D metres (m/m, rad/m)\n"
+         "  relations EST.tum RELATIONS          Kuemmerle et al. 2009 relations error\n"
+         "  landmarks EST.csv REF                landmark SSE/RMSE after Kabsch alignment\n"
+         "  consistency DATASET TRAJ.tum [--near M] [--cap M]\n"
+         "                                       how well the scans placed by TRAJ agree (no reference)\n"
+         "  mount DATASET TRAJ.tum                 the laser's mount on the base from TRAJ and the odometry\n"
+         "                                       (hand-eye calibration; TRAJ from a run with odometry fusion off)\n";
 }
 
 }  // namespace
@@ -188,6 +263,7 @@ int EvalMain(int argc, char** argv) {
     if (metric == "relations") return Relations(args, json);
     if (metric == "landmarks") return Landmarks(args, json);
     if (metric == "consistency") return Consistency(args, json);
+    if (metric == "mount") return Mount(args, json);
     std::cerr << "ddslam eval: unknown metric '" << metric << "'\n";
     Usage();
     return kExitConfig;

@@ -69,7 +69,8 @@ struct ReplayOptions {
   bool sort_stamps = false;  // publish in stamp order (stable) instead of file order
   // Topics whose subscribers must be there before sending (--wait-for a,b; empty: every topic sent).
   std::vector<std::string> wait_for;
-  double synthetic_scan_period_s = 0.1;  // CARMEN logs whose stamps are degenerate replay on this clock
+  double synthetic_scan_period_s = 0.1;    // CARMEN logs whose stamps are degenerate replay on this clock
+  std::optional<grid::Pose2> laser_mount;  // CARMEN and CoreSLAM logs: in place of the format's
   // Image folders and videos.
   std::string calibration;  // a calibration file for their camera_info
   bool compressed = false;  // jpeg on /camera/image_raw/compressed instead of raw frames
@@ -153,6 +154,7 @@ datasets::Dataset Load(const ReplayOptions& o, const std::string& path) {
   request.options.robot = o.robot;
   request.options.skip_bad_lines = o.skip_bad_lines;
   request.options.synthetic_scan_period_s = o.synthetic_scan_period_s;
+  request.options.laser_mount = o.laser_mount;
   request.bag.scan_topic = o.scan_topic;
   request.bag.odom_topic = o.odom_topic;
   request.bag.image_topic = o.image_topic;
@@ -519,6 +521,7 @@ int ReplayMain(int argc, char** argv) {
     options.sort_stamps = args.Flag("--sort-stamps");
     if (const auto topics = args.Value("--wait-for")) options.wait_for = TopicList(*topics);
     options.synthetic_scan_period_s = args.Number("--synthetic-scan-period", options.synthetic_scan_period_s);
+    options.laser_mount = args.Pose("--laser-mount", "dataset");
     options.calibration = args.Value("--calibration").value_or("");
     options.compressed = args.Flag("--compressed");
     options.image_fps = args.Number("--fps", options.image_fps);
@@ -545,7 +548,9 @@ int ReplayMain(int argc, char** argv) {
        "original "
        "stamps. Flags: --rate R (1 = real time; 'lossless' = --lossless), --lossless, --start S, --duration D, "
        "--quiet, --skip-bad-lines (or --bad-lines stop|skip), --sort-stamps, --synthetic-scan-period S (logs "
-       "with degenerate stamps; default 0.1), --wait-subscribers N, --wait-for all|TOPIC,TOPIC (which topics' "
+       "with degenerate stamps; default 0.1), --laser-mount X,Y,YAW (CARMEN and CoreSLAM logs: where the laser sits "
+       "on base_link, published on /tf_static in place of the format's; see ddslam eval mount), --wait-subscribers N, "
+       "--wait-for all|TOPIC,TOPIC (which topics' "
        "subscribers to wait for; default all), --format carmen|coreslam|mrclam|simulation|rosbag2 (default: "
        "detected), --robot N. rosbag2 recordings (a bag directory, .mcap or .db3): --scan-topic T, --odom-topic T, "
        "--image-topic T (default: chosen by type; odometry from /tf when there is no Odometry topic). Image folders "

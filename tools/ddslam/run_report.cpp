@@ -70,7 +70,11 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
 
     std::optional<eval::RelationsResult> relations;
     if (!relations_path.empty() && r.trajectory.size() >= 2) {
-      relations = eval::EvaluateRelations(r.trajectory, eval::ReadRelations(relations_path));
+      eval::Trajectory scored = r.trajectory;
+      if (r.relations_mount) {
+        for (eval::StampedPose& p : scored) p.pose = grid::Compose(p.pose, *r.relations_mount);
+      }
+      relations = eval::EvaluateRelations(scored, eval::ReadRelations(relations_path));
     }
     std::optional<eval::AteResult> ate;
     std::optional<eval::RpeResult> rpe;
@@ -133,6 +137,11 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
               << "- on the " << relations->translation_exact_m.count << " relations between scan stamps: translation "
               << relations->translation_exact_m.mean << " m, rotation " << relations->rotation_exact_deg.mean
               << " deg\n";
+      if (r.relations_mount) {
+        summary << "  (of the laser's poses: the trajectory composed with the laser mount given, ["
+                << r.relations_mount->x_m << ", " << r.relations_mount->y_m << ", " << r.relations_mount->yaw_rad
+                << "])\n";
+      }
     }
     if (ate) {
       summary << "- ATE against the ground truth (SE(2)-aligned, " << ate->pairs << " poses): rmse " << ate->rmse_m

@@ -1,6 +1,7 @@
 #pragma once
 // What `ddslam run` collected, and the files it writes from it: trajectory.tum, landmarks.csv,
 // map.png, metrics.json and report.md (with the summary printed to stdout).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct RunRecord {
   eval::LandmarkPositions landmarks;   // the backend's final /landmark_map (landmark backends)
   eval::Trajectory ground_truth;       // from the dataset, when it has one
   eval::LandmarkPositions landmark_truth;
+  // The relations are of the poses the log's scans were placed at, the laser's (CARMEN): with a
+  // laser mount given (--laser-mount), the trajectory (base_link) is composed with it before scoring.
+  std::optional<grid::Pose2> relations_mount;
 };
 
 // Writes the result files into `out_dir`; `relations_path` (may be empty) is the reference the

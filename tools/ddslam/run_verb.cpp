@@ -52,8 +52,9 @@ struct RunOptions {
   std::vector<std::string> sets;
   bool verbose = false;
   bool skip_bad_lines = false;
-  bool record = false;     // DIR/run.mcap: every topic of the run
-  std::string scan_topic;  // rosbag2 recordings: the topics to take (empty: by type)
+  std::optional<grid::Pose2> laser_mount;  // --laser-mount: CARMEN / CoreSLAM logs
+  bool record = false;                     // DIR/run.mcap: every topic of the run
+  std::string scan_topic;                  // rosbag2 recordings: the topics to take (empty: by type)
   std::string odom_topic;
   std::string image_topic;
 };
@@ -115,6 +116,7 @@ DatasetSummary Summarise(const RunOptions& o) {
   DatasetRequest request;
   request.options.robot = o.robot < 0 ? 1 : o.robot;
   request.options.skip_bad_lines = o.skip_bad_lines;
+  request.options.laser_mount = o.laser_mount;
   request.bag.scan_topic = o.scan_topic;
   request.bag.odom_topic = o.odom_topic;
   request.bag.image_topic = o.image_topic;
@@ -195,6 +197,12 @@ int Run(const RunOptions& o) {
                           : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
                             "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
+  if (o.laser_mount) {
+    char mount[96];
+    std::snprintf(mount, sizeof mount, "replay.laser_mount=%.9g,%.9g,%.9g", o.laser_mount->x_m, o.laser_mount->y_m,
+                  o.laser_mount->yaw_rad);
+    overrides.push_back(mount);
+  }
   if (!o.scan_topic.empty()) overrides.push_back("replay.scan_topic=" + o.scan_topic);
   if (!o.odom_topic.empty()) overrides.push_back("replay.odom_topic=" + o.odom_topic);
   if (!o.image_topic.empty()) overrides.push_back("replay.image_topic=" + o.image_topic);
@@ -237,6 +245,7 @@ int Run(const RunOptions& o) {
   record.data_span_s = dataset.last_s - dataset.first_s;
   record.ground_truth = dataset.ground_truth;
   record.landmark_truth = dataset.landmarks;
+  if (dataset.format_name == "carmen") record.relations_mount = o.laser_mount;
   size_t events = 0;
   size_t waiting = 0;  // received by the backend, not yet accounted for
   bool have_map = false;
@@ -385,19 +394,21 @@ int Run(const RunOptions& o) {
 }
 
 void Usage() {
-  std::cout << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
-               "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
-               "                  [--scan-topic T] [--odom-topic T] [--image-topic T]\n\n"
-               "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
-               "world such as config/sim/room.yaml, a rosbag2 recording: a bag directory, .mcap or .db3) losslessly "
-               "through the real process graph (bringup/replay.yaml),\n"
-               "drains it in order, saves the map (backends with a grid) and writes DIR/map.yaml, map.pgm, map.png,\n"
-               "trajectory.tum, landmarks.csv (landmark backends), metrics.json, report.md and processes.log\n"
-               "(default DIR: ddslam_run). --set goes to the graph; every process checks its configuration before\n"
-               "any starts. --skip-bad-lines skips (and counts) malformed dataset lines, a line cut off at the end\n"
-               "of the file included. --record writes every topic of the run to DIR/run.mcap. Bags: --scan-topic,\n"
-               "--odom-topic and --image-topic choose the topics (default: by type; odometry from /tf without an "
-               "Odometry topic).\n";
+  std::cout
+      << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
+         "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
+         "                  [--scan-topic T] [--odom-topic T] [--image-topic T] [--laser-mount X,Y,YAW]\n\n"
+         "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
+         "world such as config/sim/room.yaml, a rosbag2 recording: a bag directory, .mcap or .db3) losslessly "
+         "through the real process graph (bringup/replay.yaml),\n"
+         "drains it in order, saves the map (backends with a grid) and writes DIR/map.yaml, map.pgm, map.png,\n"
+         "trajectory.tum, landmarks.csv (landmark backends), metrics.json, report.md and processes.log\n"
+         "(default DIR: ddslam_run). --set goes to the graph; every process checks its configuration before\n"
+         "any starts. --skip-bad-lines skips (and counts) malformed dataset lines, a line cut off at the end\n"
+         "of the file included. --record writes every topic of the run to DIR/run.mcap. Bags: --scan-topic,\n"
+         "--odom-topic and --image-topic choose the topics (default: by type; odometry from /tf without an "
+         "Odometry topic). --laser-mount gives a CARMEN or CoreSLAM log the laser's place on base_link (metres,\n"
+         "metres, radians; see ddslam eval mount); a CARMEN log's relations are then scored on the laser's poses.\n";
 }
 
 }  // namespace
@@ -416,6 +427,7 @@ int RunMain(int argc, char** argv) {
     o.robot = static_cast<int>(args.Number("--robot", -1));
     o.verbose = args.Flag("--verbose");
     o.skip_bad_lines = args.Flag("--skip-bad-lines");
+    o.laser_mount = args.Pose("--laser-mount");
     o.record = args.Flag("--record");
     o.scan_topic = args.Value("--scan-topic").value_or("");
     o.odom_topic = args.Value("--odom-topic").value_or("");

@@ -1,6 +1,7 @@
 // Format detection and dispatch (see dataset.hpp).
 #include "datasets/dataset.hpp"
 
+#include <cmath>
 #include <memory>
 
 #include "common/config.hpp"
@@ -58,6 +59,15 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     throw DatasetError(path + ": robot " + std::to_string(o.robot) + ": a " + FormatName(format) +
                        " log has one robot");
   }
+  if (o.laser_mount && format != Format::kCarmen && format != Format::kCoreslam) {
+    throw DatasetError(
+        path + ": a laser mount can be given only to a CARMEN or CoreSLAM log (" + std::string(FormatName(format)) +
+        (format == Format::kSimulation ? ": the world gives its own, laser.mount)" : ": it has no laser)"));
+  }
+  if (o.laser_mount && !(std::isfinite(o.laser_mount->x_m) && std::isfinite(o.laser_mount->y_m) &&
+                         std::isfinite(o.laser_mount->yaw_rad))) {
+    throw DatasetError(path + ": the laser mount must be finite");
+  }
   if (format == Format::kMrclam) {
     MrclamOptions options;
     options.robot = o.robot;
@@ -110,6 +120,14 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
       AddNote(out, "ignored " + std::to_string(log.unstamped_odometry) +
                        " ODOM lines with zero stamps (corrected poses; each scan line carries its odometry)");
     }
+  }
+  if (o.laser_mount) {
+    out.laser_mount = *o.laser_mount;
+    AddNote(out, "the laser mount given: [" + std::to_string(out.laser_mount.x_m) + ", " +
+                     std::to_string(out.laser_mount.y_m) + ", " + std::to_string(out.laser_mount.yaw_rad) + "]");
+  }
+  for (Record& record : out.records) {
+    if (auto* scan = std::get_if<LaserRecord>(&record)) scan->mount = out.laser_mount;
   }
   if (format == Format::kCarmen || format == Format::kCoreslam) {
     if (const auto why = DegenerateStamps(out.records)) {

@@ -152,5 +152,40 @@ TEST(Dataset, FormatsAreDetectedFromTheContent) {
   EXPECT_EQ(ReadDataset(DataDir() + "/mrclam_tiny", Format::kMrclam).odometry, OdometryKind::kVelocity);
 }
 
+// A log that does not record its laser's mount can be given one (ddslam eval mount finds it):
+// every scan then carries it; formats with their own mount or without a laser refuse it.
+TEST(DatasetLaserMount, AGivenMountReachesEveryScanAndIsRefusedWhereTheFormatHasItsOwnOrNoLaser) {
+  const std::string carmen = ::testing::TempDir() + "/mounted.log";
+  std::ofstream out(carmen);
+  for (int i = 0; i < 3; ++i)
+    out << "FLASER 4 1 1 1 1 " << 0.1 * i << " 0 0 " << 0.1 * i << " 0 0 " << i << " host 0\n";
+  out.close();
+  EXPECT_DOUBLE_EQ(ReadDataset(carmen, Format::kCarmen).laser_mount.x_m, 0.0);  // the poses are the laser's
+  DatasetOptions given;
+  given.laser_mount = grid::Pose2{0.093, -0.001, -0.029};
+  const Dataset d = ReadDataset(carmen, Format::kCarmen, given);
+  EXPECT_DOUBLE_EQ(d.laser_mount.x_m, 0.093);
+  EXPECT_DOUBLE_EQ(d.laser_mount.yaw_rad, -0.029);
+  size_t scans = 0;
+  for (const Record& r : d.records) {
+    if (const auto* scan = std::get_if<LaserRecord>(&r)) {
+      ++scans;
+      EXPECT_DOUBLE_EQ(scan->mount.x_m, 0.093);
+      EXPECT_DOUBLE_EQ(scan->mount.y_m, -0.001);
+    }
+  }
+  EXPECT_EQ(scans, 3u);
+  EXPECT_NE(d.notes.find("the laser mount given"), std::string::npos) << d.notes;
+  EXPECT_DOUBLE_EQ(ReadDataset(Fixture(), Format::kCoreslam, given).laser_mount.x_m, 0.093);  // in place of 0.145
+  try {
+    ReadDataset(DataDir() + "/mrclam_tiny", Format::kMrclam, given);
+    FAIL() << "MRCLAM has no laser";
+  } catch (const DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("only to a CARMEN or CoreSLAM log"), std::string::npos) << e.what();
+  }
+  given.laser_mount->x_m = std::nan("");
+  EXPECT_THROW(ReadDataset(carmen, Format::kCarmen, given), DatasetError);
+}
+
 }  // namespace
 }  // namespace ddslam::datasets

@@ -3,6 +3,7 @@
 // what its reader produced in a common shape, for `ddslam replay`, `ddslam run` and the offline tools.
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,11 @@ struct DatasetOptions {
   // CARMEN and CoreSLAM logs whose stamps cannot be replayed (datasets/synthetic_clock.hpp) replay on
   // a synthetic clock: scan k at (k + 1) * this.
   double synthetic_scan_period_s = 0.1;
+  // Where the laser sits on the base, in place of the format's (CARMEN: none, its poses taken as
+  // the laser's; CoreSLAM: 0.145 m ahead): for a log that does not record it, e.g. from `ddslam eval
+  // mount`. Formats that give their own (a simulated world's laser.mount, a bag's /tf_static) or
+  // have no laser (MRCLAM) refuse it.
+  std::optional<grid::Pose2> laser_mount;
 };
 
 // How a dataset's robot reports its motion (what `ddslam replay` publishes and how the odometry
@@ -56,7 +62,8 @@ struct Dataset {
   OdometryKind odometry = OdometryKind::kPose;
   DatasetFrames frames;
   // Where the laser sits on the base (frames.base -> frames.laser): the simulator's configured mount,
-  // the CoreSLAM robot's 0.145 m, 0 for CARMEN logs (their poses are the laser's).
+  // the CoreSLAM robot's 0.145 m, 0 for CARMEN logs (their poses are the laser's), or
+  // DatasetOptions::laser_mount. Every LaserRecord's mount is this.
   grid::Pose2 laser_mount;
   size_t skipped_lines = 0;
   std::vector<std::string> skipped_reasons;
