@@ -101,7 +101,8 @@ struct LoopRun {
   std::vector<grid::Pose2> poses;  // the trajectory, corrected
   LoopClosureStats stats;
   double rmse_m = 0;
-  std::optional<grid::OccupancyGrid> map;  // at the end
+  std::optional<grid::OccupancyGrid> running_map;  // after the last scan, before Finish
+  std::optional<grid::OccupancyGrid> map;          // at the end
 };
 
 LoopRun RunLoop(const TinySlamConfig& config, int laps = 2) {
@@ -120,6 +121,7 @@ LoopRun RunLoop(const TinySlamConfig& config, int laps = 2) {
     EXPECT_TRUE(update.accepted) << update.rejection;
     run.poses.push_back(update.pose);
   }
+  run.running_map = *slam.map();
   slam.Finish();
   run.map = *slam.map();
   if (config.loop_closure.enabled) {
@@ -192,9 +194,12 @@ double OccupiedFoundWithin(const grid::OccupancyGrid& from, const grid::Occupanc
   return cells.empty() ? 0.0 : static_cast<double>(found) / static_cast<double>(cells.size());
 }
 
-// The map rebuilt from the frozen submaps at their optimised poses (the default with the local front end) against the
-// one rebuilt from every node's scan: the same trajectory (the front end matches its local submaps, not the rebuilt
-// map), the same walls within a cell, and those walls where the world's are.
+// The map rebuilt from the frozen submaps at their optimised poses (the default with the local
+// front end) against the one rebuilt from every node's scan, as each run holds it after its last
+// scan: the same trajectory (the front end matches its local submaps, not the rebuilt map), the
+// same walls within a cell, and those walls where the world's are. At the end of the data the
+// submaps' run rebuilds from every node, as the nodes' run does when (as here) a closure came after
+// its last optimisation: the maps that are saved are the same.
 TEST(LoopClosure, TheMapRebuiltFromSubmapsHoldsTheWallsTheNodesDo) {
   TinySlamConfig by_nodes = OdometryFrontEnd(true, true);
   by_nodes.loop_closure.map_rebuild = MapRebuild::kNodes;
@@ -202,15 +207,19 @@ TEST(LoopClosure, TheMapRebuiltFromSubmapsHoldsTheWallsTheNodesDo) {
   by_submaps.loop_closure.map_rebuild = MapRebuild::kSubmaps;
   const LoopRun nodes = RunLoop(by_nodes);
   const LoopRun submaps = RunLoop(by_submaps);
-  ASSERT_GT(submaps.stats.corrections, 0u);
+  ASSERT_GT(submaps.stats.corrections, 1u);
   ASSERT_GT(submaps.stats.submaps, 10u);
   ASSERT_EQ(nodes.poses.size(), submaps.poses.size());
   for (size_t i = 0; i < nodes.poses.size(); ++i) {
     ASSERT_EQ(nodes.poses[i].x_m, submaps.poses[i].x_m) << i;
     ASSERT_EQ(nodes.poses[i].yaw_rad, submaps.poses[i].yaw_rad) << i;
   }
-  const double nodes_in_submaps = OccupiedFoundWithin(*nodes.map, *submaps.map, 1);
-  const double submaps_in_nodes = OccupiedFoundWithin(*submaps.map, *nodes.map, 1);
+  const grid::OccupancyGrid& merged = *submaps.running_map;
+  const grid::OccupancyGrid& exact = *nodes.running_map;
+  // The merged map is not the exact one (else this case would test nothing)...
+  ASSERT_NE(merged.probability_cells(), exact.probability_cells());
+  const double exact_in_merged = OccupiedFoundWithin(exact, merged, 1);
+  const double merged_in_exact = OccupiedFoundWithin(merged, exact, 1);
   // The world's walls, drawn as a map of the same cells.
   const auto world = LoopWorld();
   grid::OccupancyGrid walls(0.1, 240, 140, {0, 0}, false);
@@ -219,25 +228,29 @@ TEST(LoopClosure, TheMapRebuiltFromSubmapsHoldsTheWallsTheNodesDo) {
       if (world.Occupied(x, y)) walls.Observe({x, y}, 1.0f, 1.0f, grid::CellModel::kModified);
     }
   }
-  const double submaps_on_walls = OccupiedFoundWithin(*submaps.map, walls, 2);
+  const double merged_on_walls = OccupiedFoundWithin(merged, walls, 2);
   std::printf(
       "occupied cells: by nodes %zu, by submaps %zu; within a cell of the other: %.3f / %.3f; submaps' within 2 "
       "cells of the world's walls: %.3f (by nodes %.3f)\n",
-      OccupiedCells(*nodes.map).size(), OccupiedCells(*submaps.map).size(), nodes_in_submaps, submaps_in_nodes,
-      submaps_on_walls, OccupiedFoundWithin(*nodes.map, walls, 2));
-  EXPECT_GT(nodes_in_submaps, 0.95);
-  EXPECT_GT(submaps_in_nodes, 0.95);
-  EXPECT_GT(submaps_on_walls, 0.95);
-  // Nothing observed is lost: the submaps' map knows the cells the nodes' map knows.
+      OccupiedCells(exact).size(), OccupiedCells(merged).size(), exact_in_merged, merged_in_exact, merged_on_walls,
+      OccupiedFoundWithin(exact, walls, 2));
+  // ... but holds the same walls, where the world has them.
+  EXPECT_GT(exact_in_merged, 0.95);
+  EXPECT_GT(merged_in_exact, 0.95);
+  EXPECT_GT(merged_on_walls, 0.95);
+  // Nothing observed is lost: the merged map knows the cells the exact one knows.
   size_t known = 0, known_in_both = 0;
-  for (int y = 0; y < nodes.map->height(); ++y) {
-    for (int x = 0; x < nodes.map->width(); ++x) {
-      if (nodes.map->Count({x, y}) == 0) continue;
+  for (int y = 0; y < exact.height(); ++y) {
+    for (int x = 0; x < exact.width(); ++x) {
+      if (exact.Count({x, y}) == 0) continue;
       ++known;
-      known_in_both += submaps.map->Count(submaps.map->CellOf(nodes.map->CellCenter({x, y}))) > 0;
+      known_in_both += merged.Count(merged.CellOf(exact.CellCenter({x, y}))) > 0;
     }
   }
   EXPECT_GT(static_cast<double>(known_in_both), 0.98 * static_cast<double>(known));
+  // The end of the data rebuilds from every node.
+  EXPECT_EQ(submaps.map->probability_cells(), nodes.map->probability_cells());
+  EXPECT_EQ(submaps.map->count_cells(), nodes.map->count_cells());
 }
 
 // An optimisation costs about the graph's size: at a fixed interval a long run's optimisations

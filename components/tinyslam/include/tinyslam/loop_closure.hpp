@@ -11,7 +11,8 @@
 //     relative pose another recent closure implies,
 //   - optimises the graph with a robust loss on the closures and rebuilds the map: the frozen
 //     submaps' cells merged at their optimised poses, then the scans of the nodes not yet in a frozen
-//     submap (or, with map_rebuild: nodes, every node's scan at its own optimised pose).
+//     submap (or, with map_rebuild: nodes, every node's scan at its own optimised pose); at the
+//     end of the data (Finish) always every node's scan: the map that is saved is exact.
 // The front end hands over one node per keyframe and takes back corrections (a rigid transform for
 // the poses after the optimised ones, and the rebuilt map); it never waits for the back end, except in
 // deterministic mode (lossless replay), where a correction found at node n is applied at node
@@ -90,7 +91,8 @@ class LoopClosure {
   // enough since the last one) and returns the back end's newest correction, if one is due.
   std::optional<Correction> AddScan(const grid::Pose2& pose, const Scan& scan, const std::vector<BeamEnd>& ends,
                                     float quality, const std::vector<float>& no_return_angles_rad);
-  // The end of the data: waits for the back end, optimises what is left and returns the correction.
+  // The end of the data: waits for the back end, optimises what is left and returns the correction,
+  // its map rebuilt from every node.
   std::optional<Correction> Finish();
 
   // Every scan's pose since construction, with the corrections applied (the trajectory).
