@@ -243,6 +243,12 @@ TEST(EvalCli, ConsistencyNamesAMissingFileABadOptionAndATrajectoryThatMissesTheL
   ChildProcess disjoint({BinPath("ddslam"), "eval", "consistency", files.log, elsewhere});
   EXPECT_EQ(disjoint.WaitForExit(seconds(30)), 3);
   EXPECT_NE(disjoint.output().find("no pose at any scan stamp"), std::string::npos) << disjoint.output();
+  // A bag (here only its magic) is named as one, not misread as a CARMEN log.
+  const std::string bag = ::testing::TempDir() + "consistency_bag.mcap";
+  std::ofstream(bag, std::ios::binary) << "\x89MCAP0\r\n";
+  ChildProcess recording({BinPath("ddslam"), "eval", "consistency", bag, files.truth});
+  EXPECT_EQ(recording.WaitForExit(seconds(30)), 3);
+  EXPECT_NE(recording.output().find("a rosbag2 recording"), std::string::npos) << recording.output();
 }
 
 }  // namespace

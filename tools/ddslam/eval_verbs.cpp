@@ -16,6 +16,7 @@
 #include "eval/mount_calibration.hpp"
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
+#include "rosbag/bag_reader.hpp"
 
 namespace ddslam::cli {
 namespace {
@@ -32,11 +33,7 @@ std::string Json(const eval::ErrorStats& s) {
 // EST.tum read, each pose composed with `--mount X,Y,YAW` when given: the poses of a frame mounted on
 // the estimate's, for a reference of that frame (a CARMEN log's laser).
 eval::Trajectory ReadEstimate(const std::string& path, const std::optional<grid::Pose2>& mount) {
-  eval::Trajectory trajectory = eval::ReadTum(path);
-  if (mount) {
-    for (eval::StampedPose& p : trajectory) p.pose = grid::Compose(p.pose, *mount);
-  }
-  return trajectory;
+  return mount ? eval::Mounted(eval::ReadTum(path), *mount) : eval::ReadTum(path);
 }
 
 int Ate(CliArgs& args, bool json) {
@@ -130,6 +127,16 @@ int Landmarks(CliArgs& args, bool json) {
   return kExitOk;
 }
 
+// A dataset whose scans and odometry are decoded (a bag's messages are replayed as recorded, not
+// decoded: refused by name rather than misread as a CARMEN log).
+datasets::Dataset ReadDecodedDataset(const std::string& path) {
+  if (rosbag::IsRosbag(path))
+    throw std::runtime_error(path +
+                             ": a rosbag2 recording; ddslam eval reads CARMEN, CoreSLAM, MRCLAM and simulated "
+                             "worlds");
+  return datasets::ReadDataset(path, datasets::DetectFormat(path));
+}
+
 // Eq. (1) of eval/scan_consistency.hpp: the dataset's scans placed by the trajectory (interpolated at
 // each scan's stamp; scans outside its span are left out and counted).
 int Consistency(CliArgs& args, bool json) {
@@ -144,7 +151,7 @@ int Consistency(CliArgs& args, bool json) {
   if (files.size() != 2)
     throw std::invalid_argument("usage: ddslam eval consistency DATASET TRAJ.tum [--near M] [--cap M] [--json]");
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
-  const datasets::Dataset dataset = datasets::ReadDataset(files[0], datasets::DetectFormat(files[0]));
+  const datasets::Dataset dataset = ReadDecodedDataset(files[0]);
   std::vector<eval::PlacedScan> scans;
   size_t outside = 0;
   for (const datasets::Record& record : dataset.records) {
@@ -184,7 +191,7 @@ int Mount(CliArgs& args, bool json) {
   const auto files = args.Positional();
   if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval mount DATASET TRAJ.tum [--json]");
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
-  const datasets::Dataset dataset = datasets::ReadDataset(files[0], datasets::DetectFormat(files[0]));
+  const datasets::Dataset dataset = ReadDecodedDataset(files[0]);
   if (dataset.odometry != datasets::OdometryKind::kPose) {
     throw std::runtime_error(files[0] + ": its odometry carries no pose (" +
                              datasets::OdometryKindName(dataset.odometry) +
@@ -201,14 +208,13 @@ int Mount(CliArgs& args, bool json) {
                   [](const eval::StampedPose& a, const eval::StampedPose& b) { return a.stamp_s == b.stamp_s; }),
       odometry.end());
   // TRAJ holds the base's poses; the laser's are those composed with the dataset's declared mount.
+  const eval::Trajectory laser = eval::Mounted(trajectory, dataset.laser_mount);
   std::vector<eval::MountStep> steps;
-  for (size_t i = 1; i < trajectory.size(); ++i) {
-    const std::optional<grid::Pose2> from = eval::PoseAt(odometry, trajectory[i - 1].stamp_s);
-    const std::optional<grid::Pose2> to = eval::PoseAt(odometry, trajectory[i].stamp_s);
+  for (size_t i = 1; i < laser.size(); ++i) {
+    const std::optional<grid::Pose2> from = eval::PoseAt(odometry, laser[i - 1].stamp_s);
+    const std::optional<grid::Pose2> to = eval::PoseAt(odometry, laser[i].stamp_s);
     if (!from || !to) continue;
-    steps.push_back(
-        {grid::Between(*from, *to), grid::Between(grid::Compose(trajectory[i - 1].pose, dataset.laser_mount),
-                                                  grid::Compose(trajectory[i].pose, dataset.laser_mount))});
+    steps.push_back({grid::Between(*from, *to), grid::Between(laser[i - 1].pose, laser[i].pose)});
   }
   if (steps.size() < 3) {
     throw std::runtime_error(files[1] + ": " + std::to_string(steps.size()) + " steps within the odometry of " +

@@ -70,11 +70,9 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
 
     std::optional<eval::RelationsResult> relations;
     if (!relations_path.empty() && r.trajectory.size() >= 2) {
-      eval::Trajectory scored = r.trajectory;
-      if (r.relations_mount) {
-        for (eval::StampedPose& p : scored) p.pose = grid::Compose(p.pose, *r.relations_mount);
-      }
-      relations = eval::EvaluateRelations(scored, eval::ReadRelations(relations_path));
+      relations =
+          eval::EvaluateRelations(r.relations_mount ? eval::Mounted(r.trajectory, *r.relations_mount) : r.trajectory,
+                                  eval::ReadRelations(relations_path));
     }
     std::optional<eval::AteResult> ate;
     std::optional<eval::RpeResult> rpe;

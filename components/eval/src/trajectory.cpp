@@ -21,6 +21,12 @@ std::optional<grid::Pose2> PoseAt(const Trajectory& t, double stamp_s) {
   return grid::Interpolate(a.pose, b.pose, f);
 }
 
+Trajectory Mounted(const Trajectory& trajectory, const grid::Pose2& mount) {
+  Trajectory mounted = trajectory;
+  for (StampedPose& p : mounted) p.pose = grid::Compose(p.pose, mount);
+  return mounted;
+}
+
 Trajectory ReadTum(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the trajectory file");

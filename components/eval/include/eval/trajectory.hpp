@@ -18,6 +18,9 @@ using Trajectory = std::vector<StampedPose>;  // sorted by stamp
 // The pose at `stamp_s`, linearly interpolated (yaw along the short arc); nullopt outside the span.
 std::optional<grid::Pose2> PoseAt(const Trajectory& trajectory, double stamp_s);
 
+// The poses of a frame at `mount` on the trajectory's (e.g. the laser's on base_link's), same stamps.
+Trajectory Mounted(const Trajectory& trajectory, const grid::Pose2& mount);
+
 // Reads a TUM file; throws std::runtime_error("FILE:LINE: ...") on a malformed line or unsorted stamps.
 Trajectory ReadTum(const std::string& path);
 void WriteTum(const std::string& path, const Trajectory& trajectory);
