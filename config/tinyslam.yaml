@@ -86,17 +86,18 @@ tinyslam:
     max_submaps_per_search: 3       # ... against the nearest frozen submaps
     search_reach_m: 4.0             # ... with a node within the window + this of the estimate
     skip_recent_nodes: 60           # ... not holding one of the last this many nodes
-    window_m: 1.0                   # search window +- in x and y right after a closure,
-    window_growth_per_m: 0.05       # ... growing by this per metre driven since,
-    window_max_m: 5.0               # ... up to this
-    window_rad: 0.5                 # +- in yaw
+    window_sigmas: 5.0              # search window: this many sigmas of the odometry's drift since the last closure (also the acceptance gate)
+    window_m: 1.0                   # ... at least +- this in x and y,
+    window_max_m: 5.0               # ... at most this
+    window_min_rad: 0.1             # ... and in yaw at least +- this,
+    window_rad: 0.5                 # ... at most this
     search_beams: 120               # about this many returns scored
     min_score: 0.5                  # a match scoring less is no closure
     pyramid_depth: 6                # max-pooled levels (the coarsest block 2^(depth-1) cells)
     pyramid_cache: 8                # pyramids of frozen submaps kept built
     verify_m: 0.3                   # accepted when the implied pose agrees with the graph's within these,
-    verify_rad: 0.1                 # ... or the implied relative pose with another closure's
-    verify_nodes: 20                # ... found within this many nodes
+    verify_rad: 0.1                 # ... or within window_sigmas (Mahalanobis) of the drift since the last closure,
+    verify_nodes: 20                # ... or the implied relative pose with another closure's found within this many nodes
     step_sigma_xy_m: 0.01           # consecutive nodes: sigma = this + per_m * distance
     step_sigma_xy_per_m: 0.02
     step_sigma_yaw_rad: 0.005

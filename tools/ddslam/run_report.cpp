@@ -108,6 +108,7 @@ std::string BaselineJson(const Scores& b) {
 int WriteRunResults(const RunRecord& r, const std::string& relations_path, const std::string& out_dir) {
   try {
     eval::WriteTum(out_dir + "/trajectory.tum", r.trajectory);
+    if (!r.ground_truth.empty()) eval::WriteTum(out_dir + "/ground_truth.tum", r.ground_truth);
     if (!r.landmarks.empty()) eval::WriteLandmarksCsv(out_dir + "/landmarks.csv", r.landmarks);
     WritePicture(r, out_dir + "/map.png");
 
@@ -230,6 +231,7 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
            << (r.map_yaml.empty() ? "" : "`map.yaml` + `map.pgm` (nav2 map, saved by map_server), ") << "`map.png` ("
            << (r.map_yaml.empty() ? "" : "map, ") << "trajectory in red"
            << (r.landmarks.empty() ? "" : ", landmarks in blue") << "), `trajectory.tum`, "
+           << (r.ground_truth.empty() ? "" : "`ground_truth.tum` (the simulator's true poses), ")
            << (r.landmarks.empty() ? "" : "`landmarks.csv`, ")
            << "`metrics.json`, `processes.log`.\n\n## Parameters\n\n";
     for (const auto& p : r.parameters) report << "- `" << p << "`\n";

@@ -82,7 +82,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   l.Get("search_reach_m", loop.search_reach_m, 0.0, 1000.0);
   l.GetInt("skip_recent_nodes", loop.skip_recent_nodes, 0, 1000000);
   l.Get("window_m", loop.window_m, 0.01, 1000.0);
-  l.Get("window_growth_per_m", loop.window_growth_per_m, 0.0, 10.0);
+  l.Get("window_sigmas", loop.window_sigmas, 0.1, 100.0);
+  l.Get("window_min_rad", loop.window_min_rad, 0.0, 3.2);
   l.Get("window_max_m", loop.window_max_m, 0.01, 1000.0);
   l.Get("window_rad", loop.window_rad, 0.0, 3.2);
   l.GetInt("search_beams", loop.search_beams, 1, 100000);
@@ -90,8 +91,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   l.GetInt("pyramid_depth", loop.pyramid_depth, 1, 10);
   l.GetInt("pyramid_cache", loop.pyramid_cache, 1, 100000);
   l.Get("verify_m", loop.verify_m, 0.0, 100.0);
-  l.Get("verify_rad", loop.verify_rad, 0.0, 3.2);
   l.GetInt("verify_nodes", loop.verify_nodes, 0, 1000000);
+  l.Get("verify_rad", loop.verify_rad, 0.0, 3.2);
   l.Get("step_sigma_xy_m", loop.step_sigma_xy_m, 1e-6, 100.0);
   l.Get("step_sigma_xy_per_m", loop.step_sigma_xy_per_m, 0.0, 100.0);
   l.Get("step_sigma_yaw_rad", loop.step_sigma_yaw_rad, 1e-6, 100.0);

@@ -161,13 +161,13 @@ void TinySlamNode::Finish() {
   }
   if (const auto loop = slam_.loop_closure_stats()) {
     LogInfo("loop closure: ", loop->nodes, " nodes, ", loop->submaps, " submaps, ", loop->closures, " closures of ",
-            loop->candidates, " candidates (", loop->degenerate_candidates, " unconstrained) in ", loop->searches,
-            " searches, ", loop->optimisations, " optimisations (", loop->total_optimisation_s,
-            " s in all, the slowest ", loop->max_optimisation_s * 1e3, " ms, the slowest solve ",
-            loop->max_solve_s * 1e3, " ms, at most ", loop->max_solver_iterations, " iterations; map rebuilds ",
-            loop->total_rebuild_s, " s in all, the slowest ", loop->max_rebuild_s * 1e3, " ms), ", loop->corrections,
-            " corrections applied, ", loop->skipped_searches, " nodes not searched; ", loop->memory_bytes / 1024,
-            " KiB");
+            loop->candidates, " candidates (", loop->degenerate_candidates, " unconstrained, ",
+            loop->implausible_candidates, " outside the drift gate) in ", loop->searches, " searches, ",
+            loop->optimisations, " optimisations (", loop->total_optimisation_s, " s in all, the slowest ",
+            loop->max_optimisation_s * 1e3, " ms, the slowest solve ", loop->max_solve_s * 1e3, " ms, at most ",
+            loop->max_solver_iterations, " iterations; map rebuilds ", loop->total_rebuild_s, " s in all, the slowest ",
+            loop->max_rebuild_s * 1e3, " ms), ", loop->corrections, " corrections applied, ", loop->skipped_searches,
+            " nodes not searched; ", loop->memory_bytes / 1024, " KiB");
   }
   if (checkpoint_) {
     SubmitCheckpoint();

@@ -66,7 +66,10 @@ void TinySlamConfig::Validate() const {
   if (!(l.window_m > 0 && l.window_max_m >= l.window_m)) {
     fail("loop_closure.window_max_m", "must be >= loop_closure.window_m > 0");
   }
-  if (!(l.window_growth_per_m >= 0 && l.window_rad >= 0)) fail("loop_closure.window_rad", "must be >= 0");
+  if (!(l.window_min_rad >= 0 && l.window_rad >= l.window_min_rad)) {
+    fail("loop_closure.window_rad", "must be >= loop_closure.window_min_rad >= 0");
+  }
+  if (!(l.window_sigmas > 0)) fail("loop_closure.window_sigmas", "must be > 0");
   if (l.search_beams < 1) fail("loop_closure.search_beams", "must be >= 1");
   if (!(l.min_score > 0 && l.min_score < 1)) fail("loop_closure.min_score", "must be in (0, 1)");
   if (l.pyramid_depth < 1 || l.pyramid_depth > 10) fail("loop_closure.pyramid_depth", "must be in [1, 10]");

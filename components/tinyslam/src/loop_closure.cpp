@@ -15,6 +15,7 @@
 #include "grid/cell_block.hpp"
 #include "posegraph/pose_graph.hpp"
 #include "tinyslam/correlative_matcher.hpp"
+#include "tinyslam/drift_covariance.hpp"
 #include "tinyslam/odometry_fusion.hpp"
 #include "tinyslam/scan_inserter.hpp"
 
@@ -115,10 +116,12 @@ class LoopClosure::Backend {
   }
 
   // One node: `step` is its pose in the previous node's frame (for node 0, its pose in the map).
-  void Submit(size_t index, const grid::Pose2& step, std::shared_ptr<const KeptScan> scan) {
+  // `step_covariance`: the odometry's covariance of `step`, in the previous node's frame.
+  void Submit(size_t index, const grid::Pose2& step, const Eigen::Matrix3d& step_covariance,
+              std::shared_ptr<const KeptScan> scan) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      jobs_.push_back({index, step, std::move(scan), false});
+      jobs_.push_back({index, step, step_covariance, std::move(scan), false});
     }
     wake_.notify_all();
   }
@@ -132,7 +135,7 @@ class LoopClosure::Backend {
   // Waits for every submitted node, then optimises once more if closures came since the last time.
   void Flush() {
     std::unique_lock<std::mutex> lock(mutex_);
-    jobs_.push_back({0, {}, nullptr, true});
+    jobs_.push_back({0, {}, Eigen::Matrix3d::Zero(), nullptr, true});
     wake_.notify_all();
     done_.wait(lock, [&] { return jobs_.empty() && !busy_; });
   }
@@ -158,6 +161,7 @@ class LoopClosure::Backend {
   struct Job {
     size_t index;
     grid::Pose2 step;
+    Eigen::Matrix3d step_covariance;
     std::shared_ptr<const KeptScan> scan;
     bool flush;
   };
@@ -236,6 +240,7 @@ class LoopClosure::Backend {
     travel_m_.push_back(k == 0 ? 0.0 : travel_m_.back() + std::hypot(job.step.x_m, job.step.y_m));
     working_stats_.memory_bytes += job.scan->MemoryBytes();
     if (k > 0) {
+      drift_covariance_ = ComposeCovariance(drift_covariance_, ScanPose(k - 1), job.step, job.step_covariance);
       const double d = std::hypot(job.step.x_m, job.step.y_m);
       graph_.AddEdge({scan_graph_[k - 1], scan_graph_[k], job.step,
                       Information(config_.step_sigma_xy_m + config_.step_sigma_xy_per_m * d,
@@ -330,8 +335,12 @@ class LoopClosure::Backend {
   // The nearest frozen submaps within reach of node k, searched for a closure.
   void Search(size_t k) {
     const grid::Pose2 pose = ScanPose(k);
-    const double window_m = std::min(
-        config_.window_max_m, config_.window_m + config_.window_growth_per_m * (travel_m_[k] - last_closure_travel_m_));
+    // The window covers window_sigmas of the drift since the last closure, within the bounds.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(drift_covariance_.topLeftCorner<2, 2>());
+    const double window_m = std::clamp(config_.window_sigmas * std::sqrt(std::max(0.0, xy.eigenvalues()(1))),
+                                       config_.window_m, config_.window_max_m);
+    const double window_rad = std::clamp(config_.window_sigmas * std::sqrt(std::max(0.0, drift_covariance_(2, 2))),
+                                         config_.window_min_rad, config_.window_rad);
     std::vector<std::pair<double, size_t>> near;
     for (size_t s = 0; s < submaps_.size(); ++s) {
       if (submaps_[s].last_node + static_cast<size_t>(config_.skip_recent_nodes) > k) continue;
@@ -353,7 +362,7 @@ class LoopClosure::Backend {
       const std::shared_ptr<const MaxPooledPyramid> pyramid = PyramidOf(s);
       const std::optional<CorrelativeMatch> match =
           MatchInWindow(*pyramid, ends, scans_[k]->mount, grid::Between(graph_.pose(anchor), pose),
-                        {window_m, config_.window_rad}, config_.min_score);
+                        {window_m, window_rad}, config_.min_score);
       if (!match) continue;
       ++working_stats_.candidates;
       // Off the search's cell and angle grid.
@@ -364,18 +373,23 @@ class LoopClosure::Backend {
         ++working_stats_.degenerate_candidates;
         continue;
       }
-      Consider({anchor, k, scan_graph_[k], refined.pose, match->score, *information});
+      const Candidate candidate{anchor, k, scan_graph_[k], refined.pose, match->score, *information};
+      // The drift since the last closure allows it; a ring of pillars or a row of doors repeats
+      // farther away than the odometry can have drifted.
+      if (Plausible(k, grid::Compose(graph_.pose(anchor), refined.pose))) {
+        Accept(candidate);
+      } else {
+        ++working_stats_.implausible_candidates;
+        ConfirmByAnother(candidate);
+      }
     }
   }
 
-  // Verification: the closure agrees with the graph's estimate of the node, or with another recent
-  // closure (their implied relative pose matches the graph's).
-  void Consider(const Candidate& c) {
+  // A closure outside the drift gate is accepted with another recent one whose implied relative pose
+  // agrees with the graph's within verify_m and verify_rad (two independent matches agreeing);
+  // otherwise it waits verify_nodes nodes for one.
+  void ConfirmByAnother(const Candidate& c) {
     const grid::Pose2 implied = grid::Compose(graph_.pose(c.anchor), c.measured);
-    if (Within(grid::Between(graph_.pose(c.scan_graph), implied), config_.verify_m, config_.verify_rad)) {
-      Accept(c);
-      return;
-    }
     while (!pending_.empty() && pending_.front().node + static_cast<size_t>(config_.verify_nodes) < c.node)
       pending_.pop_front();
     for (auto it = pending_.begin(); it != pending_.end(); ++it) {
@@ -392,16 +406,28 @@ class LoopClosure::Backend {
     pending_.push_back(c);
   }
 
+  // Verification: node k at `implied` (map frame) agrees with the graph's pose of it within verify_m
+  // and verify_rad, or within window_sigmas (Mahalanobis) of the drift since the last closure plus the
+  // closure's own caps.
+  bool Plausible(size_t k, const grid::Pose2& implied) const {
+    const grid::Pose2& estimate = ScanPose(k);
+    const grid::Pose2 disagreement = grid::Between(estimate, implied);
+    if (Within(disagreement, config_.verify_m, config_.verify_rad)) return true;
+    const Eigen::Vector3d error(implied.x_m - estimate.x_m, implied.y_m - estimate.y_m, disagreement.yaw_rad);
+    const Eigen::Matrix3d cap = Information(config_.closure_sigma_xy_m, config_.closure_sigma_yaw_rad).inverse();
+    return MahalanobisSquared(error, drift_covariance_ + cap) <= config_.window_sigmas * config_.window_sigmas;
+  }
+
   void Accept(const Candidate& c) {
     graph_.AddEdge({c.anchor, c.scan_graph, c.measured, c.information, true});
     ++working_stats_.closures;
     ++closures_since_optimisation_;
-    last_closure_travel_m_ = std::max(last_closure_travel_m_, travel_m_[c.node]);
   }
 
   BackendResult OptimizeAndRebuild(size_t k, bool exact_map = false) {
     const auto start = std::chrono::steady_clock::now();
     const posegraph::SolverSummary solved = graph_.Optimize();
+    drift_covariance_.setZero();  // the newest node is tied to the map by the closures again
     const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     BackendResult result = Rebuild(k, exact_map);
     closures_since_optimisation_ = 0;
@@ -457,12 +483,12 @@ class LoopClosure::Backend {
   std::vector<double> travel_m_;    // distance driven up to each node
   std::vector<FrozenSubmap> submaps_;
   size_t active_first_ = 0;
+  std::deque<Candidate> pending_;  // closures outside the drift gate, waiting for a second
   std::list<std::pair<size_t, std::shared_ptr<const MaxPooledPyramid>>> pyramids_;  // most recent first
-  std::deque<Candidate> pending_;
   size_t closures_since_optimisation_ = 0;
   size_t last_optimised_node_ = 0;
   std::chrono::steady_clock::time_point last_optimisation_end_;
-  double last_closure_travel_m_ = 0;
+  Eigen::Matrix3d drift_covariance_ = Eigen::Matrix3d::Zero();  // of the newest node, since the last closure
   LoopClosureStats working_stats_;
 
   // Shared with the front end, under mutex_.
@@ -485,9 +511,16 @@ LoopClosure::LoopClosure(const LoopClosureConfig& config, const MapConfig& map_c
 
 LoopClosure::~LoopClosure() = default;
 
-std::optional<LoopClosure::Correction> LoopClosure::AddScan(const grid::Pose2& pose, const Scan& scan,
+std::optional<LoopClosure::Correction> LoopClosure::AddScan(const grid::Pose2& pose,
+                                                            const Eigen::Matrix3d& step_covariance, const Scan& scan,
                                                             const std::vector<BeamEnd>& ends, float quality,
                                                             const std::vector<float>& no_return_angles_rad) {
+  // The step's covariance chained in the frame of the last node.
+  if (!scans_.empty()) {
+    const grid::Pose2 last = grid::Compose(node_poses_[scans_.back().node], scans_.back().from_node);
+    since_node_covariance_ =
+        ComposeCovariance(since_node_covariance_, scans_.back().from_node, grid::Between(last, pose), step_covariance);
+  }
   const bool node =
       node_poses_.empty() || !Within(grid::Between(node_poses_.back(), pose), config_.node_min_travel_m - 1e-12,
                                      config_.node_min_turn_rad - 1e-12);
@@ -506,7 +539,8 @@ std::optional<LoopClosure::Correction> LoopClosure::AddScan(const grid::Pose2& p
     node_poses_.push_back(pose);
     scans_.push_back({index, {}});
     recent_.push_back({index, kept});
-    backend_->Submit(index, step, std::move(kept));
+    backend_->Submit(index, step, since_node_covariance_, std::move(kept));
+    since_node_covariance_.setZero();
   } else {
     scans_.push_back({node_poses_.size() - 1, grid::Between(node_poses_.back(), pose)});
   }

@@ -23,6 +23,7 @@ TrackedPose FuseMatch(const grid::OccupancyGrid& map, const TinySlamConfig& conf
   const Eigen::Matrix3d odometry_covariance =
       odometry_step ? (odometry_noise_scale * OdometryStepCovariance(config.odometry_fusion, *odometry_step)).eval()
                     : Eigen::Matrix3d::Identity().eval();
+  tracked.odometry_covariance = odometry_covariance;
   if (!config.odometry_fusion.enabled) {
     tracked.pose = tracked.match.pose;
     tracked.covariance = odometry_covariance;

@@ -43,7 +43,8 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
                                                   config_.map.growable, config_.map.unknown_match_value);
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), ends, no_return_angles, config_.map.insert_quality);
     if (local_) local_->Insert(inserter_, pose_, scan.mount, ends, no_return_angles, config_.map.insert_quality);
-    update.trajectory_corrected = RecordForLoopClosure(scan, ends, no_return_angles, config_.map.insert_quality);
+    update.trajectory_corrected =
+        RecordForLoopClosure(scan, Eigen::Matrix3d::Zero(), ends, no_return_angles, config_.map.insert_quality);
     update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
     // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
@@ -70,7 +71,8 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     const float quality = match.improved ? config_.map.refined_insert_quality : config_.map.insert_quality;
     inserter_.Insert(*grid_, grid::Compose(pose_, scan.mount), ends, no_return_angles, quality);
     if (local_) local_->Insert(inserter_, pose_, scan.mount, ends, no_return_angles, quality);
-    update.trajectory_corrected = RecordForLoopClosure(scan, ends, no_return_angles, quality);
+    update.trajectory_corrected =
+        RecordForLoopClosure(scan, tracked.odometry_covariance, ends, no_return_angles, quality);
   }
   last_odom_ = odom_pose;
   ++scans_inserted_;
@@ -79,11 +81,12 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
   return update;
 }
 
-bool TinySlam::RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends,
-                                    const std::vector<float>& no_return_angles_rad, float quality) {
+bool TinySlam::RecordForLoopClosure(const Scan& scan, const Eigen::Matrix3d& step_covariance,
+                                    const std::vector<BeamEnd>& ends, const std::vector<float>& no_return_angles_rad,
+                                    float quality) {
   if (!loop_closure_) return false;
   std::optional<LoopClosure::Correction> correction =
-      loop_closure_->AddScan(pose_, scan, ends, quality, no_return_angles_rad);
+      loop_closure_->AddScan(pose_, step_covariance, scan, ends, quality, no_return_angles_rad);
   if (!correction) return false;
   Apply(std::move(*correction));
   return true;

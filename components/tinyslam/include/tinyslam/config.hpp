@@ -121,18 +121,22 @@ struct LoopClosureConfig {
   int max_submaps_per_search = 3;
   double search_reach_m = 4.0;
   int skip_recent_nodes = 60;
-  // The window: +- window_m in x and y right after a closure, growing with the distance driven since,
-  // up to window_max_m; +- window_rad in yaw.
+  // The window: window_sigmas standard deviations of the drift since the last closure (the odometry's
+  // step covariances chained, drift_covariance.hpp), +- window_m to window_max_m in x and y (the
+  // larger axis) and +- window_min_rad to window_rad in yaw. A closure is accepted within the same
+  // number of sigmas (Mahalanobis) of the graph's pose, see verify_m.
+  double window_sigmas = 5.0;
   double window_m = 1.0;
-  double window_growth_per_m = 0.05;
   double window_max_m = 5.0;
+  double window_min_rad = 0.1;
   double window_rad = 0.5;
   int search_beams = 120;  // about this many returns scored, evenly spread
   double min_score = 0.5;
   int pyramid_depth = 6;
   int pyramid_cache = 8;  // pyramids of frozen submaps kept built (the others are rebuilt when searched)
   // Verification: a closure is accepted when the pose it implies agrees with the graph's estimate
-  // within these, or with the relative pose implied by another closure found within verify_nodes.
+  // within these or within window_sigmas (Mahalanobis) of the drift since the last closure, or with
+  // the relative pose implied by another closure found within verify_nodes.
   double verify_m = 0.3;
   double verify_rad = 0.1;
   int verify_nodes = 20;

@@ -17,6 +17,7 @@
 // the poses after the optimised ones, and the rebuilt map); it never waits for the back end, except in
 // deterministic mode (lossless replay), where a correction found at node n is applied at node
 // n + apply_lag_nodes exactly, so every run gives the same trajectory.
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <deque>
@@ -52,11 +53,12 @@ bool OptimisationDue(const LoopClosureConfig& config, size_t node, size_t last_o
 // What the loop closure has done so far.
 struct LoopClosureStats {
   size_t nodes = 0;
-  size_t submaps = 0;                // frozen
-  size_t searches = 0;               // correlative searches run (one per candidate submap)
-  size_t candidates = 0;             // matches above min_score
-  size_t degenerate_candidates = 0;  // ... of them refused as unconstrained in some direction
-  size_t closures = 0;               // verified and added to the graph
+  size_t submaps = 0;                 // frozen
+  size_t searches = 0;                // correlative searches run (one per candidate submap)
+  size_t candidates = 0;              // matches above min_score
+  size_t degenerate_candidates = 0;   // ... of them refused as unconstrained in some direction
+  size_t implausible_candidates = 0;  // ... of them outside the drift gate, left to be confirmed by a second
+  size_t closures = 0;                // verified and added to the graph
   size_t optimisations = 0;
   size_t corrections = 0;          // applied by the front end
   size_t skipped_searches = 0;     // live: nodes not searched because the back end was behind
@@ -89,8 +91,11 @@ class LoopClosure {
   // After the front end put a scan into its map at `pose` (robot, map frame) from `ends` (deskewed
   // laser-frame returns) with `quality`: records the scan (a node when the robot moved or turned
   // enough since the last one) and returns the back end's newest correction, if one is due.
-  std::optional<Correction> AddScan(const grid::Pose2& pose, const Scan& scan, const std::vector<BeamEnd>& ends,
-                                    float quality, const std::vector<float>& no_return_angles_rad);
+  // `step_covariance`: the odometry's covariance (x, y, yaw, robot frame) of the step from the last
+  // scan, as the fusion weighed it; chained, it sizes the search window and the acceptance gate.
+  std::optional<Correction> AddScan(const grid::Pose2& pose, const Eigen::Matrix3d& step_covariance, const Scan& scan,
+                                    const std::vector<BeamEnd>& ends, float quality,
+                                    const std::vector<float>& no_return_angles_rad);
   // The end of the data: waits for the back end, optimises what is left and returns the correction,
   // its map rebuilt from every node.
   std::optional<Correction> Finish();
@@ -116,6 +121,7 @@ class LoopClosure {
   MapConfig map_config_;
   std::vector<grid::Pose2> node_poses_;  // front end's estimates, corrected
   std::vector<ScanRecord> scans_;
+  Eigen::Matrix3d since_node_covariance_ = Eigen::Matrix3d::Zero();  // of the last scan's from_node
   std::deque<RecentNode> recent_;  // nodes after the last applied correction (re-inserted into its map)
   size_t corrections_ = 0;
   std::unique_ptr<Backend> backend_;

@@ -17,6 +17,9 @@ namespace ddslam::tinyslam {
 struct TrackedPose {
   grid::Pose2 pose;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  // The odometry step's covariance the fusion weighed (its learned noise scale applied; wide after a
+  // restart), robot frame.
+  Eigen::Matrix3d odometry_covariance = Eigen::Matrix3d::Zero();
   ScanMatcher::Result match;
 };
 

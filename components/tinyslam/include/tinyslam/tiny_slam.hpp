@@ -83,8 +83,8 @@ class TinySlam {
   std::unique_ptr<LocalSubmaps> local_;        // the front end's local submaps; null unless local_front_end
   // Applies a loop closure's correction to the pose and swaps in the rebuilt map.
   void Apply(LoopClosure::Correction correction);
-  // Hands the scan just inserted to the loop closure.
-  bool RecordForLoopClosure(const Scan& scan, const std::vector<BeamEnd>& ends,
+  // Hands the scan just inserted to the loop closure, with its odometry step's covariance.
+  bool RecordForLoopClosure(const Scan& scan, const Eigen::Matrix3d& step_covariance, const std::vector<BeamEnd>& ends,
                             const std::vector<float>& no_return_angles_rad, float quality);
 };
 
