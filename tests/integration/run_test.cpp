@@ -521,8 +521,8 @@ TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak)
               round_room_odometry, corridor_slam, corridor_odometry);
   EXPECT_LT(round_room_slam, 0.25 * round_room_odometry);
   EXPECT_LT(corridor_slam, 0.25 * corridor_odometry);
-  EXPECT_LT(round_room_slam, 0.053);  // 0.044 m measured (docs/simulator.md), bounds within 1.2 times
-  EXPECT_LT(corridor_slam, 0.033);    // 0.027 m measured
+  EXPECT_LT(round_room_slam, 0.041);  // 0.034 m measured (docs/simulator.md), bounds within 1.2 times
+  EXPECT_LT(corridor_slam, 0.031);    // 0.026 m measured
 }
 
 // The ring corridor (config/sim/ring_corridor.yaml): a TurtleBot3-like robot with the LDS-01 as it
