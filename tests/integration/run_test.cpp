@@ -201,6 +201,54 @@ std::array<double, 3> EvalMount(const std::string& dataset, const std::string& t
   return mount;
 }
 
+// The ATE rmse `ddslam eval ate TRAJECTORY REFERENCE` prints, which must exit 0.
+double EvalAteRmse(const std::string& trajectory, const std::string& reference) {
+  ChildProcess eval({BinPath("ddslam"), "eval", "ate", trajectory, reference});
+  EXPECT_EQ(eval.WaitForExit(seconds(60)), 0) << eval.output();
+  const size_t at = eval.output().find("rmse ");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no rmse in: " << eval.output();
+    return NAN;
+  }
+  return std::stod(eval.output().substr(at + 5));
+}
+
+// SLAM-corrected logs with their odometry replaced by the corrected motion plus a seeded drift (2 %
+// noise, 0.3 deg/m heading bias; tests/data/carmen-drifted, docs/datasets.md), where loop closure
+// decides the result: each run's ATE against the corrected poses within 1.2 times the figure of
+// docs/accuracy.md, its closures counted, and on intel loop closure off for comparison (0.21 m).
+TEST(RunDriftedLogs, LoopClosureHoldsEachLogNearItsMeasuredError) {
+  struct Log {
+    const char* name;
+    double ate_bound_m;  // 1.2 x measured
+    double min_closures;
+    const char* domain;
+  };
+  for (const Log& log : {Log{"aces", 0.079, 18, "171"}, Log{"intel", 0.072, 250, "172"}, Log{"csail", 0.221, 14, "173"},
+                         Log{"freiburg-079", 0.117, 400, "174"}}) {
+    SCOPED_TRACE(log.name);
+    const std::string data = SourcePath("tests/data/carmen-drifted/") + log.name;
+    std::string dir = ::testing::TempDir() + "ddslam_run_drifted_XXXXXX";
+    ASSERT_NE(mkdtemp(dir.data()), nullptr);
+    ChildProcess run({BinPath("ddslam"), "run", data + "-drifted.clf.gz", "--out", dir},
+                     {{"DDSLAM_DOMAIN_ID", log.domain}});
+    ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+    const std::string metrics = ReadText(dir + "/metrics.json");
+    EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+    const double ate_m = EvalAteRmse(dir + "/trajectory.tum", data + "-reference.tum");
+    EXPECT_LT(ate_m, log.ate_bound_m);
+    EXPECT_GE(NumberBefore(ReadText(dir + "/processes.log"), "loop closure:", "closures of"), log.min_closures);
+    if (std::string(log.name) == "intel") {
+      ChildProcess off({BinPath("ddslam"), "run", data + "-drifted.clf.gz", "--out", dir + "/off", "--set",
+                        "tinyslam.loop_closure.enabled=false"},
+                       {{"DDSLAM_DOMAIN_ID", "175"}});
+      ASSERT_EQ(off.WaitForExit(seconds(300)), 0) << off.output();
+      EXPECT_LT(ate_m, 0.5 * EvalAteRmse(dir + "/off/trajectory.tum", data + "-reference.tum"));
+    }
+    std::system(("rm -rf '" + dir + "'").c_str());
+  }
+}
+
 // A log that does not record its laser's mount (CARMEN: the poses are taken as the laser's),
 // calibrated from itself: a run with the matcher alone (odometry fusion off), `ddslam eval mount`
 // on its trajectory against the log's odometry, then a run with the mount found. The Intel robot's
