@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "child_process.hpp"
 
@@ -16,6 +17,37 @@ using std::chrono::seconds;
 std::unique_ptr<ChildProcess> Ddslam(std::vector<std::string> args) {
   args.insert(args.begin(), BinPath("ddslam"));
   return std::make_unique<ChildProcess>(args);
+}
+
+// Every verb and sub-verb of the verb table (`ddslam --verbs` lists them from it) prints its own
+// usage on --help and exits 0, whatever else is on the line; `ddslam --help` names every verb.
+TEST(HelpCli, EveryVerbAndSubVerbOfTheTablePrintsItsUsageAndExitsZero) {
+  auto verbs = Ddslam({"--verbs"});
+  ASSERT_EQ(verbs->WaitForExit(seconds(20)), 0) << verbs->output();
+  std::istringstream lines(verbs->output());
+  auto top = Ddslam({"--help"});
+  ASSERT_EQ(top->WaitForExit(seconds(20)), 0) << top->output();
+  int walked = 0;
+  for (std::string line; std::getline(lines, line);) {
+    SCOPED_TRACE(line);
+    std::vector<std::string> args;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) args.push_back(w);
+    ASSERT_FALSE(args.empty());
+    if (args.size() == 1) {
+      EXPECT_NE(top->output().find("\n  " + args[0] + " "), std::string::npos) << top->output();
+    }
+    for (const char* help : {"--help", "-h"}) {
+      std::vector<std::string> call = args;
+      if (args.size() == 2) call.push_back("SOMETHING");  // an argument before the flag changes nothing
+      call.push_back(help);
+      auto run = Ddslam(call);
+      ASSERT_EQ(run->WaitForExit(seconds(20)), 0) << run->output();
+      EXPECT_EQ(run->output().rfind("usage: ddslam " + line, 0), 0u) << run->output();
+    }
+    ++walked;
+  }
+  EXPECT_GE(walked, 24);  // 9 verbs, 15 sub-verbs today
 }
 
 TEST(TopicCli, ListAndEchoReadAFastDdsPublisherFromCyclone) {

@@ -17,26 +17,18 @@
 #include "camera/calibration_file.hpp"
 #include "cli_args.hpp"
 #include "common/component.hpp"
+#include "verb_table.hpp"
 
 namespace ddslam::cli {
 namespace {
 
-void Usage() {
-  std::cout << "usage: ddslam aruco detect IMAGE [--dictionary DICT_6X6_250|FILE.yml] [--calibration FILE]\n"
-               "                                 [--marker-size-m S] [--plain]\n\n"
-               "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
-               "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing of\n"
-               "the marker's centre from the camera (x forward, bearing positive to the left) for markers of side\n"
-               "S (default 0.25 m). --plain uses cv::aruco::detectMarkers with OpenCV's default parameters\n"
-               "instead of ddslam's detector (the same as the aruco process).\n";
-}
 
 }  // namespace
 
 int ArucoMain(int argc, char** argv) {
   CliArgs args(argc, argv);
   if (args.Flag("--help") || argc < 2) {
-    Usage();
+    PrintSubVerbUsage(*FindVerb("aruco"), *FindSubVerb(*FindVerb("aruco"), "detect"));
     return argc < 2 ? kExitConfig : kExitOk;
   }
   std::string image_path, calibration_path, dictionary_name = "DICT_6X6_250";

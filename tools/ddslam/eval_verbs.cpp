@@ -17,6 +17,7 @@
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "rosbag/bag_reader.hpp"
+#include "verb_table.hpp"
 
 namespace ddslam::cli {
 namespace {
@@ -240,24 +241,12 @@ int Mount(CliArgs& args, bool json) {
   return kExitOk;
 }
 
-void Usage() {
-  std::cout
-      << "usage: ddslam eval METRIC ... [--json]\n\n"
-         "  ate EST.tum REF.tum [--per-pose]     absolute trajectory error after SE(2) alignment\n"
-         "  rpe EST.tum REF.tum [--delta D]      relative pose error over D metres (m/m, rad/m)\n"
-         "  relations EST.tum RELATIONS          Kuemmerle et al. 2009 relations error\n"
-         "  landmarks EST.csv REF                landmark SSE/RMSE after Kabsch alignment\n"
-         "  consistency DATASET TRAJ.tum [--near M] [--cap M]\n"
-         "                                       how well the scans placed by TRAJ agree (no reference)\n"
-         "  mount DATASET TRAJ.tum                 the laser's mount on the base from TRAJ and the odometry\n"
-         "                                       (hand-eye calibration; TRAJ from a run with odometry fusion off)\n";
-}
 
 }  // namespace
 
 int EvalMain(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    Usage();
+    PrintGroupUsage(*FindVerb("eval"));
     return argc < 2 ? 2 : 0;
   }
   const std::string metric = argv[1];
@@ -271,7 +260,7 @@ int EvalMain(int argc, char** argv) {
     if (metric == "consistency") return Consistency(args, json);
     if (metric == "mount") return Mount(args, json);
     std::cerr << "ddslam eval: unknown metric '" << metric << "'\n";
-    Usage();
+    PrintGroupUsage(*FindVerb("eval"));
     return kExitConfig;
   } catch (const std::invalid_argument& e) {
     std::cerr << "ddslam eval " << metric << ": " << e.what() << "\n";

@@ -13,6 +13,7 @@
 #include "grid/map_image.hpp"
 #include "map_save_client.hpp"
 #include "transport/node.hpp"
+#include "verb_table.hpp"
 
 namespace ddslam::cli {
 namespace {
@@ -82,7 +83,7 @@ int Png(CliArgs& args) {
   const auto trajectory_path = args.Value("--trajectory");
   const auto landmarks_path = args.Value("--landmarks");
   grid::PictureOptions options;
-  options.scale = static_cast<int>(args.Integer("--scale", 2, 1, 16));
+  options.scale = static_cast<int>(args.Integer("--scale", 0, 0, 16));  // 0: at least 800 pixels long
   options.margin_m = args.Number("--margin-m", options.margin_m);
   options.crop = !args.Flag("--whole");
   if (!(options.margin_m >= 0)) throw std::invalid_argument("--margin-m must be >= 0");
@@ -106,21 +107,12 @@ int Png(CliArgs& args) {
   return kExitOk;
 }
 
-void Usage() {
-  std::cout << "usage: ddslam map VERB ...\n\n"
-               "  save PREFIX [--mode M] [--timeout-s T]   ask the map server to save PREFIX.yaml + PREFIX.pgm\n"
-               "  info FILE.yaml                           describe a nav2 map file\n"
-               "  png FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N] [--margin-m M] [--whole]\n"
-               "       the known area plus a margin (default 1 m; --whole: the whole grid), a scale bar,\n"
-               "       the trajectory with its start (green) and end (red), landmarks as crosses\n"
-               "                                           draw the map, trajectory and landmarks\n";
-}
 
 }  // namespace
 
 int MapMain(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    Usage();
+    PrintGroupUsage(*FindVerb("map"));
     return argc < 2 ? 2 : 0;
   }
   const std::string verb = argv[1];
@@ -130,7 +122,7 @@ int MapMain(int argc, char** argv) {
     if (verb == "info") return Info(args);
     if (verb == "png") return Png(args);
     std::cerr << "ddslam map: unknown verb '" << verb << "'\n";
-    Usage();
+    PrintGroupUsage(*FindVerb("map"));
     return kExitConfig;
   } catch (const grid::MapIoError& e) {
     std::cerr << "ddslam map " << verb << ": " << e.what() << "\n";

@@ -57,9 +57,7 @@ void WritePicture(const RunRecord& r, const std::string& path) {
   grid::PictureOverlays overlays;
   for (const auto& p : r.trajectory) overlays.trajectory.push_back({p.pose.x_m, p.pose.y_m});
   for (const auto& [id, p] : r.landmarks) overlays.landmarks.push_back(p);
-  grid::PictureOptions options;
-  options.scale = map.width * map.height < 1000000 ? 2 : 1;
-  grid::WritePng(path, grid::RenderMapPicture(map, overlays, options));
+  grid::WritePng(path, grid::RenderMapPicture(map, overlays));  // scaled to at least 800 pixels long
 }
 
 // A trajectory scored against the run's references: the relations, or the ground truth.

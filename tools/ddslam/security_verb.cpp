@@ -9,21 +9,11 @@
 #include "cli_args.hpp"
 #include "common/component.hpp"
 #include "keystore.hpp"
+#include "verb_table.hpp"
 
 namespace ddslam::cli {
 namespace {
 
-void Usage() {
-  std::cout << "usage: ddslam security VERB ...\n\n"
-               "  create-keystore DIR        a CA, and the governance signed with it (SROS2's layout)\n"
-               "  create-enclave DIR NAME [--publish T1,T2] [--subscribe T1,T2] [--days N]\n"
-               "                             an identity for NAME (e.g. /ddslam/tinyslam) with its signed\n"
-               "                             permissions: ROS topics it may publish / subscribe to\n"
-               "                             (default: all, '*')\n\n"
-               "A process uses its enclave with --set dds.security.enabled=true --set dds.security.keystore=DIR\n"
-               "(or ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE=DIR); its enclave is /ddslam/<process>\n"
-               "unless dds.security.enclave or ROS_SECURITY_ENCLAVE_OVERRIDE names another.\n";
-}
 
 std::vector<std::string> Topics(const std::string& list) {
   std::vector<std::string> topics;
@@ -38,7 +28,7 @@ std::vector<std::string> Topics(const std::string& list) {
 
 int SecurityMain(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    Usage();
+    PrintGroupUsage(*FindVerb("security"));
     return argc < 2 ? kExitConfig : kExitOk;
   }
   const std::string verb = argv[1];
@@ -63,7 +53,7 @@ int SecurityMain(int argc, char** argv) {
       return kExitOk;
     }
     std::cerr << "ddslam security: unknown verb '" << verb << "'\n";
-    Usage();
+    PrintGroupUsage(*FindVerb("security"));
     return kExitConfig;
   } catch (const KeystoreError& e) {
     std::cerr << "ddslam security " << verb << ": " << e.what() << "\n";

@@ -111,8 +111,19 @@ OccupancyMap CropMap(const OccupancyMap& map, int x0, int y0, int width, int hei
   return out;
 }
 
-RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overlays, const PictureOptions& o) {
+int PictureScale(int width_cells, int height_cells, const PictureOptions& options) {
+  if (options.scale > 0) return options.scale;
+  const int64_t long_side = std::max(1, std::max(width_cells, height_cells));
+  const int64_t cells = std::max<int64_t>(1, static_cast<int64_t>(width_cells) * height_cells);
+  int scale = 1;
+  while (long_side * scale < options.min_long_side_px && cells * (scale + 1) * (scale + 1) <= options.pixel_budget)
+    ++scale;
+  return scale;
+}
+
+RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overlays, const PictureOptions& options) {
   OccupancyMap shown = map;
+  PictureOptions o = options;
   if (o.crop) {
     double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
     const auto extend = [&](double x, double y) {
@@ -139,6 +150,7 @@ RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overla
       shown = CropMap(map, cx0, cy0, cx1 - cx0, cy1 - cy0);
     }
   }
+  o.scale = PictureScale(shown.width, shown.height, o);
   RgbImage image = RenderMap(shown, o.scale);
   DrawPath(image, shown, o.scale, overlays.trajectory, {220, 30, 30});
   for (const Point2& p : overlays.landmarks) DrawCross(image, shown, o.scale, p, 3 * o.scale + 1, {30, 90, 220});

@@ -74,3 +74,27 @@ TEST(MapPicture, TheScaleBarSitsInTheLowerLeftOnAWhitePlate) {
 
 }  // namespace
 }  // namespace ddslam::grid
+
+namespace ddslam::grid {
+namespace {
+
+// A TurtleBot3-sized map (74 x 123 cells of 0.1 m) gets the smallest whole scale that makes its
+// long side at least 800 pixels (7: 861 px; 6 gives 738); a large one stays at one pixel per cell,
+// and no scale passes the pixel budget; a scale given is kept.
+TEST(PictureScale, TheLongSideReachesEightHundredPixelsWithinTheBudget) {
+  const PictureOptions automatic;
+  EXPECT_EQ(PictureScale(74, 123, automatic), 7);
+  EXPECT_EQ(PictureScale(800, 10, automatic), 1);
+  EXPECT_EQ(PictureScale(4000, 4000, automatic), 1);
+  PictureOptions small_budget;
+  small_budget.pixel_budget = 4 * 74 * 123;
+  EXPECT_EQ(PictureScale(74, 123, small_budget), 2);
+  PictureOptions given;
+  given.scale = 3;
+  EXPECT_EQ(PictureScale(74, 123, given), 3);
+  // The known 10 x 10 cells and 1 m of margin: 30 cells, 27 pixels each.
+  EXPECT_EQ(RenderMapPicture(MostlyUnknown(), {}, automatic).width, 30 * 27);
+}
+
+}  // namespace
+}  // namespace ddslam::grid

@@ -43,7 +43,11 @@ struct PictureOverlays {
 
 // How a picture of a map is drawn.
 struct PictureOptions {
-  int scale = 2;          // pixels per cell
+  // Pixels per cell; 0: the smallest whole scale that makes the picture's long side at least
+  // min_long_side_px (nearest neighbour: cells stay crisp), within pixel_budget pixels (PictureScale).
+  int scale = 0;
+  int min_long_side_px = 800;
+  int64_t pixel_budget = 16'000'000;
   double margin_m = 1.0;  // around what is known and drawn
   bool crop = true;       // false: the whole grid
   bool scale_bar = true;  // a labelled bar of a round length (1, 2, 5 x 10^k m) in the lower left
@@ -52,6 +56,9 @@ struct PictureOptions {
 // The picture people look at: the known cells (not -1), the trajectory and the landmarks, cropped
 // to them plus the margin (the whole grid when nothing is known), with the overlays and a scale bar.
 RgbImage RenderMapPicture(const OccupancyMap& map, const PictureOverlays& overlays, const PictureOptions& options = {});
+
+// The scale `options` gives a picture of width x height cells (options.scale when it is set).
+int PictureScale(int width_cells, int height_cells, const PictureOptions& options);
 
 // The part of `map` from cell (x0, y0) spanning width x height cells, with its origin moved to match.
 OccupancyMap CropMap(const OccupancyMap& map, int x0, int y0, int width, int height);
