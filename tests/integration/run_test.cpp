@@ -14,12 +14,14 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 
 #include "child_process.hpp"
 #include "common/config.hpp"
 #include "common/msg_conversions.hpp"
+#include "datasets/dead_reckoning.hpp"
 #include "datasets/simulator.hpp"
 #include "ddslam_msgs.h"
 #include "geometry_msgs.h"
@@ -451,6 +453,57 @@ TEST(RunCoreslam, TheWheelTickLogMapsTheLabThroughTheWholeGraph) {
   EXPECT_GT(occupied, 500);
   EXPECT_LT(occupied, 1500);
   EXPECT_GT(free, 12000);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+// The original tinySLAM distribution's own log (test/test_lab.dat of OpenSLAM's tinySLAM: 590 scans
+// of 682 beams, 13 header fields; its last line is cut off and skipped): read as that distribution's
+// reader reads it (q2 negated, q1 not), the wheels turn the robot as the matcher does, and the scans
+// placed by the estimate agree with one another. With both counters negated (this reader's layout
+// before) the wheels turned the robot on the spot where it drove: the map was scattered walls, the
+// scans' consistency 0.0096 m against 0.0055 m, the heading disagreement 0.156 rad a scan against 0.0215.
+TEST(RunCoreslam, TheTinySlamDistributionsOwnLogIsReadAsItsOwnReaderReadsIt) {
+  const std::string log = SourcePath("tests/data/coreslam/test_lab.dat.gz");
+  std::string dir = ::testing::TempDir() + "ddslam_run_test_lab_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", log, "--out", dir, "--skip-bad-lines"}, {{"DDSLAM_DOMAIN_ID", "176"}});
+  ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output() << ReadText(dir + "/processes.log");
+  EXPECT_NE(run.output().find("skipped 1 malformed line"), std::string::npos) << run.output();
+  EXPECT_EQ(JsonNumber(ReadText(dir + "/metrics.json"), "processed"), 590);
+
+  ChildProcess consistency(
+      {BinPath("ddslam"), "eval", "consistency", log, dir + "/trajectory.tum", "--skip-bad-lines"});
+  ASSERT_EQ(consistency.WaitForExit(seconds(60)), 0) << consistency.output();
+  const size_t at = consistency.output().find("mean nearest-return distance ");
+  ASSERT_NE(at, std::string::npos) << consistency.output();
+  EXPECT_LT(std::stod(consistency.output().substr(at + 29)), 0.0066) << consistency.output();
+
+  // The heading change between consecutive scans, by the wheels and by the estimate.
+  datasets::DatasetOptions options;
+  options.skip_bad_lines = true;
+  const datasets::Dataset dataset = datasets::ReadDataset(log, datasets::DetectFormat(log), options);
+  std::map<double, double> wheel_yaw;  // by stamp
+  for (const datasets::GroundTruthRecord& r : datasets::DeadReckoning(dataset)) wheel_yaw[r.stamp_s] = r.pose.yaw_rad;
+  std::istringstream tum(ReadText(dir + "/trajectory.tum"));
+  double previous_stamp = NAN, previous_yaw = NAN, disagreement_sum = 0, wheel_turn_sum = 0;
+  int steps = 0;
+  for (std::string line; std::getline(tum, line);) {
+    double stamp, x, y, z, qx, qy, qz, qw;
+    if (!(std::istringstream(line) >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw)) continue;
+    const double yaw = 2 * std::atan2(qz, qw);
+    const auto wheel = wheel_yaw.lower_bound(stamp - 1e-6), wheel_before = wheel_yaw.lower_bound(previous_stamp - 1e-6);
+    if (std::isfinite(previous_stamp) && wheel != wheel_yaw.end() && wheel_before != wheel_yaw.end()) {
+      const double by_wheels = std::remainder(wheel->second - wheel_before->second, 2 * M_PI);
+      disagreement_sum += std::abs(std::remainder(yaw - previous_yaw - by_wheels, 2 * M_PI));
+      wheel_turn_sum += std::abs(by_wheels);
+      ++steps;
+    }
+    previous_stamp = stamp, previous_yaw = yaw;
+  }
+  ASSERT_GT(steps, 500);
+  std::printf("test_lab.dat: mean heading disagreement %.4f rad a scan, the wheels turning %.4f rad a scan\n",
+              disagreement_sum / steps, wheel_turn_sum / steps);
+  EXPECT_LT(disagreement_sum / steps, 0.026);  // 0.0215 rad measured; 0.156 rad with both counters negated
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

@@ -20,10 +20,7 @@
 #include "verb_table.hpp"
 
 namespace ddslam::cli {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 int ArucoMain(int argc, char** argv) {
   CliArgs args(argc, argv);

@@ -130,17 +130,21 @@ int Landmarks(CliArgs& args, bool json) {
 
 // A dataset whose scans and odometry are decoded (a bag's messages are replayed as recorded, not
 // decoded: refused by name rather than misread as a CARMEN log).
-datasets::Dataset ReadDecodedDataset(const std::string& path) {
+// `--skip-bad-lines` skips (and counts) malformed lines, as `ddslam run` does.
+datasets::Dataset ReadDecodedDataset(const std::string& path, bool skip_bad_lines) {
   if (rosbag::IsRosbag(path))
     throw std::runtime_error(path +
                              ": a rosbag2 recording; ddslam eval reads CARMEN, CoreSLAM, MRCLAM and simulated "
                              "worlds");
-  return datasets::ReadDataset(path, datasets::DetectFormat(path));
+  datasets::DatasetOptions options;
+  options.skip_bad_lines = skip_bad_lines;
+  return datasets::ReadDataset(path, datasets::DetectFormat(path), options);
 }
 
 // Eq. (1) of eval/scan_consistency.hpp: the dataset's scans placed by the trajectory (interpolated at
 // each scan's stamp; scans outside its span are left out and counted).
 int Consistency(CliArgs& args, bool json) {
+  const bool skip_bad_lines = args.Flag("--skip-bad-lines");
   eval::ConsistencyOptions options;
   options.near_m = args.Number("--near", options.near_m);
   options.cap_m = args.Number("--cap", options.cap_m);
@@ -152,7 +156,7 @@ int Consistency(CliArgs& args, bool json) {
   if (files.size() != 2)
     throw std::invalid_argument("usage: ddslam eval consistency DATASET TRAJ.tum [--near M] [--cap M] [--json]");
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
-  const datasets::Dataset dataset = ReadDecodedDataset(files[0]);
+  const datasets::Dataset dataset = ReadDecodedDataset(files[0], skip_bad_lines);
   std::vector<eval::PlacedScan> scans;
   size_t outside = 0;
   for (const datasets::Record& record : dataset.records) {
@@ -189,10 +193,11 @@ int Consistency(CliArgs& args, bool json) {
 // eval/mount_calibration.hpp: the laser's mount on the base that best explains TRAJ's laser motion
 // against the dataset's odometry, over the steps between TRAJ's consecutive poses.
 int Mount(CliArgs& args, bool json) {
+  const bool skip_bad_lines = args.Flag("--skip-bad-lines");
   const auto files = args.Positional();
   if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval mount DATASET TRAJ.tum [--json]");
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
-  const datasets::Dataset dataset = ReadDecodedDataset(files[0]);
+  const datasets::Dataset dataset = ReadDecodedDataset(files[0], skip_bad_lines);
   if (dataset.odometry != datasets::OdometryKind::kPose) {
     throw std::runtime_error(files[0] + ": its odometry carries no pose (" +
                              datasets::OdometryKindName(dataset.odometry) +
@@ -240,7 +245,6 @@ int Mount(CliArgs& args, bool json) {
   }
   return kExitOk;
 }
-
 
 }  // namespace
 

@@ -107,7 +107,6 @@ int Png(CliArgs& args) {
   return kExitOk;
 }
 
-
 }  // namespace
 
 int MapMain(int argc, char** argv) {

@@ -14,7 +14,6 @@
 namespace ddslam::cli {
 namespace {
 
-
 std::vector<std::string> Topics(const std::string& list) {
   std::vector<std::string> topics;
   std::istringstream parts(list);

@@ -20,19 +20,29 @@ namespace {
 
 std::vector<Verb> MakeVerbs() {
   std::vector<Verb> verbs;
-  verbs.push_back({"topic", "list|echo|hz ...", "topics through DDS discovery: list them, print or measure one",
+  verbs.push_back({"topic",
+                   "list|echo|hz ...",
+                   "topics through DDS discovery: list them, print or measure one",
                    {{"list", "[--wait-s S]", "Lists topics and their types seen through discovery.", true},
                     {"echo", "TOPIC [--once] [--count N]", "Prints messages of a topic as YAML.", true},
                     {"hz", "TOPIC [--count N] [--duration-s S]", "Measures rate, jitter and size of a topic.", true}},
-                   TopicMain, ""});
-  verbs.push_back({"replay", "DATASET [--rate R | --lossless]",
-                   "publish a dataset (log, world, images, rosbag2) as drivers would", {}, ReplayMain, ""});
+                   TopicMain,
+                   ""});
+  verbs.push_back({"replay",
+                   "DATASET [--rate R | --lossless]",
+                   "publish a dataset (log, world, images, rosbag2) as drivers would",
+                   {},
+                   ReplayMain,
+                   ""});
   verbs.push_back(
       {"run", "DATASET [--backend B] [--out DIR]", "the main job: replay, SLAM, map, report", {}, RunMain, ""});
-  verbs.push_back({"record", "OUT.mcap [TOPIC...] [--all]", "record topics into an MCAP file (Foxglove, ros2 bag)",
-                   {}, RecordMain, ""});
-  verbs.push_back(
-      {"launch", "GRAPH.yaml [--set k=v]", "start a process graph (bringup/*.yaml)", {}, LaunchMain, ""});
+  verbs.push_back({"record",
+                   "OUT.mcap [TOPIC...] [--all]",
+                   "record topics into an MCAP file (Foxglove, ros2 bag)",
+                   {},
+                   RecordMain,
+                   ""});
+  verbs.push_back({"launch", "GRAPH.yaml [--set k=v]", "start a process graph (bringup/*.yaml)", {}, LaunchMain, ""});
   verbs.push_back(
       {"map",
        "save|info|png ...",
@@ -46,48 +56,46 @@ std::vector<Verb> MakeVerbs() {
          "800 pixels, within a budget of 16 million pixels; --scale N sets it."}},
        MapMain,
        ""});
-  verbs.push_back(
-      {"eval",
-       "ate|rpe|relations|landmarks|consistency|mount ...",
-       "accuracy against a reference",
-       {{"ate", "EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]",
-         "Absolute trajectory error after SE(2) alignment."},
-        {"rpe", "EST.tum REF.tum [--delta D] [--json]", "Relative pose error over D metres (m/m, rad/m)."},
-        {"relations", "EST.tum RELATIONS [--json]", "The Kuemmerle et al. 2009 relations error."},
-        {"landmarks", "EST.csv REF [--json]", "Landmark SSE / RMSE after Kabsch alignment."},
-        {"consistency", "DATASET TRAJ.tum [--near M] [--cap M] [--json]",
-         "How well the scans placed by TRAJ agree (no reference needed)."},
-        {"mount", "DATASET TRAJ.tum [--json]",
-         "The laser's mount on the base from TRAJ and the odometry (hand-eye calibration; TRAJ from a run\n"
-         "with odometry fusion off)."}},
-       EvalMain,
-       ""});
-  verbs.push_back({"aruco",
-                   "detect IMAGE [--calibration FILE]",
-                   "the ArUco markers of one image",
-                   {{"detect",
-                     "IMAGE [--dictionary DICT_6X6_250|FILE.yml] [--calibration FILE] [--marker-size-m S] [--plain]",
-                     "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
-                     "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing "
-                     "of\n"
-                     "the marker's centre from the camera (x forward, bearing positive to the left) for markers of "
-                     "side\n"
-                     "S (default 0.25 m). --plain uses cv::aruco::detectMarkers with OpenCV's default parameters\n"
-                     "instead of ddslam's detector (the same as the aruco process)."}},
-                   ArucoMain,
+  verbs.push_back({"eval",
+                   "ate|rpe|relations|landmarks|consistency|mount ...",
+                   "accuracy against a reference",
+                   {{"ate", "EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]",
+                     "Absolute trajectory error after SE(2) alignment."},
+                    {"rpe", "EST.tum REF.tum [--delta D] [--json]", "Relative pose error over D metres (m/m, rad/m)."},
+                    {"relations", "EST.tum RELATIONS [--json]", "The Kuemmerle et al. 2009 relations error."},
+                    {"landmarks", "EST.csv REF [--json]", "Landmark SSE / RMSE after Kabsch alignment."},
+                    {"consistency", "DATASET TRAJ.tum [--near M] [--cap M] [--skip-bad-lines] [--json]",
+                     "How well the scans placed by TRAJ agree (no reference needed)."},
+                    {"mount", "DATASET TRAJ.tum [--skip-bad-lines] [--json]",
+                     "The laser's mount on the base from TRAJ and the odometry (hand-eye calibration; TRAJ from a run\n"
+                     "with odometry fusion off)."}},
+                   EvalMain,
                    ""});
   verbs.push_back(
-      {"security",
-       "create-keystore|create-enclave ...",
-       "DDS Security keystores (SROS2's layout)",
-       {{"create-keystore", "DIR", "A CA, and the governance signed with it (SROS2's layout)."},
-        {"create-enclave", "DIR NAME [--publish T1,T2] [--subscribe T1,T2] [--days N]",
-         "An identity for NAME (e.g. /ddslam/tinyslam) with its signed permissions: the ROS topics it may\n"
-         "publish / subscribe to (default: all, '*')."}},
-       SecurityMain,
-       "A process uses its enclave with --set dds.security.enabled=true --set dds.security.keystore=DIR\n"
-       "(or ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE=DIR); its enclave is /ddslam/<process>\n"
-       "unless dds.security.enclave or ROS_SECURITY_ENCLAVE_OVERRIDE names another.\n"});
+      {"aruco",
+       "detect IMAGE [--calibration FILE]",
+       "the ArUco markers of one image",
+       {{"detect", "IMAGE [--dictionary DICT_6X6_250|FILE.yml] [--calibration FILE] [--marker-size-m S] [--plain]",
+         "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
+         "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing "
+         "of\n"
+         "the marker's centre from the camera (x forward, bearing positive to the left) for markers of "
+         "side\n"
+         "S (default 0.25 m). --plain uses cv::aruco::detectMarkers with OpenCV's default parameters\n"
+         "instead of ddslam's detector (the same as the aruco process)."}},
+       ArucoMain,
+       ""});
+  verbs.push_back({"security",
+                   "create-keystore|create-enclave ...",
+                   "DDS Security keystores (SROS2's layout)",
+                   {{"create-keystore", "DIR", "A CA, and the governance signed with it (SROS2's layout)."},
+                    {"create-enclave", "DIR NAME [--publish T1,T2] [--subscribe T1,T2] [--days N]",
+                     "An identity for NAME (e.g. /ddslam/tinyslam) with its signed permissions: the ROS topics it may\n"
+                     "publish / subscribe to (default: all, '*')."}},
+                   SecurityMain,
+                   "A process uses its enclave with --set dds.security.enabled=true --set dds.security.keystore=DIR\n"
+                   "(or ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE=DIR); its enclave is /ddslam/<process>\n"
+                   "unless dds.security.enclave or ROS_SECURITY_ENCLAVE_OVERRIDE names another.\n"});
   return verbs;
 }
 

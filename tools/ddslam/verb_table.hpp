@@ -18,11 +18,11 @@ struct SubVerb {
 // One verb: a single one (`run`) or a group of sub-verbs (`eval`).
 struct Verb {
   std::string name;
-  std::string summary_arguments;  // the argument part of its `ddslam --help` line
-  std::string summary;            // ... and what it does
-  std::vector<SubVerb> sub_verbs;  // empty: a single verb
+  std::string summary_arguments;                 // the argument part of its `ddslam --help` line
+  std::string summary;                           // ... and what it does
+  std::vector<SubVerb> sub_verbs;                // empty: a single verb
   int (*main)(int argc, char** argv) = nullptr;  // argv[0] is the verb
-  std::string footer;  // after the group's sub-verb list
+  std::string footer;                            // after the group's sub-verb list
 };
 
 const std::vector<Verb>& Verbs();

@@ -16,11 +16,13 @@ namespace {
 struct Layout {
   size_t header_fields;  // fields before the ranges
   size_t left_field, right_field;
-  bool ticks_negated;  // the file holds -ticks
+  bool right_negated;  // the file holds -(right ticks)
 };
 // exp2.dat: stamp, unused, left ticks, right ticks, 21 robot fields, ranges.
 constexpr Layout kExp2Layout{25, 2, 3, false};
-// The original tinySLAM distribution: stamp, -left ticks, -right ticks, three floats, seven zeros, ranges.
+// The original tinySLAM distribution's test_lab.dat / test_lab2.dat: stamp, left ticks q1, right
+// ticks as -q2, three floats, seven zeros, ranges. Its reader (test/test_lab_reverse.c) negates q2
+// only: q1 and -q2 both grow when the robot drives forward, and the yaw comes from (-q2) - q1.
 constexpr Layout kTinySlamLayout{13, 1, 2, true};
 constexpr size_t kMinHeaderFields = 13;
 
@@ -77,10 +79,7 @@ std::string ParseLine(const std::string& line, const CoreslamOptions& o, WheelTi
   if (!ParseInteger(f[layout->right_field], ticks.right_ticks)) {
     return "field " + std::to_string(layout->right_field + 1) + ": expected the right wheel's tick counter";
   }
-  if (layout->ticks_negated) {
-    ticks.left_ticks = -ticks.left_ticks;
-    ticks.right_ticks = -ticks.right_ticks;
-  }
+  if (layout->right_negated) ticks.right_ticks = -ticks.right_ticks;
   for (size_t i = 1; i < kHeaderFields; ++i) {
     double unused = 0;
     if (!ParseDouble(f[i], unused)) return "field " + std::to_string(i + 1) + ": expected a number";

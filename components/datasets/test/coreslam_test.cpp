@@ -53,26 +53,29 @@ TEST(Coreslam, ReadsTicksAndRangesOfEveryLine) {
   EXPECT_FLOAT_EQ(scan.ranges_m[681], 5.0f);
 }
 
+// Lines 1, 300 and 301 of the original tinySLAM distribution's test/test_lab.dat (OpenSLAM's tinySLAM,
+// docs/datasets.md): 695 fields; the left counter q1 as it is, the right one stored as -q2, which
+// that distribution's reader (test_lab_reverse.c) negates: both grow as the robot drives forward.
 TEST(Coreslam, TheOriginalTinySlamLayoutIsReadByItsFieldCount) {
-  // coreslam_tinyslam_layout.dat holds the same three scans as coreslam_tiny.dat in the original
-  // tinySLAM distribution's layout: 695 fields, the tick counters negated.
-  const std::string path = DataDir() + "/coreslam_tinyslam_layout.dat";
+  const std::string path = DataDir() + "/test_lab_lines.dat";
   EXPECT_TRUE(IsCoreslamLog(path));
-  const CoreslamLog seven = ReadCoreslam(Fixture());
-  const CoreslamLog six = ReadCoreslam(path);
-  ASSERT_EQ(six.records.size(), seven.records.size());
-  for (size_t i = 0; i < six.records.size(); i += 2) {
-    const auto& a = std::get<WheelTicksRecord>(six.records[i]);
-    const auto& b = std::get<WheelTicksRecord>(seven.records[i]);
-    EXPECT_EQ(a.left_ticks, b.left_ticks);
-    EXPECT_EQ(a.right_ticks, b.right_ticks);
-    EXPECT_DOUBLE_EQ(a.stamp_s, b.stamp_s);
-    const auto& sa = std::get<LaserRecord>(six.records[i + 1]);
-    const auto& sb = std::get<LaserRecord>(seven.records[i + 1]);
-    ASSERT_EQ(sa.ranges_m.size(), 682u);
-    for (size_t k = 2; k < sa.ranges_m.size(); ++k) EXPECT_FLOAT_EQ(sa.ranges_m[k], sb.ranges_m[k]) << k;
-  }
-  EXPECT_EQ(std::get<WheelTicksRecord>(six.records[2]).left_ticks, 1704);  // stored as -1704
+  const CoreslamLog log = ReadCoreslam(path);
+  ASSERT_EQ(log.records.size(), 6u);
+  const auto& first = std::get<WheelTicksRecord>(log.records[0]);
+  const auto& later = std::get<WheelTicksRecord>(log.records[2]);
+  EXPECT_DOUBLE_EQ(first.stamp_s, 225.820438);
+  EXPECT_EQ(first.left_ticks, 94981);
+  EXPECT_EQ(first.right_ticks, 102848);  // stored as -102848
+  EXPECT_EQ(later.left_ticks, 135459);
+  EXPECT_EQ(later.right_ticks, 145045);
+  // Forward: both wheels advanced, by about as much (a 0.077 m wheel, 2000 ticks a turn: 9.8 m).
+  EXPECT_GT(later.left_ticks - first.left_ticks, 40000);
+  EXPECT_NEAR(static_cast<double>(later.right_ticks - first.right_ticks) / (later.left_ticks - first.left_ticks), 1.0,
+              0.1);
+  const auto& scan = std::get<LaserRecord>(log.records[3]);
+  ASSERT_EQ(scan.ranges_m.size(), 682u);
+  EXPECT_TRUE(std::isinf(scan.ranges_m[0]));  // 0 mm: no return
+  EXPECT_FLOAT_EQ(scan.ranges_m[86], 1.095f);  // field 100
   // A line of neither length names both.
   const std::string odd = WriteTemp("odd.dat", std::string(FixtureLines()[0]) + " 1\n");
   try {
