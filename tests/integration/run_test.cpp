@@ -675,6 +675,21 @@ TEST(RunSimulation, TinySlamFollowsTheSimulatedLaser) {
   // 0.027 m with the defaults (loop closure costs this small, well-seen room 1.7 cm: docs/tinyslam.md),
   // 0.010 m without loop closure, 0.004 m with the matcher alone; dead reckoning ~1.4 m.
   EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.03) << metrics;
+  // The report shows the map and the update-time plot; the map picture is at least 800 pixels long.
+  const std::string report = ReadText(dir + "/report.md");
+  EXPECT_NE(report.find("](map.png)"), std::string::npos) << report;
+  EXPECT_NE(report.find("](update_time.png)"), std::string::npos) << report;
+  for (const char* picture : {"/map.png", "/update_time.png"}) {
+    const std::string png = ReadText(dir + picture);
+    ASSERT_GT(png.size(), 24u) << picture;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << picture;
+    const auto be32 = [&](size_t at) {
+      return (static_cast<uint32_t>(static_cast<uint8_t>(png[at])) << 24) |
+             (static_cast<uint32_t>(static_cast<uint8_t>(png[at + 1])) << 16) |
+             (static_cast<uint32_t>(static_cast<uint8_t>(png[at + 2])) << 8) | static_cast<uint8_t>(png[at + 3]);
+    };
+    EXPECT_GE(std::max(be32(16), be32(20)), 800u) << picture << ": " << be32(16) << " x " << be32(20);
+  }
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

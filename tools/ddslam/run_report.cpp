@@ -15,6 +15,7 @@
 #include "eval/relations.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "grid/map_image.hpp"
+#include "grid/series_plot.hpp"
 
 namespace ddslam::cli {
 namespace {
@@ -50,6 +51,13 @@ grid::OccupancyMap Canvas(const RunRecord& r) {
   map.height = static_cast<int>(std::ceil((y1 - y0 + 2.0) / map.resolution_m));
   map.data.assign(static_cast<size_t>(map.width) * static_cast<size_t>(map.height), -1);
   return map;
+}
+
+std::vector<double> SecondsToMilliseconds(const std::vector<double>& seconds) {
+  std::vector<double> ms;
+  ms.reserve(seconds.size());
+  for (double s : seconds) ms.push_back(s * 1e3);
+  return ms;
 }
 
 void WritePicture(const RunRecord& r, const std::string& path) {
@@ -109,6 +117,7 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     if (!r.ground_truth.empty()) eval::WriteTum(out_dir + "/ground_truth.tum", r.ground_truth);
     if (!r.landmarks.empty()) eval::WriteLandmarksCsv(out_dir + "/landmarks.csv", r.landmarks);
     WritePicture(r, out_dir + "/map.png");
+    grid::WritePng(out_dir + "/update_time.png", grid::RenderSeriesPlot(SecondsToMilliseconds(r.update_times_s)));
 
     const std::vector<eval::Relation> reference =
         relations_path.empty() ? std::vector<eval::Relation>{} : eval::ReadRelations(relations_path);
@@ -225,10 +234,14 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     if (!relations && !ate) summary << "- accuracy: the dataset has no reference next to it\n";
     std::ostringstream report;
     report << "# ddslam run\n\n- dataset: `" << r.dataset << "`\n- backend: " << r.backend << " on " << r.vendor << "\n"
-           << summary.str() << "\n## Files\n\n"
+           << summary.str() << "\n## Map\n\n![the map, the trajectory in red"
+           << (r.landmarks.empty() ? "" : ", landmarks in blue") << "](map.png)\n\n"
+           << "## Update time per message\n\n![the backend's update time per message (" << r.event_name
+           << "), in order, ms: per pixel column the median (dark) and the maximum (light)](update_time.png)\n\n"
+           << "## Files\n\n"
            << (r.map_yaml.empty() ? "" : "`map.yaml` + `map.pgm` (nav2 map, saved by map_server), ") << "`map.png` ("
            << (r.map_yaml.empty() ? "" : "map, ") << "trajectory in red"
-           << (r.landmarks.empty() ? "" : ", landmarks in blue") << "), `trajectory.tum`, "
+           << (r.landmarks.empty() ? "" : ", landmarks in blue") << "), `update_time.png`, `trajectory.tum`, "
            << (r.ground_truth.empty() ? "" : "`ground_truth.tum` (the simulator's true poses), ")
            << (r.landmarks.empty() ? "" : "`landmarks.csv`, ")
            << "`metrics.json`, `processes.log`.\n\n## Parameters\n\n";

@@ -74,7 +74,7 @@ TEST(Coreslam, TheOriginalTinySlamLayoutIsReadByItsFieldCount) {
               0.1);
   const auto& scan = std::get<LaserRecord>(log.records[3]);
   ASSERT_EQ(scan.ranges_m.size(), 682u);
-  EXPECT_TRUE(std::isinf(scan.ranges_m[0]));  // 0 mm: no return
+  EXPECT_TRUE(std::isinf(scan.ranges_m[0]));   // 0 mm: no return
   EXPECT_FLOAT_EQ(scan.ranges_m[86], 1.095f);  // field 100
   // A line of neither length names both.
   const std::string odd = WriteTemp("odd.dat", std::string(FixtureLines()[0]) + " 1\n");

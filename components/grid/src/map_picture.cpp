@@ -6,6 +6,8 @@
 #include <string>
 
 #include "grid/map_image.hpp"
+#include "grid/pixel_font.hpp"
+#include "grid/series_plot.hpp"
 
 namespace ddslam::grid {
 namespace {
@@ -16,57 +18,9 @@ void FillSquare(RgbImage& image, Cell centre, int half, Rgb color) {
   }
 }
 
-// A 3 x 5 pixel font for the scale bar's label: digits, '.', 'm'.
-const std::array<uint16_t, 5>* Glyph(char c) {
-  static const std::array<std::array<uint16_t, 5>, 12> kGlyphs = {{
-      {07, 05, 05, 05, 07},
-      {02, 06, 02, 02, 07},
-      {07, 01, 07, 04, 07},
-      {07, 01, 07, 01, 07},
-      {05, 05, 07, 01, 01},
-      {07, 04, 07, 01, 07},
-      {07, 04, 07, 05, 07},
-      {07, 01, 01, 01, 01},
-      {07, 05, 07, 05, 07},
-      {07, 05, 07, 01, 07},
-      {00, 00, 00, 00, 02},
-      {00, 00, 07, 07, 05},
-  }};
-  if (c >= '0' && c <= '9') return &kGlyphs[static_cast<size_t>(c - '0')];
-  if (c == '.') return &kGlyphs[10];
-  if (c == 'm') return &kGlyphs[11];
-  return nullptr;
-}
-
-// Draws `text` with its top-left corner at (x, y), each font pixel `size` pixels wide.
-void DrawText(RgbImage& image, int x, int y, const std::string& text, int size, Rgb color) {
-  for (char c : text) {
-    if (const auto* glyph = Glyph(c)) {
-      for (int row = 0; row < 5; ++row) {
-        for (int col = 0; col < 3; ++col) {
-          if (((*glyph)[static_cast<size_t>(row)] >> (2 - col)) & 1) {
-            for (int dy = 0; dy < size; ++dy)
-              for (int dx = 0; dx < size; ++dx) image.Set(x + col * size + dx, y + row * size + dy, color);
-          }
-        }
-      }
-    }
-    x += 4 * size;
-  }
-}
-
-// The largest 1, 2 or 5 x 10^k metres not longer than `at_most_m`.
-double RoundLength(double at_most_m) {
-  const double decade = std::pow(10.0, std::floor(std::log10(at_most_m)));
-  for (double step : {5.0, 2.0, 1.0}) {
-    if (step * decade <= at_most_m) return step * decade;
-  }
-  return decade;
-}
-
 // A bar of a round length near a fifth of the picture's width, with its label, on a white plate.
 void DrawScaleBar(RgbImage& image, double metres_per_pixel) {
-  const double length_m = RoundLength(std::max(image.width / 5.0, 8.0) * metres_per_pixel);
+  const double length_m = RoundStep(std::max(image.width / 5.0, 8.0) * metres_per_pixel);
   const int bar_px = static_cast<int>(std::lround(length_m / metres_per_pixel));
   char label[32];
   std::snprintf(label, sizeof label, length_m < 1 ? "%.1fm" : "%.0fm", length_m);

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "grid/map_image.hpp"
+#include "grid/series_plot.hpp"
 
 namespace ddslam::grid {
 namespace {
@@ -94,6 +95,34 @@ TEST(PictureScale, TheLongSideReachesEightHundredPixelsWithinTheBudget) {
   EXPECT_EQ(PictureScale(74, 123, given), 3);
   // The known 10 x 10 cells and 1 m of margin: 30 cells, 27 pixels each.
   EXPECT_EQ(RenderMapPicture(MostlyUnknown(), {}, automatic).width, 30 * 27);
+}
+
+}  // namespace
+}  // namespace ddslam::grid
+
+namespace ddslam::grid {
+namespace {
+
+// A flat series with one stall: the median band lies at the series' level, the stall reaches the
+// top of its column (the axis clipped at 3 x p99 = 3 ms), and the columns are painted left to right.
+TEST(SeriesPlot, TheMedianBandSitsAtTheSeriesLevelAndAStallReachesTheTop) {
+  std::vector<double> ms(10000, 1.0);  // about 12 a pixel column
+  ms[5000] = 50.0;
+  SeriesPlotOptions options;
+  const RgbImage image = RenderSeriesPlot(ms, options);
+  ASSERT_EQ(image.width, 900);
+  ASSERT_EQ(image.height, 300);
+  const Rgb median{30, 60, 160}, maximum{170, 190, 235};
+  // Plot area: x from 50, y from 10 to 276 (266 px for 3 ms): 1 ms is 89 px above the axis.
+  const int axis_y = 276;
+  EXPECT_TRUE(Is(At(image, 100, axis_y - 10), median));
+  EXPECT_TRUE(Is(At(image, 100, axis_y - 80), median));
+  EXPECT_FALSE(Is(At(image, 100, axis_y - 100), median));
+  const int stall_x = 50 + 5000 * 838 / 10000;
+  EXPECT_TRUE(Is(At(image, stall_x, 11), maximum));
+  EXPECT_FALSE(Is(At(image, 100, 11), maximum));
+  EXPECT_DOUBLE_EQ(RoundStep(0.74), 0.5);
+  EXPECT_DOUBLE_EQ(RoundStep(3.0), 2.0);
 }
 
 }  // namespace
