@@ -16,7 +16,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   makes meaningless (labels source, soak); the two-host tests, which measure the network, whose
   #   discovery pace ASan's slowdown distorts (TwoHosts.*);
   # - whole-log runs whose processes and code other cases here run under ASan as well: tinyslam on
-  #   the weak worlds and the fast-turn deskew (RunSimulation.TinySlamFollowsTheSimulatedLaser runs
+  #   the weak worlds, the ring corridor and the fast-turn deskew (RunSimulation.TinySlamFollowsTheSimulatedLaser runs
   #   those processes), Intel's whole-log mapping and the drifted logs (RobotGraphLive/intel20x runs
   #   tinyslam with loop closure on the same log, live), localization on Intel (RunLocalization runs that code on the
   #   simulated room), fastslam's 10-seed statistics and MRCLAM on Fast DDS (RunMrclam on Cyclone DDS
@@ -28,7 +28,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   drives the same code). Each costs 5 to 10 times its Release time under ASan: RunIntel 166 s,
   #   RunCamera 120 s, RosbagCamera 134 s.
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RunFastSlamLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RunFastSlamLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
     "$@"
 else
   "$repo_root/tools/setup.sh"
