@@ -226,8 +226,8 @@ TEST(RunDriftedLogs, LoopClosureHoldsEachLogNearItsMeasuredError) {
     double min_closures;
     const char* domain;
   };
-  for (const Log& log : {Log{"aces", 0.079, 18, "171"}, Log{"intel", 0.072, 250, "172"}, Log{"csail", 0.221, 14, "173"},
-                         Log{"freiburg-079", 0.117, 400, "174"}}) {
+  for (const Log& log : {Log{"aces", 0.079, 18, "206"}, Log{"intel", 0.072, 250, "207"}, Log{"csail", 0.221, 14, "209"},
+                         Log{"freiburg-079", 0.117, 400, "212"}}) {
     SCOPED_TRACE(log.name);
     const std::string data = SourcePath("tests/data/carmen-drifted/") + log.name;
     std::string dir = ::testing::TempDir() + "ddslam_run_drifted_XXXXXX";
@@ -243,7 +243,7 @@ TEST(RunDriftedLogs, LoopClosureHoldsEachLogNearItsMeasuredError) {
     if (std::string(log.name) == "intel") {
       ChildProcess off({BinPath("ddslam"), "run", data + "-drifted.clf.gz", "--out", dir + "/off", "--set",
                         "tinyslam.loop_closure.enabled=false"},
-                       {{"DDSLAM_DOMAIN_ID", "175"}});
+                       {{"DDSLAM_DOMAIN_ID", "214"}});
       ASSERT_EQ(off.WaitForExit(seconds(300)), 0) << off.output();
       EXPECT_LT(ate_m, 0.5 * EvalAteRmse(dir + "/off/trajectory.tum", data + "-reference.tum"));
     }
@@ -466,7 +466,7 @@ TEST(RunCoreslam, TheTinySlamDistributionsOwnLogIsReadAsItsOwnReaderReadsIt) {
   const std::string log = SourcePath("tests/data/coreslam/test_lab.dat.gz");
   std::string dir = ::testing::TempDir() + "ddslam_run_test_lab_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
-  ChildProcess run({BinPath("ddslam"), "run", log, "--out", dir, "--skip-bad-lines"}, {{"DDSLAM_DOMAIN_ID", "176"}});
+  ChildProcess run({BinPath("ddslam"), "run", log, "--out", dir, "--skip-bad-lines"}, {{"DDSLAM_DOMAIN_ID", "215"}});
   ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output() << ReadText(dir + "/processes.log");
   EXPECT_NE(run.output().find("skipped 1 malformed line"), std::string::npos) << run.output();
   EXPECT_EQ(JsonNumber(ReadText(dir + "/metrics.json"), "processed"), 590);
