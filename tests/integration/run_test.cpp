@@ -973,8 +973,8 @@ TEST_P(RunCamera, FastSlamFromRenderedPixelsIsWithinOneAndAHalfTimesOfTheDirectL
               camera[0], camera[1], camera[2], direct[0], direct[1]);
   EXPECT_LT(camera[0], 1.5 * direct[0]);
   EXPECT_LT(camera[1], 1.5 * direct[1]);
-  EXPECT_GE(camera[2], 15);    // of 18 markers: the others are seen too rarely to be kept
-  EXPECT_LT(camera[0], 0.15);  // published: 0.053 m
+  EXPECT_GE(camera[2], 15);     // of 18 markers: the others are seen too rarely to be kept
+  EXPECT_LT(camera[0], 0.064);  // 0.053 m measured on both vendors (docs/aruco.md), within 1.2 times
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds", 225}, Case{"fastdds", 174}),
@@ -1033,7 +1033,8 @@ TEST_P(RunLocalization, TheSecondPassIsLocalizedOnTheFirstPassesMapFromAWrongIni
   ASSERT_EQ(localized.size(), 751u);
   EXPECT_DOUBLE_EQ(localized[0][0], 1000.0);
   EXPECT_LT(std::hypot(localized[0][1] - mapped[0][1], localized[0][2] - mapped[0][2]), 0.1);
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.05) << metrics;
+  std::printf("localization on the first pass's map: ATE %.4f m\n", JsonNumber(metrics, "rmse_m", "\"ate\""));
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.035) << metrics;  // 0.029 m on both vendors, 1.2 times
   // The saved map is the loaded one: localization changes nothing.
   EXPECT_EQ(ReadText(dir + "/localize/map.pgm"), ReadText(dir + "/mapping/map.pgm"));
   std::system(("rm -rf '" + dir + "'").c_str());
@@ -1112,8 +1113,13 @@ TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPoseAndFr
     // Scored over the relations the localized span covers (none matching would score 0).
     EXPECT_GT(JsonNumber(metrics, "count", "\"relations\""), 2900) << metrics;
     EXPECT_GT(JsonNumber(metrics, "exact_count", "\"relations\""), 90) << metrics;
-    EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.2) << metrics;
-    EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.06) << metrics;
+    std::printf("localization on Intel's map: relations %.4f m, between scan stamps %.4f m\n",
+                JsonNumber(metrics, "translation_m", "\"relations\""),
+                JsonNumber(metrics, "exact_translation_m", "\"relations\""));
+    // 0.143 / 0.048 m from either pose (docs/accuracy.md: 0.130 / 0.036 m on the map saved before the
+    // loop-closure gate), bounds within 1.2 times.
+    EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.172) << metrics;
+    EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.058) << metrics;
   }
   std::system(("rm -rf '" + dir + "'").c_str());
 }
