@@ -20,14 +20,10 @@
 #include "verb_table.hpp"
 
 namespace ddslam::cli {
-namespace {}  // namespace
 
+// Dispatch (verb_table.cpp) has answered --help and checked that argv[1] is `detect`.
 int ArucoMain(int argc, char** argv) {
   CliArgs args(argc, argv);
-  if (args.Flag("--help") || argc < 2) {
-    PrintSubVerbUsage(*FindVerb("aruco"), *FindSubVerb(*FindVerb("aruco"), "detect"));
-    return argc < 2 ? kExitConfig : kExitOk;
-  }
   std::string image_path, calibration_path, dictionary_name = "DICT_6X6_250";
   double side_m = 0.25;
   bool plain = false;
@@ -38,7 +34,7 @@ int ArucoMain(int argc, char** argv) {
     plain = args.Flag("--plain");
     const auto positional = args.Positional();
     if (positional.size() != 2 || positional[0] != "detect") {
-      throw std::invalid_argument("expected `detect IMAGE` (see ddslam aruco --help)");
+      throw std::invalid_argument(UsageLine("aruco", "detect"));
     }
     image_path = positional[1];
     if (!(side_m > 0) || !std::isfinite(side_m)) throw std::invalid_argument("--marker-size-m must be > 0");

@@ -41,8 +41,7 @@ int Ate(CliArgs& args, bool json) {
   const bool per_pose = args.Flag("--per-pose");
   const std::optional<grid::Pose2> mount = args.Pose("--mount");
   const auto files = args.Positional();
-  if (files.size() != 2)
-    throw std::invalid_argument("usage: ddslam eval ate EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]");
+  if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "ate"));
   const auto r = eval::EvaluateAte(ReadEstimate(files[0], mount), eval::ReadTum(files[1]));
   if (json) {
     std::printf(
@@ -69,7 +68,7 @@ int Ate(CliArgs& args, bool json) {
 int Rpe(CliArgs& args, bool json) {
   const double delta_m = args.Number("--delta", 1.0);
   const auto files = args.Positional();
-  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval rpe EST.tum REF.tum [--delta D] [--json]");
+  if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "rpe"));
   const auto r = eval::EvaluateRpe(eval::ReadTum(files[0]), eval::ReadTum(files[1]), delta_m);
   if (json) {
     std::printf(
@@ -87,8 +86,7 @@ int Rpe(CliArgs& args, bool json) {
 int Relations(CliArgs& args, bool json) {
   const std::optional<grid::Pose2> mount = args.Pose("--mount");
   const auto files = args.Positional();
-  if (files.size() != 2)
-    throw std::invalid_argument("usage: ddslam eval relations EST.tum RELATIONS [--mount X,Y,YAW] [--json]");
+  if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "relations"));
   const auto r = eval::EvaluateRelations(ReadEstimate(files[0], mount), eval::ReadRelations(files[1]));
   if (json) {
     std::printf(
@@ -110,7 +108,7 @@ int Relations(CliArgs& args, bool json) {
 
 int Landmarks(CliArgs& args, bool json) {
   const auto files = args.Positional();
-  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval landmarks EST.csv REF [--json]");
+  if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "landmarks"));
   const auto r = eval::EvaluateLandmarks(eval::ReadLandmarks(files[0]), eval::ReadLandmarks(files[1]));
   if (json) {
     std::printf(
@@ -153,8 +151,7 @@ int Consistency(CliArgs& args, bool json) {
   if (!(std::isfinite(options.cap_m) && options.cap_m > 0))
     throw std::invalid_argument("--cap must be a distance > 0 (cap_m)");
   const auto files = args.Positional();
-  if (files.size() != 2)
-    throw std::invalid_argument("usage: ddslam eval consistency DATASET TRAJ.tum [--near M] [--cap M] [--json]");
+  if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "consistency"));
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
   const datasets::Dataset dataset = ReadDecodedDataset(files[0], skip_bad_lines);
   std::vector<eval::PlacedScan> scans;
@@ -195,7 +192,7 @@ int Consistency(CliArgs& args, bool json) {
 int Mount(CliArgs& args, bool json) {
   const bool skip_bad_lines = args.Flag("--skip-bad-lines");
   const auto files = args.Positional();
-  if (files.size() != 2) throw std::invalid_argument("usage: ddslam eval mount DATASET TRAJ.tum [--json]");
+  if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "mount"));
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
   const datasets::Dataset dataset = ReadDecodedDataset(files[0], skip_bad_lines);
   if (dataset.odometry != datasets::OdometryKind::kPose) {
@@ -248,11 +245,8 @@ int Mount(CliArgs& args, bool json) {
 
 }  // namespace
 
+// Dispatch (verb_table.cpp) has answered --help and checked that argv[1] is a metric of the table.
 int EvalMain(int argc, char** argv) {
-  if (argc < 2 || std::string(argv[1]) == "--help") {
-    PrintGroupUsage(*FindVerb("eval"));
-    return argc < 2 ? 2 : 0;
-  }
   const std::string metric = argv[1];
   CliArgs args(argc - 1, argv + 1);
   try {

@@ -64,7 +64,7 @@ int Save(CliArgs& args) {
 
 int Info(CliArgs& args) {
   const auto files = args.Positional();
-  if (files.size() != 1) throw std::invalid_argument("usage: ddslam map info FILE.yaml");
+  if (files.size() != 1) throw std::invalid_argument(UsageLine("map", "info"));
   const grid::MapMetadata m = grid::LoadMapMetadata(files[0]);
   const grid::OccupancyMap map = grid::LoadMap(files[0]);
   size_t free = 0, occupied = 0, unknown = 0;
@@ -89,9 +89,7 @@ int Png(CliArgs& args) {
   if (!(options.margin_m >= 0)) throw std::invalid_argument("--margin-m must be >= 0");
   const auto files = args.Positional();
   if (files.size() != 2) {
-    throw std::invalid_argument(
-        "usage: ddslam map png FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N] "
-        "[--margin-m M] [--whole]");
+    throw std::invalid_argument(UsageLine("map", "png"));
   }
   const grid::OccupancyMap map = grid::LoadMap(files[0]);
   grid::PictureOverlays overlays;
@@ -109,11 +107,8 @@ int Png(CliArgs& args) {
 
 }  // namespace
 
+// Dispatch (verb_table.cpp) has answered --help and checked that argv[1] is a verb of the table.
 int MapMain(int argc, char** argv) {
-  if (argc < 2 || std::string(argv[1]) == "--help") {
-    PrintGroupUsage(*FindVerb("map"));
-    return argc < 2 ? 2 : 0;
-  }
   const std::string verb = argv[1];
   CliArgs args(argc - 1, argv + 1);
   try {

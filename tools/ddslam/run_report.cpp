@@ -20,12 +20,6 @@
 namespace ddslam::cli {
 namespace {
 
-double Percentile(std::vector<double> values, double q) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5)];
-}
-
 std::string JsonString(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -133,8 +127,10 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     if (!r.landmark_truth.empty() && r.landmarks.size() >= 2) {
       landmarks = eval::EvaluateLandmarks(r.landmarks, r.landmark_truth);
     }
-    const double p50 = Percentile(r.update_times_s, 0.5) * 1e3, p95 = Percentile(r.update_times_s, 0.95) * 1e3,
-                 p99 = Percentile(r.update_times_s, 0.99) * 1e3, max = Percentile(r.update_times_s, 1.0) * 1e3;
+    const double p50 = grid::Percentile(r.update_times_s, 0.5) * 1e3,
+                 p95 = grid::Percentile(r.update_times_s, 0.95) * 1e3,
+                 p99 = grid::Percentile(r.update_times_s, 0.99) * 1e3,
+                 max = grid::Percentile(r.update_times_s, 1.0) * 1e3;
     const double speedup = r.wall_s > 0 ? r.data_span_s / r.wall_s : 0;
 
     std::ostringstream json;

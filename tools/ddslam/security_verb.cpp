@@ -25,11 +25,8 @@ std::vector<std::string> Topics(const std::string& list) {
 
 }  // namespace
 
+// Dispatch (verb_table.cpp) has answered --help and checked that argv[1] is a verb of the table.
 int SecurityMain(int argc, char** argv) {
-  if (argc < 2 || std::string(argv[1]) == "--help") {
-    PrintGroupUsage(*FindVerb("security"));
-    return argc < 2 ? kExitConfig : kExitOk;
-  }
   const std::string verb = argv[1];
   CliArgs args(argc - 1, argv + 1);
   try {

@@ -56,21 +56,22 @@ std::vector<Verb> MakeVerbs() {
          "800 pixels, within a budget of 16 million pixels; --scale N sets it."}},
        MapMain,
        ""});
-  verbs.push_back({"eval",
-                   "ate|rpe|relations|landmarks|consistency|mount ...",
-                   "accuracy against a reference",
-                   {{"ate", "EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]",
-                     "Absolute trajectory error after SE(2) alignment."},
-                    {"rpe", "EST.tum REF.tum [--delta D] [--json]", "Relative pose error over D metres (m/m, rad/m)."},
-                    {"relations", "EST.tum RELATIONS [--json]", "The Kuemmerle et al. 2009 relations error."},
-                    {"landmarks", "EST.csv REF [--json]", "Landmark SSE / RMSE after Kabsch alignment."},
-                    {"consistency", "DATASET TRAJ.tum [--near M] [--cap M] [--skip-bad-lines] [--json]",
-                     "How well the scans placed by TRAJ agree (no reference needed)."},
-                    {"mount", "DATASET TRAJ.tum [--skip-bad-lines] [--json]",
-                     "The laser's mount on the base from TRAJ and the odometry (hand-eye calibration; TRAJ from a run\n"
-                     "with odometry fusion off)."}},
-                   EvalMain,
-                   ""});
+  verbs.push_back(
+      {"eval",
+       "ate|rpe|relations|landmarks|consistency|mount ...",
+       "accuracy against a reference",
+       {{"ate", "EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]",
+         "Absolute trajectory error after SE(2) alignment."},
+        {"rpe", "EST.tum REF.tum [--delta D] [--json]", "Relative pose error over D metres (m/m, rad/m)."},
+        {"relations", "EST.tum RELATIONS [--mount X,Y,YAW] [--json]", "The Kuemmerle et al. 2009 relations error."},
+        {"landmarks", "EST.csv REF [--json]", "Landmark SSE / RMSE after Kabsch alignment."},
+        {"consistency", "DATASET TRAJ.tum [--near M] [--cap M] [--skip-bad-lines] [--json]",
+         "How well the scans placed by TRAJ agree (no reference needed)."},
+        {"mount", "DATASET TRAJ.tum [--skip-bad-lines] [--json]",
+         "The laser's mount on the base from TRAJ and the odometry (hand-eye calibration; TRAJ from a run\n"
+         "with odometry fusion off)."}},
+       EvalMain,
+       ""});
   verbs.push_back(
       {"aruco",
        "detect IMAGE [--calibration FILE]",
@@ -146,8 +147,14 @@ void PrintGroupUsage(const Verb& verb) {
   if (!verb.footer.empty()) std::cout << "\n" << verb.footer;
 }
 
+std::string UsageLine(const std::string& group, const std::string& sub_verb) {
+  const Verb* verb = FindVerb(group);
+  const SubVerb* sub = verb != nullptr ? FindSubVerb(*verb, sub_verb) : nullptr;
+  return "usage: ddslam " + group + " " + sub_verb + (sub != nullptr ? " " + sub->arguments : "");
+}
+
 void PrintSubVerbUsage(const Verb& verb, const SubVerb& sub_verb) {
-  std::cout << "usage: ddslam " << verb.name << " " << sub_verb.name << " " << sub_verb.arguments << "\n";
+  std::cout << UsageLine(verb.name, sub_verb.name) << "\n";
   if (!sub_verb.description.empty()) std::cout << "\n" << sub_verb.description << "\n";
   if (!verb.footer.empty()) std::cout << "\n" << verb.footer;
 }

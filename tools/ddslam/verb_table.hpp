@@ -37,6 +37,8 @@ void PrintUsage();
 void PrintGroupUsage(const Verb& verb);
 // `ddslam GROUP SUB --help`.
 void PrintSubVerbUsage(const Verb& verb, const SubVerb& sub_verb);
+// "usage: ddslam GROUP SUB ARGUMENTS", for the error of a sub-verb given the wrong arguments.
+std::string UsageLine(const std::string& group, const std::string& sub_verb);
 
 // Runs the command line: the verb table's dispatch, with --help answered for every verb and
 // sub-verb (exit 0). `ddslam --verbs` lists "VERB" or "VERB SUB" a line, for the tests.

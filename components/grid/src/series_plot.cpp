@@ -14,13 +14,6 @@ namespace {
 constexpr int kLeftPx = 50, kBottomPx = 24, kTopPx = 10, kRightPx = 12;
 constexpr int kFont = 2;
 
-double Percentile(std::vector<double> values, double q) {
-  if (values.empty()) return 0;
-  const size_t k = static_cast<size_t>(q * static_cast<double>(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
-  return values[k];
-}
-
 std::string Label(double value) {
   char text[32];
   std::snprintf(text, sizeof text, value >= 10 || value == std::floor(value) ? "%.0f" : "%.1f", value);
@@ -28,6 +21,13 @@ std::string Label(double value) {
 }
 
 }  // namespace
+
+double Percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  const size_t k = static_cast<size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
 
 double RoundStep(double at_most) {
   const double decade = std::pow(10.0, std::floor(std::log10(at_most)));

@@ -91,8 +91,8 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   l.GetInt("pyramid_depth", loop.pyramid_depth, 1, 10);
   l.GetInt("pyramid_cache", loop.pyramid_cache, 1, 100000);
   l.Get("verify_m", loop.verify_m, 0.0, 100.0);
-  l.GetInt("verify_nodes", loop.verify_nodes, 0, 1000000);
   l.Get("verify_rad", loop.verify_rad, 0.0, 3.2);
+  l.GetInt("verify_nodes", loop.verify_nodes, 0, 1000000);
   l.Get("step_sigma_xy_m", loop.step_sigma_xy_m, 1e-6, 100.0);
   l.Get("step_sigma_xy_per_m", loop.step_sigma_xy_per_m, 0.0, 100.0);
   l.Get("step_sigma_yaw_rad", loop.step_sigma_yaw_rad, 1e-6, 100.0);

@@ -483,8 +483,8 @@ class LoopClosure::Backend {
   std::vector<double> travel_m_;    // distance driven up to each node
   std::vector<FrozenSubmap> submaps_;
   size_t active_first_ = 0;
-  std::deque<Candidate> pending_;  // closures outside the drift gate, waiting for a second
   std::list<std::pair<size_t, std::shared_ptr<const MaxPooledPyramid>>> pyramids_;  // most recent first
+  std::deque<Candidate> pending_;  // closures outside the drift gate, waiting for a second
   size_t closures_since_optimisation_ = 0;
   size_t last_optimised_node_ = 0;
   std::chrono::steady_clock::time_point last_optimisation_end_;

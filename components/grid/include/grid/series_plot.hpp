@@ -19,6 +19,9 @@ struct SeriesPlotOptions {
 // An empty series gives an empty frame.
 RgbImage RenderSeriesPlot(const std::vector<double>& values, const SeriesPlotOptions& options = {});
 
+// The q-quantile (0..1) of `values` by nearest rank; 0 for none.
+double Percentile(std::vector<double> values, double q);
+
 // The largest 1, 2 or 5 x 10^k not above `at_most` (> 0).
 double RoundStep(double at_most);
 

@@ -1,6 +1,6 @@
 #pragma once
 // How uncertain a pose chained from steps becomes: first-order propagation through the composition
-// x' = x (+) u of SE(2) (Probabilistic Robotics, Eq. 5.9 / 7.x):
+// x' = x (+) u of SE(2), as the EKF's prediction step (Probabilistic Robotics, Table 7.2, line 6):
 //   Sigma' = J_x Sigma J_x^T + R Sigma_u R^T,
 //   J_x = [[1, 0, -dy], [0, 1, dx], [0, 0, 1]]  (dx, dy: the step's displacement in Sigma's frame),
 //   R = the rotation by x's yaw on (x, y), 1 on yaw.                                          (1)
