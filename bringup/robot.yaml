@@ -3,9 +3,10 @@
 #   ddslam launch bringup/robot.yaml [--set slam.backend=fastslam] [--set vendor=fastdds]
 # Localize on a saved map instead of mapping (tinyslam; rviz2 "2D Pose Estimate" sets the pose):
 #   ddslam launch bringup/robot.yaml --set slam.mode=localization --set map_server.load_map_yaml=MAP.yaml
-# Discovery is ROS 2's default (config/dds/robot.yaml: the network, multicast), so `ros2 topic echo
-# /map` on the robot or a laptop sees the topics; ROS_DOMAIN_ID, ROS_LOCALHOST_ONLY and
-# ROS_AUTOMATIC_DISCOVERY_RANGE are honoured (--set dds.domain_id=N too).
+# Discovery is ROS 2's default (dds.discovery: lan, the network with multicast) for these processes
+# and the ddslam CLI alike, so `ddslam topic echo /pose` or `ros2 topic echo /map` on the robot or a
+# laptop sees the topics; ROS_DOMAIN_ID, ROS_LOCALHOST_ONLY and ROS_AUTOMATIC_DISCOVERY_RANGE are
+# honoured (--set dds.domain_id=N too).
 # Crashed processes are restarted (three times, backoff from 0.5 s; if one stays down, the graph
 # stops). The SLAM backend checkpoints to $(state_dir)/checkpoint and a restarted one resumes from
 # it: same map, pose continued by odometry. Continue a saved session: --set slam.resume_from=DIR.
@@ -22,15 +23,15 @@ env:
 processes:
   - name: lidar_ingest
     executable: lidar_ingest
-    config: [config/dds/robot.yaml, config/lidar_ingest.yaml]
+    config: [config/lidar_ingest.yaml]
     respawn: true
   - name: odometry
     executable: odometry
-    config: [config/dds/robot.yaml, config/odometry.yaml]
+    config: [config/odometry.yaml]
     respawn: true
   - name: slam
     executable: $(slam.backend)
-    config: [config/dds/robot.yaml, config/$(slam.backend).yaml]
+    config: [config/$(slam.backend).yaml]
     reads: [$(slam.backend)]
     respawn: true
     set:
@@ -42,9 +43,9 @@ processes:
       $(slam.backend).resume.mode: respawn
   - name: map_server
     executable: map_server
-    config: [config/dds/robot.yaml, config/map_server.yaml]
+    config: [config/map_server.yaml]
     respawn: true
   - name: bridge                  # Foxglove: ws://ROBOT:8765; a browser: http://ROBOT:8765/ (docs/ros2.md)
     executable: bridge
-    config: [config/dds/robot.yaml, config/bridge.yaml]
+    config: [config/bridge.yaml]
     respawn: true

@@ -20,15 +20,15 @@ env:
 processes:
   - name: lidar_ingest
     executable: lidar_ingest
-    config: [config/dds/robot.yaml, config/lidar_ingest.yaml]
+    config: [config/lidar_ingest.yaml]
     respawn: true
   - name: odometry
     executable: odometry
-    config: [config/dds/robot.yaml, config/odometry.yaml]
+    config: [config/odometry.yaml]
     respawn: true
   - name: camera
     executable: camera
-    config: [config/dds/robot.yaml, config/camera.yaml]
+    config: [config/camera.yaml]
     respawn: true
     set:
       camera.source: $(camera.source)
@@ -36,14 +36,14 @@ processes:
       camera.mount: $(camera.mount)
   - name: aruco
     executable: aruco
-    config: [config/dds/robot.yaml, config/aruco.yaml]
+    config: [config/aruco.yaml]
     respawn: true
     set:
       aruco.dictionary: $(aruco.dictionary)
       aruco.marker_size_m: $(aruco.marker_size_m)
   - name: slam                    # fastslam: the markers' backend (bringup/robot.yaml runs tinyslam on the laser alone)
     executable: fastslam
-    config: [config/dds/robot.yaml, config/fastslam.yaml]
+    config: [config/fastslam.yaml]
     reads: [fastslam]
     respawn: true
     set:
@@ -55,9 +55,9 @@ processes:
       fastslam.resume.mode: respawn
   - name: map_server
     executable: map_server
-    config: [config/dds/robot.yaml, config/map_server.yaml]
+    config: [config/map_server.yaml]
     respawn: true
   - name: bridge                  # Foxglove: ws://ROBOT:8765; a browser: http://ROBOT:8765/ (docs/ros2.md)
     executable: bridge
-    config: [config/dds/robot.yaml, config/bridge.yaml]
+    config: [config/bridge.yaml]
     respawn: true

@@ -17,7 +17,7 @@ env:
 processes:
   - name: lidar_ingest
     executable: lidar_ingest
-    config: [config/dds/robot.yaml, config/lidar_ingest.yaml]
+    config: [config/lidar_ingest.yaml]
     respawn: true
     set:
       lidar_ingest.input_topic: /scan
@@ -26,7 +26,7 @@ processes:
       lidar_ingest.publish_mount: "false"      # robot_state_publisher owns /tf_static
   - name: slam
     executable: $(slam.backend)
-    config: [config/dds/robot.yaml, config/$(slam.backend).yaml]
+    config: [config/$(slam.backend).yaml]
     reads: [$(slam.backend)]
     respawn: true
     set:
@@ -41,9 +41,9 @@ processes:
       $(slam.backend).resume.mode: respawn
   - name: map_server
     executable: map_server
-    config: [config/dds/robot.yaml, config/map_server.yaml]
+    config: [config/map_server.yaml]
     respawn: true
   - name: bridge                  # Foxglove: ws://ROBOT:8765; a browser: http://ROBOT:8765/ (docs/ros2.md)
     executable: bridge
-    config: [config/dds/robot.yaml, config/bridge.yaml]
+    config: [config/bridge.yaml]
     respawn: true

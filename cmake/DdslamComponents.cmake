@@ -36,8 +36,13 @@ function(ddslam_add_gtest name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   set(environment "DDSLAM_BIN_DIR=${PROJECT_BINARY_DIR}/bin;DDSLAM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   if(ARG_NETNS)
-    # NETNS: every test case runs in a network namespace of its own (tests/support/in_netns.sh).
+    # NETNS: every test case runs in a network namespace of its own (tests/support/in_netns.sh), where
+    # the product's default discovery (lan: multicast) reaches only the namespace's loopback.
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR ${PROJECT_SOURCE_DIR}/tests/support/in_netns.sh)
+  else()
+    # Elsewhere the tests isolate themselves: every process they start, and every ddslam verb, on the
+    # loopback-only profile (the environment variable overrides config layers; --set still wins).
+    string(APPEND environment ";DDSLAM_DDS_DISCOVERY=localhost")
   endif()
   if(ARG_SERIAL_TESTS)
     gtest_discover_tests(${name} TEST_FILTER "-${ARG_SERIAL_TESTS}"

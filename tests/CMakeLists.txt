@@ -118,4 +118,4 @@ add_dependencies(integration_network_faults_test ddslam_scan_peer)
 # resident memory meaningless.
 add_test(NAME soak.two_minutes COMMAND ${PROJECT_SOURCE_DIR}/tools/soak.sh --minutes 2 --check)
 set_tests_properties(soak.two_minutes PROPERTIES LABELS "soak;integration" TIMEOUT 420
-                     ENVIRONMENT "DDSLAM_BUILD_DIR=${PROJECT_BINARY_DIR};DDSLAM_DOMAIN_ID=175")
+                     ENVIRONMENT "DDSLAM_BUILD_DIR=${PROJECT_BINARY_DIR};DDSLAM_DOMAIN_ID=175;DDSLAM_DDS_DISCOVERY=localhost")

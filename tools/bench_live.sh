@@ -11,6 +11,7 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="${DDSLAM_BUILD_DIR:-$repo_root/build}/bin"
 duration="${1:-60}"
 domain="${DDSLAM_DOMAIN_ID:-215}"
+export DDSLAM_DDS_DISCOVERY="${DDSLAM_DDS_DISCOVERY:-localhost}"  # measured on this host's loopback only
 work="$(mktemp -d)"
 trap 'kill $launch $probe 2>/dev/null || true; rm -rf "$work"' EXIT
 sed -e "s/duration_s: 150.0/duration_s: $duration/" -e 's/odometry_rate_hz: 20.0/odometry_rate_hz: 50.0/' \

@@ -10,6 +10,7 @@ bin="${DDSLAM_BUILD_DIR:-$repo_root/build}/bin"
 log="${1:-$repo_root/tests/data/carmen/intel.clf.gz}"
 vendor="${DDSLAM_DDS_VENDOR:-cyclonedds}"
 export DDSLAM_DOMAIN_ID=${DDSLAM_DOMAIN_ID:-210}
+export DDSLAM_DDS_DISCOVERY="${DDSLAM_DDS_DISCOVERY:-localhost}"  # measured on this host's loopback only
 qos=(--set dds.topic_qos./scan_raw=lossless --set dds.topic_qos./odom_raw=lossless
      --set dds.topic_qos./scan=lossless --set dds.topic_qos./odom=lossless --set dds.vendor="$vendor")
 scans=$(zcat -f "$log" | grep -c -E '^(FLASER|ROBOTLASER1)' || true)

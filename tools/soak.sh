@@ -30,6 +30,7 @@ done
 "$repo_root/tools/setup.sh"
 bin="${DDSLAM_BUILD_DIR:-$repo_root/build}/bin"
 domain="${DDSLAM_DOMAIN_ID:-216}"
+export DDSLAM_DDS_DISCOVERY="${DDSLAM_DDS_DISCOVERY:-localhost}"  # measured on this host's loopback only
 work="$(mktemp -d)"
 launch=""
 map_probe=""

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 
 #include "child_process.hpp"
@@ -112,8 +113,7 @@ TEST(RobotGraph, TheSlamBackendKilledMidMappingResumesItsMapAndPose) {
 
   // The Intel log's first 400 s at 10x real time, as drivers would publish it.
   ChildProcess replay({BinPath("ddslam"), "replay", SourcePath("tests/data/carmen/intel.clf.gz"), "--rate", "10",
-                       "--duration", "400", "--quiet", "--set", "dds.discovery=lan", "--set",
-                       "dds.domain_id=" + std::to_string(domain)});
+                       "--duration", "400", "--quiet", "--set", "dds.domain_id=" + std::to_string(domain)});
   ASSERT_TRUE(node.SpinUntil([&] { return poses.size() >= 40 && map.has_value(); }, seconds(60)))
       << poses.size() << " poses\n"
       << launch.output() << replay.output();
@@ -199,8 +199,7 @@ TEST(RobotGraph, FastSlamKilledMidMappingResumesItsLandmarks) {
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>("/pose", QosProfile::kState,
                                                                        [&](const auto&, const auto&) { ++poses; });
   ChildProcess replay({BinPath("ddslam"), "replay", SourcePath("config/sim/room.yaml"), "--rate", "4", "--duration",
-                       "80", "--quiet", "--set", "dds.discovery=lan", "--set",
-                       "dds.domain_id=" + std::to_string(domain)});
+                       "80", "--quiet", "--set", "dds.domain_id=" + std::to_string(domain)});
   ASSERT_TRUE(
       node.SpinUntil([&] { return landmarks && landmarks->landmarks().size() >= 4 && poses > 300; }, seconds(60)))
       << launch.output() << replay.output();
@@ -230,6 +229,46 @@ TEST(RobotGraph, FastSlamKilledMidMappingResumesItsLandmarks) {
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
+// The number N in the first "processed N scans" line of `output`, or -1.
+long ScansProcessed(const std::string& output) {
+  const std::string key = "processed ";
+  const size_t at = output.find(key);
+  return at == std::string::npos ? -1 : std::strtol(output.c_str() + at + key.size(), nullptr, 10);
+}
+
+// On the robot with nothing set but ROS_DOMAIN_ID (docs/robot.md), the CLI and the graph of
+// robot.yaml see each other: a replay with no flags feeds it, `topic echo` with no flags prints its
+// /pose. On another domain, the echo says which domain and discovery it looked on.
+TEST(RobotGraph, TheCliReachesTheRobotGraphWithNoDiscoveryFlags) {
+  const std::string dir = FreshDir();
+  const std::map<std::string, std::string> on_robot{{"ROS_DOMAIN_ID", "42"}};
+  ChildProcess launch({BinPath("ddslam"), "launch", SourcePath("bringup/robot.yaml"), "--set", "state_dir=" + dir},
+                      on_robot);
+  ASSERT_NE(launch.WaitForLine("[map_server] [info] running on domain 42", seconds(20)), "") << launch.output();
+  ChildProcess replay(
+      {BinPath("ddslam"), "replay", SourcePath("config/sim/room.yaml"), "--rate", "1", "--duration", "15", "--quiet"},
+      on_robot);
+  ChildProcess echo({BinPath("ddslam"), "topic", "echo", "/pose", "--once", "--wait-s", "30"}, on_robot);
+  EXPECT_EQ(echo.WaitForExit(seconds(60)), 0) << echo.output();
+  EXPECT_NE(echo.output().find("position:"), std::string::npos) << echo.output();
+  EXPECT_EQ(echo.output().find("no other DDS participant"), std::string::npos) << echo.output();
+  EXPECT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
+
+  ChildProcess elsewhere({BinPath("ddslam"), "topic", "echo", "/pose", "--once", "--wait-s", "5"},
+                         {{"ROS_DOMAIN_ID", "43"}});
+  EXPECT_NE(elsewhere.WaitForExit(seconds(30)), 0) << elsewhere.output();
+  EXPECT_NE(elsewhere.output().find("ddslam topic echo: no other DDS participant found in 3 s on domain 43 with "
+                                    "discovery 'lan' (cyclonedds)"),
+            std::string::npos)
+      << elsewhere.output();
+
+  launch.Signal(SIGINT);
+  EXPECT_EQ(launch.WaitForExit(seconds(60)), 0) << launch.output();
+  // 15 s of the room at 5 Hz: 75 scans sent, all of them processed.
+  EXPECT_GE(ScansProcessed(launch.output()), 70) << launch.output();
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 // An unconfigured DDS program of either vendor (its stock configuration: no XML, no environment)
 // on the robot receives /pose from robot.yaml's graph, run on either vendor.
 class RobotGraphVendor : public ::testing::TestWithParam<std::string> {};
@@ -243,7 +282,7 @@ TEST_P(RobotGraphVendor, StockReadersOfBothVendorsReceivePoseWithNoConfiguration
   ChildProcess cyclone({BinPath("ddslam_stock_reader"), "cyclonedds", std::to_string(domain), "5", "60"});
   ChildProcess fastdds({BinPath("ddslam_stock_reader"), "fastdds", std::to_string(domain), "5", "60"});
   ChildProcess replay({BinPath("ddslam"), "replay", SourcePath("tests/data/carmen/intel.clf.gz"), "--rate", "20",
-                       "--quiet", "--set", "dds.discovery=lan", "--set", "dds.vendor=" + GetParam(), "--set",
+                       "--quiet", "--set", "dds.vendor=" + GetParam(), "--set",
                        "dds.domain_id=" + std::to_string(domain)});
   EXPECT_EQ(cyclone.WaitForExit(seconds(90)), 0) << cyclone.output() << launch.output();
   EXPECT_EQ(fastdds.WaitForExit(seconds(90)), 0) << fastdds.output() << launch.output();
@@ -292,8 +331,7 @@ TEST_P(RobotGraphLive, ARealTimeReplayIsProcessedScanForScan) {
                                                       [&](const auto& m, const auto&) { status = m; });
   std::vector<std::string> args{BinPath("ddslam"), "replay", dataset};
   args.insert(args.end(), replay_args.begin(), replay_args.end());
-  for (const std::string& a : {std::string("--set"), std::string("dds.discovery=lan"), std::string("--set"),
-                               "dds.domain_id=" + std::to_string(domain)}) {
+  for (const std::string& a : {std::string("--set"), "dds.domain_id=" + std::to_string(domain)}) {
     args.push_back(a);
   }
   ChildProcess replay(args);

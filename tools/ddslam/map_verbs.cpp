@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli_args.hpp"
+#include "cli_node.hpp"
 #include "common/component.hpp"
 #include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
@@ -42,8 +43,8 @@ int Save(CliArgs& args) {
        },
        [](SaveOptions& options, ComponentContext& context) {
          if (context.arguments().size() != 1) throw ConfigError("expected one PREFIX");
-         transport::Node node(context.transport());
-         context.OnStop([&node] { node.Stop(); });
+         CliNode cli(context);
+         transport::Node& node = cli.node();
          std::string why;
          const auto answer = RequestMapSave(
              node, context.arguments().front(), options.mode,

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli_args.hpp"
+#include "cli_node.hpp"
 #include "common/component.hpp"
 #include "recorder.hpp"
 #include "transport/node.hpp"
@@ -80,8 +81,8 @@ int RecordMain(int argc, char** argv) {
            std::cerr << "ddslam record: name topics or give --all\n";
            return kExitConfig;
          }
-         transport::Node node(context.transport());
-         context.OnStop([&node] { node.Stop(); });
+         CliNode cli(context);
+         transport::Node& node = cli.node();
          return Record(o, arguments.front(), node);
        }});
 }

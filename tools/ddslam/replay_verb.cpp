@@ -33,6 +33,7 @@
 #include "camera/calibration_file.hpp"
 #include "camera/image_source.hpp"
 #include "cli_args.hpp"
+#include "cli_node.hpp"
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
@@ -559,8 +560,8 @@ int ReplayMain(int argc, char** argv) {
        "--compressed (jpeg on /camera/image_raw/compressed), --fps R (folders; default 10), --stamps FILE.",
        "DATASET", [&](const ConfigTree&) { return options; },
        [](ReplayOptions& o, ComponentContext& context) {
-         transport::Node node(context.transport());
-         context.OnStop([&node] { node.Stop(); });
+         CliNode cli(context);
+         transport::Node& node = cli.node();
          return Replay(o, context.arguments().front(), node);
        }});
 }

@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "cli_args.hpp"
+#include "cli_node.hpp"
 #include "common/component.hpp"
 #include "transport/cdr_walker.hpp"
 #include "transport/idl_schema.hpp"
@@ -54,8 +55,11 @@ std::map<std::string, TopicSummary> Summarize(const std::vector<transport::Disco
   return topics;
 }
 
-int List(const TopicOptions& o, transport::Node& node) {
-  node.SpinUntil([] { return false; }, Seconds(o.wait_s < 0 ? 2.0 : o.wait_s));  // discovery window
+int List(const TopicOptions& o, CliNode& cli) {
+  transport::Node& node = cli.node();
+  const double window_s = o.wait_s < 0 ? 2.0 : o.wait_s;
+  node.SpinUntil([] { return false; }, Seconds(window_s));  // discovery window
+  cli.watch().CheckNow(window_s);
   for (const auto& [name, t] : Summarize(node.participant().DiscoveredEndpoints())) {
     std::cout << name << " [" << t.type << "] " << t.publishers << " publisher" << (t.publishers == 1 ? "" : "s")
               << ", " << t.subscribers << " subscriber" << (t.subscribers == 1 ? "" : "s") << "\n";
@@ -218,11 +222,10 @@ int TopicMain(int argc, char** argv) {
       static_cast<int>(rest.size()), rest.data(),
       {name, summary, options.verb == "list" ? "" : "TOPIC", [&](const ConfigTree&) { return options; },
        [](TopicOptions& o, ComponentContext& context) {
-         transport::Node node(context.transport());
-         context.OnStop([&node] { node.Stop(); });
-         if (o.verb == "list") return List(o, node);
+         CliNode cli(context);
+         if (o.verb == "list") return List(o, cli);
          const std::string& topic = context.arguments().front();
-         return o.verb == "echo" ? Echo(o, topic, node) : Hz(o, topic, node);
+         return o.verb == "echo" ? Echo(o, topic, cli.node()) : Hz(o, topic, cli.node());
        }});
 }
 

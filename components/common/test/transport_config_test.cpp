@@ -10,11 +10,11 @@ namespace {
 
 using transport::QosProfile;
 
-TEST(TransportConfig, DefaultsAreCycloneLocalhostDomainZero) {
+TEST(TransportConfig, DefaultsAreCycloneOnRos2sDefaultDiscoveryDomainZero) {
   ConfigTree tree;
   const auto c = LoadTransportConfig(tree);
   EXPECT_EQ(c.vendor, transport::Vendor::kCycloneDds);
-  EXPECT_EQ(c.discovery, transport::Discovery::kLocalhost);
+  EXPECT_EQ(c.discovery, transport::Discovery::kLan);  // ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET, ROS 2's default
   EXPECT_EQ(c.domain_id, 0u);
   EXPECT_TRUE(c.topic_qos.empty());
 }

@@ -364,6 +364,11 @@ class CycloneParticipant : public Participant {
   explicit CycloneParticipant(const TransportConfig& config) : core_(std::make_shared<CycloneCore>(config)) {}
   Vendor vendor() const override { return Vendor::kCycloneDds; }
   uint32_t domain_id() const override { return core_->domain_id_; }
+  std::string key() const override {
+    dds_guid_t guid{};
+    if (dds_get_guid(core_->participant_, &guid) != DDS_RETCODE_OK) return "";
+    return GuidHex(guid, 12);
+  }
   std::unique_ptr<SampleWriter> CreateWriter(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) override {
     return std::make_unique<CycloneWriter>(core_, spec, std::move(wake));
   }

@@ -393,6 +393,7 @@ class FastParticipant : public Participant {
   explicit FastParticipant(const TransportConfig& config) : core_(std::make_shared<FastCore>(config)) {}
   Vendor vendor() const override { return Vendor::kFastDds; }
   uint32_t domain_id() const override { return core_->domain_id_; }
+  std::string key() const override { return GuidPrefixHex(core_->participant_->guid()); }
   std::unique_ptr<SampleWriter> CreateWriter(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) override {
     return std::make_unique<FastWriter>(core_, spec, std::move(wake));
   }

@@ -1,6 +1,8 @@
 // Writers per ROS topic from discovery (see topic_discovery.hpp).
 #include "transport/topic_discovery.hpp"
 
+#include <set>
+
 #include "transport/topic_names.hpp"
 
 namespace ddslam::transport {
@@ -17,6 +19,15 @@ std::map<std::string, WrittenTopic> WrittenTopics(Participant& participant) {
     t.all_reliable = t.all_reliable && e.reliable;
   }
   return out;
+}
+
+size_t OtherParticipantCount(Participant& participant) {
+  const std::string own = participant.key();
+  std::set<std::string> others;
+  for (const auto& e : participant.DiscoveredEndpoints()) {
+    if (e.participant_key != own) others.insert(e.participant_key);
+  }
+  return others.size();
 }
 
 }  // namespace ddslam::transport

@@ -4,6 +4,7 @@
 
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
+#include "transport/topic_discovery.hpp"
 
 namespace ddslam::transport {
 namespace {
@@ -109,6 +110,25 @@ TEST_P(InProcessTest, MalformedSamplesFromTheWireAreCountedAndDropped) {
   ASSERT_TRUE(reader_node.SpinUntil([&] { return !received.empty(); }, std::chrono::seconds(10)));
   EXPECT_EQ(received.front(), MakeScan(10));
   EXPECT_EQ(sub.rejected_count(), 2u);
+}
+
+// A participant's own endpoints are not another participant's: alone it counts none, and once a
+// writer on another participant matches, it counts that one (what the CLI's "nobody found" notice asks).
+TEST_P(InProcessTest, OtherParticipantsAreCountedWithoutTheParticipantItself) {
+  const uint32_t domain = 60 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
+  Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
+  auto& sub =
+      reader_node.Subscribe<LaserScan_>("/scan", QosProfile::kSensor, [](const LaserScan_&, const MessageInfo&) {});
+  reader_node.SpinSome();
+  EXPECT_FALSE(reader_node.participant().key().empty());
+  EXPECT_EQ(OtherParticipantCount(reader_node.participant()), 0u);
+  Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});
+  auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kSensor);
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return sub.MatchedCount() > 0; }, std::chrono::seconds(10)));
+  ASSERT_TRUE(reader_node.SpinUntil([&] { return OtherParticipantCount(reader_node.participant()) > 0; },
+                                    std::chrono::seconds(10)));
+  EXPECT_EQ(OtherParticipantCount(reader_node.participant()), 1u);
+  EXPECT_NE(writer_node.participant().key(), reader_node.participant().key());
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, InProcessTest,

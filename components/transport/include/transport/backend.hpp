@@ -66,6 +66,8 @@ class Participant {
   virtual ~Participant() = default;
   virtual Vendor vendor() const = 0;
   virtual uint32_t domain_id() const = 0;
+  // This participant's key, as DiscoveredEndpoint::participant_key spells it for its endpoints.
+  virtual std::string key() const = 0;
   // `wake` is raised on matches (writers) and on data and matches (readers); may be null.
   virtual std::unique_ptr<SampleWriter> CreateWriter(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) = 0;
   virtual std::unique_ptr<SampleReader> CreateReader(const EndpointSpec& spec, std::shared_ptr<WakeSignal> wake) = 0;

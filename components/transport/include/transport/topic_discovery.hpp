@@ -1,6 +1,7 @@
 #pragma once
 // What discovery shows of each ROS topic's writers, and the reader QoS that matches all of them:
 // for tools that subscribe to topics they did not know in advance (recorder, bridge).
+#include <cstddef>
 #include <map>
 #include <string>
 
@@ -18,5 +19,8 @@ struct WrittenTopic {
 
 // Every ROS topic (rt/ DDS topics) with at least one writer, by ROS name.
 std::map<std::string, WrittenTopic> WrittenTopics(Participant& participant);
+
+// How many other participants discovery has shown an endpoint of (any topic, ROS or not).
+size_t OtherParticipantCount(Participant& participant);
 
 }  // namespace ddslam::transport

@@ -20,8 +20,8 @@ enum class Discovery { kLocalhost, kLan };
 // The `dds:` section of every component's configuration.
 struct TransportConfig {
   Vendor vendor = Vendor::kCycloneDds;
-  uint32_t domain_id = 0;  // 0..232 (RTPS port formula limit)
-  Discovery discovery = Discovery::kLocalhost;
+  uint32_t domain_id = 0;                 // 0..232 (RTPS port formula limit)
+  Discovery discovery = Discovery::kLan;  // ROS 2's out-of-the-box discovery, for nodes and CLI alike
   // Per-topic QoS profile overrides (`dds.topic_qos./scan: lossless`), e.g. for a lossless replay
   // graph; topics not listed keep the profile their component chose.
   std::map<std::string, QosProfile> topic_qos;
