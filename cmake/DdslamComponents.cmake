@@ -42,23 +42,24 @@ function(ddslam_add_gtest name)
   else()
     # Elsewhere the tests isolate themselves: every process they start, and every ddslam verb, on the
     # loopback-only profile (the environment variable overrides config layers; --set still wins).
-    string(APPEND environment ";DDSLAM_DDS_DISCOVERY=localhost")
+    list(APPEND environment "DDSLAM_DDS_DISCOVERY=localhost")
   endif()
+  set(properties LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} SKIP_RETURN_CODE 77)
   if(ARG_SERIAL_TESTS)
-    gtest_discover_tests(${name} TEST_FILTER "-${ARG_SERIAL_TESTS}"
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-      PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_SERIAL} ENVIRONMENT "${environment}" SKIP_RETURN_CODE 77
-      DISCOVERY_TIMEOUT 30)
-    gtest_discover_tests(${name} TEST_FILTER "${ARG_SERIAL_TESTS}"
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-      PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL TRUE ENVIRONMENT "${environment}" SKIP_RETURN_CODE 77
-      DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} TEST_FILTER "-${ARG_SERIAL_TESTS}" TEST_LIST ${name}_cases
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES ${properties} RUN_SERIAL ${ARG_SERIAL} DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} TEST_FILTER "${ARG_SERIAL_TESTS}" TEST_LIST ${name}_serial_cases
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES ${properties} RUN_SERIAL TRUE DISCOVERY_TIMEOUT 30)
   else()
-    gtest_discover_tests(${name}
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-      PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${ARG_SERIAL} ENVIRONMENT "${environment}" SKIP_RETURN_CODE 77
-      DISCOVERY_TIMEOUT 30)
+    gtest_discover_tests(${name} TEST_LIST ${name}_cases
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES ${properties} RUN_SERIAL ${ARG_SERIAL} DISCOVERY_TIMEOUT 30)
   endif()
+  # The environment goes on the discovered cases from an include file ctest reads after theirs:
+  # gtest_discover_tests would spread a list-valued property over the property/value pairs after it.
+  set(environment_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake)
+  file(GENERATE OUTPUT ${environment_file}
+       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_file})
 endfunction()
 
 # ddslam_add_embedded_files(TARGET FUNCTION FILES ...): a static library defining

@@ -1,5 +1,5 @@
 # The ddslam CLI: build/bin/ddslam VERB ...
-ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/verb_table.cpp ddslam/cli_node.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
+ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/verb_table.cpp ddslam/cli_node.cpp ddslam/scan_placement.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
                       ddslam/map_verbs.cpp ddslam/eval_verbs.cpp ddslam/launch_verb.cpp
                       ddslam/map_save_client.cpp ddslam/run_verb.cpp ddslam/run_report.cpp ddslam/aruco_verb.cpp
                       ddslam/record_verb.cpp ddslam/dataset_loader.cpp ddslam/keystore.cpp ddslam/security_verb.cpp

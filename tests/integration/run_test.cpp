@@ -445,6 +445,14 @@ TEST(RunCoreslam, TheWheelTickLogMapsTheLabThroughTheWholeGraph) {
   ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output() << ReadText(dir + "/processes.log");
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), 641) << metrics;
+  // No reference: never worse than odometry, judged by how well each places the scans (scan
+  // consistency, Eq. 1 of eval/scan_consistency.hpp) on the same run.
+  const double ours_m = JsonNumber(metrics, "mean_m", "\"scan_consistency\"");
+  const double wheels_m = JsonNumber(metrics, "scan_consistency_m", "\"dead_reckoning\"");
+  std::printf("exp2.dat: scan consistency %.5f m, dead reckoning %.5f m\n", ours_m, wheels_m);
+  EXPECT_EQ(JsonNumber(metrics, "scans", "\"scan_consistency\""), 641) << metrics;
+  EXPECT_LT(ours_m, wheels_m) << metrics;
+  EXPECT_NE(run.output().find("scan consistency"), std::string::npos) << run.output();
   const std::string trajectory = ReadText(dir + "/trajectory.tum");
   EXPECT_EQ(std::count(trajectory.begin(), trajectory.end(), '\n'), 641);
   const grid::OccupancyMap map = grid::LoadMap(dir + "/map.yaml");
@@ -469,7 +477,12 @@ TEST(RunCoreslam, TheTinySlamDistributionsOwnLogIsReadAsItsOwnReaderReadsIt) {
   ChildProcess run({BinPath("ddslam"), "run", log, "--out", dir, "--skip-bad-lines"}, {{"DDSLAM_DOMAIN_ID", "215"}});
   ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output() << ReadText(dir + "/processes.log");
   EXPECT_NE(run.output().find("skipped 1 malformed line"), std::string::npos) << run.output();
-  EXPECT_EQ(JsonNumber(ReadText(dir + "/metrics.json"), "processed"), 590);
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), 590);
+  // Never worse than the wheels, scored by scan consistency on the same run.
+  EXPECT_LT(JsonNumber(metrics, "mean_m", "\"scan_consistency\""),
+            JsonNumber(metrics, "scan_consistency_m", "\"dead_reckoning\""))
+      << metrics;
 
   ChildProcess consistency(
       {BinPath("ddslam"), "eval", "consistency", log, dir + "/trajectory.tum", "--skip-bad-lines"});

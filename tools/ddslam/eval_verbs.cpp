@@ -17,6 +17,7 @@
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "rosbag/bag_reader.hpp"
+#include "scan_placement.hpp"
 #include "verb_table.hpp"
 
 namespace ddslam::cli {
@@ -154,25 +155,12 @@ int Consistency(CliArgs& args, bool json) {
   if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "consistency"));
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
   const datasets::Dataset dataset = ReadDecodedDataset(files[0], skip_bad_lines);
-  std::vector<eval::PlacedScan> scans;
-  size_t outside = 0;
-  for (const datasets::Record& record : dataset.records) {
-    const auto* scan = std::get_if<datasets::LaserRecord>(&record);
-    if (scan == nullptr) continue;
-    const std::optional<grid::Pose2> pose = eval::PoseAt(trajectory, scan->stamp_s);
-    if (!pose) {
-      ++outside;
-      continue;
-    }
-    eval::PlacedScan placed{*pose, {}};
-    for (const grid::BeamEnd& end : grid::UsableReturns(*scan))
-      placed.returns_m.push_back(grid::Transform(scan->mount, end.point));
-    scans.push_back(std::move(placed));
-  }
-  if (scans.empty())
+  const Placement placed = PlaceScans(ReturnsOfScans(dataset), trajectory);
+  const size_t outside = placed.outside;
+  if (placed.scans.empty())
     throw std::runtime_error(files[1] + ": no pose at any scan stamp of " + files[0] + " (" + std::to_string(outside) +
                              " scans)");
-  const eval::ConsistencyResult r = eval::EvaluateScanConsistency(scans, options);
+  const eval::ConsistencyResult r = eval::EvaluateScanConsistency(placed.scans, options);
   if (json) {
     std::printf(
         "{\"metric\": \"consistency\", \"scans\": %zu, \"outside\": %zu, \"returns\": %zu, \"near_m\": %.6f, "

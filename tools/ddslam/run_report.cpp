@@ -13,6 +13,7 @@
 #include "common/component.hpp"
 #include "eval/published_results.hpp"
 #include "eval/relations.hpp"
+#include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "grid/map_image.hpp"
 #include "grid/series_plot.hpp"
@@ -66,7 +67,8 @@ void WritePicture(const RunRecord& r, const std::string& path) {
 struct Scores {
   std::optional<eval::RelationsResult> relations;
   std::optional<eval::AteResult> ate;
-  eval::EndErrorResult end;  // against the ground truth
+  eval::EndErrorResult end;                            // against the ground truth
+  std::optional<eval::ConsistencyResult> consistency;  // no reference: how well the scans agree (Eq. 1)
 };
 
 Scores Score(const RunRecord& r, const eval::Trajectory& trajectory, const std::vector<eval::Relation>& reference) {
@@ -79,6 +81,10 @@ Scores Score(const RunRecord& r, const eval::Trajectory& trajectory, const std::
   if (!r.ground_truth.empty()) {
     s.ate = eval::EvaluateAte(trajectory, r.ground_truth);
     s.end = eval::EvaluateEndError(trajectory, r.ground_truth);
+  }
+  if (reference.empty() && r.ground_truth.empty() && !r.scans.empty()) {
+    const Placement placed = PlaceScans(r.scans, trajectory);
+    if (!placed.scans.empty()) s.consistency = eval::EvaluateScanConsistency(placed.scans, eval::ConsistencyOptions{});
   }
   return s;
 }
@@ -96,6 +102,7 @@ std::string BaselineJson(const Scores& b) {
     comma = ", ";
   }
   if (b.ate) json << comma << "\"ate_rmse_m\": " << b.ate->rmse_m << ", \"ate_max_m\": " << b.ate->max_m;
+  if (b.consistency) json << comma << "\"scan_consistency_m\": " << b.consistency->mean_m;
   if (b.end.valid) {
     json << ", \"end_error_m\": " << b.end.position_m << ", \"end_error_yaw_deg\": " << b.end.yaw_rad * 180 / M_PI;
   }
@@ -119,9 +126,8 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     const Scores baseline = Score(r, r.dead_reckoning, reference);
     const auto& relations = scores.relations;
     const auto& ate = scores.ate;
-    // RPE for the estimate only: the summary does not set the odometry's beside it.
-    const std::optional<eval::RpeResult> rpe =
-        ate ? std::optional<eval::RpeResult>(eval::EvaluateRpe(r.trajectory, r.ground_truth, 1.0)) : std::nullopt;
+    // RPE for the estimate only (the summary does not set the odometry's beside it); read only with `ate`.
+    const eval::RpeResult rpe = ate ? eval::EvaluateRpe(r.trajectory, r.ground_truth, 1.0) : eval::RpeResult{};
     const std::optional<eval::KnownBenchmark> benchmark = eval::RecogniseBenchmark(reference);
     std::optional<eval::LandmarkResult> landmarks;
     if (!r.landmark_truth.empty() && r.landmarks.size() >= 2) {
@@ -155,11 +161,17 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
       json << ",\n  \"ate\": {\"pairs\": " << ate->pairs << ", \"rmse_m\": " << ate->rmse_m
            << ", \"max_m\": " << ate->max_m << ", \"end_error_m\": " << scores.end.position_m
            << ", \"end_error_yaw_deg\": " << scores.end.yaw_rad * 180 / M_PI
-           << "},\n  \"rpe\": {\"delta_m\": 1.0, \"pairs\": " << rpe->pairs
-           << ", \"translation_m_per_m\": " << rpe->translation_m_per_m.mean
-           << ", \"rotation_rad_per_m\": " << rpe->rotation_rad_per_m.mean << "}";
+           << "},\n  \"rpe\": {\"delta_m\": 1.0, \"pairs\": " << rpe.pairs
+           << ", \"translation_m_per_m\": " << rpe.translation_m_per_m.mean
+           << ", \"rotation_rad_per_m\": " << rpe.rotation_rad_per_m.mean << "}";
     }
-    if (baseline.relations || baseline.ate) json << BaselineJson(baseline);
+    if (scores.consistency) {
+      const eval::ConsistencyOptions options;
+      json << ",\n  \"scan_consistency\": {\"scans\": " << scores.consistency->scans
+           << ", \"returns\": " << scores.consistency->returns << ", \"near_m\": " << options.near_m
+           << ", \"cap_m\": " << options.cap_m << ", \"mean_m\": " << scores.consistency->mean_m << "}";
+    }
+    if (baseline.relations || baseline.ate || baseline.consistency) json << BaselineJson(baseline);
     if (benchmark) {
       json << ",\n  \"published\": [";
       for (size_t i = 0; i < benchmark->results.size(); ++i) {
@@ -211,8 +223,8 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     }
     if (ate) {
       summary << "- ATE against the ground truth (SE(2)-aligned, " << ate->pairs << " poses): rmse " << ate->rmse_m
-              << " m, max " << ate->max_m << " m; RPE over 1 m: " << rpe->translation_m_per_m.mean << " m/m, "
-              << rpe->rotation_rad_per_m.mean << " rad/m\n";
+              << " m, max " << ate->max_m << " m; RPE over 1 m: " << rpe.translation_m_per_m.mean << " m/m, "
+              << rpe.rotation_rad_per_m.mean << " rad/m\n";
     }
     if (ate && scores.end.valid) {
       summary << "- end error (anchored at the first pose): " << scores.end.position_m << " m, "
@@ -227,7 +239,17 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
       summary << "- landmarks: " << landmarks->matched << " matched, RMSE " << landmarks->rmse_m
               << " m after Kabsch alignment (SSE " << landmarks->sse_m2 << " m^2)\n";
     }
-    if (!relations && !ate) summary << "- accuracy: the dataset has no reference next to it\n";
+    if (scores.consistency) {
+      summary << "- no reference next to the dataset; scan consistency (each return's distance to the nearest "
+                 "return of the scans within 3 m, capped at 0.3 m; lower is better): "
+              << std::setprecision(4) << scores.consistency->mean_m << " m";
+      if (baseline.consistency) {
+        summary << "; dead reckoning (the dataset's odometry alone) " << baseline.consistency->mean_m << " m";
+      }
+      summary << std::setprecision(3) << "\n";
+    } else if (!relations && !ate) {
+      summary << "- accuracy: the dataset has no reference next to it\n";
+    }
     std::ostringstream report;
     report << "# ddslam run\n\n- dataset: `" << r.dataset << "`\n- backend: " << r.backend << " on " << r.vendor << "\n"
            << summary.str() << "\n## Map\n\n![the map, the trajectory in red"

@@ -7,6 +7,7 @@
 
 #include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
+#include "scan_placement.hpp"
 
 namespace ddslam::cli {
 
@@ -27,6 +28,9 @@ struct RunRecord {
   eval::Trajectory ground_truth;       // from the dataset, when it has one
   eval::Trajectory dead_reckoning;     // the dataset's odometry alone, scored beside the estimate
   eval::LandmarkPositions landmark_truth;
+  // The dataset's scans, kept when it has no reference (no ground truth, no relations): the estimate
+  // and the dead reckoning are then scored by how well they make the scans agree (scan consistency).
+  std::vector<ScanReturns> scans;
   // The relations are of the poses the log's scans were placed at, the laser's (CARMEN): with a
   // laser mount given (--laser-mount), the trajectory (base_link) is composed with it before scoring.
   std::optional<grid::Pose2> relations_mount;

@@ -139,6 +139,7 @@ struct DatasetSummary {
   eval::Trajectory ground_truth;
   eval::Trajectory dead_reckoning;  // the dataset's odometry alone (datasets/dead_reckoning.hpp)
   eval::LandmarkPositions landmarks;
+  std::vector<ScanReturns> scans;  // kept when there is no ground truth, for scan consistency
 };
 
 // tinyslam accounts for every scan; fastslam for every odometry and sighting message, and every
@@ -157,6 +158,7 @@ DatasetSummary Summarise(const RunOptions& o) {
   d.format = data.format;
   for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
   for (const auto& g : datasets::DeadReckoning(data)) d.dead_reckoning.push_back({g.stamp_s, g.pose});
+  if (data.ground_truth.empty()) d.scans = ReturnsOfScans(data);
   for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
   d.notes = data.notes;
   d.synthetic_clock = data.synthetic_clock;
@@ -286,6 +288,7 @@ int Run(const RunOptions& o) {
   record.ground_truth = dataset.ground_truth;
   record.dead_reckoning = dataset.dead_reckoning;
   record.landmark_truth = dataset.landmarks;
+  if (relations_path.empty()) record.scans = dataset.scans;
   if (dataset.format_name == "carmen") record.relations_mount = o.laser_mount;
   size_t events = 0;
   size_t waiting = 0;  // received by the backend, not yet accounted for

@@ -161,6 +161,27 @@ CorridorErrors DriveCorridor(const TinySlamConfig& config) {
   return e;
 }
 
+// Eq. (4): the scale grows on disagreements (clipped at d^2 = 9), shrinks slowly on agreement, stays
+// put where no direction judges, and, with judging_min_directions, ignores matches that judge fewer.
+TEST(AdaptOdometryNoiseScale, LearnsOnlyFromMatchesThatJudgeEnoughDirections) {
+  OdometryFusionConfig config;
+  FusedPose disagreeing;
+  disagreeing.mean_innovation = 100.0;  // clipped to 9
+  disagreeing.innovation_directions = 1;
+  EXPECT_NEAR(AdaptOdometryNoiseScale(1.0, disagreeing, config), 1.0 + config.noise_increase_rate * 8.0, 1e-12);
+  FusedPose agreeing = disagreeing;
+  agreeing.mean_innovation = 0.0;
+  EXPECT_NEAR(AdaptOdometryNoiseScale(1.0, agreeing, config), 1.0 - config.noise_decrease_rate, 1e-12);
+  FusedPose unjudged = disagreeing;
+  unjudged.innovation_directions = 0;
+  EXPECT_EQ(AdaptOdometryNoiseScale(1.0, unjudged, config), 1.0);
+  config.judging_min_directions = 2;
+  EXPECT_EQ(AdaptOdometryNoiseScale(1.0, disagreeing, config), 1.0);
+  disagreeing.innovation_directions = 2;
+  EXPECT_GT(AdaptOdometryNoiseScale(1.0, disagreeing, config), 1.0);
+  EXPECT_EQ(AdaptOdometryNoiseScale(config.noise_scale_max, disagreeing, config), config.noise_scale_max);
+}
+
 TEST(TinySlamOdometryFusion, AlongAFeaturelessCorridorThePoseIsNeverWorseThanOdometry) {
   TinySlamConfig c;
   c.map.initial_size_m = 12;
