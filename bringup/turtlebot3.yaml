@@ -10,6 +10,7 @@ name: turtlebot3
 arguments:
   slam.backend: tinyslam          # tinyslam | fastslam (fastslam needs /landmarks: the aruco process)
   slam.resume_from: ""            # a checkpoint directory to continue mapping from ("": a new session)
+  lidar.timing: lds01_ros2        # the LDS-01's ROS 2 driver (config/lidar_timing/; declared: as its messages say)
   vendor: cyclonedds
   state_dir: .ddslam              # checkpoints (relative: to the launch's working directory)
 env:
@@ -17,7 +18,7 @@ env:
 processes:
   - name: lidar_ingest
     executable: lidar_ingest
-    config: [config/lidar_ingest.yaml]
+    config: [config/lidar_ingest.yaml, config/lidar_timing/$(lidar.timing).yaml]
     respawn: true
     set:
       lidar_ingest.input_topic: /scan

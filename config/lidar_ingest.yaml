@@ -23,3 +23,10 @@ lidar_ingest:
   crop_angle_max_rad: 3.15
   downsample: 1               # keep every n-th beam
   clip_max_range_m: 0.0       # > 0: returns beyond become +Inf
+  # A topic source's beam timing where the driver's message says it wrong, rewritten into the ROS
+  # convention before the filter (lidar_ingest/beam_timing.hpp; config/lidar_timing/ holds profiles:
+  # lds01_ros2 is the TurtleBot3's LDS-01 driver).
+  beam_timing:
+    sweep_s: 0.0                # > 0: first beam to last takes this long, whatever time_increment says
+    reverse_chronological: false  # the array runs backwards in time (its last beam was measured first)
+    stamped_at_last_beam: false   # the stamp is the last beam's time, not the first's

@@ -67,7 +67,6 @@ tinyslam:
     disagreement_scale: 2.0         # odometry this many sigmas from the match gets half its weight
     noise_scale_initial: 1.0        # the sigmas' scale (on the variances) is learned from the disagreements:
     judging_information_ratio: 0.3  # ... in directions where the match has this fraction of odometry's information
-    judging_min_directions: 1       # ... from matches judging at least this many of x, y, yaw's eigen-directions
     noise_increase_rate: 0.2        # ... quickly up (odometry worse than assumed)
     noise_decrease_rate: 0.02       # ... slowly down (0 and 0: fixed)
     noise_scale_min: 0.01           # ... within these bounds

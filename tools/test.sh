@@ -28,7 +28,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   drives the same code). Each costs 5 to 10 times its Release time under ASan: RunIntel 166 s,
   #   RunCamera 120 s, RosbagCamera 134 s.
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RunFastSlamLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RunFastSlamLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
     "$@"
 else
   "$repo_root/tools/setup.sh"

@@ -4,8 +4,11 @@
 # reach. The robot drives outside the convex core, one loop counter-clockwise with looks into three
 # alcoves, and ends near its start. The laser is an LDS-01 as measured on the real robot: 360
 # beams from 0 in 1 degree steps, 0.12-3.5 m, noise growing with range, no return read as 0 (past
-# 3.5 m, more often far away, and on dark surfaces), rare spikes, a 0.2 s sweep the message does
-# not declare (time_increment 2.99e-5 s); odometry at 20 Hz without twist, TurtleBot3-grade.
+# 3.5 m, more often far away, and on dark surfaces), rare spikes, and the timing of its ROS 2 driver:
+# a 0.2 s sweep the message does not declare (time_increment 2.99e-5 s), the stamp taken once the
+# turn has been read, the array filled backwards; odometry at 20 Hz without twist, TurtleBot3-grade.
+# `--set lidar.timing=lds01_ros2` tells lidar_ingest that timing (config/lidar_timing/), as
+# bringup/turtlebot3.yaml does on the robot.
 # Around a convex core the poorly constrained motion is a rotation about the core's centre, which
 # couples yaw with the along-track translation. Run it like a dataset:
 #   ddslam run config/sim/ring_corridor.yaml
@@ -39,6 +42,8 @@ simulation:
     spike_probability: 0.0003
     sweep_s: 0.2                           # one turn of the head per scan
     declared_time_increment_s: 2.99e-5     # what the driver declares (scan_time 0)
+    stamped_at_last_beam: true             # the driver stamps after reading the turn
+    reverse_chronological: true            # ... and fills ranges[359 - k] with the k-th beam measured
   landmark_sensor:
     range_max_m: 3.0
     fov_rad: 1.2

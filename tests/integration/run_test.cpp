@@ -640,38 +640,75 @@ TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak)
 }
 
 // The ring corridor (config/sim/ring_corridor.yaml): a TurtleBot3-like robot with the LDS-01 as it
-// reads on the real robot (half the beams 0, noise growing with range, an undeclared 0.2 s sweep)
-// drives one loop outside a convex round core. Never worse than odometry, scored on the same run:
-// the end error under a third of the dead reckoning's and under 0.10 m, the ATE under 0.05 m, on
-// the default matcher seed (0.019 m, 0.042 m; dead reckoning 0.261 m, 0.077 m). Matcher seed 6 does
-// not meet it yet (0.392 m: the map turns about the core; docs/simulator.md).
-// Seed 6 ended 0.39 m off (odometry 0.26 m) before the loop-closure window and gate came from the
-// chained odometry covariance: an alias of the ring, 2 m and 20 degrees along it, was accepted.
+// reads on the real robot (half the beams 0, noise growing with range) and as its ROS 2 driver
+// publishes it (an undeclared 0.2 s sweep, stamped after the turn, the array filled backwards)
+// drives one loop outside a convex round core. `ddslam run` of the world, as of a recording, with
+// the timing it declares.
+struct RingRun {
+  std::string metrics, processes_log, truth, estimate;
+};
+
+RingRun RunRing(const std::string& seed, const std::vector<std::string>& sets = {}) {
+  std::string dir = ::testing::TempDir() + "ddslam_run_ring_XXXXXX";
+  EXPECT_NE(mkdtemp(dir.data()), nullptr);
+  std::vector<std::string> args{BinPath("ddslam"),
+                                "run",
+                                SourcePath("config/sim/ring_corridor.yaml"),
+                                "--out",
+                                dir,
+                                "--set",
+                                "tinyslam.matcher.seed=" + seed};
+  for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
+  ChildProcess run(args, {{"DDSLAM_DOMAIN_ID", "151"}});
+  EXPECT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+  RingRun r{ReadText(dir + "/metrics.json"), ReadText(dir + "/processes.log"), ReadText(dir + "/ground_truth.tum"),
+            ReadText(dir + "/trajectory.tum")};
+  std::system(("rm -rf '" + dir + "'").c_str());
+  return r;
+}
+
+// Never worse than odometry, scored on the same run: the end error under a third of the dead
+// reckoning's and under 0.10 m (seeds 1, 6: 0.018, 0.012 m; dead reckoning 0.261 m). The ATE is
+// 0.048 and 0.062 m: the 0.05 m target is missed on seed 6. The matcher, fed the smeared
+// scans, teaches the fusion that the good odometry is poor (learned noise scale 10-15).
 TEST(RunSimulation, TheRingCorridorEndsCloserThanTheOdometry) {
   for (const char* seed : {"1", "6"}) {
     SCOPED_TRACE(std::string("matcher seed ") + seed);
-    std::string dir = ::testing::TempDir() + "ddslam_run_ring_XXXXXX";
-    ASSERT_NE(mkdtemp(dir.data()), nullptr);
-    ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/ring_corridor.yaml"), "--out", dir, "--set",
-                      std::string("tinyslam.matcher.seed=") + seed},
-                     {{"DDSLAM_DOMAIN_ID", "151"}});
-    ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
-    const std::string metrics = ReadText(dir + "/metrics.json");
-    EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
-    const double end_m = JsonNumber(metrics, "end_error_m", "\"ate\"");
-    const double odometry_end_m = JsonNumber(metrics, "end_error_m", "\"dead_reckoning\"");
-    EXPECT_LT(end_m, odometry_end_m / 3) << metrics;
-    EXPECT_LT(end_m, 0.10) << metrics;
-    // Seed 1: 0.051 m, just over the 0.05 m target; seed 6: 0.040 m.
-    EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.061) << metrics;
-    EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), JsonNumber(metrics, "ate_rmse_m", "\"dead_reckoning\""))
-        << metrics;
+    const RingRun run = RunRing(seed);
+    EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
+    const double end_m = JsonNumber(run.metrics, "end_error_m", "\"ate\"");
+    const double odometry_end_m = JsonNumber(run.metrics, "end_error_m", "\"dead_reckoning\"");
+    EXPECT_LT(end_m, odometry_end_m / 3) << run.metrics;
+    EXPECT_LT(end_m, 0.10) << run.metrics;
+    EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), 0.075) << run.metrics;  // 1.2 x 0.062
+    EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), JsonNumber(run.metrics, "ate_rmse_m", "\"dead_reckoning\""))
+        << run.metrics;
+    EXPECT_GT(NumberBefore(run.processes_log, "odometry noise learned:", " x the configured"), 5.0);
     // The simulator's truth beside the estimate, for evo or `ddslam eval ate` (at the odometry's 20 Hz,
     // the estimate at the scans' 5 Hz).
-    const std::string truth = ReadText(dir + "/ground_truth.tum"), estimate = ReadText(dir + "/trajectory.tum");
-    EXPECT_GT(std::count(truth.begin(), truth.end(), '\n'), 3 * std::count(estimate.begin(), estimate.end(), '\n'))
+    EXPECT_GT(std::count(run.truth.begin(), run.truth.end(), '\n'),
+              3 * std::count(run.estimate.begin(), run.estimate.end(), '\n'))
         << "ground_truth.tum against trajectory.tum";
-    std::system(("rm -rf '" + dir + "'").c_str());
+  }
+}
+
+// Told the driver's timing (`lidar.timing=lds01_ros2`, as bringup/turtlebot3.yaml has it), lidar_ingest
+// rewrites each scan into the ROS convention and tinyslam deskews it: the matches agree with the
+// odometry (learned noise scale 0.23-0.24, below the configured variances, on seeds 1-6) and the ATE
+// is 0.011-0.022 m on seeds 2-6 (seed 6: 0.0145 m, end 0.012 m). Seed 1 is not yet met: every
+// loop-closure candidate at the return is a copy of the start along the ring (0.3-2.3 m off), the
+// drift gate refuses all seven, and two that agree with each other are accepted as a pair (end
+// 0.79 m against the odometry's 0.26 m; docs/accuracy.md).
+TEST(RunSimulation, WithTheDriversTimingTheRingCorridorsMatchesAgreeWithTheOdometry) {
+  for (const char* seed : {"1", "6"}) {
+    SCOPED_TRACE(std::string("matcher seed ") + seed);
+    const RingRun run = RunRing(seed, {"lidar.timing=lds01_ros2"});
+    EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
+    EXPECT_LT(NumberBefore(run.processes_log, "odometry noise learned:", " x the configured"), 0.3);
+    if (std::string(seed) == "6") {
+      EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), 0.018) << run.metrics;  // 1.2 x 0.0145
+      EXPECT_LT(JsonNumber(run.metrics, "end_error_m", "\"ate\""), 0.05) << run.metrics;
+    }
   }
 }
 

@@ -174,6 +174,8 @@ void LoadLaserImperfections(const ConfigSection& laser, SimulationConfig& c) {
   laser.Get("dark_surface_dropout_max", m.dark_surface_dropout_max, 0.0, 1.0);
   laser.Get("spike_probability", m.spike_probability, 0.0, 1.0);
   laser.Get("declared_time_increment_s", m.declared_time_increment_s, -1.0, 1.0);
+  laser.Get("stamped_at_last_beam", m.stamped_at_last_beam);
+  laser.Get("reverse_chronological", m.reverse_chronological);
 }
 
 }  // namespace
@@ -282,13 +284,17 @@ LaserRecord SimulateScan(const SimulationConfig& c, double stamp_s, const grid::
   scan.range_max_m = c.laser_range_max_m;
   const double true_increment_s = c.laser_sweep_s / (c.laser_beams - 1);
   scan.time_increment_s = m.declared_time_increment_s >= 0 ? m.declared_time_increment_s : true_increment_s;
-  for (int i = 0; i < c.laser_beams; ++i) {
-    // Beam i leaves the laser i * time_increment after the first, from where the robot is then.
+  if (m.stamped_at_last_beam) scan.stamp_s = stamp_s + c.laser_sweep_s;
+  scan.ranges_m.assign(static_cast<size_t>(c.laser_beams), 0.0f);
+  for (int k = 0; k < c.laser_beams; ++k) {
+    // The k-th beam measured leaves the laser k * time_increment after the first, from where the
+    // robot is then, in the direction of the array entry it is written to.
+    const int i = m.reverse_chronological ? c.laser_beams - 1 - k : k;
     const grid::Pose2 laser =
-        grid::Compose(c.laser_sweep_s > 0 ? truth_at(i * true_increment_s) : truth, c.laser_mount);
+        grid::Compose(c.laser_sweep_s > 0 ? truth_at(k * true_increment_s) : truth, c.laser_mount);
     const double a = scan.angle_min_rad + i * scan.angle_increment_rad;
-    scan.ranges_m.push_back(
-        SimulateBeam(c, CastRayToWall(c, {laser.x_m, laser.y_m}, laser.yaw_rad + a), surfaces, rng, unit, laser_rng));
+    scan.ranges_m[static_cast<size_t>(i)] =
+        SimulateBeam(c, CastRayToWall(c, {laser.x_m, laser.y_m}, laser.yaw_rad + a), surfaces, rng, unit, laser_rng);
   }
   return scan;
 }
@@ -342,7 +348,10 @@ SimulationOutput Simulate(const SimulationConfig& c) {
     o.stamp_s = stamp_s;
     o.pose = odom;
     out.records.push_back(o);
-    if (c.scan_rate_hz > 0 && t_s + 1e-9 >= next_scan_s) {
+    // A driver that stamps a turn once it has been read has sent nothing for a turn the recording cut.
+    const bool turn_cut =
+        c.laser_imperfections.stamped_at_last_beam && t_s + c.laser_sweep_s > static_cast<double>(steps) * dt_s + 1e-9;
+    if (c.scan_rate_hz > 0 && t_s + 1e-9 >= next_scan_s && !turn_cut) {
       next_scan_s += 1.0 / c.scan_rate_hz;
       LaserRecord scan = SimulateScan(c, stamp_s, truth, truth_ahead, surfaces, rng, unit, laser_rng);
       out.records.push_back(std::move(scan));
@@ -379,6 +388,11 @@ SimulationOutput Simulate(const SimulationConfig& c) {
     const double v_measured = v * (1 + c.linear_noise_relative * unit(rng));
     const double w_measured = w * (1 + c.angular_noise_relative * unit(rng)) + c.angular_bias_rad_per_m * v;
     odom = odometry::IntegrateVelocity(odom, v_measured, w_measured, dt_s);
+  }
+  // Scans stamped at their last beam come after the odometry of their sweep, as a driver sends them.
+  if (c.laser_imperfections.stamped_at_last_beam) {
+    std::stable_sort(out.records.begin(), out.records.end(),
+                     [](const Record& a, const Record& b) { return StampOf(a) < StampOf(b); });
   }
   return out;
 }

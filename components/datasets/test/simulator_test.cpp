@@ -144,6 +144,55 @@ TEST(Simulator, WorldFileErrorsNameTheKey) {
   EXPECT_THROW(ReadDataset(path, Format::kSimulation), DatasetError);
 }
 
+// The scans of a world in record order.
+std::vector<LaserRecord> ScansOf(const SimulationOutput& out) {
+  std::vector<LaserRecord> scans;
+  for (const Record& r : out.records) {
+    if (const auto* scan = std::get_if<LaserRecord>(&r)) scans.push_back(*scan);
+  }
+  return scans;
+}
+
+// The LDS-01 ROS 2 driver's conventions: a scan stamped at its last beam is the same scan a sweep
+// later (records still in stamp order; a turn the end of the recording cuts is not sent), and an array filled backwards
+// differs from the forward one only where the robot moved during the sweep.
+TEST(Simulator, TheDriversStampAndBeamOrderAreModelled) {
+  SimulationConfig c = LoadSimulationConfig([] {
+    ConfigTree tree;
+    const char* root = std::getenv("DDSLAM_SOURCE_DIR");
+    tree.LoadFile(std::string(root != nullptr ? root : ".") + "/config/sim/room.yaml");
+    return tree;
+  }());
+  c.duration_s = 20;
+  c.laser_range_sigma_m = 0;
+  c.laser_sweep_s = 0.2;
+  const std::vector<LaserRecord> forward = ScansOf(Simulate(c));
+
+  SimulationConfig late = c;
+  late.laser_imperfections.stamped_at_last_beam = true;
+  const SimulationOutput late_out = Simulate(late);
+  const std::vector<LaserRecord> stamped_late = ScansOf(late_out);
+  ASSERT_EQ(stamped_late.size() + 1, forward.size());  // the turn the recording's end cut is never sent
+  ASSERT_GT(forward.size(), 50u);
+  for (size_t i = 0; i < stamped_late.size(); ++i) {
+    EXPECT_NEAR(stamped_late[i].stamp_s, forward[i].stamp_s + 0.2, 1e-9);
+    EXPECT_EQ(stamped_late[i].ranges_m, forward[i].ranges_m);
+  }
+  for (size_t i = 1; i < late_out.records.size(); ++i)
+    EXPECT_LE(StampOf(late_out.records[i - 1]), StampOf(late_out.records[i]));
+
+  SimulationConfig backwards = c;
+  backwards.laser_imperfections.reverse_chronological = true;
+  const std::vector<LaserRecord> reversed = ScansOf(Simulate(backwards));
+  size_t differ = 0;
+  for (size_t i = 0; i < forward.size(); ++i) differ += reversed[i].ranges_m != forward[i].ranges_m;
+  EXPECT_GT(differ, forward.size() / 2);  // the robot moves or turns in most scans
+  backwards.laser_sweep_s = 0;            // no sweep: every beam at the stamp, the order does not matter
+  c.laser_sweep_s = 0;
+  const std::vector<LaserRecord> instant = ScansOf(Simulate(c)), instant_reversed = ScansOf(Simulate(backwards));
+  for (size_t i = 0; i < instant.size(); ++i) EXPECT_EQ(instant_reversed[i].ranges_m, instant[i].ranges_m);
+}
+
 }  // namespace
 }  // namespace ddslam::datasets
 

@@ -82,8 +82,12 @@ void LidarIngestNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& in) {
     bad_input_.Warn(config_.input_topic, ": dropped a scan: ", problem);
     return;
   }
-  Forward(msgs::ToLaserScan(in), config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id,
-          &in.header().stamp(), in.scan_time());
+  const grid::LaserScan as_sent = msgs::ToLaserScan(in);
+  const grid::LaserScan scan = RetimeScan(as_sent, config_.beam_timing);  // the first beam's stamp from here on
+  const float scan_time_s =
+      config_.beam_timing.sweep_s > 0 ? static_cast<float>(config_.beam_timing.sweep_s) : in.scan_time();
+  Forward(scan, config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id,
+          scan.stamp_s == as_sent.stamp_s ? &in.header().stamp() : nullptr, scan_time_s);
 }
 
 void LidarIngestNode::Forward(const grid::LaserScan& scan, const std::string& frame,

@@ -48,6 +48,10 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   s.Get("crop_angle_max_rad", c.filter.crop_angle_max_rad, -10.0, 10.0);
   s.GetInt("downsample", c.filter.downsample, 1, 1000);
   s.Get("clip_max_range_m", c.filter.clip_max_range_m, 0.0, 10000.0);
+  const ConfigSection timing = s.Sub("beam_timing");
+  timing.Get("sweep_s", c.beam_timing.sweep_s, 0.0, 1.0);
+  timing.Get("reverse_chronological", c.beam_timing.reverse_chronological);
+  timing.Get("stamped_at_last_beam", c.beam_timing.stamped_at_last_beam);
   if (c.filter.crop_angle_min_rad >= c.filter.crop_angle_max_rad) {
     s.Fail("crop_angle_max_rad", "must be greater than crop_angle_min_rad");
   }

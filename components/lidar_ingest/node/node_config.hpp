@@ -5,6 +5,7 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "grid/geometry.hpp"
+#include "lidar_ingest/beam_timing.hpp"
 #include "lidar_ingest/scan_filter.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
 
@@ -27,6 +28,7 @@ struct NodeConfig {
   bool publish_mount = true;
   grid::Pose2 mount;  // laser pose on base_frame
   ScanFilterConfig filter;
+  BeamTimingConfig beam_timing;  // a topic source's driver timing, rewritten before the filter (beam_timing.*)
 };
 
 // Reads the `lidar_ingest` section; throws ConfigError naming the key.

@@ -54,7 +54,6 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   f.Get("disagreement_scale", fusion.disagreement_scale, 1e-3, 1e6);
   f.Get("noise_scale_initial", fusion.noise_scale_initial, 1e-6, 1e6);
   f.Get("judging_information_ratio", fusion.judging_information_ratio, 0.0, 1e6);
-  f.GetInt("judging_min_directions", fusion.judging_min_directions, 1, 3);
   f.Get("noise_increase_rate", fusion.noise_increase_rate, 0.0, 1.0);
   f.Get("noise_decrease_rate", fusion.noise_decrease_rate, 0.0, 0.5);
   f.Get("noise_scale_min", fusion.noise_scale_min, 1e-6, 1.0);

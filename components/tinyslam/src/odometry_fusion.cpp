@@ -100,7 +100,7 @@ FusedPose FuseWithOdometry(const grid::Pose2& matched, const Eigen::Matrix3d& ma
 }
 
 double AdaptOdometryNoiseScale(double scale, const FusedPose& fused, const OdometryFusionConfig& config) {
-  if (fused.innovation_directions == 0 || fused.innovation_directions < config.judging_min_directions) return scale;
+  if (fused.innovation_directions == 0) return scale;
   // d^2 has expectation 1 when Q is right; clipped, so that one slip does not inflate Q for long.
   const double normalised = std::min(fused.mean_innovation, 9.0);
   // Quick to learn that the odometry is worse than assumed, slow to believe it is better.

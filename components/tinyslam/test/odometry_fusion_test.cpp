@@ -162,8 +162,8 @@ CorridorErrors DriveCorridor(const TinySlamConfig& config) {
 }
 
 // Eq. (4): the scale grows on disagreements (clipped at d^2 = 9), shrinks slowly on agreement, stays
-// put where no direction judges, and, with judging_min_directions, ignores matches that judge fewer.
-TEST(AdaptOdometryNoiseScale, LearnsOnlyFromMatchesThatJudgeEnoughDirections) {
+// put where no direction judges, and keeps within its bounds.
+TEST(AdaptOdometryNoiseScale, GrowsOnDisagreementShrinksOnAgreementWithinItsBounds) {
   OdometryFusionConfig config;
   FusedPose disagreeing;
   disagreeing.mean_innovation = 100.0;  // clipped to 9
@@ -175,10 +175,6 @@ TEST(AdaptOdometryNoiseScale, LearnsOnlyFromMatchesThatJudgeEnoughDirections) {
   FusedPose unjudged = disagreeing;
   unjudged.innovation_directions = 0;
   EXPECT_EQ(AdaptOdometryNoiseScale(1.0, unjudged, config), 1.0);
-  config.judging_min_directions = 2;
-  EXPECT_EQ(AdaptOdometryNoiseScale(1.0, disagreeing, config), 1.0);
-  disagreeing.innovation_directions = 2;
-  EXPECT_GT(AdaptOdometryNoiseScale(1.0, disagreeing, config), 1.0);
   EXPECT_EQ(AdaptOdometryNoiseScale(config.noise_scale_max, disagreeing, config), config.noise_scale_max);
 }
 

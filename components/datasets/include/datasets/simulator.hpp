@@ -62,6 +62,11 @@ struct LaserImperfections {
   // The time_increment the message declares (the LDS-01 driver: 2.99e-5 s for a 0.2 s sweep); < 0:
   // the true one, sweep_s / (beams - 1).
   double declared_time_increment_s = -1.0;
+  // How the LDS-01's ROS 2 driver publishes a turn: stamped when the turn has been read (the last
+  // beam's time, not the first's) and its array filled backwards (ranges[n - 1 - k] is the k-th beam
+  // measured; the directions stay those of the array).
+  bool stamped_at_last_beam = false;
+  bool reverse_chronological = false;
 };
 
 // Everything a world file holds (the `simulation` section; config/sim/room.yaml lists every key).

@@ -82,10 +82,6 @@ struct OdometryFusionConfig {
   // Only directions where the match's information is at least this fraction of the odometry's
   // (lambda_i of Eq. 3) judge the odometry; where the scan says nothing, d_i is 0 whatever Q is.
   double judging_information_ratio = 0.3;
-  // The scale is learned only from matches that judge at least this many of the three directions: a
-  // match weak in one direction (a coupled one, such as a turn about a round core) can be wrong in
-  // the others too, and would talk the odometry down.
-  int judging_min_directions = 1;
   double noise_increase_rate = 0.2;
   double noise_decrease_rate = 0.02;
   double noise_scale_min = 0.01;

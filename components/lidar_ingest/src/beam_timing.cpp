@@ -1,0 +1,26 @@
+// A driver's beam timing rewritten into the ROS convention (see beam_timing.hpp).
+#include "lidar_ingest/beam_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ddslam::lidar_ingest {
+
+grid::LaserScan RetimeScan(const grid::LaserScan& scan, const BeamTimingConfig& config) {
+  const size_t beams = scan.ranges_m.size();
+  if (!config.Rewrites() || beams < 2) return scan;
+  grid::LaserScan out = scan;
+  const double last_index = static_cast<double>(beams - 1);
+  out.time_increment_s = config.sweep_s > 0 ? config.sweep_s / last_index : std::abs(scan.time_increment_s);
+  if (config.stamped_at_last_beam) out.stamp_s = scan.stamp_s - out.time_increment_s * last_index;
+  if (config.reverse_chronological) {
+    std::reverse(out.ranges_m.begin(), out.ranges_m.end());
+    std::reverse(out.intensities.begin(), out.intensities.end());
+    // Each range keeps its direction: the new first beam is the old last one.
+    out.angle_min_rad = scan.angle_min_rad + scan.angle_increment_rad * last_index;
+    out.angle_increment_rad = -scan.angle_increment_rad;
+  }
+  return out;
+}
+
+}  // namespace ddslam::lidar_ingest
