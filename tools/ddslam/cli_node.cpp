@@ -44,8 +44,8 @@ void AloneWatch::CheckNow(double waited_s) {
   std::cerr << AloneNotice(verb_, node_.config(), waited_s) << std::endl;
 }
 
-CliNode::CliNode(ComponentContext& context, std::chrono::seconds alone_after)
-    : node_(context.transport()), watch_(node_, context.name(), alone_after) {
+CliNode::CliNode(ComponentContext& context)
+    : node_(context.transport()), watch_(node_, context.name(), kAloneNoticeAfter) {
   context.OnStop([this] { node_.Stop(); });
 }
 

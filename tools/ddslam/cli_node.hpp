@@ -46,7 +46,7 @@ class AloneWatch {
 // A verb's node: created from the context's `dds` settings, stopped by Ctrl-C, watched for loneliness.
 class CliNode {
  public:
-  explicit CliNode(ComponentContext& context, std::chrono::seconds alone_after = kAloneNoticeAfter);
+  explicit CliNode(ComponentContext& context);
   transport::Node& node() { return node_; }
   AloneWatch& watch() { return watch_; }
 

@@ -100,11 +100,11 @@ std::string OnlyRelationsFileIn(const std::string& dir, std::string& why) {
   return "";
 }
 
-// The Kuemmerle relations next to a CARMEN log, copied uncompressed into the output directory:
-// LOG.relations or LOG.relations.gz (LOG without its .clf/.log/.gz endings), else the one
-// *.relations(.gz) in the log's directory (the full Intel log, intel-full.clf.gz, comes with
-// intel.relations). "" if there is none; several others: "" and `why` names them.
-std::string FindRelations(const std::string& dataset, const std::string& out_dir, std::string& why) {
+// The Kuemmerle relations next to a CARMEN log: LOG.relations or LOG.relations.gz (LOG without its
+// .clf/.log/.gz endings), else the one *.relations(.gz) in the log's directory (the full Intel log,
+// intel-full.clf.gz, comes with intel.relations). "" if there is none; several others: "" and `why`
+// names them.
+std::string FindRelations(const std::string& dataset, std::string& why) {
   std::string stem = dataset;
   for (const std::string ending : {".gz", ".clf", ".log"}) {
     if (EndsWith(stem, ending)) stem.resize(stem.size() - ending.size());
@@ -117,7 +117,11 @@ std::string FindRelations(const std::string& dataset, const std::string& out_dir
     const size_t slash = dataset.rfind('/');
     found = OnlyRelationsFileIn(slash == std::string::npos ? "." : dataset.substr(0, slash), why);
   }
-  if (found.empty()) return "";
+  return found;
+}
+
+// The relations copied uncompressed into the output directory; returns the copy's path.
+std::string CopyRelations(const std::string& found, const std::string& out_dir) {
   datasets::LineReader in(found);
   const std::string copy = out_dir + "/reference.relations";
   std::ofstream out(copy);
@@ -139,12 +143,13 @@ struct DatasetSummary {
   eval::Trajectory ground_truth;
   eval::Trajectory dead_reckoning;  // the dataset's odometry alone (datasets/dead_reckoning.hpp)
   eval::LandmarkPositions landmarks;
-  std::vector<ScanReturns> scans;  // kept when there is no ground truth, for scan consistency
+  std::vector<ScanReturns> scans;  // kept when there is no reference (relations, ground truth), for scan consistency
 };
 
 // tinyslam accounts for every scan; fastslam for every odometry and sighting message, and every
 // scan when its grid is on.
-DatasetSummary Summarise(const RunOptions& o) {
+// `keep_scans`: the scans' returns for scan consistency (a dataset without relations).
+DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
   DatasetSummary d;
   DatasetRequest request;
   request.options.robot = o.robot < 0 ? 1 : o.robot;
@@ -158,7 +163,7 @@ DatasetSummary Summarise(const RunOptions& o) {
   d.format = data.format;
   for (const auto& g : data.ground_truth) d.ground_truth.push_back({g.stamp_s, g.pose});
   for (const auto& g : datasets::DeadReckoning(data)) d.dead_reckoning.push_back({g.stamp_s, g.pose});
-  if (data.ground_truth.empty()) d.scans = ReturnsOfScans(data);
+  if (keep_scans && data.ground_truth.empty()) d.scans = ReturnsOfScans(data);
   for (const auto& [id, p] : data.landmarks) d.landmarks[id] = p;
   d.notes = data.notes;
   d.synthetic_clock = data.synthetic_clock;
@@ -195,12 +200,13 @@ DatasetSummary Summarise(const RunOptions& o) {
 }
 
 int Run(const RunOptions& o) {
-  const DatasetSummary dataset = Summarise(o);
+  std::string relations_note;
+  const std::string relations_found =
+      DatasetFormatName(o.dataset) == "carmen" ? FindRelations(o.dataset, relations_note) : "";
+  const DatasetSummary dataset = Summarise(o, relations_found.empty());
   const size_t expected = dataset.events;
   MakeDirectories(o.out_dir);
-  std::string relations_note;
-  const std::string relations_path =
-      dataset.format_name == "carmen" ? FindRelations(o.dataset, o.out_dir, relations_note) : "";
+  const std::string relations_path = relations_found.empty() ? "" : CopyRelations(relations_found, o.out_dir);
   if (!relations_note.empty()) std::printf("ddslam run: %s\n", relations_note.c_str());
 
   // Our own DDS participant, on a domain of this run's own: poses, status, maps.
@@ -288,7 +294,7 @@ int Run(const RunOptions& o) {
   record.ground_truth = dataset.ground_truth;
   record.dead_reckoning = dataset.dead_reckoning;
   record.landmark_truth = dataset.landmarks;
-  if (relations_path.empty()) record.scans = dataset.scans;
+  record.scans = dataset.scans;
   if (dataset.format_name == "carmen") record.relations_mount = o.laser_mount;
   size_t events = 0;
   size_t waiting = 0;  // received by the backend, not yet accounted for

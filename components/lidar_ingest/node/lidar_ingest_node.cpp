@@ -84,8 +84,10 @@ void LidarIngestNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& in) {
   }
   const grid::LaserScan as_sent = msgs::ToLaserScan(in);
   const grid::LaserScan scan = RetimeScan(as_sent, config_.beam_timing);  // the first beam's stamp from here on
-  const float scan_time_s =
-      config_.beam_timing.sweep_s > 0 ? static_cast<float>(config_.beam_timing.sweep_s) : in.scan_time();
+  // A turn of the head, as the serial sources give it, when the sweep is configured.
+  const float scan_time_s = config_.beam_timing.sweep_s > 0
+                                ? static_cast<float>(scan.time_increment_s * static_cast<double>(scan.ranges_m.size()))
+                                : in.scan_time();
   Forward(scan, config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id,
           scan.stamp_s == as_sent.stamp_s ? &in.header().stamp() : nullptr, scan_time_s);
 }
