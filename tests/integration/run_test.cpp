@@ -226,7 +226,7 @@ TEST(RunDriftedLogs, LoopClosureHoldsEachLogNearItsMeasuredError) {
     double min_closures;
     const char* domain;
   };
-  for (const Log& log : {Log{"aces", 0.079, 18, "206"}, Log{"intel", 0.072, 250, "207"}, Log{"csail", 0.221, 14, "209"},
+  for (const Log& log : {Log{"aces", 0.079, 18, "206"}, Log{"intel", 0.072, 250, "207"}, Log{"csail", 0.139, 10, "209"},
                          Log{"freiburg-079", 0.117, 400, "212"}}) {
     SCOPED_TRACE(log.name);
     const std::string data = SourcePath("tests/data/carmen-drifted/") + log.name;
@@ -668,8 +668,8 @@ RingRun RunRing(const std::string& seed, const std::vector<std::string>& sets = 
 }
 
 // Never worse than odometry, scored on the same run: the end error under a third of the dead
-// reckoning's and under 0.10 m (seeds 1, 6: 0.018, 0.012 m; dead reckoning 0.261 m). The ATE is
-// 0.048 and 0.062 m: the issue's 0.05 m target is missed on seed 6. The matcher, fed the smeared
+// reckoning's and under 0.10 m (seeds 1, 6: 0.027, 0.013 m; dead reckoning 0.261 m). The ATE is
+// 0.049 and 0.062 m: the issue's 0.05 m target is missed on seed 6. The matcher, fed the smeared
 // scans, teaches the fusion that the good odometry is poor (learned noise scale 10-15).
 TEST(RunSimulation, TheRingCorridorEndsCloserThanTheOdometry) {
   for (const char* seed : {"1", "6"}) {
@@ -695,20 +695,19 @@ TEST(RunSimulation, TheRingCorridorEndsCloserThanTheOdometry) {
 // Told the driver's timing (`lidar.timing=lds01_ros2`, as bringup/turtlebot3.yaml has it), lidar_ingest
 // rewrites each scan into the ROS convention and tinyslam deskews it: the matches agree with the
 // odometry (learned noise scale 0.23-0.24, below the configured variances, on seeds 1-6) and the ATE
-// is 0.011-0.022 m on seeds 2-6 (seed 6: 0.0145 m, end 0.012 m). Seed 1 is not yet met: every
-// loop-closure candidate at the return is a copy of the start along the ring (0.3-2.3 m off), the
-// drift gate refuses all seven, and two that agree with each other are accepted as a pair (end
-// 0.79 m against the odometry's 0.26 m; docs/accuracy.md).
+// is 0.009-0.019 m on seeds 1-6 (seed 1: 0.0151 m, end 0.007 m; seed 6: 0.0114 m, end 0.017 m). At
+// the return most loop-closure candidates are copies of the start along the ring: the closures are
+// the hypothesis nearest the graph's pose among those told at two nodes or more (docs/tinyslam.md).
 TEST(RunSimulation, WithTheDriversTimingTheRingCorridorsMatchesAgreeWithTheOdometry) {
-  for (const char* seed : {"1", "6"}) {
+  for (const auto& [seed, ate_bound_m] : {std::pair<const char*, double>{"1", 0.018}, {"6", 0.014}}) {  // 1.2 x
     SCOPED_TRACE(std::string("matcher seed ") + seed);
     const RingRun run = RunRing(seed, {"lidar.timing=lds01_ros2"});
     EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
     EXPECT_LT(NumberBefore(run.processes_log, "odometry noise learned:", " x the configured"), 0.3);
-    if (std::string(seed) == "6") {
-      EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), 0.018) << run.metrics;  // 1.2 x 0.0145
-      EXPECT_LT(JsonNumber(run.metrics, "end_error_m", "\"ate\""), 0.05) << run.metrics;
-    }
+    EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), ate_bound_m) << run.metrics;
+    const double end_m = JsonNumber(run.metrics, "end_error_m", "\"ate\"");
+    EXPECT_LT(end_m, 0.05) << run.metrics;
+    EXPECT_LT(end_m, JsonNumber(run.metrics, "end_error_m", "\"dead_reckoning\"") / 3) << run.metrics;
   }
 }
 
@@ -1098,10 +1097,10 @@ INSTANTIATE_TEST_SUITE_P(Vendors, RunLocalization, ::testing::Values(Case{"cyclo
 // the search's best pose lies 1 m along it (measured): the pose matched from the initial pose is
 // kept. Without one, the first scan (180 degrees) fits 7 places; they are tracked until one is left.
 // Scans come about 3 s apart: after a badly predicted step the window around the prediction is
-// searched again. Measured, from the initial pose / from none: 908 / 903 of 910 scans localized,
-// lost once mid-run (a corridor whose wall the map holds twice) and found again, 97 to 98 % of the poses
-// within 0.3 m of the mapping's, relations error 0.139 m (0.038 / 0.037 m between scan stamps; mapping
-// itself 0.125 / 0.025 m).
+// searched again. Measured, from the initial pose / from none: 907 / 902 of 910 scans localized,
+// lost once mid-run (in a corridor that fits 12 places) and found again at the pose dead-reckoned
+// since, 99.9 % of the poses within 0.3 m of the mapping's, relations error 0.129 m (0.037 m between
+// scan stamps; mapping itself 0.124 / 0.024 m).
 TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPoseAndFromNone) {
   std::string dir = ::testing::TempDir() + "ddslam_run_localize_intel_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
@@ -1166,10 +1165,9 @@ TEST(RunLocalizationIntel, TracksTheWholeLogOnTheSavedMapFromTheInitialPoseAndFr
     std::printf("localization on Intel's map: relations %.4f m, between scan stamps %.4f m\n",
                 JsonNumber(metrics, "translation_m", "\"relations\""),
                 JsonNumber(metrics, "exact_translation_m", "\"relations\""));
-    // 0.143 / 0.048 m from either pose (docs/accuracy.md: 0.130 / 0.036 m on the map saved before the
-    // loop-closure gate), bounds within 1.2 times.
-    EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.172) << metrics;
-    EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.058) << metrics;
+    // 0.129 / 0.037 m from either pose (docs/accuracy.md), bounds within 1.2 times.
+    EXPECT_LT(JsonNumber(metrics, "translation_m", "\"relations\""), 0.155) << metrics;
+    EXPECT_LT(JsonNumber(metrics, "exact_translation_m", "\"relations\""), 0.045) << metrics;
   }
   std::system(("rm -rf '" + dir + "'").c_str());
 }

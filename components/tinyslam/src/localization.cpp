@@ -83,6 +83,7 @@ void Localizer::SetInitialPose(const grid::Pose2& pose, const Eigen::Matrix3d& c
   window.linear_m = std::clamp(3 * sigma_xy, c.initial_window_m, c.initial_window_max_m);
   window.angular_rad = std::clamp(3 * sigma_yaw, c.initial_window_rad, M_PI);
   initial_ = std::make_pair(pose, window);
+  dead_reckoned_.reset();
 }
 
 grid::Pose2 Localizer::MapCentre() const {
@@ -142,6 +143,20 @@ void Localizer::SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::P
     h.scans = 1;
     found.push_back(h);
   }
+  if (dead_reckoned_) {
+    if (const std::optional<CorrelativeMatch> near =
+            Search(ends, mount, *dead_reckoned_, {c.initial_window_m, c.initial_window_rad})) {
+      Hypothesis h;
+      h.pose = near->pose;
+      h.odometry_noise_scale = odometry_noise_scale_;
+      h.search_score = near->score;
+      h.covariance = covariance;
+      h.score_sum = h.last_score = ScanMatcher::Score(map_, ends, mount, h.pose);
+      h.scans = 1;
+      h.near_last_pose = true;
+      found.push_back(h);
+    }
+  }
   hypotheses_ = std::move(found);
   PruneHypotheses();
 }
@@ -150,10 +165,17 @@ void Localizer::PruneHypotheses() {
   const LocalizationConfig& c = config_.localization;
   std::sort(hypotheses_.begin(), hypotheses_.end(),
             [](const Hypothesis& a, const Hypothesis& b) { return a.MeanScore() > b.MeanScore(); });
+  const auto near =
+      std::find_if(hypotheses_.begin(), hypotheses_.end(), [](const Hypothesis& h) { return h.near_last_pose; });
+  if (near != hypotheses_.end() && near->last_score >= c.lost_score &&
+      near->MeanScore() >= c.initial_pose_score_ratio * hypotheses_.front().MeanScore()) {
+    hypotheses_ = {*near};
+    return;
+  }
   std::vector<Hypothesis> kept;
   for (const Hypothesis& h : hypotheses_) {
     if (h.last_score < c.lost_score && h.scans > 1) continue;
-    if (!kept.empty() && h.scans >= c.hypothesis_min_scans &&
+    if (!kept.empty() && !h.near_last_pose && h.scans >= c.hypothesis_min_scans &&
         h.MeanScore() < c.hypothesis_score_ratio * kept.front().MeanScore()) {
       continue;
     }
@@ -216,6 +238,7 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
   const std::optional<grid::Pose2> odometry_step =
       last_odom_ ? std::optional<grid::Pose2>(grid::Between(*last_odom_, odom_pose)) : std::nullopt;
   last_odom_ = odom_pose;
+  if (dead_reckoned_ && odometry_step) dead_reckoned_ = grid::Compose(*dead_reckoned_, *odometry_step);
 
   // An initial pose, then (when it was not found there, or nothing is known) the whole map.
   std::optional<CorrelativeMatch> found;
@@ -286,6 +309,7 @@ Localizer::Update Localizer::AddScan(const Scan& scan, const grid::Pose2& odom_p
     update.match_score = tracked.match.score;
     const double score = tracked.match.score;
     const bool good = is_good(score);
+    if (good && state_ == LocalizationState::kTracking) dead_reckoned_ = pose_;
     if (good) good_score_mean_ = good_score_mean_ ? 0.9 * *good_score_mean_ + 0.1 * score : score;
     poor_in_row_ = good ? 0 : poor_in_row_ + 1;
     good_in_row_ = good ? good_in_row_ + 1 : 0;

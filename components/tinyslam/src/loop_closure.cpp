@@ -258,6 +258,7 @@ class LoopClosure::Backend {
     } else if (k % static_cast<size_t>(config_.search_every_nodes) == 0) {
       Search(k);
     }
+    DecidePending(k, false);
     if (closures_since_optimisation_ == 0) return std::nullopt;
     const double since_last_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_optimisation_end_).count();
@@ -273,6 +274,7 @@ class LoopClosure::Backend {
   // RunLocalizationIntel's two runs localized 889 of 910 scans; 903 and 908 on the exact map).
   std::optional<BackendResult> FlushNow() {
     if (scans_.empty()) return std::nullopt;
+    DecidePending(scans_.size() - 1, true);
     if (closures_since_optimisation_ > 0) return OptimizeAndRebuild(scans_.size() - 1, true);
     if (from_submaps_ && working_stats_.optimisations > 0) return Rebuild(scans_.size() - 1, true);
     return std::nullopt;
@@ -374,48 +376,86 @@ class LoopClosure::Backend {
         continue;
       }
       const Candidate candidate{anchor, k, scan_graph_[k], refined.pose, match->score, *information};
-      // The drift since the last closure allows it; a ring of pillars or a row of doors repeats
-      // farther away than the odometry can have drifted.
-      if (Plausible(k, grid::Compose(graph_.pose(anchor), refined.pose))) {
-        Accept(candidate);
+      if (Within(grid::Between(ScanPose(k), Implied(candidate)), config_.verify_m, config_.verify_rad)) {
+        AcceptWithAgreeing(candidate);
       } else {
-        ++working_stats_.implausible_candidates;
-        ConfirmByAnother(candidate);
+        if (PriorDistanceSquared(candidate) > config_.window_sigmas * config_.window_sigmas)
+          ++working_stats_.implausible_candidates;
+        pending_.push_back(candidate);
       }
     }
   }
 
-  // A closure outside the drift gate is accepted with another recent one whose implied relative pose
-  // agrees with the graph's within verify_m and verify_rad (two independent matches agreeing);
-  // otherwise it waits verify_nodes nodes for one.
-  void ConfirmByAnother(const Candidate& c) {
-    const grid::Pose2 implied = grid::Compose(graph_.pose(c.anchor), c.measured);
-    while (!pending_.empty() && pending_.front().node + static_cast<size_t>(config_.verify_nodes) < c.node)
-      pending_.pop_front();
-    for (auto it = pending_.begin(); it != pending_.end(); ++it) {
-      const grid::Pose2 other = grid::Compose(graph_.pose(it->anchor), it->measured);
-      const grid::Pose2 by_graph = grid::Between(graph_.pose(it->scan_graph), graph_.pose(c.scan_graph));
-      const grid::Pose2 by_closures = grid::Between(other, implied);
-      if (Within(grid::Between(by_graph, by_closures), config_.verify_m, config_.verify_rad)) {
-        Accept(*it);
-        Accept(c);
-        pending_.erase(it);
-        return;
-      }
-    }
-    pending_.push_back(c);
+  // The map-frame pose of the candidate's node that it implies.
+  grid::Pose2 Implied(const Candidate& c) const { return grid::Compose(graph_.pose(c.anchor), c.measured); }
+
+  // Whether two candidates tell the same correction: the relative pose of their nodes they imply
+  // agrees with the graph's within verify_m and verify_rad (for one node: the same pose).
+  bool Agree(const Candidate& a, const Candidate& b) const {
+    const grid::Pose2 by_graph = grid::Between(graph_.pose(a.scan_graph), graph_.pose(b.scan_graph));
+    const grid::Pose2 by_closures = grid::Between(Implied(a), Implied(b));
+    return Within(grid::Between(by_graph, by_closures), config_.verify_m, config_.verify_rad);
   }
 
-  // Verification: node k at `implied` (map frame) agrees with the graph's pose of it within verify_m
-  // and verify_rad, or within window_sigmas (Mahalanobis) of the drift since the last closure plus the
-  // closure's own caps.
-  bool Plausible(size_t k, const grid::Pose2& implied) const {
-    const grid::Pose2& estimate = ScanPose(k);
-    const grid::Pose2 disagreement = grid::Between(estimate, implied);
-    if (Within(disagreement, config_.verify_m, config_.verify_rad)) return true;
-    const Eigen::Vector3d error(implied.x_m - estimate.x_m, implied.y_m - estimate.y_m, disagreement.yaw_rad);
+  // The squared Mahalanobis distance of the candidate's implied pose from the graph's, under the
+  // drift since the last closure plus the closure's own caps.
+  double PriorDistanceSquared(const Candidate& c) const {
+    const grid::Pose2& estimate = graph_.pose(c.scan_graph);
+    const grid::Pose2 implied = Implied(c);
+    const Eigen::Vector3d error(implied.x_m - estimate.x_m, implied.y_m - estimate.y_m,
+                                grid::Between(estimate, implied).yaw_rad);
     const Eigen::Matrix3d cap = Information(config_.closure_sigma_xy_m, config_.closure_sigma_yaw_rad).inverse();
-    return MahalanobisSquared(error, drift_covariance_ + cap) <= config_.window_sigmas * config_.window_sigmas;
+    return MahalanobisSquared(error, drift_covariance_ + cap);
+  }
+
+  // A candidate that agrees with the graph within verify_m and verify_rad is accepted at once, with
+  // the waiting candidates that agree with it; the others are dropped.
+  void AcceptWithAgreeing(const Candidate& c) {
+    Accept(c);
+    for (const Candidate& waiting : pending_) {
+      const bool same = waiting.node == c.node && waiting.anchor == c.anchor;
+      if (!same && Agree(waiting, c)) Accept(waiting);
+    }
+    pending_.clear();
+  }
+
+  // The other candidates wait verify_nodes nodes for one another (or the end of the data). Then the
+  // hypothesis taken is the one told by candidates at two nodes or more that lies nearest the graph's
+  // pose (Mahalanobis, as above), or else a lone candidate within window_sigmas of it. Where a place
+  // repeats (a ring corridor around a round core, a row of doors), a partial view fits several copies
+  // of it equally well and consecutive nodes match the same copy, so a pair agreeing is not enough:
+  // copies lie farther from the graph's pose than the place itself (measured in docs/simulator.md).
+  void DecidePending(size_t k, bool end_of_data) {
+    if (pending_.empty()) return;
+    if (!end_of_data && pending_.front().node + static_cast<size_t>(config_.verify_nodes) >= k) return;
+    const Candidate* chosen = nullptr;
+    bool chosen_supported = false;
+    double chosen_distance = std::numeric_limits<double>::infinity();
+    for (const Candidate& c : pending_) {
+      size_t other_nodes = 0;
+      for (const Candidate& other : pending_) {
+        if (other.node != c.node && Agree(other, c)) ++other_nodes;
+      }
+      const bool supported = other_nodes > 0;
+      const double distance = PriorDistanceSquared(c);
+      if (!supported && distance > config_.window_sigmas * config_.window_sigmas) continue;
+      if (chosen != nullptr &&
+          (chosen_supported > supported || (chosen_supported == supported && chosen_distance <= distance))) {
+        continue;
+      }
+      chosen = &c;
+      chosen_supported = supported;
+      chosen_distance = distance;
+    }
+    if (chosen != nullptr) {
+      const Candidate taken = *chosen;
+      AcceptWithAgreeing(taken);
+      return;
+    }
+    while (!pending_.empty() &&
+           (end_of_data || pending_.front().node + static_cast<size_t>(config_.verify_nodes) < k)) {
+      pending_.pop_front();
+    }
   }
 
   void Accept(const Candidate& c) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <vector>
 
 #include "synthetic_world.hpp"
@@ -347,6 +348,55 @@ TEST(Localizer, TwinRoomsStayHypothesesUntilAScanTellsThemApart) {
   EXPECT_EQ(localizer.state(), LocalizationState::kTracking);
   EXPECT_EQ(localizer.relocalisations(), 1u);
   EXPECT_EQ(localizer.losses(), 0u);
+}
+
+// Tracked in the west twin room looking east (from an initial pose), the robot stands still while
+// its laser reads garbage (returns at random ranges) until it is lost; then the view east, which both
+// rooms share, comes back. The pose dead-reckoned since the loss (here exact) is searched as well as
+// the whole map: it fits as well as the twin room 5 m east, so it is taken at once. Without it the
+// rooms stay two hypotheses and no pose is given while the robot looks east.
+TEST(Localizer, LostInPlaceTheDeadReckonedPoseWinsOverAPlaceThatLooksTheSame) {
+  const testing::SyntheticWorld world = TwinRooms();
+  const grid::OccupancyGrid map = MatchGridFromMap(SavedMap(world, 215, 90,
+                                                            {{2.6, 1.9, 0.0},
+                                                             {1.0, 3.0, 0.0},
+                                                             {7.6, 1.9, 0.0},
+                                                             {6.0, 3.0, 0.0},
+                                                             {4.6, 0.6, 2.0},
+                                                             {9.6, 0.6, 2.0},
+                                                             {0.6, 0.6, 1.0},
+                                                             {5.6, 0.6, 1.0}}),
+                                                   0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
+  const TinySlamConfig config = Config();
+  Localizer localizer(config, map);
+  const grid::Pose2 truth{2.6, 1.9, 0.0};
+  localizer.SetInitialPose(truth, Eigen::Matrix3d::Zero());
+  const Scan clear = world.ScanFrom(truth, 181, M_PI, 8.0);
+  Scan blocked = clear;  // returns at random ranges: fits nowhere
+  std::mt19937 random(7);
+  std::uniform_real_distribution<float> range_m(0.3f, 7.5f);
+  for (float& r : blocked.ranges_m) r = range_m(random);
+  const size_t blocked_from = 10,
+               blocked_to = blocked_from + 2 * static_cast<size_t>(config.localization.lost_after_scans);
+  size_t lost_at = 0, found_again_at = 0;
+  for (size_t i = 0; i < 40; ++i) {
+    const bool is_blocked = i >= blocked_from && i < blocked_to;
+    const Localizer::Update u = localizer.AddScan(is_blocked ? blocked : clear, truth);
+    ASSERT_TRUE(u.accepted) << u.rejection;
+    if (i < blocked_from) {
+      EXPECT_TRUE(u.localized) << "scan " << i;
+    }
+    if (!u.localized && lost_at == 0) lost_at = i;
+    if (u.localized && lost_at > 0 && found_again_at == 0) found_again_at = i;
+    if (u.localized && !is_blocked) {
+      EXPECT_LT(PositionError(u.pose, truth), 0.1) << "scan " << i;  // never the twin room
+    }
+  }
+  ASSERT_GT(lost_at, 0u) << "the blocked laser did not lose the tracking: the case tests nothing";
+  EXPECT_LE(lost_at, blocked_from + static_cast<size_t>(config.localization.lost_after_scans));
+  EXPECT_EQ(found_again_at, blocked_to);  // at the first clear scan
+  EXPECT_EQ(localizer.state(), LocalizationState::kTracking);
+  EXPECT_EQ(localizer.losses(), 1u);
 }
 
 TEST(LocalizationState, NamesAreTheStatusStrings) {

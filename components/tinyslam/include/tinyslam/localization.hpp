@@ -103,12 +103,17 @@ class Localizer {
     double last_score = 0;    // the last tracked match's
     double score_sum = 0;     // the match scores since the search (the search's pose scored as a match)
     int scans = 0;
+    bool near_last_pose = false;  // found around the pose dead-reckoned since the tracking was lost
     double MeanScore() const { return score_sum / scans; }
   };
-  // The whole map's peaks (localization.hypotheses), refined, as the hypotheses, best first.
+  // The whole map's peaks (localization.hypotheses), refined, as the hypotheses, best first; and,
+  // when the tracking was lost, the best pose within the initial window of the pose dead-reckoned
+  // since (a prior, as an initial pose is).
   void SearchHypotheses(const std::vector<BeamEnd>& ends, const grid::Pose2& mount);
   // Drops the hypotheses the scan tells apart (a poor match, a mean below the ratio of the best's, a
-  // twin of a better one) and keeps the rest best first.
+  // twin of a better one) and keeps the rest best first. The one near the dead-reckoned pose is the
+  // only one kept while it fits (its last match not poor) within initial_pose_score_ratio of the best:
+  // a map that holds a place twice, or corridors alike, fits elsewhere as well as where the robot is.
   void PruneHypotheses();
   // When poor_match_search is on: the window of initial_window_m / _rad around the prediction from
   // `previous` is searched, and when its pose fits better than the tracked match's, it is weighed
@@ -138,6 +143,9 @@ class Localizer {
   // An initial pose waiting for the next scan, and the window to search around it.
   std::optional<std::pair<grid::Pose2, CorrelativeWindow>> initial_;
   std::vector<Hypothesis> hypotheses_;  // while lost, since the last whole-map search
+  // The last good match's pose while tracking, moved by the odometry since (through poor matches,
+  // losses and relocalisations not yet confirmed); none before the first tracking or after an initial pose.
+  std::optional<grid::Pose2> dead_reckoned_;
   size_t relocalisations_ = 0, losses_ = 0, failed_searches_ = 0, recovered_matches_ = 0;
 };
 
