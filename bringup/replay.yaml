@@ -16,7 +16,7 @@ arguments:
   replay.image_topic: auto        # rosbag2 recordings: the camera topic (auto: Image, else CompressedImage)
   replay.wait_subscribers: "-1"   # subscribers each waited-for topic needs first (-1: 1 when lossless)
   replay.laser_mount: dataset     # CARMEN / CoreSLAM logs: X,Y,YAW of the laser on base_link in place of the log's (ddslam eval mount)
-  lidar.timing: declared          # the scans' beam timing: declared | lds01_ros2 (config/lidar_timing/)
+  lidar.timing: auto              # the scans' beam timing: auto (the LDS-01 driver's when its scans are declared as it declares them) | declared | lds01_ros2 (config/lidar_timing/)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
 sigint_timeout_s: 120             # a backend stopped at the end of the data finishes and publishes its results

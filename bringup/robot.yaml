@@ -16,7 +16,7 @@ arguments:
   slam.backend: tinyslam          # tinyslam | fastslam
   slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map; fastslam: on fastslam.localization.landmark_map)
   slam.resume_from: ""            # a checkpoint directory to continue mapping from ("": a new session)
-  lidar.timing: declared          # a topic source's beam timing: declared | lds01_ros2 (config/lidar_timing/)
+  lidar.timing: auto              # a topic source's beam timing: auto (the LDS-01 driver's when its scans are declared as it declares them) | declared | lds01_ros2 (config/lidar_timing/)
   vendor: cyclonedds
   state_dir: .ddslam              # checkpoints (relative: to the launch's working directory)
 env:

@@ -24,9 +24,10 @@ lidar_ingest:
   downsample: 1               # keep every n-th beam
   clip_max_range_m: 0.0       # > 0: returns beyond become +Inf
   # A topic source's beam timing where the driver's message says it wrong, rewritten into the ROS
-  # convention before the filter (lidar_ingest/beam_timing.hpp; config/lidar_timing/ holds profiles:
-  # lds01_ros2 is the TurtleBot3's LDS-01 driver).
+  # convention before the filter (lidar_ingest/beam_timing.hpp; config/lidar_timing/ holds the
+  # profiles the graphs' lidar.timing argument picks: declared, lds01_ros2, auto).
   beam_timing:
+    driver: declared            # declared: the keys below | lds01_ros2: the TurtleBot3 LDS-01's ROS 2 driver | auto: that driver when a scan is declared as it declares them
     sweep_s: 0.0                # > 0: first beam to last takes this long, whatever time_increment says
     reverse_chronological: false  # the array runs backwards in time (its last beam was measured first)
     stamped_at_last_beam: false   # the stamp is the last beam's time, not the first's

@@ -2,9 +2,7 @@
 # turn has been read, the array filled backwards (ranges[359 - k] holds the k-th beam measured), one
 # turn in 0.2 s (300 rpm) whatever time_increment says (2.99e-5 s with scan_time 0 in the versions
 # that compute it from the raw motor speed). lidar_ingest rewrites each scan into the ROS convention
-# (lidar_ingest/beam_timing.hpp), so tinyslam deskews it.
+# (lidar_ingest/beam_timing.hpp: Lds01Ros2DriverTiming, a 0.1994 s sweep), so tinyslam deskews it.
 lidar_ingest:
   beam_timing:
-    sweep_s: 0.1994              # first beam to last: 359 / 360 of a 0.2 s turn
-    reverse_chronological: true
-    stamped_at_last_beam: true
+    driver: lds01_ros2

@@ -127,6 +127,21 @@ TEST_F(ConfigErrors, BadChoiceFromSet) {
   EXPECT_NE(out.find("dds.vendor: expected one of cyclonedds, fastdds, got 'opendds'"), std::string::npos) << out;
 }
 
+// A driver's timing named and the timing keys set as well: which one is meant is not guessed.
+TEST_F(ConfigErrors, ADriversBeamTimingWithTheTimingKeysSetIsRefused) {
+  const std::string path = Write("lidar_ingest:\n  beam_timing:\n    driver: auto\n    sweep_s: 0.1\n");
+  ChildProcess check({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--config", path,
+                      "--check-config"});
+  EXPECT_EQ(check.WaitForExit(seconds(20)), 2);
+  EXPECT_NE(check.output().find("lidar_ingest.beam_timing.driver: names a driver's timing: sweep_s, "
+                                "reverse_chronological and stamped_at_last_beam must be left unset"),
+            std::string::npos)
+      << check.output();
+  ChildProcess profile({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--config",
+                        SourcePath("config/lidar_timing/auto.yaml"), "--check-config"});
+  EXPECT_EQ(profile.WaitForExit(seconds(20)), 0) << profile.output();
+}
+
 TEST_F(ConfigErrors, MissingFile) {
   const auto [code, out] = Run({"topic", "list", "--config", "/nonexistent/ddslam.yaml"});
   EXPECT_EQ(code, 2);

@@ -643,7 +643,7 @@ TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak)
 // reads on the real robot (half the beams 0, noise growing with range) and as its ROS 2 driver
 // publishes it (an undeclared 0.2 s sweep, stamped after the turn, the array filled backwards)
 // drives one loop outside a convex round core. `ddslam run` of the world, as of a recording, with
-// the timing it declares.
+// the beam timing the replay graph's `lidar.timing` gives (auto by default: the driver recognised).
 struct RingRun {
   std::string metrics, processes_log, truth, estimate;
 };
@@ -667,14 +667,15 @@ RingRun RunRing(const std::string& seed, const std::vector<std::string>& sets = 
   return r;
 }
 
-// Never worse than odometry, scored on the same run: the end error under a third of the dead
-// reckoning's and under 0.10 m (seeds 1, 6: 0.027, 0.013 m; dead reckoning 0.261 m). The ATE is
-// 0.049 and 0.062 m: the 0.05 m target is missed on seed 6. The matcher, fed the smeared
+// The timing the messages declare (`lidar.timing=declared`: a recording replayed as it says, the
+// driver's 0.2 s sweep unknown). Never worse than odometry, scored on the same run: the end error
+// under a third of the dead reckoning's and under 0.10 m (seeds 1, 6: 0.027, 0.013 m; dead reckoning
+// 0.261 m). The ATE is 0.049 and 0.062 m: the 0.05 m target is missed on seed 6. The matcher, fed the smeared
 // scans, teaches the fusion that the good odometry is poor (learned noise scale 10-15).
 TEST(RunSimulation, TheRingCorridorEndsCloserThanTheOdometry) {
   for (const char* seed : {"1", "6"}) {
     SCOPED_TRACE(std::string("matcher seed ") + seed);
-    const RingRun run = RunRing(seed);
+    const RingRun run = RunRing(seed, {"lidar.timing=declared"});
     EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
     const double end_m = JsonNumber(run.metrics, "end_error_m", "\"ate\"");
     const double odometry_end_m = JsonNumber(run.metrics, "end_error_m", "\"dead_reckoning\"");
@@ -692,19 +693,30 @@ TEST(RunSimulation, TheRingCorridorEndsCloserThanTheOdometry) {
   }
 }
 
-// Told the driver's timing (`lidar.timing=lds01_ros2`, as bringup/turtlebot3.yaml has it), lidar_ingest
-// rewrites each scan into the ROS convention and tinyslam deskews it: the matches agree with the
-// odometry (learned noise scale 0.23-0.24, below the configured variances, on seeds 1-6) and the ATE
-// is 0.009-0.019 m on seeds 1-6 (seed 1: 0.0151 m, end 0.007 m; seed 6: 0.0114 m, end 0.017 m). At
-// the return most loop-closure candidates are copies of the start along the ring: the closures are
-// the hypothesis nearest the graph's pose among those told at two nodes or more (docs/tinyslam.md).
+// The driver's timing, recognised by default (`lidar.timing: auto` in bringup/replay.yaml: the scans
+// are declared as the LDS-01's ROS 2 driver declares them) or told (`lidar.timing=lds01_ros2`, as
+// bringup/turtlebot3.yaml has it): lidar_ingest rewrites each scan into the ROS convention and
+// tinyslam deskews it. The matches agree with the odometry (learned noise scale 0.23-0.24, below the
+// configured variances, on seeds 1-6) and the ATE is 0.011-0.020 m on seeds 1-6 (seed 1: 0.0117 m,
+// end 0.015 m; seed 6: 0.0191 m, end 0.014 m). At the return most loop-closure candidates are copies
+// of the start along the ring: the closures are the hypothesis nearest the graph's pose among those
+// told at two nodes or more (docs/tinyslam.md).
 TEST(RunSimulation, WithTheDriversTimingTheRingCorridorsMatchesAgreeWithTheOdometry) {
-  for (const auto& [seed, ate_bound_m] : {std::pair<const char*, double>{"1", 0.018}, {"6", 0.014}}) {  // 1.2 x
-    SCOPED_TRACE(std::string("matcher seed ") + seed);
-    const RingRun run = RunRing(seed, {"lidar.timing=lds01_ros2"});
+  struct RingCase {
+    const char* seed;
+    std::vector<std::string> sets;
+    double ate_bound_m;  // 1.2 x measured
+  };
+  for (const RingCase& c : {RingCase{"1", {}, 0.014}, RingCase{"6", {"lidar.timing=lds01_ros2"}, 0.023}}) {
+    SCOPED_TRACE(std::string("matcher seed ") + c.seed);
+    const RingRun run = RunRing(c.seed, c.sets);
     EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
+    EXPECT_EQ(
+        run.processes_log.find("is declared as the LDS-01's ROS 2 driver declares its scans") != std::string::npos,
+        c.sets.empty())
+        << run.processes_log;
     EXPECT_LT(NumberBefore(run.processes_log, "odometry noise learned:", " x the configured"), 0.3);
-    EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), ate_bound_m) << run.metrics;
+    EXPECT_LT(JsonNumber(run.metrics, "rmse_m", "\"ate\""), c.ate_bound_m) << run.metrics;
     const double end_m = JsonNumber(run.metrics, "end_error_m", "\"ate\"");
     EXPECT_LT(end_m, 0.05) << run.metrics;
     EXPECT_LT(end_m, JsonNumber(run.metrics, "end_error_m", "\"dead_reckoning\"") / 3) << run.metrics;

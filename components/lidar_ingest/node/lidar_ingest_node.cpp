@@ -83,9 +83,18 @@ void LidarIngestNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& in) {
     return;
   }
   const grid::LaserScan as_sent = msgs::ToLaserScan(in);
-  const grid::LaserScan scan = RetimeScan(as_sent, config_.beam_timing);  // the first beam's stamp from here on
+  const BeamTimingConfig timing = EffectiveTiming(config_.beam_timing, as_sent, in.scan_time());
+  if (config_.beam_timing.driver == BeamTimingDriver::kAuto && timing.Rewrites() && !driver_timing_told_) {
+    driver_timing_told_ = true;
+    LogInfo(config_.input_topic,
+            " is declared as the LDS-01's ROS 2 driver declares its scans (360 beams of 1 deg from 0, ",
+            "range_max 3.5 m, time_increment ", as_sent.time_increment_s,
+            " s, scan_time 0): its beams are retimed as that driver measures them (a 0.2 s turn, the array reversed, ",
+            "stamped after the turn; lidar.timing=lds01_ros2). lidar.timing=declared keeps the message's timing");
+  }
+  const grid::LaserScan scan = RetimeScan(as_sent, timing);  // the first beam's stamp from here on
   // A turn of the head, as the serial sources give it, when the sweep is configured.
-  const float scan_time_s = config_.beam_timing.sweep_s > 0
+  const float scan_time_s = timing.sweep_s > 0
                                 ? static_cast<float>(scan.time_increment_s * static_cast<double>(scan.ranges_m.size()))
                                 : in.scan_time();
   Forward(scan, config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id,

@@ -44,6 +44,7 @@ class LidarIngestNode {
   RateLimitedLog bad_input_;
   uint64_t forwarded_ = 0, dropped_ = 0;
   bool mount_published_ = false;
+  bool driver_timing_told_ = false;  // beam_timing.driver auto: the recognised driver said once
   std::unique_ptr<SerialPort> serial_;
   std::unique_ptr<SerialLidarProtocol> protocol_;
   double next_open_s_ = 0;  // monotonic: when to retry opening the device

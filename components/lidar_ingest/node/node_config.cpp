@@ -52,6 +52,14 @@ NodeConfig LoadNodeConfig(const ConfigTree& tree) {
   timing.Get("sweep_s", c.beam_timing.sweep_s, 0.0, 1.0);
   timing.Get("reverse_chronological", c.beam_timing.reverse_chronological);
   timing.Get("stamped_at_last_beam", c.beam_timing.stamped_at_last_beam);
+  timing.GetEnum("driver", c.beam_timing.driver,
+                 {{"declared", BeamTimingDriver::kDeclared},
+                  {"lds01_ros2", BeamTimingDriver::kLds01Ros2},
+                  {"auto", BeamTimingDriver::kAuto}});
+  if (c.beam_timing.driver != BeamTimingDriver::kDeclared && c.beam_timing.Rewrites()) {
+    timing.Fail("driver",
+                "names a driver's timing: sweep_s, reverse_chronological and stamped_at_last_beam must be left unset");
+  }
   if (c.filter.crop_angle_min_rad >= c.filter.crop_angle_max_rad) {
     s.Fail("crop_angle_max_rad", "must be greater than crop_angle_min_rad");
   }

@@ -69,5 +69,57 @@ TEST(RetimeScan, EachPartAppliesAloneAndNothingChangesByDefault) {
   EXPECT_NEAR(RetimeScan(in, end_stamp).stamp_s, 100.0 - 3 * 2.99e-5, 1e-12);
 }
 
+// A whole turn as that driver declares it: 360 beams of one degree from 0, range_max 3.5 m.
+grid::LaserScan ATurnAsTheDriverDeclaresIt() {
+  grid::LaserScan scan = AsTheDriverPublishesIt();
+  scan.angle_increment_rad = 2 * M_PI / 360;
+  scan.ranges_m.assign(360, 1.0f);
+  scan.intensities.clear();
+  return scan;
+}
+
+TEST(DeclaredAsTheLds01Ros2Driver, TheDriversDeclarationIsRecognisedAndNoOtherIs) {
+  const grid::LaserScan turn = ATurnAsTheDriverDeclaresIt();
+  EXPECT_TRUE(DeclaredAsTheLds01Ros2Driver(turn, 0.0));
+  EXPECT_FALSE(DeclaredAsTheLds01Ros2Driver(turn, 0.2)) << "a driver that tells its turn";
+  grid::LaserScan honest = turn;
+  honest.time_increment_s = 0.2 / 360;  // a true 0.2 s turn
+  EXPECT_FALSE(DeclaredAsTheLds01Ros2Driver(honest, 0.0));
+  grid::LaserScan untimed = turn;
+  untimed.time_increment_s = 0.0;  // no timing claimed at all
+  EXPECT_FALSE(DeclaredAsTheLds01Ros2Driver(untimed, 0.0));
+  grid::LaserScan other_range = turn;
+  other_range.range_max_m = 12.0;  // the LDS-02 / LD08 driver
+  EXPECT_FALSE(DeclaredAsTheLds01Ros2Driver(other_range, 0.0));
+  grid::LaserScan from_minus_pi = turn;
+  from_minus_pi.angle_min_rad = -M_PI;
+  EXPECT_FALSE(DeclaredAsTheLds01Ros2Driver(from_minus_pi, 0.0));
+  grid::LaserScan fewer = turn;
+  fewer.ranges_m.resize(359);
+  EXPECT_FALSE(DeclaredAsTheLds01Ros2Driver(fewer, 0.0));
+}
+
+TEST(EffectiveTiming, AutoTakesTheDriversTimingOnlyForItsScansAndTheKeysOtherwise) {
+  const grid::LaserScan turn = ATurnAsTheDriverDeclaresIt();
+  grid::LaserScan other = turn;
+  other.time_increment_s = 0.1 / 360;
+  const BeamTimingConfig driver = Lds01Ros2DriverTiming();
+  EXPECT_NEAR(driver.sweep_s, 0.2 * 359 / 360, 1e-12);
+  EXPECT_TRUE(driver.reverse_chronological);
+  EXPECT_TRUE(driver.stamped_at_last_beam);
+
+  BeamTimingConfig automatic;
+  automatic.driver = BeamTimingDriver::kAuto;
+  EXPECT_NEAR(EffectiveTiming(automatic, turn, 0.0).sweep_s, driver.sweep_s, 1e-12);
+  EXPECT_FALSE(EffectiveTiming(automatic, other, 0.0).Rewrites());
+
+  BeamTimingConfig told;
+  told.driver = BeamTimingDriver::kLds01Ros2;
+  EXPECT_TRUE(EffectiveTiming(told, other, 0.0).reverse_chronological) << "told, whatever the scan declares";
+  EXPECT_FALSE(EffectiveTiming(BeamTimingConfig{}, turn, 0.0).Rewrites()) << "declared: as the message says";
+  // The retimed turn starts a sweep before the stamp.
+  EXPECT_NEAR(RetimeScan(turn, EffectiveTiming(automatic, turn, 0.0)).stamp_s, 100.0 - driver.sweep_s, 1e-9);
+}
+
 }  // namespace
 }  // namespace ddslam::lidar_ingest
