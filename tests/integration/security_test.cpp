@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -202,6 +204,39 @@ TEST_P(Secured, AMissingEnclaveIsAConfigurationErrorNamingTheFile) {
   EXPECT_EQ(p->WaitForExit(seconds(20)), 2) << p->output();
   EXPECT_NE(p->output().find("enclaves/ddslam/nobody/"), std::string::npos) << p->output();
   EXPECT_NE(p->output().find("ddslam security create-enclave"), std::string::npos) << p->output();
+}
+
+// docs/security.md as a user follows it: a keystore with exactly the enclaves its loop creates (one
+// per executable, /ddslam/ddslam for the CLI), security switched on for everything by ROS 2's
+// environment variables. The replay graph runs (the replay is the `ddslam replay` verb, under the
+// CLI's enclave), and `ddslam topic echo` prints its /pose.
+TEST_P(Secured, TheReplayGraphAndTheCliRunWithTheEnclavesTheDocsCreate) {
+  std::string dir = ::testing::TempDir() + "ddslam_keystore_docs_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const std::string keystore = dir + "/robot_keys";
+  std::string out;
+  ASSERT_EQ(RunDdslamSecurity({"create-keystore", keystore}, out), 0) << out;
+  for (const char* p :
+       {"lidar_ingest", "odometry", "tinyslam", "fastslam", "map_server", "aruco", "camera", "bridge", "ddslam"}) {
+    ASSERT_EQ(RunDdslamSecurity({"create-enclave", keystore, std::string("/ddslam/") + p}, out), 0) << out;
+  }
+  const std::map<std::string, std::string> secured{{"ROS_SECURITY_ENABLE", "true"},
+                                                   {"ROS_SECURITY_KEYSTORE", keystore}};
+  const std::string domain = std::to_string(Domain(4));
+  ChildProcess launch({BinPath("ddslam"), "launch", SourcePath("bringup/replay.yaml"), "--set",
+                       "dataset=" + SourcePath("config/sim/room.yaml"), "--set", "replay.rate=2", "--set",
+                       "vendor=" + GetParam(), "--set", "domain_id=" + domain},
+                      secured);
+  ChildProcess echo({BinPath("ddslam"), "topic", "echo", "/pose", "--once", "--wait-s", "60", "--set",
+                     "dds.vendor=" + GetParam(), "--set", "dds.domain_id=" + domain},
+                    secured);
+  EXPECT_EQ(echo.WaitForExit(seconds(90)), 0) << echo.output() << launch.output();
+  EXPECT_NE(echo.output().find("position:"), std::string::npos) << echo.output();
+  launch.Signal(SIGINT);
+  EXPECT_EQ(launch.WaitForExit(seconds(150)), 0) << launch.output();
+  EXPECT_EQ(launch.output().find("cannot be read"), std::string::npos) << launch.output();
+  EXPECT_NE(launch.output().find("[tinyslam] [info] processed"), std::string::npos) << launch.output();
+  std::filesystem::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, Secured, ::testing::Values("cyclonedds", "fastdds"),

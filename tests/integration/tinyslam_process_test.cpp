@@ -513,7 +513,8 @@ TEST_P(TinySlamLive, OdometryAfterEachScanAndOneBadStampFromAForeignPeerLoseNoGo
   for (int i = 0; i < 20; ++i) EXPECT_DOUBLE_EQ(pose_stamps[static_cast<size_t>(i)], 10.0 + 2.0 * i) << i;
   EXPECT_NE(slam.output().find("processed 20 scans, skipped 0, rejected 2"), std::string::npos) << slam.output();
   EXPECT_NE(slam.output().find("ahead of the scans and the odometry: an outlier"), std::string::npos) << slam.output();
-  EXPECT_NE(slam.output().find("the scan stamps went back 28.000 s"), std::string::npos) << slam.output();
+  EXPECT_NE(slam.output().find("stamped 0.000 s, 28.000 s before the previous one: an outlier"), std::string::npos)
+      << slam.output();
 }
 
 // A foreign peer sends well-formed messages with hostile values on both inputs, between good ones:

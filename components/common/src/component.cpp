@@ -52,7 +52,9 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std
   const ConfigSection security = dds.Sub("security");
   security.Get("enabled", config.security.enabled);
   security.Get("keystore", config.security.keystore);
-  config.security.enclave = "/ddslam/" + process_name;
+  // One enclave per executable: its name, the log name's first word (the CLI's verbs, logged as
+  // "ddslam topic echo", are all /ddslam/ddslam).
+  config.security.enclave = "/ddslam/" + process_name.substr(0, process_name.find(' '));
   security.Get("enclave", config.security.enclave);
   if (config.security.enabled) {
     if (config.security.keystore.empty()) {

@@ -11,9 +11,14 @@ bool EventMerger::Push(Event event, double now_s, bool* restarted) {
   if (restarted != nullptr) *restarted = false;
   if (newest_s_[k] && event.stamp_s < *newest_s_[k]) {
     if (event.stamp_s >= *newest_s_[k] - jump_back_s_) return false;
+    const bool continues = behind_count_[k] > 0 && event.stamp_s > behind_last_s_[k];
+    behind_count_[k] = continues ? behind_count_[k] + 1 : 1;
+    behind_last_s_[k] = event.stamp_s;
+    if (behind_count_[k] < kStepBackToFollow) return false;
     queues_[k].clear();  // the old timeline's tail
     if (restarted != nullptr) *restarted = true;
   }
+  behind_count_[k] = 0;
   newest_s_[k] = event.stamp_s;
   event.arrival_s = now_s;
   queues_[k].push_back(std::move(event));

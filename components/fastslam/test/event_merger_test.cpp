@@ -54,7 +54,7 @@ TEST(EventMerger, RefusesAnEventOlderThanItsStreamsPrevious) {
   EXPECT_TRUE(m.Push(Seen(0.5), 0));  // the other stream has its own order
 }
 
-TEST(EventMerger, AStreamSteppingBackFarRestartedAndGoesOn) {
+TEST(EventMerger, AStreamSteppingBackFarAndGoingOnFromThereRestartedAndGoesOn) {
   EventMerger m(0.5, false, 1.0);
   bool restarted = true;
   ASSERT_TRUE(m.Push(Odom(100.0), 0, &restarted));
@@ -62,14 +62,34 @@ TEST(EventMerger, AStreamSteppingBackFarRestartedAndGoesOn) {
   ASSERT_TRUE(m.Push(Odom(100.2), 0, &restarted));
   EXPECT_FALSE(m.Push(Odom(99.5), 0, &restarted));  // 0.7 s back: a stale sample, refused
   EXPECT_FALSE(restarted);
-  ASSERT_TRUE(m.Push(Odom(3.0), 0, &restarted));  // 97 s back: the driver started over
+  // 97 s back: the driver started over, followed at its kStepBackToFollow-th sample in a row.
+  EXPECT_FALSE(m.Push(Odom(3.0), 0, &restarted));
+  EXPECT_FALSE(m.Push(Odom(3.1), 0, &restarted));
+  EXPECT_FALSE(restarted);
+  EXPECT_EQ(m.queued(), 2u);
+  ASSERT_TRUE(m.Push(Odom(3.2), 0, &restarted));
   EXPECT_TRUE(restarted);
   EXPECT_EQ(m.queued(), 1u);  // the old timeline's waiting events went
-  ASSERT_TRUE(m.Push(Odom(3.1), 0, &restarted));
+  ASSERT_TRUE(m.Push(Odom(3.3), 0, &restarted));
   EXPECT_FALSE(restarted);
   const auto rest = m.Flush();
   ASSERT_EQ(rest.size(), 2u);
-  EXPECT_DOUBLE_EQ(rest[0].stamp_s, 3.0);
+  EXPECT_DOUBLE_EQ(rest[0].stamp_s, 3.2);
+}
+
+// One foreign peer's sample stamped 0 between the driver's: dropped, and nothing waiting is lost.
+TEST(EventMerger, OneEventStampedFarInThePastIsDroppedAndTheWaitingOnesStay) {
+  EventMerger m(-1, false, 1.0);
+  bool restarted = false;
+  ASSERT_TRUE(m.Push(Odom(100.0), 0));
+  ASSERT_TRUE(m.Push(Odom(100.2), 0));
+  EXPECT_FALSE(m.Push(Odom(0.0), 0, &restarted));
+  EXPECT_FALSE(restarted);
+  ASSERT_TRUE(m.Push(Odom(100.4), 0));
+  EXPECT_FALSE(m.Push(Odom(0.1), 0, &restarted));  // the run back starts again: not a restart
+  EXPECT_FALSE(m.Push(Odom(0.2), 0, &restarted));
+  EXPECT_FALSE(restarted);
+  EXPECT_EQ(m.Flush().size(), 3u);
 }
 
 TEST(EventMerger, LiveModeReleasesWhatWaitedTooLongByTheWallClock) {

@@ -37,17 +37,21 @@ Admission ScanPairing::CheckAhead(double stamp_s, const std::optional<double>& o
     run.count = 0;
     return Admission::kQueued;
   }
+  return ContinuesRun(stamp_s, run) ? Admission::kRestart : Admission::kOutlier;  // gone on from there: follow it
+}
+
+bool ScanPairing::ContinuesRun(double stamp_s, OutlierRun& run) const {
   const bool continues = run.count > 0 && stamp_s > run.last_s && stamp_s <= run.last_s + config_.jump_ahead_s;
   run.count = continues ? run.count + 1 : 1;
   run.last_s = stamp_s;
-  if (run.count < config_.outliers_to_follow) return Admission::kOutlier;
+  if (run.count < config_.outliers_to_follow) return false;
   run.count = 0;
-  return Admission::kRestart;  // the stream went on from there: follow it
+  return true;
 }
 
 ScanPairing::Verdict ScanPairing::Judge(double stamp_s, const std::optional<double>& own_newest_s,
                                         const std::optional<double>& other_newest_s, OutlierRun& run,
-                                        const std::string& stream, bool& went_back) {
+                                        OutlierRun& behind, const std::string& stream, bool& went_back) {
   Verdict v;
   went_back = false;
   if (own_newest_s && stamp_s <= *own_newest_s) {
@@ -56,12 +60,19 @@ ScanPairing::Verdict ScanPairing::Judge(double stamp_s, const std::optional<doub
       v.message = "stamped " + Seconds(stamp_s) + ", not after the previous one (" + Seconds(*own_newest_s) + ")";
       return v;
     }
+    if (!ContinuesRun(stamp_s, behind)) {
+      v.admission = Admission::kOutlier;
+      v.message = "stamped " + Seconds(stamp_s) + ", " + Seconds(*own_newest_s - stamp_s) +
+                  " before the previous one: an outlier, dropped, unless the " + stream + " stamps go on from there";
+      return v;
+    }
     went_back = true;
     v.admission = Admission::kRestart;
     v.message = "the " + stream + " stamps went back " + Seconds(*own_newest_s - stamp_s) + " (to " + Seconds(stamp_s) +
-                "): a restarted source or a log replayed from its start; followed from here";
+                ") and went on from there: a restarted source or a log replayed from its start; followed from here";
     return v;
   }
+  behind.count = 0;
   v.admission = CheckAhead(stamp_s, own_newest_s, other_newest_s, run);
   if (v.admission == Admission::kOutlier) {
     v.message = "stamped " + Seconds(stamp_s) + ", more than " + Seconds(config_.jump_ahead_s) +
@@ -75,7 +86,7 @@ ScanPairing::Verdict ScanPairing::Judge(double stamp_s, const std::optional<doub
 
 ScanPairing::Verdict ScanPairing::AddScan(Scan scan, double now_s) {
   bool went_back = false;
-  Verdict v = Judge(scan.stamp_s, newest_scan_s_, newest_odometry_s_, scan_outliers_, "scan", went_back);
+  Verdict v = Judge(scan.stamp_s, newest_scan_s_, newest_odometry_s_, scan_outliers_, scan_behind_, "scan", went_back);
   if (v.admission == Admission::kDuplicate || v.admission == Admission::kOutlier) return v;
   if (went_back) {
     v.message += "; " + std::to_string(pending_.size()) + " waiting scans dropped";
@@ -88,7 +99,8 @@ ScanPairing::Verdict ScanPairing::AddScan(Scan scan, double now_s) {
 
 ScanPairing::Verdict ScanPairing::AddOdometry(double stamp_s, const grid::Pose2& pose) {
   bool went_back = false;
-  Verdict v = Judge(stamp_s, newest_odometry_s_, newest_scan_s_, odometry_outliers_, "odometry", went_back);
+  Verdict v =
+      Judge(stamp_s, newest_odometry_s_, newest_scan_s_, odometry_outliers_, odometry_behind_, "odometry", went_back);
   if (v.admission == Admission::kDuplicate || v.admission == Admission::kOutlier) return v;
   if (v.admission == Admission::kQueued && config_.odom_max_speed_mps > 0 && !odometry_.empty()) {
     const double dt_s = stamp_s - odometry_.newest_stamp();

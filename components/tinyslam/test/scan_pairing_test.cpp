@@ -1,5 +1,6 @@
 // Pairing scans with odometry: waiting, interpolation, live skipping, the wall-clock wait, lossless
-// never dropping, and stamps that jump (tf2-style: back = restart, far ahead = outlier).
+// never dropping, and stamps that jump (tf2-style: back = restart once the stream goes on from there,
+// far ahead = outlier unless it does).
 #include "tinyslam/scan_pairing.hpp"
 
 #include <gtest/gtest.h>
@@ -197,24 +198,57 @@ TEST(ScanPairing, OneScanFarInTheFutureIsAnOutlierAndDoesNotStopTheStream) {
   EXPECT_EQ(pairing.Take(0).ready.size(), 1u);
 }
 
-TEST(ScanPairing, AStepBackIsARestartAndGoodDataFlowsAgain) {
+// A misconfigured peer's one scan stamped 0 among the driver's: an outlier, and the scans waiting for
+// odometry stay (lossless or live).
+TEST(ScanPairing, OneScanStampedFarInThePastIsAnOutlierAndTheWaitingScansStay) {
+  for (const bool lossless : {true, false}) {
+    SCOPED_TRACE(lossless ? "lossless" : "live");
+    ScanPairing pairing(lossless ? Lossless() : Live());
+    pairing.AddOdometry(100.0, {});
+    ASSERT_EQ(pairing.AddScan(At(100.2), 0).admission, Admission::kQueued);
+    ASSERT_EQ(pairing.AddScan(At(100.4), 0).admission, Admission::kQueued);
+    const auto zero = pairing.AddScan(At(0.0), 0);
+    EXPECT_EQ(zero.admission, Admission::kOutlier);
+    EXPECT_NE(zero.message.find("stamped 0.000 s, 100.400 s before the previous one: an outlier"), std::string::npos)
+        << zero.message;
+    EXPECT_EQ(pairing.pending(), 2u);
+    EXPECT_EQ(pairing.AddScan(At(100.6), 0).admission, Admission::kQueued);
+    pairing.AddOdometry(100.7, {});
+    EXPECT_EQ(pairing.Take(0).ready.size(), lossless ? 3u : 1u);  // live takes the newest, skipping the rest
+  }
+}
+
+// A source restarted, or a log replayed from its start: the stream steps back and goes on from there.
+// After outliers_to_follow samples in a row (each after the one before) it is followed, as a jump
+// ahead is: the scans waiting from before are dropped and the new ones flow.
+TEST(ScanPairing, AStreamThatGoesOnFromAStepBackIsARestartAndGoodDataFlowsAgain) {
   ScanPairing pairing(Live());
   pairing.AddOdometry(100.0, {});
-  ASSERT_EQ(pairing.AddScan(At(100.0), 0).admission, Admission::kQueued);
-  pairing.Take(0);
-  const auto zero = pairing.AddScan(At(0.0), 0);  // a misconfigured peer's scan stamped 0
-  EXPECT_EQ(zero.admission, Admission::kRestart);
-  EXPECT_NE(zero.message.find("went back 100.000 s"), std::string::npos) << zero.message;
-  EXPECT_EQ(pairing.Take(0).dropped.size(), 1u);  // no odometry that early
-  // The real driver again: 101 s is far ahead of the scan stream (0) but not of the odometry.
-  EXPECT_EQ(pairing.AddScan(At(100.5), 0).admission, Admission::kQueued);
-  pairing.AddOdometry(100.6, {});
-  EXPECT_EQ(pairing.Take(0).ready.size(), 1u);
+  ASSERT_EQ(pairing.AddScan(At(100.2), 0).admission, Admission::kQueued);
+  EXPECT_EQ(pairing.AddScan(At(0.0), 0).admission, Admission::kOutlier);
+  EXPECT_EQ(pairing.AddScan(At(0.2), 0).admission, Admission::kOutlier);
+  const auto restart = pairing.AddScan(At(0.4), 0);
+  EXPECT_EQ(restart.admission, Admission::kRestart);
+  EXPECT_NE(restart.message.find("went back 99.800 s (to 0.400 s) and went on from there"), std::string::npos)
+      << restart.message;
+  EXPECT_EQ(pairing.pending(), 1u);  // 100.2 dropped: its stream restarted
+  // A step back interrupted by the stream's own time starts counting again.
+  ScanPairing interrupted(Live());
+  ASSERT_EQ(interrupted.AddScan(At(100.0), 0).admission, Admission::kQueued);
+  EXPECT_EQ(interrupted.AddScan(At(0.0), 0).admission, Admission::kOutlier);
+  EXPECT_EQ(interrupted.AddScan(At(0.2), 0).admission, Admission::kOutlier);
+  EXPECT_EQ(interrupted.AddScan(At(100.2), 0).admission, Admission::kQueued);
+  EXPECT_EQ(interrupted.AddScan(At(0.4), 0).admission, Admission::kOutlier);
+  EXPECT_EQ(interrupted.pending(), 2u);
 }
 
 TEST(ScanPairing, AnOdometrySourceThatRestartsIsFollowed) {
   ScanPairing pairing(Lossless());
   pairing.AddOdometry(50.0, {5, 0, 0});
+  // A respawned odometry process starts again from stamp and pose zero: its first samples are
+  // outliers until outliers_to_follow of them go on from there.
+  EXPECT_EQ(pairing.AddOdometry(0.1, {0, 0, 0}).admission, Admission::kOutlier);
+  EXPECT_EQ(pairing.AddOdometry(0.3, {0, 0, 0}).admission, Admission::kOutlier);
   const auto restart = pairing.AddOdometry(0.5, {0, 0, 0});
   EXPECT_EQ(restart.admission, Admission::kRestart);
   EXPECT_EQ(pairing.AddOdometry(0.5, {}).admission, Admission::kDuplicate);

@@ -20,7 +20,8 @@ namespace ddslam {
 enum ExitCode : int { kExitOk = 0, kExitFailure = 1, kExitConfig = 2, kExitBadInput = 3 };
 
 // Reads the `dds:` section (vendor, domain_id, discovery, topic_qos, security). The enclave defaults
-// to /ddslam/<process_name>; with security enabled, a missing keystore file is a ConfigError naming it.
+// to /ddslam/<executable>, the first word of `process_name` (the CLI's verbs: /ddslam/ddslam); with security enabled, a
+// missing keystore file is a ConfigError naming it.
 transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std::string& process_name = "ddslam");
 
 // The environment as configuration layers, lowest first: ROS 2's ROS_DOMAIN_ID and ROS_LOCALHOST_ONLY

@@ -5,8 +5,10 @@
 // stamps never decrease). Live, a stream that falls silent would hold the others back: with a
 // finite `max_wait_s`, an event that has waited that long (wall-clock time since it arrived,
 // whatever the streams' rates and stamps) is released anyway. A stream whose stamp steps back more
-// than `jump_back_s` restarted (a replayed log, a restarted driver): what it still had queued is
-// dropped and it goes on from the new time, as tf2 treats a jump back.
+// than `jump_back_s` and goes on from there (kStepBackToFollow events in a row, each after the one
+// before) restarted (a replayed log, a restarted driver): what it still had queued is dropped and it
+// goes on from the new time, as tf2 treats a jump back. Until then such an event is dropped: one
+// peer's sample stamped in the past clears nothing.
 #include <array>
 #include <deque>
 #include <limits>
@@ -23,6 +25,7 @@ class EventMerger {
   // The streams, in the order events of equal stamps are released.
   enum class Kind { kOdometry = 0, kObservations = 1, kScan = 2 };
   static constexpr size_t kKinds = 3;
+  static constexpr int kStepBackToFollow = 3;  // events in a row going on from a step back: a restart
 
   // One input event: an odometry pose, the observations of one instant, or a scan's rays.
   struct Event {
@@ -40,8 +43,9 @@ class EventMerger {
                        double jump_back_s = std::numeric_limits<double>::infinity());
 
   // False (and the event dropped) if its stamp is before the previous one of its stream by up to
-  // jump_back_s; further back, the stream restarted: `restarted` (if given) is set, the stream's
-  // queued events are dropped and this one is taken. `now_s`: a monotonic wall clock (seconds).
+  // jump_back_s, or further back and not yet the kStepBackToFollow-th in a row going on from there;
+  // at that one the stream restarted: `restarted` (if given) is set, the stream's queued events are
+  // dropped and this one is taken. `now_s`: a monotonic wall clock (seconds).
   bool Push(Event event, double now_s, bool* restarted = nullptr);
   // The next event that is safe to process at wall-clock time `now_s`, oldest first; at equal
   // stamps in Kind order.
@@ -60,6 +64,9 @@ class EventMerger {
   std::array<bool, kKinds> active_;
   std::array<std::deque<Event>, kKinds> queues_;
   std::array<std::optional<double>, kKinds> newest_s_;
+  // Per stream: the events in a row since it stepped back, and the last one's stamp.
+  std::array<int, kKinds> behind_count_{};
+  std::array<double, kKinds> behind_last_s_{};
 };
 
 }  // namespace ddslam::fastslam

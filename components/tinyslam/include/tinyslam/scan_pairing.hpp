@@ -7,8 +7,10 @@
 // A scan with a time increment waits for odometry covering its whole sweep (deskew); live, one whose
 // wait ends with only its stamp covered goes without deskew rather than not at all.
 // Stamps are checked per stream the way tf2 treats time: a step back of more than jump_back_s is a
-// restart (that stream's state is reset), a sample far ahead of its stream and of the other stream
-// is an outlier (dropped, it does not become the newest) unless the stream goes on from there.
+// restart (that stream's state is reset) once outliers_to_follow samples in a row go on from there,
+// and until then an outlier (one peer's sample stamped in the past clears nothing); a sample far
+// ahead of its stream and of the other stream is an outlier (dropped, it does not become the newest)
+// unless the stream goes on from there.
 #include <deque>
 #include <optional>
 #include <string>
@@ -25,7 +27,7 @@ struct ScanPairingConfig {
   double odom_wait_s = 0.5;         // live: wall-clock seconds a scan waits for odometry covering it
   size_t max_pending_live = 50;     // live: waiting scans beyond this drop the oldest
   size_t max_odometry_live = 2000;  // live: odometry poses kept (lossless keeps what scans still need)
-  double jump_back_s = 1.0;         // a stream stepping back more than this restarted
+  double jump_back_s = 1.0;         // a stream stepping back more than this (outliers_to_follow in a row) restarted
   // Live: ahead of its stream and the other by more than this, an outlier, unless outliers_to_follow
   // in a row go on from there. Lossless (a recorded log, in order): a gap in the log, followed at once
   // (which stream's sample comes first after a gap depends on the processes' timing).
@@ -43,8 +45,8 @@ struct ScanPairingConfig {
 enum class Admission {
   kQueued,     // taken
   kDuplicate,  // not after the previous one of its stream (within jump_back_s): dropped
-  kRestart,    // a step back beyond jump_back_s: the stream's state was reset, then it was taken
-  kOutlier,    // far ahead of both streams: dropped
+  kRestart,    // the stream went on from a step back or a jump: its state was reset, then it was taken
+  kOutlier,    // far ahead of both streams, or behind its own, and not (yet) gone on from there: dropped
 };
 
 // Scans waiting for odometry, and the odometry they wait for.
@@ -98,17 +100,21 @@ class ScanPairing {
   };
   // What a sample stamped `stamp_s` is to its stream (`went_back`: a restart by a step back).
   Verdict Judge(double stamp_s, const std::optional<double>& own_newest_s, const std::optional<double>& other_newest_s,
-                OutlierRun& run, const std::string& stream, bool& went_back);
+                OutlierRun& run, OutlierRun& behind, const std::string& stream, bool& went_back);
   // kOutlier, or kQueued when `stamp_s` is within reach of the newest of either stream (or the run
   // of outliers it continues is long enough to follow, or the pairing is lossless).
   Admission CheckAhead(double stamp_s, const std::optional<double>& own_newest_s,
                        const std::optional<double>& other_newest_s, OutlierRun& run) const;
+  // Whether `stamp_s` makes `run` outliers_to_follow samples long, each after the one before and
+  // within jump_ahead_s of it (the run restarts at `stamp_s` otherwise).
+  bool ContinuesRun(double stamp_s, OutlierRun& run) const;
 
   ScanPairingConfig config_;
   OdometryBuffer odometry_;
   std::deque<Waiting> pending_;
   std::optional<double> newest_scan_s_, newest_odometry_s_;
-  OutlierRun scan_outliers_, odometry_outliers_;
+  OutlierRun scan_outliers_, odometry_outliers_;  // ahead of both streams
+  OutlierRun scan_behind_, odometry_behind_;      // behind their own stream
 };
 
 }  // namespace ddslam::tinyslam
