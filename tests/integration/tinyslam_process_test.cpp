@@ -468,8 +468,9 @@ class TinySlamLive : public ::testing::TestWithParam<Vendors> {};
 TEST_P(TinySlamLive, OdometryAfterEachScanAndOneBadStampFromAForeignPeerLoseNoGoodScan) {
   // Live pairing (process_every_scan false), odometry once per scan, published just after it, 2 s of
   // data apart (the Intel log's spacing): each scan waits for its odometry by the wall clock. Then a
-  // foreign peer's scan stamped 1000 s ahead and one stamped 0: the first is an outlier, the second a
-  // restart of the scan stream; the good scans after them are all processed.
+  // foreign peer's scan stamped 1000 s ahead and one stamped 0: both are outliers (the one in the past
+  // is not a restart, since the stream does not go on from there); the good scans after them are all
+  // processed.
   const Vendors v = GetParam();
   ChildProcess slam({BinPath("tinyslam"), "--config", SourcePath("config/tinyslam.yaml"), "--set",
                      "dds.vendor=" + v.slam, "--set", "dds.domain_id=" + std::to_string(v.domain), "--set",
@@ -513,8 +514,9 @@ TEST_P(TinySlamLive, OdometryAfterEachScanAndOneBadStampFromAForeignPeerLoseNoGo
   for (int i = 0; i < 20; ++i) EXPECT_DOUBLE_EQ(pose_stamps[static_cast<size_t>(i)], 10.0 + 2.0 * i) << i;
   EXPECT_NE(slam.output().find("processed 20 scans, skipped 0, rejected 2"), std::string::npos) << slam.output();
   EXPECT_NE(slam.output().find("ahead of the scans and the odometry: an outlier"), std::string::npos) << slam.output();
-  EXPECT_NE(slam.output().find("stamped 0.000 s, 28.000 s before the previous one: an outlier"), std::string::npos)
-      << slam.output();
+  // The scan stamped 0 is an outlier too (its warning within the 5 s rate limit of the first), not a
+  // restart of the scan stream.
+  EXPECT_EQ(slam.output().find("went back"), std::string::npos) << slam.output();
 }
 
 // A foreign peer sends well-formed messages with hostile values on both inputs, between good ones:
