@@ -62,6 +62,20 @@ testing::SyntheticWorld TwinRooms() {
   return testing::SyntheticWorld(rows, 0.2);
 }
 
+// The twin rooms mapped from eight poses across both, as the localizer matches the map.
+grid::OccupancyGrid TwinRoomsMatchGrid(const testing::SyntheticWorld& world) {
+  return MatchGridFromMap(SavedMap(world, 215, 90,
+                                   {{2.6, 1.9, 0.0},
+                                    {1.0, 3.0, 0.0},
+                                    {7.6, 1.9, 0.0},
+                                    {6.0, 3.0, 0.0},
+                                    {4.6, 0.6, 2.0},
+                                    {9.6, 0.6, 2.0},
+                                    {0.6, 0.6, 1.0},
+                                    {5.6, 0.6, 1.0}}),
+                          0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
+}
+
 // Twice around an ellipse through the room, facing along it.
 std::vector<grid::Pose2> EllipsePath(const testing::SyntheticWorld& world) {
   std::vector<grid::Pose2> path;
@@ -315,16 +329,7 @@ TEST(Localizer, ASearchedPoseAlongAFeaturelessCorridorKeepsTheOdometrysPositionA
 // west room alone from scan 24; with `hypotheses: 1` the search's best is the east room.)
 TEST(Localizer, TwinRoomsStayHypothesesUntilAScanTellsThemApart) {
   const testing::SyntheticWorld world = TwinRooms();
-  const grid::OccupancyGrid map = MatchGridFromMap(SavedMap(world, 215, 90,
-                                                            {{2.6, 1.9, 0.0},
-                                                             {1.0, 3.0, 0.0},
-                                                             {7.6, 1.9, 0.0},
-                                                             {6.0, 3.0, 0.0},
-                                                             {4.6, 0.6, 2.0},
-                                                             {9.6, 0.6, 2.0},
-                                                             {0.6, 0.6, 1.0},
-                                                             {5.6, 0.6, 1.0}}),
-                                                   0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
+  const grid::OccupancyGrid map = TwinRoomsMatchGrid(world);
   Localizer localizer(Config(), map);
   std::vector<grid::Pose2> truth;
   for (int i = 0; i < 60; ++i) truth.push_back({2.6, 1.9, grid::WrapAngle(i * M_PI / 30)});  // 6 degrees a scan
@@ -357,16 +362,7 @@ TEST(Localizer, TwinRoomsStayHypothesesUntilAScanTellsThemApart) {
 // rooms stay two hypotheses and no pose is given while the robot looks east.
 TEST(Localizer, LostInPlaceTheDeadReckonedPoseWinsOverAPlaceThatLooksTheSame) {
   const testing::SyntheticWorld world = TwinRooms();
-  const grid::OccupancyGrid map = MatchGridFromMap(SavedMap(world, 215, 90,
-                                                            {{2.6, 1.9, 0.0},
-                                                             {1.0, 3.0, 0.0},
-                                                             {7.6, 1.9, 0.0},
-                                                             {6.0, 3.0, 0.0},
-                                                             {4.6, 0.6, 2.0},
-                                                             {9.6, 0.6, 2.0},
-                                                             {0.6, 0.6, 1.0},
-                                                             {5.6, 0.6, 1.0}}),
-                                                   0.0f, LocalizationConfig{}.map_blur_sigma_cells * 0.05);
+  const grid::OccupancyGrid map = TwinRoomsMatchGrid(world);
   const TinySlamConfig config = Config();
   Localizer localizer(config, map);
   const grid::Pose2 truth{2.6, 1.9, 0.0};
