@@ -6,7 +6,7 @@
 #   tools/run.sh LOG --out DIR [...]   # any `ddslam run` arguments
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$repo_root/tools/setup.sh"
+"$repo_root/tools/setup.sh" --processes  # the processes and the CLI only; tools/test.sh builds the rest
 if [ $# -eq 0 ]; then
   set -- "$repo_root/tests/data/carmen/intel-full.clf.gz" --backend tinyslam --out "$repo_root/runs/intel"
 fi

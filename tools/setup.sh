@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # ddslam setup: installs the Debian packages the project needs (only those missing), then configures
 # and builds Release into build/. Idempotent: a second run with nothing to do is quiet and quick.
-#   tools/setup.sh [--sanitize | --fuzz] [--no-build]
+#   tools/setup.sh [--sanitize | --fuzz] [--processes] [--no-build]
 # --sanitize: an ASan + UBSan build in build-asan/; --fuzz: clang and libFuzzer too, and the fuzz
-# targets (tests/fuzz) in build-fuzz/ (tools/fuzz.sh runs them).
+# targets (tests/fuzz) in build-fuzz/ (tools/fuzz.sh runs them); --processes: only the processes a
+# graph launches and the CLI (the `processes` target: what tools/run.sh needs), not the tests,
+# fuzzers and benchmarks.
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -12,6 +14,7 @@ build_type="Release"
 cmake_extra=()
 do_build=1
 fuzz=0
+processes_only=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
@@ -19,8 +22,9 @@ for arg in "$@"; do
     --fuzz) fuzz=1; build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-fuzz}"; build_type="RelWithDebInfo"
             cmake_extra+=("-DDDSLAM_FUZZ=ON" "-DBUILD_TESTING=OFF" "-DBUILD_BENCHMARKS=OFF"
                           "-DCMAKE_C_COMPILER=clang" "-DCMAKE_CXX_COMPILER=clang++") ;;
+    --processes) processes_only=1 ;;
     --no-build) do_build=0 ;;
-    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz or --no-build)" >&2; exit 2 ;;
+    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz, --processes or --no-build)" >&2; exit 2 ;;
   esac
 done
 
@@ -79,6 +83,7 @@ fi
 # Quiet when the build is up to date; otherwise the normal build output.
 build_target=()
 ((fuzz)) && build_target=(--target fuzz_targets)
+((processes_only)) && build_target=(--target processes)
 if cmake --build "$build_dir" "${build_target[@]}" -- -n 2>/dev/null | grep -q '^ninja: no work to do'; then
   exit 0
 fi
