@@ -182,7 +182,16 @@ int Subscribe(const PeerConfig& c, ddslam::transport::Node& node) {
   ready->Publish(hello);
   std::cout << "subscribed" << std::endl;
   const uint32_t last = static_cast<uint32_t>(c.count - 1);
-  node.SpinUntil([&] { return seen.size() >= static_cast<size_t>(c.count) || seen.count(last) > 0; }, deadline);
+  const auto all_seen = [&] { return seen.size() >= static_cast<size_t>(c.count) || seen.count(last) > 0; };
+  // The same hello again every second until the stream starts: over a lossy link the one latched
+  // sample has been seen to reach a Fast DDS writer's reader only after more than 90 s
+  // (docs/reliability.md); the publisher counts each process once (its pid and this stamp).
+  const auto end = steady_clock::now() + deadline;
+  while (seen.empty() && steady_clock::now() < end && !node.stopped()) {
+    if (node.SpinUntil([&] { return !seen.empty(); }, std::chrono::seconds(1))) break;
+    ready->Publish(hello);
+  }
+  node.SpinUntil(all_seen, std::max(steady_clock::duration::zero(), end - steady_clock::now()));
   const int64_t missing = c.count - static_cast<int64_t>(seen.size());
   // Gaps after the first sample that arrived: losses in steady state.
   const int64_t gaps =
