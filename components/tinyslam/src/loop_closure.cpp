@@ -432,11 +432,9 @@ class LoopClosure::Backend {
     bool chosen_supported = false;
     double chosen_distance = std::numeric_limits<double>::infinity();
     for (const Candidate& c : pending_) {
-      size_t other_nodes = 0;
-      for (const Candidate& other : pending_) {
-        if (other.node != c.node && Agree(other, c)) ++other_nodes;
-      }
-      const bool supported = other_nodes > 0;
+      const bool supported = std::any_of(pending_.begin(), pending_.end(), [&](const Candidate& other) {
+        return other.node != c.node && Agree(other, c);
+      });
       const double distance = PriorDistanceSquared(c);
       if (!supported && distance > config_.window_sigmas * config_.window_sigmas) continue;
       if (chosen != nullptr &&
