@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(transport)
 add_subdirectory(grid)
+add_subdirectory(keys)
 add_subdirectory(camera)
 add_subdirectory(aruco)
 add_subdirectory(tinyslam)

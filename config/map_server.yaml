@@ -1,15 +1,6 @@
-# map_server defaults (every key; units in the names).
-map_server:
-  input_topic: /map                 # the SLAM backend's map
-  output_topic: /map                # republished latched (the same topic: late joiners get it at once)
-  frame_id: map                     # frame of a map loaded from a file
-  load_map_yaml: ""                 # a nav2 map.yaml to publish at start ("": none)
-  save_prefix: ""                   # PREFIX(.yaml, .pgm) of periodic and shutdown saves ("": only on request)
-  save_on_shutdown: true            # with save_prefix set
-  save_period_s: 0.0                # wall-clock period of saves to save_prefix (0: off)
-  mode: trinary                     # trinary, scale or raw (a request may name its own)
-  occupied_thresh: 0.65
-  free_thresh: 0.25                 # cells <= 25 are saved free (the YAML then says 0.196, see docs/map_server.md)
-  on_new_session: replace           # a map of a newer SLAM session: replace (served map saved to PREFIX-session-START first) | keep
-  request_topic: /map_server/save_map/request
-  response_topic: /map_server/save_map/response
+# map_server: every key is at its declared default, so this layer sets nothing. The keys are declared
+# once, in components/map_server/node/node_config.cpp:
+# `ddslam config list map_server` lists them with defaults, units, ranges and meaning,
+# `ddslam config explain map_server.KEY` one of them; docs/configuration.md has the table (docs/map_server.md).
+# Put what a deployment changes here (only what differs from the defaults), or layer a file of
+# your own with --config FILE, or --set map_server.KEY=VALUE.

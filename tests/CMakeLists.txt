@@ -86,6 +86,13 @@ add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 # Labelled "source": it checks the sources, not a build, so the sanitizer pass skips it (tools/test.sh).
 set_tests_properties(format_check PROPERTIES LABELS "unit;source")
 
+# Every process's declared keys: meanings, units, ranges, defaults.
+ddslam_add_gtest(unit_declared_keys_test SOURCES unit/declared_keys_test.cpp DEPS ddslam_declared_keys LABELS unit)
+
+# docs/configuration.md's key tables are the declarations' (ddslam config markdown).
+add_test(NAME config_docs COMMAND ddslam config markdown --check ${PROJECT_SOURCE_DIR}/docs/configuration.md)
+set_tests_properties(config_docs PROPERTIES LABELS "unit")
+
 # rosbag2 / MCAP end to end: record, the reference reader and writer (node, tools/node), sqlite3 bags.
 ddslam_add_gtest(integration_rosbag_test SOURCES integration/rosbag_test.cpp
                  DEPS ddslam_test_support ddslam_rosbag ddslam_msg_conversions SQLite::SQLite3 yaml-cpp

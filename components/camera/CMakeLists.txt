@@ -7,8 +7,10 @@ ddslam_add_library(ddslam_camera_io SOURCES src/calibration_file.cpp src/image_s
 ddslam_add_library(ddslam_image_messages SOURCES node/image_messages.cpp INCLUDE_DIR node
                    PUBLIC_DEPS ddslam_camera ddslam_msgs opencv_core PRIVATE_DEPS ddslam_msg_conversions
                    opencv_imgcodecs opencv_imgproc)
-ddslam_add_executable(camera SOURCES node/main.cpp node/node_config.cpp node/camera_node.cpp
-                      DEPS ddslam_runtime ddslam_msg_conversions ddslam_image_messages ddslam_camera_io opencv_imgproc)
+# The process's declared keys (also listed by `ddslam config`).
+ddslam_add_library(ddslam_camera_node_config SOURCES node/node_config.cpp INCLUDE_DIR node PUBLIC_DEPS ddslam_runtime ddslam_camera_io)
+ddslam_add_executable(camera SOURCES node/main.cpp node/camera_node.cpp
+                      DEPS ddslam_camera_node_config ddslam_runtime ddslam_msg_conversions ddslam_image_messages ddslam_camera_io opencv_imgproc)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(camera_test SOURCES test/calibration_test.cpp test/image_source_test.cpp

@@ -1,7 +1,8 @@
 # fastslam: FastSLAM 1.0 with known correspondences (core, no DDS).
 find_package(Eigen3 REQUIRED NO_MODULE)
 ddslam_add_library(ddslam_fastslam SOURCES src/landmark_map.cpp src/models.cpp src/resampling.cpp src/fast_slam.cpp
-                   src/event_merger.cpp src/ellipse.cpp src/particle_grid.cpp PUBLIC_DEPS ddslam_grid Eigen3::Eigen)
+                   src/event_merger.cpp src/ellipse.cpp src/particle_grid.cpp src/config_keys.cpp
+                   PUBLIC_DEPS ddslam_grid ddslam_keys Eigen3::Eigen)
 # The process's configuration, shared with the offline tool (tools/bench/fastslam_offline.cpp).
 ddslam_add_library(ddslam_fastslam_node_config SOURCES node/node_config.cpp node/checkpoint.cpp INCLUDE_DIR node
                    PUBLIC_DEPS ddslam_fastslam ddslam_runtime ddslam_checkpoint)

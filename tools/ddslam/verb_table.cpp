@@ -6,6 +6,7 @@
 
 #include "aruco_verb.hpp"
 #include "common/component.hpp"
+#include "config_verb.hpp"
 #include "eval_verbs.hpp"
 #include "launch_verb.hpp"
 #include "map_verbs.hpp"
@@ -86,6 +87,20 @@ std::vector<Verb> MakeVerbs() {
          "instead of ddslam's detector (the same as the aruco process)."}},
        ArucoMain,
        ""});
+  verbs.push_back(
+      {"config",
+       "list|explain|markdown ...",
+       "every process's configuration keys: defaults, units, ranges, meaning",
+       {{"list", "[SECTION]",
+         "Lists every key of every section (or of SECTION: dds, tinyslam, ...) with its default,\ntype, unit, range "
+         "and meaning."},
+        {"explain", "KEY",
+         "Describes one key (e.g. tinyslam.map.resolution_m) and what config/SECTION.yaml sets it to."},
+        {"markdown", "[--check FILE | --write FILE]",
+         "Prints the key tables of docs/configuration.md; --check fails when FILE's differ, --write\nreplaces them."}},
+       ConfigMain,
+       "The keys are declared once, next to the code that reads them; loading, --check-config, these\nlistings and the "
+       "docs all come from the declarations.\n"});
   verbs.push_back({"security",
                    "create-keystore|create-enclave ...",
                    "DDS Security keystores (SROS2's layout)",

@@ -1,5 +1,5 @@
 #pragma once
-// Everything the aruco process reads from configuration (config/aruco.yaml lists every key).
+// Everything the aruco process reads from configuration (node_config.cpp declares every key).
 #include <map>
 #include <string>
 
@@ -7,6 +7,7 @@
 #include "aruco/marker_measurement.hpp"
 #include "common/config.hpp"
 #include "common/topics.hpp"
+#include "keys/key_set.hpp"
 
 namespace ddslam::aruco {
 
@@ -41,6 +42,8 @@ struct NodeConfig {
   SightingNoiseModel noise;
 };
 
+// The process's keys under `aruco:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `aruco` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

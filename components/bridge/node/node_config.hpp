@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/config.hpp"
+#include "keys/key_set.hpp"
 
 namespace ddslam::bridge {
 
@@ -20,6 +21,8 @@ struct NodeConfig {
   double discovery_period_s = 0.5;
 };
 
+// The process's keys under `bridge:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `bridge` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

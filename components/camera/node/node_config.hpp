@@ -5,6 +5,7 @@
 #include "camera/image_source.hpp"
 #include "common/config.hpp"
 #include "common/topics.hpp"
+#include "keys/key_set.hpp"
 
 namespace ddslam::camera {
 
@@ -31,6 +32,8 @@ struct NodeConfig {
   SourceSettings settings;  // what the source is asked for (size, rate, stamps, loop)
 };
 
+// The process's keys under `camera:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `camera` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

@@ -244,15 +244,21 @@ void WarnNoCheckpointYet(const std::string& path) {
   LogWarn("no checkpoint at ", path, " yet: starting a new session");
 }
 
-void GetCheckpointConfig(const ConfigSection& section, CheckpointConfig& config) {
-  const ConfigSection checkpoint = section.Sub("checkpoint");
-  checkpoint.Get("dir", config.dir);
-  checkpoint.Get("period_s", config.period_s, 0.1, 86400.0);
-  const ConfigSection resume = section.Sub("resume");
-  resume.Get("from", config.resume_from);
-  resume.GetEnum<CheckpointConfig::ResumeMode>(
-      "mode", config.resume_mode,
-      {{"session", CheckpointConfig::ResumeMode::kSession}, {"respawn", CheckpointConfig::ResumeMode::kRespawn}});
+const keys::KeySet<CheckpointConfig>& CheckpointKeys() {
+  using C = CheckpointConfig;
+  static const auto keys =
+      keys::KeySet<C>()
+          .Text("checkpoint.dir", &C::dir,
+                "Write DIR/<backend>.ckpt (atomically) with every published map, every period_s and at shutdown (\"\": "
+                "off).")
+          .Number("checkpoint.period_s", &C::period_s, keys::Range::Closed(0.1, 86400.0), "s",
+                  "Wall-clock seconds between checkpoints while data comes in.")
+          .Text("resume.from", &C::resume_from, "A checkpoint directory to start from (\"\": a new session).")
+          .Choice("resume.mode", &C::resume_mode,
+                  {{"session", C::ResumeMode::kSession}, {"respawn", C::ResumeMode::kRespawn}},
+                  "session: continue a saved session from its last pose; respawn: the same run after a crash "
+                  "(docs/robot.md).");
+  return keys;
 }
 
 }  // namespace ddslam

@@ -4,12 +4,14 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
 
+#include "common/key_loader.hpp"
 #include "common/log.hpp"
 #include "common/node_runner.hpp"
 #include "transport/topic_names.hpp"
@@ -46,24 +48,94 @@ sigset_t BlockStopSignals() {
 
 }  // namespace
 
+keys::TextKind TopicKind() {
+  return {"topic", [](const std::string& topic) -> std::optional<std::string> {
+            try {
+              transport::DdsTopicName(topic);
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::nullopt;
+          }};
+}
+
+keys::TextKind FrameKind() {
+  return {"frame", [](const std::string& frame) -> std::optional<std::string> {
+            if (frame.empty() || frame[0] == '/') return std::string("a frame id, not empty, no leading '/'");
+            return std::nullopt;
+          }};
+}
+
+namespace {
+
+// dds.topic_qos: topic -> profile word, each topic a valid name.
+void ReadTopicQos(transport::TransportConfig& config, const keys::Reader& reader, const std::string& key) {
+  std::map<std::string, std::string> words;
+  reader.Read(key, words);
+  const std::vector<std::pair<std::string, transport::QosProfile>> profiles = {
+      {"sensor", transport::QosProfile::kSensor},
+      {"lossless", transport::QosProfile::kLossless},
+      {"latched", transport::QosProfile::kLatched},
+      {"state", transport::QosProfile::kState}};
+  for (const auto& [topic, word] : words) {
+    if (auto why = TopicKind().check(topic)) reader.Fail(key + "." + topic, *why);
+    const auto it = std::find_if(profiles.begin(), profiles.end(), [&](const auto& p) { return p.first == word; });
+    if (it == profiles.end()) {
+      reader.Fail(key + "." + topic, "expected one of sensor, lossless, latched, state, got '" + word + "'");
+    }
+    config.topic_qos[topic] = it->second;
+  }
+}
+
+std::string ShowTopicQos(const transport::TransportConfig& config) {
+  std::string text;
+  for (const auto& [topic, profile] : config.topic_qos) {
+    text += (text.empty() ? "" : ", ") + topic + ": " + std::string(transport::ToString(profile));
+  }
+  return "{" + text + "}";
+}
+
+}  // namespace
+
+const keys::KeySet<transport::TransportConfig>& TransportKeys() {
+  using T = transport::TransportConfig;
+  using S = transport::SecurityConfig;
+  static const auto security =
+      keys::KeySet<S>()
+          .Flag("enabled", &S::enabled, "DDS Security (docs/security.md): authenticated, access-controlled, encrypted.")
+          .Text("keystore", &S::keystore, "The keystore directory (`ddslam security create-keystore DIR`).")
+          .Text("enclave", &S::enclave,
+                "The enclave whose certificate and permissions this process uses (default /ddslam/<executable>).")
+          .Require("keystore", "dds.security.enabled needs a keystore (`ddslam security create-keystore DIR`)",
+                   [](const S& s) { return !s.enabled || !s.keystore.empty(); });
+  static const auto keys =
+      keys::KeySet<T>()
+          .Choice("vendor", &T::vendor,
+                  {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}},
+                  "The DDS implementation.")
+          .Number("domain_id", &T::domain_id, keys::Range::Closed(0, transport::kMaxDomainId), "", "The DDS domain.")
+          .Choice("discovery", &T::discovery,
+                  {{"localhost", transport::Discovery::kLocalhost}, {"lan", transport::Discovery::kLan}},
+                  "lan: multicast, each vendor's out-of-the-box discovery (ROS 2's default); localhost: loopback only.")
+          .Custom({"topic_qos", "map", "", "", "topic: sensor | lossless | latched | state",
+                   "Per-topic QoS profile in this process, e.g. `dds.topic_qos./scan: lossless`."},
+                  ReadTopicQos, ShowTopicQos)
+          .Section("security", &T::security, security);
+  return keys;
+}
+
 transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std::string& process_name) {
   transport::TransportConfig config;
-  const ConfigSection dds(tree, "dds");
-  const ConfigSection security = dds.Sub("security");
-  security.Get("enabled", config.security.enabled);
-  security.Get("keystore", config.security.keystore);
   // One enclave per executable: its name, the log name's first word (the CLI's verbs, logged as
   // "ddslam topic echo", are all /ddslam/ddslam).
   config.security.enclave = "/ddslam/" + process_name.substr(0, process_name.find(' '));
-  security.Get("enclave", config.security.enclave);
+  const SectionReader reader(tree, "dds");
+  TransportKeys().Read(config, reader);
   if (config.security.enabled) {
-    if (config.security.keystore.empty()) {
-      security.Fail("keystore", "dds.security.enabled needs a keystore (`ddslam security create-keystore DIR`)");
-    }
     try {
       transport::EnclaveDirectory(config.security.keystore, config.security.enclave);
     } catch (const std::invalid_argument& e) {
-      security.Fail("enclave", e.what());
+      reader.Fail("security.enclave", e.what());
     }
     try {
       transport::LocateEnclave(config.security);
@@ -71,40 +143,7 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std
       throw ConfigError(tree.SourceOf("dds.security.enabled") + ": dds.security: " + e.what());
     }
   }
-  dds.GetEnum<transport::Vendor>(
-      "vendor", config.vendor,
-      {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}});
-  dds.GetInt("domain_id", config.domain_id, 0, transport::kMaxDomainId);
-  dds.GetEnum<transport::Discovery>(
-      "discovery", config.discovery,
-      {{"localhost", transport::Discovery::kLocalhost}, {"lan", transport::Discovery::kLan}});
-  const std::string qos_prefix = "dds.topic_qos.";
-  for (const std::string& key : tree.KeysUnder("dds.topic_qos")) {
-    const std::string topic = key.substr(qos_prefix.size());
-    try {
-      transport::DdsTopicName(topic);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(tree.SourceOf(key) + ": " + key + ": " + e.what());
-    }
-    transport::QosProfile profile = transport::QosProfile::kState;
-    dds.Sub("topic_qos")
-        .GetEnum<transport::QosProfile>(topic, profile,
-                                        {{"sensor", transport::QosProfile::kSensor},
-                                         {"lossless", transport::QosProfile::kLossless},
-                                         {"latched", transport::QosProfile::kLatched},
-                                         {"state", transport::QosProfile::kState}});
-    config.topic_qos[topic] = profile;
-  }
   return config;
-}
-
-void GetTopic(const ConfigSection& section, const std::string& key, std::string& topic) {
-  section.Get(key, topic);
-  try {
-    transport::DdsTopicName(topic);
-  } catch (const std::invalid_argument& e) {
-    section.Fail(key, e.what());
-  }
 }
 
 void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv) {
@@ -149,38 +188,6 @@ void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv) {
   if (const char* v = getenv(kEnvVendor)) set(kEnvVendor, "dds.vendor", v);
   if (const char* v = getenv(kEnvDomain)) set(kEnvDomain, "dds.domain_id", v);
   if (const char* v = getenv(kEnvDiscovery)) set(kEnvDiscovery, "dds.discovery", v);
-}
-
-void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose) {
-  std::vector<double> values = {pose.x_m, pose.y_m, pose.yaw_rad};
-  section.Get(key, values, 3);
-  for (double v : values) {
-    if (!std::isfinite(v)) section.Fail(key, "expected three finite numbers [x_m, y_m, yaw_rad]");
-  }
-  pose = {values[0], values[1], values[2]};
-}
-
-void GetOptionalPose2(const ConfigSection& section, const std::string& key, std::optional<grid::Pose2>& pose) {
-  std::vector<double> values;
-  if (pose) values = {pose->x_m, pose->y_m, pose->yaw_rad};
-  section.Get(key, values);
-  if (values.empty()) {
-    pose.reset();
-    return;
-  }
-  if (values.size() != 3 || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]))
-    section.Fail(key, "expected [] (unknown) or three finite numbers [x_m, y_m, yaw_rad]");
-  pose = grid::Pose2{values[0], values[1], values[2]};
-}
-
-void GetCameraMount(const ConfigSection& section, const std::string& key, double& x_m, double& y_m, double& z_m,
-                    double& yaw_rad) {
-  std::vector<double> values = {x_m, y_m, z_m, yaw_rad};
-  section.Get(key, values, 4);
-  for (double v : values) {
-    if (!std::isfinite(v)) section.Fail(key, "expected 4 finite numbers [x_m, y_m, z_m, yaw_rad]");
-  }
-  x_m = values[0], y_m = values[1], z_m = values[2], yaw_rad = values[3];
 }
 
 void ComponentContext::OnStop(std::function<void()> callback) {

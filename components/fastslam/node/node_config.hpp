@@ -1,6 +1,6 @@
 #pragma once
 // Everything the fastslam process reads from configuration: the core's parameters plus topics,
-// frames, publishing periods and the input merge (config/fastslam.yaml lists every key).
+// frames, publishing periods and the input merge (node_config.cpp declares every key).
 #include <optional>
 #include <string>
 
@@ -8,6 +8,7 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "fastslam/config.hpp"
+#include "keys/key_set.hpp"
 
 namespace ddslam::fastslam {
 
@@ -66,6 +67,8 @@ struct NodeConfig {
   CheckpointConfig checkpoint;
 };
 
+// The process's keys under `fastslam:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `fastslam` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

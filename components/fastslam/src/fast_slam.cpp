@@ -11,23 +11,6 @@
 
 namespace ddslam::fastslam {
 
-void FastSlamConfig::Validate() const {
-  const auto fail = [](const std::string& key, const std::string& why) {
-    throw std::invalid_argument(key + ": " + why);
-  };
-  if (particles < 1 || particles > 1000000) fail("particles", "must be in [1, 1000000]");
-  for (double a : alphas) {
-    if (!(a >= 0) || !std::isfinite(a)) fail("alphas", "must be finite and >= 0");
-  }
-  if (!(range_variance_m2 > 0) || !std::isfinite(range_variance_m2)) fail("range_variance_m2", "must be > 0");
-  if (!(bearing_variance_rad2 > 0) || !std::isfinite(bearing_variance_rad2))
-    fail("bearing_variance_rad2", "must be > 0");
-  if (!(initial_landmark_variance_m2 >= 0)) fail("initial_landmark_variance_m2", "must be >= 0");
-  if (!(outlier_gate_mahalanobis2 >= 0)) fail("outlier_gate_mahalanobis2", "must be >= 0");
-  if (!(resample_threshold >= 0 && resample_threshold <= 1)) fail("resample_threshold", "must be in [0, 1]");
-  if (grid.enabled) grid.Validate();
-}
-
 FastSlam::FastSlam(const FastSlamConfig& config)
     : config_(config), rng_(config.seed), particles_(static_cast<size_t>(config.particles)) {
   config_.Validate();

@@ -17,25 +17,6 @@ LaserRays RaysOf(const grid::LaserScan& scan) {
   return rays;
 }
 
-void GridConfig::Validate() const {
-  const auto fail = [](const std::string& key, const std::string& why) {
-    throw std::invalid_argument("grid." + key + ": " + why);
-  };
-  if (!(resolution_m > 0) || !std::isfinite(resolution_m)) fail("resolution_m", "must be > 0");
-  if (!(size_m >= resolution_m) || !std::isfinite(size_m)) fail("size_m", "must be at least one cell");
-  if (size_m / resolution_m > 20000) fail("size_m", "more than 20000 cells a side");
-  if (!(log_odds_hit > 0) || !std::isfinite(log_odds_hit)) fail("log_odds_hit", "must be > 0");
-  if (!(log_odds_miss < 0) || !std::isfinite(log_odds_miss)) fail("log_odds_miss", "must be < 0");
-  if (!(log_odds_limit > 0) || !(log_odds_limit < 32)) fail("log_odds_limit", "must be in (0, 32)");
-  if (log_odds_hit >= 32 || log_odds_miss <= -32) fail("log_odds_hit", "|log odds| must stay below 32");
-  if (!(occupied_half_life_s >= 0)) fail("occupied_half_life_s", "must be >= 0");
-  if (!(behind_hit_depth_m >= 0) || !std::isfinite(behind_hit_depth_m)) fail("behind_hit_depth_m", "must be >= 0");
-  if (behind_hit_reset_count < 1 || behind_hit_reset_count > 65535)
-    fail("behind_hit_reset_count", "must be in [1, 65535]");
-  if (beams < 1) fail("beams", "must be >= 1");
-  if (update_every_n_scans < 1) fail("update_every_n_scans", "must be >= 1");
-}
-
 ParticleGrid::ParticleGrid(const GridConfig& config) {
   config.Validate();
   auto layout = std::make_shared<Layout>();

@@ -1,69 +1,134 @@
-// The one place the lidar_ingest parameters are read from configuration.
+// The lidar_ingest process's keys: the source (a topic or a serial lidar), the mount, the filter and
+// the driver's beam timing.
 #include "node_config.hpp"
 
 #include "common/component.hpp"
+#include "common/key_loader.hpp"
 #include "lidar_ingest/serial_port.hpp"
+#include "lidar_ingest_keys.hpp"
 
 namespace ddslam::lidar_ingest {
+namespace {
 
-NodeConfig LoadNodeConfig(const ConfigTree& tree) {
-  NodeConfig c;
-  const ConfigSection s(tree, "lidar_ingest");
-  std::string source = "topic";
-  s.Get("source", source);
+using keys::Range;
+
+const keys::KeySet<Scip2Config>& Scip2Keys() {
+  using S = Scip2Config;
+  static const auto keys =
+      keys::KeySet<S>()
+          .Number("first_step", &S::first_step, Range::Closed(0, 100000), "", "The first step asked for.")
+          .Number("last_step", &S::last_step, Range::Closed(0, 9999), "", "The last step asked for.")
+          .Number("front_step", &S::front_step, Range::Closed(0, 100000), "", "The step pointing forward.")
+          .Number("steps_per_turn", &S::steps_per_turn, Range::Closed(1, 100000), "", "Steps in a full turn.")
+          .Number("scan_period_s", &S::scan_period_s, Range::Closed(0.001, 10.0), "s", "One turn of the mirror.")
+          .Number("range_min_m", &S::range_min_m, Range::Closed(0.0, 100.0), "m", "Shorter values are error codes.")
+          .Number("range_max_m", &S::range_max_m, Range::Closed(0.01, 1000.0), "m", "The sensor's longest range.")
+          .Require("last_step", "must be in [first_step, 9999]", [](const S& s) { return s.last_step >= s.first_step; })
+          .Require("range_max_m", "must be greater than range_min_m",
+                   [](const S& s) { return s.range_max_m > s.range_min_m; });
+  return keys;
+}
+
+const keys::KeySet<BeamTimingConfig>& BeamTimingKeys() {
+  using B = BeamTimingConfig;
+  static const auto keys =
+      keys::KeySet<B>()
+          .Choice("driver", &B::driver,
+                  {{"declared", BeamTimingDriver::kDeclared},
+                   {"lds01_ros2", BeamTimingDriver::kLds01Ros2},
+                   {"auto", BeamTimingDriver::kAuto}},
+                  "declared: the keys below; lds01_ros2: the LDS-01's ROS 2 driver; auto: that driver when a scan "
+                  "is declared as it declares them.")
+          .Number("sweep_s", &B::sweep_s, Range::Closed(0.0, 1.0), "s",
+                  "> 0: the first beam to the last takes this long, whatever time_increment says.")
+          .Flag("reverse_chronological", &B::reverse_chronological,
+                "The array runs backwards in time (its last beam was measured first).")
+          .Flag("stamped_at_last_beam", &B::stamped_at_last_beam, "The stamp is the last beam's time, not the first's.")
+          .Require(
+              "driver",
+              "names a driver's timing: sweep_s, reverse_chronological and stamped_at_last_beam must be left unset",
+              [](const B& b) { return b.driver == BeamTimingDriver::kDeclared || !b.Rewrites(); });
+  return keys;
+}
+
+const keys::KeySet<ScanFilterConfig>& FilterKeys() {
+  using F = ScanFilterConfig;
+  static const auto keys =
+      keys::KeySet<F>()
+          .Number("crop_angle_min_rad", &F::crop_angle_min_rad, Range::Closed(-10.0, 10.0), "rad",
+                  "Beams pointing between this and crop_angle_max_rad (wrapped to -pi..pi) are kept.")
+          .Number("crop_angle_max_rad", &F::crop_angle_max_rad, Range::Closed(-10.0, 10.0), "rad",
+                  "... (the defaults keep every beam of any layout).")
+          .Number("downsample", &F::downsample, Range::Closed(1, 1000), "", "Keep every n-th beam.")
+          .Number("clip_max_range_m", &F::clip_max_range_m, Range::Closed(0.0, 10000.0), "m",
+                  "> 0: returns beyond this become +Inf.")
+          .Require("crop_angle_max_rad", "must be greater than crop_angle_min_rad",
+                   [](const F& f) { return f.crop_angle_max_rad > f.crop_angle_min_rad; });
+  return keys;
+}
+
+// `source`: topic | lds01:DEVICE | scip2:DEVICE.
+void ReadSource(NodeConfig& c, const keys::Reader& reader, const std::string& key) {
+  if (!reader.Has(key)) return;
+  std::string source;
+  reader.Read(key, source);
+  c.serial_device.clear();
   if (source.rfind("lds01:", 0) == 0 && source.size() > 6) {
     c.source = NodeConfig::Source::kLds01;
     c.serial_device = source.substr(6);
   } else if (source.rfind("scip2:", 0) == 0 && source.size() > 6) {
     c.source = NodeConfig::Source::kScip2;
     c.serial_device = source.substr(6);
-  } else if (source != "topic") {
-    s.Fail("source",
-           "expected 'topic', 'lds01:DEVICE' or 'scip2:DEVICE' (e.g. lds01:/dev/ttyUSB0), got '" + source + "'");
+  } else if (source == "topic") {
+    c.source = NodeConfig::Source::kTopic;
+  } else {
+    reader.Fail(key,
+                "expected 'topic', 'lds01:DEVICE' or 'scip2:DEVICE' (e.g. lds01:/dev/ttyUSB0), got '" + source + "'");
   }
-  const ConfigSection scip = s.Sub("scip2");
-  scip.GetInt("first_step", c.scip2.first_step, 0, 100000);
-  scip.GetInt("last_step", c.scip2.last_step, 0, 100000);
-  scip.GetInt("front_step", c.scip2.front_step, 0, 100000);
-  scip.GetInt("steps_per_turn", c.scip2.steps_per_turn, 1, 100000);
-  scip.Get("scan_period_s", c.scip2.scan_period_s, 0.001, 10.0);
-  scip.Get("range_min_m", c.scip2.range_min_m, 0.0, 100.0);
-  scip.Get("range_max_m", c.scip2.range_max_m, 0.01, 1000.0);
-  if (c.scip2.last_step < c.scip2.first_step || c.scip2.last_step > 9999) {
-    scip.Fail("last_step", "must be in [first_step, 9999]");
+}
+
+std::string ShowSource(const NodeConfig& c) {
+  switch (c.source) {
+    case NodeConfig::Source::kLds01: return "\"lds01:" + c.serial_device + "\"";
+    case NodeConfig::Source::kScip2: return "\"scip2:" + c.serial_device + "\"";
+    case NodeConfig::Source::kTopic: break;
   }
-  if (c.scip2.range_max_m <= c.scip2.range_min_m) scip.Fail("range_max_m", "must be greater than range_min_m");
-  s.GetInt("serial_baud", c.serial_baud, 1, 4000000);
-  if (!IsSupportedBaud(c.serial_baud)) {
-    s.Fail("serial_baud", "not a termios baud rate (9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600)");
-  }
-  s.Get("reconnect_period_s", c.reconnect_period_s, 0.01, 3600.0);
-  GetTopic(s, "input_topic", c.input_topic);
-  GetTopic(s, "output_topic", c.output_topic);
-  s.Get("frame_id", c.frame_id);
-  s.Get("base_frame", c.base_frame);
-  s.Get("publish_mount", c.publish_mount);
-  GetPose2(s, "mount", c.mount);
-  s.Get("crop_angle_min_rad", c.filter.crop_angle_min_rad, -10.0, 10.0);
-  s.Get("crop_angle_max_rad", c.filter.crop_angle_max_rad, -10.0, 10.0);
-  s.GetInt("downsample", c.filter.downsample, 1, 1000);
-  s.Get("clip_max_range_m", c.filter.clip_max_range_m, 0.0, 10000.0);
-  const ConfigSection timing = s.Sub("beam_timing");
-  timing.Get("sweep_s", c.beam_timing.sweep_s, 0.0, 1.0);
-  timing.Get("reverse_chronological", c.beam_timing.reverse_chronological);
-  timing.Get("stamped_at_last_beam", c.beam_timing.stamped_at_last_beam);
-  timing.GetEnum("driver", c.beam_timing.driver,
-                 {{"declared", BeamTimingDriver::kDeclared},
-                  {"lds01_ros2", BeamTimingDriver::kLds01Ros2},
-                  {"auto", BeamTimingDriver::kAuto}});
-  if (c.beam_timing.driver != BeamTimingDriver::kDeclared && c.beam_timing.Rewrites()) {
-    timing.Fail("driver",
-                "names a driver's timing: sweep_s, reverse_chronological and stamped_at_last_beam must be left unset");
-  }
-  if (c.filter.crop_angle_min_rad >= c.filter.crop_angle_max_rad) {
-    s.Fail("crop_angle_max_rad", "must be greater than crop_angle_min_rad");
-  }
-  return c;
+  return "\"topic\"";
+}
+
+}  // namespace
+
+const keys::KeySet<NodeConfig>& NodeKeys() {
+  using N = NodeConfig;
+  static const auto keys =
+      keys::KeySet<N>()
+          .Custom({"source", "text", "", "", "topic | lds01:DEVICE | scip2:DEVICE",
+                   "topic: input_topic; lds01:DEVICE: a TurtleBot3 LDS-01; scip2:DEVICE: a Hokuyo URG."},
+                  ReadSource, ShowSource)
+          .Number("serial_baud", &N::serial_baud, Range::Closed(1, 4000000), "",
+                  "A serial source's baud rate (a URG on USB ignores it; on RS-232 it is 19200..115200).")
+          .Section("scip2", &N::scip2, Scip2Keys())
+          .Number("reconnect_period_s", &N::reconnect_period_s, Range::Closed(0.01, 3600.0), "s",
+                  "An absent or unplugged serial device is retried this often.")
+          .Text("input_topic", &N::input_topic, "A topic source's sensor_msgs/LaserScan.", TopicKind())
+          .Text("output_topic", &N::output_topic, "The filtered scans.", TopicKind())
+          .Text("frame_id", &N::frame_id, "The scans' frame (\"\": keep the driver's; a serial source: laser).")
+          .Text("base_frame", &N::base_frame, "The robot's frame.", FrameKind())
+          .Flag("publish_mount", &N::publish_mount,
+                "Publish base_frame -> the scan's frame on /tf_static (false: another node does).")
+          .Pose("mount", &N::mount, "The laser on base_frame.")
+          .Include(&N::filter, FilterKeys())
+          .Section("beam_timing", &N::beam_timing, BeamTimingKeys())
+          .Require("serial_baud", "not a termios baud rate (9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600)",
+                   [](const N& c) { return IsSupportedBaud(c.serial_baud); });
+  return keys;
+}
+
+NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "lidar_ingest"); }
+
+keys::ComponentKeys DeclaredKeys() {
+  return keys::Declare("lidar_ingest", "Laser scans in (a topic, an LDS-01 or a Hokuyo URG), filtered and retimed out",
+                       NodeKeys());
 }
 
 }  // namespace ddslam::lidar_ingest

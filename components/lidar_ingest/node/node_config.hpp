@@ -5,6 +5,7 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "grid/geometry.hpp"
+#include "keys/key_set.hpp"
 #include "lidar_ingest/beam_timing.hpp"
 #include "lidar_ingest/scan_filter.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
@@ -31,6 +32,8 @@ struct NodeConfig {
   BeamTimingConfig beam_timing;  // a topic source's driver timing, rewritten before the filter (beam_timing.*)
 };
 
+// The process's keys under `lidar_ingest:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `lidar_ingest` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

@@ -62,7 +62,7 @@ PlanarScan Turn(size_t n, double angle_min, double increment) {
   return s;
 }
 
-// config/lidar_ingest.yaml's crop: just beyond +-pi, i.e. every direction.
+// The declared crop: just beyond +-pi, i.e. every direction.
 ScanFilterConfig Defaults() {
   ScanFilterConfig c;
   c.crop_angle_min_rad = -3.15;

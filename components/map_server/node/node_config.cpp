@@ -1,33 +1,52 @@
-// The one place the map_server parameters are read from configuration.
+// The map_server process's keys: topics, saving, the map's thresholds (docs/map_server.md).
 #include "node_config.hpp"
 
 #include "common/component.hpp"
+#include "common/key_loader.hpp"
+#include "map_server_keys.hpp"
 
 namespace ddslam::map_server {
 
-NodeConfig LoadNodeConfig(const ConfigTree& tree) {
-  NodeConfig c;
-  const ConfigSection s(tree, "map_server");
-  GetTopic(s, "input_topic", c.input_topic);
-  GetTopic(s, "output_topic", c.output_topic);
-  s.Get("frame_id", c.frame_id);
-  s.Get("load_map_yaml", c.load_map_yaml);
-  s.Get("save_prefix", c.save_prefix);
-  s.Get("save_on_shutdown", c.save_on_shutdown);
-  s.Get("save_period_s", c.save_period_s, 0.0, 1e6);
-  s.GetEnum<grid::MapMode>(
-      "mode", c.mode,
-      {{"trinary", grid::MapMode::kTrinary}, {"scale", grid::MapMode::kScale}, {"raw", grid::MapMode::kRaw}});
-  s.Get("occupied_thresh", c.occupied_thresh, 0.0, 1.0);
-  s.Get("free_thresh", c.free_thresh, 0.0, 1.0);
-  if (c.free_thresh >= c.occupied_thresh) s.Fail("free_thresh", "must be less than occupied_thresh");
-  s.GetEnum<NodeConfig::NewSession>(
-      "on_new_session", c.on_new_session,
-      {{"replace", NodeConfig::NewSession::kReplace}, {"keep", NodeConfig::NewSession::kKeep}});
-  GetTopic(s, "request_topic", c.request_topic);
-  GetTopic(s, "response_topic", c.response_topic);
-  if (c.save_period_s > 0 && c.save_prefix.empty()) s.Fail("save_period_s", "needs save_prefix");
-  return c;
+const keys::KeySet<NodeConfig>& NodeKeys() {
+  using N = NodeConfig;
+  using keys::Range;
+  static const auto keys =
+      keys::KeySet<N>()
+          .Text("input_topic", &N::input_topic, "The SLAM backend's map.", TopicKind())
+          .Text("output_topic", &N::output_topic, "Republished latched (the same topic: late joiners get it at once).",
+                TopicKind())
+          .Text("frame_id", &N::frame_id, "The frame of a map loaded from a file.", FrameKind())
+          .Text("load_map_yaml", &N::load_map_yaml, "A nav2 map.yaml to publish at start (\"\": none).")
+          .Text("save_prefix", &N::save_prefix,
+                "PREFIX(.yaml, .pgm) of periodic and shutdown saves (\"\": on request only).")
+          .Flag("save_on_shutdown", &N::save_on_shutdown, "Save to save_prefix at shutdown.")
+          .Number("save_period_s", &N::save_period_s, Range::Closed(0.0, 1e6), "s",
+                  "Wall-clock period of saves to save_prefix (0: off).")
+          .Choice(
+              "mode", &N::mode,
+              {{"trinary", grid::MapMode::kTrinary}, {"scale", grid::MapMode::kScale}, {"raw", grid::MapMode::kRaw}},
+              "How saved maps encode cells (a request may name its own; nav2's modes).")
+          .Number("occupied_thresh", &N::occupied_thresh, Range::Closed(0.0, 1.0), "",
+                  "Cells at least this likely occupied are saved occupied.")
+          .Number("free_thresh", &N::free_thresh, Range::Closed(0.0, 1.0), "",
+                  "Cells at most this likely occupied are saved free (docs/map_server.md).")
+          .Choice(
+              "on_new_session", &N::on_new_session,
+              {{"replace", N::NewSession::kReplace}, {"keep", N::NewSession::kKeep}},
+              "A map of a newer SLAM session: replace (the served map saved to PREFIX-session-START first) or keep.")
+          .Text("request_topic", &N::request_topic, "Save requests (nav2's map_saver, over DDS).", TopicKind())
+          .Text("response_topic", &N::response_topic, "Save responses.", TopicKind())
+          .Require("free_thresh", "must be less than occupied_thresh",
+                   [](const N& c) { return c.free_thresh < c.occupied_thresh; })
+          .Require("save_period_s", "needs save_prefix",
+                   [](const N& c) { return c.save_period_s == 0 || !c.save_prefix.empty(); });
+  return keys;
+}
+
+NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "map_server"); }
+
+keys::ComponentKeys DeclaredKeys() {
+  return keys::Declare("map_server", "Map server: the latest map latched, saved as nav2 map.yaml + PGM", NodeKeys());
 }
 
 }  // namespace ddslam::map_server

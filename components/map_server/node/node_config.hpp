@@ -1,10 +1,11 @@
 #pragma once
-// Everything the map_server process reads from configuration (config/map_server.yaml lists every key).
+// Everything the map_server process reads from configuration (node_config.cpp declares every key).
 #include <string>
 
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "grid/map_io.hpp"
+#include "keys/key_set.hpp"
 
 namespace ddslam::map_server {
 
@@ -26,6 +27,8 @@ struct NodeConfig {
   std::string response_topic = std::string(topics::kSaveMapResponse);
 };
 
+// The process's keys under `map_server:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `map_server` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

@@ -1,43 +1,65 @@
-// The one place the odometry parameters are read from configuration.
+// The odometry process's keys: the input, topics, frames, covariances and the wheels.
 #include "node_config.hpp"
 
 #include "common/component.hpp"
+#include "common/key_loader.hpp"
+#include "odometry_keys.hpp"
 
 namespace ddslam::odometry {
+namespace {
 
-NodeConfig LoadNodeConfig(const ConfigTree& tree) {
-  NodeConfig c;
-  const ConfigSection s(tree, "odometry");
-  s.GetEnum<std::optional<OdometryInput>>("input", c.input,
-                                          {{"auto", std::nullopt},
-                                           {"passthrough", OdometryInput::kPassthrough},
-                                           {"velocity", OdometryInput::kVelocity},
-                                           {"wheel_ticks", OdometryInput::kWheelTicks}});
-  GetTopic(s, "input_topic", c.input_topic);
-  GetTopic(s, "joint_states_topic", c.joint_states_topic);
-  GetTopic(s, "output_topic", c.output_topic);
-  s.Get("odom_frame", c.odom_frame);
-  s.Get("base_frame", c.base_frame);
-  s.Get("pose_covariance_diagonal", c.pose_covariance_diagonal, 6);
-  s.Get("twist_covariance_diagonal", c.twist_covariance_diagonal, 6);
-  s.Get("publish_tf", c.publish_tf);
-  for (const auto& [key, diagonal] : {std::pair{"pose_covariance_diagonal", &c.pose_covariance_diagonal},
-                                      std::pair{"twist_covariance_diagonal", &c.twist_covariance_diagonal}}) {
-    for (double v : *diagonal) {
-      if (!(v >= 0)) s.Fail(key, "variances must be >= 0");
-    }
-  }
-  const ConfigSection w = s.Sub("wheels");
-  w.Get("left_joint", c.left_joint);
-  w.Get("right_joint", c.right_joint);
-  if (c.left_joint.empty() || c.left_joint == c.right_joint)
-    w.Fail("right_joint", "expected two different joint names");
-  w.GetEnum<bool>("position_unit", c.positions_in_ticks, {{"ticks", true}, {"rad", false}});
-  w.Get("ticks_per_turn", c.wheels.ticks_per_turn, 1e-9);
-  w.Get("wheel_radius_m", c.wheels.wheel_radius_m, 1e-6);
-  w.Get("axle_length_m", c.wheels.axle_length_m, 1e-6);
-  w.GetInt("counter_bits", c.wheels.counter_bits, 8, 64);
-  return c;
+using keys::Range;
+
+const keys::KeySet<DiffDriveConfig>& WheelKeys() {
+  using W = DiffDriveConfig;
+  static const auto keys =
+      keys::KeySet<W>()
+          .Number("ticks_per_turn", &W::ticks_per_turn, Range::AtLeast(1e-9), "", "Encoder counts per wheel turn.")
+          .Number("wheel_radius_m", &W::wheel_radius_m, Range::AtLeast(1e-6), "m", "The wheels' radius.")
+          .Number("axle_length_m", &W::axle_length_m, Range::AtLeast(1e-6), "m", "The distance between the wheels.")
+          .Number("counter_bits", &W::counter_bits, Range::Closed(8, 64), "", "The counters wrap at 2^bits.");
+  return keys;
+}
+
+}  // namespace
+
+const keys::KeySet<NodeConfig>& NodeKeys() {
+  using N = NodeConfig;
+  static const auto keys =
+      keys::KeySet<N>()
+          .Choice("input", &N::input,
+                  {{"auto", std::nullopt},
+                   {"passthrough", OdometryInput::kPassthrough},
+                   {"velocity", OdometryInput::kVelocity},
+                   {"wheel_ticks", OdometryInput::kWheelTicks}},
+                  "auto: the first input to arrive decides; passthrough: the pose; velocity: the twist integrated; "
+                  "wheel_ticks: /joint_states.")
+          .Text("input_topic", &N::input_topic, "The nav_msgs/Odometry input (passthrough, velocity).", TopicKind())
+          .Text("joint_states_topic", &N::joint_states_topic, "The sensor_msgs/JointState input (wheel_ticks).",
+                TopicKind())
+          .Text("output_topic", &N::output_topic, "The nav_msgs/Odometry published.", TopicKind())
+          .Text("odom_frame", &N::odom_frame, "The odometry's frame.", FrameKind())
+          .Text("base_frame", &N::base_frame, "The robot's frame.", FrameKind())
+          .Numbers("pose_covariance_diagonal", &N::pose_covariance_diagonal, 6, Range::AtLeast(0.0), "",
+                   "Variances of x, y, z, roll, pitch, yaw in the published pose (m^2, rad^2).")
+          .Numbers("twist_covariance_diagonal", &N::twist_covariance_diagonal, 6, Range::AtLeast(0.0), "",
+                   "Variances of the published twist, likewise.")
+          .Flag("publish_tf", &N::publish_tf, "Publish odom -> base_frame on /tf.")
+          .Text("wheels.left_joint", &N::left_joint, "wheel_ticks: the left wheel's joint name.")
+          .Text("wheels.right_joint", &N::right_joint, "wheel_ticks: the right wheel's joint name.")
+          .Choice("wheels.position_unit", &N::positions_in_ticks, {{"ticks", true}, {"rad", false}},
+                  "ticks: raw encoder counts (whole numbers); rad: wheel angles.")
+          .Section("wheels", &N::wheels, WheelKeys())
+          .Require("wheels.right_joint", "expected two different joint names",
+                   [](const N& c) { return !c.left_joint.empty() && c.left_joint != c.right_joint; });
+  return keys;
+}
+
+NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "odometry"); }
+
+keys::ComponentKeys DeclaredKeys() {
+  return keys::Declare("odometry", "Odometry: pose passthrough, twist integration or differential-drive wheel ticks",
+                       NodeKeys());
 }
 
 }  // namespace ddslam::odometry

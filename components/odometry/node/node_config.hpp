@@ -1,11 +1,12 @@
 #pragma once
-// Everything the odometry process reads from configuration (config/odometry.yaml lists every key).
+// Everything the odometry process reads from configuration (node_config.cpp declares every key).
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "common/config.hpp"
 #include "common/topics.hpp"
+#include "keys/key_set.hpp"
 #include "odometry/odometry_estimator.hpp"
 
 namespace ddslam::odometry {
@@ -31,6 +32,8 @@ struct NodeConfig {
   DiffDriveConfig wheels;
 };
 
+// The process's keys under `odometry:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `odometry` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

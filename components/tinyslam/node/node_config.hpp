@@ -1,6 +1,6 @@
 #pragma once
 // Everything the tinyslam process reads from configuration: the core's parameters plus topics,
-// frames and publishing (config/tinyslam.yaml lists every key).
+// frames and publishing (declared in node_config.cpp).
 #include <optional>
 #include <string>
 
@@ -8,6 +8,7 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "grid/geometry.hpp"
+#include "keys/key_set.hpp"
 #include "tinyslam/config.hpp"
 #include "tinyslam/scan_pairing.hpp"
 
@@ -50,6 +51,8 @@ struct NodeConfig {
   CheckpointConfig checkpoint;
 };
 
+// The process's keys under `tinyslam:`, declared once (docs/configuration.md lists them).
+const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `tinyslam` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
 

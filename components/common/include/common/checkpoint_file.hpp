@@ -20,6 +20,7 @@
 
 #include "common/config.hpp"
 #include "grid/geometry.hpp"
+#include "keys/key_set.hpp"
 
 namespace ddslam {
 
@@ -211,7 +212,7 @@ std::optional<Checkpoint> ReadResumeCheckpoint(const CheckpointConfig& config, c
   }
   return state;
 }
-// Reads `checkpoint.dir`, `checkpoint.period_s`, `resume.from` and `resume.mode` under `section`.
-void GetCheckpointConfig(const ConfigSection& section, CheckpointConfig& config);
+// `checkpoint.dir`, `checkpoint.period_s`, `resume.from` and `resume.mode`, declared once for both backends.
+const keys::KeySet<CheckpointConfig>& CheckpointKeys();
 
 }  // namespace ddslam

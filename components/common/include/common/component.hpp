@@ -12,6 +12,7 @@
 
 #include "common/config.hpp"
 #include "grid/geometry.hpp"
+#include "keys/key_set.hpp"
 #include "transport/transport_config.hpp"
 
 namespace ddslam {
@@ -34,19 +35,13 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std
 using EnvLookup = std::function<const char*(const char*)>;
 void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv);
 
-// Reads a ROS topic name at `key` (if set) and checks it is a valid fully qualified name.
-void GetTopic(const ConfigSection& section, const std::string& key, std::string& topic);
+// Text kinds of node keys: a valid fully qualified ROS topic name; a tf frame id (not empty, no
+// leading '/').
+keys::TextKind TopicKind();
+keys::TextKind FrameKind();
 
-// Reads a planar pose `[x_m, y_m, yaw_rad]` at `key` (if set); every component must be finite.
-void GetPose2(const ConfigSection& section, const std::string& key, grid::Pose2& pose);
-// Reads `[]` (none: `pose` left empty) or a planar pose `[x_m, y_m, yaw_rad]` at `key` (if set),
-// e.g. an initial pose that may be unknown.
-void GetOptionalPose2(const ConfigSection& section, const std::string& key, std::optional<grid::Pose2>& pose);
-
-// Reads a camera mount `[x_m, y_m, z_m, yaw_rad]` at `key` (if set): a level camera on the base;
-// every component must be finite.
-void GetCameraMount(const ConfigSection& section, const std::string& key, double& x_m, double& y_m, double& z_m,
-                    double& yaw_rad);
+// The `dds:` section's declarations (dds.vendor, dds.domain_id, ...; docs/configuration.md).
+const keys::KeySet<transport::TransportConfig>& TransportKeys();
 
 // What a running component gets from the skeleton.
 class ComponentContext {

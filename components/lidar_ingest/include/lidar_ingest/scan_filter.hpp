@@ -11,10 +11,11 @@ namespace ddslam::lidar_ingest {
 // The filter works on the project's one scan type.
 using PlanarScan = grid::LaserScan;
 
-// Parameters of the filter (config/lidar_ingest.yaml).
+// Parameters of the filter (lidar_ingest's keys). The crop's defaults, just beyond +-pi, keep every
+// beam of any layout (directions are wrapped to (-pi, pi]).
 struct ScanFilterConfig {
-  double crop_angle_min_rad = -std::numeric_limits<double>::infinity();
-  double crop_angle_max_rad = std::numeric_limits<double>::infinity();
+  double crop_angle_min_rad = -3.15;
+  double crop_angle_max_rad = 3.15;
   int downsample = 1;           // keep every n-th beam
   double clip_max_range_m = 0;  // > 0: returns beyond this become +Inf and range_max is lowered
 };

@@ -1,6 +1,6 @@
 #pragma once
 // Parameters of the tinySLAM backend (units in the names). Defaults are the ones the accuracy
-// runs use; config/tinyslam.yaml lists every key.
+// runs use; tinyslam/config_keys.hpp declares every key (ranges, units, docs).
 #include <cstdint>
 #include <string>
 

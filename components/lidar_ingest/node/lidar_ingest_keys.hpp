@@ -1,0 +1,10 @@
+#pragma once
+// The lidar_ingest process's keys with their defaults, under a name of its own so that one program (the
+// CLI's `ddslam config`) can list every process's.
+#include "keys/key_set.hpp"
+
+namespace ddslam::lidar_ingest {
+
+keys::ComponentKeys DeclaredKeys();
+
+}  // namespace ddslam::lidar_ingest
