@@ -1,5 +1,5 @@
 # The replay graph: a dataset through the same processes a robot runs (bringup/robot.yaml), with
-# `ddslam replay` in place of the drivers. Swap the SLAM backend with one key:
+# the replay process in place of the drivers. Swap the SLAM backend with one key:
 #   ddslam launch bringup/replay.yaml --set slam.backend=fastslam --set dataset=LOG
 # `ddslam run` launches this graph losslessly and collects the results.
 name: replay
@@ -45,8 +45,19 @@ processes:
     executable: map_server
     config: [config/map_server.yaml]
   - name: replay
-    executable: ddslam
-    args: [replay, $(dataset), --rate, $(replay.rate), --robot, $(replay.robot), --wait-for, $(replay.wait_for), --bad-lines, $(replay.bad_lines), --scan-topic, $(replay.scan_topic), --odom-topic, $(replay.odom_topic), --image-topic, $(replay.image_topic), --wait-subscribers, $(replay.wait_subscribers), --laser-mount, $(replay.laser_mount), --quiet]
+    executable: replay
     reads: [replay]
+    set:
+      replay.dataset: $(dataset)
+      replay.rate: $(replay.rate)
+      replay.robot: $(replay.robot)
+      replay.wait_for: $(replay.wait_for)
+      replay.bad_lines: $(replay.bad_lines)
+      replay.scan_topic: $(replay.scan_topic)
+      replay.odom_topic: $(replay.odom_topic)
+      replay.image_topic: $(replay.image_topic)
+      replay.wait_subscribers: $(replay.wait_subscribers)
+      replay.laser_mount: $(replay.laser_mount)
+      replay.quiet: "true"
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, aruco, slam, map_server]

@@ -7,7 +7,10 @@ function(ddslam_add_library name)
     set(ARG_INCLUDE_DIR include)
   endif()
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INCLUDE_DIR})
+  # The headers' directory in the tree; an installed library's are under include/ (DdslamInstall.cmake).
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INCLUDE_DIR}>
+                                            $<INSTALL_INTERFACE:include>)
+  set_target_properties(${name} PROPERTIES DDSLAM_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INCLUDE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   ddslam_set_warnings(${name})
 endfunction()

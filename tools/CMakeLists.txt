@@ -3,15 +3,15 @@ ddslam_add_library(ddslam_declared_keys SOURCES ddslam/declared_keys.cpp INCLUDE
                    PUBLIC_DEPS ddslam_keys PRIVATE_DEPS ddslam_runtime ddslam_lidar_ingest_node_config
                    ddslam_odometry_node_config ddslam_tinyslam_node_config ddslam_fastslam_node_config
                    ddslam_camera_node_config ddslam_aruco_node_config ddslam_map_server_node_config
-                   ddslam_bridge_node_config)
+                   ddslam_bridge_node_config ddslam_replay)
 # The ddslam CLI: build/bin/ddslam VERB ...
-ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/verb_table.cpp ddslam/cli_node.cpp ddslam/scan_placement.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
+ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/verb_table.cpp ddslam/cli_node.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
                       ddslam/map_verbs.cpp ddslam/eval_verbs.cpp ddslam/launch_verb.cpp
-                      ddslam/map_save_client.cpp ddslam/run_verb.cpp ddslam/run_report.cpp ddslam/aruco_verb.cpp
-                      ddslam/record_verb.cpp ddslam/dataset_loader.cpp ddslam/keystore.cpp ddslam/security_verb.cpp ddslam/config_verb.cpp
+                      ddslam/run_verb.cpp ddslam/aruco_verb.cpp
+                      ddslam/record_verb.cpp ddslam/keystore.cpp ddslam/security_verb.cpp ddslam/config_verb.cpp
                       DEPS ddslam_runtime ddslam_datasets ddslam_msg_conversions ddslam_map_io ddslam_eval
                            ddslam_launcher ddslam_sim_camera ddslam_image_messages ddslam_camera_io ddslam_aruco
-                           opencv_imgcodecs ddslam_rosbag ddslam_bag_dataset ddslam_recorder
+                           opencv_imgcodecs ddslam_rosbag ddslam_bag_dataset ddslam_recorder ddslam_replay ddslam_run
                            ddslam_declared_keys)
 target_compile_definitions(ddslam PRIVATE DDSLAM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 

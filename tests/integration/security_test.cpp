@@ -208,16 +208,16 @@ TEST_P(Secured, AMissingEnclaveIsAConfigurationErrorNamingTheFile) {
 
 // docs/security.md as a user follows it: a keystore with exactly the enclaves its loop creates (one
 // per executable, /ddslam/ddslam for the CLI), security switched on for everything by ROS 2's
-// environment variables. The replay graph runs (the replay is the `ddslam replay` verb, under the
-// CLI's enclave), and `ddslam topic echo` prints its /pose.
+// environment variables. The replay graph runs (its replay process under /ddslam/replay), and
+// `ddslam topic echo` prints its /pose under the CLI's enclave.
 TEST_P(Secured, TheReplayGraphAndTheCliRunWithTheEnclavesTheDocsCreate) {
   std::string dir = ::testing::TempDir() + "ddslam_keystore_docs_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
   const std::string keystore = dir + "/robot_keys";
   std::string out;
   ASSERT_EQ(RunDdslamSecurity({"create-keystore", keystore}, out), 0) << out;
-  for (const char* p :
-       {"lidar_ingest", "odometry", "tinyslam", "fastslam", "map_server", "aruco", "camera", "bridge", "ddslam"}) {
+  for (const char* p : {"replay", "lidar_ingest", "odometry", "tinyslam", "fastslam", "map_server", "aruco", "camera",
+                        "bridge", "ddslam"}) {
     ASSERT_EQ(RunDdslamSecurity({"create-enclave", keystore, std::string("/ddslam/") + p}, out), 0) << out;
   }
   const std::map<std::string, std::string> secured{{"ROS_SECURITY_ENABLE", "true"},

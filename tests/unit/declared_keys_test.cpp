@@ -35,8 +35,8 @@ TEST(DeclaredKeys, EveryProcessHasASectionOfKeys) {
     EXPECT_FALSE(component.keys.empty()) << component.section;
     EXPECT_FALSE(component.summary.empty()) << component.section;
   }
-  EXPECT_EQ(sections, (std::set<std::string>{"dds", "lidar_ingest", "odometry", "tinyslam", "fastslam", "camera",
-                                             "aruco", "map_server", "bridge"}));
+  EXPECT_EQ(sections, (std::set<std::string>{"dds", "replay", "lidar_ingest", "odometry", "tinyslam", "fastslam",
+                                             "camera", "aruco", "map_server", "bridge"}));
 }
 
 TEST(DeclaredKeys, EachNameIsDeclaredOnce) {

@@ -9,6 +9,7 @@
 #include "lidar_ingest_keys.hpp"
 #include "map_server_keys.hpp"
 #include "odometry_keys.hpp"
+#include "replay/replay_config.hpp"
 #include "tinyslam_keys.hpp"
 
 namespace ddslam::cli {
@@ -27,6 +28,7 @@ keys::ComponentKeys DdsKeys() {
 
 std::vector<keys::ComponentKeys> AllDeclaredKeys() {
   return {DdsKeys(),
+          replay::DeclaredKeys(),
           lidar_ingest::DeclaredKeys(),
           odometry::DeclaredKeys(),
           tinyslam::DeclaredKeys(),

@@ -17,7 +17,7 @@
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "rosbag/bag_reader.hpp"
-#include "scan_placement.hpp"
+#include "run/scan_placement.hpp"
 #include "verb_table.hpp"
 
 namespace ddslam::cli {
@@ -155,7 +155,7 @@ int Consistency(CliArgs& args, bool json) {
   if (files.size() != 2) throw std::invalid_argument(UsageLine("eval", "consistency"));
   const eval::Trajectory trajectory = eval::ReadTum(files[1]);
   const datasets::Dataset dataset = ReadDecodedDataset(files[0], skip_bad_lines);
-  const Placement placed = PlaceScans(ReturnsOfScans(dataset), trajectory);
+  const run::Placement placed = run::PlaceScans(run::ReturnsOfScans(dataset), trajectory);
   const size_t outside = placed.outside;
   if (placed.scans.empty())
     throw std::runtime_error(files[1] + ": no pose at any scan stamp of " + files[0] + " (" + std::to_string(outside) +

@@ -14,25 +14,9 @@
 #include "common/component.hpp"
 #include "launcher/config_check.hpp"
 #include "launcher/supervisor.hpp"
+#include "run/graph_context.hpp"
 
 namespace ddslam::cli {
-
-launcher::GraphContext DefaultGraphContext() {
-  launcher::GraphContext context;
-  char self[PATH_MAX] = {};
-  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  const std::string exe = n > 0 ? std::string(self, static_cast<size_t>(n)) : std::string(".");
-  context.bin_dir = exe.substr(0, exe.find_last_of('/'));
-  context.root_dir = DDSLAM_SOURCE_ROOT;
-  return context;
-}
-
-bool ConfigurationsAccepted(const launcher::LaunchGraph& graph, const std::string& verb) {
-  const std::vector<std::string> refusals = launcher::CheckConfigurations(graph);
-  for (const std::string& refusal : refusals) std::cerr << verb << ": " << refusal << "\n";
-  if (!refusals.empty()) std::cerr << verb << ": nothing was started\n";
-  return refusals.empty();
-}
 
 int LaunchMain(int argc, char** argv) {
   CliArgs args(argc, argv);
@@ -54,8 +38,8 @@ int LaunchMain(int argc, char** argv) {
     sigaddset(&stop_signals, SIGINT);
     sigaddset(&stop_signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-    const launcher::LaunchGraph graph = launcher::LoadGraph(positional[0], overrides, DefaultGraphContext());
-    if (!ConfigurationsAccepted(graph, "ddslam launch")) return kExitConfig;
+    const launcher::LaunchGraph graph = launcher::LoadGraph(positional[0], overrides, run::DefaultGraphContext());
+    if (!run::ConfigurationsAccepted(graph, "ddslam launch")) return kExitConfig;
     launcher::Supervisor supervisor(graph, [](const std::string& process, const std::string& line) {
       std::cout << "[" << process << "] " << line << std::endl;
     });

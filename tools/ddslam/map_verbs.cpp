@@ -12,7 +12,7 @@
 #include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
 #include "grid/map_image.hpp"
-#include "map_save_client.hpp"
+#include "run/map_save_client.hpp"
 #include "transport/node.hpp"
 #include "verb_table.hpp"
 
@@ -46,7 +46,7 @@ int Save(CliArgs& args) {
          CliNode cli(context);
          transport::Node& node = cli.node();
          std::string why;
-         const auto answer = RequestMapSave(
+         const auto answer = run::RequestMapSave(
              node, context.arguments().front(), options.mode,
              std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(options.timeout_s)),
              why);

@@ -19,100 +19,126 @@
 namespace ddslam::cli {
 namespace {
 
+Verb TopicVerb() {
+  return Verb{"topic",
+              "list|echo|hz ...",
+              "topics through DDS discovery: list them, print or measure one",
+              {{"list", "[--wait-s S]", "Lists topics and their types seen through discovery.", true},
+               {"echo", "TOPIC [--once] [--count N]", "Prints messages of a topic as YAML.", true},
+               {"hz", "TOPIC [--count N] [--duration-s S]", "Measures rate, jitter and size of a topic.", true}},
+              TopicMain,
+              ""};
+}
+
+Verb ReplayVerb() {
+  return Verb{"replay",
+              "DATASET [--rate R | --lossless]",
+              "publish a dataset (log, world, images, rosbag2) as drivers would",
+              {},
+              ReplayMain,
+              ""};
+}
+
+Verb RunVerb() {
+  return Verb{"run", "DATASET [--backend B] [--out DIR]", "the main job: replay, SLAM, map, report", {}, RunMain, ""};
+}
+
+Verb RecordVerb() {
+  return Verb{
+      "record", "OUT.mcap [TOPIC...] [--all]", "record topics into an MCAP file (Foxglove, ros2 bag)", {}, RecordMain,
+      ""};
+}
+
+Verb LaunchVerb() {
+  return Verb{"launch", "GRAPH.yaml [--set k=v]", "start a process graph (bringup/*.yaml)", {}, LaunchMain, ""};
+}
+
+Verb MapVerb() {
+  return Verb{
+      "map",
+      "save|info|png ...",
+      "save the served map, describe or draw a map file",
+      {{"save", "PREFIX [--mode M] [--timeout-s T]", "Asks the map server to save PREFIX.yaml + PREFIX.pgm.", true},
+       {"info", "FILE.yaml", "Describes a nav2 map file."},
+       {"png", "FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N] [--margin-m M] [--whole]",
+        "Draws the map, trajectory and landmarks: the known area plus a margin (default 1 m; --whole: the\n"
+        "whole grid), a scale bar, the trajectory with its start (green) and end (red), landmarks as\n"
+        "crosses. The scale (pixels per cell) is the smallest whole one that makes the long side at least\n"
+        "800 pixels, within a budget of 16 million pixels; --scale N sets it."}},
+      MapMain,
+      ""};
+}
+
+Verb EvalVerb() {
+  return Verb{
+      "eval",
+      "ate|rpe|relations|landmarks|consistency|mount ...",
+      "accuracy against a reference",
+      {{"ate", "EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]",
+        "Absolute trajectory error after SE(2) alignment."},
+       {"rpe", "EST.tum REF.tum [--delta D] [--json]", "Relative pose error over D metres (m/m, rad/m)."},
+       {"relations", "EST.tum RELATIONS [--mount X,Y,YAW] [--json]", "The Kuemmerle et al. 2009 relations error."},
+       {"landmarks", "EST.csv REF [--json]", "Landmark SSE / RMSE after Kabsch alignment."},
+       {"consistency", "DATASET TRAJ.tum [--near M] [--cap M] [--skip-bad-lines] [--json]",
+        "How well the scans placed by TRAJ agree (no reference needed)."},
+       {"mount", "DATASET TRAJ.tum [--skip-bad-lines] [--json]",
+        "The laser's mount on the base from TRAJ and the odometry (hand-eye calibration; TRAJ from a run\n"
+        "with odometry fusion off)."}},
+      EvalMain,
+      ""};
+}
+
+Verb ArucoVerb() {
+  return Verb{
+      "aruco",
+      "detect IMAGE [--calibration FILE]",
+      "the ArUco markers of one image",
+      {{"detect", "IMAGE [--dictionary DICT_6X6_250|FILE.yml] [--calibration FILE] [--marker-size-m S] [--plain]",
+        "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
+        "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing "
+        "of\n"
+        "the marker's centre from the camera (x forward, bearing positive to the left) for markers of "
+        "side\n"
+        "S (default 0.25 m). --plain uses cv::aruco::detectMarkers with OpenCV's default parameters\n"
+        "instead of ddslam's detector (the same as the aruco process)."}},
+      ArucoMain,
+      ""};
+}
+
+Verb ConfigVerb() {
+  return Verb{
+      "config",
+      "list|explain|markdown ...",
+      "every process's configuration keys: defaults, units, ranges, meaning",
+      {{"list", "[SECTION]",
+        "Lists every key of every section (or of SECTION: dds, tinyslam, ...) with its default,\ntype, unit, range "
+        "and meaning."},
+       {"explain", "KEY",
+        "Describes one key (e.g. tinyslam.map.resolution_m) and what config/SECTION.yaml sets it to."},
+       {"markdown", "[--check FILE | --write FILE]",
+        "Prints the key tables of docs/configuration.md; --check fails when FILE's differ, --write\nreplaces them."}},
+      ConfigMain,
+      "The keys are declared once, next to the code that reads them; loading, --check-config, these\nlistings and the "
+      "docs all come from the declarations.\n"};
+}
+
+Verb SecurityVerb() {
+  return Verb{"security",
+              "create-keystore|create-enclave ...",
+              "DDS Security keystores (SROS2's layout)",
+              {{"create-keystore", "DIR", "A CA, and the governance signed with it (SROS2's layout)."},
+               {"create-enclave", "DIR NAME [--publish T1,T2] [--subscribe T1,T2] [--days N]",
+                "An identity for NAME (e.g. /ddslam/tinyslam) with its signed permissions: the ROS topics it may\n"
+                "publish / subscribe to (default: all, '*')."}},
+              SecurityMain,
+              "A process uses its enclave with --set dds.security.enabled=true --set dds.security.keystore=DIR\n"
+              "(or ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE=DIR); its enclave is /ddslam/<process>\n"
+              "unless dds.security.enclave or ROS_SECURITY_ENCLAVE_OVERRIDE names another.\n"};
+}
+
 std::vector<Verb> MakeVerbs() {
-  std::vector<Verb> verbs;
-  verbs.push_back({"topic",
-                   "list|echo|hz ...",
-                   "topics through DDS discovery: list them, print or measure one",
-                   {{"list", "[--wait-s S]", "Lists topics and their types seen through discovery.", true},
-                    {"echo", "TOPIC [--once] [--count N]", "Prints messages of a topic as YAML.", true},
-                    {"hz", "TOPIC [--count N] [--duration-s S]", "Measures rate, jitter and size of a topic.", true}},
-                   TopicMain,
-                   ""});
-  verbs.push_back({"replay",
-                   "DATASET [--rate R | --lossless]",
-                   "publish a dataset (log, world, images, rosbag2) as drivers would",
-                   {},
-                   ReplayMain,
-                   ""});
-  verbs.push_back(
-      {"run", "DATASET [--backend B] [--out DIR]", "the main job: replay, SLAM, map, report", {}, RunMain, ""});
-  verbs.push_back({"record",
-                   "OUT.mcap [TOPIC...] [--all]",
-                   "record topics into an MCAP file (Foxglove, ros2 bag)",
-                   {},
-                   RecordMain,
-                   ""});
-  verbs.push_back({"launch", "GRAPH.yaml [--set k=v]", "start a process graph (bringup/*.yaml)", {}, LaunchMain, ""});
-  verbs.push_back(
-      {"map",
-       "save|info|png ...",
-       "save the served map, describe or draw a map file",
-       {{"save", "PREFIX [--mode M] [--timeout-s T]", "Asks the map server to save PREFIX.yaml + PREFIX.pgm.", true},
-        {"info", "FILE.yaml", "Describes a nav2 map file."},
-        {"png", "FILE.yaml OUT.png [--trajectory T.tum] [--landmarks L.csv] [--scale N] [--margin-m M] [--whole]",
-         "Draws the map, trajectory and landmarks: the known area plus a margin (default 1 m; --whole: the\n"
-         "whole grid), a scale bar, the trajectory with its start (green) and end (red), landmarks as\n"
-         "crosses. The scale (pixels per cell) is the smallest whole one that makes the long side at least\n"
-         "800 pixels, within a budget of 16 million pixels; --scale N sets it."}},
-       MapMain,
-       ""});
-  verbs.push_back(
-      {"eval",
-       "ate|rpe|relations|landmarks|consistency|mount ...",
-       "accuracy against a reference",
-       {{"ate", "EST.tum REF.tum [--per-pose] [--mount X,Y,YAW] [--json]",
-         "Absolute trajectory error after SE(2) alignment."},
-        {"rpe", "EST.tum REF.tum [--delta D] [--json]", "Relative pose error over D metres (m/m, rad/m)."},
-        {"relations", "EST.tum RELATIONS [--mount X,Y,YAW] [--json]", "The Kuemmerle et al. 2009 relations error."},
-        {"landmarks", "EST.csv REF [--json]", "Landmark SSE / RMSE after Kabsch alignment."},
-        {"consistency", "DATASET TRAJ.tum [--near M] [--cap M] [--skip-bad-lines] [--json]",
-         "How well the scans placed by TRAJ agree (no reference needed)."},
-        {"mount", "DATASET TRAJ.tum [--skip-bad-lines] [--json]",
-         "The laser's mount on the base from TRAJ and the odometry (hand-eye calibration; TRAJ from a run\n"
-         "with odometry fusion off)."}},
-       EvalMain,
-       ""});
-  verbs.push_back(
-      {"aruco",
-       "detect IMAGE [--calibration FILE]",
-       "the ArUco markers of one image",
-       {{"detect", "IMAGE [--dictionary DICT_6X6_250|FILE.yml] [--calibration FILE] [--marker-size-m S] [--plain]",
-         "Prints the ArUco markers found in IMAGE (any format OpenCV reads): id, centre and corners in\n"
-         "pixels, and with --calibration (a ROS camera_info YAML or OpenCV YAML) the range and bearing "
-         "of\n"
-         "the marker's centre from the camera (x forward, bearing positive to the left) for markers of "
-         "side\n"
-         "S (default 0.25 m). --plain uses cv::aruco::detectMarkers with OpenCV's default parameters\n"
-         "instead of ddslam's detector (the same as the aruco process)."}},
-       ArucoMain,
-       ""});
-  verbs.push_back(
-      {"config",
-       "list|explain|markdown ...",
-       "every process's configuration keys: defaults, units, ranges, meaning",
-       {{"list", "[SECTION]",
-         "Lists every key of every section (or of SECTION: dds, tinyslam, ...) with its default,\ntype, unit, range "
-         "and meaning."},
-        {"explain", "KEY",
-         "Describes one key (e.g. tinyslam.map.resolution_m) and what config/SECTION.yaml sets it to."},
-        {"markdown", "[--check FILE | --write FILE]",
-         "Prints the key tables of docs/configuration.md; --check fails when FILE's differ, --write\nreplaces them."}},
-       ConfigMain,
-       "The keys are declared once, next to the code that reads them; loading, --check-config, these\nlistings and the "
-       "docs all come from the declarations.\n"});
-  verbs.push_back({"security",
-                   "create-keystore|create-enclave ...",
-                   "DDS Security keystores (SROS2's layout)",
-                   {{"create-keystore", "DIR", "A CA, and the governance signed with it (SROS2's layout)."},
-                    {"create-enclave", "DIR NAME [--publish T1,T2] [--subscribe T1,T2] [--days N]",
-                     "An identity for NAME (e.g. /ddslam/tinyslam) with its signed permissions: the ROS topics it may\n"
-                     "publish / subscribe to (default: all, '*')."}},
-                   SecurityMain,
-                   "A process uses its enclave with --set dds.security.enabled=true --set dds.security.keystore=DIR\n"
-                   "(or ROS_SECURITY_ENABLE=true ROS_SECURITY_KEYSTORE=DIR); its enclave is /ddslam/<process>\n"
-                   "unless dds.security.enclave or ROS_SECURITY_ENCLAVE_OVERRIDE names another.\n"});
-  return verbs;
+  return {TopicVerb(), ReplayVerb(), RunVerb(),   RecordVerb(), LaunchVerb(),
+          MapVerb(),   EvalVerb(),   ArucoVerb(), ConfigVerb(), SecurityVerb()};
 }
 
 bool IsHelp(const char* arg) { return std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0; }

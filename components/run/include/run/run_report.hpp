@@ -7,9 +7,9 @@
 
 #include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
-#include "scan_placement.hpp"
+#include "run/scan_placement.hpp"
 
-namespace ddslam::cli {
+namespace ddslam::run {
 
 // One run's inputs, outputs and timings.
 struct RunRecord {
@@ -40,4 +40,4 @@ struct RunRecord {
 // trajectory is scored against. Returns 0, or 1 if a file could not be written.
 int WriteRunResults(const RunRecord& record, const std::string& relations_path, const std::string& out_dir);
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::run

@@ -1,7 +1,7 @@
 // Save requests (see map_save_client.hpp). Both topics are lossless (reliable, transient-local):
 // the request waits for the server's reader, and a response written before our reader matched is
 // still delivered; responses are told apart by request id.
-#include "map_save_client.hpp"
+#include "run/map_save_client.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 
 #include "common/topics.hpp"
 
-namespace ddslam::cli {
+namespace ddslam::run {
 
 std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport::Node& node, const std::string& prefix,
                                                                        const std::string& mode,
@@ -47,4 +47,4 @@ std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport
   return answer;
 }
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::run

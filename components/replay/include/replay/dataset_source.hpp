@@ -1,12 +1,12 @@
 #pragma once
-// Any dataset the CLI replays: a rosbag2 recording (directory, .mcap or .db3) or one of the
-// datasets library's formats, read the one way for `ddslam replay` and `ddslam run`.
+// Any dataset ddslam replays: a rosbag2 recording (directory, .mcap or .db3) or one of the
+// datasets library's formats, read the one way for the replay and `ddslam run`.
 #include <string>
 
 #include "bag_dataset.hpp"
 #include "datasets/dataset.hpp"
 
-namespace ddslam::cli {
+namespace ddslam::replay {
 
 // How to read it: `format` is "auto" or a datasets format name (bags are detected by content).
 struct DatasetRequest {
@@ -21,4 +21,4 @@ datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& req
 // "rosbag2" for bags, else the datasets format name.
 std::string DatasetFormatName(const std::string& path, const std::string& format = "auto");
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::replay

@@ -1,9 +1,9 @@
-// Dataset dispatch for the CLI (see dataset_loader.hpp).
-#include "dataset_loader.hpp"
+// Which reader a dataset takes (see dataset_source.hpp).
+#include "replay/dataset_source.hpp"
 
 #include "rosbag/bag_reader.hpp"
 
-namespace ddslam::cli {
+namespace ddslam::replay {
 
 datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
   if ((request.format == "auto" || request.format == "rosbag2") && rosbag::IsRosbag(path)) {
@@ -26,4 +26,4 @@ std::string DatasetFormatName(const std::string& path, const std::string& format
   return datasets::FormatName(format != "auto" ? datasets::ParseFormat(format) : datasets::DetectFormat(path));
 }
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::replay

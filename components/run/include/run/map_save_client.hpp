@@ -7,7 +7,7 @@
 #include "ddslam_msgs.h"
 #include "transport/node.hpp"
 
-namespace ddslam::cli {
+namespace ddslam::run {
 
 // Asks the map server on `node`'s domain to save PREFIX.yaml + PREFIX.pgm (mode "" = its default)
 // and waits up to `timeout` for the answer. Returns the response, or nullopt with `why` set when no
@@ -17,4 +17,4 @@ std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport
                                                                        std::chrono::nanoseconds timeout,
                                                                        std::string& why);
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::run

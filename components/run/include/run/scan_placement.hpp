@@ -9,7 +9,7 @@
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory.hpp"
 
-namespace ddslam::cli {
+namespace ddslam::run {
 
 // One scan's usable returns in the robot frame (through its laser mount), at its stamp.
 struct ScanReturns {
@@ -28,4 +28,4 @@ struct Placement {
 };
 Placement PlaceScans(const std::vector<ScanReturns>& scans, const eval::Trajectory& trajectory);
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::run

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-namespace ddslam::cli {
+namespace ddslam {
 
 class ProgressBar {
  public:
@@ -46,4 +46,4 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
-}  // namespace ddslam::cli
+}  // namespace ddslam

@@ -1,10 +1,10 @@
 // A dataset's scans placed by a trajectory (see scan_placement.hpp).
-#include "scan_placement.hpp"
+#include "run/scan_placement.hpp"
 
 #include <optional>
 #include <variant>
 
-namespace ddslam::cli {
+namespace ddslam::run {
 
 std::vector<ScanReturns> ReturnsOfScans(const datasets::Dataset& dataset) {
   std::vector<ScanReturns> scans;
@@ -32,4 +32,4 @@ Placement PlaceScans(const std::vector<ScanReturns>& scans, const eval::Trajecto
   return placement;
 }
 
-}  // namespace ddslam::cli
+}  // namespace ddslam::run

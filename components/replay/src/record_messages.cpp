@@ -1,0 +1,53 @@
+// Records to messages (see record_messages.hpp).
+#include "replay/record_messages.hpp"
+
+#include "common/msg_conversions.hpp"
+
+namespace ddslam::replay {
+
+nav_msgs::msg::dds_::Odometry_ ToMessage(const datasets::OdometryRecord& r, const datasets::Dataset& d) {
+  const bool velocities_only = d.odometry == datasets::OdometryKind::kVelocity;
+  nav_msgs::msg::dds_::Odometry_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id(d.frames.odom);
+  m.child_frame_id(d.frames.base);
+  m.pose().pose(msgs::ToPose(velocities_only ? grid::Pose2{} : r.pose));
+  if (velocities_only) m.pose().covariance()[0] = -1.0;  // the pose is not provided
+  m.twist().twist().linear().x(r.linear_mps);
+  m.twist().twist().angular().z(r.angular_radps);
+  return m;
+}
+
+ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::LandmarkRecord& r,
+                                                            const datasets::Dataset& d) {
+  ddslam_msgs::msg::dds_::LandmarkObservationArray_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id(d.frames.base);
+  for (const auto& s : r.sightings) {
+    ddslam_msgs::msg::dds_::LandmarkObservation_ o;
+    o.marker_id(s.id);
+    o.range_m(s.range_m);
+    o.bearing_rad(s.bearing_rad);  // covariance left 0: unspecified, the backend's own applies
+    m.observations().push_back(o);
+  }
+  return m;
+}
+
+geometry_msgs::msg::dds_::PoseStamped_ ToMessage(const datasets::GroundTruthRecord& r) {
+  geometry_msgs::msg::dds_::PoseStamped_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id("world");
+  m.pose(msgs::ToPose(r.pose));
+  return m;
+}
+
+sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r, const datasets::Dataset& d) {
+  sensor_msgs::msg::dds_::JointState_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id(d.frames.base);
+  m.name({"wheel_left_joint", "wheel_right_joint"});
+  m.position({static_cast<double>(r.left_ticks), static_cast<double>(r.right_ticks)});  // raw counts
+  return m;
+}
+
+}  // namespace ddslam::replay

@@ -1,0 +1,110 @@
+// The DDS-free parts of a replay (see replay_plan.hpp).
+#include "replay/replay_plan.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <map>
+
+#include "common/msg_conversions.hpp"
+#include "common/topics.hpp"
+#include "image_messages.hpp"
+#include "transport/cdr.hpp"
+
+namespace ddslam::replay {
+
+Streams StreamsOf(const datasets::Dataset& dataset) {
+  using Kind = datasets::ForwardedRecord::Kind;
+  Streams s;
+  for (const auto& r : dataset.records) {
+    if (const auto* f = std::get_if<datasets::ForwardedRecord>(&r)) {  // a recording's own bytes
+      s.scans = s.scans || f->kind == Kind::kScan;
+      s.odometry = s.odometry || f->kind == Kind::kOdometry;
+      s.images = s.images || f->kind == Kind::kImage;
+      s.compressed = s.compressed || f->kind == Kind::kCompressedImage;
+      s.info = s.info || f->kind == Kind::kCameraInfo;
+    }
+    s.scans = s.scans || std::holds_alternative<datasets::LaserRecord>(r);
+    s.odometry = s.odometry || std::holds_alternative<datasets::OdometryRecord>(r);
+    s.landmarks = s.landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
+    s.ticks = s.ticks || std::holds_alternative<datasets::WheelTicksRecord>(r);
+    s.truth = s.truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
+    s.frames = s.frames || std::holds_alternative<datasets::CameraFrameRecord>(r);
+  }
+  s.recorded_mounts = !dataset.static_transforms_cdr.empty();
+  return s;
+}
+
+bool TopicWaits::Named(std::string_view topic) const {
+  return std::find(wait_for_.begin(), wait_for_.end(), topic) != wait_for_.end();
+}
+
+bool TopicWaits::WaitedFor(std::string_view topic) const {
+  if (topic == topics::kCameraGroundTruth) return false;
+  if (topic == topics::kGroundTruth || topic == topics::kTfStatic) return Named(topic);
+  return wait_for_.empty() || Named(topic);
+}
+
+std::string WaitedTopics(const Streams& s, const TopicWaits& waits) {
+  using namespace topics;
+  std::string text;
+  for (const auto& [present, topic] :
+       {std::pair{s.scans, kScanRaw}, std::pair{s.odometry, kOdomRaw}, std::pair{s.landmarks, kLandmarks},
+        std::pair{s.ticks, kJointStates}, std::pair{s.truth, kGroundTruth}, std::pair{s.mounts(), kTfStatic},
+        std::pair{s.images_out(), kCameraImage}, std::pair{s.compressed, kCameraImageCompressed},
+        std::pair{s.info_out(), kCameraInfo}}) {
+    if (present && waits.WaitedFor(topic)) text += (text.empty() ? "" : ", ") + std::string(topic);
+  }
+  return text;
+}
+
+Span SpanOf(const std::vector<datasets::Record>& records, double start_s, double duration_s) {
+  Span span;
+  if (records.empty()) return span;
+  double earliest = datasets::StampOf(records.front()), latest = earliest;
+  for (const auto& r : records) {
+    earliest = std::min(earliest, datasets::StampOf(r));
+    latest = std::max(latest, datasets::StampOf(r));
+  }
+  span.earliest_s = earliest;
+  span.first_s = earliest + start_s;
+  span.last_s = duration_s > 0 ? span.first_s + duration_s : latest;
+  return span;
+}
+
+void MergeGroundTruth(datasets::Dataset& dataset) {
+  if (dataset.ground_truth.empty()) return;
+  std::vector<datasets::Record> merged;
+  merged.reserve(dataset.records.size() + dataset.ground_truth.size());
+  std::merge(dataset.records.begin(), dataset.records.end(), dataset.ground_truth.begin(), dataset.ground_truth.end(),
+             std::back_inserter(merged), [](const datasets::Record& a, const datasets::Record& b) {
+               return datasets::StampOf(a) < datasets::StampOf(b);
+             });
+  dataset.records = std::move(merged);
+}
+
+tf2_msgs::msg::dds_::TFMessage_ MountTransforms(const datasets::Dataset& log, const Streams& streams) {
+  const double first_stamp_s = log.records.empty() ? 0.0 : datasets::StampOf(log.records.front());
+  tf2_msgs::msg::dds_::TFMessage_ mounts;
+  if (streams.recorded_mounts) {
+    std::map<std::string, geometry_msgs::msg::dds_::TransformStamped_> by_child;
+    for (const auto& cdr : log.static_transforms_cdr) {
+      tf2_msgs::msg::dds_::TFMessage_ recorded;
+      if (!transport::DeserializeCdr(cdr->data(), cdr->size(), recorded)) continue;  // checked when read
+      for (const auto& t : recorded.transforms()) by_child[t.child_frame_id()] = t;
+    }
+    for (const auto& [child, t] : by_child) mounts.transforms().push_back(t);
+  } else if (streams.scans) {
+    mounts = msgs::ToTfMessage(
+        msgs::ToTransform(msgs::ToTime(first_stamp_s), log.frames.base, log.frames.laser, log.laser_mount));
+  }
+  if (streams.frames && !streams.recorded_mounts) {
+    const datasets::SimulatedCamera& c = log.simulation->camera;
+    const tf2_msgs::msg::dds_::TFMessage_ camera_mount =
+        camera::CameraMountTransforms(first_stamp_s, log.frames.base, kCameraFrame, kOpticalFrame, c.mount.x_m,
+                                      c.mount.y_m, c.height_m, c.mount.yaw_rad);
+    for (const auto& t : camera_mount.transforms()) mounts.transforms().push_back(t);
+  }
+  return mounts;
+}
+
+}  // namespace ddslam::replay

@@ -1,0 +1,56 @@
+// The replay graph's settings for one run (see graph_overrides.hpp).
+#include "run/graph_overrides.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace ddslam::run {
+
+int ChooseDomain(const RunOptions& o, const char* domain_env, int pid) {
+  if (o.domain) return *o.domain;
+  return domain_env != nullptr ? std::atoi(domain_env) : 101 + pid % 120;
+}
+
+std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummary& dataset, int domain) {
+  const bool tinyslam = o.backend == "tinyslam";
+  std::vector<std::string> overrides{"dataset=" + o.dataset,    "slam.backend=" + o.backend,
+                                     "replay.rate=lossless",    "replay.robot=" + std::to_string(o.robot_or_first()),
+                                     "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
+                                     "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
+  for (const char* topic :
+       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status",
+        "/camera/image_raw", "/camera/image_raw/compressed", "/camera/camera_info"}) {
+    overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
+  }
+  if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
+  // On a synthetic clock a robot moving 1 m between scans 0.1 s apart looks like an odometry
+  // restart to the backends' speed check, which then drops the odometry and the scans waiting for it.
+  // Sorted by stamp, a pose logged late stands among later ones: a jump the speed check would take
+  // for a restarted source (and act on as the two topics' messages happen to interleave), where a log
+  // at rest has no source to restart.
+  if (dataset.synthetic_clock || dataset.reordered) {
+    overrides.push_back(tinyslam ? "tinyslam.odom_max_speed_mps=0" : "fastslam.odom_max_speed_mps=0");
+  }
+  // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
+  // the laser mount included.
+  overrides.push_back(tinyslam ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
+                               : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
+                                 "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
+  if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
+  if (o.laser_mount) {
+    char mount[96];
+    std::snprintf(mount, sizeof mount, "replay.laser_mount=%.9g,%.9g,%.9g", o.laser_mount->x_m, o.laser_mount->y_m,
+                  o.laser_mount->yaw_rad);
+    overrides.push_back(mount);
+  }
+  if (!o.scan_topic.empty()) overrides.push_back("replay.scan_topic=" + o.scan_topic);
+  if (!o.odom_topic.empty()) overrides.push_back("replay.odom_topic=" + o.odom_topic);
+  if (!o.image_topic.empty()) overrides.push_back("replay.image_topic=" + o.image_topic);
+  // Recording: the replay also waits for the recorder on each input topic, so nothing is sent before it listens.
+  if (o.record) overrides.push_back("replay.wait_subscribers=2");
+  overrides.push_back(tinyslam ? "tinyslam.process_every_scan=true" : "fastslam.process_every_message=true");
+  overrides.insert(overrides.end(), o.sets.begin(), o.sets.end());
+  return overrides;
+}
+
+}  // namespace ddslam::run

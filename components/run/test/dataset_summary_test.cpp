@@ -1,0 +1,43 @@
+// A dataset as a run sees it, on the bundled data: what each backend accounts for, the references.
+#include "run/dataset_summary.hpp"
+
+#include <gtest/gtest.h>
+
+namespace ddslam::run {
+namespace {
+
+const std::string kData = std::string(DDSLAM_SOURCE_ROOT) + "/tests/data";
+
+TEST(DatasetSummary, TinyslamAccountsForEveryScanOfACarmenLog) {
+  RunOptions o;
+  o.dataset = kData + "/carmen/intel-first100.clf.gz";
+  const DatasetSummary d = Summarise(o, /*keep_scans=*/true);
+  EXPECT_EQ(d.format_name, "carmen");
+  EXPECT_EQ(d.events, 100u);
+  EXPECT_EQ(d.event_name, "scans");
+  EXPECT_FALSE(d.grid_for_fastslam);
+  EXPECT_EQ(d.scans.size(), 100u);  // no reference: kept for scan consistency
+  EXPECT_FALSE(d.dead_reckoning.empty());
+  EXPECT_GT(d.last_s, d.first_s);
+}
+
+TEST(DatasetSummary, FastslamAccountsForOdometryAndSightingsAndHasTheLandmarksTruth) {
+  RunOptions o;
+  o.dataset = kData + "/mrclam/Dataset6";
+  o.backend = "fastslam";
+  const DatasetSummary d = Summarise(o, false);
+  EXPECT_EQ(d.event_name, "odometry + sighting messages");
+  EXPECT_GT(d.events, 1000u);
+  EXPECT_FALSE(d.ground_truth.empty());
+  EXPECT_EQ(d.landmarks.size(), 15u);
+}
+
+TEST(DatasetSummary, NothingForTheBackendIsAnError) {
+  RunOptions o;
+  o.dataset = kData + "/carmen/intel-first100.clf.gz";
+  o.backend = "fastslam";  // a log with no sightings and so no grid for fastslam
+  EXPECT_THROW(Summarise(o, false), datasets::DatasetError);
+}
+
+}  // namespace
+}  // namespace ddslam::run
