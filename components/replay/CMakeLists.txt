@@ -3,7 +3,7 @@
 ddslam_add_library(ddslam_replay
   SOURCES src/replay_config.cpp src/dataset_source.cpp src/record_messages.cpp src/replay_plan.cpp
           src/dataset_replay.cpp src/image_replay.cpp src/replay_process.cpp
-  PUBLIC_DEPS ddslam_keys ddslam_runtime ddslam_datasets ddslam_bag_dataset ddslam_msg_conversions ddslam_sim_camera
+  PUBLIC_DEPS ddslam_keys ddslam_runtime ddslam_datasets ddslam_rosbag ddslam_bag_dataset ddslam_msg_conversions ddslam_sim_camera
               ddslam_image_messages ddslam_camera_io)
 ddslam_add_executable(replay SOURCES node/main.cpp DEPS ddslam_replay)
 

@@ -7,6 +7,7 @@
 
 #include "common/component.hpp"
 #include "common/topics.hpp"
+#include "nav_msgs.h"
 #include "replay/replay.hpp"
 #include "sensor_msgs.h"
 #include "tf2_msgs.h"
@@ -28,14 +29,14 @@ TEST(Replayer, ALosslessReplayReachesItsSubscriberWholeWithTheMountFirst) {
   transport::Node receiver(Loopback(212));
   std::atomic<int> scans{0}, odometry{0}, mounts{0}, scans_before_mount{0};
   receiver.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(topics::kTfStatic, transport::QosProfile::kLatched,
-                                                      [&](const auto&) { ++mounts; });
+                                                      [&](const auto&, const auto&) { ++mounts; });
   receiver.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(topics::kScanRaw, transport::QosProfile::kLossless,
-                                                         [&](const auto&) {
+                                                         [&](const auto&, const auto&) {
                                                            if (mounts == 0) ++scans_before_mount;
                                                            ++scans;
                                                          });
   receiver.Subscribe<nav_msgs::msg::dds_::Odometry_>(topics::kOdomRaw, transport::QosProfile::kLossless,
-                                                     [&](const auto&) { ++odometry; });
+                                                     [&](const auto&, const auto&) { ++odometry; });
   std::thread spinning([&] { receiver.Spin(); });
   ReplayConfig config;
   config.dataset = kIntel100;

@@ -34,9 +34,13 @@ TEST(DatasetSummary, FastslamAccountsForOdometryAndSightingsAndHasTheLandmarksTr
 
 TEST(DatasetSummary, NothingForTheBackendIsAnError) {
   RunOptions o;
-  o.dataset = kData + "/carmen/intel-first100.clf.gz";
-  o.backend = "fastslam";  // a log with no sightings and so no grid for fastslam
-  EXPECT_THROW(Summarise(o, false), datasets::DatasetError);
+  o.dataset = kData + "/mrclam/Dataset6";  // sightings and odometry, no scans for tinyslam
+  try {
+    Summarise(o, false);
+    ADD_FAILURE() << "no error";
+  } catch (const datasets::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing for tinyslam in it (0 scans"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
