@@ -35,7 +35,9 @@ endfunction()
 
 ddslam_add_fuzz_target(cdr_walker DEPS ddslam_transport)
 ddslam_add_fuzz_target(dataset DEPS ddslam_datasets)
-ddslam_add_fuzz_target(config DEPS ddslam_datasets ddslam_runtime ddslam_tinyslam_node_config ddslam_fastslam_node_config)
+ddslam_add_fuzz_target(config DEPS ddslam_datasets ddslam_runtime ddslam_tinyslam_node_config ddslam_fastslam_node_config
+                       ddslam_lidar_ingest_node_config ddslam_odometry_node_config ddslam_aruco_node_config
+                       ddslam_camera_node_config ddslam_map_server_node_config ddslam_bridge_node_config ddslam_replay)
 ddslam_add_fuzz_target(map_file DEPS ddslam_map_io)
 ddslam_add_fuzz_target(launch_graph DEPS ddslam_launcher)
 ddslam_add_fuzz_target(rosbag DEPS ddslam_bag_dataset ddslam_rosbag)

@@ -5,7 +5,6 @@
 #include <cstdlib>
 
 #include "aruco/dictionary.hpp"
-#include "aruco_keys.hpp"
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
 
@@ -134,9 +133,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "aruco"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("aruco", "ArUco marker detection: images in, range/bearing sightings out", NodeKeys());
-}
 
 }  // namespace ddslam::aruco

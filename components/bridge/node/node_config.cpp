@@ -3,7 +3,6 @@
 
 #include <arpa/inet.h>
 
-#include "bridge_keys.hpp"
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
 
@@ -46,9 +45,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "bridge"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("bridge", "Foxglove WebSocket bridge and web view of the DDS topics", NodeKeys());
-}
 
 }  // namespace ddslam::bridge

@@ -2,7 +2,6 @@
 // (docs/camera.md).
 #include "node_config.hpp"
 
-#include "camera_keys.hpp"
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
 
@@ -73,10 +72,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "camera"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("camera", "Camera driver: a V4L2 device, a video file or an image folder to image topics",
-                       NodeKeys());
-}
 
 }  // namespace ddslam::camera

@@ -5,7 +5,6 @@
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
 #include "fastslam/config_keys.hpp"
-#include "fastslam_keys.hpp"
 
 namespace ddslam::fastslam {
 namespace {
@@ -99,9 +98,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "fastslam"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("fastslam", "FastSLAM 1.0 with known correspondences, one EKF per landmark", NodeKeys());
-}
 
 }  // namespace ddslam::fastslam

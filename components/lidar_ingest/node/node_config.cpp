@@ -5,7 +5,6 @@
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
 #include "lidar_ingest/serial_port.hpp"
-#include "lidar_ingest_keys.hpp"
 
 namespace ddslam::lidar_ingest {
 namespace {
@@ -125,10 +124,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "lidar_ingest"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("lidar_ingest", "Laser scans in (a topic, an LDS-01 or a Hokuyo URG), filtered and retimed out",
-                       NodeKeys());
-}
 
 }  // namespace ddslam::lidar_ingest

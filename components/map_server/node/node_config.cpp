@@ -3,7 +3,6 @@
 
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
-#include "map_server_keys.hpp"
 
 namespace ddslam::map_server {
 
@@ -44,9 +43,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "map_server"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("map_server", "Map server: the latest map latched, saved as nav2 map.yaml + PGM", NodeKeys());
-}
 
 }  // namespace ddslam::map_server

@@ -3,7 +3,6 @@
 
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
-#include "odometry_keys.hpp"
 
 namespace ddslam::odometry {
 namespace {
@@ -56,10 +55,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "odometry"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("odometry", "Odometry: pose passthrough, twist integration or differential-drive wheel ticks",
-                       NodeKeys());
-}
 
 }  // namespace ddslam::odometry

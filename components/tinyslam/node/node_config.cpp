@@ -4,7 +4,6 @@
 #include "common/component.hpp"
 #include "common/key_loader.hpp"
 #include "tinyslam/config_keys.hpp"
-#include "tinyslam_keys.hpp"
 
 namespace ddslam::tinyslam {
 
@@ -46,9 +45,5 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
 }
 
 NodeConfig LoadNodeConfig(const ConfigTree& tree) { return LoadKeys(NodeKeys(), tree, "tinyslam"); }
-
-keys::ComponentKeys DeclaredKeys() {
-  return keys::Declare("tinyslam", "tinySLAM: single-hypothesis grid SLAM with loop closure", NodeKeys());
-}
 
 }  // namespace ddslam::tinyslam

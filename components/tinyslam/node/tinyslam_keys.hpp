@@ -1,10 +1,4 @@
 #pragma once
-// The tinyslam process's keys with their defaults, under a name of its own so that one program (the
-// CLI's `ddslam config`) can list every process's.
-#include "keys/key_set.hpp"
-
-namespace ddslam::tinyslam {
-
-keys::ComponentKeys DeclaredKeys();
-
-}  // namespace ddslam::tinyslam
+// The tinyslam process's Config and its declared keys (NodeKeys) under a name of its own, for a
+// program that lists several processes' keys (`ddslam config`, the config fuzz target).
+#include "node_config.hpp"  // this directory's

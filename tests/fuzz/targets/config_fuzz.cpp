@@ -6,13 +6,21 @@
 #include <sstream>
 #include <string>
 
+#include "aruco_keys.hpp"
+#include "bridge_keys.hpp"
+#include "camera_keys.hpp"
 #include "common/component.hpp"
 #include "common/config.hpp"
-#include "components/fastslam/node/node_config.hpp"
-#include "components/tinyslam/node/node_config.hpp"
+#include "common/key_loader.hpp"
 #include "datasets/records.hpp"
 #include "datasets/simulator.hpp"
+#include "fastslam_keys.hpp"
 #include "fuzz_support.hpp"
+#include "lidar_ingest_keys.hpp"
+#include "map_server_keys.hpp"
+#include "odometry_keys.hpp"
+#include "replay/replay_config.hpp"
+#include "tinyslam_keys.hpp"
 
 namespace {
 
@@ -47,6 +55,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Read([&] { (void)LoadTransportConfig(tree); });
   Read([&] { (void)tinyslam::LoadNodeConfig(tree); });
   Read([&] { (void)fastslam::LoadNodeConfig(tree); });
+  Read([&] { (void)lidar_ingest::LoadNodeConfig(tree); });
+  Read([&] { (void)odometry::LoadNodeConfig(tree); });
+  Read([&] { (void)aruco::LoadNodeConfig(tree); });
+  Read([&] { (void)camera::LoadNodeConfig(tree); });
+  Read([&] { (void)map_server::LoadNodeConfig(tree); });
+  Read([&] { (void)bridge::LoadNodeConfig(tree); });
+  Read([&] { (void)LoadKeys(replay::ReplayKeys(), tree, "replay"); });
   Read([&] {
     const datasets::SimulationConfig world = datasets::LoadSimulationConfig(tree);
     const double scans = world.duration_s * world.scan_rate_hz;
