@@ -1,7 +1,4 @@
 # Integration and end-to-end tests: real processes over real DDS, each test on its own domain id.
-add_library(ddslam_test_support STATIC support/child_process.cpp)
-target_include_directories(ddslam_test_support PUBLIC support)
-ddslam_set_warnings(ddslam_test_support)
 
 ddslam_add_executable(ddslam_scan_peer SOURCES support/scan_peer.cpp DEPS ddslam_runtime)
 

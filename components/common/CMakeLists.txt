@@ -10,7 +10,7 @@ ddslam_add_library(ddslam_checkpoint SOURCES src/checkpoint_file.cpp PUBLIC_DEPS
 ddslam_add_library(ddslam_runtime SOURCES src/component.cpp PUBLIC_DEPS ddslam_config ddslam_log ddslam_transport ddslam_grid)
 
 if(BUILD_TESTING)
-  ddslam_add_gtest(common_config_test SOURCES test/config_test.cpp test/key_loader_test.cpp DEPS ddslam_config LABELS unit)
+  ddslam_add_gtest(common_config_test SOURCES test/config_test.cpp test/key_loader_test.cpp DEPS ddslam_config ddslam_test_files LABELS unit)
   ddslam_add_gtest(common_checkpoint_test SOURCES test/checkpoint_file_test.cpp DEPS ddslam_checkpoint LABELS unit)
   ddslam_add_gtest(common_duration_summary_test SOURCES test/duration_summary_test.cpp DEPS ddslam_duration_summary
                    LABELS unit)

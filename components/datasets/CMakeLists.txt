@@ -7,7 +7,7 @@ ddslam_add_library(ddslam_sim_camera SOURCES src/camera_renderer.cpp PUBLIC_DEPS
 
 if(BUILD_TESTING)
   ddslam_add_gtest(datasets_test SOURCES test/carmen_test.cpp test/coreslam_test.cpp test/mrclam_test.cpp
-                   test/simulator_test.cpp test/stamp_order_test.cpp test/synthetic_clock_test.cpp test/relations_file_test.cpp DEPS ddslam_datasets ddslam_config LABELS unit)
+                   test/simulator_test.cpp test/stamp_order_test.cpp test/synthetic_clock_test.cpp test/relations_file_test.cpp DEPS ddslam_test_files ddslam_datasets ddslam_config LABELS unit)
 endif()
 if(BUILD_TESTING)
   ddslam_add_gtest(sim_camera_test SOURCES test/camera_renderer_test.cpp DEPS ddslam_sim_camera ddslam_config

@@ -13,8 +13,7 @@ ddslam_add_executable(fastslam SOURCES node/main.cpp node/fastslam_node.cpp
 if(BUILD_TESTING)
   ddslam_add_gtest(fastslam_test SOURCES test/landmark_map_test.cpp test/models_test.cpp test/resampling_test.cpp
                    test/fast_slam_test.cpp test/event_merger_test.cpp test/particle_grid_test.cpp
-                   ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
-                   DEPS ddslam_fastslam ddslam_tinyslam LABELS unit)
+                   DEPS ddslam_fastslam ddslam_synthetic_world LABELS unit)
   ddslam_add_gtest(fastslam_checkpoint_test SOURCES test/checkpoint_test.cpp DEPS ddslam_fastslam_node_config LABELS unit)
   ddslam_add_gtest(fastslam_node_config_test SOURCES test/node_config_test.cpp DEPS ddslam_fastslam_node_config
                    LABELS unit)

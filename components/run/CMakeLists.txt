@@ -9,6 +9,6 @@ target_compile_definitions(ddslam_run PRIVATE DDSLAM_SOURCE_ROOT="${PROJECT_SOUR
 
 if(BUILD_TESTING)
   ddslam_add_gtest(run_test SOURCES test/graph_overrides_test.cpp test/dataset_summary_test.cpp
-                   test/run_report_test.cpp DEPS ddslam_run LABELS unit)
+                   test/run_report_test.cpp DEPS ddslam_run ddslam_test_files LABELS unit)
   target_compile_definitions(run_test PRIVATE DDSLAM_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
 endif()

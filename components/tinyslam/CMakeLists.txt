@@ -6,9 +6,9 @@ ddslam_add_library(ddslam_tinyslam
   PUBLIC_DEPS ddslam_grid ddslam_keys ddslam_posegraph Eigen3::Eigen Threads::Threads)
 
 if(BUILD_TESTING)
-  ddslam_add_gtest(tinyslam_test SOURCES test/synthetic_world.cpp test/scan_matcher_test.cpp
+  ddslam_add_gtest(tinyslam_test SOURCES test/scan_matcher_test.cpp
                    test/scan_inserter_test.cpp test/tiny_slam_test.cpp test/odometry_buffer_test.cpp test/scan_pairing_test.cpp test/deskew_test.cpp
-                   test/odometry_fusion_test.cpp test/drift_covariance_test.cpp test/correlative_matcher_test.cpp test/loop_closure_test.cpp test/localization_test.cpp test/local_submaps_test.cpp DEPS ddslam_tinyslam LABELS unit)
+                   test/odometry_fusion_test.cpp test/drift_covariance_test.cpp test/correlative_matcher_test.cpp test/loop_closure_test.cpp test/localization_test.cpp test/local_submaps_test.cpp DEPS ddslam_tinyslam ddslam_synthetic_world LABELS unit)
 endif()
 
 # The process's configuration reader, shared with tools/bench/tinyslam_offline.
@@ -24,9 +24,8 @@ ddslam_add_executable(tinyslam SOURCES node/main.cpp node/tinyslam_node.cpp node
                            ddslam_duration_summary)
 
 if(BUILD_BENCHMARKS)
-  ddslam_add_executable(tinyslam_scan_update_bench SOURCES bench/scan_update_bench.cpp test/synthetic_world.cpp
-                        DEPS ddslam_tinyslam benchmark::benchmark)
-  target_include_directories(tinyslam_scan_update_bench PRIVATE test)
+  ddslam_add_executable(tinyslam_scan_update_bench SOURCES bench/scan_update_bench.cpp
+                        DEPS ddslam_tinyslam ddslam_synthetic_world benchmark::benchmark)
   ddslam_add_executable(tinyslam_checkpoint_bench SOURCES bench/checkpoint_bench.cpp
                         DEPS ddslam_tinyslam_node_config benchmark::benchmark)
 endif()

@@ -25,4 +25,14 @@ std::vector<std::string> SplitParts(const uint8_t* data, size_t size, size_t max
 // (to see what a seed reaches), else nothing.
 void Rejected(const std::exception& error);
 
+// Takes the input's first byte as the selector of the target's variant (format, options); false
+// for an empty input.
+inline bool TakeSelector(const uint8_t*& data, size_t& size, uint8_t& selector) {
+  if (size < 1) return false;
+  selector = data[0];
+  ++data;
+  --size;
+  return true;
+}
+
 }  // namespace ddslam::fuzz

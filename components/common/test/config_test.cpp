@@ -6,14 +6,12 @@
 #include <cstdio>
 #include <fstream>
 
+#include "temp_files.hpp"
+
 namespace ddslam {
 namespace {
 
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::WriteTemp;
 
 std::string ErrorOf(const std::function<void()>& f) {
   try {

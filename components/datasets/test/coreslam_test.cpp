@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "datasets/dataset.hpp"
+#include "temp_files.hpp"
 
 namespace ddslam::datasets {
 namespace {
@@ -29,11 +30,7 @@ std::vector<std::string> FixtureLines() {
   return lines;
 }
 
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using ddslam::testing::WriteTemp;
 
 TEST(Coreslam, ReadsTicksAndRangesOfEveryLine) {
   const CoreslamLog log = ReadCoreslam(Fixture());

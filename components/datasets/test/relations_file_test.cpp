@@ -6,13 +6,14 @@
 
 #include <fstream>
 
+#include "temp_files.hpp"
+
 namespace ddslam::datasets {
 namespace {
 
 // A fresh directory under the test's temp dir with `files` in it (empty files).
 std::string DirWith(const std::string& name, const std::vector<std::string>& files) {
-  const std::string dir = ::testing::TempDir() + "relations_" + name;
-  mkdir(dir.c_str(), 0755);
+  const std::string dir = ddslam::testing::TempSubdir("relations_" + name);
   for (const std::string& f : files) std::ofstream(dir + "/" + f) << "\n";
   return dir;
 }

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <random>
 
-#include "../../tinyslam/test/synthetic_world.hpp"
 #include "fastslam/fast_slam.hpp"
+#include "synthetic_world.hpp"
 
 namespace ddslam::fastslam {
 namespace {

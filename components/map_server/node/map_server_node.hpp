@@ -35,15 +35,14 @@ class MapServerNode {
   void SaveConfigured(const char* why);
   void OnMap(const OccupancyGridMsg& m);
   void OnSaveRequest(const ddslam_msgs::msg::dds_::SaveMapRequest_& request);
-  grid::SavedMapFiles Save(const std::string& prefix, grid::MapMode mode) const;
-  // Whether `m`, of another session than the served map, may replace it (warns either way).
-  bool AcceptSession(const OccupancyGridMsg& m);
+  // Says what became of a map the store did not simply serve.
+  void ReportSession(Offered verdict, double served_s, double offered_s, const std::string& archive_note,
+                     int served_width, int served_height);
 
   const Config& config_;
   std::unique_ptr<transport::Publisher<OccupancyGridMsg>> map_pub_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SaveMapResponse_>> response_pub_;
-  std::optional<OccupancyGridMsg> newest_;
-  bool newest_from_file_ = false;            // loaded from load_map_yaml: any SLAM session replaces it
+  MapStore store_;                           // the served map (map_server/map_store.hpp)
   std::optional<double> ignored_session_s_;  // on_new_session: keep, the session warned about
   uint64_t maps_received_ = 0;
   uint64_t maps_rejected_ = 0;  // malformed maps dropped

@@ -16,29 +16,14 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
                 TopicKind())
           .Text("frame_id", &N::frame_id, "The frame of a map loaded from a file.", FrameKind())
           .Text("load_map_yaml", &N::load_map_yaml, "A nav2 map.yaml to publish at start (\"\": none).")
-          .Text("save_prefix", &N::save_prefix,
-                "PREFIX(.yaml, .pgm) of periodic and shutdown saves (\"\": on request only).")
           .Flag("save_on_shutdown", &N::save_on_shutdown, "Save to save_prefix at shutdown.")
           .Number("save_period_s", &N::save_period_s, Range::Closed(0.0, 1e6), "s",
                   "Wall-clock period of saves to save_prefix (0: off).")
-          .Choice(
-              "mode", &N::mode,
-              {{"trinary", grid::MapMode::kTrinary}, {"scale", grid::MapMode::kScale}, {"raw", grid::MapMode::kRaw}},
-              "How saved maps encode cells (a request may name its own; nav2's modes).")
-          .Number("occupied_thresh", &N::occupied_thresh, Range::Closed(0.0, 1.0), "",
-                  "Cells at least this likely occupied are saved occupied.")
-          .Number("free_thresh", &N::free_thresh, Range::Closed(0.0, 1.0), "",
-                  "Cells at most this likely occupied are saved free (docs/map_server.md).")
-          .Choice(
-              "on_new_session", &N::on_new_session,
-              {{"replace", N::NewSession::kReplace}, {"keep", N::NewSession::kKeep}},
-              "A map of a newer SLAM session: replace (the served map saved to PREFIX-session-START first) or keep.")
+          .Include(&N::store, StoreKeys())
           .Text("request_topic", &N::request_topic, "Save requests (nav2's map_saver, over DDS).", TopicKind())
           .Text("response_topic", &N::response_topic, "Save responses.", TopicKind())
-          .Require("free_thresh", "must be less than occupied_thresh",
-                   [](const N& c) { return c.free_thresh < c.occupied_thresh; })
           .Require("save_period_s", "needs save_prefix",
-                   [](const N& c) { return c.save_period_s == 0 || !c.save_prefix.empty(); });
+                   [](const N& c) { return c.save_period_s == 0 || !c.store.save_prefix.empty(); });
   return keys;
 }
 

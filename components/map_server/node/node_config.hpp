@@ -6,6 +6,7 @@
 #include "common/topics.hpp"
 #include "grid/map_io.hpp"
 #include "keys/key_set.hpp"
+#include "map_server/map_store.hpp"
 
 namespace ddslam::map_server {
 
@@ -14,15 +15,9 @@ struct NodeConfig {
   std::string output_topic = std::string(topics::kMap);
   std::string frame_id = "map";
   std::string load_map_yaml;
-  std::string save_prefix;
   bool save_on_shutdown = true;
   double save_period_s = 0.0;
-  grid::MapMode mode = grid::MapMode::kTrinary;
-  double occupied_thresh = 0.65;
-  double free_thresh = 0.25;
-  // A map of a newer SLAM session than the served one: replace (saving the served map first when
-  // save_prefix is set) or keep serving the old one.
-  enum class NewSession { kReplace, kKeep } on_new_session = NewSession::kReplace;
+  StorePolicy store;  // save_prefix, mode, thresholds, on_new_session
   std::string request_topic = std::string(topics::kSaveMapRequest);
   std::string response_topic = std::string(topics::kSaveMapResponse);
 };

@@ -8,15 +8,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "temp_files.hpp"
+
 namespace ddslam::run {
 namespace {
 
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ddslam::testing::ReadAll;
+using ddslam::testing::TempSubdir;
 
 TEST(RunReport, AnEstimateOnTheGroundTruthScoresZeroAndEveryFileIsWritten) {
   RunRecord r;
@@ -33,8 +31,7 @@ TEST(RunReport, AnEstimateOnTheGroundTruthScoresZeroAndEveryFileIsWritten) {
     r.update_times_s.push_back(0.001 * (1 + i % 5));
   }
   r.trajectory = r.ground_truth;
-  const std::string dir = ::testing::TempDir() + "run_report";
-  mkdir(dir.c_str(), 0755);
+  const std::string dir = TempSubdir("run_report");
   testing::internal::CaptureStdout();
   EXPECT_EQ(WriteRunResults(r, "", dir), 0);
   const std::string summary = testing::internal::GetCapturedStdout();
@@ -53,8 +50,7 @@ TEST(RunReport, AnEstimateOnTheGroundTruthScoresZeroAndEveryFileIsWritten) {
 TEST(RunReport, ARecordWithNoReferenceSaysSo) {
   RunRecord r;
   r.trajectory = {{0, {0, 0, 0}}, {1, {1, 0, 0}}};
-  const std::string dir = ::testing::TempDir() + "run_report_none";
-  mkdir(dir.c_str(), 0755);
+  const std::string dir = TempSubdir("run_report_none");
   testing::internal::CaptureStdout();
   EXPECT_EQ(WriteRunResults(r, "", dir), 0);
   EXPECT_NE(testing::internal::GetCapturedStdout().find("the dataset has no reference next to it"), std::string::npos);

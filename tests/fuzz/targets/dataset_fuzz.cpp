@@ -12,10 +12,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace ddslam;
-  if (size < 1) return 0;
-  const uint8_t selector = data[0];
-  ++data;
-  --size;
+  uint8_t selector = 0;
+  if (!fuzz::TakeSelector(data, size, selector)) return 0;
   datasets::DatasetOptions options;
   options.skip_bad_lines = (selector & 0x80) != 0;
   std::string path;
