@@ -19,10 +19,9 @@ ddslam_add_gtest(integration_shutdown_test SOURCES integration/shutdown_test.cpp
 add_dependencies(integration_shutdown_test ddslam_scan_peer)
 
 ddslam_add_gtest(integration_tinyslam_process_test
-                 SOURCES integration/tinyslam_process_test.cpp ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
-                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_tinyslam
+                 SOURCES integration/tinyslam_process_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_synthetic_world
                  LABELS integration TIMEOUT 120)
-target_include_directories(integration_tinyslam_process_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
 add_dependencies(integration_tinyslam_process_test tinyslam)
 
 ddslam_add_gtest(integration_fastslam_process_test SOURCES integration/fastslam_process_test.cpp
@@ -39,10 +38,9 @@ ddslam_add_gtest(integration_map_server_test SOURCES integration/map_server_test
 add_dependencies(integration_map_server_test map_server ddslam)
 
 ddslam_add_gtest(integration_launcher_test
-                 SOURCES integration/launcher_test.cpp ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
-                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_tinyslam
+                 SOURCES integration/launcher_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_synthetic_world
                  LABELS integration TIMEOUT 120)
-target_include_directories(integration_launcher_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
 add_dependencies(integration_launcher_test ddslam tinyslam map_server)
 
 ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
@@ -65,10 +63,9 @@ ddslam_set_warnings(ddslam_stock_reader)
 
 # bringup/robot.yaml on ROS 2's default discovery, each case in a network namespace of its own.
 ddslam_add_gtest(integration_robot_graph_test
-                 SOURCES integration/robot_graph_test.cpp ${PROJECT_SOURCE_DIR}/components/tinyslam/test/synthetic_world.cpp
-                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_map_io ddslam_tinyslam
+                 SOURCES integration/robot_graph_test.cpp
+                 DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_map_io ddslam_synthetic_world
                  LABELS integration TIMEOUT 180 NETNS)
-target_include_directories(integration_robot_graph_test PRIVATE ${PROJECT_SOURCE_DIR}/components/tinyslam/test)
 add_dependencies(integration_robot_graph_test ddslam tinyslam fastslam lidar_ingest odometry map_server camera aruco bridge
                  ddslam_stock_reader)
 

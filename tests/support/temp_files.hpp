@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-namespace ddslam::testing {
+namespace ddslam::test_files {
 
 // TempDir()/name holding `text`; returns its path.
 inline std::string WriteTemp(const std::string& name, const std::string& text) {
@@ -32,4 +32,4 @@ inline std::string TempSubdir(const std::string& name) {
   return dir;
 }
 
-}  // namespace ddslam::testing
+}  // namespace ddslam::test_files

@@ -11,7 +11,7 @@
 namespace ddslam {
 namespace {
 
-using testing::WriteTemp;
+using test_files::WriteTemp;
 
 std::string ErrorOf(const std::function<void()>& f) {
   try {

@@ -30,7 +30,7 @@ std::vector<std::string> FixtureLines() {
   return lines;
 }
 
-using ddslam::testing::WriteTemp;
+using ddslam::test_files::WriteTemp;
 
 TEST(Coreslam, ReadsTicksAndRangesOfEveryLine) {
   const CoreslamLog log = ReadCoreslam(Fixture());

@@ -13,7 +13,7 @@ namespace {
 
 // A fresh directory under the test's temp dir with `files` in it (empty files).
 std::string DirWith(const std::string& name, const std::vector<std::string>& files) {
-  const std::string dir = ddslam::testing::TempSubdir("relations_" + name);
+  const std::string dir = ddslam::test_files::TempSubdir("relations_" + name);
   for (const std::string& f : files) std::ofstream(dir + "/" + f) << "\n";
   return dir;
 }

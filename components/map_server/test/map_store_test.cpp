@@ -24,7 +24,7 @@ ServedMap MapOf(int8_t value, double stamp_s, double session_s) {
   return m;
 }
 
-std::string TempDir(const std::string& name) { return ddslam::testing::TempSubdir("map_store_" + name); }
+std::string TempDir(const std::string& name) { return ddslam::test_files::TempSubdir("map_store_" + name); }
 
 bool Exists(const std::string& path) { return std::ifstream(path).good(); }
 

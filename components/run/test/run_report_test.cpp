@@ -13,8 +13,8 @@
 namespace ddslam::run {
 namespace {
 
-using ddslam::testing::ReadAll;
-using ddslam::testing::TempSubdir;
+using ddslam::test_files::ReadAll;
+using ddslam::test_files::TempSubdir;
 
 TEST(RunReport, AnEstimateOnTheGroundTruthScoresZeroAndEveryFileIsWritten) {
   RunRecord r;
