@@ -28,16 +28,22 @@ for arg in "$@"; do
   esac
 done
 
+# What the processes and the CLI need to build and run ...
 packages=(
   build-essential cmake ninja-build pkg-config
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libceres-dev
-  zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev clang-format
-  iproute2 iptables util-linux openssl
-  chromium
+  zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev openssl
 )
+# ... and what only the tests and benchmarks need (GoogleTest, Google Benchmark, Ceres as the pose
+# graph's reference solver, clang-format, network namespaces and faults, headless Chromium for the
+# bridge's page): --processes leaves them out, and configures without the tests and benchmarks.
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev libceres-dev clang-format
+  iproute2 iptables util-linux chromium
+)
+((processes_only)) || packages+=("${test_packages[@]}")
 # The fuzz build: clang with its libFuzzer runtime.
 ((fuzz)) && packages+=(clang libclang-rt-14-dev)
 
@@ -66,7 +72,9 @@ fi
 # The independent checkers the tests run with node (tools/node/package.json, versions locked):
 # @mcap/core reads what `ddslam record` writes; @foxglove/ws-protocol talks to the bridge.
 node_dir="$repo_root/tools/node"
-if [[ ! -f "$node_dir/node_modules/.package-lock.json" || "$node_dir/package-lock.json" -nt "$node_dir/node_modules/.package-lock.json" ]]; then
+if ((processes_only)); then
+  :  # the node checkers serve the tests only
+elif [[ ! -f "$node_dir/node_modules/.package-lock.json" || "$node_dir/package-lock.json" -nt "$node_dir/node_modules/.package-lock.json" ]]; then
   if ! command -v npm >/dev/null 2>&1; then
     echo "setup.sh: npm is missing (Debian: nodejs npm); the tests read MCAP files and talk to the bridge with node" >&2
     exit 1
@@ -77,8 +85,17 @@ fi
 
 ((do_build)) || exit 0
 
+# --processes configures a new build without the tests and benchmarks (their packages may be
+# missing); a later full setup switches them on in the same build, which then reuses every object.
+with_tests=ON
+if ((processes_only)) && [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
+  with_tests=OFF
+fi
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
-  cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" "${cmake_extra[@]}" >/dev/null
+  cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
+    -DBUILD_TESTING="$with_tests" -DBUILD_BENCHMARKS="$with_tests" "${cmake_extra[@]}" >/dev/null
+elif ! ((processes_only)) && ((fuzz == 0)) && grep -q '^BUILD_TESTING:BOOL=OFF' "$build_dir/CMakeCache.txt"; then
+  cmake -S "$repo_root" -B "$build_dir" -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON "${cmake_extra[@]}" >/dev/null
 fi
 # Quiet when the build is up to date; otherwise the normal build output.
 build_target=()
