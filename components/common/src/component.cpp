@@ -79,11 +79,14 @@ void ReadTopicQos(transport::TransportConfig& config, const keys::Reader& reader
       {"state", transport::QosProfile::kState}};
   for (const auto& [topic, word] : words) {
     if (auto why = TopicKind().check(topic)) reader.Fail(key + "." + topic, *why);
-    const auto it = std::find_if(profiles.begin(), profiles.end(), [&](const auto& p) { return p.first == word; });
-    if (it == profiles.end()) {
+    const std::pair<std::string, transport::QosProfile>* profile = nullptr;
+    for (const auto& p : profiles) {
+      if (p.first == word) profile = &p;
+    }
+    if (profile == nullptr) {
       reader.Fail(key + "." + topic, "expected one of sensor, lossless, latched, state, got '" + word + "'");
     }
-    config.topic_qos[topic] = it->second;
+    config.topic_qos[topic] = profile->second;
   }
 }
 
