@@ -3,6 +3,10 @@ ddslam_add_library(ddslam_camera SOURCES src/calibration.cpp)
 ddslam_add_library(ddslam_camera_io SOURCES src/calibration_file.cpp src/image_source.cpp
                    PUBLIC_DEPS ddslam_camera opencv_core
                    PRIVATE_DEPS yaml-cpp opencv_imgcodecs opencv_imgproc opencv_videoio ddslam_config)
+# The simulated camera (OpenCV): a world's markers rendered as the camera would see them, for the
+# replay of a world with a camera (the simulator decides where the robot was, this what it saw).
+ddslam_add_library(ddslam_sim_camera SOURCES src/camera_renderer.cpp PUBLIC_DEPS ddslam_datasets ddslam_camera
+                   opencv_core PRIVATE_DEPS opencv_imgproc ddslam_aruco)
 # Image / CameraInfo messages <-> OpenCV, shared by the camera and aruco processes and the replay.
 ddslam_add_library(ddslam_image_messages SOURCES node/image_messages.cpp INCLUDE_DIR node
                    PUBLIC_DEPS ddslam_camera ddslam_msgs opencv_core PRIVATE_DEPS ddslam_msg_conversions
@@ -17,4 +21,6 @@ if(BUILD_TESTING)
                    test/image_messages_test.cpp
                    DEPS ddslam_camera_io ddslam_image_messages ddslam_msg_conversions opencv_imgcodecs opencv_videoio
                         opencv_imgproc LABELS unit)
+  ddslam_add_gtest(sim_camera_test SOURCES test/camera_renderer_test.cpp DEPS ddslam_sim_camera ddslam_config
+                   opencv_imgproc LABELS unit)
 endif()

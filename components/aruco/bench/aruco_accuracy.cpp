@@ -12,7 +12,7 @@
 
 #include "aruco/marker_detector.hpp"
 #include "aruco/marker_measurement.hpp"
-#include "datasets/camera_renderer.hpp"
+#include "camera/camera_renderer.hpp"
 
 namespace {
 
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
         std::printf("%8.1f %8.0f %9s\n", range, bearing_deg, "not_whole_in_view");
         continue;
       }
-      datasets::CameraRenderer renderer(world);
+      camera::CameraRenderer renderer(world);
       aruco::DetectorConfig config;
       if (plain) {
         config.fast = config.low_contrast_recovery = config.small_marker_upscale = config.roi_tracking = false;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "aruco/marker_detector.hpp"
-#include "datasets/camera_renderer.hpp"
+#include "camera/camera_renderer.hpp"
 
 namespace {
 
@@ -29,14 +29,14 @@ const cv::Mat& Frame(int markers) {
         datasets::SimulationConfig world;
         world.camera.enabled = true;
         world.walls = {{{3, -3}, {3, 3}}, {{-1, 2}, {3, 2}}};
-        return datasets::CameraRenderer(world).Render({});
+        return camera::CameraRenderer(world).Render({});
       }(),
       [] {
         datasets::SimulationConfig world;
         world.camera.enabled = true;
         world.walls = {{{3, -3}, {3, 3}}};
         world.landmarks[7] = {2.0, 0.3};
-        return datasets::CameraRenderer(world).Render({});
+        return camera::CameraRenderer(world).Render({});
       }(),
       cv::imread(SourcePath("tests/data/aruco/singlemarkersoriginal.jpg"), cv::IMREAD_GRAYSCALE)};
   return frames[markers == 0 ? 0 : (markers == 1 ? 1 : 2)];

@@ -12,7 +12,7 @@
 #include "aruco/dictionary.hpp"
 #include "aruco/marker_detector.hpp"
 #include "aruco/marker_measurement.hpp"
-#include "datasets/camera_renderer.hpp"
+#include "camera/camera_renderer.hpp"
 
 namespace ddslam::aruco {
 namespace {
@@ -48,7 +48,7 @@ TEST(RenderedMarkers, RangeWithinTwoPercentAndBearingWithinHalfADegreeFromHalfAM
       const auto views = datasets::VisibleMarkers(world, {});
       if (views.size() != 1 || !views[0].whole_in_frame) continue;
       ++cells;
-      const datasets::CameraRenderer renderer(world);
+      const camera::CameraRenderer renderer(world);
       for (uint64_t frame = 0; frame < 4; ++frame) {
         MarkerDetector detector({});
         datasets::CameraFrameRecord record;
@@ -69,7 +69,7 @@ TEST(RenderedMarkers, RangeWithinTwoPercentAndBearingWithinHalfADegreeFromHalfAM
 TEST(RenderedMarkers, TenCentimetreMarkersAtThreeMetresAreFoundInNinetyPercentOfFrames) {
   int found = 0, frames = 0, plain_found = 0;
   for (double bearing_deg : {-20.0, 0.0, 20.0}) {
-    const datasets::CameraRenderer renderer(OneMarker(3.0, bearing_deg * M_PI / 180, 0.1, 500));
+    const camera::CameraRenderer renderer(OneMarker(3.0, bearing_deg * M_PI / 180, 0.1, 500));
     MarkerDetector detector({}), plain(PlainOpenCv());
     for (uint64_t frame = 0; frame < 10; ++frame) {
       datasets::CameraFrameRecord record;

@@ -7,12 +7,12 @@
 #include <thread>
 #include <tuple>
 
+#include "camera/camera_renderer.hpp"
 #include "camera/image_source.hpp"
 #include "common/component.hpp"
 #include "common/msg_conversions.hpp"
 #include "common/progress_bar.hpp"
 #include "common/topics.hpp"
-#include "datasets/camera_renderer.hpp"
 #include "image_messages.hpp"
 #include "replay/dataset_source.hpp"
 #include "replay/record_messages.hpp"
@@ -113,7 +113,7 @@ class Replayer {
   const std::string log_name_;
   const Streams streams_;
   const TopicWaits waits_;
-  std::optional<datasets::CameraRenderer> renderer_;
+  std::optional<camera::CameraRenderer> renderer_;
   camera::CameraCalibration calibration_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::LaserScan_>> scans_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Odometry_>> odom_;

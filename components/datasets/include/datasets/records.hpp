@@ -47,7 +47,7 @@ struct WheelTicksRecord {
   int64_t right_ticks = 0;
 };
 
-// A simulated camera frame to render (datasets/camera_renderer.hpp): where the robot truly was,
+// A simulated camera frame to render (camera/camera_renderer.hpp): where the robot truly was,
 // how fast it turned (motion blur), and the ground truth of the frame — the markers in view and
 // their true range and bearing from base_link.
 struct CameraFrameRecord {

@@ -9,25 +9,25 @@
 #include "camera/calibration.hpp"
 #include "datasets/simulator.hpp"
 
-namespace ddslam::datasets {
+namespace ddslam::camera {
 
 // Renders the frames of one simulated world (deterministic: a frame depends on its record only).
 class CameraRenderer {
  public:
   // Throws DatasetError when the dictionary is unknown or a landmark id is not in it.
-  explicit CameraRenderer(const SimulationConfig& config);
+  explicit CameraRenderer(const datasets::SimulationConfig& config);
   // A CV_8UC1 frame (CV_8UC3 BGR when the camera is `colour`).
-  cv::Mat Render(const CameraFrameRecord& frame) const;
+  cv::Mat Render(const datasets::CameraFrameRecord& frame) const;
   // The world camera's calibration (what the camera_info of its frames says).
-  camera::CameraCalibration Calibration() const;
+  CameraCalibration Calibration() const;
 
  private:
   void DrawBackground(const grid::Pose2& camera_pose, cv::Mat& frame) const;
 
-  SimulationConfig config_;
+  datasets::SimulationConfig config_;
   std::map<int, cv::Mat> textures_;  // id -> marker with its quiet zone, CV_8UC1
   int cell_px_ = 16;
   int marker_cells_ = 8;
 };
 
-}  // namespace ddslam::datasets
+}  // namespace ddslam::camera

@@ -1,5 +1,5 @@
 // The simulated camera (see camera_renderer.hpp).
-#include "datasets/camera_renderer.hpp"
+#include "camera/camera_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,23 +8,24 @@
 
 #include "aruco/dictionary.hpp"
 
-namespace ddslam::datasets {
+namespace ddslam::camera {
 namespace {
 constexpr int kMarginCells = 2;
 }  // namespace
 
-CameraRenderer::CameraRenderer(const SimulationConfig& config) : config_(config) {
+CameraRenderer::CameraRenderer(const datasets::SimulationConfig& config) : config_(config) {
   cv::Ptr<cv::aruco::Dictionary> dictionary;
   try {
     dictionary = aruco::LoadDictionary(config.markers.dictionary);
   } catch (const std::exception& e) {
-    throw DatasetError(std::string("simulation.markers.dictionary: ") + e.what());
+    throw datasets::DatasetError(std::string("simulation.markers.dictionary: ") + e.what());
   }
   marker_cells_ = dictionary->markerSize + 2;  // the bits and the black border
   for (const auto& [id, position] : config.landmarks) {
     if (id >= dictionary->bytesList.rows) {
-      throw DatasetError("simulation.landmarks." + std::to_string(id) + ": id is not in " + config.markers.dictionary +
-                         " (ids 0.." + std::to_string(dictionary->bytesList.rows - 1) + ")");
+      throw datasets::DatasetError("simulation.landmarks." + std::to_string(id) + ": id is not in " +
+                                   config.markers.dictionary + " (ids 0.." +
+                                   std::to_string(dictionary->bytesList.rows - 1) + ")");
     }
     cv::Mat marker, texture;
     cv::aruco::drawMarker(dictionary, id, marker_cells_ * cell_px_, marker, 1);
@@ -37,7 +38,7 @@ CameraRenderer::CameraRenderer(const SimulationConfig& config) : config_(config)
 }
 
 camera::CameraCalibration CameraRenderer::Calibration() const {
-  const SimulatedCamera& k = config_.camera;
+  const datasets::SimulatedCamera& k = config_.camera;
   camera::CameraCalibration c = camera::IdealCalibration(k.width_px, k.height_px, k.fx_px, k.fy_px, k.cx_px, k.cy_px);
   c.camera_name = "simulated_camera";
   return c;
@@ -46,7 +47,7 @@ camera::CameraCalibration CameraRenderer::Calibration() const {
 // Each column sees the nearest wall along its ray: wall between its top and bottom edges (shaded
 // by distance), ceiling above, floor below.
 void CameraRenderer::DrawBackground(const grid::Pose2& cam, cv::Mat& frame) const {
-  const SimulatedCamera& k = config_.camera;
+  const datasets::SimulatedCamera& k = config_.camera;
   const double wall_top_m = config_.markers.wall_height_m - k.height_m;
   for (int u = 0; u < frame.cols; ++u) {
     const double angle = std::atan((k.cx_px - u) / k.fx_px);
@@ -60,8 +61,8 @@ void CameraRenderer::DrawBackground(const grid::Pose2& cam, cv::Mat& frame) cons
   }
 }
 
-cv::Mat CameraRenderer::Render(const CameraFrameRecord& record) const {
-  const SimulatedCamera& k = config_.camera;
+cv::Mat CameraRenderer::Render(const datasets::CameraFrameRecord& record) const {
+  const datasets::SimulatedCamera& k = config_.camera;
   cv::Mat frame(k.height_px, k.width_px, CV_8UC1);
   DrawBackground(CameraPose(config_, record.true_pose), frame);
   // The black square's outer edges in texture coordinates (pixel centres are integers, so the
@@ -69,7 +70,7 @@ cv::Mat CameraRenderer::Render(const CameraFrameRecord& record) const {
   const float q = static_cast<float>(kMarginCells * cell_px_) - 0.5f;
   const float b = static_cast<float>(cell_px_ * (marker_cells_ + kMarginCells)) - 0.5f;
   const std::vector<cv::Point2f> texture_corners = {{q, q}, {b, q}, {b, b}, {q, b}};
-  for (const MarkerView& view : VisibleMarkers(config_, record.true_pose)) {  // farthest first
+  for (const datasets::MarkerView& view : VisibleMarkers(config_, record.true_pose)) {  // farthest first
     const cv::Mat& texture = textures_.at(view.id);
     std::vector<cv::Point2f> image_corners;
     for (const auto& c : view.corners_px)
@@ -104,4 +105,4 @@ cv::Mat CameraRenderer::Render(const CameraFrameRecord& record) const {
   return out;
 }
 
-}  // namespace ddslam::datasets
+}  // namespace ddslam::camera

@@ -1,6 +1,6 @@
 // The simulated camera: what it sees (in front, facing it, not behind a wall), its ground truth,
 // deterministic frames, and the world-file errors it names.
-#include "datasets/camera_renderer.hpp"
+#include "camera/camera_renderer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +9,11 @@
 
 #include "common/config.hpp"
 
-namespace ddslam::datasets {
+namespace ddslam::camera {
 namespace {
 
-SimulationConfig WorldWithWall() {
-  SimulationConfig w;
+datasets::SimulationConfig WorldWithWall() {
+  datasets::SimulationConfig w;
   w.camera.enabled = true;
   w.walls = {{{2.0, -1.0}, {2.0, 1.0}}};  // a wall 2 m ahead, across the view
   w.landmarks[1] = {1.5, 0.0};            // a post in front of the wall
@@ -27,11 +27,11 @@ SimulationConfig WorldWithWall() {
 }
 
 TEST(SimulatedCamera, SeesWhatIsInFrontFacingItAndNotBehindAWall) {
-  const std::vector<MarkerView> views = VisibleMarkers(WorldWithWall(), {});
+  const std::vector<datasets::MarkerView> views = VisibleMarkers(WorldWithWall(), {});
   std::vector<int> ids;
-  for (const MarkerView& v : views) ids.push_back(v.id);
+  for (const datasets::MarkerView& v : views) ids.push_back(v.id);
   EXPECT_EQ(ids, (std::vector<int>{3, 1}));  // farthest first
-  const MarkerView& post = views[1];
+  const datasets::MarkerView& post = views[1];
   EXPECT_NEAR(post.truth.range_m, 1.5, 1e-12);
   EXPECT_NEAR(post.truth.bearing_rad, 0.0, 1e-12);
   EXPECT_EQ(post.truth.id, 1);
@@ -45,7 +45,7 @@ TEST(SimulatedCamera, SeesWhatIsInFrontFacingItAndNotBehindAWall) {
 
 TEST(SimulatedCamera, FramesAreDeterministicAndTheirNoiseDiffersFromFrameToFrame) {
   const CameraRenderer renderer(WorldWithWall());
-  CameraFrameRecord a, b;
+  datasets::CameraFrameRecord a, b;
   b.index = 1;
   const cv::Mat a1 = renderer.Render(a), a2 = renderer.Render(a), b1 = renderer.Render(b);
   ASSERT_EQ(a1.type(), CV_8UC1);
@@ -55,10 +55,10 @@ TEST(SimulatedCamera, FramesAreDeterministicAndTheirNoiseDiffersFromFrameToFrame
   // The post's marker is drawn: its black border around the centre at (319.5, 239.5).
   EXPECT_LT(a1.at<uint8_t>(239 - 40, 319), 40);
   // Dimmer with a lower brightness; a turning robot blurs.
-  SimulationConfig dim = WorldWithWall();
+  datasets::SimulationConfig dim = WorldWithWall();
   dim.camera.brightness = 0.3;
   EXPECT_LT(cv::mean(CameraRenderer(dim).Render(a))[0], 0.4 * cv::mean(a1)[0]);
-  CameraFrameRecord turning;
+  datasets::CameraFrameRecord turning;
   turning.true_angular_radps = 2.0;  // 2 rad/s x 10 ms x 500 px = 10 px of blur
   cv::Mat sharp_edges, blurred_edges;
   cv::Sobel(a1, sharp_edges, CV_32F, 1, 0);
@@ -71,11 +71,11 @@ TEST(SimulatedCamera, WorldFileErrorsNameTheKey) {
     ConfigTree tree;
     tree.LoadText(yaml, "world.yaml");
     try {
-      const SimulationConfig c = LoadSimulationConfig(tree);
+      const datasets::SimulationConfig c = datasets::LoadSimulationConfig(tree);
       CameraRenderer renderer(c);
     } catch (const ConfigError& e) {
       return std::string(e.what());
-    } catch (const DatasetError& e) {
+    } catch (const datasets::DatasetError& e) {
       return std::string(e.what());
     }
     return std::string();
@@ -93,15 +93,15 @@ TEST(SimulatedCamera, WorldFileErrorsNameTheKey) {
 }
 
 TEST(SimulatedCamera, AWorldWithACameraEmitsFramesWithTheirGroundTruthInsteadOfSightings) {
-  SimulationConfig w = WorldWithWall();
+  datasets::SimulationConfig w = WorldWithWall();
   w.waypoints = {{1.0, 0.0}};
   w.speed_mps = 0.0;
   w.duration_s = 2.0;
-  const SimulationOutput out = Simulate(w);
+  const datasets::SimulationOutput out = datasets::Simulate(w);
   size_t frames = 0, sightings = 0;
-  for (const Record& r : out.records) {
-    sightings += std::holds_alternative<LandmarkRecord>(r);
-    if (const auto* f = std::get_if<CameraFrameRecord>(&r)) {
+  for (const datasets::Record& r : out.records) {
+    sightings += std::holds_alternative<datasets::LandmarkRecord>(r);
+    if (const auto* f = std::get_if<datasets::CameraFrameRecord>(&r)) {
       EXPECT_EQ(f->index, frames++);
       ASSERT_EQ(f->visible.size(), 2u);
     }
@@ -111,4 +111,4 @@ TEST(SimulatedCamera, AWorldWithACameraEmitsFramesWithTheirGroundTruthInsteadOfS
 }
 
 }  // namespace
-}  // namespace ddslam::datasets
+}  // namespace ddslam::camera
