@@ -90,13 +90,25 @@ std::vector<std::string> AsKeys(int argc, char** argv) {
   return out;
 }
 
+// The verb's --help: what it does, then each flag with the key it sets.
+std::string Usage() {
+  std::string usage =
+      "ddslam replay DATASET [flags]: publishes a dataset (a CARMEN or CoreSLAM log, an MRCLAM directory, a "
+      "simulated world, a rosbag2 bag, an image folder or a video) as a robot's drivers would, with its original "
+      "stamps. Each flag sets a replay.* key (ddslam config explain replay.KEY):";
+  for (const FlagKey& f : kFlags) {
+    usage += std::string(" ") + f.flag + (f.takes_value ? " V" : "") + " (" + f.key + "),";
+  }
+  return usage + " --bad-lines stop|skip (bad_lines), --skip-bad-lines (bad_lines: skip).";
+}
+
 }  // namespace
 
 int ReplayMain(int argc, char** argv) {
   std::vector<std::string> args = AsKeys(argc, argv);
   std::vector<char*> pointers;
   for (std::string& a : args) pointers.push_back(a.data());
-  return replay::ReplayProcessMain(static_cast<int>(pointers.size()), pointers.data(), "ddslam replay");
+  return replay::ReplayProcessMain(static_cast<int>(pointers.size()), pointers.data(), "ddslam replay", Usage());
 }
 
 }  // namespace ddslam::cli

@@ -5,13 +5,10 @@
 
 namespace ddslam::replay {
 
-int ReplayProcessMain(int argc, char** argv, const std::string& name) {
+int ReplayProcessMain(int argc, char** argv, const std::string& name, const std::string& usage) {
   return RunComponent<ReplayConfig>(
       argc, argv,
-      {name,
-       "Publishes a dataset as a robot's drivers would (/scan_raw, /odom_raw, /joint_states, /landmarks, camera "
-       "topics) with its original stamps; the replay.* keys say which dataset and how (ddslam config list replay).",
-       "", [](const ConfigTree& tree) { return LoadKeys(ReplayKeys(), tree, "replay"); },
+      {name, usage, "", [](const ConfigTree& tree) { return LoadKeys(ReplayKeys(), tree, "replay"); },
        [name](ReplayConfig& config, ComponentContext& context) {
          transport::Node node(context.transport());
          context.OnStop([&node] { node.Stop(); });

@@ -29,7 +29,8 @@ int ReplayDataset(const ReplayConfig& config, transport::Node& node, const std::
 int ReplayImages(const ReplayConfig& config, transport::Node& node, const std::string& log_name);
 
 // The replay process: `replay --set replay.dataset=PATH ...` in the one component skeleton, logged
-// as `name` (the `ddslam replay` verb passes its flags as the same keys).
-int ReplayProcessMain(int argc, char** argv, const std::string& name);
+// as `name`, `usage` its --help text (the `ddslam replay` verb passes its flags as the same keys and
+// lists them in its own).
+int ReplayProcessMain(int argc, char** argv, const std::string& name, const std::string& usage);
 
 }  // namespace ddslam::replay
