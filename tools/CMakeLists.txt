@@ -4,6 +4,11 @@ ddslam_add_library(ddslam_declared_keys SOURCES ddslam/declared_keys.cpp INCLUDE
                    ddslam_odometry_node_config ddslam_tinyslam_node_config ddslam_fastslam_node_config
                    ddslam_camera_node_config ddslam_aruco_node_config ddslam_map_server_node_config
                    ddslam_bridge_node_config ddslam_replay)
+# The default map_server NodeConfig it describes meets the false g++ 12 warning
+# components/map_server/CMakeLists.txt explains.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(ddslam/declared_keys.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 # The ddslam CLI: build/bin/ddslam VERB ...
 ddslam_add_executable(ddslam SOURCES ddslam/main.cpp ddslam/verb_table.cpp ddslam/cli_node.cpp ddslam/topic_verbs.cpp ddslam/replay_verb.cpp
                       ddslam/map_verbs.cpp ddslam/eval_verbs.cpp ddslam/launch_verb.cpp

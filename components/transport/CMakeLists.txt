@@ -6,6 +6,7 @@ ddslam_add_library(ddslam_transport
     src/topic_discovery.cpp
     src/cdr_walker.cpp
     src/qos.cpp
+    src/repeat_filter.cpp
     src/transport_config.cpp
     src/security.cpp
     src/topic_names.cpp
@@ -31,4 +32,5 @@ set_source_files_properties(src/cyclonedds_backend.cpp PROPERTIES
 
 if(BUILD_TESTING)
   ddslam_add_gtest(transport_in_process_test SOURCES test/in_process_test.cpp DEPS ddslam_transport LABELS unit)
+  ddslam_add_gtest(transport_repeat_filter_test SOURCES test/repeat_filter_test.cpp DEPS ddslam_transport LABELS unit)
 endif()

@@ -200,7 +200,7 @@ int Subscribe(const PeerConfig& c, ddslam::transport::Node& node) {
   const int64_t leading = seen.empty() ? c.count : static_cast<int64_t>(*seen.begin());
   std::cout << "received " << seen.size() << " missing " << missing << " gaps " << gaps << " leading " << leading
             << " corrupt " << corrupt << " duplicates " << duplicates << " rejected " << sub.rejected_count()
-            << " first_after_match_ms " << first_after_match_ms << std::endl;
+            << " repeated " << sub.repeated_count() << " first_after_match_ms " << first_after_match_ms << std::endl;
   const bool complete = gaps == 0 && leading <= c.startup_loss && seen.count(last) > 0;
   return complete && corrupt == 0 && duplicates == 0 ? 0 : 1;
 }

@@ -40,9 +40,9 @@ class MapServerNode {
                      int served_width, int served_height);
 
   const Config& config_;
+  MapStore store_;  // the served map (map_server/map_store.hpp)
   std::unique_ptr<transport::Publisher<OccupancyGridMsg>> map_pub_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SaveMapResponse_>> response_pub_;
-  MapStore store_;                           // the served map (map_server/map_store.hpp)
   std::optional<double> ignored_session_s_;  // on_new_session: keep, the session warned about
   uint64_t maps_received_ = 0;
   uint64_t maps_rejected_ = 0;  // malformed maps dropped

@@ -342,6 +342,7 @@ class CycloneReader : public SampleReader {
           sample.cdr.resize(ddsi_serdata_size(batch[i]));
           ddsi_serdata_to_ser(batch[i], 0, sample.cdr.size(), sample.cdr.data());
           sample.source_timestamp_ns = infos[i].source_timestamp;
+          sample.writer_id = infos[i].publication_handle;
           out.push_back(std::move(sample));
           ++taken;
         }

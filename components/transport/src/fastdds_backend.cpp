@@ -20,6 +20,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "transport/repeat_filter.hpp"
+
 namespace ddslam::transport {
 namespace {
 
@@ -375,6 +377,8 @@ class FastReader : public SampleReader {
       ReceivedSample sample;
       sample.cdr = std::move(incoming.bytes);
       sample.source_timestamp_ns = info.source_timestamp.to_ns();
+      const rtps::octet* handle = info.publication_handle.value;
+      sample.writer_id = HashBytes(handle, 16);  // the writer's GUID
       out.push_back(std::move(sample));
       ++taken;
     }

@@ -26,6 +26,7 @@ struct EndpointSpec {
 struct ReceivedSample {
   std::vector<uint8_t> cdr;
   int64_t source_timestamp_ns = 0;
+  uint64_t writer_id = 0;  // the writer that sent it, unique within the reader's participant
 };
 
 // A remote or local endpoint seen through discovery.

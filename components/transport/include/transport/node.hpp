@@ -11,6 +11,7 @@
 
 #include "transport/backend.hpp"
 #include "transport/publisher.hpp"
+#include "transport/repeat_filter.hpp"
 #include "transport/subscriber.hpp"
 
 namespace ddslam::transport {
@@ -90,12 +91,15 @@ class Node {
     size_t Drain(size_t max) override {
       pending.clear();
       const size_t taken = reader->Take(pending, max);
-      for (const ReceivedSample& sample : pending) callback(sample);
+      for (const ReceivedSample& sample : pending) {
+        if (!repeats.IsRepeat(sample)) callback(sample);
+      }
       return taken;
     }
     std::unique_ptr<SampleReader> reader;
     RawCallback callback;
     std::vector<ReceivedSample> pending;
+    RepeatFilter repeats;  // what the middleware delivers twice is recorded once
   };
 
   struct Timer {

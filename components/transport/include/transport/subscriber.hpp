@@ -15,6 +15,7 @@
 #include "transport/cdr_walker.hpp"
 #include "transport/idl_schema.hpp"
 #include "transport/qos.hpp"
+#include "transport/repeat_filter.hpp"
 #include "transport/topic_names.hpp"
 #include "transport/type_name.hpp"
 
@@ -59,6 +60,11 @@ class Subscriber {
     Message message;
     std::string why;
     for (const ReceivedSample& sample : pending_) {
+      if (repeats_.IsRepeat(sample)) {
+        repeated_.fetch_add(1);
+        repeat_log_.Warn("topic ", topic_, ": dropped a sample the middleware delivered a second time");
+        continue;
+      }
       if (!DecodeSample(*schema_, sample, message, why)) {
         rejected_.fetch_add(1);
         bad_sample_log_.Warn("topic ", topic_, ": dropped a malformed ", idl::RosTypeName(DdsTypeName<Message>()),
@@ -72,6 +78,7 @@ class Subscriber {
 
   size_t MatchedCount() const { return reader_->MatchedCount(); }
   uint64_t rejected_count() const { return rejected_.load(); }
+  uint64_t repeated_count() const { return repeated_.load(); }
   const std::string& topic() const { return topic_; }
 
  private:
@@ -81,6 +88,9 @@ class Subscriber {
   std::vector<ReceivedSample> pending_;
   std::atomic<uint64_t> rejected_{0};
   RateLimitedLog bad_sample_log_;
+  RepeatFilter repeats_;
+  std::atomic<uint64_t> repeated_{0};
+  RateLimitedLog repeat_log_;
 };
 
 }  // namespace ddslam::transport
