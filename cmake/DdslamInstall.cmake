@@ -11,7 +11,8 @@ foreach(name ${DDSLAM_EXPORTED_LIBRARIES})
   install(TARGETS ddslam_${name} EXPORT ddslamTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   get_target_property(headers ddslam_${name} DDSLAM_HEADERS)
   if(name STREQUAL "config")
-    # common's include directory also holds the runtime's headers (above transport): only config's.
+    # common's include directory holds the log and checkpoint headers too, whose libraries are not
+    # exported: only config's.
     install(FILES ${headers}/common/config.hpp ${headers}/common/key_loader.hpp
             DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/common)
   else()

@@ -1,5 +1,6 @@
 add_subdirectory(common)
 add_subdirectory(transport)
+add_subdirectory(runtime)
 add_subdirectory(grid)
 add_subdirectory(keys)
 add_subdirectory(camera)

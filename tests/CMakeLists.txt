@@ -80,6 +80,10 @@ add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 # Labelled "source": it checks the sources, not a build, so the sanitizer pass skips it (tools/test.sh).
 set_tests_properties(format_check PROPERTIES LABELS "unit;source")
 
+# The layers of docs/architecture.md: keys, common and the cores include nothing from above them.
+add_test(NAME layers_check COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)
+set_tests_properties(layers_check PROPERTIES LABELS "unit;source")
+
 # Every process's declared keys: meanings, units, ranges, defaults.
 ddslam_add_gtest(unit_declared_keys_test SOURCES unit/declared_keys_test.cpp DEPS ddslam_declared_keys LABELS unit)
 

@@ -1,6 +1,6 @@
 # eval: trajectory and landmark I/O, accuracy metrics and the laser mount's calibration (no DDS).
 find_package(Eigen3 REQUIRED NO_MODULE)
-ddslam_add_library(ddslam_eval SOURCES src/trajectory.cpp src/relations.cpp src/alignment.cpp
+ddslam_add_library(ddslam_eval SOURCES src/data_lines.cpp src/trajectory.cpp src/relations.cpp src/alignment.cpp
                    src/trajectory_metrics.cpp src/landmarks.cpp src/scan_consistency.cpp src/mount_calibration.cpp src/published_results.cpp
                    PUBLIC_DEPS ddslam_grid PRIVATE_DEPS Eigen3::Eigen)
 

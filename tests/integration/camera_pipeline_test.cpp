@@ -9,10 +9,10 @@
 #include <set>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "image_messages.hpp"
 #include "process_vendors.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "transport/node.hpp"
 #include "visualization_msgs.h"
 

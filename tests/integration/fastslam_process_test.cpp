@@ -11,10 +11,10 @@
 #include <tuple>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "driver_messages.hpp"
 #include "process_vendors.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {

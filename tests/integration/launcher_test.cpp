@@ -9,9 +9,9 @@
 #include <fstream>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "driver_messages.hpp"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "synthetic_world.hpp"
 #include "transport/node.hpp"

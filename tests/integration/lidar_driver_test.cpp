@@ -11,10 +11,10 @@
 #include <cstdlib>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "lidar_ingest/lds01_protocol.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
 #include "process_vendors.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
 

@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "grid/map_io.hpp"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {

@@ -10,9 +10,9 @@
 #include <memory>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
 

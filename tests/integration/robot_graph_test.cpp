@@ -16,12 +16,12 @@
 
 #include "child_process.hpp"
 #include "common/monotonic_clock.hpp"
-#include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "driver_messages.hpp"
 #include "geometry_msgs.h"
 #include "grid/map_io.hpp"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "synthetic_world.hpp"
 #include "tf2_msgs.h"

@@ -17,7 +17,7 @@
 #include <sstream>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "nav_msgs.h"
 #include "rosbag/mcap_reader.hpp"
 #include "rosbag/mcap_writer.hpp"

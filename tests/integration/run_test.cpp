@@ -20,13 +20,13 @@
 
 #include "child_process.hpp"
 #include "common/config.hpp"
-#include "common/msg_conversions.hpp"
 #include "datasets/dead_reckoning.hpp"
 #include "datasets/simulator.hpp"
 #include "ddslam_msgs.h"
 #include "geometry_msgs.h"
 #include "grid/map_io.hpp"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::testing {

@@ -12,12 +12,12 @@
 #include <optional>
 
 #include "child_process.hpp"
-#include "common/msg_conversions.hpp"
 #include "ddslam_msgs.h"
 #include "driver_messages.hpp"
 #include "grid/map_io.hpp"
 #include "nav_msgs.h"
 #include "process_vendors.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "synthetic_world.hpp"
 #include "tf2_msgs.h"

@@ -1,9 +1,9 @@
 #pragma once
 // The messages a robot's drivers publish, built from the synthetic world's scans and known poses,
 // for tests that play the drivers.
-#include "common/msg_conversions.hpp"
 #include "grid/laser_scan.hpp"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 
 namespace ddslam::testing {

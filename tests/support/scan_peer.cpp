@@ -16,7 +16,7 @@
 #include <set>
 #include <thread>
 
-#include "common/component.hpp"
+#include "runtime/component.hpp"
 #include "sensor_msgs.h"
 #include "std_msgs.h"
 #include "transport/node.hpp"

@@ -11,11 +11,11 @@
 #include <thread>
 #include <vector>
 
-#include "common/component.hpp"
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
 #include "ddslam_msgs.h"
 #include "image_messages.hpp"
+#include "runtime/component.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "transport/node.hpp"
 
 namespace {

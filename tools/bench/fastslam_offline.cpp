@@ -8,12 +8,12 @@
 #include <chrono>
 #include <cstdio>
 
-#include "common/component.hpp"
 #include "datasets/dataset.hpp"
 #include "eval/landmarks.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "fastslam/fast_slam.hpp"
 #include "node_config.hpp"
+#include "runtime/component.hpp"
 
 namespace {
 

@@ -10,10 +10,10 @@
 #include <map>
 #include <vector>
 
-#include "common/component.hpp"
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
 #include "geometry_msgs.h"
+#include "runtime/component.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
 

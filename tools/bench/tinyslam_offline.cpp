@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "common/component.hpp"
 #include "datasets/dataset.hpp"
 #include "eval/relations.hpp"
 #include "node_config.hpp"
 #include "odometry/kinematics.hpp"
+#include "runtime/component.hpp"
 #include "tinyslam/tiny_slam.hpp"
 
 int main(int argc, char** argv) {

@@ -16,7 +16,7 @@
 #include "aruco/marker_measurement.hpp"
 #include "camera/calibration_file.hpp"
 #include "cli_args.hpp"
-#include "common/component.hpp"
+#include "runtime/component.hpp"
 #include "verb_table.hpp"
 
 namespace ddslam::cli {

@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "common/component.hpp"
+#include "runtime/component.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::cli {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "cli_args.hpp"
-#include "common/component.hpp"
 #include "declared_keys.hpp"
+#include "runtime/component.hpp"
 #include "verb_table.hpp"
 
 namespace ddslam::cli {

@@ -4,12 +4,12 @@
 #include "aruco_keys.hpp"
 #include "bridge_keys.hpp"
 #include "camera_keys.hpp"
-#include "common/component.hpp"
 #include "fastslam_keys.hpp"
 #include "lidar_ingest_keys.hpp"
 #include "map_server_keys.hpp"
 #include "odometry_keys.hpp"
 #include "replay/replay_config.hpp"
+#include "runtime/component.hpp"
 #include "tinyslam_keys.hpp"
 
 namespace ddslam::cli {

@@ -10,7 +10,6 @@
 #include <variant>
 
 #include "cli_args.hpp"
-#include "common/component.hpp"
 #include "datasets/dataset.hpp"
 #include "eval/landmarks.hpp"
 #include "eval/mount_calibration.hpp"
@@ -18,6 +17,7 @@
 #include "eval/trajectory_metrics.hpp"
 #include "rosbag/bag_reader.hpp"
 #include "run/scan_placement.hpp"
+#include "runtime/component.hpp"
 #include "verb_table.hpp"
 
 namespace ddslam::cli {

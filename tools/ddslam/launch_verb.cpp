@@ -11,10 +11,10 @@
 #include <thread>
 
 #include "cli_args.hpp"
-#include "common/component.hpp"
 #include "launcher/config_check.hpp"
 #include "launcher/supervisor.hpp"
 #include "run/graph_context.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::cli {
 

@@ -8,11 +8,11 @@
 
 #include "cli_args.hpp"
 #include "cli_node.hpp"
-#include "common/component.hpp"
 #include "eval/landmarks.hpp"
 #include "eval/trajectory.hpp"
 #include "grid/map_image.hpp"
 #include "run/map_save_client.hpp"
+#include "runtime/component.hpp"
 #include "transport/node.hpp"
 #include "verb_table.hpp"
 

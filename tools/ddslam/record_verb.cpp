@@ -6,8 +6,8 @@
 
 #include "cli_args.hpp"
 #include "cli_node.hpp"
-#include "common/component.hpp"
 #include "recorder.hpp"
+#include "runtime/component.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam::cli {

@@ -7,10 +7,10 @@
 #include <iostream>
 
 #include "cli_args.hpp"
-#include "common/component.hpp"
 #include "datasets/dataset.hpp"
 #include "launcher/graph.hpp"
 #include "run/run_graph.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "cli_args.hpp"
-#include "common/component.hpp"
 #include "keystore.hpp"
+#include "runtime/component.hpp"
 #include "verb_table.hpp"
 
 namespace ddslam::cli {

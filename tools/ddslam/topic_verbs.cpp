@@ -12,7 +12,7 @@
 
 #include "cli_args.hpp"
 #include "cli_node.hpp"
-#include "common/component.hpp"
+#include "runtime/component.hpp"
 #include "transport/cdr_walker.hpp"
 #include "transport/idl_schema.hpp"
 #include "transport/node.hpp"

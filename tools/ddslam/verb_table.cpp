@@ -5,7 +5,6 @@
 #include <iostream>
 
 #include "aruco_verb.hpp"
-#include "common/component.hpp"
 #include "config_verb.hpp"
 #include "eval_verbs.hpp"
 #include "launch_verb.hpp"
@@ -13,6 +12,7 @@
 #include "record_verb.hpp"
 #include "replay_verb.hpp"
 #include "run_verb.hpp"
+#include "runtime/component.hpp"
 #include "security_verb.hpp"
 #include "topic_verbs.hpp"
 

@@ -6,9 +6,9 @@
 
 #include "aruco/marker_measurement.hpp"
 #include "camera/calibration_file.hpp"
-#include "common/msg_conversions.hpp"
-#include "common/node_runner.hpp"
 #include "image_messages.hpp"
+#include "runtime/msg_conversions.hpp"
+#include "runtime/node_runner.hpp"
 
 namespace ddslam::aruco {
 

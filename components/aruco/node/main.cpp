@@ -1,5 +1,5 @@
 // The aruco process (aruco_node.hpp).
 #include "aruco_node.hpp"
-#include "common/node_runner.hpp"
+#include "runtime/node_runner.hpp"
 
 int main(int argc, char** argv) { return ddslam::RunNode<ddslam::aruco::ArucoNode>(argc, argv); }

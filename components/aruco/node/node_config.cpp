@@ -5,8 +5,8 @@
 #include <cstdlib>
 
 #include "aruco/dictionary.hpp"
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::aruco {
 namespace {

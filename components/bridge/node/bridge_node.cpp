@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "common/node_runner.hpp"
+#include "runtime/node_runner.hpp"
 #include "transport/cdr_walker.hpp"
 #include "transport/embedded_files.hpp"
 #include "transport/idl_schema.hpp"

@@ -3,8 +3,8 @@
 
 #include <arpa/inet.h>
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::bridge {
 namespace {

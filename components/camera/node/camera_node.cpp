@@ -7,9 +7,9 @@
 
 #include "camera/calibration_file.hpp"
 #include "common/monotonic_clock.hpp"
-#include "common/msg_conversions.hpp"
-#include "common/node_runner.hpp"
 #include "image_messages.hpp"
+#include "runtime/msg_conversions.hpp"
+#include "runtime/node_runner.hpp"
 
 namespace ddslam::camera {
 

@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam::camera {
 namespace {

@@ -2,8 +2,8 @@
 // (docs/camera.md).
 #include "node_config.hpp"
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::camera {
 namespace {

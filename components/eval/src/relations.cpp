@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/data_lines.hpp"
+
 namespace ddslam::eval {
 
 ErrorStats StatsOf(const std::vector<double>& values) {
@@ -32,22 +34,15 @@ bool IsTrajectoryStamp(const Trajectory& t, double stamp, double tolerance) {
 }  // namespace
 
 std::vector<Relation> ReadRelations(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the relations file");
   std::vector<Relation> relations;
-  std::string line;
-  size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
+  ForEachDataLine(path, "relations", [&](std::istringstream& fields, size_t number) {
     Relation r;
     double z, roll, pitch;
     if (!(fields >> r.t1_s >> r.t2_s >> r.delta.x_m >> r.delta.y_m >> z >> roll >> pitch >> r.delta.yaw_rad)) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 't1 t2 x y z roll pitch yaw'");
     }
     relations.push_back(r);
-  }
+  });
   return relations;
 }
 

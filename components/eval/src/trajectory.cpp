@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/data_lines.hpp"
+
 namespace ddslam::eval {
 
 std::optional<grid::Pose2> PoseAt(const Trajectory& t, double stamp_s) {
@@ -28,15 +30,8 @@ Trajectory Mounted(const Trajectory& trajectory, const grid::Pose2& mount) {
 }
 
 Trajectory ReadTum(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the trajectory file");
   Trajectory t;
-  std::string line;
-  size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
+  ForEachDataLine(path, "trajectory", [&](std::istringstream& fields, size_t number) {
     double s, x, y, z, qx, qy, qz, qw;
     if (!(fields >> s >> x >> y >> z >> qx >> qy >> qz >> qw)) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'stamp x y z qx qy qz qw'");
@@ -49,7 +44,7 @@ Trajectory ReadTum(const std::string& path) {
     }
     const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz));
     t.push_back({s, {x, y, yaw}});
-  }
+  });
   return t;
 }
 

@@ -1,5 +1,5 @@
 // The fastslam process (fastslam_node.hpp).
-#include "common/node_runner.hpp"
 #include "fastslam_node.hpp"
+#include "runtime/node_runner.hpp"
 
 int main(int argc, char** argv) { return ddslam::RunNode<ddslam::fastslam::FastSlamNode>(argc, argv); }

@@ -2,9 +2,9 @@
 // and localization.
 #include "node_config.hpp"
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
 #include "fastslam/config_keys.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::fastslam {
 namespace {

@@ -4,11 +4,11 @@
 #include <chrono>
 
 #include "common/monotonic_clock.hpp"
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
 #include "lidar_ingest/lds01_protocol.hpp"
 #include "lidar_ingest/scan_filter.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam::lidar_ingest {
 

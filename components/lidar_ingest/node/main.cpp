@@ -1,5 +1,5 @@
 // The lidar_ingest process (lidar_ingest_node.hpp).
-#include "common/node_runner.hpp"
 #include "lidar_ingest_node.hpp"
+#include "runtime/node_runner.hpp"
 
 int main(int argc, char** argv) { return ddslam::RunNode<ddslam::lidar_ingest::LidarIngestNode>(argc, argv); }

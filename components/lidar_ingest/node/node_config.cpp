@@ -2,9 +2,9 @@
 // the driver's beam timing.
 #include "node_config.hpp"
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
 #include "lidar_ingest/serial_port.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::lidar_ingest {
 namespace {

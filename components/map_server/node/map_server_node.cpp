@@ -3,8 +3,8 @@
 
 #include <chrono>
 
-#include "common/msg_conversions.hpp"
-#include "common/node_runner.hpp"
+#include "runtime/msg_conversions.hpp"
+#include "runtime/node_runner.hpp"
 
 namespace ddslam::map_server {
 namespace {

@@ -1,8 +1,8 @@
 // The map_server process's keys: topics, saving, the map's thresholds (docs/map_server.md).
 #include "node_config.hpp"
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::map_server {
 

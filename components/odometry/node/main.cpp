@@ -1,5 +1,5 @@
 // The odometry process (odometry_node.hpp).
-#include "common/node_runner.hpp"
 #include "odometry_node.hpp"
+#include "runtime/node_runner.hpp"
 
 int main(int argc, char** argv) { return ddslam::RunNode<ddslam::odometry::OdometryNode>(argc, argv); }

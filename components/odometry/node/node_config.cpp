@@ -1,8 +1,8 @@
 // The odometry process's keys: the input, topics, frames, covariances and the wheels.
 #include "node_config.hpp"
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::odometry {
 namespace {

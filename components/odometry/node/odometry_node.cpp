@@ -3,8 +3,8 @@
 
 #include <chrono>
 
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam::odometry {
 

@@ -9,8 +9,6 @@
 
 #include "camera/camera_renderer.hpp"
 #include "camera/image_source.hpp"
-#include "common/component.hpp"
-#include "common/msg_conversions.hpp"
 #include "common/progress_bar.hpp"
 #include "common/topics.hpp"
 #include "image_messages.hpp"
@@ -18,6 +16,8 @@
 #include "replay/record_messages.hpp"
 #include "replay/replay.hpp"
 #include "replay/replay_plan.hpp"
+#include "runtime/component.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam::replay {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "camera/calibration_file.hpp"
 #include "camera/image_source.hpp"
-#include "common/component.hpp"
 #include "common/topics.hpp"
 #include "image_messages.hpp"
 #include "replay/replay.hpp"
 #include "replay/replay_plan.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::replay {
 namespace {

@@ -1,7 +1,7 @@
 // Records to messages (see record_messages.hpp).
 #include "replay/record_messages.hpp"
 
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam::replay {
 

@@ -5,9 +5,9 @@
 #include <iterator>
 #include <map>
 
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
 #include "image_messages.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "transport/cdr.hpp"
 
 namespace ddslam::replay {

@@ -1,7 +1,7 @@
 // The replay process in the one component skeleton (see replay.hpp).
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
 #include "replay/replay.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::replay {
 

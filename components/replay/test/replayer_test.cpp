@@ -5,10 +5,10 @@
 #include <atomic>
 #include <thread>
 
-#include "common/component.hpp"
 #include "common/topics.hpp"
 #include "nav_msgs.h"
 #include "replay/replay.hpp"
+#include "runtime/component.hpp"
 #include "sensor_msgs.h"
 #include "tf2_msgs.h"
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <set>
 
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "nav_msgs.h"
 #include "rosbag/bag_reader.hpp"
 #include "sensor_msgs.h"

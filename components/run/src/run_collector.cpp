@@ -3,11 +3,11 @@
 
 #include <algorithm>
 
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
 #include "ddslam_msgs.h"
 #include "geometry_msgs.h"
 #include "nav_msgs.h"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam::run {
 

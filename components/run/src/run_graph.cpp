@@ -13,7 +13,6 @@
 #include <mutex>
 #include <thread>
 
-#include "common/component.hpp"
 #include "common/progress_bar.hpp"
 #include "common/topics.hpp"
 #include "datasets/relations_file.hpp"
@@ -26,6 +25,7 @@
 #include "run/map_save_client.hpp"
 #include "run/run_collector.hpp"
 #include "run/run_report.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::run {
 namespace {

@@ -10,13 +10,13 @@
 #include <optional>
 #include <sstream>
 
-#include "common/component.hpp"
 #include "eval/published_results.hpp"
 #include "eval/relations.hpp"
 #include "eval/scan_consistency.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "grid/map_image.hpp"
 #include "grid/series_plot.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::run {
 namespace {

@@ -1,5 +1,5 @@
 // The tinyslam process (tinyslam_node.hpp).
-#include "common/node_runner.hpp"
+#include "runtime/node_runner.hpp"
 #include "tinyslam_node.hpp"
 
 int main(int argc, char** argv) { return ddslam::RunNode<ddslam::tinyslam::TinySlamNode>(argc, argv); }

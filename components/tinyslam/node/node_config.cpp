@@ -1,8 +1,8 @@
 // The tinyslam process's keys: the core's (tinyslam/config_keys.hpp) plus topics, frames, publishing.
 #include "node_config.hpp"
 
-#include "common/component.hpp"
 #include "common/key_loader.hpp"
+#include "runtime/component.hpp"
 #include "tinyslam/config_keys.hpp"
 
 namespace ddslam::tinyslam {

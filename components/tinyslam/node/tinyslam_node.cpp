@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "common/monotonic_clock.hpp"
-#include "common/msg_conversions.hpp"
-#include "common/node_runner.hpp"
 #include "common/topics.hpp"
+#include "runtime/msg_conversions.hpp"
+#include "runtime/node_runner.hpp"
 
 namespace ddslam::tinyslam {
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/msg_conversions.hpp"
-#include "common/node_runner.hpp"
 #include "common/topics.hpp"
+#include "runtime/msg_conversions.hpp"
+#include "runtime/node_runner.hpp"
 #include "tinyslam_node.hpp"
 
 namespace ddslam::tinyslam {

@@ -9,7 +9,6 @@
 #include "aruco_keys.hpp"
 #include "bridge_keys.hpp"
 #include "camera_keys.hpp"
-#include "common/component.hpp"
 #include "common/config.hpp"
 #include "common/key_loader.hpp"
 #include "datasets/records.hpp"
@@ -20,6 +19,7 @@
 #include "map_server_keys.hpp"
 #include "odometry_keys.hpp"
 #include "replay/replay_config.hpp"
+#include "runtime/component.hpp"
 #include "tinyslam_keys.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 // The process skeleton (see component.hpp).
-#include "common/component.hpp"
+#include "runtime/component.hpp"
 
 #include <pthread.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 
 #include "common/key_loader.hpp"
 #include "common/log.hpp"
-#include "common/node_runner.hpp"
+#include "runtime/node_runner.hpp"
 #include "transport/topic_names.hpp"
 
 namespace ddslam {

@@ -1,10 +1,10 @@
 // Sensor mounts from /tf_static (see static_mounts.hpp).
-#include "common/static_mounts.hpp"
+#include "runtime/static_mounts.hpp"
 
 #include <cmath>
 
-#include "common/msg_conversions.hpp"
 #include "common/topics.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam {
 

@@ -11,8 +11,8 @@
 // SIGINT/SIGTERM (the wait wakes at once), spin, drain what has already arrived, Finish, exit code.
 #include <stdexcept>
 
-#include "common/component.hpp"
 #include "common/log.hpp"
+#include "runtime/component.hpp"
 #include "transport/node.hpp"
 
 namespace ddslam {

@@ -1,11 +1,11 @@
 // TrajectoryRecord: what it keeps, its precision, and the thinned /trajectory views.
-#include "common/trajectory_record.hpp"
+#include "runtime/trajectory_record.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam {
 namespace {

@@ -1,5 +1,5 @@
 // Message <-> core conversions and receive-side checks (see msg_conversions.hpp).
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // A backend's compact trajectory and its nav_msgs/Path views (see trajectory_record.hpp).
-#include "common/trajectory_record.hpp"
+#include "runtime/trajectory_record.hpp"
 
-#include "common/msg_conversions.hpp"
+#include "runtime/msg_conversions.hpp"
 
 namespace ddslam {
 

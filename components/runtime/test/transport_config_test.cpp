@@ -3,7 +3,7 @@
 
 #include <map>
 
-#include "common/component.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam {
 namespace {
