@@ -23,12 +23,19 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   stays), the camera runs from pixels (the camera and aruco processes run here in the camera
   #   pipeline and robot camera graph cases, fastslam in RunMrclam), the launch/run equality on the
   #   simulated world (its CoreSLAM twin stays), the localization runs on Fast DDS (their Cyclone DDS
-  #   twins stay: RunLocalization, RunFastSlamLocalization), the rosbag runs (the bag readers and
-  #   writer run here in the rosbag unit tests, RecordCli and the rosbag fuzz target) and the loop closure determinism case (LoopClosure.TakesTheDriftOut
-  #   drives the same code). Each costs 5 to 10 times its Release time under ASan: RunIntel 166 s,
-  #   RunCamera 120 s, RosbagCamera 134 s.
+  #   twin stays: RunLocalization), the rosbag and ROS 1 bag runs (the bag readers and writers run
+  #   here in the rosbag unit tests, RecordCli and the rosbag fuzz target) and the loop
+  #   closure determinism case (LoopClosure.TakesTheDriftOut drives the same code). Each costs 5 to
+  #   10 times its Release time under ASan: RunIntel 166 s, RunCamera 120 s, RosbagCamera 134 s.
+  # - cases that wait or pace rather than compute, whose code other cases here run: the 40 Hz interop
+  #   cases (a paced stream measuring loss; the same peers run every other interop case here),
+  #   FastSLAM's localization runs (77 s here; its core in FastSlamLocalization.*, the process in
+  #   RunMrclam), the mount calibration on the Intel log (44 s; the same calibration on the simulated
+  #   room stays), every verb's --help (41 s of process starts), the uncertified participant's 15 s
+  #   waits for nothing to arrive (the other Secured cases stay) and the lossless determinism case
+  #   (its replay path runs in RunSimulation.TinySlamFollowsTheSimulatedLaser).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RunFastSlamLocalization\\..*/fastdds|RosbagRun\\.|LoopClosure\\.ADeterministicRun" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless" \
     "$@"
 else
   "$repo_root/tools/setup.sh"
