@@ -34,14 +34,14 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
-  zlib1g-dev libzstd-dev liblz4-dev libsqlite3-dev openssl
+  zlib1g-dev libzstd-dev liblz4-dev libbz2-dev libsqlite3-dev openssl
 )
 # ... and what only the tests and benchmarks need (GoogleTest, Google Benchmark, Ceres as the pose
 # graph's reference solver, clang-format, network namespaces and faults, headless Chromium for the
-# bridge's page): --processes leaves them out, and configures without the tests and benchmarks.
+# bridge's page, python3-rosbag and python3-roslz4 as the reference ROS 1 bag reader and writer): --processes leaves them out, and configures without the tests and benchmarks.
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libceres-dev clang-format
-  iproute2 iptables util-linux chromium
+  iproute2 iptables util-linux chromium python3-rosbag python3-roslz4
 )
 ((processes_only)) || packages+=("${test_packages[@]}")
 # The fuzz build: clang with its libFuzzer runtime.

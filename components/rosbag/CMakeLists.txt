@@ -1,11 +1,13 @@
-# rosbag: rosbag2 recordings in (MCAP and sqlite3) and MCAP out; no DDS (the bytes are CDR as recorded).
+# rosbag: rosbag2 recordings in (MCAP and sqlite3), ROS 1 bags in (their messages converted to CDR)
+# and MCAP out; no DDS (the bytes are CDR as recorded or converted).
 ddslam_add_library(ddslam_rosbag SOURCES src/chunk_codec.cpp src/mcap_records.cpp src/mcap_reader.cpp
-                   src/mcap_writer.cpp src/bag_reader.cpp src/offered_qos.cpp
-                   PRIVATE_DEPS ZLIB::ZLIB PkgConfig::ZSTD PkgConfig::LZ4 SQLite::SQLite3 yaml-cpp)
+                   src/mcap_writer.cpp src/bag_reader.cpp src/offered_qos.cpp src/md5.cpp src/ros1_definition.cpp
+                   src/ros1_to_cdr.cpp src/cdr_to_ros1.cpp src/ros1_records.cpp src/ros1_bag.cpp src/ros1_bag_writer.cpp src/ros1_definitions.cpp
+                   PRIVATE_DEPS ZLIB::ZLIB BZip2::BZip2 PkgConfig::ZSTD PkgConfig::LZ4 SQLite::SQLite3 yaml-cpp)
 
 if(BUILD_TESTING)
-  ddslam_add_gtest(rosbag_test SOURCES test/mcap_test.cpp test/bag_reader_test.cpp
-                   DEPS ddslam_rosbag SQLite::SQLite3 LABELS unit)
+  ddslam_add_gtest(rosbag_test SOURCES test/mcap_test.cpp test/bag_reader_test.cpp test/ros1_message_test.cpp
+                   test/ros1_bag_test.cpp DEPS ddslam_rosbag SQLite::SQLite3 LABELS unit)
 endif()
 
 # A bag as a dataset (decodes scans, odometry and /tf_static with the generated types).

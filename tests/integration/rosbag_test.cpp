@@ -10,6 +10,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -17,10 +19,11 @@
 #include <sstream>
 
 #include "child_process.hpp"
-#include "runtime/msg_conversions.hpp"
 #include "nav_msgs.h"
+#include "rosbag/bag_reader.hpp"
 #include "rosbag/mcap_reader.hpp"
 #include "rosbag/mcap_writer.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "tf2_msgs.h"
 #include "transport/cdr.hpp"
 
@@ -149,6 +152,28 @@ TEST_F(RosbagRun, BagsTheReferenceWriterLaidOutGiveTheSameTrajectory) {
                  "--no-index"});
   ExpectSameTrajectory(chunked, "rewritten_zstd", "cyclonedds", 118);
   ExpectSameTrajectory(flat, "rewritten_flat", "cyclonedds", 118);
+}
+
+// A program's output, its exit code asserted.
+std::string RunTool(const std::vector<std::string>& argv) {
+  ChildProcess tool(argv);
+  EXPECT_EQ(tool.WaitForExit(seconds(120)), 0) << tool.output();
+  return tool.output();
+}
+
+TEST_F(RosbagRun, AROS1BagPython3RosbagWroteFromTheRecordingGivesTheSameTrajectory) {
+  // The recording to a ROS 1 bag by the project's writer (bz2 chunks); python3-rosbag reads it
+  // whole, each message deserialized by the class genpy builds from the bag's own definition, and
+  // writes it again with its own writer (lz4); the run of that bag is the recorded run.
+  const std::string ours = *dir_ + "/exported.bag", theirs = *dir_ + "/rewritten.bag";
+  RunTool({BinPath("ddslam_ros1_export"), Recording(), ours, "bz2"});
+  const std::string listed =
+      RunTool({"/usr/bin/python3", SourcePath("tests/support/ros1_bag_rewrite.py"), ours, theirs, "lz4"});
+  EXPECT_NE(listed.find("/scan_raw sensor_msgs/LaserScan 90c7ef2dc6895d81024acba2ac42f369 910"), std::string::npos)
+      << listed;
+  EXPECT_NE(listed.find("/odom_raw nav_msgs/Odometry cd5e73d190d741a2f92e81eda573aca7"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("/tf_static tf2_msgs/TFMessage 94810edda583a504dfda3829e70d7eec"), std::string::npos) << listed;
+  ExpectSameTrajectory(theirs, "ros1_rewritten", "cyclonedds", 119);
 }
 
 // The payloads of one topic in a recording, in order.
@@ -300,6 +325,46 @@ TEST_F(RosbagRun, ACutOffRecordingFailsWithItsOffsetOrMapsItsWholeRecordsWhenSki
 
 // The camera world end to end from a recording: frames, camera_info and the camera's mount on
 // /tf_static come from the bag, aruco detects in the recorded pixels, fastslam maps.
+// The TurtleBot3 recording ROS 1 itself wrote (tests/data/ros1, docs/datasets.md): a 25 m loop in
+// Gazebo, whose odometry is the simulated world's pose, with no /tf (the Burger's base_scan sits
+// 0.032 m behind base_footprint: given as the laser mount). The map's estimate must end where that
+// odometry ends, within 0.1 m (measured: 0.063 m), every scan processed.
+TEST(Ros1BagRun, TheTurtleBot3RecordingMapsAndEndsWhereItsOdometryEnds) {
+  const std::string bag = SourcePath("tests/data/ros1/fuse_turtlebot3_sim.bag");
+  const std::string dir = MakeTempDir("ddslam_ros1");
+  ChildProcess run({BinPath("ddslam"), "run", bag, "--out", dir, "--laser-mount", "-0.032,0,0"},
+                   {{"DDSLAM_DOMAIN_ID", "125"}});
+  ASSERT_EQ(run.WaitForExit(seconds(240)), 0) << run.output();
+  const std::string log = run.output() + ReadText(dir + "/processes.log");
+  EXPECT_NE(log.find("457 processed of 457"), std::string::npos) << log;
+  EXPECT_NE(log.find("the laser mount as given"), std::string::npos) << log;
+  std::ifstream tum(dir + "/trajectory.tum");
+  std::array<double, 2> first{}, last{};
+  size_t poses = 0;
+  for (std::string line; std::getline(tum, line);) {
+    std::istringstream fields(line);
+    double t, x, y;
+    if (!(fields >> t >> x >> y)) continue;
+    if (poses++ == 0) first = {x, y};
+    last = {x, y};
+  }
+  // Where the recording's odometry starts and ends (read through the project's ROS 1 reader).
+  auto reader = rosbag::OpenBag(bag);
+  std::vector<std::array<double, 2>> odometry;
+  while (auto m = reader->Next()) {
+    if (m->topic->name != "/odom") continue;
+    nav_msgs::msg::dds_::Odometry_ odom;
+    ASSERT_TRUE(transport::DeserializeCdr(m->cdr.data(), m->cdr.size(), odom));
+    odometry.push_back({odom.pose().pose().position().x(), odom.pose().pose().position().y()});
+  }
+  ASSERT_EQ(poses, 457u);
+  ASSERT_FALSE(odometry.empty());
+  EXPECT_LT(std::hypot(first[0] - odometry.front()[0], first[1] - odometry.front()[1]), 0.01);
+  const double end_error_m = std::hypot(last[0] - odometry.back()[0], last[1] - odometry.back()[1]);
+  EXPECT_LT(end_error_m, 0.1) << "the estimate ends " << end_error_m << " m from the odometry's end";
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RosbagCamera, AFastSlamRunFromPixelsReplaysFromItsRecordingToTheSameTrajectory) {
   const std::string dir = MakeTempDir("ddslam_rosbag_camera");
   std::string log;

@@ -8,3 +8,7 @@ if(BUILD_TESTING)
   target_include_directories(ddslam_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   ddslam_set_warnings(ddslam_test_support)
 endif()
+if(BUILD_TESTING)
+  # A recording's messages to a ROS 1 bag (the ROS 1 bag tests hand it to python3-rosbag).
+  ddslam_add_executable(ddslam_ros1_export SOURCES ros1_export.cpp DEPS ddslam_rosbag)
+endif()

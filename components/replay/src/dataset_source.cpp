@@ -8,14 +8,13 @@ namespace ddslam::replay {
 datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
   if ((request.format == "auto" || request.format == "rosbag2") && rosbag::IsRosbag(path)) {
     if (request.options.robot != 1) throw datasets::DatasetError(path + ": a rosbag2 recording has one robot");
-    if (request.options.laser_mount)
-      throw datasets::DatasetError(path + ": a rosbag2 recording's laser mount is its own /tf_static");
     rosbag::BagDatasetOptions bag = request.bag;
+    bag.laser_mount = request.options.laser_mount;
     bag.skip_bad_messages = bag.skip_bad_messages || request.options.skip_bad_lines;
     return rosbag::ReadBagDataset(path, bag);
   }
   if (request.format == "rosbag2")
-    throw datasets::DatasetError(path + ": not a rosbag2 bag (directory, .mcap or .db3)");
+    throw datasets::DatasetError(path + ": not a rosbag2 bag (directory, .mcap or .db3) nor a ROS 1 .bag");
   const datasets::Format format =
       request.format != "auto" ? datasets::ParseFormat(request.format) : datasets::DetectFormat(path);
   return datasets::ReadDataset(path, format, request.options);

@@ -6,9 +6,9 @@
 #include <optional>
 #include <set>
 
-#include "runtime/msg_conversions.hpp"
 #include "nav_msgs.h"
 #include "rosbag/bag_reader.hpp"
+#include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
 #include "tf2_msgs.h"
 #include "transport/cdr.hpp"
@@ -226,16 +226,21 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
     frame = it->second.first;
     connected = frame == d.frames.base;
   }
-  d.laser_mount = connected ? mount : grid::Pose2{};
+  if (connected && options.laser_mount)
+    throw datasets::DatasetError(path + ": the recording's /tf_static gives " + d.frames.base + " -> " +
+                                 d.frames.laser + "; a laser mount is for recordings without one");
+  d.laser_mount = connected ? mount : options.laser_mount.value_or(grid::Pose2{});
   AddNote(d, "rosbag2: scans from " + scan_topic + " (" + std::to_string(scans) + "), odometry from " +
                  (odometry_from_tf ? "/tf " + d.frames.odom + " -> " + d.frames.base : odom_topic) + " (" +
                  std::to_string(odometry) + ")" +
                  (images > 0 ? ", camera frames from " + image_topic + " (" + std::to_string(images) + ")" +
                                    (info_topic.empty() ? ", no camera_info topic" : " with " + info_topic)
                              : std::string()) +
-                 (connected ? ""
-                            : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
-                                  ": the laser is taken to sit on the base"));
+                 (connected             ? ""
+                  : options.laser_mount ? "; the laser mount as given (no /tf_static chain " + d.frames.base + " -> " +
+                                              d.frames.laser + ")"
+                                        : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
+                                              ": the laser is taken to sit on the base"));
   if (odometry == 0)
     throw datasets::DatasetError(path + ": no odometry (no nav_msgs/msg/Odometry topic, no odom -> base on /tf)");
   return d;

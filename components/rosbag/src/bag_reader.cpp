@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 
+#include "rosbag/ros1_bag.hpp"
+
 namespace ddslam::rosbag {
 namespace {
 
@@ -169,9 +171,10 @@ std::vector<const BagTopic*> SqliteBag::Topics() const {
 std::unique_ptr<BagReader> OpenFile(const std::string& path, const BagOptions& options) {
   if (IsMcapFile(path)) return std::make_unique<McapBag>(path, options);
   if (IsSqliteFile(path)) return std::make_unique<SqliteBag>(path);
+  if (IsRos1Bag(path)) return OpenRos1Bag(path, options);
   std::ifstream probe(path);
   if (!probe) throw BagError(path + ": cannot open");
-  throw BagError(path + ": neither an MCAP nor a sqlite3 file");
+  throw BagError(path + ": neither an MCAP, a sqlite3 nor a ROS 1 bag file");
 }
 
 // A bag directory: its files one after the other, as metadata.yaml lists them.
@@ -244,7 +247,7 @@ bool IsRosbag(const std::string& path) {
     struct stat info {};
     return stat((path + "/metadata.yaml").c_str(), &info) == 0;
   }
-  return IsMcapFile(path) || IsSqliteFile(path);
+  return IsMcapFile(path) || IsSqliteFile(path) || IsRos1Bag(path);
 }
 
 std::unique_ptr<BagReader> OpenBag(const std::string& path, const BagOptions& options) {

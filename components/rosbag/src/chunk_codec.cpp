@@ -1,6 +1,7 @@
 // zstd and LZ4-frame chunk codecs, zlib's CRC-32 (see chunk_codec.hpp).
 #include "rosbag/chunk_codec.hpp"
 
+#include <bzlib.h>
 #include <lz4frame.h>
 #include <zlib.h>
 #include <zstd.h>
@@ -56,6 +57,39 @@ void DecompressLz4(const uint8_t* data, size_t size, uint64_t expected, std::vec
   out.resize(produced);
 }
 
+// bzip2 (ROS 1 bags' bz2 chunks), the output grown as it is produced up to `expected` bytes.
+void DecompressBz2(const uint8_t* data, size_t size, uint64_t expected, std::vector<uint8_t>& out) {
+  bz_stream stream{};
+  if (BZ2_bzDecompressInit(&stream, 0, 0) != BZ_OK) throw CodecError("bz2: cannot create a decompression stream");
+  std::unique_ptr<bz_stream, int (*)(bz_stream*)> guard(&stream, BZ2_bzDecompressEnd);
+  stream.next_in = const_cast<char*>(reinterpret_cast<const char*>(data));
+  stream.avail_in = static_cast<unsigned int>(std::min<size_t>(size, UINT32_MAX));
+  constexpr size_t kStep = 1 << 16;
+  for (;;) {
+    const size_t produced = out.size();
+    const size_t step = static_cast<size_t>(std::min<uint64_t>(kStep, expected - produced + 1));
+    out.resize(produced + step);
+    stream.next_out = reinterpret_cast<char*>(out.data() + produced);
+    stream.avail_out = static_cast<unsigned int>(step);
+    const int status = BZ2_bzDecompress(&stream);
+    out.resize(produced + step - stream.avail_out);
+    if (status == BZ_STREAM_END) return;
+    if (status != BZ_OK) throw CodecError("bz2: corrupt data (error " + std::to_string(status) + ")");
+    if (out.size() > expected) throw CodecError("bz2: more than the " + std::to_string(expected) + " bytes declared");
+    if (stream.avail_in == 0 && stream.avail_out != 0) throw CodecError("bz2: the compressed data ends early");
+  }
+}
+
+void CompressBz2(const uint8_t* data, size_t size, std::vector<uint8_t>& out) {
+  unsigned int length = static_cast<unsigned int>(size + size / 100 + 601);  // bzip2's documented bound
+  out.resize(length);
+  const int status = BZ2_bzBuffToBuffCompress(reinterpret_cast<char*>(out.data()), &length,
+                                              const_cast<char*>(reinterpret_cast<const char*>(data)),
+                                              static_cast<unsigned int>(size), 9, 0, 0);
+  if (status != BZ_OK) throw CodecError("bz2: cannot compress (error " + std::to_string(status) + ")");
+  out.resize(length);
+}
+
 }  // namespace
 
 uint32_t Crc32(const uint8_t* data, size_t size, uint32_t crc) {
@@ -80,9 +114,16 @@ void Compress(const std::string& compression, const uint8_t* data, size_t size, 
     const size_t n = ZSTD_compress(out.data(), out.size(), data, size, 3);
     if (ZSTD_isError(n)) throw CodecError(std::string("zstd: ") + ZSTD_getErrorName(n));
     out.resize(n);
+  } else if (compression == "bz2") {
+    CompressBz2(data, size, out);
   } else if (compression == "lz4") {
-    out.resize(LZ4F_compressFrameBound(size, nullptr));
-    const size_t n = LZ4F_compressFrame(out.data(), out.size(), data, size, nullptr);
+    // Independent blocks and a content checksum: what ROS 1's roslz4 writes and requires to read
+    // (it refuses linked blocks); any LZ4 frame reader, MCAP's included, reads it.
+    LZ4F_preferences_t preferences{};
+    preferences.frameInfo.blockMode = LZ4F_blockIndependent;
+    preferences.frameInfo.contentChecksumFlag = LZ4F_contentChecksumEnabled;
+    out.resize(LZ4F_compressFrameBound(size, &preferences));
+    const size_t n = LZ4F_compressFrame(out.data(), out.size(), data, size, &preferences);
     if (LZ4F_isError(n)) throw CodecError(std::string("lz4: ") + LZ4F_getErrorName(n));
     out.resize(n);
   } else {
@@ -104,8 +145,10 @@ void Decompress(const std::string& compression, const uint8_t* data, size_t size
     DecompressZstd(data, size, uncompressed_size, out);
   } else if (compression == "lz4") {
     DecompressLz4(data, size, uncompressed_size, out);
+  } else if (compression == "bz2") {
+    DecompressBz2(data, size, uncompressed_size, out);
   } else {
-    throw CodecError("unknown compression '" + compression + "' (this build reads zstd and lz4)");
+    throw CodecError("unknown compression '" + compression + "' (this build reads zstd, lz4 and bz2)");
   }
   if (out.size() != uncompressed_size)
     throw CodecError(compression + ": " + std::to_string(out.size()) + " bytes, the chunk declares " +

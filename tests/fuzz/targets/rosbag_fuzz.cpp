@@ -1,5 +1,6 @@
-// Fuzz target: rosbag2 recordings as `ddslam run BAG` reads them. The first byte picks the shape: a
-// single .mcap file (the rest of the input), or a bag directory whose metadata.yaml and .mcap are the
+// Fuzz target: rosbag2 recordings and ROS 1 bags as `ddslam run BAG` reads them. The first byte picks
+// the shape: a single file (the rest of the input: MCAP, sqlite3 or a ROS 1 bag, told apart by their
+// content as OpenBag tells them), or a bag directory whose metadata.yaml and .mcap are the
 // two parts of the input (cut at a "====" line); and whether the raw reader is walked to the end or
 // the bag is read as a dataset (topic choice, the IDL check of every message), strictly or skipping
 // bad messages. Each must end or throw BagError / DatasetError naming the file.

@@ -1,7 +1,7 @@
 #pragma once
-// rosbag2 recordings behind one reader: a bag directory (metadata.yaml and its .mcap or .db3 files,
-// read in the order metadata.yaml lists them) or a single .mcap or .db3 file. Messages come in file
-// order with their topic, ROS 2 type and CDR bytes as recorded.
+// rosbag2 recordings (and ROS 1 bag files, ros1_bag.hpp) behind one reader: a bag directory (metadata.yaml and its
+// .mcap or .db3 files, read in the order metadata.yaml lists them) or a single .mcap or .db3 file. Messages come in
+// file order with their topic, ROS 2 type and CDR bytes as recorded.
 #include <cstdint>
 #include <memory>
 #include <optional>

@@ -1,6 +1,6 @@
 #pragma once
-// MCAP chunk compression ("", "zstd", "lz4" as the LZ4 frame format) and the CRC-32 the format uses
-// (zlib's polynomial), bounded so a chunk that claims more than it holds cannot allocate its claim.
+// Chunk compression ("", "zstd", "lz4" as the LZ4 frame format: MCAP; "bz2", "lz4": ROS 1 bags) and the CRC-32 MCAP
+// uses (zlib's polynomial), bounded so a chunk that claims more than it holds cannot allocate its claim.
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
