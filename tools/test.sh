@@ -32,10 +32,12 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   FastSLAM's localization runs (77 s here; its core in FastSlamLocalization.*, the process in
   #   RunMrclam), the mount calibration on the Intel log (44 s; the same calibration on the simulated
   #   room stays), every verb's --help (41 s of process starts), the uncertified participant's 15 s
-  #   waits for nothing to arrive (the other Secured cases stay) and the lossless determinism case
-  #   (its replay path runs in RunSimulation.TinySlamFollowsTheSimulatedLaser).
+  #   waits for nothing to arrive (the other Secured cases stay), the lossless determinism case
+  #   (its replay path runs in RunSimulation.TinySlamFollowsTheSimulatedLaser), the simulated 40 Hz
+  #   live replay (paced at real time; the Intel live replay stays) and the CLI on ROS 2's default
+  #   discovery (a network namespace's multicast; the CLI's verbs run here in their own cases).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags" \
     "$@"
 else
   "$repo_root/tools/setup.sh"

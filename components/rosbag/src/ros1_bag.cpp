@@ -22,6 +22,9 @@ using ros1::Record;
 constexpr char kMagic[] = "#ROSBAG V2.0\n";
 constexpr size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr uint32_t kMaxRecordHeaderBytes = 64u << 20;  // a connection's definition fits many times
+// rosbag closes a chunk at 768 KB; one message larger than that makes a chunk of its own (a 128-ring
+// cloud: about 10 MB). A bigger claim is refused before decompressing, so a bz2 bomb cannot grow.
+constexpr uint32_t kMaxChunkBytes = 256u << 20;
 
 // One connection: the topic it feeds and how its messages become CDR.
 struct Connection {
@@ -298,8 +301,12 @@ class Ros1Bag : public BagReader {
   std::map<uint32_t, std::vector<std::pair<int64_t, uint64_t>>> ReadChunk(const Record& chunk) {
     chunk_where_ = chunk.where;
     const std::string codec = CodecName(chunk.Text("compression"), chunk.where);
+    const uint32_t size = chunk.U32("size");
+    if (size > kMaxChunkBytes)
+      throw BagError(chunk.where + ": a chunk of " + std::to_string(size) + " bytes uncompressed, more than " +
+                     std::to_string(kMaxChunkBytes >> 20) + " MiB");
     try {
-      Decompress(codec, chunk.data, chunk.data_size, chunk.U32("size"), chunk_bytes_);
+      Decompress(codec, chunk.data, chunk.data_size, size, chunk_bytes_);
     } catch (const CodecError& e) {
       throw BagError(chunk.where + " (chunk): " + e.what());
     }

@@ -185,6 +185,13 @@ TEST(Ros1Bag, AHostileBagIsRefusedNamingTheRecord) {
   Store(TempPath("md5.bag"), bad);
   error = ErrorOf(TempPath("md5.bag"));
   EXPECT_NE(error.find("/scan (sensor_msgs/LaserScan)"), std::string::npos) << error;
+  // A chunk that claims 4 GiB uncompressed: refused before anything is decompressed.
+  bad = good;
+  const size_t size_at = Find(bad, "size=", Find(bad, "compression=bz2")) + 5;
+  bad.replace(size_at, 4, std::string("\xff\xff\xff\xff", 4));
+  Store(TempPath("huge.bag"), bad);
+  error = ErrorOf(TempPath("huge.bag"));
+  EXPECT_NE(error.find("more than 256 MiB"), std::string::npos) << error;
   // Not a bag of format 2.0.
   Store(TempPath("v12.bag"), "#ROSBAG V1.2\n" + good.substr(13));
   error = ErrorOf(TempPath("v12.bag"));
