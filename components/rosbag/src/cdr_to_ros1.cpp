@@ -1,6 +1,7 @@
 // ROS 2 CDR into ROS 1 serialized messages (see ros1_message.hpp), the inverse of Ros1ToCdr.
 #include <cstring>
 
+#include "byte_cursor.hpp"
 #include "rosbag/ros1_message.hpp"
 
 namespace ddslam::rosbag {
@@ -8,40 +9,17 @@ namespace {
 
 constexpr int kMaxNesting = 32;
 
-// Reads XCDR1 little endian after the encapsulation header, aligned, bounds-checked.
-class CdrInput {
- public:
-  CdrInput(const uint8_t* data, size_t size) : data_(data), size_(size) {
-    if (size < 4 || data[0] != 0x00 || data[1] != 0x01)
-      throw Ros1Error("not little-endian plain CDR (the encapsulation header is not 00 01)");
-    pos_ = 4;
-  }
-  const uint8_t* Take(size_t n, size_t align, const std::string& what) {
-    while (align > 1 && (pos_ - 4) % align != 0 && pos_ < size_) ++pos_;
-    if (n > size_ - pos_)
-      throw Ros1Error(what + ": " + std::to_string(n) + " bytes at CDR offset " + std::to_string(pos_) + ", " +
-                      std::to_string(size_ - pos_) + " left");
-    const uint8_t* p = data_ + pos_;
-    pos_ += n;
-    return p;
-  }
-  uint32_t U32(const std::string& what) {
-    const uint8_t* p = Take(4, 4, what);
-    return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
-           static_cast<uint32_t>(p[3]) << 24;
-  }
-  size_t left() const { return size_ - pos_; }
-
- private:
-  const uint8_t* data_;
-  size_t size_;
-  size_t pos_ = 0;
-};
+// Checks the encapsulation header: XCDR1 little endian (00 01).
+const uint8_t* PlainCdr(const uint8_t* data, size_t size) {
+  if (size < 4 || data[0] != 0x00 || data[1] != 0x01)
+    throw Ros1Error("not little-endian plain CDR (the encapsulation header is not 00 01)");
+  return data;
+}
 
 class ToRos1 {
  public:
   ToRos1(const Ros1Definition& d, const uint8_t* data, size_t size, uint32_t seq)
-      : definition_(d), in_(data, size), seq_(seq) {}
+      : definition_(d), in_(PlainCdr(data, size), size, 4), seq_(seq) {}
 
   std::vector<uint8_t> Run() {
     Message(definition_.main(), 0);
@@ -68,7 +46,7 @@ class ToRos1 {
         Value(field.base_type, what, depth);
         continue;
       }
-      uint32_t count = field.fixed_length ? *field.fixed_length : in_.U32(what + " length");
+      uint32_t count = field.fixed_length ? *field.fixed_length : in_.U32(4, what + " length");
       if (!field.fixed_length) U32(count);
       if (const size_t size = Ros1PrimitiveBytes(field.base_type); size > 0) {
         const uint8_t* p = in_.Take(static_cast<size_t>(count) * size, count > 0 ? size : 1, what);
@@ -87,21 +65,21 @@ class ToRos1 {
       const uint8_t* p = in_.Take(size, size, what);
       out_.insert(out_.end(), p, p + size);
     } else if (type == "string") {
-      const uint32_t length = in_.U32(what + " length");
+      const uint32_t length = in_.U32(4, what + " length");
       const uint8_t* p = in_.Take(length, 1, what);
       if (length == 0 || p[length - 1] != 0) throw Ros1Error(what + ": a CDR string without its NUL");
       U32(length - 1);
       out_.insert(out_.end(), p, p + length - 1);
     } else if (type == "time" || type == "duration") {
-      U32(in_.U32(what + " sec"));
-      U32(in_.U32(what + " nanosec"));
+      U32(in_.U32(4, what + " sec"));
+      U32(in_.U32(4, what + " nanosec"));
     } else {
       Message(*definition_.Find(type), depth + 1);
     }
   }
 
   const Ros1Definition& definition_;
-  CdrInput in_;
+  ByteCursor in_;  // CDR: aligned from after the encapsulation header
   uint32_t seq_;
   std::vector<uint8_t> out_;
 };

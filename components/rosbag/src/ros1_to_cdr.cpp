@@ -3,6 +3,7 @@
 // one); CDR aligns each primitive to its size from the payload's start and ends strings with NUL.
 #include <cstring>
 
+#include "byte_cursor.hpp"
 #include "rosbag/ros1_message.hpp"
 
 namespace ddslam::rosbag {
@@ -11,32 +12,6 @@ namespace {
 constexpr int kMaxNesting = 32;
 constexpr uint32_t kMaxItemsOfEmptyType = 1u << 16;  // T[] of a type that takes no bytes
 constexpr int64_t kNanosecondsPerSecond = 1000000000;
-
-// Reads the ROS 1 bytes, bounds-checked.
-class Ros1Input {
- public:
-  Ros1Input(const uint8_t* data, size_t size) : data_(data), size_(size) {}
-  const uint8_t* Take(size_t n, const std::string& what) {
-    if (n > size_ - pos_)
-      throw Ros1Error(what + ": " + std::to_string(n) + " bytes at offset " + std::to_string(pos_) + ", " +
-                      std::to_string(size_ - pos_) + " left");
-    const uint8_t* p = data_ + pos_;
-    pos_ += n;
-    return p;
-  }
-  uint32_t U32(const std::string& what) {
-    const uint8_t* p = Take(4, what);
-    return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
-           static_cast<uint32_t>(p[3]) << 24;
-  }
-  size_t left() const { return size_ - pos_; }
-  size_t pos() const { return pos_; }
-
- private:
-  const uint8_t* data_;
-  size_t size_;
-  size_t pos_ = 0;
-};
 
 // Writes XCDR1 little endian after the 4-byte encapsulation header.
 class CdrOutput {
@@ -59,7 +34,7 @@ class CdrOutput {
 
 class Converter {
  public:
-  Converter(const Ros1Definition& d, const uint8_t* data, size_t size) : definition_(d), in_(data, size) {}
+  Converter(const Ros1Definition& d, const uint8_t* data, size_t size) : definition_(d), in_(data, size, 0) {}
 
   std::vector<uint8_t> Run() {
     Message(definition_.main(), 0);
@@ -75,7 +50,7 @@ class Converter {
     for (const Ros1Field& field : type.fields) {
       const std::string what = type.full_name + "." + field.name;
       if (type.full_name == "std_msgs/Header" && field.name == "seq") {
-        in_.Take(4, what);  // ROS 2's Header has no sequence number
+        in_.Take(4, 1, what);  // ROS 2's Header has no sequence number
         continue;
       }
       if (!field.is_array) {
@@ -86,7 +61,7 @@ class Converter {
       if (field.fixed_length) {
         count = *field.fixed_length;
       } else {
-        count = in_.U32(what + " length");
+        count = in_.U32(1, what + " length");
         out_.U32(count);
       }
       Items(field.base_type, count, what, depth);
@@ -96,7 +71,7 @@ class Converter {
   void Items(const std::string& type, uint32_t count, const std::string& what, int depth) {
     const size_t size = Ros1PrimitiveBytes(type);
     if (size > 0) {  // packed in ROS 1, naturally aligned and contiguous in CDR
-      const uint8_t* p = in_.Take(static_cast<size_t>(count) * size, what);
+      const uint8_t* p = in_.Take(static_cast<size_t>(count) * size, 1, what);
       if (count > 0) out_.Align(size);
       out_.Append(p, static_cast<size_t>(count) * size);
       return;
@@ -110,12 +85,12 @@ class Converter {
 
   void Value(const std::string& type, const std::string& what, int depth) {
     if (const size_t size = Ros1PrimitiveBytes(type); size > 0) {
-      const uint8_t* p = in_.Take(size, what);
+      const uint8_t* p = in_.Take(size, 1, what);
       out_.Align(size);
       out_.Append(p, size);
     } else if (type == "string") {
-      const uint32_t length = in_.U32(what + " length");
-      const uint8_t* p = in_.Take(length, what);
+      const uint32_t length = in_.U32(1, what + " length");
+      const uint8_t* p = in_.Take(length, 1, what);
       out_.U32(length + 1);
       out_.Append(p, length);
       const uint8_t nul = 0;
@@ -130,8 +105,8 @@ class Converter {
   // time (uint32 sec, uint32 nsec) and duration (int32, int32) as builtin_interfaces' (int32 sec,
   // uint32 nanosec), the nanoseconds carried into the seconds.
   void Stamp(bool is_time, const std::string& what) {
-    const uint32_t raw_sec = in_.U32(what + " sec");
-    const uint32_t raw_nsec = in_.U32(what + " nsec");
+    const uint32_t raw_sec = in_.U32(1, what + " sec");
+    const uint32_t raw_nsec = in_.U32(1, what + " nsec");
     const int64_t sec = is_time ? static_cast<int64_t>(raw_sec) : static_cast<int32_t>(raw_sec);
     const int64_t nsec = is_time ? static_cast<int64_t>(raw_nsec) : static_cast<int32_t>(raw_nsec);
     const int64_t total = sec * kNanosecondsPerSecond + nsec;
@@ -167,7 +142,7 @@ class Converter {
   }
 
   const Ros1Definition& definition_;
-  Ros1Input in_;
+  ByteCursor in_;  // ROS 1 bytes: packed, never aligned
   CdrOutput out_;
 };
 

@@ -17,7 +17,8 @@ uint64_t HashBytes(const uint8_t* bytes, size_t size) {
 bool RepeatFilter::IsRepeat(const ReceivedSample& sample) {
   if (writers_.size() >= kMaxWriters && writers_.count(sample.writer_id) == 0) writers_.clear();
   WriterWindow& window = writers_[sample.writer_id];
-  const Key key{sample.source_timestamp_ns, HashBytes(sample.cdr.data(), sample.cdr.size())};
+  const Key key{sample.source_timestamp_ns, sample.cdr.size(),
+                HashBytes(sample.cdr.data(), std::min(sample.cdr.size(), kHashedBytes))};
   const auto remembered_end = window.recent.begin() + static_cast<std::ptrdiff_t>(window.count);
   if (std::find(window.recent.begin(), remembered_end, key) != remembered_end) return true;
   window.recent[window.next] = key;

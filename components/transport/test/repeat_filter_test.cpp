@@ -30,6 +30,17 @@ TEST(RepeatFilter, ADifferentStampBytesOrWriterIsANewSample) {
   EXPECT_FALSE(filter.IsRepeat(Sample(2, 100, {0, 1, 0, 0, 7})));  // another writer
 }
 
+TEST(RepeatFilter, ALargeSampleIsJudgedByItsStampSizeAndLeadingBytes) {
+  RepeatFilter filter;
+  std::vector<uint8_t> cloud(1 << 20, 7);
+  EXPECT_FALSE(filter.IsRepeat(Sample(3, 500, cloud)));
+  EXPECT_TRUE(filter.IsRepeat(Sample(3, 500, cloud)));
+  cloud.push_back(7);  // one byte longer: another sample
+  EXPECT_FALSE(filter.IsRepeat(Sample(3, 500, cloud)));
+  cloud[0] = 8;  // other leading bytes: another sample
+  EXPECT_FALSE(filter.IsRepeat(Sample(3, 500, cloud)));
+}
+
 TEST(RepeatFilter, OnlyTheLastSamplesOfEachWriterAreRemembered) {
   RepeatFilter filter;
   const ReceivedSample first = Sample(5, 1, {42});

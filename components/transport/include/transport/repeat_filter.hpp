@@ -11,13 +11,15 @@
 
 namespace ddslam::transport {
 
-// Remembers the last samples of each writer by (source timestamp, hash of the bytes): a sample
-// equal to one of them is a repeat. Two writes of one writer with the same nanosecond stamp and
-// the same bytes are taken for one.
+// Remembers the last samples of each writer by (source timestamp, size, hash of the first bytes): a
+// sample equal to one of them is a repeat. One writer stamps two writes alike only when the
+// middleware repeats one, so the stamp decides and the size and leading bytes confirm; hashing at
+// most kHashedBytes keeps the check O(1) for a 1 MB cloud or an image (it runs on every sample).
 class RepeatFilter {
  public:
   static constexpr size_t kSamplesPerWriter = 64;  // more than any profile's history depth but sensor's
   static constexpr size_t kMaxWriters = 256;       // beyond: forget every writer and start again
+  static constexpr size_t kHashedBytes = 256;      // the CDR header and stamp, and more
 
   // True when `sample` repeats one of the last kSamplesPerWriter of its writer; remembers it if not.
   bool IsRepeat(const ReceivedSample& sample);
@@ -25,9 +27,10 @@ class RepeatFilter {
  private:
   struct Key {
     int64_t source_timestamp_ns = 0;
+    size_t size = 0;
     uint64_t bytes_hash = 0;
     bool operator==(const Key& other) const {
-      return source_timestamp_ns == other.source_timestamp_ns && bytes_hash == other.bytes_hash;
+      return source_timestamp_ns == other.source_timestamp_ns && size == other.size && bytes_hash == other.bytes_hash;
     }
   };
   struct WriterWindow {
