@@ -15,7 +15,7 @@ namespace ddslam::aruco {
 using transport::QosProfile;
 namespace dm = ddslam_msgs::msg::dds_;
 
-ArucoNode::ArucoNode(const Config& config, transport::Node& node)
+ArucoNode::ArucoNode(const NodeConfig& config, transport::Node& node)
     : config_(config),
       detector_(config.detector),
       mounts_(config.base_frame),

@@ -26,14 +26,7 @@ namespace ddslam::aruco {
 // Checks each frame, detects and measures its markers, publishes the observations.
 class ArucoNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "aruco";
-  static constexpr const char* kSummary =
-      "ArUco marker detection: /camera/image_raw (or /compressed) + /camera/camera_info -> /landmarks "
-      "(range, bearing, covariance in base_link), /aruco/markers.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
-  ArucoNode(const Config& config, transport::Node& node);
+  ArucoNode(const NodeConfig& config, transport::Node& node);
   void Finish();
 
  private:
@@ -54,7 +47,7 @@ class ArucoNode {
   void Drop(const std::string& topic, const std::string& problem);
   void PublishStatus(const std_msgs::msg::dds_::Header_& header, uint32_t markers, double detect_s);
 
-  const Config& config_;
+  const NodeConfig& config_;
   MarkerDetector detector_;
   std::optional<camera::CameraCalibration> calibration_;
   OpticalMounts mounts_;

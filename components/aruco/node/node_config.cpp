@@ -9,6 +9,13 @@
 #include "runtime/component.hpp"
 
 namespace ddslam::aruco {
+
+const ProcessInfo<NodeConfig> kProcess{
+    "aruco",
+    "ArUco marker detection: /camera/image_raw (or /compressed) + /camera/camera_info -> /landmarks "
+    "(range, bearing, covariance in base_link), /aruco/markers.",
+    &LoadNodeConfig};
+
 namespace {
 
 using keys::Range;

@@ -8,6 +8,7 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "keys/key_set.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::aruco {
 
@@ -46,5 +47,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `aruco` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::aruco

@@ -13,7 +13,7 @@
 
 namespace ddslam::bridge {
 
-BridgeNode::BridgeNode(const Config& config, transport::Node& node)
+BridgeNode::BridgeNode(const NodeConfig& config, transport::Node& node)
     : config_(config), node_(node), bad_input_(std::chrono::seconds(5)) {
   ServerOptions options;
   options.address = config.address;

@@ -18,21 +18,15 @@ namespace ddslam::bridge {
 
 class BridgeNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "bridge";
-  static constexpr const char* kSummary =
-      "Foxglove WebSocket bridge (ws://HOST:8765) and the built-in web view (http://HOST:8765/).";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
   // Throws InputError when the port cannot be bound.
-  BridgeNode(const Config& config, transport::Node& node);
+  BridgeNode(const NodeConfig& config, transport::Node& node);
   void Finish();
 
  private:
   void Discover();
   HttpResponse Page(const std::string& path) const;
 
-  const Config& config_;
+  const NodeConfig& config_;
   transport::Node& node_;
   std::unique_ptr<FoxgloveServer> server_;
   std::map<std::string, ChannelId> channels_;  // ROS topic -> channel

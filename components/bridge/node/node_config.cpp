@@ -7,6 +7,11 @@
 #include "runtime/component.hpp"
 
 namespace ddslam::bridge {
+
+const ProcessInfo<NodeConfig> kProcess{
+    "bridge", "Foxglove WebSocket bridge (ws://HOST:8765) and the built-in web view (http://HOST:8765/).",
+    &LoadNodeConfig};
+
 namespace {
 
 std::optional<std::string> NotAnIpv4Address(const std::string& address) {

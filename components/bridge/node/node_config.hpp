@@ -6,6 +6,7 @@
 
 #include "common/config.hpp"
 #include "keys/key_set.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::bridge {
 
@@ -25,5 +26,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `bridge` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::bridge

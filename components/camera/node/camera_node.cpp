@@ -15,7 +15,7 @@ namespace ddslam::camera {
 
 using transport::QosProfile;
 
-CameraNode::CameraNode(const Config& config, transport::Node& node) : config_(config), node_(node) {
+CameraNode::CameraNode(const NodeConfig& config, transport::Node& node) : config_(config), node_(node) {
   if (!config.calibration_file.empty()) {
     try {
       calibration_ = LoadCalibrationFile(config.calibration_file);

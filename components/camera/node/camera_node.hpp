@@ -19,14 +19,7 @@ namespace ddslam::camera {
 // Reads frames at their rate and publishes them with their camera_info.
 class CameraNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "camera";
-  static constexpr const char* kSummary =
-      "Camera driver: V4L2 device, video file or image folder -> /camera/image_raw (+ /compressed), "
-      "/camera/camera_info, mount on /tf_static.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
-  CameraNode(const Config& config, transport::Node& node);
+  CameraNode(const NodeConfig& config, transport::Node& node);
   void Finish();
 
  private:
@@ -34,7 +27,7 @@ class CameraNode {
   bool Open();
   void Publish(const Frame& frame);
 
-  const Config& config_;
+  const NodeConfig& config_;
   transport::Node& node_;
   std::unique_ptr<ImageSource> source_;
   CameraCalibration calibration_;

@@ -6,6 +6,13 @@
 #include "runtime/component.hpp"
 
 namespace ddslam::camera {
+
+const ProcessInfo<NodeConfig> kProcess{
+    "camera",
+    "Camera driver: V4L2 device, video file or image folder -> /camera/image_raw (+ /compressed), "
+    "/camera/camera_info, mount on /tf_static.",
+    &LoadNodeConfig};
+
 namespace {
 
 using keys::Range;

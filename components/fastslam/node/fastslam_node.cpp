@@ -543,7 +543,8 @@ class FastSlamNode::Impl {
   std::optional<size_t> checkpointed_steps_;  // Steps() at the last checkpoint
 };
 
-FastSlamNode::FastSlamNode(const Config& config, transport::Node& node) : impl_(std::make_unique<Impl>(config, node)) {
+FastSlamNode::FastSlamNode(const NodeConfig& config, transport::Node& node)
+    : impl_(std::make_unique<Impl>(config, node)) {
   LogInfo(config.core.particles, " particles", config.core.grid.enabled ? ", with the occupancy grid" : "");
 }
 FastSlamNode::~FastSlamNode() = default;

@@ -13,13 +13,7 @@ namespace ddslam::fastslam {
 // The filter, the merge of its inputs and the publications (the DDS glue lives in Impl).
 class FastSlamNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "fastslam";
-  static constexpr const char* kSummary =
-      "FastSLAM: landmark SLAM from /odom and /landmarks; publishes /pose, /tf, /landmark_map.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
-  FastSlamNode(const Config& config, transport::Node& node);
+  FastSlamNode(const NodeConfig& config, transport::Node& node);
   ~FastSlamNode();
   // End of the data: what the merge still holds is processed, the final results go out.
   void Finish();

@@ -7,6 +7,11 @@
 #include "runtime/component.hpp"
 
 namespace ddslam::fastslam {
+
+const ProcessInfo<NodeConfig> kProcess{
+    "fastslam", "FastSLAM: landmark SLAM from /odom and /landmarks; publishes /pose, /tf, /landmark_map.",
+    &LoadNodeConfig};
+
 namespace {
 
 using keys::Range;

@@ -9,6 +9,7 @@
 #include "common/topics.hpp"
 #include "fastslam/config.hpp"
 #include "keys/key_set.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::fastslam {
 
@@ -71,5 +72,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `fastslam` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::fastslam

@@ -14,7 +14,7 @@ namespace ddslam::lidar_ingest {
 
 using transport::QosProfile;
 
-LidarIngestNode::LidarIngestNode(const Config& config, transport::Node& node)
+LidarIngestNode::LidarIngestNode(const NodeConfig& config, transport::Node& node)
     : config_(config),
       out_(node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(config.output_topic, QosProfile::kSensor)),
       status_(node.CreatePublisher<ddslam_msgs::msg::dds_::FrontEndStatus_>(topics::kLidarIngestStatus,
@@ -124,7 +124,7 @@ void LidarIngestNode::Forward(const grid::LaserScan& scan, const std::string& fr
 
 void LidarIngestNode::CountDrop() {
   ++dropped_;
-  status_->Publish(msgs::ToFrontEndStatus(kName, forwarded_, dropped_));
+  status_->Publish(msgs::ToFrontEndStatus(kProcess.name, forwarded_, dropped_));
 }
 
 void LidarIngestNode::Finish() {
@@ -135,7 +135,7 @@ void LidarIngestNode::Finish() {
   }
   // Lossless graphs: what has arrived is forwarded, and acknowledged, before leaving.
   out_->WaitForAcknowledgments(std::chrono::seconds(30));
-  status_->Publish(msgs::ToFrontEndStatus(kName, forwarded_, dropped_));
+  status_->Publish(msgs::ToFrontEndStatus(kProcess.name, forwarded_, dropped_));
   status_->WaitForAcknowledgments(std::chrono::seconds(5));
   LogInfo("forwarded ", forwarded_, " scans, dropped ", dropped_);
 }

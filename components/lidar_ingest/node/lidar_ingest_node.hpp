@@ -19,12 +19,7 @@ namespace ddslam::lidar_ingest {
 // Checks, filters and forwards each scan; publishes the mount with the first.
 class LidarIngestNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "lidar_ingest";
-  static constexpr const char* kSummary = "Validates and filters laser scans: /scan_raw -> /scan, mount on /tf_static.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
-  LidarIngestNode(const Config& config, transport::Node& node);
+  LidarIngestNode(const NodeConfig& config, transport::Node& node);
   void Finish();
 
  private:
@@ -37,7 +32,7 @@ class LidarIngestNode {
   // A serial source: (re)opens the device, reads what arrived, publishes completed turns.
   void PollSerial();
 
-  const Config& config_;
+  const NodeConfig& config_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::LaserScan_>> out_;
   std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_static_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::FrontEndStatus_>> status_;

@@ -2,4 +2,6 @@
 #include "lidar_ingest_node.hpp"
 #include "runtime/node_runner.hpp"
 
-int main(int argc, char** argv) { return ddslam::RunNode<ddslam::lidar_ingest::LidarIngestNode>(argc, argv); }
+int main(int argc, char** argv) {
+  return ddslam::RunNode<ddslam::lidar_ingest::LidarIngestNode>(argc, argv, ddslam::lidar_ingest::kProcess);
+}

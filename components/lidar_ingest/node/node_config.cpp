@@ -7,6 +7,10 @@
 #include "runtime/component.hpp"
 
 namespace ddslam::lidar_ingest {
+
+const ProcessInfo<NodeConfig> kProcess{
+    "lidar_ingest", "Validates and filters laser scans: /scan_raw -> /scan, mount on /tf_static.", &LoadNodeConfig};
+
 namespace {
 
 using keys::Range;

@@ -9,6 +9,7 @@
 #include "lidar_ingest/beam_timing.hpp"
 #include "lidar_ingest/scan_filter.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::lidar_ingest {
 
@@ -36,5 +37,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `lidar_ingest` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::lidar_ingest

@@ -17,7 +17,7 @@ double SessionOf(const nav_msgs::msg::dds_::OccupancyGrid_& m) { return msgs::To
 
 }  // namespace
 
-MapServerNode::MapServerNode(const Config& config, transport::Node& node)
+MapServerNode::MapServerNode(const NodeConfig& config, transport::Node& node)
     : config_(config),
       store_(config.store),
       map_pub_(node.CreatePublisher<OccupancyGridMsg>(config.output_topic, QosProfile::kLatched)),

@@ -19,13 +19,8 @@ namespace ddslam::map_server {
 // The newest map, its latched republication and the saves.
 class MapServerNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "map_server";
-  static constexpr const char* kSummary = "Keeps the newest /map latched, saves and loads nav2 map files.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
   // Throws InputError when load_map_yaml cannot be read.
-  MapServerNode(const Config& config, transport::Node& node);
+  MapServerNode(const NodeConfig& config, transport::Node& node);
   // Saves at shutdown when save_on_shutdown.
   void Finish();
 
@@ -39,7 +34,7 @@ class MapServerNode {
   void ReportSession(Offered verdict, double served_s, double offered_s, const std::string& archive_note,
                      int served_width, int served_height);
 
-  const Config& config_;
+  const NodeConfig& config_;
   MapStore store_;  // the served map (map_server/map_store.hpp)
   std::unique_ptr<transport::Publisher<OccupancyGridMsg>> map_pub_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::SaveMapResponse_>> response_pub_;

@@ -6,6 +6,9 @@
 
 namespace ddslam::map_server {
 
+const ProcessInfo<NodeConfig> kProcess{"map_server", "Keeps the newest /map latched, saves and loads nav2 map files.",
+                                       &LoadNodeConfig};
+
 const keys::KeySet<NodeConfig>& NodeKeys() {
   using N = NodeConfig;
   using keys::Range;

@@ -7,6 +7,7 @@
 #include "grid/map_io.hpp"
 #include "keys/key_set.hpp"
 #include "map_server/map_store.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::map_server {
 
@@ -26,5 +27,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `map_server` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::map_server

@@ -5,6 +5,13 @@
 #include "runtime/component.hpp"
 
 namespace ddslam::odometry {
+
+const ProcessInfo<NodeConfig> kProcess{
+    "odometry",
+    "Odometry front end: /odom_raw (pose or velocities) or /joint_states (wheel encoders) -> /odom with "
+    "covariance, tf odom -> base_link.",
+    &LoadNodeConfig};
+
 namespace {
 
 using keys::Range;

@@ -8,6 +8,7 @@
 #include "common/topics.hpp"
 #include "keys/key_set.hpp"
 #include "odometry/odometry_estimator.hpp"
+#include "runtime/component.hpp"
 
 namespace ddslam::odometry {
 
@@ -36,5 +37,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `odometry` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::odometry

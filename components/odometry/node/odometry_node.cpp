@@ -10,7 +10,7 @@ namespace ddslam::odometry {
 
 using transport::QosProfile;
 
-OdometryNode::OdometryNode(const Config& config, transport::Node& node)
+OdometryNode::OdometryNode(const NodeConfig& config, transport::Node& node)
     : config_(config),
       out_(node.CreatePublisher<nav_msgs::msg::dds_::Odometry_>(config.output_topic, QosProfile::kSensor)),
       tf_(node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTf, QosProfile::kState)),
@@ -48,7 +48,7 @@ bool OdometryNode::Use(OdometryInput input, const std::string& topic) {
 
 void OdometryNode::Drop(const std::string& topic, const std::string& problem) {
   ++dropped_;
-  status_->Publish(msgs::ToFrontEndStatus(kName, forwarded_, dropped_));
+  status_->Publish(msgs::ToFrontEndStatus(kProcess.name, forwarded_, dropped_));
   bad_input_.Warn(topic, ": dropped a message: ", problem);
 }
 
@@ -113,7 +113,7 @@ void OdometryNode::Emit(const OdometryEstimate& e, const nav_msgs::msg::dds_::Od
 void OdometryNode::Finish() {
   // Lossless graphs: what has arrived is forwarded, and acknowledged, before leaving.
   out_->WaitForAcknowledgments(std::chrono::seconds(30));
-  status_->Publish(msgs::ToFrontEndStatus(kName, forwarded_, dropped_));
+  status_->Publish(msgs::ToFrontEndStatus(kProcess.name, forwarded_, dropped_));
   status_->WaitForAcknowledgments(std::chrono::seconds(5));
   LogInfo("forwarded ", forwarded_, " odometry messages, dropped ", dropped_);
 }

@@ -24,14 +24,7 @@ namespace ddslam::odometry {
 // Checks each input message, feeds the estimator, publishes its estimates.
 class OdometryNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "odometry";
-  static constexpr const char* kSummary =
-      "Odometry front end: /odom_raw (pose or velocities) or /joint_states (wheel encoders) -> /odom with "
-      "covariance, tf odom -> base_link.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
-  OdometryNode(const Config& config, transport::Node& node);
+  OdometryNode(const NodeConfig& config, transport::Node& node);
   void Finish();
 
  private:
@@ -43,7 +36,7 @@ class OdometryNode {
   void Emit(const OdometryEstimate& estimate, const nav_msgs::msg::dds_::Odometry_* upstream);
   void Drop(const std::string& topic, const std::string& problem);
 
-  const Config& config_;
+  const NodeConfig& config_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Odometry_>> out_;
   std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::FrontEndStatus_>> status_;

@@ -7,6 +7,9 @@
 
 namespace ddslam::tinyslam {
 
+const ProcessInfo<NodeConfig> kProcess{
+    "tinyslam", "tinySLAM: grid SLAM from /scan and /odom; publishes /pose, /tf, /map, /trajectory.", &LoadNodeConfig};
+
 const keys::KeySet<NodeConfig>& NodeKeys() {
   using N = NodeConfig;
   using keys::Range;

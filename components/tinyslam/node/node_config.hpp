@@ -9,6 +9,7 @@
 #include "common/topics.hpp"
 #include "grid/geometry.hpp"
 #include "keys/key_set.hpp"
+#include "runtime/component.hpp"
 #include "tinyslam/config.hpp"
 #include "tinyslam/scan_pairing.hpp"
 
@@ -55,5 +56,7 @@ struct NodeConfig {
 const keys::KeySet<NodeConfig>& NodeKeys();
 // Reads the `tinyslam` section; throws ConfigError naming the key.
 NodeConfig LoadNodeConfig(const ConfigTree& tree);
+// The process: its executable name (the log tag), its --help line and LoadNodeConfig.
+extern const ProcessInfo<NodeConfig> kProcess;
 
 }  // namespace ddslam::tinyslam

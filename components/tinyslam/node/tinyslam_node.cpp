@@ -28,7 +28,7 @@ TinySlamConfig MappingCore(const NodeConfig& config) {
 }
 }  // namespace
 
-TinySlamNode::TinySlamNode(const Config& config, transport::Node& node)
+TinySlamNode::TinySlamNode(const NodeConfig& config, transport::Node& node)
     : config_(config),
       slam_(MappingCore(config)),
       pairing_(config.pairing),

@@ -31,13 +31,7 @@ namespace ddslam::tinyslam {
 // The running process: owns the core, the pairing of scans with odometry and the DDS endpoints.
 class TinySlamNode {
  public:
-  using Config = NodeConfig;
-  static constexpr const char* kName = "tinyslam";
-  static constexpr const char* kSummary =
-      "tinySLAM: grid SLAM from /scan and /odom; publishes /pose, /tf, /map, /trajectory.";
-  static Config LoadConfig(const ConfigTree& tree) { return LoadNodeConfig(tree); }
-
-  TinySlamNode(const Config& config, transport::Node& node);
+  TinySlamNode(const NodeConfig& config, transport::Node& node);
   void Finish();
 
  private:
