@@ -8,7 +8,6 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "keys/key_set.hpp"
-#include "runtime/component.hpp"
 
 namespace ddslam::aruco {
 

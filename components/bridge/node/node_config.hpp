@@ -6,7 +6,6 @@
 
 #include "common/config.hpp"
 #include "keys/key_set.hpp"
-#include "runtime/component.hpp"
 
 namespace ddslam::bridge {
 

@@ -9,7 +9,6 @@
 #include "common/topics.hpp"
 #include "fastslam/config.hpp"
 #include "keys/key_set.hpp"
-#include "runtime/component.hpp"
 
 namespace ddslam::fastslam {
 

@@ -9,7 +9,6 @@
 #include "lidar_ingest/beam_timing.hpp"
 #include "lidar_ingest/scan_filter.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
-#include "runtime/component.hpp"
 
 namespace ddslam::lidar_ingest {
 

@@ -7,7 +7,6 @@
 #include "grid/map_io.hpp"
 #include "keys/key_set.hpp"
 #include "map_server/map_store.hpp"
-#include "runtime/component.hpp"
 
 namespace ddslam::map_server {
 

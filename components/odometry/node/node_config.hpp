@@ -8,7 +8,6 @@
 #include "common/topics.hpp"
 #include "keys/key_set.hpp"
 #include "odometry/odometry_estimator.hpp"
-#include "runtime/component.hpp"
 
 namespace ddslam::odometry {
 

@@ -9,7 +9,6 @@
 #include "common/topics.hpp"
 #include "grid/geometry.hpp"
 #include "keys/key_set.hpp"
-#include "runtime/component.hpp"
 #include "tinyslam/config.hpp"
 #include "tinyslam/scan_pairing.hpp"
 

@@ -56,6 +56,14 @@ class ConfigTree {
   mutable std::set<std::string> used_;
 };
 
+// What a process is besides its class: declared once in its node_config.cpp, beside its keys.
+template <typename Config>
+struct ProcessInfo {
+  const char* name;                          // the executable's name and log tag, e.g. "tinyslam"
+  const char* summary;                       // one line for --help
+  Config (*load_config)(const ConfigTree&);  // reads + validates its keys; throws ConfigError
+};
+
 // Reads typed values under one key prefix; each Get leaves the default in place when the key is
 // absent and throws ConfigError on a wrong type or a value out of range.
 class ConfigSection {

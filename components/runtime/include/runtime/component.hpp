@@ -65,14 +65,6 @@ class ComponentContext {
   bool stop_requested_ = false;
 };
 
-// What a process is besides its class: declared once in its node_config.cpp, beside its keys.
-template <typename Config>
-struct ProcessInfo {
-  const char* name;                          // the executable's name and log tag, e.g. "tinyslam"
-  const char* summary;                       // one line for --help
-  Config (*load_config)(const ConfigTree&);  // reads + validates its keys; throws ConfigError
-};
-
 // Description of one executable for the skeleton.
 template <typename Config>
 struct ComponentSpec {
