@@ -75,7 +75,7 @@ class TinySlamNode {
   // `after_write` runs once it is on disk.
   void SubmitCheckpoint(std::function<void()> after_write = {});
 
-  Config config_;
+  NodeConfig config_;
   TinySlam slam_;
   ScanPairing pairing_;
   std::unique_ptr<transport::Publisher<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>> pose_pub_;
