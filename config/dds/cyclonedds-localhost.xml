@@ -14,7 +14,7 @@
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>40</MaxAutoParticipantIndex>
       <Peers>
-        <Peer Address="localhost"/>
+        <Peer Address="127.0.0.1"/>
       </Peers>
     </Discovery>
   </Domain>

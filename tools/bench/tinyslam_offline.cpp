@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
            ddslam::tinyslam::Scan scan = *laser;
            scan.mount = config.laser_mount;
            const auto start = std::chrono::steady_clock::now();
-           const auto update = slam.AddScan(scan, odom);
+           const bool scans_alone = config.core.motion.source == ddslam::tinyslam::MotionSource::kScans;
+           const auto update = scans_alone ? slam.AddScanAlone(scan, config.pairing.deskew) : slam.AddScan(scan, odom);
            times_ms.push_back(
                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
            if (update.accepted) trajectory.push_back({laser->stamp_s, update.pose});

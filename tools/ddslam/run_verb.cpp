@@ -25,7 +25,8 @@ void Usage() {
   std::cout
       << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
          "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
-         "                  [--scan-topic T] [--odom-topic T] [--image-topic T] [--laser-mount X,Y,YAW]\n\n"
+         "                  [--scan-topic T] [--odom-topic T] [--image-topic T] [--laser-mount X,Y,YAW]\n"
+         "                  [--no-odometry]\n\n"
          "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
          "world such as config/sim/room.yaml, a rosbag2 recording: a bag directory, .mcap or .db3) losslessly "
          "through the real process graph (bringup/replay.yaml),\n"
@@ -37,7 +38,9 @@ void Usage() {
          "of the file included. --record writes every topic of the run to DIR/run.mcap. Bags: --scan-topic,\n"
          "--odom-topic and --image-topic choose the topics (default: by type; odometry from /tf without an "
          "Odometry topic). --laser-mount gives a CARMEN or CoreSLAM log the laser's place on base_link (metres,\n"
-         "metres, radians; see ddslam eval mount); a CARMEN log's relations are then scored on the laser's poses.\n";
+         "metres, radians; see ddslam eval mount); a CARMEN log's relations are then scored on the laser's poses.\n"
+         "--no-odometry withholds the data's odometry: tinyslam maps from the scans alone, as it does on data\n"
+         "with none (tinyslam.motion.source=scans).\n";
 }
 
 }  // namespace
@@ -58,6 +61,7 @@ int RunMain(int argc, char** argv) {
     o.skip_bad_lines = args.Flag("--skip-bad-lines");
     o.laser_mount = args.Pose("--laser-mount");
     o.record = args.Flag("--record");
+    o.withhold_odometry = args.Flag("--no-odometry");
     o.scan_topic = args.Value("--scan-topic").value_or("");
     o.odom_topic = args.Value("--odom-topic").value_or("");
     o.image_topic = args.Value("--image-topic").value_or("");

@@ -1,11 +1,15 @@
 // Which reader a dataset takes (see dataset_source.hpp).
 #include "replay/dataset_source.hpp"
 
+#include <algorithm>
+
 #include "rosbag/bag_reader.hpp"
 
 namespace ddslam::replay {
 
-datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
+namespace {
+
+datasets::Dataset ReadAnyDataset(const std::string& path, const DatasetRequest& request) {
   if ((request.format == "auto" || request.format == "rosbag2") && rosbag::IsRosbag(path)) {
     if (request.options.robot != 1) throw datasets::DatasetError(path + ": a rosbag2 recording has one robot");
     rosbag::BagDatasetOptions bag = request.bag;
@@ -18,6 +22,25 @@ datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& req
   const datasets::Format format =
       request.format != "auto" ? datasets::ParseFormat(request.format) : datasets::DetectFormat(path);
   return datasets::ReadDataset(path, format, request.options);
+}
+
+}  // namespace
+
+bool IsOdometry(const datasets::Record& record) {
+  if (const auto* forwarded = std::get_if<datasets::ForwardedRecord>(&record))
+    return forwarded->kind == datasets::ForwardedRecord::Kind::kOdometry;
+  return std::holds_alternative<datasets::OdometryRecord>(record) ||
+         std::holds_alternative<datasets::WheelTicksRecord>(record);
+}
+
+datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
+  datasets::Dataset data = ReadAnyDataset(path, request);
+  if (!request.withhold_odometry) return data;
+  const size_t before = data.records.size();
+  data.records.erase(std::remove_if(data.records.begin(), data.records.end(), IsOdometry), data.records.end());
+  const std::string note = "odometry withheld (" + std::to_string(before - data.records.size()) + " records)";
+  data.notes = data.notes.empty() ? note : data.notes + "; " + note;
+  return data;
 }
 
 std::string DatasetFormatName(const std::string& path, const std::string& format) {

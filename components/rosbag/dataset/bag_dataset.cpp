@@ -242,7 +242,8 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
                                         : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
                                               ": the laser is taken to sit on the base"));
   if (odometry == 0)
-    throw datasets::DatasetError(path + ": no odometry (no nav_msgs/msg/Odometry topic, no odom -> base on /tf)");
+    AddNote(d, "no odometry (no nav_msgs/msg/Odometry topic, no " + d.frames.odom + " -> " + d.frames.base +
+                   " on /tf): scans alone");
   return d;
 }
 

@@ -27,6 +27,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
   request.bag.scan_topic = o.scan_topic;
   request.bag.odom_topic = o.odom_topic;
   request.bag.image_topic = o.image_topic;
+  request.withhold_odometry = o.withhold_odometry;
   d.format_name = replay::DatasetFormatName(o.dataset);
   const datasets::Dataset data = replay::LoadDataset(o.dataset, request);
   d.format = data.format;
@@ -51,6 +52,12 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
       odometry += f->kind == Kind::kOdometry;
       sightings += f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
     }
+  }
+  d.has_odometry = odometry > 0;
+  if (o.backend == "fastslam" && !d.has_odometry) {
+    throw datasets::DatasetError(o.dataset + ": fastslam needs odometry, and " +
+                                 (o.withhold_odometry ? "--no-odometry withholds it" : "the data has none") +
+                                 " (tinyslam maps from scans alone)");
   }
   if (o.backend == "fastslam") {
     d.grid_for_fastslam = scans > 0 && sightings > 0;

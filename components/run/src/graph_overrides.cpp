@@ -37,6 +37,9 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
                                : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
                                  "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
+  if (o.withhold_odometry) overrides.push_back("replay.odometry=false");
+  // No odometry in the data (or withheld): tinyslam predicts each scan from its own last poses.
+  if (tinyslam && !dataset.has_odometry) overrides.push_back("tinyslam.motion.source=scans");
   if (o.laser_mount) {
     char mount[96];
     std::snprintf(mount, sizeof mount, "replay.laser_mount=%.9g,%.9g,%.9g", o.laser_mount->x_m, o.laser_mount->y_m,

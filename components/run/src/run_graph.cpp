@@ -267,6 +267,8 @@ int Run(const RunOptions& o) {
               dataset.event_name.c_str(), record.data_span_s, o.backend.c_str(), o.vendor.c_str(), domain,
               o.out_dir.c_str());
   if (!dataset.notes.empty()) std::printf("ddslam run: %s\n", dataset.notes.c_str());
+  if (!dataset.has_odometry)
+    std::printf("ddslam run: no odometry: tinyslam maps from the scans alone (tinyslam.motion.source=scans)\n");
   std::fflush(stdout);
   if (const int failed = run.Replay(); failed != kExitOk) return failed;
   run.Drain();

@@ -32,6 +32,32 @@ TEST(DatasetSummary, FastslamAccountsForOdometryAndSightingsAndHasTheLandmarksTr
   EXPECT_EQ(d.landmarks.size(), 15u);
 }
 
+TEST(DatasetSummary, WithheldOdometryLeavesTheScansAndTellsTinyslamToGoAlone) {
+  RunOptions o;
+  o.dataset = kData + "/carmen/intel-first100.clf.gz";
+  o.withhold_odometry = true;
+  const DatasetSummary d = Summarise(o, true);
+  EXPECT_FALSE(d.has_odometry);
+  EXPECT_EQ(d.events, 100u);
+  EXPECT_TRUE(d.dead_reckoning.empty());
+  EXPECT_NE(d.notes.find("odometry withheld ("), std::string::npos) << d.notes;
+  RunOptions with = o;
+  with.withhold_odometry = false;
+  EXPECT_TRUE(Summarise(with, true).has_odometry);
+  // FastSLAM has no scans-alone mode: it says so.
+  RunOptions fastslam;
+  fastslam.dataset = kData + "/mrclam/Dataset6";
+  fastslam.backend = "fastslam";
+  fastslam.withhold_odometry = true;
+  try {
+    Summarise(fastslam, false);
+    ADD_FAILURE() << "no error";
+  } catch (const datasets::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("fastslam needs odometry, and --no-odometry withholds it"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(DatasetSummary, NothingForTheBackendIsAnError) {
   RunOptions o;
   o.dataset = kData + "/mrclam/Dataset6";  // sightings and odometry, no scans for tinyslam

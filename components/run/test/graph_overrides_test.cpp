@@ -27,6 +27,19 @@ TEST(GraphOverrides, TinyslamRunsLosslessOnItsDomainAndWaitsForScansOdometryAndT
   EXPECT_FALSE(Has(sets, "replay.wait_subscribers=2"));
 }
 
+TEST(GraphOverrides, DataWithoutOdometryRunsTinyslamOnTheScansAloneAndWithheldOdometryIsNotSent) {
+  RunOptions o;
+  DatasetSummary d;
+  d.has_odometry = false;
+  std::vector<std::string> sets = GraphOverrides(o, d, 150);
+  EXPECT_TRUE(Has(sets, "tinyslam.motion.source=scans"));
+  EXPECT_FALSE(Has(sets, "replay.odometry=false"));  // nothing to withhold: the data has none
+  o.withhold_odometry = true;
+  sets = GraphOverrides(o, d, 150);
+  EXPECT_TRUE(Has(sets, "replay.odometry=false"));
+  EXPECT_FALSE(Has(GraphOverrides(RunOptions{}, DatasetSummary{}, 150), "tinyslam.motion.source=scans"));
+}
+
 TEST(GraphOverrides, FastslamWaitsForSightingsAndCameraAndGetsItsGridWhenTheDataHasScans) {
   RunOptions o;
   o.backend = "fastslam";

@@ -42,8 +42,15 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
                         "The initial pose in map_frame; []: searched over the whole map at the first scan.")
           .Text("localization.initial_pose_topic", &N::initial_pose_topic,
                 "geometry_msgs/PoseWithCovarianceStamped that sets the pose (rviz2's 2D Pose Estimate).", TopicKind())
+          .Require(
+              "motion.source", "scans (no odometry) is for mapping: localization predicts from odometry",
+              [](const N& c) { return c.mode == N::Mode::kMapping || c.core.motion.source == MotionSource::kOdometry; })
           // A lossless replay gives the same trajectory every run: corrections land at fixed nodes.
-          .Then([](N& c) { c.core.loop_closure.deterministic = c.pairing.process_every_scan; });
+          // Scans alone, a scan is ready as soon as it is taken.
+          .Then([](N& c) {
+            c.core.loop_closure.deterministic = c.pairing.process_every_scan;
+            c.pairing.scans_alone = c.core.motion.source == MotionSource::kScans;
+          });
   return keys;
 }
 

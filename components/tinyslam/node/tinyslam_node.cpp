@@ -65,12 +65,17 @@ TinySlamNode::TinySlamNode(const NodeConfig& config, transport::Node& node)
         PublishCountersIfChanged();
       },
       [this] { return config_.pairing.process_every_scan && pairing_.pending() >= kMaxScansAheadLossless; });
-  node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
-      config.odom_topic, QosProfile::kSensor,
-      [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
-        OnOdometry(m);
-        PublishCountersIfChanged();
-      });
+  if (config.pairing.scans_alone) {
+    LogInfo("no odometry (motion.source scans): each scan predicted by the constant velocity of the last poses; ",
+            config.odom_topic, " is not read; map -> ", config.base_frame, " on /tf");
+  } else {
+    node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+        config.odom_topic, QosProfile::kSensor,
+        [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
+          OnOdometry(m);
+          PublishCountersIfChanged();
+        });
+  }
   mounts_.Subscribe(node, bad_input_);
   if (config.use_tf_static_mount && config.mount_wait_s > 0) {
     // The first scans wait for their mount even when nothing else arrives.
@@ -296,13 +301,17 @@ void TinySlamNode::Process(const ScanPairing::Pair& pair) {
   const Scan& scan = pair.scan;
   const grid::Pose2& odom_pose = pair.odom_pose;
   const auto start = std::chrono::steady_clock::now();
-  const TinySlam::Update update = slam_.AddScan(scan, odom_pose, pair.sweep_motion);
+  const TinySlam::Update update = config_.pairing.scans_alone ? slam_.AddScanAlone(scan, config_.pairing.deskew)
+                                                              : slam_.AddScan(scan, odom_pose, pair.sweep_motion);
   const double took_s = SecondsSince(start);
   if (!Count(update.accepted, update.rejection, took_s, scan.stamp_s)) return;
   const auto stamp = msgs::ToTime(scan.stamp_s);
   PublishPose(update.pose, update.covariance, stamp);
+  // Scans alone there is no odometry frame: the pose is map -> base.
   tf_pub_->Publish(msgs::ToTfMessage(
-      msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, odom_pose))));
+      config_.pairing.scans_alone
+          ? msgs::ToTransform(stamp, config_.map_frame, config_.base_frame, update.pose)
+          : msgs::ToTransform(stamp, config_.map_frame, config_.odom_frame, grid::MapToOdom(update.pose, odom_pose))));
   PublishStatus(stamp, took_s, update.match_score);
   trajectory_.Append(scan.stamp_s, update.pose);
   if (update.trajectory_corrected) CorrectTrajectory();

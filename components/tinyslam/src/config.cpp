@@ -254,9 +254,40 @@ const keys::KeySet<LocalizationConfig>& LocalizationKeys() {
   return keys;
 }
 
+const keys::KeySet<MotionConfig>& MotionKeys() {
+  using M = MotionConfig;
+  static const auto keys =
+      keys::KeySet<M>()
+          .Choice("source", &M::source, {{"odometry", MotionSource::kOdometry}, {"scans", MotionSource::kScans}},
+                  "odometry: each scan predicted by the odometry topic; scans: no odometry, the constant velocity "
+                  "of the last poses (Eq. 5).")
+          .Number("velocity_window_s", &M::velocity_window_s, Range::Closed(0.0, 10.0), "s",
+                  "Scans alone: the velocity is measured from the newest pose to the one at least this older.")
+          .Number("max_speed_mps", &M::max_speed_mps, Range::Above(0.0), "m/s",
+                  "Scans alone: the measured velocity is clamped to this speed.")
+          .Number("max_yaw_rate_radps", &M::max_yaw_rate_radps, Range::Above(0.0), "rad/s",
+                  "Scans alone: ... and to this turn rate.")
+          .Number("max_gap_s", &M::max_gap_s, Range::OpenClosed(0.0, 60.0), "s",
+                  "Scans alone: a longer gap between scans leaves the motion unknown (a wide prior).")
+          .Number("xy_sigma_min_m", &M::xy_sigma_min_m, Range::OpenClosed(0.0, 10.0), "m",
+                  "Scans alone: the prediction's x/y sigma at dt = 0.")
+          .Number("accel_sigma_mps2", &M::accel_sigma_mps2, Range::Closed(0.0, 100.0), "m/s^2",
+                  "Scans alone: the unmodelled acceleration; x/y sigma grows by it * dt^2 / 2.")
+          .Number("yaw_sigma_min_rad", &M::yaw_sigma_min_rad, Range::OpenClosed(0.0, 3.2), "rad",
+                  "Scans alone: the prediction's yaw sigma at dt = 0.")
+          .Number("angular_accel_sigma_radps2", &M::angular_accel_sigma_radps2, Range::Closed(0.0, 1000.0), "rad/s^2",
+                  "Scans alone: the unmodelled angular acceleration; yaw sigma grows by it * dt^2 / 2.")
+          .Number("max_search_m", &M::max_search_m, Range::Closed(0.0, 10.0), "m",
+                  "Scans alone: the coarse sweep covers 3 sigma of the prediction in x/y, at most this.")
+          .Number("max_search_rad", &M::max_search_rad, Range::Closed(0.0, 3.2), "rad",
+                  "Scans alone: ... and in yaw, at most this.");
+  return keys;
+}
+
 const keys::KeySet<TinySlamConfig>& TinySlamKeys() {
   using T = TinySlamConfig;
   static const auto keys = keys::KeySet<T>()
+                               .Section("motion", &T::motion, MotionKeys())
                                .Section("map", &T::map, MapKeys())
                                .Section("matcher", &T::matcher, MatcherKeys())
                                .Section("odometry_fusion", &T::odometry_fusion, OdometryFusionKeys())

@@ -22,16 +22,15 @@ double ScanMatcher::Score(const grid::OccupancyGrid& grid, const std::vector<Bea
 }
 
 grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
-                                      const grid::Pose2& mount, const grid::Pose2& guess) const {
+                                      const grid::Pose2& mount, const grid::Pose2& guess,
+                                      const SearchWindow& window) const {
   // A joint sweep: every yaw offset in its window with every x/y offset in its window, on about
   // coarse_sweep_beams of the beams. For one yaw the end points only translate with (x, y), so they
   // are rotated once per yaw.
   const size_t stride = static_cast<size_t>(BeamStride(ends.size(), config_.coarse_sweep_beams));
-  const int yaw_steps = config_.coarse_yaw_window_rad > 0
-                            ? static_cast<int>(config_.coarse_yaw_window_rad / config_.coarse_yaw_step_rad)
-                            : 0;
-  const int xy_steps =
-      config_.coarse_xy_window_m > 0 ? static_cast<int>(config_.coarse_xy_window_m / config_.coarse_xy_step_m) : 0;
+  const int yaw_steps =
+      window.sweep_yaw_rad > 0 ? static_cast<int>(window.sweep_yaw_rad / config_.coarse_yaw_step_rad) : 0;
+  const int xy_steps = window.sweep_xy_m > 0 ? static_cast<int>(window.sweep_xy_m / config_.coarse_xy_step_m) : 0;
   std::vector<grid::Point2> rotated;
   rotated.reserve(ends.size() / stride + 1);
   grid::Pose2 best = guess;
@@ -47,7 +46,7 @@ grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std
         double sum = 0;
         for (const grid::Point2& q : rotated) sum += grid.InterpolatedMatchValue({q.x_m + dx, q.y_m + dy});
         const grid::Pose2 candidate{turned.x_m + dx, turned.y_m + dy, turned.yaw_rad};
-        const double objective = sum / static_cast<double>(rotated.size()) - OdometryPenalty(guess, candidate);
+        const double objective = sum / static_cast<double>(rotated.size()) - OdometryPenalty(guess, candidate, window);
         if (objective > best_objective) {
           best_objective = objective;
           best = candidate;
@@ -58,23 +57,35 @@ grid::Pose2 ScanMatcher::CoarseSearch(const grid::OccupancyGrid& grid, const std
   return best;
 }
 
-double ScanMatcher::OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate) const {
+ScanMatcher::SearchWindow ScanMatcher::ConfiguredWindow() const {
+  return {config_.coarse_xy_window_m, config_.coarse_yaw_window_rad, config_.odometry_prior_xy_per_m2,
+          config_.odometry_prior_yaw_per_rad2};
+}
+
+double ScanMatcher::OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate,
+                                    const SearchWindow& window) {
   const double dx = candidate.x_m - prediction.x_m, dy = candidate.y_m - prediction.y_m;
   const double dyaw = grid::WrapAngle(candidate.yaw_rad - prediction.yaw_rad);
-  return config_.odometry_prior_xy_per_m2 * (dx * dx + dy * dy) + config_.odometry_prior_yaw_per_rad2 * dyaw * dyaw;
+  return window.prior_xy_per_m2 * (dx * dx + dy * dy) + window.prior_yaw_per_rad2 * dyaw * dyaw;
 }
 
 ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
                                        const grid::Pose2& mount, const grid::Pose2& prediction) {
-  const bool sweep = config_.coarse_yaw_window_rad > 0 || config_.coarse_xy_window_m > 0;
-  const grid::Pose2 start = sweep ? CoarseSearch(grid, ends, mount, prediction) : prediction;
+  return Match(grid, ends, mount, prediction, ConfiguredWindow());
+}
+
+ScanMatcher::Result ScanMatcher::Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends,
+                                       const grid::Pose2& mount, const grid::Pose2& prediction,
+                                       const SearchWindow& window) {
+  const bool sweep = window.sweep_yaw_rad > 0 || window.sweep_xy_m > 0;
+  const grid::Pose2 start = sweep ? CoarseSearch(grid, ends, mount, prediction, window) : prediction;
   const int wide_stride = BeamStride(ends.size(), config_.coarse_match_beams);
   const int final_stride = BeamStride(ends.size(), config_.match_beams);
   int narrowings = 0;
   int stride = config_.max_narrowings > 0 ? wide_stride : final_stride;
   // The walk maximises the objective: the score minus the odometry prior's penalty.
   const auto objective = [&](const grid::Pose2& pose) {
-    return Score(grid, ends, mount, pose, stride) - OdometryPenalty(prediction, pose);
+    return Score(grid, ends, mount, pose, stride) - OdometryPenalty(prediction, pose, window);
   };
   Result best{start, 0.0, 1, false};
   double best_objective = objective(start);

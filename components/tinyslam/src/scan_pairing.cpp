@@ -131,7 +131,9 @@ ScanPairing::Taken ScanPairing::Take(double now_s) {
   size_t ready = 0;
   // The time a scan needs odometry up to: its last beam's with deskew, else its stamp.
   const auto needed_s = [this](const Scan& scan) { return scan.stamp_s + (config_.deskew ? SweepSeconds(scan) : 0.0); };
-  if (!odometry_.empty()) {
+  if (config_.scans_alone) {
+    ready = pending_.size();
+  } else if (!odometry_.empty()) {
     while (ready < pending_.size() && needed_s(pending_[ready].scan) <= odometry_.newest_stamp()) ++ready;
   }
   if (!config_.process_every_scan && ready > 1) {
@@ -142,6 +144,10 @@ ScanPairing::Taken ScanPairing::Take(double now_s) {
   for (size_t i = 0; i < ready; ++i) {
     Scan scan = std::move(pending_.front().scan);
     pending_.pop_front();
+    if (config_.scans_alone) {
+      out.ready.push_back({std::move(scan), grid::Pose2{}, std::nullopt});
+      continue;
+    }
     const auto odom = odometry_.At(scan.stamp_s);
     if (!odom) {
       out.dropped.push_back("scan at " + Seconds(scan.stamp_s) + ": no odometry that early");

@@ -13,7 +13,8 @@ TinySlam::TinySlam(const TinySlamConfig& config)
     : config_(config),
       inserter_(config.map),
       matcher_(config.matcher),
-      odometry_noise_scale_(config.odometry_fusion.noise_scale_initial) {
+      odometry_noise_scale_(config.odometry_fusion.noise_scale_initial),
+      velocity_(config.motion) {
   config_.Validate();
   if (config_.loop_closure.enabled) loop_closure_ = std::make_unique<LoopClosure>(config_.loop_closure, config_.map);
   if (config_.loop_closure.enabled && config_.loop_closure.local_front_end) {
@@ -24,6 +25,27 @@ TinySlam::TinySlam(const TinySlamConfig& config)
 
 TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pose,
                                    const std::optional<grid::Pose2>& sweep_motion) {
+  // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
+  const MotionPrior prior =
+      last_odom_ ? OdometryPrior(config_.odometry_fusion, grid::Between(*last_odom_, odom_pose), odometry_noise_scale_)
+                 : MotionPrior::Unknown(false);
+  const Update update = AddPredicted(scan, odom_pose, prior, sweep_motion);
+  if (update.accepted) last_odom_ = odom_pose;
+  return update;
+}
+
+TinySlam::Update TinySlam::AddScanAlone(const Scan& scan, bool deskew) {
+  const double sweep_s = SweepSeconds(scan);
+  const std::optional<grid::Pose2> sweep_motion =
+      deskew && sweep_s > 0 ? velocity_.MotionOver(sweep_s) : std::optional<grid::Pose2>();
+  // The map frame starts at the first scan's pose.
+  const Update update = AddPredicted(scan, grid::Pose2{}, velocity_.Predict(scan.stamp_s), sweep_motion);
+  if (update.accepted) velocity_.Add(scan.stamp_s, update.pose);
+  return update;
+}
+
+TinySlam::Update TinySlam::AddPredicted(const Scan& scan, const grid::Pose2& first_pose, const MotionPrior& prior,
+                                        const std::optional<grid::Pose2>& sweep_motion) {
   Update update;
   update.pose = pose_;
   update.rejection = CheckScan(scan);
@@ -35,7 +57,7 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
 
   if (!grid_) {
     // The map frame starts where odometry is at the first scan.
-    pose_ = odom_pose;
+    pose_ = first_pose;
     const double size = config_.map.initial_size_m;
     const int cells = static_cast<int>(std::ceil(size / config_.map.resolution_m));
     grid_ = std::make_unique<grid::OccupancyGrid>(config_.map.resolution_m, cells, cells,
@@ -47,16 +69,12 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
         RecordForLoopClosure(scan, Eigen::Matrix3d::Zero(), ends, no_return_angles, config_.map.insert_quality);
     update.covariance = OdometryStepCovariance(config_.odometry_fusion, grid::Pose2{});
   } else {
-    // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
-    const std::optional<grid::Pose2> odometry_step =
-        last_odom_ ? std::optional<grid::Pose2>(grid::Between(*last_odom_, odom_pose)) : std::nullopt;
     // Matched against the local submap (in its frame) when there is one, else the global grid.
     const grid::OccupancyGrid* local_grid =
         local_ ? local_->MatchGrid(config_.loop_closure.local_submap_min_scans) : nullptr;
     const grid::Pose2 frame = local_grid != nullptr ? local_->MatchFrame() : grid::Pose2{};
-    const TrackedPose tracked =
-        TrackScan(local_grid != nullptr ? *local_grid : *grid_, matcher_, config_, ends, scan.mount,
-                  grid::Between(frame, pose_), odometry_step, odometry_noise_scale_);
+    const TrackedPose tracked = TrackScan(local_grid != nullptr ? *local_grid : *grid_, matcher_, config_, ends,
+                                          scan.mount, grid::Between(frame, pose_), prior, odometry_noise_scale_);
     const ScanMatcher::Result& match = tracked.match;
     pose_ = grid::Compose(frame, tracked.pose);
     // The covariance from the submap's frame to the map's.
@@ -74,7 +92,6 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
     update.trajectory_corrected =
         RecordForLoopClosure(scan, tracked.odometry_covariance, ends, no_return_angles, quality);
   }
-  last_odom_ = odom_pose;
   ++scans_inserted_;
   update.accepted = true;
   update.pose = pose_;
@@ -94,6 +111,7 @@ bool TinySlam::RecordForLoopClosure(const Scan& scan, const Eigen::Matrix3d& ste
 
 void TinySlam::Apply(LoopClosure::Correction correction) {
   pose_ = grid::Compose(correction.transform, pose_);
+  velocity_.Transform(correction.transform);
   if (local_) local_->ApplyCorrection(correction.transform);
   grid_ = std::move(correction.map);
 }
@@ -121,6 +139,7 @@ void TinySlam::Restore(const grid::Pose2& pose, const std::optional<grid::Pose2>
                                      config_.odometry_fusion.noise_scale_max);
   pose_ = pose;
   last_odom_ = last_odom;
+  velocity_.Clear();
   scans_inserted_ = scans_inserted;
   grid_ = std::make_unique<grid::OccupancyGrid>(std::move(map));
   // The graph starts anew at the restored pose (it is not checkpointed); maps it rebuilds start from

@@ -31,6 +31,31 @@ ScanPairingConfig Live(double odom_wait_s = 0.5) {
   return c;
 }
 
+TEST(ScanPairing, ScansAloneAreReadyAtOnceInOrderWithTheSameStampChecks) {
+  ScanPairingConfig c = Lossless();
+  c.scans_alone = true;
+  ScanPairing pairing(c);
+  EXPECT_EQ(pairing.AddScan(At(1.0), 0.0).admission, Admission::kQueued);
+  EXPECT_EQ(pairing.AddScan(At(1.1), 0.0).admission, Admission::kQueued);
+  EXPECT_EQ(pairing.AddScan(At(1.1), 0.0).admission, Admission::kDuplicate);
+  const ScanPairing::Taken taken = pairing.Take(0.0);
+  ASSERT_EQ(taken.ready.size(), 2u);
+  EXPECT_DOUBLE_EQ(taken.ready[0].scan.stamp_s, 1.0);
+  EXPECT_DOUBLE_EQ(taken.ready[1].scan.stamp_s, 1.1);
+  EXPECT_FALSE(taken.ready[0].sweep_motion);
+  EXPECT_TRUE(taken.dropped.empty());
+  EXPECT_EQ(pairing.pending(), 0u);
+  // Live, only the newest of those waiting is processed, as with odometry.
+  ScanPairingConfig live = Live();
+  live.scans_alone = true;
+  ScanPairing live_pairing(live);
+  for (double t : {2.0, 2.1, 2.2}) live_pairing.AddScan(At(t), 0.0);
+  const ScanPairing::Taken newest = live_pairing.Take(0.0);
+  ASSERT_EQ(newest.ready.size(), 1u);
+  EXPECT_DOUBLE_EQ(newest.ready[0].scan.stamp_s, 2.2);
+  EXPECT_EQ(newest.skipped, 2u);
+}
+
 TEST(ScanPairing, AScanWaitsForOdometryCoveringItsStampAndGetsTheInterpolatedPose) {
   ScanPairing pairing(Lossless());
   EXPECT_EQ(pairing.AddScan(At(1.5), 0.0).admission, Admission::kQueued);

@@ -59,6 +59,44 @@ TEST(TinySlam, OdometryDeltaIsAppliedInTheRobotFrame) {
   EXPECT_FALSE(u.corrected);
 }
 
+// Scans alone in the room, driven along an arc at 0.5 m/s and 0.4 rad/s, 10 Hz, slowing down halfway:
+// the constant-velocity prediction brings a narrow search near the truth and the match corrects it
+// (a prediction of no motion leaves the search 5 cm away from where it should look).
+TEST(TinySlam, ScansAloneTrackAnArcThroughTheConstantVelocityPrediction) {
+  const auto world = testing::Room();
+  TinySlamConfig c;
+  c.map.initial_size_m = 12;
+  c.motion.source = MotionSource::kScans;
+  // A narrow search: only a prediction near the truth finds it.
+  c.matcher.coarse_yaw_window_rad = 0;
+  c.matcher.coarse_xy_window_m = 0;
+  c.matcher.sigma_xy_m = 0.005;
+  c.matcher.sigma_yaw_rad = 0.002;
+  c.matcher.max_iterations = 40;
+  TinySlam slam(c);
+  const grid::Pose2 start{2.5, 2.0, 0.3};
+  double worst_m = 0, worst_rad = 0;
+  grid::Pose2 truth = start;
+  for (int k = 0; k < 30; ++k) {
+    const double speed_mps = k < 15 ? 0.5 : 0.25;  // slows down halfway
+    if (k > 0) truth = grid::Compose(truth, {speed_mps * 0.1, 0.0, 0.04});
+    Scan scan = world.ScanFrom(truth, 360, 2 * M_PI * 359 / 360, 12.0);
+    scan.stamp_s = 100.0 + 0.1 * k;
+    const TinySlam::Update u = slam.AddScanAlone(scan, true);
+    ASSERT_TRUE(u.accepted) << u.rejection;
+    // The map frame starts at the first scan: the truth relative to the start.
+    const grid::Pose2 expected = grid::Between(start, truth);
+    worst_m = std::max(worst_m, std::hypot(u.pose.x_m - expected.x_m, u.pose.y_m - expected.y_m));
+    worst_rad = std::max(worst_rad, std::abs(grid::WrapAngle(u.pose.yaw_rad - expected.yaw_rad)));
+    if (k > 2) {
+      EXPECT_LT(u.covariance(0, 0), 0.01) << "the match, not the wide prior, sets the covariance";
+    }
+  }
+  EXPECT_LT(worst_m, 0.05);
+  EXPECT_LT(worst_rad, 0.02);
+  EXPECT_FALSE(slam.last_odometry());  // no odometry was ever taken
+}
+
 TEST(TinySlam, ConfigErrorsNameTheKey) {
   TinySlamConfig c;
   c.map.refined_insert_quality = 0.95f;

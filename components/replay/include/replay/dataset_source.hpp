@@ -13,7 +13,13 @@ struct DatasetRequest {
   std::string format = "auto";
   datasets::DatasetOptions options;
   rosbag::BagDatasetOptions bag;  // bag.skip_bad_messages follows options.skip_bad_lines
+  // The dataset's odometry records (poses, velocities, wheel ticks, a bag's Odometry messages) are
+  // left out, said in the notes: a run from scans alone on data that has odometry.
+  bool withhold_odometry = false;
 };
+
+// Whether a record is odometry (what withhold_odometry leaves out).
+bool IsOdometry(const datasets::Record& record);
 
 // Throws datasets::DatasetError naming the file.
 datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request);

@@ -21,6 +21,7 @@ struct RunOptions {
   bool skip_bad_lines = false;
   std::optional<grid::Pose2> laser_mount;  // CARMEN / CoreSLAM logs
   bool record = false;                     // DIR/run.mcap: every topic of the run
+  bool withhold_odometry = false;          // --no-odometry: the data's odometry is not sent (scans alone)
   std::string scan_topic;                  // rosbag2 recordings: the topics to take (empty: by type)
   std::string odom_topic;
   std::string image_topic;

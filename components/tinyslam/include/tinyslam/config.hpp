@@ -226,7 +226,34 @@ struct LocalizationConfig {
   int64_t max_map_cells = 16 * 1024 * 1024;
 };
 
+// Where each scan's predicted motion comes from (tinyslam/motion_prediction.hpp, Eq. 5).
+enum class MotionSource {
+  kOdometry,  // the odometry topic's step (the paper)
+  kScans,     // no odometry: the constant velocity of the last poses
+};
+
+struct MotionConfig {
+  MotionSource source = MotionSource::kOdometry;
+  // Scans alone: the velocity is measured over the poses of this last span (at least two poses); a
+  // gap longer than max_gap_s between scans leaves the motion unknown (a wide prior).
+  double velocity_window_s = 0.3;
+  double max_gap_s = 1.0;
+  // ... clamped to these (a faster "velocity" is a bad match, not a motion).
+  double max_speed_mps = 2.0;
+  double max_yaw_rate_radps = 3.0;
+  // Eq. (5): the prediction's standard deviations.
+  double xy_sigma_min_m = 0.02;
+  double accel_sigma_mps2 = 2.0;
+  double yaw_sigma_min_rad = 0.01;
+  double angular_accel_sigma_radps2 = 4.0;
+  // Scans alone, the coarse sweep covers 3 sigma of the prediction (at least the matcher's coarse
+  // windows), at most these.
+  double max_search_m = 1.0;
+  double max_search_rad = 1.0;
+};
+
 struct TinySlamConfig {
+  MotionConfig motion;
   MapConfig map;
   MatcherConfig matcher;
   OdometryFusionConfig odometry_fusion;

@@ -7,12 +7,13 @@
 
 namespace ddslam::tinyslam {
 
+const keys::KeySet<MotionConfig>& MotionKeys();
 const keys::KeySet<MapConfig>& MapKeys();
 const keys::KeySet<MatcherConfig>& MatcherKeys();
 const keys::KeySet<OdometryFusionConfig>& OdometryFusionKeys();
 const keys::KeySet<LoopClosureConfig>& LoopClosureKeys();
 const keys::KeySet<LocalizationConfig>& LocalizationKeys();
-// map., matcher., odometry_fusion., loop_closure., localization.
+// motion., map., matcher., odometry_fusion., loop_closure., localization.
 const keys::KeySet<TinySlamConfig>& TinySlamKeys();
 // How scans are paired with odometry (at the section's top level).
 const keys::KeySet<ScanPairingConfig>& ScanPairingKeys();

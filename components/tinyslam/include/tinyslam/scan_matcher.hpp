@@ -26,9 +26,22 @@ class ScanMatcher {
     bool improved = false;  // a candidate beat the prediction
   };
 
+  // How widely one search looks and how strongly it keeps to the prediction: the coarse sweep's
+  // half-widths (0 in both: no sweep) and the prior's weights (score - xy * d_xy^2 - yaw * d_yaw^2).
+  struct SearchWindow {
+    double sweep_xy_m = 0;
+    double sweep_yaw_rad = 0;
+    double prior_xy_per_m2 = 0;
+    double prior_yaw_per_rad2 = 0;
+  };
+
   // `prediction` is the robot pose predicted from odometry; `mount` the laser pose on the robot.
   Result Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
                const grid::Pose2& prediction);
+  // The same with `window` in place of the configured coarse windows and prior weights (a
+  // prediction less certain than odometry's: scans alone).
+  Result Match(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
+               const grid::Pose2& prediction, const SearchWindow& window);
 
   // How well every `stride`-th end point fits the map from robot pose `pose` (higher is better).
   static double Score(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
@@ -40,10 +53,13 @@ class ScanMatcher {
  private:
   // The best pose of the optional coarse sweep (yaw, then x/y), or `guess` if nothing beats it.
   grid::Pose2 CoarseSearch(const grid::OccupancyGrid& grid, const std::vector<BeamEnd>& ends, const grid::Pose2& mount,
-                           const grid::Pose2& guess) const;
+                           const grid::Pose2& guess, const SearchWindow& window) const;
 
   // The odometry prior's penalty for moving `candidate` away from `prediction`.
-  double OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate) const;
+  static double OdometryPenalty(const grid::Pose2& prediction, const grid::Pose2& candidate,
+                                const SearchWindow& window);
+  // The configured search: coarse_*_window and odometry_prior_*.
+  SearchWindow ConfiguredWindow() const;
 
   MatcherConfig config_;
   std::mt19937_64 rng_;

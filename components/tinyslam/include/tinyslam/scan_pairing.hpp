@@ -39,6 +39,9 @@ struct ScanPairingConfig {
   // Motion deskew (tinyslam/deskew.hpp) for scans with a time increment: such a scan waits for
   // odometry covering its whole sweep, and its pair carries the robot's motion over the sweep.
   bool deskew = true;
+  // No odometry (tinyslam.motion.source scans): a scan is ready once taken, in stamp order, with the
+  // same stamp checks; Pair::odom_pose is then the identity.
+  bool scans_alone = false;
 };
 
 // What became of one incoming sample.

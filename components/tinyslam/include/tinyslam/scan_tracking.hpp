@@ -8,6 +8,7 @@
 
 #include "grid/occupancy_grid.hpp"
 #include "tinyslam/config.hpp"
+#include "tinyslam/motion_prediction.hpp"
 #include "tinyslam/scan.hpp"
 #include "tinyslam/scan_matcher.hpp"
 
@@ -30,10 +31,19 @@ TrackedPose TrackScan(const grid::OccupancyGrid& map, ScanMatcher& matcher, cons
                       const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
                       const std::optional<grid::Pose2>& odometry_step, double& odometry_noise_scale);
 
+// The same from any motion prior (tinyslam/motion_prediction.hpp): the odometry's or the scans'
+// constant velocity; only an odometry prior teaches `odometry_noise_scale`.
+TrackedPose TrackScan(const grid::OccupancyGrid& map, ScanMatcher& matcher, const TinySlamConfig& config,
+                      const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
+                      const MotionPrior& prior, double& odometry_noise_scale);
+
 // The fusion half of TrackScan for a match found some other way (a search): `match` weighed against
 // the odometry's prediction from `previous` as TrackScan weighs its own.
 TrackedPose FuseMatch(const grid::OccupancyGrid& map, const TinySlamConfig& config, const std::vector<BeamEnd>& ends,
                       const grid::Pose2& mount, const ScanMatcher::Result& match, const grid::Pose2& previous,
                       const std::optional<grid::Pose2>& odometry_step, double& odometry_noise_scale);
+TrackedPose FuseMatch(const grid::OccupancyGrid& map, const TinySlamConfig& config, const std::vector<BeamEnd>& ends,
+                      const grid::Pose2& mount, const ScanMatcher::Result& match, const grid::Pose2& previous,
+                      const MotionPrior& prior, double& odometry_noise_scale);
 
 }  // namespace ddslam::tinyslam

@@ -14,6 +14,7 @@
 #include "tinyslam/config.hpp"
 #include "tinyslam/local_submaps.hpp"
 #include "tinyslam/loop_closure.hpp"
+#include "tinyslam/motion_prediction.hpp"
 #include "tinyslam/scan.hpp"
 #include "tinyslam/scan_inserter.hpp"
 #include "tinyslam/scan_matcher.hpp"
@@ -43,6 +44,10 @@ class TinySlam {
   // robot's motion from the stamp to the last beam (the beams are deskewed, tinyslam/deskew.hpp).
   Update AddScan(const Scan& scan, const grid::Pose2& odom_pose,
                  const std::optional<grid::Pose2>& sweep_motion = std::nullopt);
+  // A scan with no odometry (motion.source scans): predicted by the constant velocity of the last
+  // poses (tinyslam/motion_prediction.hpp, Eq. 5); with `deskew`, its beams moved to the stamp by
+  // that velocity over the sweep. The map frame starts at the first scan.
+  Update AddScanAlone(const Scan& scan, bool deskew);
   // The odometry source restarted (its poses start over): the next scan is predicted at the current
   // pose (no odometry delta) and matched from there; later deltas are taken from the new poses.
   void ResetOdometry() { last_odom_.reset(); }
@@ -79,8 +84,13 @@ class TinySlam {
   std::optional<grid::Pose2> last_odom_;
   size_t scans_inserted_ = 0;
   double odometry_noise_scale_;
+  ConstantVelocity velocity_;                  // scans alone: the motion of the last poses
   std::unique_ptr<LoopClosure> loop_closure_;  // null when off
   std::unique_ptr<LocalSubmaps> local_;        // the front end's local submaps; null unless local_front_end
+  // One scan from the motion `prior` predicts since the last (`first_pose`: where the map frame
+  // starts, at the first scan).
+  Update AddPredicted(const Scan& scan, const grid::Pose2& first_pose, const MotionPrior& prior,
+                      const std::optional<grid::Pose2>& sweep_motion);
   // Applies a loop closure's correction to the pose and swaps in the rebuilt map.
   void Apply(LoopClosure::Correction correction);
   // Hands the scan just inserted to the loop closure, with its odometry step's covariance.

@@ -1,0 +1,73 @@
+#pragma once
+// Where a scan's predicted motion comes from. With odometry (the paper): the odometry's step since
+// the last scan, its covariance Eq. (2) of odometry_fusion.hpp. With scans alone (no wheels, as
+// Hector SLAM and Cartographer without odometry map): the robot keeps the velocity its own last poses
+// show, the body twist v = Log(Between(p_a, p_b)) / (t_b - t_a) from the newest pose p_b back to the
+// one at least velocity_window_s older (SE(2)'s logarithm: the arc, not the chord; the span averages
+// out jittering stamps), clamped to max_speed_mps and max_yaw_rate_radps, and the step is
+//   u = Exp(v * dt),   sigma_xy = xy_sigma_min + accel_sigma * dt^2 / 2,
+//                      sigma_yaw = yaw_sigma_min + angular_accel_sigma * dt^2 / 2                (5)
+// (an unmodelled acceleration over dt, isotropic in x/y). After a gap longer than max_gap_s, or before
+// two poses are known, nothing is known of the motion: no step and a wide prior, as after an odometry
+// restart. Where the scan constrains the pose the match decides; where it does not (a corridor's axis)
+// the constant velocity stands in for the odometry, with this wider covariance.
+#include <Eigen/Core>
+#include <deque>
+#include <optional>
+
+#include "grid/geometry.hpp"
+#include "tinyslam/config.hpp"
+
+namespace ddslam::tinyslam {
+
+// The motion since the last scan as its source predicts it, robot frame.
+struct MotionPrior {
+  grid::Pose2 step;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  // Only the odometry's own steps teach the fusion its noise scale (Eq. 4 of odometry_fusion.hpp).
+  bool from_odometry = false;
+  // The scans' own prediction: the matcher's sweep and prior follow its covariance (scan_tracking.hpp);
+  // an odometry prior keeps the configured ones.
+  bool from_scans = false;
+  // Nothing is known of the motion (the first scan after a restart or a gap): no step, a wide prior.
+  static MotionPrior Unknown(bool from_scans) {
+    MotionPrior prior;
+    prior.from_scans = from_scans;
+    return prior;
+  }
+};
+
+// The odometry's step `step` with Eq. (2)'s covariance times the learned `noise_scale`.
+MotionPrior OdometryPrior(const OdometryFusionConfig& config, const grid::Pose2& step, double noise_scale);
+
+// Eq. (5): the constant-velocity prediction from the poses the SLAM itself estimated.
+class ConstantVelocity {
+ public:
+  explicit ConstantVelocity(const MotionConfig& config) : config_(config) {}
+
+  // The motion from the newest pose to `stamp_s`.
+  MotionPrior Predict(double stamp_s) const;
+  // The motion over `duration_s` from the newest pose at the current velocity (a sweep's deskew);
+  // nullopt while the velocity is unknown.
+  std::optional<grid::Pose2> MotionOver(double duration_s) const;
+  // The SLAM's pose at `stamp_s` (after the match), newest last.
+  void Add(double stamp_s, const grid::Pose2& pose);
+  // The poses moved by `transform` (a loop closure's correction of the map frame).
+  void Transform(const grid::Pose2& transform);
+  // The motion is unknown again (a restart: the poses before it say nothing of the motion after).
+  void Clear() { poses_.clear(); }
+
+ private:
+  struct StampedPose {
+    double stamp_s;
+    grid::Pose2 pose;
+  };
+  // The twist (per second, body frame) over the last velocity_window_s; nullopt with
+  // fewer than two poses.
+  std::optional<grid::Pose2> Velocity() const;
+
+  MotionConfig config_;
+  std::deque<StampedPose> poses_;
+};
+
+}  // namespace ddslam::tinyslam
