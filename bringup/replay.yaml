@@ -15,7 +15,7 @@ arguments:
   replay.odom_topic: auto         # rosbag2 recordings: the Odometry topic (auto: by type, else /tf)
   replay.image_topic: auto        # rosbag2 recordings: the camera topic (auto: Image, else CompressedImage)
   replay.wait_subscribers: "-1"   # subscribers each waited-for topic needs first (-1: 1 when lossless)
-  replay.odometry: "true"         # false: the dataset's odometry is withheld (ddslam run --no-odometry)
+  replay.withhold_odometry: "false"  # true: the dataset's odometry is not sent (ddslam run --no-odometry)
   replay.laser_mount: dataset     # CARMEN / CoreSLAM logs: X,Y,YAW of the laser on base_link in place of the log's (ddslam eval mount)
   lidar.timing: auto              # the scans' beam timing: auto (the LDS-01 driver's when its scans are declared as it declares them) | declared | lds01_ros2 (config/lidar_timing/)
   vendor: cyclonedds              # DDS vendor of every process
@@ -59,7 +59,7 @@ processes:
       replay.image_topic: $(replay.image_topic)
       replay.wait_subscribers: $(replay.wait_subscribers)
       replay.laser_mount: $(replay.laser_mount)
-      replay.odometry: $(replay.odometry)
+      replay.withhold_odometry: $(replay.withhold_odometry)
       replay.quiet: "true"
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, aruco, slam, map_server]

@@ -639,6 +639,50 @@ TEST(RunSimulation, WithTheOdometryFusionTinySlamBeatsOdometryWhereScansAreWeak)
   EXPECT_LT(corridor_slam, 0.031);    // 0.026 m measured
 }
 
+// Scans alone (tinyslam.motion.source scans, docs/tinyslam.md "Scans alone"): on the worlds whose
+// scans constrain every direction, the run with the odometry withheld stays within twice the run with
+// it (measured: room 0.016 m against 0.027 m, block 0.028 m against 0.023 m). Its recording, a bag
+// with no odometry at all, runs scans alone by itself, says so, and maps the same.
+TEST(RunSimulation, ScansAloneStayWithinTwiceTheOdometrysErrorWhereScansConstrainEverything) {
+  struct World {
+    const char* path;
+    double alone_bound_m;  // 1.2 x measured
+    const char* domains[2];
+  };
+  for (const World& world :
+       {World{"config/sim/room.yaml", 0.020, {"171", "172"}}, World{"config/sim/block.yaml", 0.034, {"173", "174"}}}) {
+    std::string dir = ::testing::TempDir() + "ddslam_run_alone_XXXXXX";
+    ASSERT_NE(mkdtemp(dir.data()), nullptr);
+    ChildProcess with({BinPath("ddslam"), "run", SourcePath(world.path), "--out", dir + "/odometry"},
+                      {{"DDSLAM_DOMAIN_ID", world.domains[0]}});
+    ASSERT_EQ(with.WaitForExit(seconds(300)), 0) << with.output();
+    ChildProcess alone(
+        {BinPath("ddslam"), "run", SourcePath(world.path), "--out", dir + "/alone", "--no-odometry", "--record"},
+        {{"DDSLAM_DOMAIN_ID", world.domains[1]}});
+    ASSERT_EQ(alone.WaitForExit(seconds(300)), 0) << alone.output() << ReadText(dir + "/alone/processes.log");
+    EXPECT_NE(alone.output().find("odometry withheld ("), std::string::npos) << alone.output();
+    EXPECT_NE(alone.output().find("tinyslam maps from the scans alone"), std::string::npos) << alone.output();
+    EXPECT_NE(ReadText(dir + "/alone/processes.log").find("no odometry (motion.source scans)"), std::string::npos);
+    const std::string with_metrics = ReadText(dir + "/odometry/metrics.json");
+    const std::string alone_metrics = ReadText(dir + "/alone/metrics.json");
+    EXPECT_EQ(JsonNumber(alone_metrics, "processed"), JsonNumber(alone_metrics, "in_dataset")) << alone_metrics;
+    const double with_m = JsonNumber(with_metrics, "rmse_m", "\"ate\"");
+    const double alone_m = JsonNumber(alone_metrics, "rmse_m", "\"ate\"");
+    std::printf("%s: ATE with odometry %.4f m, scans alone %.4f m\n", world.path, with_m, alone_m);
+    EXPECT_LT(alone_m, 2 * with_m) << world.path;
+    EXPECT_LT(alone_m, world.alone_bound_m) << world.path;
+
+    // The recording holds scans and no odometry: run as a bag, it goes scans alone without being told.
+    ChildProcess bag({BinPath("ddslam"), "run", dir + "/alone/run.mcap", "--out", dir + "/bag"},
+                     {{"DDSLAM_DOMAIN_ID", world.domains[0]}});
+    ASSERT_EQ(bag.WaitForExit(seconds(300)), 0) << bag.output() << ReadText(dir + "/bag/processes.log");
+    EXPECT_NE(bag.output().find("no odometry (no nav_msgs/msg/Odometry topic"), std::string::npos) << bag.output();
+    EXPECT_NE(bag.output().find("tinyslam maps from the scans alone"), std::string::npos) << bag.output();
+    EXPECT_LT(EvalAteRmse(dir + "/bag/trajectory.tum", dir + "/alone/trajectory.tum"), 0.01) << world.path;
+    std::system(("rm -rf '" + dir + "'").c_str());
+  }
+}
+
 // The ring corridor (config/sim/ring_corridor.yaml): a TurtleBot3-like robot with the LDS-01 as it
 // reads on the real robot (half the beams 0, noise growing with range) and as its ROS 2 driver
 // publishes it (an undeclared 0.2 s sweep, stamped after the turn, the array filled backwards)

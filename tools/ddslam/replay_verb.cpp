@@ -39,6 +39,7 @@ constexpr FlagKey kFlags[] = {
     {"--scan-topic", "scan_topic", true, true},
     {"--odom-topic", "odom_topic", true, true},
     {"--image-topic", "image_topic", true, true},
+    {"--no-odometry", "withhold_odometry", false, false},
 };
 
 // 'text' for YAML, so that a path or a list of topics stays one word.

@@ -128,8 +128,8 @@ const keys::KeySet<ReplayConfig>& ReplayKeys() {
           .Text("odom_topic", &R::odom_topic, "rosbag2: the Odometry topic (\"\" or auto: by type, else /tf).")
           .Text("image_topic", &R::image_topic,
                 "rosbag2: the camera topic (\"\" or auto: Image, else CompressedImage).")
-          .Flag("odometry", &R::odometry,
-                "false: the dataset's odometry (poses, velocities, wheel ticks, a bag's Odometry) is not sent.")
+          .Flag("withhold_odometry", &R::withhold_odometry,
+                "The dataset's odometry (poses, velocities, wheel ticks, a bag's Odometry) is not sent.")
           .Require("dataset", "required: the dataset to replay", [](const R& c) { return !c.dataset.empty(); })
           .Then(AutoIsByType);
   return keys;

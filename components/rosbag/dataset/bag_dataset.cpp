@@ -67,6 +67,13 @@ bool Decode(const Kept& m, Message& out, const std::string& path, datasets::Data
   return false;
 }
 
+// "a x3, b x1".
+std::string CountedList(const std::map<std::string, size_t>& counts) {
+  std::string list;
+  for (const auto& [name, count] : counts) list += (list.empty() ? "" : ", ") + name + " x" + std::to_string(count);
+  return list;
+}
+
 void AddNote(datasets::Dataset& d, const std::string& note) { d.notes += (d.notes.empty() ? "" : "; ") + note; }
 
 }  // namespace
@@ -76,6 +83,7 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
   std::vector<Kept> kept;
   std::map<std::string, std::string> types;  // topic -> ROS type
   std::map<std::string, size_t> unknown;     // "topic (type)" -> messages skipped
+  std::map<std::string, size_t> unused;      // the same for types with an IDL the replay does not send
   try {
     BagOptions bag_options;
     bag_options.allow_truncated = options.skip_bad_messages;
@@ -91,18 +99,18 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
       }
       types[t.name] = t.type;
       if (t.type == kLaserScan || t.type == kOdometry || t.type == kTfMessage || t.type == kImage ||
-          t.type == kCompressedImage || t.type == kCameraInfo)
+          t.type == kCompressedImage || t.type == kCameraInfo) {
         kept.push_back({t.name, t.type, std::make_shared<const std::vector<uint8_t>>(std::move(m->cdr)), index});
+      } else {
+        ++unused[t.name + " (" + t.type + ")"];
+      }
     }
     if (!bag->Notes().empty()) AddNote(d, bag->Notes());
   } catch (const BagError& e) {
     throw datasets::DatasetError(e.what());
   }
-  if (!unknown.empty()) {
-    std::string list;
-    for (const auto& [name, count] : unknown) list += (list.empty() ? "" : ", ") + name + " x" + std::to_string(count);
-    AddNote(d, "skipped topics of types ddslam has no IDL for: " + list);
-  }
+  if (!unknown.empty()) AddNote(d, "skipped topics of types ddslam has no IDL for: " + CountedList(unknown));
+  if (!unused.empty()) AddNote(d, "not replayed: " + CountedList(unused));
   const std::string scan_topic = ChooseTopic(types, kLaserScan, options.scan_topic, {"/scan_raw", "/scan"}, path);
   if (scan_topic.empty()) {
     std::string list;

@@ -37,7 +37,7 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
                                : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
                                  "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
-  if (o.withhold_odometry) overrides.push_back("replay.odometry=false");
+  if (o.withhold_odometry) overrides.push_back("replay.withhold_odometry=true");
   // No odometry in the data (or withheld): tinyslam predicts each scan from its own last poses.
   if (tinyslam && !dataset.has_odometry) overrides.push_back("tinyslam.motion.source=scans");
   if (o.laser_mount) {

@@ -33,10 +33,10 @@ TEST(GraphOverrides, DataWithoutOdometryRunsTinyslamOnTheScansAloneAndWithheldOd
   d.has_odometry = false;
   std::vector<std::string> sets = GraphOverrides(o, d, 150);
   EXPECT_TRUE(Has(sets, "tinyslam.motion.source=scans"));
-  EXPECT_FALSE(Has(sets, "replay.odometry=false"));  // nothing to withhold: the data has none
+  EXPECT_FALSE(Has(sets, "replay.withhold_odometry=true"));  // nothing to withhold: the data has none
   o.withhold_odometry = true;
   sets = GraphOverrides(o, d, 150);
-  EXPECT_TRUE(Has(sets, "replay.odometry=false"));
+  EXPECT_TRUE(Has(sets, "replay.withhold_odometry=true"));
   EXPECT_FALSE(Has(GraphOverrides(RunOptions{}, DatasetSummary{}, 150), "tinyslam.motion.source=scans"));
 }
 

@@ -34,7 +34,7 @@ struct ReplayConfig {
   double image_rate_hz = 10;               // ... folders without a stamps file
   std::string stamps_file;
   std::string scan_topic, odom_topic, image_topic;  // rosbag2: the topics to take ("": by type)
-  bool odometry = true;                             // false: the dataset's odometry is withheld (scans alone)
+  bool withhold_odometry = false;                   // the dataset's odometry is not sent (scans alone)
 
   // The topics named by wait_for ({} for "all").
   std::vector<std::string> WaitForTopics() const;
