@@ -54,6 +54,11 @@ ddslam_add_gtest(integration_lidar_driver_test SOURCES integration/lidar_driver_
                  LABELS integration TIMEOUT 120)
 add_dependencies(integration_lidar_driver_test lidar_ingest)
 
+# lidar_ingest slicing a 3D lidar's clouds, published by the test as a driver would.
+ddslam_add_gtest(integration_cloud_ingest_test SOURCES integration/cloud_ingest_test.cpp
+                 DEPS ddslam_test_support ddslam_test_files ddslam_runtime LABELS integration TIMEOUT 120)
+add_dependencies(integration_cloud_ingest_test lidar_ingest)
+
 # A /pose reader with each vendor's stock configuration (its own API, no XML, no environment).
 add_executable(ddslam_stock_reader support/stock_reader/main.cpp support/stock_reader/cyclone_reader.cpp
                support/stock_reader/fastdds_reader.cpp)

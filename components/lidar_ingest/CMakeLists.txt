@@ -7,5 +7,5 @@ ddslam_add_library(ddslam_lidar_ingest SOURCES src/scan_filter.cpp src/beam_timi
 ddslam_add_library(ddslam_lidar_ingest_node_config SOURCES node/node_config.cpp INCLUDE_DIR node PUBLIC_DEPS ddslam_lidar_ingest ddslam_runtime)
 ddslam_add_executable(lidar_ingest SOURCES node/main.cpp node/lidar_ingest_node.cpp DEPS ddslam_lidar_ingest_node_config ddslam_runtime ddslam_msg_conversions)
 if(BUILD_TESTING)
-  ddslam_add_gtest(lidar_ingest_test SOURCES test/scan_filter_test.cpp test/lds01_protocol_test.cpp test/scip2_protocol_test.cpp test/beam_timing_test.cpp test/cloud_slice_test.cpp DEPS ddslam_lidar_ingest LABELS unit)
+  ddslam_add_gtest(lidar_ingest_test SOURCES test/scan_filter_test.cpp test/lds01_protocol_test.cpp test/scip2_protocol_test.cpp test/beam_timing_test.cpp test/cloud_slice_test.cpp DEPS ddslam_lidar_ingest ddslam_test_files LABELS unit)
 endif()

@@ -35,6 +35,12 @@ simulation:
     dark_surface_dropout_max: 0.0          # each wall segment: a chance of no return drawn in [0, this]
     spike_probability: 0.0                 # a return replaced by a uniform range
     declared_time_increment_s: -1.0        # what the message declares (< 0: the true sweep's)
+    # A multi-ring laser (config/sim/room_cloud.yaml), off at its default:
+    # cloud_rings: 0                       # > 0: each scan also as an organised cloud of this many rings on /points
+    # cloud_lowest_deg: -15.0              # the lowest ring's elevation
+    # cloud_ring_step_deg: 2.0             # between rings
+    # cloud_height_m: 0.4                  # the laser above the floor
+    # wall_height_m: 2.5                   # rings passing over a wall see nothing
   landmark_sensor:
     range_max_m: 4.0
     fov_rad: 2.0

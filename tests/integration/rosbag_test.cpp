@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 
 #include "child_process.hpp"
@@ -24,6 +25,7 @@
 #include "rosbag/mcap_reader.hpp"
 #include "rosbag/mcap_writer.hpp"
 #include "runtime/msg_conversions.hpp"
+#include "sensor_msgs.h"
 #include "tf2_msgs.h"
 #include "transport/cdr.hpp"
 
@@ -362,6 +364,67 @@ TEST(Ros1BagRun, TheTurtleBot3RecordingMapsAndEndsWhereItsOdometryEnds) {
   EXPECT_LT(std::hypot(first[0] - odometry.front()[0], first[1] - odometry.front()[1]), 0.01);
   const double end_error_m = std::hypot(last[0] - odometry.back()[0], last[1] - odometry.back()[1]);
   EXPECT_LT(end_error_m, 0.1) << "the estimate ends " << end_error_m << " m from the odometry's end";
+  std::filesystem::remove_all(dir);
+}
+
+// A 16-ring 3D lidar (config/sim/room_cloud.yaml: each scan also as an organised cloud on /points)
+// through lidar_ingest's slice (`source: cloud`, the band +-0.15 m, the planar laser's beam layout):
+// every sliced scan on /scan is the simulator's planar scan of the same stamp (read back from the
+// run's recording), and the map and trajectory match the planar run's (measured: ATE 0.022 m sliced,
+// 0.027 m planar; the matcher's random walk diverges on the last float digits, 0.015 m between them).
+TEST(CloudRun, TheSlicedCloudIsThePlanarScanAndMapsTheRoomAsThePlanarRunDoes) {
+  const std::string dir = MakeTempDir("ddslam_cloud_run");
+  const std::string world = SourcePath("config/sim/room_cloud.yaml");
+  ChildProcess planar({BinPath("ddslam"), "run", world, "--out", dir + "/planar"}, {{"DDSLAM_DOMAIN_ID", "154"}});
+  ASSERT_EQ(planar.WaitForExit(seconds(240)), 0) << planar.output();
+  std::vector<std::string> sliced_args{BinPath("ddslam"), "run", world, "--out", dir + "/cloud", "--record"};
+  for (const char* set :
+       {"lidar_ingest.source=cloud", "lidar_ingest.cloud.min_height_m=-0.15", "lidar_ingest.cloud.max_height_m=0.15",
+        "lidar_ingest.cloud.angle_min_rad=-3.13285", "lidar_ingest.cloud.angle_max_rad=3.13285",
+        "lidar_ingest.cloud.angle_increment_rad=0.0174532033", "lidar_ingest.cloud.range_min_m=0.05",
+        "lidar_ingest.cloud.range_max_m=8"}) {
+    sliced_args.insert(sliced_args.end(), {"--set", set});
+  }
+  ChildProcess sliced(sliced_args, {{"DDSLAM_DOMAIN_ID", "159"}});
+  ASSERT_EQ(sliced.WaitForExit(seconds(240)), 0) << sliced.output() << ReadText(dir + "/cloud/processes.log");
+  EXPECT_NE(ReadText(dir + "/cloud/processes.log").find("slicing /points"), std::string::npos);
+
+  // The recording holds the replay's planar /scan_raw and lidar_ingest's sliced /scan.
+  std::map<int64_t, sensor_msgs::msg::dds_::LaserScan_> planar_scans, sliced_scans;
+  auto reader = rosbag::OpenBag(dir + "/cloud/run.mcap");
+  size_t clouds = 0;
+  while (auto m = reader->Next()) {
+    clouds += m->topic->name == "/points";
+    if (m->topic->name != "/scan_raw" && m->topic->name != "/scan") continue;
+    sensor_msgs::msg::dds_::LaserScan_ scan;
+    ASSERT_TRUE(transport::DeserializeCdr(m->cdr.data(), m->cdr.size(), scan));
+    const int64_t stamp_ns = int64_t{scan.header().stamp().sec()} * 1000000000 + scan.header().stamp().nanosec();
+    (m->topic->name == "/scan" ? sliced_scans : planar_scans)[stamp_ns] = scan;
+  }
+  EXPECT_EQ(clouds, 751u);
+  ASSERT_EQ(sliced_scans.size(), 751u);
+  ASSERT_EQ(planar_scans.size(), 751u);
+  size_t compared = 0;
+  for (const auto& [stamp_ns, scan] : sliced_scans) {
+    const auto& truth = planar_scans.at(stamp_ns);
+    ASSERT_EQ(scan.ranges().size(), truth.ranges().size());
+    for (size_t i = 0; i < scan.ranges().size(); ++i) {
+      const float r = truth.ranges()[i];
+      // No return in the planar scan, at its range limits, or beyond the +-1 degree rings' 3D reach.
+      if (!(r > 0.06f && r < 7.99f)) continue;
+      ASSERT_NEAR(scan.ranges()[i], r, 1e-4) << "stamp " << stamp_ns << " beam " << i;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 751u * 300);
+  const std::string planar_metrics = ReadText(dir + "/planar/metrics.json");
+  const std::string sliced_metrics = ReadText(dir + "/cloud/metrics.json");
+  const auto ate_of = [](const std::string& metrics) {
+    const size_t at = metrics.find("\"rmse_m\": ", metrics.find("\"ate\""));
+    return std::stod(metrics.substr(at + 10));
+  };
+  EXPECT_LT(ate_of(sliced_metrics), 1.25 * ate_of(planar_metrics)) << sliced_metrics;
+  EXPECT_LT(ate_of(sliced_metrics), 0.027) << sliced_metrics;  // 1.2 x the 0.022 m measured
   std::filesystem::remove_all(dir);
 }
 

@@ -650,7 +650,7 @@ TEST(RunSimulation, ScansAloneStayWithinTwiceTheOdometrysErrorWhereScansConstrai
     const char* domains[2];
   };
   for (const World& world :
-       {World{"config/sim/room.yaml", 0.020, {"171", "172"}}, World{"config/sim/block.yaml", 0.034, {"173", "174"}}}) {
+       {World{"config/sim/room.yaml", 0.020, {"143", "144"}}, World{"config/sim/block.yaml", 0.034, {"145", "146"}}}) {
     std::string dir = ::testing::TempDir() + "ddslam_run_alone_XXXXXX";
     ASSERT_NE(mkdtemp(dir.data()), nullptr);
     ChildProcess with({BinPath("ddslam"), "run", SourcePath(world.path), "--out", dir + "/odometry"},

@@ -208,6 +208,13 @@ SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
   laser.Get("range_sigma_m", c.laser_range_sigma_m, 0.0, 10.0);
   laser.Get("sweep_s", c.laser_sweep_s, 0.0, 1.0);
   LoadLaserImperfections(laser, c);
+  laser.GetInt("cloud_rings", c.cloud_rings, 0, 1024);
+  laser.Get("cloud_lowest_deg", c.cloud_lowest_deg, -90.0, 90.0);
+  laser.Get("cloud_ring_step_deg", c.cloud_ring_step_deg, 0.01, 90.0);
+  laser.Get("cloud_height_m", c.cloud_height_m, 0.0, 100.0);
+  laser.Get("wall_height_m", c.wall_height_m, 0.0, 1000.0);
+  if (c.cloud_rings > 0 && c.cloud_lowest_deg + c.cloud_ring_step_deg * (c.cloud_rings - 1) > 90.0)
+    laser.Fail("cloud_ring_step_deg", "the top ring would point past the vertical");
   const ConfigSection sightings = s.Sub("landmark_sensor");
   sightings.Get("range_max_m", c.sighting_range_max_m, 0.1, 1000.0);
   sightings.Get("fov_rad", c.sighting_fov_rad, 1e-3, 2 * M_PI);
@@ -299,6 +306,35 @@ LaserRecord SimulateScan(const SimulationConfig& c, double stamp_s, const grid::
   return scan;
 }
 
+// The scan as a multi-ring laser sees it (SimulationConfig::cloud_rings): each ring cuts the wall
+// at the scan's horizontal range, unless it meets the floor first or passes over the wall.
+CloudRecord CloudOf(const SimulationConfig& c, const LaserRecord& scan) {
+  CloudRecord cloud;
+  cloud.stamp_s = scan.stamp_s;
+  cloud.rings = static_cast<uint32_t>(c.cloud_rings);
+  cloud.columns = static_cast<uint32_t>(scan.ranges_m.size());
+  cloud.xyz.reserve(static_cast<size_t>(cloud.rings) * cloud.columns * 3);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int ring = 0; ring < c.cloud_rings; ++ring) {
+    const double elevation = (c.cloud_lowest_deg + c.cloud_ring_step_deg * ring) * M_PI / 180;
+    for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
+      const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+      double horizontal = scan.ranges_m[i];
+      double z = horizontal * std::tan(elevation);
+      if (elevation < 0 && c.cloud_height_m / std::tan(-elevation) < horizontal) {  // the floor first
+        horizontal = c.cloud_height_m / std::tan(-elevation);
+        z = -c.cloud_height_m;
+      }
+      const bool hit = std::isfinite(horizontal) && horizontal > 0 && c.cloud_height_m + z <= c.wall_height_m &&
+                       std::hypot(horizontal, z) <= c.laser_range_max_m;
+      cloud.xyz.push_back(hit ? static_cast<float>(horizontal * std::cos(a)) : nan);
+      cloud.xyz.push_back(hit ? static_cast<float>(horizontal * std::sin(a)) : nan);
+      cloud.xyz.push_back(hit ? static_cast<float>(z) : nan);
+    }
+  }
+  return cloud;
+}
+
 }  // namespace
 
 SimulationOutput Simulate(const SimulationConfig& c) {
@@ -354,6 +390,7 @@ SimulationOutput Simulate(const SimulationConfig& c) {
     if (c.scan_rate_hz > 0 && t_s + 1e-9 >= next_scan_s && !turn_cut) {
       next_scan_s += 1.0 / c.scan_rate_hz;
       LaserRecord scan = SimulateScan(c, stamp_s, truth, truth_ahead, surfaces, rng, unit, laser_rng);
+      if (c.cloud_rings > 0) out.records.push_back(CloudOf(c, scan));
       out.records.push_back(std::move(scan));
     }
     if (c.camera.enabled && t_s + 1e-9 >= next_frame_s) {

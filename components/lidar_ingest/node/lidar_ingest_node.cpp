@@ -22,6 +22,15 @@ LidarIngestNode::LidarIngestNode(const NodeConfig& config, transport::Node& node
   if (config.publish_mount) {
     tf_static_ = node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTfStatic, QosProfile::kLatched);
   }
+  if (config.source == NodeConfig::Source::kCloud) {
+    node.Subscribe<sensor_msgs::msg::dds_::PointCloud2_>(
+        config.cloud.topic, QosProfile::kSensor,
+        [this](const sensor_msgs::msg::dds_::PointCloud2_& in, const transport::MessageInfo&) { OnCloud(in); });
+    LogInfo("slicing ", config.cloud.topic, " (heights ", config.cloud.slice.min_height_m, " to ",
+            config.cloud.slice.max_height_m, " m on ", config.base_frame, ", ", SliceBeams(config.cloud.slice),
+            " beams) -> ", config.output_topic);
+    return;
+  }
   if (config.source != NodeConfig::Source::kTopic) {
     serial_ = std::make_unique<SerialPort>(config.serial_device, config.serial_baud);
     const bool lds01 = config.source == NodeConfig::Source::kLds01;
@@ -99,6 +108,27 @@ void LidarIngestNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& in) {
                                 : in.scan_time();
   Forward(scan, config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id,
           scan.stamp_s == as_sent.stamp_s ? &in.header().stamp() : nullptr, scan_time_s);
+}
+
+void LidarIngestNode::OnCloud(const sensor_msgs::msg::dds_::PointCloud2_& in) {
+  CloudView view;
+  view.height = in.height();
+  view.width = in.width();
+  view.point_step = in.point_step();
+  view.row_step = in.row_step();
+  view.is_bigendian = in.is_bigendian();
+  for (const auto& f : in.fields()) view.fields.push_back({f.name(), f.offset(), f.datatype(), f.count()});
+  view.data = in.data().data();
+  view.size = in.data().size();
+  const CheckedCloud checked = CheckCloud(view);
+  if (!checked.layout) {
+    CountDrop();
+    bad_input_.Warn(config_.cloud.topic, ": dropped a cloud: ", checked.problem);
+    return;
+  }
+  grid::LaserScan scan = SliceCloud(view, *checked.layout, config_.CloudMount(), config_.cloud.slice);
+  scan.stamp_s = msgs::ToSeconds(in.header().stamp());
+  Forward(scan, config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id, &in.header().stamp(), 0.0f);
 }
 
 void LidarIngestNode::Forward(const grid::LaserScan& scan, const std::string& frame,

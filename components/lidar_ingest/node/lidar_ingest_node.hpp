@@ -1,7 +1,7 @@
 #pragma once
-// The lidar_ingest process: /scan_raw (a driver's or the replay's LaserScan) or a lidar on a serial
-// port (the LDS-01) in, /scan out — validated, REP 117 special values, optional
-// crop/downsample/clip — the laser mounting pose on /tf_static (base_link -> laser), once, latched,
+// The lidar_ingest process: /scan_raw (a driver's or the replay's LaserScan), a 3D lidar's point
+// clouds (sliced to a planar scan) or a lidar on a serial port (the LDS-01) in, /scan out — validated, REP 117 special
+// values, optional crop/downsample/clip — the laser mounting pose on /tf_static (base_link -> laser), once, latched,
 // and its counts on /lidar_ingest/status after each dropped scan and when it stops.
 #include <memory>
 
@@ -24,6 +24,8 @@ class LidarIngestNode {
 
  private:
   void OnScan(const sensor_msgs::msg::dds_::LaserScan_& in);
+  // A cloud source: the cloud's height band as a planar scan (lidar_ingest/cloud_slice.hpp).
+  void OnCloud(const sensor_msgs::msg::dds_::PointCloud2_& in);
   // Filters and publishes one scan; `driver_stamp` is the input message's, kept bit for bit.
   void Forward(const grid::LaserScan& scan, const std::string& frame,
                const builtin_interfaces::msg::dds_::Time_* driver_stamp, float scan_time_s);

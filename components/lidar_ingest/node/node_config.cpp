@@ -70,7 +70,44 @@ const keys::KeySet<ScanFilterConfig>& FilterKeys() {
   return keys;
 }
 
-// `source`: topic | lds01:DEVICE | scip2:DEVICE.
+const keys::KeySet<CloudSliceConfig>& SliceKeys() {
+  using C = CloudSliceConfig;
+  static const auto keys =
+      keys::KeySet<C>()
+          .Number("min_height_m", &C::min_height_m, Range::Closed(-100.0, 100.0), "m",
+                  "The band of the cloud kept: heights above base_frame from this ...")
+          .Number("max_height_m", &C::max_height_m, Range::Closed(-100.0, 100.0), "m", "... to this.")
+          .Number("angle_min_rad", &C::angle_min_rad, Range::Closed(-3.2, 3.2), "rad",
+                  "The scan's first beam, seen from the sensor.")
+          .Number("angle_max_rad", &C::angle_max_rad, Range::Closed(-3.2, 3.2), "rad", "Its last beam at most.")
+          .Number("angle_increment_rad", &C::angle_increment_rad, Range::Closed(1e-4, 1.0), "rad",
+                  "Between beams: the scan's angular resolution.")
+          .Number("range_min_m", &C::range_min_m, Range::Closed(0.0, 1000.0), "m",
+                  "Points nearer than this (horizontally) are left out ...")
+          .Number("range_max_m", &C::range_max_m, Range::Closed(0.01, 10000.0), "m", "... and farther than this.")
+          .Require("max_height_m", "must be greater than min_height_m",
+                   [](const C& c) { return c.max_height_m > c.min_height_m; })
+          .Require("angle_max_rad", "must be greater than angle_min_rad",
+                   [](const C& c) { return c.angle_max_rad > c.angle_min_rad; })
+          .Require("range_max_m", "must be greater than range_min_m",
+                   [](const C& c) { return c.range_max_m > c.range_min_m; });
+  return keys;
+}
+
+const keys::KeySet<CloudSourceConfig>& CloudKeys() {
+  using C = CloudSourceConfig;
+  static const auto keys =
+      keys::KeySet<C>()
+          .Text("topic", &C::topic, "A cloud source's sensor_msgs/PointCloud2.", TopicKind())
+          .Include(&C::slice, SliceKeys())
+          .Number("height_m", &C::height_m, Range::Closed(-100.0, 100.0), "m",
+                  "The sensor's height on base_frame (its x, y, yaw: mount).")
+          .Number("roll_rad", &C::roll_rad, Range::Closed(-3.2, 3.2), "rad", "The sensor's roll.")
+          .Number("pitch_rad", &C::pitch_rad, Range::Closed(-3.2, 3.2), "rad", "The sensor's pitch.");
+  return keys;
+}
+
+// `source`: topic | cloud | lds01:DEVICE | scip2:DEVICE.
 void ReadSource(NodeConfig& c, const keys::Reader& reader, const std::string& key) {
   if (!reader.Has(key)) return;
   std::string source;
@@ -84,9 +121,11 @@ void ReadSource(NodeConfig& c, const keys::Reader& reader, const std::string& ke
     c.serial_device = source.substr(6);
   } else if (source == "topic") {
     c.source = NodeConfig::Source::kTopic;
+  } else if (source == "cloud") {
+    c.source = NodeConfig::Source::kCloud;
   } else {
-    reader.Fail(key,
-                "expected 'topic', 'lds01:DEVICE' or 'scip2:DEVICE' (e.g. lds01:/dev/ttyUSB0), got '" + source + "'");
+    reader.Fail(key, "expected 'topic', 'cloud', 'lds01:DEVICE' or 'scip2:DEVICE' (e.g. lds01:/dev/ttyUSB0), got '" +
+                         source + "'");
   }
 }
 
@@ -94,6 +133,7 @@ std::string ShowSource(const NodeConfig& c) {
   switch (c.source) {
     case NodeConfig::Source::kLds01: return "\"lds01:" + c.serial_device + "\"";
     case NodeConfig::Source::kScip2: return "\"scip2:" + c.serial_device + "\"";
+    case NodeConfig::Source::kCloud: return "\"cloud\"";
     case NodeConfig::Source::kTopic: break;
   }
   return "\"topic\"";
@@ -105,8 +145,9 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
   using N = NodeConfig;
   static const auto keys =
       keys::KeySet<N>()
-          .Custom({"source", "text", "", "", "topic | lds01:DEVICE | scip2:DEVICE",
-                   "topic: input_topic; lds01:DEVICE: a TurtleBot3 LDS-01; scip2:DEVICE: a Hokuyo URG."},
+          .Custom({"source", "text", "", "", "topic | cloud | lds01:DEVICE | scip2:DEVICE",
+                   "topic: input_topic; cloud: a 3D lidar's cloud.topic, sliced; lds01:DEVICE: a TurtleBot3 LDS-01; "
+                   "scip2:DEVICE: a Hokuyo URG."},
                   ReadSource, ShowSource)
           .Number("serial_baud", &N::serial_baud, Range::Closed(1, 4000000), "",
                   "A serial source's baud rate (a URG on USB ignores it; on RS-232 it is 19200..115200).")
@@ -121,6 +162,7 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
                 "Publish base_frame -> the scan's frame on /tf_static (false: another node does).")
           .Pose("mount", &N::mount, "The laser on base_frame.")
           .Include(&N::filter, FilterKeys())
+          .Section("cloud", &N::cloud, CloudKeys())
           .Section("beam_timing", &N::beam_timing, BeamTimingKeys())
           .Require("serial_baud", "not a termios baud rate (9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600)",
                    [](const N& c) { return IsSupportedBaud(c.serial_baud); });

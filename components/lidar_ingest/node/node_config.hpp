@@ -7,15 +7,32 @@
 #include "grid/geometry.hpp"
 #include "keys/key_set.hpp"
 #include "lidar_ingest/beam_timing.hpp"
+#include "lidar_ingest/cloud_slice.hpp"
 #include "lidar_ingest/scan_filter.hpp"
 #include "lidar_ingest/scip2_protocol.hpp"
 
 namespace ddslam::lidar_ingest {
 
+// A cloud source: its sensor_msgs/PointCloud2 topic, the slice (lidar_ingest/cloud_slice.hpp) and the
+// sensor's height and tilt on base_frame (its x, y and yaw are the node's `mount`).
+struct CloudSourceConfig {
+  std::string topic = "/points";
+  CloudSliceConfig slice;
+  double height_m = 0;
+  double roll_rad = 0;
+  double pitch_rad = 0;
+};
+
 struct NodeConfig {
-  // Where scans come from: a topic (`topic`: input_topic), or a lidar on a serial port read
-  // directly (`lds01:DEVICE`, the TurtleBot3's LDS-01; `scip2:DEVICE`, a Hokuyo URG over SCIP 2.0).
-  enum class Source { kTopic, kLds01, kScip2 } source = Source::kTopic;
+  // Where scans come from: a topic (`topic`: input_topic), a 3D lidar's point clouds (`cloud`:
+  // cloud.topic, sliced to a planar scan), or a lidar on a serial port read directly
+  // (`lds01:DEVICE`, the TurtleBot3's LDS-01; `scip2:DEVICE`, a Hokuyo URG over SCIP 2.0).
+  enum class Source { kTopic, kCloud, kLds01, kScip2 } source = Source::kTopic;
+  CloudSourceConfig cloud;  // a cloud source (cloud.*)
+  // The cloud sensor's 3D mount: `mount`'s x, y, yaw with the cloud's height and tilt.
+  Mount3 CloudMount() const {
+    return {mount.x_m, mount.y_m, cloud.height_m, cloud.roll_rad, cloud.pitch_rad, mount.yaw_rad};
+  }
   Scip2Config scip2;          // the URG's geometry (scip2.*)
   std::string serial_device;  // with a serial source
   int serial_baud = 230400;

@@ -115,10 +115,25 @@ CheckedCloud CheckCloud(const CloudView& cloud) {
   return checked;
 }
 
-size_t SliceBeams(const CloudSliceConfig& config) {
+namespace {
+
+// Whether `beams` beams go past a full turn (the last would point where the first does).
+bool FullTurn(const CloudSliceConfig& config, size_t beams) {
+  return static_cast<double>(beams) * config.angle_increment_rad > 2 * M_PI + 1e-9;
+}
+
+size_t SpanBeams(const CloudSliceConfig& config) {
   return static_cast<size_t>(
              std::floor((config.angle_max_rad - config.angle_min_rad) / config.angle_increment_rad + 1e-9)) +
          1;
+}
+
+}  // namespace
+
+size_t SliceBeams(const CloudSliceConfig& config) {
+  const size_t beams = SpanBeams(config);
+  // A full turn from -pi to pi: the beam at pi is the one at -pi.
+  return FullTurn(config, beams) ? static_cast<size_t>(std::round(2 * M_PI / config.angle_increment_rad)) : beams;
 }
 
 grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, const Mount3& mount,
@@ -129,6 +144,7 @@ grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, co
   scan.range_min_m = config.range_min_m;
   scan.range_max_m = config.range_max_m;
   const size_t beams = SliceBeams(config);
+  const bool full_turn = FullTurn(config, SpanBeams(config));
   scan.ranges_m.assign(beams, std::numeric_limits<float>::infinity());
   if (layout.intensity) scan.intensities.assign(beams, 0.0f);
   // Sensor -> base (3D), then base -> the scan's plane at the sensor's place (x, y, yaw).
@@ -150,7 +166,9 @@ grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, co
       const double x = c * dx + s * dy, y = -s * dx + c * dy;  // in the scan's plane
       const double range = std::hypot(x, y);
       if (range < config.range_min_m || range > config.range_max_m) continue;
-      const double index = std::round((std::atan2(y, x) - config.angle_min_rad) / config.angle_increment_rad);
+      double index = std::round((std::atan2(y, x) - config.angle_min_rad) / config.angle_increment_rad);
+      if (full_turn)
+        index = std::fmod(std::fmod(index, static_cast<double>(beams)) + beams, static_cast<double>(beams));
       if (index < 0 || index >= static_cast<double>(beams)) continue;
       const size_t beam = static_cast<size_t>(index);
       if (range < scan.ranges_m[beam]) {

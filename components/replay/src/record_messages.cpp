@@ -1,6 +1,8 @@
 // Records to messages (see record_messages.hpp).
 #include "replay/record_messages.hpp"
 
+#include <cstring>
+
 #include "runtime/msg_conversions.hpp"
 
 namespace ddslam::replay {
@@ -47,6 +49,30 @@ sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& 
   m.header().frame_id(d.frames.base);
   m.name({"wheel_left_joint", "wheel_right_joint"});
   m.position({static_cast<double>(r.left_ticks), static_cast<double>(r.right_ticks)});  // raw counts
+  return m;
+}
+
+sensor_msgs::msg::dds_::PointCloud2_ ToMessage(const datasets::CloudRecord& r, const datasets::Dataset& d) {
+  sensor_msgs::msg::dds_::PointCloud2_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id(d.frames.laser);
+  m.height(r.rings);
+  m.width(r.columns);
+  constexpr uint8_t kFloat32 = 7;
+  for (const auto& [name, offset] : {std::pair{"x", 0u}, std::pair{"y", 4u}, std::pair{"z", 8u}}) {
+    sensor_msgs::msg::dds_::PointField_ field;
+    field.name(name);
+    field.offset(offset);
+    field.datatype(kFloat32);
+    field.count(1);
+    m.fields().push_back(field);
+  }
+  m.is_bigendian(false);
+  m.point_step(12);
+  m.row_step(12 * r.columns);
+  m.data().resize(r.xyz.size() * sizeof(float));
+  std::memcpy(m.data().data(), r.xyz.data(), m.data().size());
+  m.is_dense(false);  // beams without a return are NaN
   return m;
 }
 

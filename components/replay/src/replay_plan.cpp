@@ -29,6 +29,7 @@ Streams StreamsOf(const datasets::Dataset& dataset) {
     s.ticks = s.ticks || std::holds_alternative<datasets::WheelTicksRecord>(r);
     s.truth = s.truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
     s.frames = s.frames || std::holds_alternative<datasets::CameraFrameRecord>(r);
+    s.clouds = s.clouds || std::holds_alternative<datasets::CloudRecord>(r);
   }
   s.recorded_mounts = !dataset.static_transforms_cdr.empty();
   return s;
@@ -51,7 +52,7 @@ std::string WaitedTopics(const Streams& s, const TopicWaits& waits) {
        {std::pair{s.scans, kScanRaw}, std::pair{s.odometry, kOdomRaw}, std::pair{s.landmarks, kLandmarks},
         std::pair{s.ticks, kJointStates}, std::pair{s.truth, kGroundTruth}, std::pair{s.mounts(), kTfStatic},
         std::pair{s.images_out(), kCameraImage}, std::pair{s.compressed, kCameraImageCompressed},
-        std::pair{s.info_out(), kCameraInfo}}) {
+        std::pair{s.info_out(), kCameraInfo}, std::pair{s.clouds, kPoints}}) {
     if (present && waits.WaitedFor(topic)) text += (text.empty() ? "" : ", ") + std::string(topic);
   }
   return text;

@@ -1,6 +1,7 @@
 // The replay graph's settings for one run (see graph_overrides.hpp).
 #include "run/graph_overrides.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -18,7 +19,7 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
                                      "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
                                      "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
   for (const char* topic :
-       {"/scan_raw", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status",
+       {"/scan_raw", "/points", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status",
         "/camera/image_raw", "/camera/image_raw/compressed", "/camera/camera_info"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
@@ -32,10 +33,13 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
     overrides.push_back(tinyslam ? "tinyslam.odom_max_speed_mps=0" : "fastslam.odom_max_speed_mps=0");
   }
   // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
-  // the laser mount included.
-  overrides.push_back(tinyslam ? "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"
-                               : "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/landmarks,/tf_static,"
-                                 "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
+  // the laser mount included; with lidar_ingest slicing a 3D lidar's clouds, /points for /scan_raw.
+  const bool clouds = std::find(o.sets.begin(), o.sets.end(), "lidar_ingest.source=cloud") != o.sets.end();
+  const std::string laser_topic = clouds ? "/points" : "/scan_raw";
+  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",/odom_raw,/joint_states,/tf_static"
+                               : "replay.wait_for=" + laser_topic +
+                                     ",/odom_raw,/joint_states,/landmarks,/tf_static,"
+                                     "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   if (o.withhold_odometry) overrides.push_back("replay.withhold_odometry=true");
   // No odometry in the data (or withheld): tinyslam predicts each scan from its own last poses.

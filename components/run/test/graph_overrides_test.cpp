@@ -40,6 +40,14 @@ TEST(GraphOverrides, DataWithoutOdometryRunsTinyslamOnTheScansAloneAndWithheldOd
   EXPECT_FALSE(Has(GraphOverrides(RunOptions{}, DatasetSummary{}, 150), "tinyslam.motion.source=scans"));
 }
 
+TEST(GraphOverrides, ALidarIngestSlicingCloudsIsWaitedForOnPoints) {
+  RunOptions o;
+  o.sets = {"lidar_ingest.source=cloud"};
+  const std::vector<std::string> sets = GraphOverrides(o, DatasetSummary{}, 150);
+  EXPECT_TRUE(Has(sets, "replay.wait_for=/points,/odom_raw,/joint_states,/tf_static"));
+  EXPECT_TRUE(Has(sets, "dds.topic_qos./points=lossless"));
+}
+
 TEST(GraphOverrides, FastslamWaitsForSightingsAndCameraAndGetsItsGridWhenTheDataHasScans) {
   RunOptions o;
   o.backend = "fastslam";

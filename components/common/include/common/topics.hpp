@@ -8,6 +8,7 @@ namespace ddslam::topics {
 inline constexpr std::string_view kScanRaw = "/scan_raw";
 inline constexpr std::string_view kScan = "/scan";
 inline constexpr std::string_view kOdomRaw = "/odom_raw";
+inline constexpr std::string_view kPoints = "/points";  // a 3D lidar's sensor_msgs/PointCloud2
 inline constexpr std::string_view kOdom = "/odom";
 inline constexpr std::string_view kJointStates = "/joint_states";
 inline constexpr std::string_view kCameraImage = "/camera/image_raw";

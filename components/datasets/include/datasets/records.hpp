@@ -58,6 +58,15 @@ struct CameraFrameRecord {
   std::vector<LandmarkSighting> visible;
 };
 
+// A 3D lidar's organised cloud (the simulator's multi-ring laser): `rings` rows of `columns` points,
+// x, y, z in metres in the laser's frame, NaN where a beam had no return; row r is the r-th ring
+// from the lowest.
+struct CloudRecord {
+  double stamp_s = 0;
+  uint32_t rings = 0, columns = 0;
+  std::vector<float> xyz;  // rings * columns * 3
+};
+
 // A recorded message to publish as it was recorded (a rosbag2 recording's CDR bytes, already checked
 // against the IDL): what it is, and its header stamp.
 struct ForwardedRecord {
@@ -68,7 +77,7 @@ struct ForwardedRecord {
 };
 
 using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord,
-                            CameraFrameRecord, ForwardedRecord>;
+                            CameraFrameRecord, ForwardedRecord, CloudRecord>;
 
 double StampOf(const Record& record);
 

@@ -97,6 +97,15 @@ struct SimulationConfig {
   // Time from the first beam to the last (a spinning lidar: 1 / scan rate); 0: every beam at the stamp.
   double laser_sweep_s = 0.0;
   LaserImperfections laser_imperfections;
+  // A multi-ring laser (a 3D lidar such as a 16-ring VLP-16): with cloud_rings > 0 each scan also
+  // comes as an organised cloud (CloudRecord) of that many rings, from cloud_lowest_deg up,
+  // cloud_ring_step_deg apart, at the planar scan's azimuths and ranges: a ring cuts a wall at the
+  // scan's range (walls wall_height_m tall), or the floor cloud_height_m below the laser first.
+  int cloud_rings = 0;
+  double cloud_lowest_deg = -15.0;
+  double cloud_ring_step_deg = 2.0;
+  double cloud_height_m = 0.4;
+  double wall_height_m = 2.5;
   // The landmark detector: landmarks in range, inside the field of view and not behind a wall.
   double sighting_range_max_m = 4.0;
   double sighting_fov_rad = 2.0;

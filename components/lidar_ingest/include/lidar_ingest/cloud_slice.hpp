@@ -74,7 +74,8 @@ CheckedCloud CheckCloud(const CloudView& cloud);
 grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, const Mount3& mount,
                            const CloudSliceConfig& config);
 
-// How many beams the slice has: the angle span over the increment, plus one.
+// How many beams the slice has: the angle span over the increment, plus one; a full turn (-pi to pi)
+// has no beam at pi, which is the one at -pi.
 size_t SliceBeams(const CloudSliceConfig& config);
 
 }  // namespace ddslam::lidar_ingest

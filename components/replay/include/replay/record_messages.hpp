@@ -18,5 +18,7 @@ ddslam_msgs::msg::dds_::LandmarkObservationArray_ ToMessage(const datasets::Land
 geometry_msgs::msg::dds_::PoseStamped_ ToMessage(const datasets::GroundTruthRecord& r);
 // The two wheels' raw encoder counts (the odometry process's wheel_ticks input).
 sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r, const datasets::Dataset& d);
+// A multi-ring laser's organised cloud in the laser's frame: x, y, z FLOAT32, one row per ring.
+sensor_msgs::msg::dds_::PointCloud2_ ToMessage(const datasets::CloudRecord& r, const datasets::Dataset& d);
 
 }  // namespace ddslam::replay

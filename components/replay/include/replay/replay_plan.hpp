@@ -18,6 +18,7 @@ constexpr const char* kOpticalFrame = "camera_optical_frame";
 // Which kinds of record a dataset holds, each one topic.
 struct Streams {
   bool scans = false, odometry = false, landmarks = false, ticks = false, truth = false;
+  bool clouds = false;                                    // a multi-ring laser's point clouds
   bool frames = false;                                    // simulated camera frames, rendered as they are sent
   bool images = false, compressed = false, info = false;  // a recording's own camera messages
   bool recorded_mounts = false;                           // a recording's /tf_static
