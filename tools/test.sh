@@ -25,7 +25,10 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   simulated world (its CoreSLAM twin stays), the localization runs on Fast DDS (their Cyclone DDS
   #   twin stays: RunLocalization), the rosbag and ROS 1 bag runs (the bag readers and writers run
   #   here in the rosbag unit tests, RecordCli and the rosbag fuzz target) and the loop
-  #   closure determinism case (LoopClosure.TakesTheDriftOut drives the same code). Each costs 5 to
+  #   closure determinism case (LoopClosure.TakesTheDriftOut drives the same code), the scans-alone
+  #   runs (their core in TinySlam.ScansAlone* and ConstantVelocity.*, the node's keys in
+  #   TinySlamNodeConfig.*) and the 3D lidar run (its slice in CloudSlice.* and the point_cloud fuzz
+  #   target, the lidar_ingest process in CloudIngest.*). Each costs 5 to
   #   10 times its Release time under ASan: RunIntel 166 s, RunCamera 120 s, RosbagCamera 134 s.
   # - cases that wait or pace rather than compute, whose code other cases here run: the 40 Hz interop
   #   cases (a paced stream measuring loss; the same peers run every other interop case here),
@@ -37,7 +40,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   live replay (paced at real time; the Intel live replay stays) and the CLI on ROS 2's default
   #   discovery (a network namespace's multicast; the CLI's verbs run here in their own cases).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|CloudRun\\." \
     "$@"
 else
   "$repo_root/tools/setup.sh"

@@ -154,18 +154,19 @@ grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, co
                                        .toRotationMatrix();
   const Eigen::Vector3d translation(mount.x_m, mount.y_m, mount.z_m);
   const double c = std::cos(mount.yaw_rad), s = std::sin(mount.yaw_rad);
+  if (cloud.width == 0) return scan;  // no points, however many rows
   for (uint32_t row = 0; row < cloud.height; ++row) {
     const uint8_t* row_start = cloud.data + static_cast<size_t>(row) * cloud.row_step;
     for (uint32_t column = 0; column < cloud.width; ++column) {
       const uint8_t* point = row_start + static_cast<size_t>(column) * cloud.point_step;
       const Eigen::Vector3d p(Read(point, layout.x), Read(point, layout.y), Read(point, layout.z));
       if (!p.allFinite()) continue;
-      const Eigen::Vector3d in_base = rotation * p + translation;
-      if (in_base.z() < config.min_height_m || in_base.z() > config.max_height_m) continue;
+      const Eigen::Vector3d in_base = rotation * p + translation;  // may overflow to Inf: the tests fail then
+      if (!(in_base.z() >= config.min_height_m && in_base.z() <= config.max_height_m)) continue;
       const double dx = in_base.x() - mount.x_m, dy = in_base.y() - mount.y_m;
       const double x = c * dx + s * dy, y = -s * dx + c * dy;  // in the scan's plane
       const double range = std::hypot(x, y);
-      if (range < config.range_min_m || range > config.range_max_m) continue;
+      if (!(range >= config.range_min_m && range <= config.range_max_m)) continue;
       double index = std::round((std::atan2(y, x) - config.angle_min_rad) / config.angle_increment_rad);
       if (full_turn)
         index = std::fmod(std::fmod(index, static_cast<double>(beams)) + beams, static_cast<double>(beams));

@@ -128,9 +128,13 @@ TEST(CloudSlice, PointsThatAreNotFiniteAreSkipped) {
   testing::SyntheticCloud cloud;
   cloud.Add(NAN, 0, 0);
   cloud.Add(1.0f, INFINITY, 0);
+  cloud.Add(3e38f, 3e38f, 3e38f);  // finite but far beyond any range (FLOAT64 overflows are the fuzz target's)
   cloud.Add(1.0f, 0.0f, 0.0f);
   const CheckedCloud checked = CheckCloud(ViewOf(cloud));
-  const grid::LaserScan scan = SliceCloud(ViewOf(cloud), *checked.layout, Mount3{}, Degrees(1.0));
+  Mount3 tilted;
+  tilted.pitch_rad = 0.01;
+  tilted.roll_rad = 0.01;
+  const grid::LaserScan scan = SliceCloud(ViewOf(cloud), *checked.layout, tilted, Degrees(1.0));
   size_t returns = 0;
   for (float r : scan.ranges_m) returns += std::isfinite(r) ? 1 : 0;
   EXPECT_EQ(returns, 1u);
