@@ -4,9 +4,11 @@
 // declared wrong is dropped and named. Across both vendors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "child_process.hpp"
+#include "ddslam_msgs.h"
 #include "process_vendors.hpp"
 #include "sensor_msgs.h"
 #include "synthetic_cloud.hpp"
@@ -56,6 +58,10 @@ TEST_P(CloudIngest, ASixteenRingCloudBecomesTheRoomsPlanarScanAndABadDeclaration
   transport::Node node(TestTransport(v));
   std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
   std::vector<tf2_msgs::msg::dds_::TFMessage_> mounts;
+  uint32_t dropped = 0;  // as lidar_ingest's status counts them
+  node.Subscribe<ddslam_msgs::msg::dds_::FrontEndStatus_>(
+      "/lidar_ingest/status", QosProfile::kState,
+      [&](const auto& m, const auto&) { dropped = std::max(dropped, m.dropped_count()); });
   auto& reader = node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
       "/scan", QosProfile::kState, [&](const auto& m, const auto&) { scans.push_back(m); });
   node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>("/tf_static", QosProfile::kLatched,
@@ -67,14 +73,16 @@ TEST_P(CloudIngest, ASixteenRingCloudBecomesTheRoomsPlanarScanAndABadDeclaration
   SyntheticCloud bad = SquareRoomCloud(3.0, 2, -1.0, 2.0, 10);
   bad.fields[2].datatype = 2;  // z as UINT8
   const SyntheticCloud cloud = SquareRoomCloud(3.0, 16, -15.0, 2.0, 360);
-  // Best effort, as a driver publishes: sent until the scans arrive (the first samples may go
-  // before the writer has matched the reader).
-  for (int sent = 0; scans.empty() && sent < 100; ++sent) {
+  // Read best effort, as a driver's clouds are: both sent until a scan came out of the good one and
+  // the status counted the bad one dropped (either may be lost on the way).
+  const auto both_arrived = [&] { return !scans.empty() && dropped > 0; };
+  for (int sent = 0; !both_arrived() && sent < 100; ++sent) {
     points->Publish(ToMessage(bad, 99));
     points->Publish(ToMessage(cloud, 100 + sent));
-    node.SpinUntil([&] { return !scans.empty(); }, milliseconds(100));
+    node.SpinUntil(both_arrived, milliseconds(100));
   }
   ASSERT_FALSE(scans.empty()) << ingest.output();
+  ASSERT_GT(dropped, 0u) << ingest.output();
   const auto& s = scans.front();
   EXPECT_EQ(s.header().frame_id(), "velodyne");
   EXPECT_GE(s.header().stamp().sec(), 100);
