@@ -147,13 +147,12 @@ grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, co
   const bool full_turn = FullTurn(config, SpanBeams(config));
   scan.ranges_m.assign(beams, std::numeric_limits<float>::infinity());
   if (layout.intensity) scan.intensities.assign(beams, 0.0f);
-  // Sensor -> base (3D), then base -> the scan's plane at the sensor's place (x, y, yaw).
-  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(mount.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(mount.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(mount.roll_rad, Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
-  const Eigen::Vector3d translation(mount.x_m, mount.y_m, mount.z_m);
-  const double c = std::cos(mount.yaw_rad), s = std::sin(mount.yaw_rad);
+  // The mount is base <- Rz(yaw) Ry(pitch) Rx(roll) + (x, y, z), and the scan's plane sits at the
+  // sensor's x, y, yaw: levelling by pitch and roll alone gives the point in that plane, and its
+  // height in base_frame is the levelled z plus the sensor's.
+  const Eigen::Matrix3d levelling = (Eigen::AngleAxisd(mount.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                     Eigen::AngleAxisd(mount.roll_rad, Eigen::Vector3d::UnitX()))
+                                        .toRotationMatrix();
   if (cloud.width == 0) return scan;  // no points, however many rows
   for (uint32_t row = 0; row < cloud.height; ++row) {
     const uint8_t* row_start = cloud.data + static_cast<size_t>(row) * cloud.row_step;
@@ -161,10 +160,10 @@ grid::LaserScan SliceCloud(const CloudView& cloud, const CloudLayout& layout, co
       const uint8_t* point = row_start + static_cast<size_t>(column) * cloud.point_step;
       const Eigen::Vector3d p(Read(point, layout.x), Read(point, layout.y), Read(point, layout.z));
       if (!p.allFinite()) continue;
-      const Eigen::Vector3d in_base = rotation * p + translation;  // may overflow to Inf: the tests fail then
-      if (!(in_base.z() >= config.min_height_m && in_base.z() <= config.max_height_m)) continue;
-      const double dx = in_base.x() - mount.x_m, dy = in_base.y() - mount.y_m;
-      const double x = c * dx + s * dy, y = -s * dx + c * dy;  // in the scan's plane
+      const Eigen::Vector3d level = levelling * p;  // may overflow to Inf: the tests below fail then
+      const double height_m = level.z() + mount.z_m;
+      if (!(height_m >= config.min_height_m && height_m <= config.max_height_m)) continue;
+      const double x = level.x(), y = level.y();
       const double range = std::hypot(x, y);
       if (!(range >= config.range_min_m && range <= config.range_max_m)) continue;
       double index = std::round((std::atan2(y, x) - config.angle_min_rad) / config.angle_increment_rad);

@@ -43,7 +43,7 @@ MotionPrior OdometryPrior(const OdometryFusionConfig& config, const grid::Pose2&
   MotionPrior prior;
   prior.step = step;
   prior.covariance = noise_scale * OdometryStepCovariance(config, step);
-  prior.from_odometry = true;
+  prior.known = true;
   return prior;
 }
 
@@ -68,11 +68,12 @@ std::optional<grid::Pose2> ConstantVelocity::Velocity() const {
 
 MotionPrior ConstantVelocity::Predict(double stamp_s) const {
   const std::optional<grid::Pose2> velocity = Velocity();
-  if (!velocity) return MotionPrior::Unknown(true);
+  if (!velocity) return MotionPrior::Unknown(MotionSource::kScans);
   const double dt = stamp_s - poses_.back().stamp_s;
-  if (dt < 0 || dt > config_.max_gap_s) return MotionPrior::Unknown(true);
+  if (dt < 0 || dt > config_.max_gap_s) return MotionPrior::Unknown(MotionSource::kScans);
   MotionPrior prior;
-  prior.from_scans = true;
+  prior.source = MotionSource::kScans;
+  prior.known = true;
   prior.step = Scaled(*velocity, dt);
   const double sigma_xy = config_.xy_sigma_min_m + 0.5 * config_.accel_sigma_mps2 * dt * dt;
   const double sigma_yaw = config_.yaw_sigma_min_rad + 0.5 * config_.angular_accel_sigma_radps2 * dt * dt;

@@ -13,7 +13,7 @@ namespace {
 MotionPrior PriorOf(const TinySlamConfig& config, const std::optional<grid::Pose2>& odometry_step, double noise_scale) {
   // Right after an odometry restart the motion since the last scan is unknown: a wide prior.
   return odometry_step ? OdometryPrior(config.odometry_fusion, *odometry_step, noise_scale)
-                       : MotionPrior::Unknown(false);
+                       : MotionPrior::Unknown(MotionSource::kOdometry);
 }
 
 // A prediction less certain than odometry's is swept over 3 sigma of it (at least the configured
@@ -41,7 +41,7 @@ TrackedPose TrackScan(const grid::OccupancyGrid& map, ScanMatcher& matcher, cons
                       const std::vector<BeamEnd>& ends, const grid::Pose2& mount, const grid::Pose2& previous,
                       const MotionPrior& prior, double& odometry_noise_scale) {
   const grid::Pose2 predicted = grid::Compose(previous, prior.step);
-  const ScanMatcher::Result match = prior.from_scans
+  const ScanMatcher::Result match = prior.source == MotionSource::kScans
                                         ? matcher.Match(map, ends, mount, predicted, SearchFor(config, prior))
                                         : matcher.Match(map, ends, mount, predicted);
   return FuseMatch(map, config, ends, mount, match, previous, prior, odometry_noise_scale);
@@ -75,7 +75,7 @@ TrackedPose FuseMatch(const grid::OccupancyGrid& map, const TinySlamConfig& conf
       FuseWithOdometry(tracked.match.pose, information, predicted, odometry_covariance, config.odometry_fusion);
   tracked.pose = fused.pose;
   tracked.covariance = fused.covariance;
-  if (prior.from_odometry)
+  if (prior.source == MotionSource::kOdometry && prior.known)
     odometry_noise_scale = AdaptOdometryNoiseScale(odometry_noise_scale, fused, config.odometry_fusion);
   return tracked;
 }

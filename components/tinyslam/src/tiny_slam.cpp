@@ -28,7 +28,7 @@ TinySlam::Update TinySlam::AddScan(const Scan& scan, const grid::Pose2& odom_pos
   // Odometry delta in the robot frame, applied to the SLAM pose (none right after an odometry restart).
   const MotionPrior prior =
       last_odom_ ? OdometryPrior(config_.odometry_fusion, grid::Between(*last_odom_, odom_pose), odometry_noise_scale_)
-                 : MotionPrior::Unknown(false);
+                 : MotionPrior::Unknown(MotionSource::kOdometry);
   const Update update = AddPredicted(scan, odom_pose, prior, sweep_motion);
   if (update.accepted) last_odom_ = odom_pose;
   return update;

@@ -19,9 +19,11 @@ TEST(ConstantVelocity, UnknownUntilTwoPosesThenTheirTwistTimesTheInterval) {
   EXPECT_FALSE(cv.MotionOver(0.1));
   cv.Add(0.1, {1.05, 2.0, 0.0});  // 0.5 m/s forward
   const MotionPrior prior = cv.Predict(0.3);
-  EXPECT_FALSE(prior.from_odometry);
-  EXPECT_TRUE(prior.from_scans);
-  EXPECT_TRUE(cv.Predict(5.0).from_scans);  // unknown after a gap, but still the scans' own search
+  EXPECT_NE(prior.source, MotionSource::kOdometry);
+  EXPECT_EQ(prior.source, MotionSource::kScans);
+  EXPECT_TRUE(prior.known);
+  EXPECT_EQ(cv.Predict(5.0).source, MotionSource::kScans);  // unknown after a gap, but still the scans' own search
+  EXPECT_FALSE(cv.Predict(5.0).known);
   // 0.2 s of that velocity.
   EXPECT_NEAR(prior.step.x_m, 0.1, 1e-9);
   EXPECT_NEAR(prior.step.y_m, 0.0, 1e-9);
@@ -85,7 +87,8 @@ TEST(OdometryPrior, IsEq2TimesTheLearnedScale) {
   OdometryFusionConfig config;
   const grid::Pose2 step{0.3, 0.0, 0.1};
   const MotionPrior prior = OdometryPrior(config, step, 4.0);
-  EXPECT_TRUE(prior.from_odometry);
+  EXPECT_EQ(prior.source, MotionSource::kOdometry);
+  EXPECT_TRUE(prior.known);
   EXPECT_TRUE(prior.covariance.isApprox(4.0 * OdometryStepCovariance(config, step)));
   EXPECT_DOUBLE_EQ(prior.step.x_m, 0.3);
 }

@@ -38,7 +38,8 @@ struct CloudView {
   size_t size = 0;
 };
 
-// The sensor on the base frame.
+// The sensor on the base frame. The slice depends on its height, roll and pitch; its x, y and yaw
+// place the scan (the planar mount base -> cloud frame) and leave the ranges as they are.
 struct Mount3 {
   double x_m = 0, y_m = 0, z_m = 0;
   double roll_rad = 0, pitch_rad = 0, yaw_rad = 0;

@@ -24,15 +24,15 @@ namespace ddslam::tinyslam {
 struct MotionPrior {
   grid::Pose2 step;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
-  // Only the odometry's own steps teach the fusion its noise scale (Eq. 4 of odometry_fusion.hpp).
-  bool from_odometry = false;
-  // The scans' own prediction: the matcher's sweep and prior follow its covariance (scan_tracking.hpp);
-  // an odometry prior keeps the configured ones.
-  bool from_scans = false;
-  // Nothing is known of the motion (the first scan after a restart or a gap): no step, a wide prior.
-  static MotionPrior Unknown(bool from_scans) {
+  // Where it came from: the scans' own prediction widens the matcher's sweep and prior to its
+  // covariance (scan_tracking.hpp); an odometry prior keeps the configured ones.
+  MotionSource source = MotionSource::kOdometry;
+  // False when nothing is known of the motion (the first scan after a restart or a gap): no step, a
+  // wide prior. Only the odometry's known steps teach the fusion its noise scale (Eq. 4).
+  bool known = false;
+  static MotionPrior Unknown(MotionSource source) {
     MotionPrior prior;
-    prior.from_scans = from_scans;
+    prior.source = source;
     return prior;
   }
 };
