@@ -8,8 +8,8 @@ namespace ddslam::odometry {
 
 const ProcessInfo<NodeConfig> kProcess{
     "odometry",
-    "Odometry front end: /odom_raw (pose or velocities) or /joint_states (wheel encoders) -> /odom with "
-    "covariance, tf odom -> base_link.",
+    "Odometry front end: /odom_raw (pose or velocities) or /joint_states (wheel encoders), with /imu's "
+    "gyro for heading when imu.use is set -> /odom with covariance, tf odom -> base_link.",
     &LoadNodeConfig};
 
 namespace {
@@ -56,6 +56,14 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
           .Choice("wheels.position_unit", &N::positions_in_ticks, {{"ticks", true}, {"rad", false}},
                   "ticks: raw encoder counts (whole numbers); rad: wheel angles.")
           .Section("wheels", &N::wheels, WheelKeys())
+          .Choice("imu.use", &N::imu_use,
+                  {{"off", ImuUse::kOff}, {"rate", ImuUse::kRate}, {"orientation", ImuUse::kOrientation}},
+                  "off: the wheels alone; rate: heading from the gyro's angular_velocity.z (bias learned while "
+                  "still), distance from the wheels; orientation: heading from the IMU's own orientation.")
+          .Text("imu.topic", &N::imu_topic, "The sensor_msgs/Imu input (imu.use rate or orientation).", TopicKind())
+          .Number("imu.max_wait_s", &N::imu_max_wait_s, Range::Closed(0, 10), "s",
+                  "An odometry sample waits this long (its own stamps) for the IMU to reach its stamp.")
+          .Section("imu", &N::gyro, GyroKeys())
           .Require("wheels.right_joint", "expected two different joint names",
                    [](const N& c) { return !c.left_joint.empty() && c.left_joint != c.right_joint; });
   return keys;

@@ -7,9 +7,17 @@
 #include "common/config.hpp"
 #include "common/topics.hpp"
 #include "keys/key_set.hpp"
+#include "odometry/heading_fusion.hpp"
 #include "odometry/odometry_estimator.hpp"
 
 namespace ddslam::odometry {
+
+// What the process takes of an IMU (`imu.use`).
+enum class ImuUse {
+  kOff,          // the wheels alone
+  kRate,         // the gyro's angular_velocity.z, integrated, its bias learned while still
+  kOrientation,  // the IMU's own orientation (its filter's yaw)
+};
 
 struct NodeConfig {
   // nullopt (`input: auto`): the first input that arrives decides — /joint_states means wheel
@@ -30,6 +38,11 @@ struct NodeConfig {
   std::string right_joint = "wheel_right_joint";
   bool positions_in_ticks = true;  // false: the positions are wheel angles in rad
   DiffDriveConfig wheels;
+  // The IMU: heading from the gyro, distance from the wheels (odometry/heading_fusion.hpp).
+  ImuUse imu_use = ImuUse::kOff;
+  std::string imu_topic = std::string(topics::kImu);
+  double imu_max_wait_s = 0.25;
+  GyroConfig gyro;
 };
 
 // The process's keys under `odometry:`, declared once (docs/configuration.md lists them).

@@ -17,6 +17,12 @@ OdometryNode::OdometryNode(const NodeConfig& config, transport::Node& node)
       status_(
           node.CreatePublisher<ddslam_msgs::msg::dds_::FrontEndStatus_>(topics::kOdometryStatus, QosProfile::kState)) {
   if (config.input) estimator_.emplace(*config.input, config.wheels, config.positions_in_ticks);
+  if (config.imu_use != ImuUse::kOff) {
+    fusion_.emplace(HeadingFusionConfig{config.gyro, config.imu_use == ImuUse::kOrientation, config.imu_max_wait_s});
+    node.Subscribe<sensor_msgs::msg::dds_::Imu_>(
+        config.imu_topic, QosProfile::kSensor,
+        [this](const sensor_msgs::msg::dds_::Imu_& in, const transport::MessageInfo&) { OnImu(in); });
+  }
   const bool wheels = !config.input || *config.input == OdometryInput::kWheelTicks;
   const bool odometry = !config.input || *config.input != OdometryInput::kWheelTicks;
   if (wheels) {
@@ -33,7 +39,11 @@ OdometryNode::OdometryNode(const NodeConfig& config, transport::Node& node)
                                               : (wheels ? config.joint_states_topic : config.input_topic);
   const char* verb = config.input == OdometryInput::kPassthrough ? "forwarding " : "integrating ";
   LogInfo(config.input ? verb + std::string(ToString(*config.input)) : std::string("auto input (the first to arrive)"),
-          " from ", from, " -> ", config.output_topic);
+          " from ", from,
+          config.imu_use == ImuUse::kOff ? std::string()
+                                         : std::string(", heading from ") + config.imu_topic +
+                                               (config.imu_use == ImuUse::kRate ? "'s gyro rate" : "'s orientation"),
+          " -> ", config.output_topic);
 }
 
 bool OdometryNode::Use(OdometryInput input, const std::string& topic) {
@@ -62,7 +72,7 @@ void OdometryNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& in) {
       estimator_->AddOdometry(msgs::ToSeconds(in.header().stamp()), msgs::ToPose2(in.pose().pose()),
                               in.twist().twist().linear().x(), in.twist().twist().angular().z());
   if (!e.problem.empty()) return Drop(config_.input_topic, e.problem);
-  Emit(e, &in);
+  Process(e, &in);
 }
 
 void OdometryNode::OnJointStates(const sensor_msgs::msg::dds_::JointState_& in) {
@@ -81,7 +91,40 @@ void OdometryNode::OnJointStates(const sensor_msgs::msg::dds_::JointState_& in) 
   if (!Use(OdometryInput::kWheelTicks, topic)) return;
   const OdometryEstimate e = estimator_->AddWheelPositions(msgs::ToSeconds(in.header().stamp()), left, right);
   if (!e.problem.empty()) return Drop(topic, e.problem);
-  Emit(e, nullptr);
+  Process(e, nullptr);
+}
+
+void OdometryNode::OnImu(const sensor_msgs::msg::dds_::Imu_& in) {
+  const bool orientation = config_.imu_use == ImuUse::kOrientation;
+  // ROS convention: covariance[0] -1 marks the field as not provided.
+  if (orientation && in.orientation_covariance()[0] == -1.0)
+    return Drop(config_.imu_topic, "no orientation (orientation_covariance[0] is -1; imu.use: rate reads the gyro)");
+  if (!orientation && in.angular_velocity_covariance()[0] == -1.0)
+    return Drop(config_.imu_topic, "no angular velocity (angular_velocity_covariance[0] is -1)");
+  const auto& q = in.orientation();
+  const double yaw_rad = orientation ? msgs::YawOf(q) : 0.0;
+  const std::string problem = fusion_->AddImu(msgs::ToSeconds(in.header().stamp()), in.angular_velocity().z(), yaw_rad);
+  if (!problem.empty()) return Drop(config_.imu_topic, problem);
+  EmitFused(fusion_->Ready());
+}
+
+void OdometryNode::Process(const OdometryEstimate& e, const nav_msgs::msg::dds_::Odometry_* upstream) {
+  if (!fusion_) return Emit(e, upstream);
+  fusion_->AddWheels(e);
+  waiting_upstream_.push_back(upstream ? std::optional(*upstream) : std::nullopt);
+  EmitFused(fusion_->Ready());
+}
+
+void OdometryNode::EmitFused(const std::vector<OdometryEstimate>& fused) {
+  for (const OdometryEstimate& e : fused) {
+    const std::optional<nav_msgs::msg::dds_::Odometry_> upstream = std::move(waiting_upstream_.front());
+    waiting_upstream_.pop_front();
+    Emit(e, upstream ? &*upstream : nullptr);
+  }
+  if (!warned_no_imu_ && fusion_->uncovered() > 0 && !fusion_->gyro().newest_stamp_s()) {
+    warned_no_imu_ = true;
+    LogWarn("no ", config_.imu_topic, " sample yet: the odometry's own heading stands until the IMU speaks");
+  }
 }
 
 // Sends one estimate with this process's frames and covariances. Passthrough keeps the upstream
@@ -90,7 +133,8 @@ void OdometryNode::Emit(const OdometryEstimate& e, const nav_msgs::msg::dds_::Od
   nav_msgs::msg::dds_::Odometry_ msg;
   if (upstream != nullptr) {
     msg = *upstream;
-    if (estimator_->input() != OdometryInput::kPassthrough) msg.pose().pose(msgs::ToPose(e.pose));
+    if (estimator_->input() != OdometryInput::kPassthrough || fusion_) msg.pose().pose(msgs::ToPose(e.pose));
+    if (fusion_) msg.twist().twist().angular().z(e.angular_radps);
   } else {
     msg.header().stamp(msgs::ToTime(e.stamp_s));
     msg.pose().pose(msgs::ToPose(e.pose));
@@ -112,6 +156,13 @@ void OdometryNode::Emit(const OdometryEstimate& e, const nav_msgs::msg::dds_::Od
 
 void OdometryNode::Finish() {
   // Lossless graphs: what has arrived is forwarded, and acknowledged, before leaving.
+  if (fusion_) {
+    EmitFused(fusion_->Flush());
+    const GyroIntegrator& gyro = fusion_->gyro();
+    LogInfo("gyro bias ", gyro.bias_radps(), " rad/s",
+            gyro.bias_known() ? "" : " (not learned: never still long enough)", "; ", fusion_->uncovered(),
+            " odometry intervals without IMU samples kept their own heading");
+  }
   out_->WaitForAcknowledgments(std::chrono::seconds(30));
   status_->Publish(msgs::ToFrontEndStatus(kProcess.name, forwarded_, dropped_));
   status_->WaitForAcknowledgments(std::chrono::seconds(5));

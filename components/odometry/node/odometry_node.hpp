@@ -7,7 +7,10 @@
 //   wheel_ticks  sensor_msgs/JointState (/joint_states) with the two wheel joints' positions as raw
 //                encoder counts (counter wrap-around handled) or as angles in rad: differential drive;
 //   auto         the first of these that arrives (see NodeConfig::input).
+// With imu.use (rate | orientation) the heading comes from sensor_msgs/Imu on /imu, the distance from
+// the input above (odometry/heading_fusion.hpp): each estimate waits for the IMU to reach its stamp.
 // Its counts go on /odometry/status after each dropped input and when it stops.
+#include <deque>
 #include <memory>
 #include <optional>
 
@@ -30,6 +33,10 @@ class OdometryNode {
  private:
   void OnOdometry(const nav_msgs::msg::dds_::Odometry_& in);
   void OnJointStates(const sensor_msgs::msg::dds_::JointState_& in);
+  void OnImu(const sensor_msgs::msg::dds_::Imu_& in);
+  // The estimate out now, or into the heading fusion to wait for the IMU (with its upstream message).
+  void Process(const OdometryEstimate& estimate, const nav_msgs::msg::dds_::Odometry_* upstream);
+  void EmitFused(const std::vector<OdometryEstimate>& fused);
   // The estimator for `input`, created on first use; false (and the sample dropped) when another
   // input already decided the mode.
   bool Use(OdometryInput input, const std::string& topic);
@@ -41,6 +48,9 @@ class OdometryNode {
   std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::FrontEndStatus_>> status_;
   std::optional<OdometryEstimator> estimator_;
+  std::optional<HeadingFusion> fusion_;
+  std::deque<std::optional<nav_msgs::msg::dds_::Odometry_>> waiting_upstream_;  // one per estimate in fusion_
+  bool warned_no_imu_ = false;
   RateLimitedLog bad_input_;
   uint64_t forwarded_ = 0, dropped_ = 0;
 };

@@ -11,6 +11,7 @@ inline constexpr std::string_view kOdomRaw = "/odom_raw";
 inline constexpr std::string_view kPoints = "/points";  // a 3D lidar's sensor_msgs/PointCloud2
 inline constexpr std::string_view kOdom = "/odom";
 inline constexpr std::string_view kJointStates = "/joint_states";
+inline constexpr std::string_view kImu = "/imu";  // sensor_msgs/Imu (the TurtleBot3 publishes it at 200 Hz)
 inline constexpr std::string_view kCameraImage = "/camera/image_raw";
 inline constexpr std::string_view kCameraImageCompressed = "/camera/image_raw/compressed";
 inline constexpr std::string_view kCameraInfo = "/camera/camera_info";
