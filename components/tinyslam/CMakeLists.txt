@@ -3,7 +3,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 ddslam_add_library(ddslam_tinyslam
   SOURCES src/config.cpp src/scan.cpp src/scan_inserter.cpp src/scan_matcher.cpp src/tiny_slam.cpp src/odometry_buffer.cpp src/scan_pairing.cpp src/deskew.cpp
           src/odometry_fusion.cpp src/correlative_matcher.cpp src/loop_closure.cpp src/drift_covariance.cpp src/scan_tracking.cpp src/motion_prediction.cpp src/localization.cpp src/local_submaps.cpp
-  PUBLIC_DEPS ddslam_grid ddslam_keys ddslam_posegraph Eigen3::Eigen Threads::Threads)
+  PUBLIC_DEPS ddslam_grid ddslam_keys ddslam_posegraph ddslam_odometry Eigen3::Eigen Threads::Threads)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(tinyslam_test SOURCES test/scan_matcher_test.cpp

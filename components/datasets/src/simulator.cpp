@@ -178,6 +178,22 @@ void LoadLaserImperfections(const ConfigSection& laser, SimulationConfig& c) {
   laser.Get("reverse_chronological", m.reverse_chronological);
 }
 
+// The robot's stops and slipping wheels (`robot:`), and the IMU (`imu:`).
+void LoadRobotImperfections(const ConfigSection& robot, const ConfigSection& imu, SimulationConfig& c) {
+  robot.Get("still_at_start_s", c.still_at_start_s, 0.0, 1e6);
+  robot.Get("pause_at_waypoint_s", c.pause_at_waypoint_s, 0.0, 1e6);
+  robot.Get("turn_slip_relative", c.slip.turn_slip_relative, -0.9, 10.0);
+  robot.Get("slip_events_per_min", c.slip.events_per_min, 0.0, 600.0);
+  robot.Get("slip_event_s", c.slip.event_s, 1e-3, 60.0);
+  robot.Get("slip_event_rate_radps", c.slip.event_rate_radps, 0.0, 10.0);
+  SimulatedImu& u = c.imu;
+  imu.Get("rate_hz", u.rate_hz, 0.0, 2000.0);
+  imu.Get("gyro_sigma_radps", u.gyro_sigma_radps, 0.0, 10.0);
+  imu.Get("gyro_bias_radps", u.gyro_bias_radps, -10.0, 10.0);
+  imu.Get("gyro_bias_walk_radps_per_sqrt_s", u.gyro_bias_walk_radps_per_sqrt_s, 0.0, 10.0);
+  imu.Get("accel_sigma_mps2", u.accel_sigma_mps2, 0.0, 100.0);
+}
+
 }  // namespace
 
 SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
@@ -200,6 +216,7 @@ SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
   robot.Get("linear_noise_relative", c.linear_noise_relative, 0.0, 1.0);
   robot.Get("angular_noise_relative", c.angular_noise_relative, 0.0, 1.0);
   robot.Get("angular_bias_rad_per_m", c.angular_bias_rad_per_m, -1.0, 1.0);
+  LoadRobotImperfections(robot, s.Sub("imu"), c);
   const ConfigSection laser = s.Sub("laser");
   c.laser_mount = GetPose(laser, "mount", c.laser_mount);
   laser.GetInt("beams", c.laser_beams, 2, 100000);
@@ -335,6 +352,71 @@ CloudRecord CloudOf(const SimulationConfig& c, const LaserRecord& scan) {
   return cloud;
 }
 
+// Where the robot is on its route: the waypoint it drives to, and how long it still stands.
+struct RouteState {
+  size_t goal = 0;
+  double pause_left_s = 0;
+};
+
+// The wheels' slip events (WheelSlip), drawn from a generator of their own so a world without them
+// keeps every number it had.
+class SlipEvents {
+ public:
+  SlipEvents(const WheelSlip& slip, uint64_t seed) : slip_(slip), rng_(seed) {}
+
+  // The turn rate the wheels add over the next dt_s while driving at v_mps.
+  double ExtraRate(double v_mps, double dt_s) {
+    if (slip_.events_per_min <= 0) return 0.0;
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    if (left_s_ <= 0 && v_mps > 0 && uniform(rng_) < slip_.events_per_min / 60.0 * dt_s) {
+      left_s_ = slip_.event_s;
+      sign_ = uniform(rng_) < 0.5 ? -1.0 : 1.0;
+    }
+    if (left_s_ <= 0) return 0.0;
+    left_s_ -= dt_s;
+    return sign_ * slip_.event_rate_radps;
+  }
+
+ private:
+  WheelSlip slip_;
+  std::mt19937_64 rng_;
+  double left_s_ = 0, sign_ = 1;
+};
+
+// The IMU (SimulatedImu): its samples while the robot moves at a constant true (v, w), from a
+// generator of its own.
+class ImuModel {
+ public:
+  ImuModel(const SimulatedImu& imu, uint64_t seed, double first_s)
+      : imu_(imu), rng_(seed), bias_radps_(imu.gyro_bias_radps), first_s_(first_s) {}
+
+  // The samples stamped in [from_s, from_s + dt_s), accelerating at accel_mps2 along the heading.
+  void Step(double from_s, double dt_s, double v_mps, double w_radps, double accel_mps2, std::vector<Record>& out) {
+    if (imu_.rate_hz <= 0) return;
+    std::normal_distribution<double> unit(0.0, 1.0);
+    for (double t = Next(); t < from_s + dt_s - 1e-9; t = Next()) {
+      ImuRecord r;
+      r.stamp_s = t;
+      r.angular_velocity_z_radps = w_radps + bias_radps_ + imu_.gyro_sigma_radps * unit(rng_);
+      r.accel_x_mps2 = accel_mps2 + imu_.accel_sigma_mps2 * unit(rng_);
+      r.accel_y_mps2 = v_mps * w_radps + imu_.accel_sigma_mps2 * unit(rng_);
+      r.accel_z_mps2 = 9.80665 + imu_.accel_sigma_mps2 * unit(rng_);
+      out.push_back(r);
+      bias_radps_ += imu_.gyro_bias_walk_radps_per_sqrt_s * std::sqrt(1.0 / imu_.rate_hz) * unit(rng_);
+      ++samples_;
+    }
+  }
+
+ private:
+  double Next() const { return first_s_ + static_cast<double>(samples_) / imu_.rate_hz; }
+
+  SimulatedImu imu_;
+  std::mt19937_64 rng_;
+  double bias_radps_;
+  double first_s_;
+  uint64_t samples_ = 0;
+};
+
 }  // namespace
 
 SimulationOutput Simulate(const SimulationConfig& c) {
@@ -346,29 +428,41 @@ SimulationOutput Simulate(const SimulationConfig& c) {
   const auto steps = static_cast<long>(std::floor(c.duration_s * c.odometry_rate_hz));
   const double t0_s = 1000.0;  // stamps start here: "data time", not zero
   grid::Pose2 truth = c.start, odom;
-  size_t target = 0;
+  RouteState route;
+  route.pause_left_s = c.still_at_start_s;
   // The true motion of one step (deterministic: the noise is in the odometry's measurement of it).
-  const auto drive = [&c, dt_s](grid::Pose2& pose, size_t& goal_index) {
-    const grid::Point2& goal = c.waypoints[goal_index];
+  const auto drive = [&c, dt_s](grid::Pose2& pose, RouteState& state) {
+    const auto standing = [&state, dt_s] {
+      if (state.pause_left_s <= 1e-9) return false;
+      state.pause_left_s -= dt_s;
+      return true;
+    };
+    if (standing()) return std::pair<double, double>{0.0, 0.0};
+    const grid::Point2& goal = c.waypoints[state.goal];
     if (std::hypot(goal.x_m - pose.x_m, goal.y_m - pose.y_m) < c.waypoint_tolerance_m) {
-      goal_index = (goal_index + 1) % c.waypoints.size();
+      state.goal = (state.goal + 1) % c.waypoints.size();
+      state.pause_left_s = c.pause_at_waypoint_s;
+      if (standing()) return std::pair<double, double>{0.0, 0.0};
     }
-    const auto [v, w] = Steer(c, pose, c.waypoints[goal_index]);
+    const auto [v, w] = Steer(c, pose, c.waypoints[state.goal]);
     pose = odometry::IntegrateVelocity(pose, v, w, dt_s);
     return std::pair<double, double>{v, w};
   };
   // The true pose `ahead_s` after the current step (a spinning laser's later beams).
   const auto truth_ahead = [&](double ahead_s) {
     grid::Pose2 pose = truth;
-    size_t goal_index = target;
+    RouteState state = route;
     const double ahead_steps = ahead_s / dt_s;
-    for (long k = 0; k < static_cast<long>(std::floor(ahead_steps)); ++k) drive(pose, goal_index);
+    for (long k = 0; k < static_cast<long>(std::floor(ahead_steps)); ++k) drive(pose, state);
     const double fraction = ahead_steps - std::floor(ahead_steps);
     if (fraction <= 0) return pose;
     grid::Pose2 next = pose;
-    drive(next, goal_index);
+    drive(next, state);
     return grid::Interpolate(pose, next, fraction);
   };
+  SlipEvents slip(c.slip, c.seed ^ 0x736c69702121ull);
+  ImuModel imu(c.imu, c.seed ^ 0x696d75212121ull, t0_s);
+  double previous_v_mps = 0;
   // The laser's imperfections draw from a generator of their own, so a world without them keeps
   // every number it had.
   std::mt19937_64 laser_rng(c.seed ^ 0x6c6473303121ull);
@@ -420,10 +514,13 @@ SimulationOutput Simulate(const SimulationConfig& c) {
       if (!seen.sightings.empty()) out.records.push_back(std::move(seen));
     }
     // Drive for one step: the true motion, and the robot's noisy measurement of it.
-    const auto [v, w] = drive(truth, target);
+    const auto [v, w] = drive(truth, route);
     turn_radps = w;
+    imu.Step(stamp_s, dt_s, v, w, (v - previous_v_mps) / dt_s, out.records);
+    previous_v_mps = v;
     const double v_measured = v * (1 + c.linear_noise_relative * unit(rng));
-    const double w_measured = w * (1 + c.angular_noise_relative * unit(rng)) + c.angular_bias_rad_per_m * v;
+    const double w_measured = w * (1 + c.slip.turn_slip_relative) * (1 + c.angular_noise_relative * unit(rng)) +
+                              c.angular_bias_rad_per_m * v + slip.ExtraRate(v, dt_s);
     odom = odometry::IntegrateVelocity(odom, v_measured, w_measured, dt_s);
   }
   // Scans stamped at their last beam come after the odometry of their sweep, as a driver sends them.

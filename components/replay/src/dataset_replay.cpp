@@ -57,7 +57,7 @@ datasets::Dataset Load(const ReplayConfig& o, const std::string& log_name) {
 
 // What was sent of each stream, and what was not.
 struct Counts {
-  size_t scans = 0, odom = 0, landmarks = 0, ticks = 0, truth = 0, frames = 0, clouds = 0, failed = 0;
+  size_t scans = 0, odom = 0, landmarks = 0, ticks = 0, truth = 0, frames = 0, clouds = 0, imu = 0, failed = 0;
   size_t unheard = 0;  // samples of topics not waited for, held back while nobody subscribed
   size_t out_of_order = 0;
 };
@@ -119,6 +119,7 @@ class Replayer {
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::LaserScan_>> scans_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::PointCloud2_>> clouds_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Odometry_>> odom_;
+  std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::Imu_>> imu_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> landmarks_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::JointState_>> ticks_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::Image_>> frames_;
@@ -148,6 +149,7 @@ Replayer::Replayer(const ReplayConfig& config, const datasets::Dataset& log, tra
   scans_ = PublisherIf<sensor_msgs::msg::dds_::LaserScan_>(s.scans, node, kScanRaw, profile);
   odom_ = PublisherIf<nav_msgs::msg::dds_::Odometry_>(s.odometry, node, kOdomRaw, profile);
   clouds_ = PublisherIf<sensor_msgs::msg::dds_::PointCloud2_>(s.clouds, node, kPoints, profile);
+  imu_ = PublisherIf<sensor_msgs::msg::dds_::Imu_>(s.imu, node, kImu, profile);
   landmarks_ = PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(s.landmarks, node, kLandmarks, profile);
   ticks_ = PublisherIf<sensor_msgs::msg::dds_::JointState_>(s.ticks, node, kJointStates, profile);
   frames_ = PublisherIf<sensor_msgs::msg::dds_::Image_>(s.images_out(), node, kCameraImage, profile);
@@ -168,8 +170,9 @@ bool Replayer::Subscribed() const {
   const auto matched = [&](const auto& publisher) {
     return !publisher || !waits_.WaitedFor(publisher->topic()) || publisher->MatchedCount() >= wanted;
   };
-  return matched(scans_) && matched(clouds_) && matched(odom_) && matched(landmarks_) && matched(ticks_) &&
-         matched(truth_) && matched(mount_) && matched(frames_) && matched(compressed_frames_) && matched(frame_info_);
+  return matched(scans_) && matched(clouds_) && matched(imu_) && matched(odom_) && matched(landmarks_) &&
+         matched(ticks_) && matched(truth_) && matched(mount_) && matched(frames_) && matched(compressed_frames_) &&
+         matched(frame_info_);
 }
 
 bool Replayer::WaitForSubscribers() {
@@ -201,6 +204,7 @@ bool Replayer::SendForwarded(const datasets::ForwardedRecord& f) {
     case Kind::kImage: return Forward(frames_, f, counts_.frames);
     case Kind::kCompressedImage: return Forward(compressed_frames_, f, counts_.frames);
     case Kind::kCameraInfo: return Forward(frame_info_, f, info_sent);
+    case Kind::kImu: return Forward(imu_, f, counts_.imu);
   }
   return true;
 }
@@ -243,6 +247,8 @@ bool Replayer::SendRecord(const datasets::Record& record) {
   if (const auto* cloud = std::get_if<datasets::CloudRecord>(&record)) {
     return Send(clouds_, ToMessage(*cloud, log_), counts_.clouds);
   }
+  if (const auto* imu = std::get_if<datasets::ImuRecord>(&record))
+    return Send(imu_, ToMessage(*imu, log_), counts_.imu);
   return true;
 }
 
@@ -275,9 +281,10 @@ bool Replayer::AllAcknowledged() const {
   const auto acknowledged = [](const auto& publisher) {
     return !publisher || publisher->WaitForAcknowledgments(kAcknowledgeWithin);
   };
-  return acknowledged(scans_) && acknowledged(clouds_) && acknowledged(odom_) && acknowledged(landmarks_) &&
-         acknowledged(ticks_) && acknowledged(frames_) && acknowledged(compressed_frames_) &&
-         acknowledged(frame_info_) && (!waits_.WaitedFor(topics::kGroundTruth) || acknowledged(truth_));
+  return acknowledged(scans_) && acknowledged(clouds_) && acknowledged(imu_) && acknowledged(odom_) &&
+         acknowledged(landmarks_) && acknowledged(ticks_) && acknowledged(frames_) &&
+         acknowledged(compressed_frames_) && acknowledged(frame_info_) &&
+         (!waits_.WaitedFor(topics::kGroundTruth) || acknowledged(truth_));
 }
 
 std::string Replayer::Summary() const {
@@ -286,9 +293,9 @@ std::string Replayer::Summary() const {
   std::string sent;
   for (const auto& [present, topic, count] :
        {std::tuple{s.scans, kScanRaw, counts_.scans}, std::tuple{s.clouds, kPoints, counts_.clouds},
-        std::tuple{s.odometry, kOdomRaw, counts_.odom}, std::tuple{s.landmarks, kLandmarks, counts_.landmarks},
-        std::tuple{s.ticks, kJointStates, counts_.ticks}, std::tuple{s.truth, kGroundTruth, counts_.truth},
-        std::tuple{s.images_out(), kCameraImage, counts_.frames},
+        std::tuple{s.odometry, kOdomRaw, counts_.odom}, std::tuple{s.imu, kImu, counts_.imu},
+        std::tuple{s.landmarks, kLandmarks, counts_.landmarks}, std::tuple{s.ticks, kJointStates, counts_.ticks},
+        std::tuple{s.truth, kGroundTruth, counts_.truth}, std::tuple{s.images_out(), kCameraImage, counts_.frames},
         std::tuple{s.compressed, kCameraImageCompressed, counts_.frames}}) {
     if (present) sent += (sent.empty() ? " " : ", ") + std::string(topic) + " " + std::to_string(count);
   }

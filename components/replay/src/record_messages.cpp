@@ -76,4 +76,17 @@ sensor_msgs::msg::dds_::PointCloud2_ ToMessage(const datasets::CloudRecord& r, c
   return m;
 }
 
+sensor_msgs::msg::dds_::Imu_ ToMessage(const datasets::ImuRecord& r, const datasets::Dataset& d) {
+  sensor_msgs::msg::dds_::Imu_ m;
+  m.header().stamp(msgs::ToTime(r.stamp_s));
+  m.header().frame_id(d.frames.base);
+  m.orientation().w(1.0);
+  m.orientation_covariance()[0] = -1.0;  // not provided
+  m.angular_velocity().z(r.angular_velocity_z_radps);
+  m.linear_acceleration().x(r.accel_x_mps2);
+  m.linear_acceleration().y(r.accel_y_mps2);
+  m.linear_acceleration().z(r.accel_z_mps2);
+  return m;
+}
+
 }  // namespace ddslam::replay

@@ -22,6 +22,7 @@ Streams StreamsOf(const datasets::Dataset& dataset) {
       s.images = s.images || f->kind == Kind::kImage;
       s.compressed = s.compressed || f->kind == Kind::kCompressedImage;
       s.info = s.info || f->kind == Kind::kCameraInfo;
+      s.imu = s.imu || f->kind == Kind::kImu;
     }
     s.scans = s.scans || std::holds_alternative<datasets::LaserRecord>(r);
     s.odometry = s.odometry || std::holds_alternative<datasets::OdometryRecord>(r);
@@ -30,6 +31,7 @@ Streams StreamsOf(const datasets::Dataset& dataset) {
     s.truth = s.truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
     s.frames = s.frames || std::holds_alternative<datasets::CameraFrameRecord>(r);
     s.clouds = s.clouds || std::holds_alternative<datasets::CloudRecord>(r);
+    s.imu = s.imu || std::holds_alternative<datasets::ImuRecord>(r);
   }
   s.recorded_mounts = !dataset.static_transforms_cdr.empty();
   return s;
@@ -52,7 +54,7 @@ std::string WaitedTopics(const Streams& s, const TopicWaits& waits) {
        {std::pair{s.scans, kScanRaw}, std::pair{s.odometry, kOdomRaw}, std::pair{s.landmarks, kLandmarks},
         std::pair{s.ticks, kJointStates}, std::pair{s.truth, kGroundTruth}, std::pair{s.mounts(), kTfStatic},
         std::pair{s.images_out(), kCameraImage}, std::pair{s.compressed, kCameraImageCompressed},
-        std::pair{s.info_out(), kCameraInfo}, std::pair{s.clouds, kPoints}}) {
+        std::pair{s.info_out(), kCameraInfo}, std::pair{s.clouds, kPoints}, std::pair{s.imu, kImu}}) {
     if (present && waits.WaitedFor(topic)) text += (text.empty() ? "" : ", ") + std::string(topic);
   }
   return text;

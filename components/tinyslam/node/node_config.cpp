@@ -19,6 +19,7 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
                   "mapping: SLAM; localization: track the pose on a fixed map (docs/tinyslam.md).")
           .Text("scan_topic", &N::scan_topic, "The sensor_msgs/LaserScan input.", TopicKind())
           .Text("odom_topic", &N::odom_topic, "The nav_msgs/Odometry input.", TopicKind())
+          .Text("imu_topic", &N::imu_topic, "The sensor_msgs/Imu input (motion.source imu).", TopicKind())
           .Text("map_frame", &N::map_frame, "The map's frame.", FrameKind())
           .Text("odom_frame", &N::odom_frame, "The odometry's frame (map -> odom is published).", FrameKind())
           .Text("base_frame", &N::base_frame, "The robot's frame.", FrameKind())
@@ -43,13 +44,14 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
           .Text("localization.initial_pose_topic", &N::initial_pose_topic,
                 "geometry_msgs/PoseWithCovarianceStamped that sets the pose (rviz2's 2D Pose Estimate).", TopicKind())
           .Require(
-              "motion.source", "scans (no odometry) is for mapping: localization predicts from odometry",
+              "motion.source", "scans and imu (no odometry) are for mapping: localization predicts from odometry",
               [](const N& c) { return c.mode == N::Mode::kMapping || c.core.motion.source == MotionSource::kOdometry; })
           // A lossless replay gives the same trajectory every run: corrections land at fixed nodes.
-          // Scans alone, a scan is ready as soon as it is taken.
+          // Scans alone, a scan is ready as soon as it is taken (with a gyro, once the gyro has passed it).
           .Then([](N& c) {
             c.core.loop_closure.deterministic = c.pairing.process_every_scan;
-            c.pairing.scans_alone = c.core.motion.source == MotionSource::kScans;
+            c.pairing.scans_alone = c.core.motion.source != MotionSource::kOdometry;
+            c.pairing.gyro_gated = c.core.motion.source == MotionSource::kImu;
           });
   return keys;
 }

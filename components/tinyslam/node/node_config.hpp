@@ -28,6 +28,7 @@ struct NodeConfig {
   std::string initial_pose_topic = std::string(topics::kInitialPose);
   std::string scan_topic = std::string(topics::kScan);
   std::string odom_topic = std::string(topics::kOdom);
+  std::string imu_topic = std::string(topics::kImu);
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";

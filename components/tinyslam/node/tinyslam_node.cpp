@@ -65,7 +65,16 @@ TinySlamNode::TinySlamNode(const NodeConfig& config, transport::Node& node)
         PublishCountersIfChanged();
       },
       [this] { return config_.pairing.process_every_scan && pairing_.pending() >= kMaxScansAheadLossless; });
-  if (config.pairing.scans_alone) {
+  if (config.pairing.gyro_gated) {
+    LogInfo("no odometry (motion.source imu): each scan predicted by the constant velocity of the last poses, ",
+            "turned by the gyro on ", config.imu_topic, "; ", config.odom_topic, " is not read; map -> ",
+            config.base_frame, " on /tf");
+    node.Subscribe<sensor_msgs::msg::dds_::Imu_>(config.imu_topic, QosProfile::kSensor,
+                                                 [this](const sensor_msgs::msg::dds_::Imu_& m, const auto&) {
+                                                   OnImu(m);
+                                                   PublishCountersIfChanged();
+                                                 });
+  } else if (config.pairing.scans_alone) {
     LogInfo("no odometry (motion.source scans): each scan predicted by the constant velocity of the last poses; ",
             config.odom_topic, " is not read; map -> ", config.base_frame, " on /tf");
   } else {
@@ -272,6 +281,21 @@ void TinySlamNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
       bad_input_.Warn(config_.odom_topic, ": dropped an odometry message ", verdict.message);
       return;
   }
+  ProcessReadyScans();
+}
+
+void TinySlamNode::OnImu(const sensor_msgs::msg::dds_::Imu_& msg) {
+  if (msg.angular_velocity_covariance()[0] == -1.0) {  // ROS: -1 marks the field as not provided
+    bad_input_.Warn(config_.imu_topic, ": dropped an IMU sample: no angular velocity");
+    return;
+  }
+  const double stamp_s = msgs::ToSeconds(msg.header().stamp());
+  const std::string problem = slam_.AddGyroRate(stamp_s, msg.angular_velocity().z());
+  if (!problem.empty()) {
+    bad_input_.Warn(config_.imu_topic, ": dropped an IMU sample: ", problem);
+    return;
+  }
+  pairing_.AddGyroStamp(stamp_s);
   ProcessReadyScans();
 }
 

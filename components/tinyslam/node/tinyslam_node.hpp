@@ -43,6 +43,7 @@ class TinySlamNode {
   // The held scans, in order, once the mount is known or the wait is over.
   void ReleaseHeldScans(double now_s, bool end_of_data);
   void AddScan(const sensor_msgs::msg::dds_::LaserScan_& msg);
+  void OnImu(const sensor_msgs::msg::dds_::Imu_& msg);
   void OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg);
   void ProcessReadyScans();
   void Process(const ScanPairing::Pair& pair);

@@ -258,9 +258,11 @@ const keys::KeySet<MotionConfig>& MotionKeys() {
   using M = MotionConfig;
   static const auto keys =
       keys::KeySet<M>()
-          .Choice("source", &M::source, {{"odometry", MotionSource::kOdometry}, {"scans", MotionSource::kScans}},
+          .Choice("source", &M::source,
+                  {{"odometry", MotionSource::kOdometry}, {"scans", MotionSource::kScans}, {"imu", MotionSource::kImu}},
                   "odometry: each scan predicted by the odometry topic; scans: no odometry, the constant velocity "
-                  "of the last poses (Eq. 5).")
+                  "of the last poses (Eq. 5); imu: no odometry, the constant velocity's translation and the "
+                  "gyro's turn on the imu topic (Eq. 5g).")
           .Number("velocity_window_s", &M::velocity_window_s, Range::Closed(0.0, 10.0), "s",
                   "Scans alone: the velocity is measured from the newest pose to the one at least this older.")
           .Number("max_speed_mps", &M::max_speed_mps, Range::Above(0.0), "m/s",
@@ -280,7 +282,10 @@ const keys::KeySet<MotionConfig>& MotionKeys() {
           .Number("max_search_m", &M::max_search_m, Range::Closed(0.0, 10.0), "m",
                   "Scans alone: the coarse sweep covers 3 sigma of the prediction in x/y, at most this.")
           .Number("max_search_rad", &M::max_search_rad, Range::Closed(0.0, 3.2), "rad",
-                  "Scans alone: ... and in yaw, at most this.");
+                  "Scans alone: ... and in yaw, at most this.")
+          .Number("imu.yaw_sigma_rad", &M::gyro_yaw_sigma_rad, Range::OpenClosed(0.0, 3.2), "rad",
+                  "source imu: the sigma of the gyro's turn from one scan to the next.")
+          .Section("imu", &M::gyro, odometry::GyroKeys());
   return keys;
 }
 

@@ -94,6 +94,32 @@ void ConstantVelocity::Add(double stamp_s, const grid::Pose2& pose) {
   while (poses_.size() > 2 && stamp_s - poses_[1].stamp_s >= config_.velocity_window_s) poses_.pop_front();
 }
 
+std::optional<double> ConstantVelocity::newest_stamp_s() const {
+  if (poses_.empty()) return std::nullopt;
+  return poses_.back().stamp_s;
+}
+
+bool ConstantVelocity::StoodStill() const {
+  // Under the matcher's jitter on a standing robot's scans: 5 mm and 0.1 degree.
+  constexpr double kStillM = 0.005, kStillRad = 0.002;
+  if (poses_.size() < 2) return false;
+  const grid::Pose2 step = grid::Between(poses_[poses_.size() - 2].pose, poses_.back().pose);
+  return std::hypot(step.x_m, step.y_m) < kStillM && std::abs(step.yaw_rad) < kStillRad;
+}
+
+MotionPrior WithGyroTurn(const MotionPrior& prior, const odometry::GyroIntegrator& gyro, double from_s, double to_s,
+                         const MotionConfig& config) {
+  if (!prior.known) return prior;
+  const std::optional<double> turn_rad = gyro.TurnBetween(from_s, to_s);
+  if (!turn_rad) return prior;
+  MotionPrior turned = prior;
+  const grid::Pose2& u = prior.step;
+  const double bend = 0.5 * (*turn_rad - u.yaw_rad), c = std::cos(bend), s = std::sin(bend);
+  turned.step = {c * u.x_m - s * u.y_m, s * u.x_m + c * u.y_m, grid::WrapAngle(*turn_rad)};
+  turned.covariance(2, 2) = config.gyro_yaw_sigma_rad * config.gyro_yaw_sigma_rad;
+  return turned;
+}
+
 void ConstantVelocity::Transform(const grid::Pose2& transform) {
   for (StampedPose& stamped : poses_) stamped.pose = grid::Compose(transform, stamped.pose);
 }

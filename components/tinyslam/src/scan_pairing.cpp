@@ -131,7 +131,9 @@ ScanPairing::Taken ScanPairing::Take(double now_s) {
   size_t ready = 0;
   // The time a scan needs odometry up to: its last beam's with deskew, else its stamp.
   const auto needed_s = [this](const Scan& scan) { return scan.stamp_s + (config_.deskew ? SweepSeconds(scan) : 0.0); };
-  if (config_.scans_alone) {
+  if (config_.scans_alone && config_.gyro_gated) {
+    while (ready < pending_.size() && gyro_until_s_ && pending_[ready].scan.stamp_s <= *gyro_until_s_) ++ready;
+  } else if (config_.scans_alone) {
     ready = pending_.size();
   } else if (!odometry_.empty()) {
     while (ready < pending_.size() && needed_s(pending_[ready].scan) <= odometry_.newest_stamp()) ++ready;
@@ -164,7 +166,9 @@ ScanPairing::Taken ScanPairing::Take(double now_s) {
     // stamp is covered but not its whole sweep goes without deskew.
     while (!pending_.empty() && (pending_.front().deadline_s <= now_s || pending_.size() > config_.max_pending_live)) {
       Scan& scan = pending_.front().scan;
-      if (const auto odom = odometry_.At(scan.stamp_s)) {
+      if (config_.scans_alone) {
+        out.ready.push_back({std::move(scan), grid::Pose2{}, std::nullopt});
+      } else if (const auto odom = odometry_.At(scan.stamp_s)) {
         out.ready.push_back({std::move(scan), *odom, std::nullopt});
       } else {
         out.dropped.push_back("scan at " + Seconds(scan.stamp_s) + ": no odometry covering it within " +
@@ -183,7 +187,9 @@ ScanPairing::Taken ScanPairing::Take(double now_s) {
 ScanPairing::Taken ScanPairing::Flush() {
   Taken out = Take(-std::numeric_limits<double>::infinity());
   for (Waiting& waiting : pending_) {
-    if (const auto odom = odometry_.At(waiting.scan.stamp_s)) {
+    if (config_.scans_alone) {
+      out.ready.push_back({std::move(waiting.scan), grid::Pose2{}, std::nullopt});
+    } else if (const auto odom = odometry_.At(waiting.scan.stamp_s)) {
       out.ready.push_back({std::move(waiting.scan), *odom, std::nullopt});
     } else {
       out.dropped.push_back("scan at " + Seconds(waiting.scan.stamp_s) + ": no odometry covering it at the end");

@@ -15,6 +15,7 @@ TinySlam::TinySlam(const TinySlamConfig& config)
       matcher_(config.matcher),
       odometry_noise_scale_(config.odometry_fusion.noise_scale_initial),
       velocity_(config.motion) {
+  if (config.motion.source == MotionSource::kImu) gyro_.emplace(config.motion.gyro);
   config_.Validate();
   if (config_.loop_closure.enabled) loop_closure_ = std::make_unique<LoopClosure>(config_.loop_closure, config_.map);
   if (config_.loop_closure.enabled && config_.loop_closure.local_front_end) {
@@ -39,9 +40,21 @@ TinySlam::Update TinySlam::AddScanAlone(const Scan& scan, bool deskew) {
   const std::optional<grid::Pose2> sweep_motion =
       deskew && sweep_s > 0 ? velocity_.MotionOver(sweep_s) : std::optional<grid::Pose2>();
   // The map frame starts at the first scan's pose.
-  const Update update = AddPredicted(scan, grid::Pose2{}, velocity_.Predict(scan.stamp_s), sweep_motion);
-  if (update.accepted) velocity_.Add(scan.stamp_s, update.pose);
+  MotionPrior prior = velocity_.Predict(scan.stamp_s);
+  const std::optional<double> last_s = velocity_.newest_stamp_s();
+  if (gyro_ && last_s) prior = WithGyroTurn(prior, *gyro_, *last_s, scan.stamp_s, config_.motion);
+  const Update update = AddPredicted(scan, grid::Pose2{}, prior, sweep_motion);
+  if (update.accepted) {
+    velocity_.Add(scan.stamp_s, update.pose);
+    // Two scans matched at one pose: the robot stood still, and what the gyro turned is its bias.
+    if (gyro_ && last_s && velocity_.StoodStill()) gyro_->Still(*last_s, scan.stamp_s);
+  }
   return update;
+}
+
+std::string TinySlam::AddGyroRate(double stamp_s, double rate_radps) {
+  if (!gyro_) return "motion.source is not imu";
+  return gyro_->AddRate(stamp_s, rate_radps);
 }
 
 TinySlam::Update TinySlam::AddPredicted(const Scan& scan, const grid::Pose2& first_pose, const MotionPrior& prior,

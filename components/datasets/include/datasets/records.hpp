@@ -67,17 +67,25 @@ struct CloudRecord {
   std::vector<float> xyz;  // rings * columns * 3
 };
 
+// An IMU sample as sensor_msgs/Imu carries it, planar part: the body's yaw rate and its linear
+// acceleration (gravity included: z reads +g at rest); no orientation.
+struct ImuRecord {
+  double stamp_s = 0;
+  double angular_velocity_z_radps = 0;
+  double accel_x_mps2 = 0, accel_y_mps2 = 0, accel_z_mps2 = 9.80665;
+};
+
 // A recorded message to publish as it was recorded (a rosbag2 recording's CDR bytes, already checked
 // against the IDL): what it is, and its header stamp.
 struct ForwardedRecord {
-  enum class Kind { kScan, kOdometry, kImage, kCompressedImage, kCameraInfo };
+  enum class Kind { kScan, kOdometry, kImage, kCompressedImage, kCameraInfo, kImu };
   double stamp_s = 0;
   Kind kind = Kind::kScan;
   std::shared_ptr<const std::vector<uint8_t>> cdr;
 };
 
 using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord,
-                            CameraFrameRecord, ForwardedRecord, CloudRecord>;
+                            CameraFrameRecord, ForwardedRecord, CloudRecord, ImuRecord>;
 
 double StampOf(const Record& record);
 

@@ -69,6 +69,29 @@ struct LaserImperfections {
   bool reverse_chronological = false;
 };
 
+// An IMU on the robot's base (the `imu:` section; off while rate_hz is 0): a MEMS gyro's yaw rate
+// reads the true rate + bias + N(0, gyro_sigma), the bias starting at gyro_bias_radps and walking by
+// N(0, gyro_bias_walk * sqrt(dt)) per sample; the accelerometer the true dv/dt and v * w, and g, each
+// + N(0, accel_sigma).
+struct SimulatedImu {
+  double rate_hz = 0;
+  double gyro_sigma_radps = 0.003;
+  double gyro_bias_radps = 0.01;
+  double gyro_bias_walk_radps_per_sqrt_s = 1e-4;
+  double accel_sigma_mps2 = 0.05;
+};
+
+// Wheels that slip (the `robot.` keys below): they report every turn turn_slip_relative larger than
+// the robot makes (a skidding base), and slip events (a wheel spinning on a wet patch) start at a
+// mean of events_per_min while driving, each adding +-event_rate_radps to the wheels' turn rate for
+// event_s. The gyro sees none of it.
+struct WheelSlip {
+  double turn_slip_relative = 0.0;
+  double events_per_min = 0.0;
+  double event_s = 0.5;
+  double event_rate_radps = 0.5;
+};
+
 // Everything a world file holds (the `simulation` section; config/sim/room.yaml lists every key).
 struct SimulationConfig {
   uint64_t seed = 1;
@@ -82,12 +105,18 @@ struct SimulationConfig {
   double speed_mps = 0.3;
   double turn_rate_radps = 0.8;
   double waypoint_tolerance_m = 0.15;
+  // The robot stands still this long before it drives, and this long at each waypoint reached (a real
+  // robot's start and stops: where a gyro's bias is learned).
+  double still_at_start_s = 0.0;
+  double pause_at_waypoint_s = 0.0;
   // Odometry noise: each step's v and omega are scaled by (1 + N(0, relative)), and omega is off by
   // a bias per metre driven (wheels of slightly different radii), so dead reckoning drifts as a
   // real robot's does.
   double linear_noise_relative = 0.05;
   double angular_noise_relative = 0.05;
   double angular_bias_rad_per_m = 0.02;
+  WheelSlip slip;
+  SimulatedImu imu;
   // The laser (on the robot at `laser_mount`): `laser_beams` over `laser_fov_rad` centred ahead.
   grid::Pose2 laser_mount;
   int laser_beams = 360;
@@ -122,8 +151,8 @@ struct SimulationConfig {
 SimulationConfig LoadSimulationConfig(const ConfigTree& tree);
 
 // What the simulation produced: records in stamp order (OdometryRecord: the noisy dead reckoning;
-// LaserRecord; LandmarkRecord, or CameraFrameRecord with the camera enabled), the robot's true poses at the odometry
-// rate, the landmarks.
+// LaserRecord; LandmarkRecord, or CameraFrameRecord with the camera enabled; ImuRecord with the IMU
+// on), the robot's true poses at the odometry rate, the landmarks.
 struct SimulationOutput {
   std::vector<Record> records;
   std::vector<GroundTruthRecord> ground_truth;

@@ -19,6 +19,7 @@ constexpr const char* kOpticalFrame = "camera_optical_frame";
 struct Streams {
   bool scans = false, odometry = false, landmarks = false, ticks = false, truth = false;
   bool clouds = false;                                    // a multi-ring laser's point clouds
+  bool imu = false;                                       // an IMU's samples
   bool frames = false;                                    // simulated camera frames, rendered as they are sent
   bool images = false, compressed = false, info = false;  // a recording's own camera messages
   bool recorded_mounts = false;                           // a recording's /tf_static

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "grid/cell_model.hpp"
+#include "odometry/gyro.hpp"
 
 namespace ddslam::tinyslam {
 
@@ -230,6 +231,7 @@ struct LocalizationConfig {
 enum class MotionSource {
   kOdometry,  // the odometry topic's step (the paper)
   kScans,     // no odometry: the constant velocity of the last poses
+  kImu,       // no odometry: the constant velocity's translation, the gyro's turn (Eq. 5g)
 };
 
 struct MotionConfig {
@@ -250,6 +252,9 @@ struct MotionConfig {
   // windows), at most these.
   double max_search_m = 1.0;
   double max_search_rad = 1.0;
+  // source imu: the gyro (odometry/gyro.hpp) and the sigma of its turn over a scan interval.
+  odometry::GyroConfig gyro;
+  double gyro_yaw_sigma_rad = 0.005;
 };
 
 struct TinySlamConfig {

@@ -11,11 +11,17 @@
 // two poses are known, nothing is known of the motion: no step and a wide prior, as after an odometry
 // restart. Where the scan constrains the pose the match decides; where it does not (a corridor's axis)
 // the constant velocity stands in for the odometry, with this wider covariance.
+// With a gyro (motion.source imu) the step keeps the constant velocity's arc length and takes the
+// gyro's turn over [t_last, t_scan] (the bias removed, odometry/gyro.hpp), as the odometry process
+// bends the wheels' step (its Eq. G1):
+//   th = turn_gyro,  (x, y) of u rotated by (th - th_u) / 2,  sigma_yaw = gyro_yaw_sigma        (5g)
+// where the gyro does not cover the span the constant velocity's own step stands.
 #include <Eigen/Core>
 #include <deque>
 #include <optional>
 
 #include "grid/geometry.hpp"
+#include "odometry/gyro.hpp"
 #include "tinyslam/config.hpp"
 
 namespace ddslam::tinyslam {
@@ -56,6 +62,10 @@ class ConstantVelocity {
   void Transform(const grid::Pose2& transform);
   // The motion is unknown again (a restart: the poses before it say nothing of the motion after).
   void Clear() { poses_.clear(); }
+  // The newest pose's stamp (nullopt before the first).
+  std::optional<double> newest_stamp_s() const;
+  // True when the two newest poses are as good as one (the robot stood still between them).
+  bool StoodStill() const;
 
  private:
   struct StampedPose {
@@ -69,5 +79,9 @@ class ConstantVelocity {
   MotionConfig config_;
   std::deque<StampedPose> poses_;
 };
+
+// Eq. (5g): `prior` (a constant-velocity step from from_s to to_s) turned by the gyro instead.
+MotionPrior WithGyroTurn(const MotionPrior& prior, const odometry::GyroIntegrator& gyro, double from_s, double to_s,
+                         const MotionConfig& config);
 
 }  // namespace ddslam::tinyslam

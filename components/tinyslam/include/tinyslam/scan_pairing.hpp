@@ -11,6 +11,7 @@
 // and until then an outlier (one peer's sample stamped in the past clears nothing); a sample far
 // ahead of its stream and of the other stream is an outlier (dropped, it does not become the newest)
 // unless the stream goes on from there.
+#include <algorithm>
 #include <deque>
 #include <optional>
 #include <string>
@@ -42,6 +43,9 @@ struct ScanPairingConfig {
   // No odometry (tinyslam.motion.source scans): a scan is ready once taken, in stamp order, with the
   // same stamp checks; Pair::odom_pose is then the identity.
   bool scans_alone = false;
+  // ... with a gyro (motion.source imu): lossless, a scan waits until the gyro has passed its stamp;
+  // live, at most odom_wait_s, then it goes on what the gyro has.
+  bool gyro_gated = false;
 };
 
 // What became of one incoming sample.
@@ -78,6 +82,8 @@ class ScanPairing {
 
   // `now_s`: a monotonic wall clock (seconds), for the live wait.
   Verdict AddScan(Scan scan, double now_s);
+  // gyro_gated: the gyro has samples up to `stamp_s`.
+  void AddGyroStamp(double stamp_s) { gyro_until_s_ = std::max(gyro_until_s_.value_or(stamp_s), stamp_s); }
   // kRestart here means the odometry source restarted (its stamps stepped back, or its pose jumped
   // farther than odom_max_speed_mps allows): the caller re-anchors the core's odometry.
   Verdict AddOdometry(double stamp_s, const grid::Pose2& pose);
@@ -116,6 +122,7 @@ class ScanPairing {
   OdometryBuffer odometry_;
   std::deque<Waiting> pending_;
   std::optional<double> newest_scan_s_, newest_odometry_s_;
+  std::optional<double> gyro_until_s_;            // gyro_gated: the newest gyro sample's stamp
   OutlierRun scan_outliers_, odometry_outliers_;  // ahead of both streams
   OutlierRun scan_behind_, odometry_behind_;      // behind their own stream
 };

@@ -48,6 +48,10 @@ class TinySlam {
   // poses (tinyslam/motion_prediction.hpp, Eq. 5); with `deskew`, its beams moved to the stamp by
   // that velocity over the sweep. The map frame starts at the first scan.
   Update AddScanAlone(const Scan& scan, bool deskew);
+  // motion.source imu: one gyro sample (z rate, rad/s); "" or why it was refused. The scans' turn is
+  // then the gyro's (Eq. 5g), its bias learned over the spans where the matched poses stood still.
+  std::string AddGyroRate(double stamp_s, double rate_radps);
+  const odometry::GyroIntegrator* gyro() const { return gyro_ ? &*gyro_ : nullptr; }
   // The odometry source restarted (its poses start over): the next scan is predicted at the current
   // pose (no odometry delta) and matched from there; later deltas are taken from the new poses.
   void ResetOdometry() { last_odom_.reset(); }
@@ -84,9 +88,10 @@ class TinySlam {
   std::optional<grid::Pose2> last_odom_;
   size_t scans_inserted_ = 0;
   double odometry_noise_scale_;
-  ConstantVelocity velocity_;                  // scans alone: the motion of the last poses
-  std::unique_ptr<LoopClosure> loop_closure_;  // null when off
-  std::unique_ptr<LocalSubmaps> local_;        // the front end's local submaps; null unless local_front_end
+  ConstantVelocity velocity_;                     // scans alone: the motion of the last poses
+  std::optional<odometry::GyroIntegrator> gyro_;  // motion.source imu
+  std::unique_ptr<LoopClosure> loop_closure_;     // null when off
+  std::unique_ptr<LocalSubmaps> local_;           // the front end's local submaps; null unless local_front_end
   // One scan from the motion `prior` predicts since the last (`first_pose`: where the map frame
   // starts, at the first scan).
   Update AddPredicted(const Scan& scan, const grid::Pose2& first_pose, const MotionPrior& prior,
