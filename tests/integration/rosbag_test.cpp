@@ -26,6 +26,7 @@
 #include "rosbag/mcap_writer.hpp"
 #include "runtime/msg_conversions.hpp"
 #include "sensor_msgs.h"
+#include "temp_files.hpp"
 #include "tf2_msgs.h"
 #include "transport/cdr.hpp"
 
@@ -41,11 +42,7 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
-std::string MakeTempDir(const std::string& name) {
-  std::string dir = ::testing::TempDir() + name + "_XXXXXX";
-  if (mkdtemp(dir.data()) == nullptr) ADD_FAILURE() << "mkdtemp " << dir;
-  return dir;
-}
+std::string MakeTempDir(const std::string& name) { return test_files::MakeUniqueTempDir(name); }
 
 // Runs a node checker from tools/node; its JSON output parsed (yaml-cpp reads JSON).
 YAML::Node RunNodeScript(const std::vector<std::string>& args) {
@@ -176,6 +173,33 @@ TEST_F(RosbagRun, AROS1BagPython3RosbagWroteFromTheRecordingGivesTheSameTrajecto
   EXPECT_NE(listed.find("/odom_raw nav_msgs/Odometry cd5e73d190d741a2f92e81eda573aca7"), std::string::npos) << listed;
   EXPECT_NE(listed.find("/tf_static tf2_msgs/TFMessage 94810edda583a504dfda3829e70d7eec"), std::string::npos) << listed;
   ExpectSameTrajectory(theirs, "ros1_rewritten", "cyclonedds", 119);
+}
+
+// A world with an IMU (config/sim/room_imu.yaml) recorded by `ddslam run --record`, exported to a
+// ROS 1 bag and written again by python3-rosbag (the reference writer, its Imu class built from the
+// bag's definition): the ROS 1 bag maps exactly as the rosbag2 recording does, its IMU included
+// (the odometry process's heading from the gyro, odometry.imu.use rate).
+TEST(Ros1BagRun, AWorldWithAnImuWrittenByPython3RosbagMapsAsItsRecordingDoes) {
+  const std::string dir = MakeTempDir("ddslam_ros1_imu");
+  std::string log;
+  ASSERT_EQ(RunDdslam(SourcePath("config/sim/room_imu.yaml"), dir + "/world", "cyclonedds", 138, log, {"--record"}), 0)
+      << log;
+  const std::string recording = dir + "/world/run.mcap", ours = dir + "/exported.bag", theirs = dir + "/rewritten.bag";
+  RunTool({BinPath("ddslam_ros1_export"), recording, ours, "bz2"});
+  const std::string listed =
+      RunTool({"/usr/bin/python3", SourcePath("tests/support/ros1_bag_rewrite.py"), ours, theirs, "lz4"});
+  EXPECT_NE(listed.find("/imu sensor_msgs/Imu 6a62c6daae103f4ff57a132d6f95cec2 15005"), std::string::npos) << listed;
+  EXPECT_NE(listed.find("/odom_raw nav_msgs/Odometry cd5e73d190d741a2f92e81eda573aca7 3001"), std::string::npos)
+      << listed;
+  ASSERT_EQ(RunDdslam(recording, dir + "/rosbag2", "cyclonedds", 138, log), 0) << log;
+  EXPECT_NE(log.find("IMU from /imu (15005)"), std::string::npos) << log;
+  EXPECT_NE(log.find("the IMU's gyro gives /odom its heading"), std::string::npos) << log;
+  ASSERT_EQ(RunDdslam(theirs, dir + "/ros1", "fastdds", 139, log), 0) << log;
+  EXPECT_NE(log.find("IMU from /imu (15005)"), std::string::npos) << log;
+  const std::string from_rosbag2 = ReadText(dir + "/rosbag2/trajectory.tum");
+  EXPECT_FALSE(from_rosbag2.empty());
+  EXPECT_TRUE(ReadText(dir + "/ros1/trajectory.tum") == from_rosbag2) << "the ROS 1 bag maps otherwise";
+  std::filesystem::remove_all(dir);
 }
 
 // The payloads of one topic in a recording, in order.

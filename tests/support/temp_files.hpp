@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -29,6 +30,13 @@ inline std::string ReadAll(const std::string& path) {
 inline std::string TempSubdir(const std::string& name) {
   const std::string dir = ::testing::TempDir() + name;
   mkdir(dir.c_str(), 0755);
+  return dir;
+}
+
+// A new directory TempDir()/name_XXXXXX of this call's own (mkdtemp); returns its path.
+inline std::string MakeUniqueTempDir(const std::string& name) {
+  std::string dir = ::testing::TempDir() + name + "_XXXXXX";
+  if (mkdtemp(dir.data()) == nullptr) ADD_FAILURE() << "mkdtemp " << dir;
   return dir;
 }
 

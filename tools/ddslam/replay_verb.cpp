@@ -40,6 +40,7 @@ constexpr FlagKey kFlags[] = {
     {"--odom-topic", "odom_topic", true, true},
     {"--image-topic", "image_topic", true, true},
     {"--no-odometry", "withhold_odometry", false, false},
+    {"--no-imu", "withhold_imu", false, false},
 };
 
 // 'text' for YAML, so that a path or a list of topics stays one word.

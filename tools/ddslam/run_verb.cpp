@@ -26,7 +26,7 @@ void Usage() {
       << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
          "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
          "                  [--scan-topic T] [--odom-topic T] [--image-topic T] [--laser-mount X,Y,YAW]\n"
-         "                  [--no-odometry]\n\n"
+         "                  [--no-odometry] [--no-imu]\n\n"
          "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
          "world such as config/sim/room.yaml, a rosbag2 recording: a bag directory, .mcap or .db3) losslessly "
          "through the real process graph (bringup/replay.yaml),\n"
@@ -40,7 +40,10 @@ void Usage() {
          "Odometry topic). --laser-mount gives a CARMEN or CoreSLAM log the laser's place on base_link (metres,\n"
          "metres, radians; see ddslam eval mount); a CARMEN log's relations are then scored on the laser's poses.\n"
          "--no-odometry withholds the data's odometry: tinyslam maps from the scans alone, as it does on data\n"
-         "with none (tinyslam.motion.source=scans).\n";
+         "with none (tinyslam.motion.source=scans). Data with an IMU (a world's imu:, a bag's sensor_msgs/Imu)\n"
+         "gives the heading from its gyro: the odometry process fuses it with the wheels (odometry.imu.use=rate),\n"
+         "or, with no odometry, tinyslam turns each prediction by it (tinyslam.motion.source=imu); --no-imu\n"
+         "withholds it.\n";
 }
 
 }  // namespace
@@ -62,6 +65,7 @@ int RunMain(int argc, char** argv) {
     o.laser_mount = args.Pose("--laser-mount");
     o.record = args.Flag("--record");
     o.withhold_odometry = args.Flag("--no-odometry");
+    o.withhold_imu = args.Flag("--no-imu");
     o.scan_topic = args.Value("--scan-topic").value_or("");
     o.odom_topic = args.Value("--odom-topic").value_or("");
     o.image_topic = args.Value("--image-topic").value_or("");

@@ -95,7 +95,7 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
     SimulationConfig config;
     try {
       ConfigTree tree;
-      tree.LoadFile(path);
+      LoadWorldFile(tree, path);
       config = LoadSimulationConfig(tree);
       tree.RejectUnknown();
     } catch (const ConfigError& e) {

@@ -531,6 +531,36 @@ SimulationOutput Simulate(const SimulationConfig& c) {
   return out;
 }
 
+namespace {
+
+void LoadWorldLayers(ConfigTree& tree, const std::string& path, int depth) {
+  ConfigTree file;
+  file.LoadFile(path);
+  if (file.Has("extends")) {
+    std::string where;
+    const YAML::Node* base = file.Find("extends", &where);
+    if (!base->IsScalar()) throw ConfigError(where + ": extends: expected the file name of the world it extends");
+    if (depth >= 8) throw ConfigError(where + ": extends: more than 8 worlds deep (a cycle?)");
+    const auto slash = path.rfind('/');
+    const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+    const std::string name = base->as<std::string>();
+    const std::string base_path = !name.empty() && name[0] == '/' ? name : dir + "/" + name;
+    try {
+      LoadWorldLayers(tree, base_path, depth + 1);
+    } catch (const ConfigError& e) {
+      throw ConfigError(where + ": extends " + name + ": " + e.what());
+    }
+  }
+  tree.LoadFile(path);
+}
+
+}  // namespace
+
+void LoadWorldFile(ConfigTree& tree, const std::string& path) {
+  LoadWorldLayers(tree, path, 0);
+  tree.Find("extends");
+}
+
 bool IsSimulationWorld(const std::string& path) {
   const auto dot = path.rfind('.');
   if (dot == std::string::npos) return false;
@@ -538,7 +568,7 @@ bool IsSimulationWorld(const std::string& path) {
   if (ext != ".yaml" && ext != ".yml") return false;
   std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind("simulation:", 0) == 0) return true;
+    if (line.rfind("simulation:", 0) == 0 || line.rfind("extends:", 0) == 0) return true;
   }
   return false;
 }

@@ -203,7 +203,7 @@ namespace {
 SimulationOutput SimulateBundled(const std::string& name) {
   const char* root = std::getenv("DDSLAM_SOURCE_DIR");
   ConfigTree tree;
-  tree.LoadFile(std::string(root != nullptr ? root : ".") + "/config/sim/" + name);
+  LoadWorldFile(tree, std::string(root != nullptr ? root : ".") + "/config/sim/" + name);
   SimulationConfig c = LoadSimulationConfig(tree);
   tree.RejectUnknown();
   return Simulate(c);
@@ -256,6 +256,7 @@ TEST(BundledWorlds, TheCorridorIsDrivenEndToEndInsideItsWidth) {
   EXPECT_GT(max_x, 38.5);
 }
 
+// The gyro reads the true turn rate + its bias + noise at its own rate; the accelerometer reads g.
 }  // namespace
 }  // namespace ddslam::datasets
 
@@ -333,6 +334,111 @@ TEST(Simulator, TheLaserImperfectionsDrawFromTheirOwnGenerator) {
   }
   ASSERT_GT(scans, 100u);
   EXPECT_NEAR(static_cast<double>(changed) / static_cast<double>(beams), 0.5, 0.02);
+}
+
+// The gyro reads the true turn rate + its bias + noise at its own rate; the accelerometer reads g.
+TEST(Simulator, TheImuReadsTheTrueTurnRatePlusItsBias) {
+  SimulationConfig c = Load(kWorld);
+  c.imu.rate_hz = 50;
+  c.imu.gyro_sigma_radps = 0.0;
+  c.imu.gyro_bias_radps = 0.02;
+  c.imu.gyro_bias_walk_radps_per_sqrt_s = 0.0;
+  c.imu.accel_sigma_mps2 = 0.0;
+  c.turn_rate_radps = 0.5;
+  const SimulationOutput out = Simulate(c);
+  std::vector<ImuRecord> imu;
+  for (const Record& r : out.records)
+    if (const auto* s = std::get_if<ImuRecord>(&r)) imu.push_back(*s);
+  ASSERT_EQ(imu.size(), static_cast<size_t>(20.0 * 50 + 0.5 + 5));  // 50 Hz to the last step's end (0.1 s)
+  for (size_t i = 1; i < imu.size(); ++i) ASSERT_NEAR(imu[i].stamp_s - imu[i - 1].stamp_s, 0.02, 1e-9);
+  // The heading the gyro integrates, bias removed, is the truth's (turns of 0.5 rad/s at most).
+  double heading = c.start.yaw_rad;
+  for (size_t i = 0; i + 1 < imu.size() && imu[i + 1].stamp_s <= out.ground_truth.back().stamp_s; ++i)
+    heading += (imu[i].angular_velocity_z_radps - 0.02) * 0.02;
+  EXPECT_NEAR(grid::WrapAngle(heading - out.ground_truth.back().pose.yaw_rad), 0.0, 0.02);
+  for (const ImuRecord& s : imu) {
+    ASSERT_LE(std::abs(s.angular_velocity_z_radps - 0.02), 0.5 + 1e-9);
+    ASSERT_DOUBLE_EQ(s.accel_z_mps2, 9.80665);
+  }
+  EXPECT_TRUE(std::is_sorted(out.records.begin(), out.records.end(),
+                             [](const Record& a, const Record& b) { return StampOf(a) < StampOf(b); }));
+}
+
+// A slipping base's odometry turns more than the robot, the gyro does not; a world without the
+// IMU, the slip or the stops keeps every number it had (room.yaml's figures are measured on it).
+TEST(Simulator, SlippingWheelsMisreportTheTurnAndTheIdealWorldIsUnchanged) {
+  SimulationConfig c = Load(kWorld);
+  const SimulationOutput plain = Simulate(c);
+  c.slip.turn_slip_relative = 0.2;
+  const SimulationOutput slipping = Simulate(c);
+  ASSERT_EQ(plain.records.size(), slipping.records.size());
+  // The robot turns around at each end (pi each time): the wheels say 20 % more.
+  const auto last_odometry = [](const SimulationOutput& out) {
+    for (auto it = out.records.rbegin(); it != out.records.rend(); ++it)
+      if (const auto* o = std::get_if<OdometryRecord>(&*it)) return o->pose;
+    return grid::Pose2{};
+  };
+  const double turned = grid::WrapAngle(last_odometry(slipping).yaw_rad - last_odometry(plain).yaw_rad);
+  EXPECT_GT(std::abs(turned), 0.2) << "the slip's extra turn shows in the heading";
+  c.slip = WheelSlip{};
+  c.imu.rate_hz = 100;
+  const SimulationOutput with_imu = Simulate(c);
+  size_t i = 0;
+  for (const Record& r : with_imu.records) {
+    if (std::holds_alternative<ImuRecord>(r)) continue;
+    ASSERT_LT(i, plain.records.size());
+    if (const auto* o = std::get_if<OdometryRecord>(&r)) {
+      ASSERT_EQ(o->pose.x_m, std::get<OdometryRecord>(plain.records[i]).pose.x_m) << "an IMU changes nothing else";
+    }
+    ++i;
+  }
+  EXPECT_EQ(i, plain.records.size());
+}
+
+TEST(Simulator, TheRobotStandsStillAtTheStartAndAtEachWaypoint) {
+  SimulationConfig c = Load(kWorld);
+  c.still_at_start_s = 2.0;
+  c.pause_at_waypoint_s = 1.0;
+  const SimulationOutput out = Simulate(c);
+  const auto moved = [&out](size_t i) {
+    const grid::Pose2 &a = out.ground_truth[i - 1].pose, &b = out.ground_truth[i].pose;
+    return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > 1e-12 || std::abs(b.yaw_rad - a.yaw_rad) > 1e-12;
+  };
+  for (size_t i = 1; i <= 20; ++i) ASSERT_FALSE(moved(i)) << "still for the first 2 s (10 Hz), step " << i;
+  EXPECT_TRUE(moved(21));
+  size_t still_runs = 0, run = 0;  // stretches of 10 still steps (1 s) after the start
+  for (size_t i = 22; i < out.ground_truth.size(); ++i) {
+    run = moved(i) ? 0 : run + 1;
+    still_runs += run == 10;
+  }
+  EXPECT_GE(still_runs, 2u) << "a pause at each waypoint reached";
+}
+
+TEST(Simulator, AWorldExtendsAnotherAndReplacesItsKeys) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/base_world.yaml") << kWorld;
+  std::ofstream(dir + "/imu_world.yaml")
+      << "extends: base_world.yaml\nsimulation:\n  seed: 9\n  imu:\n    rate_hz: 40\n";
+  ConfigTree tree;
+  LoadWorldFile(tree, dir + "/imu_world.yaml");
+  const SimulationConfig c = LoadSimulationConfig(tree);
+  tree.RejectUnknown();
+  EXPECT_EQ(c.seed, 9u);
+  EXPECT_EQ(c.imu.rate_hz, 40.0);
+  EXPECT_EQ(c.landmarks.size(), 2u) << "the base world's keys";
+  EXPECT_TRUE(IsSimulationWorld(dir + "/imu_world.yaml"));
+  std::ofstream(dir + "/loop_world.yaml") << "extends: loop_world.yaml\nsimulation:\n  seed: 1\n";
+  ConfigTree loop;
+  try {
+    LoadWorldFile(loop, dir + "/loop_world.yaml");
+    FAIL() << "a world extending itself loads";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("loop_world.yaml:1: extends: more than 8 worlds deep"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir + "/orphan_world.yaml") << "extends: no_such_world.yaml\n";
+  ConfigTree orphan;
+  EXPECT_THROW(LoadWorldFile(orphan, dir + "/orphan_world.yaml"), ConfigError);
 }
 
 }  // namespace

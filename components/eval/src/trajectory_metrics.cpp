@@ -84,4 +84,23 @@ EndErrorResult EvaluateEndError(const Trajectory& estimate, const Trajectory& re
   return r;
 }
 
+HeadingDriftResult EvaluateHeadingDrift(const Trajectory& estimate, const Trajectory& reference) {
+  HeadingDriftResult r;
+  if (estimate.empty()) return r;
+  const auto ref_first = PoseAt(reference, estimate.front().stamp_s);
+  if (!ref_first) return r;
+  const double offset_rad = ref_first->yaw_rad - estimate.front().pose.yaw_rad;
+  double sum_sq = 0;
+  for (const StampedPose& p : estimate) {
+    const auto ref = PoseAt(reference, p.stamp_s);
+    if (!ref) continue;
+    const double error = std::abs(grid::WrapAngle(p.pose.yaw_rad + offset_rad - ref->yaw_rad));
+    sum_sq += error * error;
+    r.max_rad = std::max(r.max_rad, error);
+    ++r.poses;
+  }
+  if (r.poses > 0) r.rms_rad = std::sqrt(sum_sq / static_cast<double>(r.poses));
+  return r;
+}
+
 }  // namespace ddslam::eval

@@ -151,5 +151,17 @@ TEST(EndError, TheEstimateIsAnchoredAtItsFirstPoseAndComparedAtItsLast) {
   EXPECT_FALSE(EvaluateEndError({{0, {0, 0, 0}}, {3, {2, 0, 0}}}, reference).valid);  // past the reference's end
 }
 
+TEST(HeadingDrift, EveryPosesYawErrorAfterAnchoringTheFirst) {
+  const Trajectory reference{{0, {5, 5, M_PI / 2}}, {1, {5, 6, M_PI / 2}}, {2, {5, 7, M_PI / 2}}};
+  // Anchored at 0 (a frame turned by pi/2); then 0.03 rad off at 1 s, 0.04 rad the other way at 2 s,
+  // and a pose past the reference's end that is not compared.
+  const Trajectory estimate{{0, {0, 0, 0}}, {1, {1, 0, 0.03}}, {2, {2, 0, -0.04}}, {3, {3, 0, 1.0}}};
+  const HeadingDriftResult r = EvaluateHeadingDrift(estimate, reference);
+  EXPECT_EQ(r.poses, 3u);
+  EXPECT_NEAR(r.max_rad, 0.04, 1e-12);
+  EXPECT_NEAR(r.rms_rad, std::sqrt((0.03 * 0.03 + 0.04 * 0.04) / 3), 1e-12);
+  EXPECT_EQ(EvaluateHeadingDrift({{5, {0, 0, 0}}}, reference).poses, 0u) << "the reference does not span it";
+}
+
 }  // namespace
 }  // namespace ddslam::eval

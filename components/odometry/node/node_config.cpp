@@ -62,7 +62,7 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
                   "still), distance from the wheels; orientation: heading from the IMU's own orientation.")
           .Text("imu.topic", &N::imu_topic, "The sensor_msgs/Imu input (imu.use rate or orientation).", TopicKind())
           .Number("imu.max_wait_s", &N::imu_max_wait_s, Range::Closed(0, 10), "s",
-                  "An odometry sample waits this long (its own stamps) for the IMU to reach its stamp.")
+                  "An odometry sample waits at most this long (wall clock) for the IMU to reach its stamp.")
           .Section("imu", &N::gyro, GyroKeys())
           .Require("wheels.right_joint", "expected two different joint names",
                    [](const N& c) { return !c.left_joint.empty() && c.left_joint != c.right_joint; });

@@ -1,8 +1,10 @@
 // The odometry process (see odometry_node.hpp).
 #include "odometry_node.hpp"
 
+#include <algorithm>
 #include <chrono>
 
+#include "common/monotonic_clock.hpp"
 #include "common/topics.hpp"
 #include "runtime/msg_conversions.hpp"
 
@@ -22,6 +24,10 @@ OdometryNode::OdometryNode(const NodeConfig& config, transport::Node& node)
     node.Subscribe<sensor_msgs::msg::dds_::Imu_>(
         config.imu_topic, QosProfile::kSensor,
         [this](const sensor_msgs::msg::dds_::Imu_& in, const transport::MessageInfo&) { OnImu(in); });
+    // An estimate waiting for an IMU that went silent goes out when its wait ends, even if nothing arrives.
+    node.AddTimer(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::duration<double>(std::max(0.01, config.imu_max_wait_s / 4))),
+                  [this] { EmitFused(fusion_->Ready(MonotonicSeconds())); });
   }
   const bool wheels = !config.input || *config.input == OdometryInput::kWheelTicks;
   const bool odometry = !config.input || *config.input != OdometryInput::kWheelTicks;
@@ -105,14 +111,14 @@ void OdometryNode::OnImu(const sensor_msgs::msg::dds_::Imu_& in) {
   const double yaw_rad = orientation ? msgs::YawOf(q) : 0.0;
   const std::string problem = fusion_->AddImu(msgs::ToSeconds(in.header().stamp()), in.angular_velocity().z(), yaw_rad);
   if (!problem.empty()) return Drop(config_.imu_topic, problem);
-  EmitFused(fusion_->Ready());
+  EmitFused(fusion_->Ready(MonotonicSeconds()));
 }
 
 void OdometryNode::Process(const OdometryEstimate& e, const nav_msgs::msg::dds_::Odometry_* upstream) {
   if (!fusion_) return Emit(e, upstream);
-  fusion_->AddWheels(e);
+  fusion_->AddWheels(e, MonotonicSeconds());
   waiting_upstream_.push_back(upstream ? std::optional(*upstream) : std::nullopt);
-  EmitFused(fusion_->Ready());
+  EmitFused(fusion_->Ready(MonotonicSeconds()));
 }
 
 void OdometryNode::EmitFused(const std::vector<OdometryEstimate>& fused) {

@@ -15,14 +15,14 @@ std::string HeadingFusion::AddImu(double stamp_s, double rate_radps, double yaw_
   return config_.orientation ? gyro_.AddYaw(stamp_s, yaw_rad) : gyro_.AddRate(stamp_s, rate_radps);
 }
 
-std::vector<OdometryEstimate> HeadingFusion::Ready() {
+std::vector<OdometryEstimate> HeadingFusion::Ready(double now_s) {
   std::vector<OdometryEstimate> ready;
   const std::optional<double> gyro_s = gyro_.newest_stamp_s();
   while (!pending_.empty()) {
-    const double stamp_s = pending_.front().stamp_s;
-    const bool covered = gyro_s && *gyro_s >= stamp_s;
-    if (!covered && pending_.back().stamp_s - stamp_s <= config_.max_wait_s) break;
-    ready.push_back(Fuse(pending_.front()));
+    const Waiting& front = pending_.front();
+    const bool covered = gyro_s && *gyro_s >= front.wheels.stamp_s;
+    if (!covered && now_s - front.arrived_s < config_.max_wait_s) break;
+    ready.push_back(Fuse(front.wheels));
     pending_.pop_front();
   }
   return ready;
@@ -30,7 +30,7 @@ std::vector<OdometryEstimate> HeadingFusion::Ready() {
 
 std::vector<OdometryEstimate> HeadingFusion::Flush() {
   std::vector<OdometryEstimate> ready;
-  for (const OdometryEstimate& wheels : pending_) ready.push_back(Fuse(wheels));
+  for (const Waiting& waiting : pending_) ready.push_back(Fuse(waiting.wheels));
   pending_.clear();
   return ready;
 }

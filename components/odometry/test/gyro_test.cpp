@@ -111,8 +111,8 @@ TEST(HeadingFusion, LaysTheWheelsDistanceAlongTheGyrosTurn) {
   grid::Pose2 wheel_pose;
   std::vector<OdometryEstimate> out;
   for (int k = 0; k <= 10; ++k) {
-    fusion.AddWheels(Wheels(0.1 * k, wheel_pose));
-    for (const auto& e : fusion.Ready()) out.push_back(e);
+    fusion.AddWheels(Wheels(0.1 * k, wheel_pose), 0.0);
+    for (const auto& e : fusion.Ready(0.0)) out.push_back(e);
     wheel_pose = grid::Compose(wheel_pose, {0.1 * std::sin(0.1) / 0.1, 0.1 * (1 - std::cos(0.1)) / 0.1, 0.1});
   }
   ASSERT_EQ(out.size(), 11u);
@@ -125,9 +125,9 @@ TEST(HeadingFusion, LaysTheWheelsDistanceAlongTheGyrosTurn) {
 TEST(HeadingFusion, BendsAStraightWheelStepByTheGyrosTurn) {
   HeadingFusion fusion({});
   for (int k = 0; k <= 100; ++k) ASSERT_EQ(fusion.AddImu(k * 0.01, 0.2, 0.0), "");
-  fusion.AddWheels(Wheels(0.0, {}));
-  fusion.AddWheels(Wheels(1.0, {1.0, 0.0, 0.0}));
-  const auto out = fusion.Ready();
+  fusion.AddWheels(Wheels(0.0, {}), 0.0);
+  fusion.AddWheels(Wheels(1.0, {1.0, 0.0, 0.0}), 0.0);
+  const auto out = fusion.Ready(0.0);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_NEAR(out[1].pose.yaw_rad, 0.2, 1e-9);
   EXPECT_NEAR(std::atan2(out[1].pose.y_m, out[1].pose.x_m), 0.1, 1e-9) << "the chord at half the turn";
@@ -137,27 +137,29 @@ TEST(HeadingFusion, BendsAStraightWheelStepByTheGyrosTurn) {
 
 TEST(HeadingFusion, WaitsForTheGyroAndNoLongerThanMaxWait) {
   HeadingFusionConfig config;
-  config.max_wait_s = 0.25;
+  config.max_wait_s = 0.25;  // of the clock Ready is given (here: "wall" seconds 100 .. 101)
   HeadingFusion fusion(config);
   ASSERT_EQ(fusion.AddImu(0.0, 0.0, 0.0), "");
-  fusion.AddWheels(Wheels(0.0, {}));
-  EXPECT_EQ(fusion.Ready().size(), 1u);
-  fusion.AddWheels(Wheels(0.1, {0.1, 0, 0}));
-  EXPECT_TRUE(fusion.Ready().empty()) << "the gyro has not reached 0.1 s";
+  fusion.AddWheels(Wheels(0.0, {}), 100.0);
+  EXPECT_EQ(fusion.Ready(100.0).size(), 1u);
+  fusion.AddWheels(Wheels(0.1, {0.1, 0, 0}), 100.0);
+  EXPECT_TRUE(fusion.Ready(100.2).empty()) << "the gyro has not reached 0.1 s, and 0.2 s is under max_wait_s";
   ASSERT_EQ(fusion.AddImu(0.1, 0.0, 0.0), "");
-  EXPECT_EQ(fusion.Ready().size(), 1u);
-  // The IMU goes silent: the wheels wait 0.25 s of their own stamps, then go out on their own turn.
-  for (int k = 2; k <= 4; ++k) fusion.AddWheels(Wheels(0.1 * k, {0.1 * k, 0, 0.01 * k}));
-  EXPECT_TRUE(fusion.Ready().empty());
-  fusion.AddWheels(Wheels(0.5, {0.5, 0, 0.05}));
-  const auto out = fusion.Ready();
-  ASSERT_EQ(out.size(), 1u) << "0.2 s waited 0.3 s; 0.3 s only 0.2 s";
+  EXPECT_EQ(fusion.Ready(100.2).size(), 1u);
+  // The IMU goes silent: each estimate waits 0.25 s of the clock, then goes out on the wheels' turn.
+  fusion.AddWheels(Wheels(0.2, {0.2, 0, 0.02}), 100.3);
+  fusion.AddWheels(Wheels(0.3, {0.3, 0, 0.03}), 100.4);
+  fusion.AddWheels(Wheels(0.4, {0.4, 0, 0.04}), 100.5);
+  EXPECT_TRUE(fusion.Ready(100.5).empty());
+  const auto out = fusion.Ready(100.6);
+  ASSERT_EQ(out.size(), 1u) << "only 0.2 s has waited 0.25 s";
   EXPECT_EQ(fusion.uncovered(), 0u) << "0.1 -> 0.2 s ends max_gap_s past the gyro's last sample: held at its rate";
   EXPECT_NEAR(out[0].pose.yaw_rad, 0.0, 1e-12) << "the gyro's turn, not the wheels' 0.02 rad";
+  EXPECT_EQ(fusion.waiting(), 2u);
   const auto rest = fusion.Flush();
-  ASSERT_EQ(rest.size(), 3u);
-  EXPECT_EQ(fusion.uncovered(), 3u) << "beyond the gyro's reach the wheels' own turn stands";
-  EXPECT_NEAR(rest.back().pose.yaw_rad, 0.03, 1e-12);
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_EQ(fusion.uncovered(), 2u) << "beyond the gyro's reach the wheels' own turn stands";
+  EXPECT_NEAR(rest.back().pose.yaw_rad, 0.02, 1e-12) << "0.2 -> 0.4 s: the wheels' 0.02 rad on top";
 }
 
 TEST(HeadingFusion, LearnsTheBiasWhileTheWheelsStandStill) {
@@ -167,8 +169,8 @@ TEST(HeadingFusion, LearnsTheBiasWhileTheWheelsStandStill) {
   std::vector<OdometryEstimate> out;
   for (int k = 0; k <= 100; ++k) {  // 4 s still, then straight ahead at 0.2 m/s
     const double t = 0.1 * k;
-    fusion.AddWheels(Wheels(t, {t > 4 ? 0.2 * (t - 4) : 0.0, 0, 0}));
-    for (const auto& e : fusion.Ready()) out.push_back(e);
+    fusion.AddWheels(Wheels(t, {t > 4 ? 0.2 * (t - 4) : 0.0, 0, 0}), 0.0);
+    for (const auto& e : fusion.Ready(0.0)) out.push_back(e);
   }
   ASSERT_EQ(out.size(), 101u);
   EXPECT_NEAR(fusion.gyro().bias_radps(), bias, 1e-9);

@@ -49,6 +49,7 @@ datasets::Dataset Load(const ReplayConfig& o, const std::string& log_name) {
   request.bag.odom_topic = o.odom_topic;
   request.bag.image_topic = o.image_topic;
   request.withhold_odometry = o.withhold_odometry;
+  request.withhold_imu = o.withhold_imu;
   datasets::Dataset dataset = LoadDataset(o.dataset, request);
   if (!dataset.notes.empty()) std::cerr << log_name << ": " << dataset.notes << "\n";
   MergeGroundTruth(dataset);

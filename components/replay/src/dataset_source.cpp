@@ -33,13 +33,28 @@ bool IsOdometry(const datasets::Record& record) {
          std::holds_alternative<datasets::WheelTicksRecord>(record);
 }
 
+bool IsImu(const datasets::Record& record) {
+  if (const auto* forwarded = std::get_if<datasets::ForwardedRecord>(&record))
+    return forwarded->kind == datasets::ForwardedRecord::Kind::kImu;
+  return std::holds_alternative<datasets::ImuRecord>(record);
+}
+
+namespace {
+
+// The records `leave_out` picks removed, and how many said in the notes as `what` withheld.
+void Withhold(datasets::Dataset& data, bool (*leave_out)(const datasets::Record&), const std::string& what) {
+  const size_t before = data.records.size();
+  data.records.erase(std::remove_if(data.records.begin(), data.records.end(), leave_out), data.records.end());
+  const std::string note = what + " withheld (" + std::to_string(before - data.records.size()) + " records)";
+  data.notes = data.notes.empty() ? note : data.notes + "; " + note;
+}
+
+}  // namespace
+
 datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request) {
   datasets::Dataset data = ReadAnyDataset(path, request);
-  if (!request.withhold_odometry) return data;
-  const size_t before = data.records.size();
-  data.records.erase(std::remove_if(data.records.begin(), data.records.end(), IsOdometry), data.records.end());
-  const std::string note = "odometry withheld (" + std::to_string(before - data.records.size()) + " records)";
-  data.notes = data.notes.empty() ? note : data.notes + "; " + note;
+  if (request.withhold_odometry) Withhold(data, IsOdometry, "odometry");
+  if (request.withhold_imu) Withhold(data, IsImu, "IMU");
   return data;
 }
 

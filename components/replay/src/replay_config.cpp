@@ -130,6 +130,8 @@ const keys::KeySet<ReplayConfig>& ReplayKeys() {
                 "rosbag2: the camera topic (\"\" or auto: Image, else CompressedImage).")
           .Flag("withhold_odometry", &R::withhold_odometry,
                 "The dataset's odometry (poses, velocities, wheel ticks, a bag's Odometry) is not sent.")
+          .Flag("withhold_imu", &R::withhold_imu,
+                "The dataset's IMU samples (a world's imu, a bag's Imu) are not sent.")
           .Require("dataset", "required: the dataset to replay", [](const R& c) { return !c.dataset.empty(); })
           .Then(AutoIsByType);
   return keys;

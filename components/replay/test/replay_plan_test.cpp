@@ -42,6 +42,18 @@ TEST(ReplayStreams, MrclamHasSightingsAndGroundTruthButNoScans) {
   EXPECT_FALSE(s.mounts());
 }
 
+TEST(ReplayStreams, AWorldWithAnImuHasItsSamplesAndTheyAreWaitedForOnImu) {
+  const datasets::Dataset d = Read(std::string(DDSLAM_SOURCE_ROOT) + "/config/sim/room_imu.yaml");
+  const Streams s = StreamsOf(d);
+  EXPECT_TRUE(s.imu);
+  EXPECT_TRUE(s.scans);
+  EXPECT_EQ(WaitedTopics(s, TopicWaits({"/imu"})), "/imu");
+  EXPECT_FALSE(StreamsOf(Read(kIntel100)).imu);
+  datasets::Dataset recorded;  // a recording's own Imu messages
+  recorded.records.push_back(datasets::ForwardedRecord{1.0, datasets::ForwardedRecord::Kind::kImu, nullptr});
+  EXPECT_TRUE(StreamsOf(recorded).imu);
+}
+
 TEST(ReplayWaits, EveryDataTopicUnlessSomeAreNamedGroundTruthAndMountsOnlyWhenNamed) {
   const TopicWaits all({});
   EXPECT_TRUE(all.WaitedFor(topics::kScanRaw));

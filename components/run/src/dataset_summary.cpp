@@ -28,6 +28,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
   request.bag.odom_topic = o.odom_topic;
   request.bag.image_topic = o.image_topic;
   request.withhold_odometry = o.withhold_odometry;
+  request.withhold_imu = o.withhold_imu;
   d.format_name = replay::DatasetFormatName(o.dataset);
   const datasets::Dataset data = replay::LoadDataset(o.dataset, request);
   d.format = data.format;
@@ -38,7 +39,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
   d.notes = data.notes;
   d.synthetic_clock = data.synthetic_clock;
   d.reordered = data.stamp_order.moved() > 0;
-  size_t scans = 0, odometry = 0, sightings = 0;
+  size_t scans = 0, odometry = 0, sightings = 0, imu = 0;
   for (const auto& r : data.records) {
     scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
     odometry +=
@@ -46,6 +47,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
     // A camera frame becomes one /landmarks message (aruco sends one per frame, empty or not).
     sightings +=
         std::holds_alternative<datasets::LandmarkRecord>(r) || std::holds_alternative<datasets::CameraFrameRecord>(r);
+    imu += replay::IsImu(r);
     if (const auto* f = std::get_if<datasets::ForwardedRecord>(&r)) {  // a recording's messages
       using Kind = datasets::ForwardedRecord::Kind;
       scans += f->kind == Kind::kScan;
@@ -54,6 +56,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
     }
   }
   d.has_odometry = odometry > 0;
+  d.has_imu = imu > 0;
   if (o.backend == "fastslam" && !d.has_odometry) {
     throw datasets::DatasetError(o.dataset + ": fastslam needs odometry, and " +
                                  (o.withhold_odometry ? "--no-odometry withholds it" : "the data has none") +

@@ -20,7 +20,7 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
                                      "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
   for (const char* topic :
        {"/scan_raw", "/points", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status",
-        "/camera/image_raw", "/camera/image_raw/compressed", "/camera/camera_info"}) {
+        "/camera/image_raw", "/camera/image_raw/compressed", "/camera/camera_info", "/imu"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
@@ -34,16 +34,29 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
   }
   // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
   // the laser mount included; with lidar_ingest slicing a 3D lidar's clouds, /points for /scan_raw.
-  const bool clouds = std::find(o.sets.begin(), o.sets.end(), "lidar_ingest.source=cloud") != o.sets.end();
-  const std::string laser_topic = clouds ? "/points" : "/scan_raw";
-  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",/odom_raw,/joint_states,/tf_static"
+  const auto set = [&o](const char* assignment) {
+    return std::find(o.sets.begin(), o.sets.end(), assignment) != o.sets.end();
+  };
+  const std::string laser_topic = set("lidar_ingest.source=cloud") ? "/points" : "/scan_raw";
+  // An IMU in the data gives the heading: the odometry process fuses its gyro with the wheels, or with
+  // no odometry tinyslam turns its constant-velocity prediction by it. Whoever reads it is waited for.
+  const bool imu_read = dataset.has_imu && (dataset.has_odometry ? !set("odometry.imu.use=off") : tinyslam);
+  if (imu_read) overrides.push_back(dataset.has_odometry ? "odometry.imu.use=rate" : "tinyslam.motion.source=imu");
+  // Lossless, an odometry sample waits for the IMU's samples up to its stamp however late they come
+  // (at a replay's speed 0.25 s of wall time is many seconds of data); only an IMU that ended early
+  // leaves the last ones waiting this long.
+  if (imu_read && dataset.has_odometry) overrides.push_back("odometry.imu.max_wait_s=2");
+  const std::string imu_wait = imu_read ? ",/imu" : "";
+  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",/odom_raw,/joint_states,/tf_static" + imu_wait
                                : "replay.wait_for=" + laser_topic +
                                      ",/odom_raw,/joint_states,/landmarks,/tf_static,"
-                                     "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info");
+                                     "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info" +
+                                     imu_wait);
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   if (o.withhold_odometry) overrides.push_back("replay.withhold_odometry=true");
-  // No odometry in the data (or withheld): tinyslam predicts each scan from its own last poses.
-  if (tinyslam && !dataset.has_odometry) overrides.push_back("tinyslam.motion.source=scans");
+  if (o.withhold_imu) overrides.push_back("replay.withhold_imu=true");
+  // No odometry in the data (or withheld) nor an IMU: tinyslam predicts each scan from its own last poses.
+  if (tinyslam && !dataset.has_odometry && !imu_read) overrides.push_back("tinyslam.motion.source=scans");
   if (o.laser_mount) {
     char mount[96];
     std::snprintf(mount, sizeof mount, "replay.laser_mount=%.9g,%.9g,%.9g", o.laser_mount->x_m, o.laser_mount->y_m,

@@ -39,6 +39,12 @@ void RunCollector::SubscribeDrops(transport::Node& node) {
 }
 
 void RunCollector::SubscribeBackend(transport::Node& node) {
+  // The odometry process's output, scored beside the dataset's own odometry (a gyro changes it).
+  node.Subscribe<nav_msgs::msg::dds_::Odometry_>(
+      topics::kOdom, transport::QosProfile::kLossless,
+      [this](const nav_msgs::msg::dds_::Odometry_& m, const transport::MessageInfo&) {
+        record_.odometry.push_back({msgs::ToSeconds(m.header().stamp()), msgs::ToPose2(m.pose().pose())});
+      });
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>(
       topics::kPose, transport::QosProfile::kLossless,
       [this](const geometry_msgs::msg::dds_::PoseWithCovarianceStamped_& p, const transport::MessageInfo&) {

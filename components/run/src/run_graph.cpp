@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -267,8 +268,18 @@ int Run(const RunOptions& o) {
               dataset.event_name.c_str(), record.data_span_s, o.backend.c_str(), o.vendor.c_str(), domain,
               o.out_dir.c_str());
   if (!dataset.notes.empty()) std::printf("ddslam run: %s\n", dataset.notes.c_str());
-  if (!dataset.has_odometry)
+  const auto overridden = [&overrides](const char* set) {
+    return std::find(overrides.begin(), overrides.end(), set) != overrides.end();
+  };
+  if (overridden("tinyslam.motion.source=imu")) {
+    std::printf(
+        "ddslam run: no odometry: tinyslam turns its prediction by the IMU's gyro (tinyslam.motion.source=imu)\n");
+  } else if (!dataset.has_odometry) {
     std::printf("ddslam run: no odometry: tinyslam maps from the scans alone (tinyslam.motion.source=scans)\n");
+  } else if (overridden("odometry.imu.use=rate")) {
+    std::printf(
+        "ddslam run: the IMU's gyro gives /odom its heading (odometry.imu.use=rate; --no-imu: the wheels alone)\n");
+  }
   std::fflush(stdout);
   if (const int failed = run.Replay(); failed != kExitOk) return failed;
   run.Drain();

@@ -68,6 +68,7 @@ struct Scores {
   std::optional<eval::RelationsResult> relations;
   std::optional<eval::AteResult> ate;
   eval::EndErrorResult end;                            // against the ground truth
+  eval::HeadingDriftResult heading;                    // likewise
   std::optional<eval::ConsistencyResult> consistency;  // no reference: how well the scans agree (Eq. 1)
 };
 
@@ -81,6 +82,7 @@ Scores Score(const RunRecord& r, const eval::Trajectory& trajectory, const std::
   if (!r.ground_truth.empty()) {
     s.ate = eval::EvaluateAte(trajectory, r.ground_truth);
     s.end = eval::EvaluateEndError(trajectory, r.ground_truth);
+    s.heading = eval::EvaluateHeadingDrift(trajectory, r.ground_truth);
   }
   if (reference.empty() && r.ground_truth.empty() && !r.scans.empty()) {
     const Placement placed = PlaceScans(r.scans, trajectory);
@@ -89,11 +91,12 @@ Scores Score(const RunRecord& r, const eval::Trajectory& trajectory, const std::
   return s;
 }
 
-// metrics.json's "dead_reckoning" entry: the same metrics on the dataset's odometry alone.
-std::string BaselineJson(const Scores& b) {
+// metrics.json's "dead_reckoning" entry (the same metrics on the dataset's odometry alone) or its
+// "odometry" entry (on /odom as the odometry process published it).
+std::string BaselineJson(const char* name, const Scores& b) {
   std::ostringstream json;
   json.precision(6);
-  json << std::fixed << ",\n  \"dead_reckoning\": {";
+  json << std::fixed << ",\n  \"" << name << "\": {";
   const char* comma = "";
   if (b.relations) {
     json << "\"relations_count\": " << b.relations->translation_m.count
@@ -106,6 +109,10 @@ std::string BaselineJson(const Scores& b) {
   if (b.end.valid) {
     json << ", \"end_error_m\": " << b.end.position_m << ", \"end_error_yaw_deg\": " << b.end.yaw_rad * 180 / M_PI;
   }
+  if (b.heading.poses > 0) {
+    json << ", \"heading_rms_deg\": " << b.heading.rms_rad * 180 / M_PI
+         << ", \"heading_max_deg\": " << b.heading.max_rad * 180 / M_PI;
+  }
   json << "}";
   return json.str();
 }
@@ -113,8 +120,8 @@ std::string BaselineJson(const Scores& b) {
 // Everything scored of one run: the estimate and the dead reckoning against the references, the
 // landmarks, the update times.
 struct Evaluation {
-  Scores scores, baseline;
-  eval::RpeResult rpe;  // the estimate only; read only with scores.ate
+  Scores scores, baseline, odometry;  // the estimate, the dataset's odometry, the odometry process's /odom
+  eval::RpeResult rpe;                // the estimate only; read only with scores.ate
   std::optional<eval::KnownBenchmark> benchmark;
   std::optional<eval::LandmarkResult> landmarks;
   double p50_ms = 0, p95_ms = 0, p99_ms = 0, max_ms = 0;
@@ -125,6 +132,7 @@ Evaluation Evaluate(const RunRecord& r, const std::vector<eval::Relation>& refer
   Evaluation e;
   e.scores = Score(r, r.trajectory, reference);
   e.baseline = Score(r, r.dead_reckoning, reference);
+  e.odometry = Score(r, r.odometry, reference);
   if (e.scores.ate) e.rpe = eval::EvaluateRpe(r.trajectory, r.ground_truth, 1.0);
   e.benchmark = eval::RecogniseBenchmark(reference);
   if (!r.landmark_truth.empty() && r.landmarks.size() >= 2) {
@@ -179,7 +187,9 @@ std::string MetricsJson(const RunRecord& r, const Evaluation& e) {
        << "},\n  \"wall_s\": " << r.wall_s << ",\n  \"data_span_s\": " << r.data_span_s
        << ",\n  \"real_time_factor\": " << e.speedup;
   AccuracyJson(e, json);
-  if (e.baseline.relations || e.baseline.ate || e.baseline.consistency) json << BaselineJson(e.baseline);
+  if (e.baseline.relations || e.baseline.ate || e.baseline.consistency)
+    json << BaselineJson("dead_reckoning", e.baseline);
+  if (e.odometry.relations || e.odometry.ate) json << BaselineJson("odometry", e.odometry);
   if (e.benchmark) {
     json << ",\n  \"published\": [";
     for (size_t i = 0; i < e.benchmark->results.size(); ++i) {
@@ -234,10 +244,12 @@ void GroundTruthSummary(const Evaluation& e, std::ostringstream& summary) {
     summary << "- end error (anchored at the first pose): " << e.scores.end.position_m << " m, "
             << e.scores.end.yaw_rad * 180 / M_PI << " deg\n";
   }
-  if (e.baseline.ate) {
-    summary << "- dead reckoning (the dataset's odometry alone): ATE rmse " << e.baseline.ate->rmse_m << " m, max "
-            << e.baseline.ate->max_m << " m; end error " << e.baseline.end.position_m << " m, "
-            << e.baseline.end.yaw_rad * 180 / M_PI << " deg\n";
+  for (const auto& [name, s] : {std::pair{"dead reckoning (the dataset's odometry alone)", &e.baseline},
+                                std::pair{"/odom (the odometry process's output)", &e.odometry}}) {
+    if (!s->ate) continue;
+    summary << "- " << name << ": ATE rmse " << s->ate->rmse_m << " m, max " << s->ate->max_m << " m; end error "
+            << s->end.position_m << " m, " << s->end.yaw_rad * 180 / M_PI << " deg; heading rms "
+            << s->heading.rms_rad * 180 / M_PI << " deg, max " << s->heading.max_rad * 180 / M_PI << " deg\n";
   }
 }
 

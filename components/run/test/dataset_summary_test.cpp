@@ -69,5 +69,20 @@ TEST(DatasetSummary, NothingForTheBackendIsAnError) {
   }
 }
 
+TEST(DatasetSummary, AWorldWithAnImuHasOneUnlessItIsWithheld) {
+  RunOptions o;
+  o.dataset = std::string(DDSLAM_SOURCE_ROOT) + "/config/sim/room_imu.yaml";
+  const DatasetSummary d = Summarise(o, false);
+  EXPECT_TRUE(d.has_imu);
+  EXPECT_TRUE(d.has_odometry);
+  o.withhold_imu = true;
+  const DatasetSummary without = Summarise(o, false);
+  EXPECT_FALSE(without.has_imu);
+  EXPECT_NE(without.notes.find("IMU withheld (15"), std::string::npos) << without.notes;  // 100 Hz for 153 s
+  o.dataset = std::string(DDSLAM_SOURCE_ROOT) + "/config/sim/room.yaml";
+  o.withhold_imu = false;
+  EXPECT_FALSE(Summarise(o, false).has_imu);
+}
+
 }  // namespace
 }  // namespace ddslam::run

@@ -40,6 +40,31 @@ TEST(GraphOverrides, DataWithoutOdometryRunsTinyslamOnTheScansAloneAndWithheldOd
   EXPECT_FALSE(Has(GraphOverrides(RunOptions{}, DatasetSummary{}, 150), "tinyslam.motion.source=scans"));
 }
 
+TEST(GraphOverrides, AnImuGivesTheOdometryItsHeadingOrTinyslamItsTurnAndIsWaitedFor) {
+  RunOptions o;
+  DatasetSummary d;
+  d.has_imu = true;
+  std::vector<std::string> sets = GraphOverrides(o, d, 150);
+  EXPECT_TRUE(Has(sets, "odometry.imu.use=rate"));
+  EXPECT_TRUE(Has(sets, "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static,/imu"));
+  EXPECT_TRUE(Has(sets, "dds.topic_qos./imu=lossless"));
+  d.has_odometry = false;  // no wheels: tinyslam reads the gyro itself
+  sets = GraphOverrides(o, d, 150);
+  EXPECT_TRUE(Has(sets, "tinyslam.motion.source=imu"));
+  EXPECT_FALSE(Has(sets, "tinyslam.motion.source=scans"));
+  EXPECT_FALSE(Has(sets, "odometry.imu.use=rate"));
+  // The user turns the odometry's IMU off: nobody reads /imu, nobody is waited for on it.
+  d.has_odometry = true;
+  o.sets = {"odometry.imu.use=off"};
+  sets = GraphOverrides(o, d, 150);
+  EXPECT_FALSE(Has(sets, "odometry.imu.use=rate"));
+  EXPECT_TRUE(Has(sets, "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"));
+  o.sets.clear();
+  o.withhold_imu = true;
+  EXPECT_TRUE(Has(GraphOverrides(o, d, 150), "replay.withhold_imu=true"));
+  EXPECT_FALSE(Has(GraphOverrides(RunOptions{}, DatasetSummary{}, 150), "odometry.imu.use=rate"));
+}
+
 TEST(GraphOverrides, ALidarIngestSlicingCloudsIsWaitedForOnPoints) {
   RunOptions o;
   o.sets = {"lidar_ingest.source=cloud"};

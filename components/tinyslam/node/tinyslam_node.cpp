@@ -208,6 +208,10 @@ void TinySlamNode::Finish() {
   if (config_.core.odometry_fusion.enabled) {
     LogInfo("odometry noise learned: ", slam_.odometry_noise_scale(), " x the configured variances");
   }
+  if (const odometry::GyroIntegrator* gyro = slam_.gyro()) {
+    LogInfo("gyro bias ", gyro->bias_radps(), " rad/s",
+            gyro->bias_known() ? " (learned where the scans stood still)" : " (not learned: never still long enough)");
+  }
 }
 
 void TinySlamNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& msg) {

@@ -36,6 +36,37 @@ TEST(ConstantVelocity, UnknownUntilTwoPosesThenTheirTwistTimesTheInterval) {
   EXPECT_NEAR(cv.MotionOver(0.1)->x_m, 0.05, 1e-9);
 }
 
+TEST(WithGyroTurn, KeepsTheArcLengthAndTakesTheGyrosTurn) {
+  MotionConfig config;
+  ConstantVelocity cv(config);
+  cv.Add(0.0, {0.0, 0.0, 0.0});
+  cv.Add(0.2, {0.1, 0.0, 0.0});  // straight at 0.5 m/s
+  odometry::GyroIntegrator gyro;
+  for (int k = 0; k <= 50; ++k) ASSERT_EQ(gyro.AddRate(k * 0.01, 1.0), "");  // turning at 1 rad/s
+  const MotionPrior prior = cv.Predict(0.4);
+  const MotionPrior turned = WithGyroTurn(prior, gyro, 0.2, 0.4, config);
+  EXPECT_NEAR(turned.step.yaw_rad, 0.2, 1e-9);
+  EXPECT_NEAR(std::hypot(turned.step.x_m, turned.step.y_m), 0.1, 1e-9);
+  EXPECT_NEAR(std::atan2(turned.step.y_m, turned.step.x_m), 0.1, 1e-9) << "the chord at half the turn";
+  EXPECT_NEAR(turned.covariance(2, 2), config.gyro_yaw_sigma_rad * config.gyro_yaw_sigma_rad, 1e-15);
+  EXPECT_EQ(turned.covariance(0, 0), prior.covariance(0, 0));
+  EXPECT_TRUE(turned.known);
+  // Where the gyro does not reach, or the velocity is unknown, the prior stands as it was.
+  EXPECT_EQ(WithGyroTurn(cv.Predict(0.9), gyro, 0.2, 0.9, config).step.yaw_rad, cv.Predict(0.9).step.yaw_rad);
+  EXPECT_FALSE(WithGyroTurn(MotionPrior::Unknown(MotionSource::kScans), gyro, 0.2, 0.4, config).known);
+}
+
+TEST(ConstantVelocity, TellsWhenItsTwoNewestPosesStoodStill) {
+  ConstantVelocity cv(MotionConfig{});
+  cv.Add(0.0, {1.0, 1.0, 0.5});
+  EXPECT_FALSE(cv.StoodStill());
+  cv.Add(0.2, {1.001, 1.0, 0.5005});
+  EXPECT_TRUE(cv.StoodStill());
+  cv.Add(0.4, {1.02, 1.0, 0.5005});
+  EXPECT_FALSE(cv.StoodStill());
+  EXPECT_DOUBLE_EQ(*cv.newest_stamp_s(), 0.4);
+}
+
 TEST(ConstantVelocity, ATurningRobotKeepsTurningInItsOwnFrame) {
   // On a circle the body-frame step per interval is the same: the prediction continues the arc.
   const double radius_m = 2.0, rate_radps = 0.5, dt_s = 0.1;

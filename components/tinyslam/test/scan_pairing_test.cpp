@@ -56,6 +56,33 @@ TEST(ScanPairing, ScansAloneAreReadyAtOnceInOrderWithTheSameStampChecks) {
   EXPECT_EQ(newest.skipped, 2u);
 }
 
+TEST(ScanPairing, WithAGyroAScanAloneWaitsForTheGyroToPassItsStamp) {
+  ScanPairingConfig c = Lossless();
+  c.scans_alone = true;
+  c.gyro_gated = true;
+  ScanPairing pairing(c);
+  pairing.AddScan(At(1.0), 0.0);
+  pairing.AddScan(At(1.1), 0.0);
+  EXPECT_TRUE(pairing.Take(0.0).ready.empty()) << "no gyro sample yet";
+  pairing.AddGyroStamp(1.05);
+  ScanPairing::Taken taken = pairing.Take(0.0);
+  ASSERT_EQ(taken.ready.size(), 1u);
+  EXPECT_DOUBLE_EQ(taken.ready[0].scan.stamp_s, 1.0);
+  pairing.AddGyroStamp(1.02);  // never backwards
+  EXPECT_TRUE(pairing.Take(0.0).ready.empty());
+  EXPECT_EQ(pairing.Flush().ready.size(), 1u) << "the end of the data: what waits goes on what the gyro has";
+  // Live, a scan waits at most odom_wait_s for the gyro, then goes on without it.
+  ScanPairingConfig live = Live();
+  live.scans_alone = true;
+  live.gyro_gated = true;
+  ScanPairing live_pairing(live);
+  live_pairing.AddScan(At(2.0), 10.0);
+  EXPECT_TRUE(live_pairing.Take(10.0).ready.empty());
+  taken = live_pairing.Take(10.0 + live.odom_wait_s + 0.01);
+  ASSERT_EQ(taken.ready.size(), 1u);
+  EXPECT_TRUE(taken.dropped.empty());
+}
+
 TEST(ScanPairing, AScanWaitsForOdometryCoveringItsStampAndGetsTheInterpolatedPose) {
   ScanPairing pairing(Lossless());
   EXPECT_EQ(pairing.AddScan(At(1.5), 0.0).admission, Admission::kQueued);

@@ -150,6 +150,11 @@ struct SimulationConfig {
 // Reads the `simulation` section; throws ConfigError naming the file, line and key.
 SimulationConfig LoadSimulationConfig(const ConfigTree& tree);
 
+// A world file's layers: a top-level `extends: OTHER.yaml` (beside it) loads that world first, this
+// file's keys then replacing its (config/sim/room_imu.yaml is the room with an IMU). Throws ConfigError
+// naming the file for a missing base or a chain deeper than 8 (a cycle).
+void LoadWorldFile(ConfigTree& tree, const std::string& path);
+
 // What the simulation produced: records in stamp order (OdometryRecord: the noisy dead reckoning;
 // LaserRecord; LandmarkRecord, or CameraFrameRecord with the camera enabled; ImuRecord with the IMU
 // on), the robot's true poses at the odometry rate, the landmarks.
@@ -180,7 +185,7 @@ grid::Pose2 CameraPose(const SimulationConfig& config, const grid::Pose2& robot)
 // The nearest wall along a ray from `origin`, or +Inf.
 double CastRay(const SimulationConfig& config, const grid::Point2& origin, double yaw_rad);
 
-// True if `path` is a YAML file with a top-level `simulation:` section.
+// True if `path` is a YAML file with a top-level `simulation:` section (or `extends:`, a world built on another).
 bool IsSimulationWorld(const std::string& path);
 
 }  // namespace ddslam::datasets

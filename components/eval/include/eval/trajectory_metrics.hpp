@@ -44,4 +44,13 @@ struct EndErrorResult {
 // Ref(tN) at its last stamp (reference interpolated).
 EndErrorResult EvaluateEndError(const Trajectory& estimate, const Trajectory& reference);
 
+// The heading's drift over the whole way, anchored as EvaluateEndError anchors: the yaw error of every
+// estimate pose the reference spans (dead reckoning's heading is what a gyro fixes).
+struct HeadingDriftResult {
+  size_t poses = 0;  // 0: no pose to compare
+  double rms_rad = 0;
+  double max_rad = 0;  // of |error|
+};
+HeadingDriftResult EvaluateHeadingDrift(const Trajectory& estimate, const Trajectory& reference);
+
 }  // namespace ddslam::eval

@@ -7,7 +7,8 @@
 // did not move (under 0.1 mm and 0.1 mrad) the robot stood still: the turn is 0 and the gyro's
 // reading over the span is its bias (gyro.hpp). Slipping wheels then misreport distance, never heading.
 // A wheel estimate waits until the gyro has reached its stamp (the topics arrive independently), at
-// most max_wait_s of wheel time; then, or across a gap in the gyro, the wheels' own turn stands.
+// most max_wait_s of the caller's clock (wall time: a replay runs many times faster than its stamps);
+// then, or across a gap in the gyro, the wheels' own turn stands.
 #include <deque>
 #include <optional>
 #include <vector>
@@ -21,7 +22,7 @@ namespace ddslam::odometry {
 struct HeadingFusionConfig {
   GyroConfig gyro;
   bool orientation = false;  // the IMU's orientation (its own filter) in place of the integrated rate
-  double max_wait_s = 0.25;
+  double max_wait_s = 0.25;  // of the clock Ready is given
 };
 
 // The wheel estimates in, the fused ones out, in the same order.
@@ -31,9 +32,12 @@ class HeadingFusion {
 
   // One IMU sample (its z rate, or its yaw with `orientation`); "" or why it was refused.
   std::string AddImu(double stamp_s, double rate_radps, double yaw_rad);
-  void AddWheels(const OdometryEstimate& wheels) { pending_.push_back(wheels); }
-  // The estimates whose gyro span has arrived (or that waited long enough), fused, oldest first.
-  std::vector<OdometryEstimate> Ready();
+  // A wheel estimate, arrived at `now_s` (the clock Ready is given).
+  void AddWheels(const OdometryEstimate& wheels, double now_s) { pending_.push_back({wheels, now_s}); }
+  // The estimates whose gyro span has arrived (or that have waited max_wait_s by `now_s`), fused,
+  // oldest first.
+  std::vector<OdometryEstimate> Ready(double now_s);
+  size_t waiting() const { return pending_.size(); }
   // Every estimate still waiting, fused with what the gyro has.
   std::vector<OdometryEstimate> Flush();
 
@@ -46,7 +50,11 @@ class HeadingFusion {
 
   HeadingFusionConfig config_;
   GyroIntegrator gyro_;
-  std::deque<OdometryEstimate> pending_;
+  struct Waiting {
+    OdometryEstimate wheels;
+    double arrived_s;
+  };
+  std::deque<Waiting> pending_;
   std::optional<OdometryEstimate> previous_wheels_;
   grid::Pose2 fused_;
   size_t uncovered_ = 0;

@@ -16,10 +16,14 @@ struct DatasetRequest {
   // The dataset's odometry records (poses, velocities, wheel ticks, a bag's Odometry messages) are
   // left out, said in the notes: a run from scans alone on data that has odometry.
   bool withhold_odometry = false;
+  // Likewise its IMU samples (a world's imu, a bag's Imu messages).
+  bool withhold_imu = false;
 };
 
 // Whether a record is odometry (what withhold_odometry leaves out).
 bool IsOdometry(const datasets::Record& record);
+// Whether a record is an IMU sample (what withhold_imu leaves out).
+bool IsImu(const datasets::Record& record);
 
 // Throws datasets::DatasetError naming the file.
 datasets::Dataset LoadDataset(const std::string& path, const DatasetRequest& request);

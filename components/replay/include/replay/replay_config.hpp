@@ -34,6 +34,7 @@ struct ReplayConfig {
   double image_rate_hz = 10;               // ... folders without a stamps file
   std::string stamps_file;
   std::string scan_topic, odom_topic, image_topic;  // rosbag2: the topics to take ("": by type)
+  bool withhold_imu = false;                        // the dataset's IMU samples are not sent
   bool withhold_odometry = false;                   // the dataset's odometry is not sent (scans alone)
 
   // The topics named by wait_for ({} for "all").

@@ -22,6 +22,7 @@ struct DatasetSummary {
   bool synthetic_clock = false;    // replayed on the synthetic clock: no speed can be judged from stamps
   bool reordered = false;          // the reader sorted the log by stamp (datasets/stamp_order.hpp)
   bool has_odometry = true;        // none (or withheld): tinyslam maps from scans alone
+  bool has_imu = false;            // IMU samples (not withheld): heading from the gyro
   double first_s = 0, last_s = 0;
   std::string notes;  // what the reader dropped or changed
   eval::Trajectory ground_truth;

@@ -1,6 +1,7 @@
 #pragma once
 // What a run hears of its graph on its own participant: the backend's poses, status counts and
-// final trajectory, the front ends' drops, whether a map was published, the final landmark map.
+// final trajectory, the front ends' drops, the odometry process's /odom, whether a map was
+// published, the final landmark map.
 #include "eval/trajectory.hpp"
 #include "run/run_report.hpp"
 #include "transport/node.hpp"

@@ -22,6 +22,7 @@ struct RunOptions {
   std::optional<grid::Pose2> laser_mount;  // CARMEN / CoreSLAM logs
   bool record = false;                     // DIR/run.mcap: every topic of the run
   bool withhold_odometry = false;          // --no-odometry: the data's odometry is not sent (scans alone)
+  bool withhold_imu = false;               // --no-imu: the data's IMU samples are not sent (wheels alone)
   std::string scan_topic;                  // rosbag2 recordings: the topics to take (empty: by type)
   std::string odom_topic;
   std::string image_topic;

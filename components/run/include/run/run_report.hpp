@@ -27,6 +27,7 @@ struct RunRecord {
   eval::LandmarkPositions landmarks;   // the backend's final /landmark_map (landmark backends)
   eval::Trajectory ground_truth;       // from the dataset, when it has one
   eval::Trajectory dead_reckoning;     // the dataset's odometry alone, scored beside the estimate
+  eval::Trajectory odometry;           // /odom as the odometry process published it (wheels, or wheels + gyro)
   eval::LandmarkPositions landmark_truth;
   // The dataset's scans, kept when it has no reference (no ground truth, no relations): the estimate
   // and the dead reckoning are then scored by how well they make the scans agree (scan consistency).

@@ -254,7 +254,7 @@ struct MotionConfig {
   double max_search_rad = 1.0;
   // source imu: the gyro (odometry/gyro.hpp) and the sigma of its turn over a scan interval.
   odometry::GyroConfig gyro;
-  double gyro_yaw_sigma_rad = 0.005;
+  double gyro_yaw_sigma_rad = 0.01;
 };
 
 struct TinySlamConfig {
