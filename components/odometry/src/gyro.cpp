@@ -1,6 +1,7 @@
 // The yaw gyro's integral and bias (see gyro.hpp).
 #include "odometry/gyro.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "grid/geometry.hpp"
@@ -20,7 +21,8 @@ const keys::KeySet<GyroConfig>& GyroKeys() {
       keys::KeySet<G>()
           .Number("max_gap_s", &G::max_gap_s, Range::Open(0, 10), "s",
                   "A gyro sample more than this after the previous one leaves the turn over the gap unknown.")
-          .Number("history_s", &G::history_s, Range::Closed(0.1, 3600), "s", "How far back gyro turns are kept.")
+          .Number("history_s", &G::history_s, Range::Closed(0.1, 1e6), "s",
+                  "Gyro samples are kept at most this long (a consumer drops what it no longer needs first).")
           .Number("still_min_s", &G::still_min_s, Range::Closed(0, 3600), "s",
                   "The gyro bias is used once the robot has stood still this long.")
           .Number("bias_time_constant_s", &G::bias_time_constant_s, Range::AtLeast(1e-3), "s",
@@ -83,13 +85,8 @@ std::optional<double> GyroIntegrator::AngleAt(double stamp_s) const {
     if (stamp_s - newest.stamp_s > config_.max_gap_s + kStampSlackS) return std::nullopt;
     return newest.angle_rad + newest.rate_radps * (stamp_s - newest.stamp_s);
   }
-  // The first sample after the stamp, by bisection (the deque is in stamp order).
-  size_t lo = 0, hi = samples_.size() - 1;
-  while (hi - lo > 1) {
-    const size_t mid = (lo + hi) / 2;
-    (samples_[mid].stamp_s <= stamp_s ? lo : hi) = mid;
-  }
-  const Sample &a = samples_[lo], &b = samples_[hi];
+  const size_t hi = FirstAfter(stamp_s);
+  const Sample &a = samples_[hi - 1], &b = samples_[hi];
   const double span_s = b.stamp_s - a.stamp_s, u = (stamp_s - a.stamp_s) / span_s;
   if (orientation_) return a.angle_rad + u * (b.angle_rad - a.angle_rad);
   // The trapezoid under the rate interpolated linearly from a to the stamp.
@@ -102,12 +99,28 @@ std::optional<double> GyroIntegrator::TurnBetween(double from_s, double to_s) co
   const std::optional<double> from = AngleAt(from_s), to = AngleAt(to_s);
   if (!from || !to) return std::nullopt;
   // A gap inside the span: the integral restarted there.
-  for (size_t i = 1; i < samples_.size(); ++i) {
-    const Sample &a = samples_[i - 1], &b = samples_[i];
-    if (b.stamp_s > from_s && a.stamp_s < to_s && b.stamp_s - a.stamp_s > config_.max_gap_s + kStampSlackS)
-      return std::nullopt;
+  for (size_t i = std::max<size_t>(1, FirstAfter(from_s)); i < samples_.size() && samples_[i - 1].stamp_s < to_s; ++i) {
+    if (samples_[i].stamp_s - samples_[i - 1].stamp_s > config_.max_gap_s + kStampSlackS) return std::nullopt;
   }
   return *to - *from - bias_radps() * (to_s - from_s);
+}
+
+size_t GyroIntegrator::FirstAfter(double stamp_s) const {
+  // Bisection: the deque is in stamp order.
+  size_t lo = 0, hi = samples_.size();
+  while (lo < hi) {
+    const size_t mid = (lo + hi) / 2;
+    if (samples_[mid].stamp_s <= stamp_s) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+void GyroIntegrator::DropBefore(double stamp_s) {
+  while (samples_.size() > 2 && samples_[1].stamp_s <= stamp_s) samples_.pop_front();
 }
 
 void GyroIntegrator::Still(double from_s, double to_s) {

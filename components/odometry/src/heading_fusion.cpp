@@ -59,6 +59,7 @@ OdometryEstimate HeadingFusion::Fuse(const OdometryEstimate& wheels) {
   }
   fused.pose = fused_;
   previous_wheels_ = wheels;
+  gyro_.DropBefore(wheels.stamp_s);  // the next interval starts here
   return fused;
 }
 

@@ -96,6 +96,16 @@ TEST(GyroIntegrator, TakesTheImusOrientationAcrossTheWrap) {
   EXPECT_NE(gyro.AddRate(1.5, 0.1), "");
 }
 
+TEST(GyroIntegrator, DropsOnlyWhatItsConsumerNoLongerNeeds) {
+  GyroIntegrator gyro;
+  FeedRates(gyro, 0.0, 30.0, 100, [](double) { return 0.1; });
+  EXPECT_TRUE(gyro.TurnBetween(1.0, 2.0)) << "30 s kept (history_s 60)";
+  gyro.DropBefore(10.0);
+  EXPECT_FALSE(gyro.TurnBetween(5.0, 6.0));
+  ASSERT_TRUE(gyro.TurnBetween(10.0, 11.0)) << "a sample at or before the stamp stays";
+  EXPECT_NEAR(*gyro.TurnBetween(10.0, 11.0), 0.1, 1e-9);
+}
+
 // One wheel estimate: `pose` at `stamp_s`.
 OdometryEstimate Wheels(double stamp_s, const grid::Pose2& pose) {
   OdometryEstimate e;
@@ -120,6 +130,19 @@ TEST(HeadingFusion, LaysTheWheelsDistanceAlongTheGyrosTurn) {
   EXPECT_NEAR(out.back().pose.x_m, 10 * 0.1 * std::sin(0.1) / 0.1 / std::cos(0.05) * std::cos(0.0), 1e-3);
   EXPECT_NEAR(out.back().pose.y_m, 0.0, 1e-9);
   EXPECT_EQ(fusion.uncovered(), 0u);
+}
+
+TEST(HeadingFusion, TheGyroFarAheadOfTheWheelsStillCoversThem) {
+  HeadingFusion fusion({});
+  for (int k = 0; k <= 3000; ++k) ASSERT_EQ(fusion.AddImu(k * 0.01, 0.05, 0.0), "");  // 30 s of gyro first
+  std::vector<OdometryEstimate> out;
+  for (int k = 0; k <= 250; ++k) {  // then the wheels' 25 s, straight
+    fusion.AddWheels(Wheels(0.1 * k, {0.01 * k, 0, 0}), 0.0);
+    for (const auto& e : fusion.Ready(0.0)) out.push_back(e);
+  }
+  ASSERT_EQ(out.size(), 251u);
+  EXPECT_EQ(fusion.uncovered(), 0u);
+  EXPECT_NEAR(out.back().pose.yaw_rad, 0.05 * 25, 1e-9);
 }
 
 TEST(HeadingFusion, BendsAStraightWheelStepByTheGyrosTurn) {

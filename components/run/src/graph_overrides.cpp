@@ -46,6 +46,11 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
   // (at a replay's speed 0.25 s of wall time is many seconds of data); only an IMU that ended early
   // leaves the last ones waiting this long.
   if (imu_read && dataset.has_odometry) overrides.push_back("odometry.imu.max_wait_s=2");
+  // ... and the IMU, which can run far ahead of the odometry, is kept until the odometry has used it.
+  if (imu_read) {
+    overrides.push_back(dataset.has_odometry ? "odometry.imu.history_s=1000000"
+                                             : "tinyslam.motion.imu.history_s=1000000");
+  }
   const std::string imu_wait = imu_read ? ",/imu" : "";
   overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",/odom_raw,/joint_states,/tf_static" + imu_wait
                                : "replay.wait_for=" + laser_topic +

@@ -48,6 +48,7 @@ TinySlam::Update TinySlam::AddScanAlone(const Scan& scan, bool deskew) {
     velocity_.Add(scan.stamp_s, update.pose);
     // Two scans matched at one pose: the robot stood still, and what the gyro turned is its bias.
     if (gyro_ && last_s && velocity_.StoodStill()) gyro_->Still(*last_s, scan.stamp_s);
+    if (gyro_) gyro_->DropBefore(scan.stamp_s);  // the next prediction starts here
   }
   return update;
 }

@@ -19,8 +19,9 @@ namespace ddslam::odometry {
 struct GyroConfig {
   // A sample more than this after the previous one leaves the turn over the gap unknown.
   double max_gap_s = 0.1;
-  // Turns are asked for at most this far back.
-  double history_s = 10.0;
+  // Samples are kept at most this long (live); a consumer drops what it no longer needs (DropBefore),
+  // so a lossless replay whose gyro runs far ahead of the wheels keeps what they will ask for.
+  double history_s = 60.0;
   // The bias is used once the still spans add up to this.
   double still_min_s = 0.5;
   // Still spans this much older weigh e^-1 as much in the bias.
@@ -45,6 +46,8 @@ class GyroIntegrator {
   std::optional<double> TurnBetween(double from_s, double to_s) const;
   // The robot stood still from from_s to to_s: what the gyro turned over it is bias.
   void Still(double from_s, double to_s);
+  // Nothing before `stamp_s` will be asked for again: older samples go (one at or before it stays).
+  void DropBefore(double stamp_s);
 
   double bias_radps() const { return bias_known() ? still_angle_rad_ / still_time_s_ : 0.0; }
   bool bias_known() const { return still_time_s_ >= config_.still_min_s; }
@@ -60,6 +63,8 @@ class GyroIntegrator {
   void Push(const Sample& sample);
   // The raw angle at `stamp_s`; nullopt outside what the samples cover.
   std::optional<double> AngleAt(double stamp_s) const;
+  // The index of the first sample stamped after `stamp_s` (size() if none).
+  size_t FirstAfter(double stamp_s) const;
 
   GyroConfig config_;
   std::deque<Sample> samples_;
