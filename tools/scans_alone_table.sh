@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The scans-alone figures of docs/tinyslam.md: every simulated world, the bundled Intel logs and the
 # ROS 1 TurtleBot3 bag through `ddslam run`, with the data's odometry and with it withheld
-# (--no-odometry: tinyslam.motion.source scans). Worlds: ATE rmse against the simulator's truth;
+# (--no-odometry --no-imu: tinyslam.motion.source scans). Worlds: ATE rmse against the simulator's truth;
 # Intel: the Kuemmerle relations' mean translation error; the bag (no truth): how far the loop's
 # end is from its start (its own loop closes within 0.065 m).
 #   tools/scans_alone_table.sh [OUT_DIR]     (default: a temporary directory, removed)
@@ -32,7 +32,7 @@ while read -r name path kind extra; do
   values=()
   for mode in odometry alone; do
     flags=()
-    [ "$mode" = alone ] && flags+=(--no-odometry)
+    [ "$mode" = alone ] && flags+=(--no-odometry --no-imu)
     [ -n "$extra" ] && flags+=($extra)
     dir="$out/$name-$mode"
     if "$ddslam" run "$repo_root/$path" --out "$dir" "${flags[@]}" > "$dir.log" 2>&1; then

@@ -16,3 +16,4 @@ simulation:
     gyro_bias_radps: 0.015                 # the bias at the start (0.9 deg/s, an uncalibrated MEMS gyro)
     gyro_bias_walk_radps_per_sqrt_s: 0.0001  # the bias's random walk
     accel_sigma_mps2: 0.05
+    orientation: false                     # true: also a yaw, as an IMU with its own filter reports (it drifts with the bias)

@@ -714,6 +714,17 @@ TEST(RunSimulation, WheelsAndGyroHoldTheHeadingWhereTheWheelsSlip) {
   ASSERT_NE(at, std::string::npos) << log;
   EXPECT_NEAR(std::atof(log.c_str() + at + 10), 0.015, 0.002) << log.substr(at, 80);
   EXPECT_NE(log.find("; 0 odometry intervals without IMU samples"), std::string::npos) << log.substr(at, 120);
+  // An IMU that reports its own filter's yaw (the world's imu.orientation), read as such
+  // (odometry.imu.use orientation): its yaw is the same rates integrated, so the same heading.
+  const std::string world = dir + "/orientation.yaml";
+  std::ofstream(world) << "extends: " << SourcePath("config/sim/slip.yaml")
+                       << "\nsimulation:\n  imu:\n    orientation: true\n";
+  ChildProcess oriented(
+      {BinPath("ddslam"), "run", world, "--out", dir + "/oriented", "--set", "odometry.imu.use=orientation"},
+      {{"DDSLAM_DOMAIN_ID", "127"}});
+  ASSERT_EQ(oriented.WaitForExit(seconds(300)), 0) << oriented.output();
+  EXPECT_NE(ReadText(dir + "/oriented/processes.log").find("heading from /imu's orientation"), std::string::npos);
+  EXPECT_NEAR(JsonNumber(ReadText(dir + "/oriented/metrics.json"), "heading_rms_deg", "\"odometry\""), fused_deg, 0.2);
   std::filesystem::remove_all(dir);
 }
 

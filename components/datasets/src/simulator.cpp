@@ -192,6 +192,7 @@ void LoadRobotImperfections(const ConfigSection& robot, const ConfigSection& imu
   imu.Get("gyro_bias_radps", u.gyro_bias_radps, -10.0, 10.0);
   imu.Get("gyro_bias_walk_radps_per_sqrt_s", u.gyro_bias_walk_radps_per_sqrt_s, 0.0, 10.0);
   imu.Get("accel_sigma_mps2", u.accel_sigma_mps2, 0.0, 100.0);
+  imu.Get("orientation", u.orientation);
 }
 
 }  // namespace
@@ -401,6 +402,11 @@ class ImuModel {
       r.accel_x_mps2 = accel_mps2 + imu_.accel_sigma_mps2 * unit(rng_);
       r.accel_y_mps2 = v_mps * w_radps + imu_.accel_sigma_mps2 * unit(rng_);
       r.accel_z_mps2 = 9.80665 + imu_.accel_sigma_mps2 * unit(rng_);
+      if (imu_.orientation) {  // its filter's yaw: the rates it measured, integrated
+        if (samples_ > 0) yaw_rad_ += 0.5 * (previous_rate_radps_ + r.angular_velocity_z_radps) / imu_.rate_hz;
+        previous_rate_radps_ = r.angular_velocity_z_radps;
+        r.yaw_rad = grid::WrapAngle(yaw_rad_);
+      }
       out.push_back(r);
       bias_radps_ += imu_.gyro_bias_walk_radps_per_sqrt_s * std::sqrt(1.0 / imu_.rate_hz) * unit(rng_);
       ++samples_;
@@ -415,6 +421,7 @@ class ImuModel {
   double bias_radps_;
   double first_s_;
   uint64_t samples_ = 0;
+  double yaw_rad_ = 0, previous_rate_radps_ = 0;
 };
 
 }  // namespace

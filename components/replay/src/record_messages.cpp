@@ -1,6 +1,7 @@
 // Records to messages (see record_messages.hpp).
 #include "replay/record_messages.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "runtime/msg_conversions.hpp"
@@ -80,8 +81,13 @@ sensor_msgs::msg::dds_::Imu_ ToMessage(const datasets::ImuRecord& r, const datas
   sensor_msgs::msg::dds_::Imu_ m;
   m.header().stamp(msgs::ToTime(r.stamp_s));
   m.header().frame_id(d.frames.base);
-  m.orientation().w(1.0);
-  m.orientation_covariance()[0] = -1.0;  // not provided
+  if (r.yaw_rad) {
+    m.orientation().z(std::sin(*r.yaw_rad / 2));
+    m.orientation().w(std::cos(*r.yaw_rad / 2));
+  } else {
+    m.orientation().w(1.0);
+    m.orientation_covariance()[0] = -1.0;  // not provided
+  }
   m.angular_velocity().z(r.angular_velocity_z_radps);
   m.linear_acceleration().x(r.accel_x_mps2);
   m.linear_acceleration().y(r.accel_y_mps2);

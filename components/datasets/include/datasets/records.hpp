@@ -2,6 +2,7 @@
 // What dataset readers produce: time-stamped records of the kinds a robot's drivers publish.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -67,12 +68,13 @@ struct CloudRecord {
   std::vector<float> xyz;  // rings * columns * 3
 };
 
-// An IMU sample as sensor_msgs/Imu carries it, planar part: the body's yaw rate and its linear
-// acceleration (gravity included: z reads +g at rest); no orientation.
+// An IMU sample as sensor_msgs/Imu carries it, planar part: the body's yaw rate, its linear
+// acceleration (gravity included: z reads +g at rest) and, from an IMU with its own filter, its yaw.
 struct ImuRecord {
   double stamp_s = 0;
   double angular_velocity_z_radps = 0;
   double accel_x_mps2 = 0, accel_y_mps2 = 0, accel_z_mps2 = 9.80665;
+  std::optional<double> yaw_rad;  // nullopt: no orientation
 };
 
 // A recorded message to publish as it was recorded (a rosbag2 recording's CDR bytes, already checked

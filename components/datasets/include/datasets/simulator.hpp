@@ -72,9 +72,11 @@ struct LaserImperfections {
 // An IMU on the robot's base (the `imu:` section; off while rate_hz is 0): a MEMS gyro's yaw rate
 // reads the true rate + bias + N(0, gyro_sigma), the bias starting at gyro_bias_radps and walking by
 // N(0, gyro_bias_walk * sqrt(dt)) per sample; the accelerometer the true dv/dt and v * w, and g, each
-// + N(0, accel_sigma).
+// + N(0, accel_sigma). With `orientation` it also reports a yaw, as an IMU with its own filter and no
+// magnetometer does: its measured rates integrated from 0 at the start (so it drifts with the bias).
 struct SimulatedImu {
   double rate_hz = 0;
+  bool orientation = false;
   double gyro_sigma_radps = 0.003;
   double gyro_bias_radps = 0.01;
   double gyro_bias_walk_radps_per_sqrt_s = 1e-4;

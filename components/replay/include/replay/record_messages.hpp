@@ -20,8 +20,9 @@ geometry_msgs::msg::dds_::PoseStamped_ ToMessage(const datasets::GroundTruthReco
 sensor_msgs::msg::dds_::JointState_ ToMessage(const datasets::WheelTicksRecord& r, const datasets::Dataset& d);
 // A multi-ring laser's organised cloud in the laser's frame: x, y, z FLOAT32, one row per ring.
 sensor_msgs::msg::dds_::PointCloud2_ ToMessage(const datasets::CloudRecord& r, const datasets::Dataset& d);
-// An IMU sample in the base frame: the yaw rate and the acceleration, no orientation
-// (orientation_covariance[0] = -1, REP 145), the roll and pitch rates 0.
+// An IMU sample in the base frame: the yaw rate, the acceleration and, when the record has one, its
+// yaw as the orientation (else orientation_covariance[0] = -1: not provided, REP 145); the roll and
+// pitch rates 0.
 sensor_msgs::msg::dds_::Imu_ ToMessage(const datasets::ImuRecord& r, const datasets::Dataset& d);
 
 }  // namespace ddslam::replay
