@@ -9,6 +9,7 @@
 
 #include "child_process.hpp"
 #include "ddslam_msgs.h"
+#include "geometry_msgs.h"
 #include "process_vendors.hpp"
 #include "sensor_msgs.h"
 #include "synthetic_cloud.hpp"
@@ -99,6 +100,60 @@ TEST_P(CloudIngest, ASixteenRingCloudBecomesTheRoomsPlanarScanAndABadDeclaration
   ASSERT_EQ(ingest.WaitForExit(seconds(20)), 0) << ingest.output();
   EXPECT_NE(ingest.output().find("/points: dropped a cloud: field 'z' is UINT8: x, y and z must be FLOAT32 or FLOAT64"),
             std::string::npos)
+      << ingest.output();
+}
+
+// The sensor's mount from the robot's /tf_static (base_link -> velodyne 0.4 m up, pitched 0.1 rad
+// down), not from the configuration (which says level, at base_link's height): the pitched cloud is
+// levelled by the published mount and its band is the room's planar scan. The configured mount
+// would leave the far walls' returns 0.4 m out of the band.
+TEST(CloudIngestTfStatic, TheSensorsMountComesFromTheRobotsStaticTransforms) {
+  const Vendors v{"cyclonedds", "cyclonedds", 136};
+  ChildProcess ingest({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
+                       "lidar_ingest.source=cloud", "--set", "lidar_ingest.publish_mount=false", "--set",
+                       "lidar_ingest.cloud.min_height_m=0.3", "--set", "lidar_ingest.cloud.max_height_m=0.5", "--set",
+                       "lidar_ingest.cloud.angle_increment_rad=0.0174532925", "--set",
+                       "lidar_ingest.cloud.mount_wait_s=30", "--set", "dds.vendor=" + v.slam, "--set",
+                       "dds.domain_id=" + std::to_string(v.domain)});
+  ASSERT_NE(ingest.WaitForLine("slicing /points", seconds(20)), "") << ingest.output();
+  transport::Node node(TestTransport(v));
+  std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
+  auto& reader = node.Subscribe<sensor_msgs::msg::dds_::LaserScan_>(
+      "/scan", QosProfile::kState, [&](const auto& m, const auto&) { scans.push_back(m); });
+  auto points = node.CreatePublisher<sensor_msgs::msg::dds_::PointCloud2_>("/points", QosProfile::kLossless);
+  auto tf_static = node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>("/tf_static", QosProfile::kLatched);
+  ASSERT_TRUE(node.SpinUntil([&] { return reader.MatchedCount() > 0 && points->MatchedCount() > 0; }, seconds(20)));
+  // The cloud first: it waits for its mount (mount_wait_s 30), which comes after it. Clouds are read
+  // best effort, as a driver's are: sent until a scan comes out.
+  const double pitch = 0.1;
+  const SyntheticCloud cloud = SquareRoomCloud(3.0, 16, -15.0, 2.0, 360, pitch);
+  points->Publish(ToMessage(cloud, 100));
+  geometry_msgs::msg::dds_::TransformStamped_ t;
+  t.header().frame_id("base_link");
+  t.child_frame_id("velodyne");
+  t.transform().translation().x(0.1);
+  t.transform().translation().z(0.4);
+  t.transform().rotation().y(std::sin(pitch / 2));
+  t.transform().rotation().w(std::cos(pitch / 2));
+  tf2_msgs::msg::dds_::TFMessage_ chain;
+  chain.transforms().push_back(t);
+  tf_static->Publish(chain);
+  for (int sent = 1; scans.empty() && sent < 100; ++sent) {
+    node.SpinUntil([&] { return !scans.empty(); }, milliseconds(100));
+    if (scans.empty()) points->Publish(ToMessage(cloud, 100 + sent));
+  }
+  ASSERT_FALSE(scans.empty()) << ingest.output();
+  const auto& s = scans.front();
+  ASSERT_EQ(s.ranges().size(), 360u);
+  for (size_t beam = 0; beam < s.ranges().size(); ++beam) {
+    const double azimuth = s.angle_min() + static_cast<double>(beam) * s.angle_increment();
+    ASSERT_NEAR(s.ranges()[beam], SquareRoomRange(3.0, azimuth), 0.02) << "beam " << beam;
+  }
+  ingest.Signal(SIGINT);
+  ASSERT_EQ(ingest.WaitForExit(seconds(20)), 0) << ingest.output();
+  EXPECT_NE(
+      ingest.output().find("cloud mount base_link -> velodyne from /tf_static: x 0.1 y 0 z 0.4 m, roll 0 pitch 0.1"),
+      std::string::npos)
       << ingest.output();
 }
 

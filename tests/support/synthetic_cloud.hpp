@@ -41,7 +41,10 @@ inline double SquareRoomRange(double half_side_m, double azimuth_rad) {
 }
 
 // `rings` rings from lowest_deg up, step_deg apart, `columns` azimuths from -pi: one row per ring.
-inline SyntheticCloud SquareRoomCloud(double half_side_m, int rings, double lowest_deg, double step_deg, int columns) {
+// A sensor pitched by `pitch_rad` (its mount Ry(pitch)) sees the level points turned by Ry(-pitch).
+inline SyntheticCloud SquareRoomCloud(double half_side_m, int rings, double lowest_deg, double step_deg, int columns,
+                                      double pitch_rad = 0.0) {
+  const double c = std::cos(pitch_rad), s = std::sin(pitch_rad);
   SyntheticCloud cloud;
   cloud.height = static_cast<uint32_t>(rings);
   for (int ring = 0; ring < rings; ++ring) {
@@ -49,8 +52,9 @@ inline SyntheticCloud SquareRoomCloud(double half_side_m, int rings, double lowe
     for (int column = 0; column < columns; ++column) {
       const double azimuth = -M_PI + 2 * M_PI * column / columns;
       const double range = SquareRoomRange(half_side_m, azimuth);
-      cloud.Add(static_cast<float>(range * std::cos(azimuth)), static_cast<float>(range * std::sin(azimuth)),
-                static_cast<float>(range * std::tan(elevation)), 1.0f, static_cast<uint16_t>(ring));
+      const double x = range * std::cos(azimuth), y = range * std::sin(azimuth), z = range * std::tan(elevation);
+      cloud.Add(static_cast<float>(c * x - s * z), static_cast<float>(y), static_cast<float>(s * x + c * z), 1.0f,
+                static_cast<uint16_t>(ring));
     }
   }
   return cloud;

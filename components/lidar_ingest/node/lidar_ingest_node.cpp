@@ -14,6 +14,24 @@ namespace ddslam::lidar_ingest {
 
 using transport::QosProfile;
 
+namespace {
+
+// A 3D mount as a message pose (the slice's ZYX Euler angles as a quaternion).
+geometry_msgs::msg::dds_::Pose_ MountPose(const Mount3& mount) {
+  const Eigen::Quaterniond q(ToIsometry(mount).linear());
+  geometry_msgs::msg::dds_::Pose_ pose;
+  pose.position().x(mount.x_m);
+  pose.position().y(mount.y_m);
+  pose.position().z(mount.z_m);
+  pose.orientation().x(q.x());
+  pose.orientation().y(q.y());
+  pose.orientation().z(q.z());
+  pose.orientation().w(q.w());
+  return pose;
+}
+
+}  // namespace
+
 LidarIngestNode::LidarIngestNode(const NodeConfig& config, transport::Node& node)
     : config_(config),
       out_(node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(config.output_topic, QosProfile::kSensor)),
@@ -26,6 +44,20 @@ LidarIngestNode::LidarIngestNode(const NodeConfig& config, transport::Node& node
     node.Subscribe<sensor_msgs::msg::dds_::PointCloud2_>(
         config.cloud.topic, QosProfile::kSensor,
         [this](const sensor_msgs::msg::dds_::PointCloud2_& in, const transport::MessageInfo&) { OnCloud(in); });
+    if (config.cloud.use_tf_static_mount) {
+      node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
+          topics::kTfStatic, QosProfile::kLatched, [this](const tf2_msgs::msg::dds_::TFMessage_& m, const auto&) {
+            for (const auto& t : m.transforms()) {
+              const auto& v = t.transform().translation();
+              const auto& q = t.transform().rotation();
+              const std::string problem = tf_static_mounts_.Add(t.header().frame_id(), t.child_frame_id(),
+                                                                {v.x(), v.y(), v.z()}, {q.w(), q.x(), q.y(), q.z()});
+              if (!problem.empty()) bad_input_.Warn("/tf_static: ignored ", t.child_frame_id(), ": ", problem);
+            }
+            ReleaseHeldClouds(false);
+          });
+      node.AddTimer(std::chrono::milliseconds(50), [this] { ReleaseHeldClouds(false); });
+    }
     LogInfo("slicing ", config.cloud.topic, " (heights ", config.cloud.slice.min_height_m, " to ",
             config.cloud.slice.max_height_m, " m on ", config.base_frame, ", ", SliceBeams(config.cloud.slice),
             " beams) -> ", config.output_topic);
@@ -111,6 +143,51 @@ void LidarIngestNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& in) {
 }
 
 void LidarIngestNode::OnCloud(const sensor_msgs::msg::dds_::PointCloud2_& in) {
+  if (!config_.cloud.use_tf_static_mount || cloud_wait_over_) {
+    if (const std::optional<Mount3> mount = CloudMountFor(in.header().frame_id())) return SliceAndForward(in, *mount);
+  }
+  if (!first_cloud_wall_s_) first_cloud_wall_s_ = MonotonicSeconds();
+  held_clouds_.push_back(in);
+  ReleaseHeldClouds(false);
+}
+
+std::optional<Mount3> LidarIngestNode::CloudMountFor(const std::string& frame) {
+  std::optional<Mount3> mount;
+  if (config_.cloud.use_tf_static_mount) mount = tf_static_mounts_.MountOf(config_.base_frame, frame);
+  // A mount this process published itself is its configuration, not someone else's chain.
+  if (mount && !mount_from_tf_ && mount_published_) mount.reset();
+  if (!mount && config_.cloud.use_tf_static_mount && !cloud_wait_over_) return std::nullopt;  // still waiting
+  const bool from_tf = mount.has_value();
+  if (!mount_told_) {
+    mount_told_ = true;
+    mount_from_tf_ = from_tf;
+    const Mount3 m = mount.value_or(config_.CloudMount());
+    LogInfo("cloud mount ", config_.base_frame, " -> ", frame,
+            from_tf ? " from /tf_static: " : " configured (lidar_ingest.mount, cloud.height_m, roll_rad, pitch_rad): ",
+            "x ", m.x_m, " y ", m.y_m, " z ", m.z_m, " m, roll ", m.roll_rad, " pitch ", m.pitch_rad, " yaw ",
+            m.yaw_rad, " rad");
+  }
+  return mount_from_tf_ && mount ? *mount : config_.CloudMount();
+}
+
+void LidarIngestNode::ReleaseHeldClouds(bool wait_over) {
+  if (held_clouds_.empty()) return;
+  const std::string frame = held_clouds_.front().header().frame_id();
+  const bool known = tf_static_mounts_.MountOf(config_.base_frame, frame).has_value();
+  const bool waited =
+      MonotonicSeconds() - *first_cloud_wall_s_ >= config_.cloud.mount_wait_s || held_clouds_.size() > 100 || wait_over;
+  if (!known && !waited) return;
+  if (!known) {
+    LogWarn("no ", config_.base_frame, " -> ", frame, " on /tf_static within ", config_.cloud.mount_wait_s,
+            " s of the first cloud: the configured mount");
+  }
+  cloud_wait_over_ = true;
+  std::deque<sensor_msgs::msg::dds_::PointCloud2_> held = std::move(held_clouds_);
+  held_clouds_.clear();
+  for (const auto& cloud : held) SliceAndForward(cloud, *CloudMountFor(cloud.header().frame_id()));
+}
+
+void LidarIngestNode::SliceAndForward(const sensor_msgs::msg::dds_::PointCloud2_& in, const Mount3& mount) {
   CloudView view;
   view.height = in.height();
   view.width = in.width();
@@ -126,7 +203,7 @@ void LidarIngestNode::OnCloud(const sensor_msgs::msg::dds_::PointCloud2_& in) {
     bad_input_.Warn(config_.cloud.topic, ": dropped a cloud: ", checked.problem);
     return;
   }
-  grid::LaserScan scan = SliceCloud(view, *checked.layout, config_.CloudMount(), config_.cloud.slice);
+  grid::LaserScan scan = SliceCloud(view, *checked.layout, mount, config_.cloud.slice);
   scan.stamp_s = msgs::ToSeconds(in.header().stamp());
   Forward(scan, config_.frame_id.empty() ? in.header().frame_id() : config_.frame_id, &in.header().stamp(), 0.0f);
 }
@@ -144,9 +221,11 @@ void LidarIngestNode::Forward(const grid::LaserScan& scan, const std::string& fr
   // The driver's stamp bit for bit, unless the crop dropped leading beams of a timed sweep.
   if (driver_stamp != nullptr && filtered.stamp_s == scan.stamp_s) msg.header().stamp(*driver_stamp);
   msg.scan_time(scan_time_s);
-  if (tf_static_ && !mount_published_) {  // the mount, in the laser's own frame name, stamped with the first scan
-    tf_static_->Publish(
-        msgs::ToTfMessage(msgs::ToTransform(msg.header().stamp(), config_.base_frame, frame, config_.mount)));
+  if (tf_static_ && !mount_published_ && !mount_from_tf_) {  // the mount, in the laser's frame, with the first scan
+    tf_static_->Publish(msgs::ToTfMessage(
+        config_.source == NodeConfig::Source::kCloud
+            ? msgs::ToTransform(msg.header().stamp(), config_.base_frame, frame, MountPose(config_.CloudMount()))
+            : msgs::ToTransform(msg.header().stamp(), config_.base_frame, frame, config_.mount)));
     mount_published_ = true;
   }
   if (out_->Publish(msg)) ++forwarded_;

@@ -103,7 +103,12 @@ const keys::KeySet<CloudSourceConfig>& CloudKeys() {
           .Number("height_m", &C::height_m, Range::Closed(-100.0, 100.0), "m",
                   "The sensor's height on base_frame (its x, y, yaw: mount).")
           .Number("roll_rad", &C::roll_rad, Range::Closed(-3.2, 3.2), "rad", "The sensor's roll.")
-          .Number("pitch_rad", &C::pitch_rad, Range::Closed(-3.2, 3.2), "rad", "The sensor's pitch.");
+          .Number("pitch_rad", &C::pitch_rad, Range::Closed(-3.2, 3.2), "rad", "The sensor's pitch.")
+          .Flag("use_tf_static_mount", &C::use_tf_static_mount,
+                "The sensor's mount from /tf_static (base_frame -> the cloud's frame, composed in 3D) when there; "
+                "else mount, height_m, roll_rad, pitch_rad.")
+          .Number("mount_wait_s", &C::mount_wait_s, Range::Closed(0.0, 60.0), "s",
+                  "The first clouds wait at most this long (wall clock) for their mount on /tf_static.");
   return keys;
 }
 

@@ -14,13 +14,17 @@
 namespace ddslam::lidar_ingest {
 
 // A cloud source: its sensor_msgs/PointCloud2 topic, the slice (lidar_ingest/cloud_slice.hpp) and the
-// sensor's height and tilt on base_frame (its x, y and yaw are the node's `mount`).
+// sensor's height and tilt on base_frame (its x, y and yaw are the node's `mount`), unless /tf_static
+// gives the chain base_frame -> the cloud's frame (use_tf_static_mount), for which the first clouds
+// wait at most mount_wait_s of wall time.
 struct CloudSourceConfig {
   std::string topic = "/points";
   CloudSliceConfig slice;
   double height_m = 0;
   double roll_rad = 0;
   double pitch_rad = 0;
+  bool use_tf_static_mount = true;
+  double mount_wait_s = 2.0;
 };
 
 struct NodeConfig {
