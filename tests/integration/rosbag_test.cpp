@@ -449,6 +449,15 @@ TEST(CloudRun, TheSlicedCloudIsThePlanarScanAndMapsTheRoomAsThePlanarRunDoes) {
   };
   EXPECT_LT(ate_of(sliced_metrics), 1.25 * ate_of(planar_metrics)) << sliced_metrics;
   EXPECT_LT(ate_of(sliced_metrics), 0.027) << sliced_metrics;  // 1.2 x the 0.022 m measured
+
+  // The recording replayed: its clouds go out on /points as recorded and are sliced again to the
+  // same trajectory.
+  std::vector<std::string> again_args{BinPath("ddslam"), "run", dir + "/cloud/run.mcap", "--out", dir + "/again"};
+  for (size_t i = 6; i < sliced_args.size(); ++i) again_args.push_back(sliced_args[i]);  // the --set pairs
+  ChildProcess again(again_args, {{"DDSLAM_DOMAIN_ID", "159"}});
+  ASSERT_EQ(again.WaitForExit(seconds(240)), 0) << again.output() << ReadText(dir + "/again/processes.log");
+  EXPECT_NE(again.output().find("point clouds from /points (751)"), std::string::npos) << again.output();
+  EXPECT_TRUE(ReadText(dir + "/again/trajectory.tum") == ReadText(dir + "/cloud/trajectory.tum"));
   std::filesystem::remove_all(dir);
 }
 

@@ -206,6 +206,7 @@ bool Replayer::SendForwarded(const datasets::ForwardedRecord& f) {
     case Kind::kCompressedImage: return Forward(compressed_frames_, f, counts_.frames);
     case Kind::kCameraInfo: return Forward(frame_info_, f, info_sent);
     case Kind::kImu: return Forward(imu_, f, counts_.imu);
+    case Kind::kCloud: return Forward(clouds_, f, counts_.clouds);
   }
   return true;
 }

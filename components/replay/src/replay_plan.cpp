@@ -23,6 +23,7 @@ Streams StreamsOf(const datasets::Dataset& dataset) {
       s.compressed = s.compressed || f->kind == Kind::kCompressedImage;
       s.info = s.info || f->kind == Kind::kCameraInfo;
       s.imu = s.imu || f->kind == Kind::kImu;
+      s.clouds = s.clouds || f->kind == Kind::kCloud;
     }
     s.scans = s.scans || std::holds_alternative<datasets::LaserRecord>(r);
     s.odometry = s.odometry || std::holds_alternative<datasets::OdometryRecord>(r);

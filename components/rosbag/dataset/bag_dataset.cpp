@@ -24,6 +24,7 @@ constexpr const char* kImage = "sensor_msgs/msg/Image";
 constexpr const char* kCompressedImage = "sensor_msgs/msg/CompressedImage";
 constexpr const char* kCameraInfo = "sensor_msgs/msg/CameraInfo";
 constexpr const char* kImu = "sensor_msgs/msg/Imu";
+constexpr const char* kPointCloud2 = "sensor_msgs/msg/PointCloud2";
 
 // A recorded message kept for the second pass (after the topics are chosen).
 struct Kept {
@@ -100,7 +101,7 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
       }
       types[t.name] = t.type;
       if (t.type == kLaserScan || t.type == kOdometry || t.type == kTfMessage || t.type == kImage ||
-          t.type == kCompressedImage || t.type == kCameraInfo || t.type == kImu) {
+          t.type == kCompressedImage || t.type == kCameraInfo || t.type == kImu || t.type == kPointCloud2) {
         kept.push_back({t.name, t.type, std::make_shared<const std::vector<uint8_t>>(std::move(m->cdr)), index});
       } else {
         ++unused[t.name + " (" + t.type + ")"];
@@ -142,6 +143,8 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
   const std::string info_topic =
       image_topic.empty() ? "" : ChooseTopic(types, kCameraInfo, "", {"/camera/camera_info"}, path);
   const std::string imu_topic = ChooseTopic(types, kImu, "", {"/imu", "/imu/data", "/imu_data"}, path);
+  const std::string cloud_topic =
+      ChooseTopic(types, kPointCloud2, "", {"/points", "/velodyne_points", "/points_raw"}, path);
 
   // Static transforms first (the mount), then the stream.
   std::map<std::string, std::pair<std::string, grid::Pose2>> parent_of;  // child -> (parent, pose)
@@ -162,7 +165,7 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
   };
   std::vector<std::pair<int, datasets::Record>> stream;  // (rank at equal stamps, record)
   std::string laser_frame, odom_frame, base_frame;
-  size_t scans = 0, odometry = 0, images = 0, imu = 0;
+  size_t scans = 0, odometry = 0, images = 0, imu = 0, clouds = 0;
   for (const Kept& m : kept) {
     if (m.topic == scan_topic) {
       sensor_msgs::msg::dds_::LaserScan_ msg;
@@ -179,6 +182,11 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
       }
       stream.emplace_back(0, forward(msgs::ToSeconds(msg.header().stamp()), Kind::kOdometry, m));
       ++odometry;
+    } else if (!cloud_topic.empty() && m.topic == cloud_topic) {
+      sensor_msgs::msg::dds_::PointCloud2_ msg;
+      if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
+      stream.emplace_back(1, forward(msgs::ToSeconds(msg.header().stamp()), Kind::kCloud, m));
+      ++clouds;
     } else if (!imu_topic.empty() && m.topic == imu_topic) {
       sensor_msgs::msg::dds_::Imu_ msg;
       if (!Decode(m, msg, path, d, options.skip_bad_messages)) continue;
@@ -249,6 +257,8 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
                  (odometry_from_tf ? "/tf " + d.frames.odom + " -> " + d.frames.base : odom_topic) + " (" +
                  std::to_string(odometry) + ")" +
                  (imu > 0 ? ", IMU from " + imu_topic + " (" + std::to_string(imu) + ")" : std::string()) +
+                 (clouds > 0 ? ", point clouds from " + cloud_topic + " (" + std::to_string(clouds) + ")"
+                             : std::string()) +
                  (images > 0 ? ", camera frames from " + image_topic + " (" + std::to_string(images) + ")" +
                                    (info_topic.empty() ? ", no camera_info topic" : " with " + info_topic)
                              : std::string()) +

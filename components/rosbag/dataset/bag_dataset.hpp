@@ -3,8 +3,9 @@
 // `ddslam replay` and `ddslam run`: laser scans, odometry (nav_msgs/Odometry, or the odom -> base transform on /tf),
 // camera frames with their camera_info, the recorded /tf_static, the laser's mount composed from it and the frame names
 // of the recording. Topics are chosen by type (the driver's topic first: /scan_raw, then /scan; /odom_raw, then /odom;
-// /camera/image_raw, then .../compressed; /imu, then /imu/data, /imu_data) unless named. Every message is checked
-// against its IDL; scans, odometry messages, IMU samples, frames and camera_info are then forwarded as their recorded
+// /camera/image_raw, then .../compressed; /imu, then /imu/data, /imu_data; /points, then /velodyne_points,
+// /points_raw) unless named. Every message is checked
+// against its IDL; scans, odometry messages, IMU samples, point clouds, frames and camera_info are then forwarded as their recorded
 // bytes (datasets::ForwardedRecord), in header-stamp order. Types ddslam has no IDL for are skipped and named.
 #include <optional>
 #include <string>

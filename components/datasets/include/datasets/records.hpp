@@ -80,7 +80,7 @@ struct ImuRecord {
 // A recorded message to publish as it was recorded (a rosbag2 recording's CDR bytes, already checked
 // against the IDL): what it is, and its header stamp.
 struct ForwardedRecord {
-  enum class Kind { kScan, kOdometry, kImage, kCompressedImage, kCameraInfo, kImu };
+  enum class Kind { kScan, kOdometry, kImage, kCompressedImage, kCameraInfo, kImu, kCloud };
   double stamp_s = 0;
   Kind kind = Kind::kScan;
   std::shared_ptr<const std::vector<uint8_t>> cdr;
