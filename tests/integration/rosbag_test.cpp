@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "child_process.hpp"
+#include "grid/map_io.hpp"
 #include "nav_msgs.h"
 #include "rosbag/bag_reader.hpp"
 #include "rosbag/mcap_reader.hpp"
@@ -391,11 +392,37 @@ TEST(Ros1BagRun, TheTurtleBot3RecordingMapsAndEndsWhereItsOdometryEnds) {
   std::filesystem::remove_all(dir);
 }
 
+// The share of map a's occupied cells with an occupied cell of map b within one cell (the same
+// world frame): how well a's walls lie on b's.
+double WallAgreement(const grid::OccupancyMap& a, const grid::OccupancyMap& b) {
+  const auto occupied = [](const grid::OccupancyMap& m, int x, int y) {
+    return x >= 0 && y >= 0 && x < m.width && y < m.height && m.data[static_cast<size_t>(y) * m.width + x] >= 65;
+  };
+  size_t walls = 0, matched = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (!occupied(a, x, y)) continue;
+      ++walls;
+      const int bx =
+          static_cast<int>(std::floor((a.origin.x_m + (x + 0.5) * a.resolution_m - b.origin.x_m) / b.resolution_m));
+      const int by =
+          static_cast<int>(std::floor((a.origin.y_m + (y + 0.5) * a.resolution_m - b.origin.y_m) / b.resolution_m));
+      bool near = false;
+      for (int dy = -1; dy <= 1 && !near; ++dy)
+        for (int dx = -1; dx <= 1 && !near; ++dx) near = occupied(b, bx + dx, by + dy);
+      matched += near;
+    }
+  }
+  return walls > 0 ? static_cast<double>(matched) / static_cast<double>(walls) : 0.0;
+}
+
 // A 16-ring 3D lidar (config/sim/room_cloud.yaml: each scan also as an organised cloud on /points)
 // through lidar_ingest's slice (`source: cloud`, the band +-0.15 m, the planar laser's beam layout):
 // every sliced scan on /scan is the simulator's planar scan of the same stamp (read back from the
 // run's recording), and the map and trajectory match the planar run's (measured: ATE 0.022 m sliced,
-// 0.027 m planar; the matcher's random walk diverges on the last float digits, 0.015 m between them).
+// 0.027 m planar; the matcher's random walk diverges on the last float digits, 0.015 m between them;
+// the walls: 98.2 % of the sliced map's occupied cells within a cell of the planar map's, 99.0 % the
+// other way). Its recording, replayed, slices to the same trajectory.
 TEST(CloudRun, TheSlicedCloudIsThePlanarScanAndMapsTheRoomAsThePlanarRunDoes) {
   const std::string dir = MakeTempDir("ddslam_cloud_run");
   const std::string world = SourcePath("config/sim/room_cloud.yaml");
@@ -449,6 +476,15 @@ TEST(CloudRun, TheSlicedCloudIsThePlanarScanAndMapsTheRoomAsThePlanarRunDoes) {
   };
   EXPECT_LT(ate_of(sliced_metrics), 1.25 * ate_of(planar_metrics)) << sliced_metrics;
   EXPECT_LT(ate_of(sliced_metrics), 0.027) << sliced_metrics;  // 1.2 x the 0.022 m measured
+  // The maps' walls lie on each other: each map's occupied cells have the other's within one cell.
+  const grid::OccupancyMap planar_map = grid::LoadMap(dir + "/planar/map.yaml");
+  const grid::OccupancyMap sliced_map = grid::LoadMap(dir + "/cloud/map.yaml");
+  const double sliced_on_planar = WallAgreement(sliced_map, planar_map);
+  const double planar_on_sliced = WallAgreement(planar_map, sliced_map);
+  std::printf("walls: %.4f of the sliced map's on the planar map's, %.4f the other way\n", sliced_on_planar,
+              planar_on_sliced);
+  EXPECT_GT(sliced_on_planar, 0.95);
+  EXPECT_GT(planar_on_sliced, 0.95);
 
   // The recording replayed: its clouds go out on /points as recorded and are sliced again to the
   // same trajectory.

@@ -253,20 +253,20 @@ datasets::Dataset ReadBagDataset(const std::string& path, const BagDatasetOption
     throw datasets::DatasetError(path + ": the recording's /tf_static gives " + d.frames.base + " -> " +
                                  d.frames.laser + "; a laser mount is for recordings without one");
   d.laser_mount = connected ? mount : options.laser_mount.value_or(grid::Pose2{});
-  AddNote(d, "rosbag2: scans from " + scan_topic + " (" + std::to_string(scans) + "), odometry from " +
-                 (odometry_from_tf ? "/tf " + d.frames.odom + " -> " + d.frames.base : odom_topic) + " (" +
-                 std::to_string(odometry) + ")" +
-                 (imu > 0 ? ", IMU from " + imu_topic + " (" + std::to_string(imu) + ")" : std::string()) +
-                 (clouds > 0 ? ", point clouds from " + cloud_topic + " (" + std::to_string(clouds) + ")"
-                             : std::string()) +
-                 (images > 0 ? ", camera frames from " + image_topic + " (" + std::to_string(images) + ")" +
-                                   (info_topic.empty() ? ", no camera_info topic" : " with " + info_topic)
-                             : std::string()) +
-                 (connected             ? ""
-                  : options.laser_mount ? "; the laser mount as given (no /tf_static chain " + d.frames.base + " -> " +
-                                              d.frames.laser + ")"
-                                        : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
-                                              ": the laser is taken to sit on the base"));
+  AddNote(
+      d, "rosbag2: scans from " + scan_topic + " (" + std::to_string(scans) + "), odometry from " +
+             (odometry_from_tf ? "/tf " + d.frames.odom + " -> " + d.frames.base : odom_topic) + " (" +
+             std::to_string(odometry) + ")" +
+             (imu > 0 ? ", IMU from " + imu_topic + " (" + std::to_string(imu) + ")" : std::string()) +
+             (clouds > 0 ? ", point clouds from " + cloud_topic + " (" + std::to_string(clouds) + ")" : std::string()) +
+             (images > 0 ? ", camera frames from " + image_topic + " (" + std::to_string(images) + ")" +
+                               (info_topic.empty() ? ", no camera_info topic" : " with " + info_topic)
+                         : std::string()) +
+             (connected ? ""
+              : options.laser_mount
+                  ? "; the laser mount as given (no /tf_static chain " + d.frames.base + " -> " + d.frames.laser + ")"
+                  : "; no /tf_static chain " + d.frames.base + " -> " + d.frames.laser +
+                        ": the laser is taken to sit on the base"));
   if (odometry == 0)
     AddNote(d, "no odometry (no nav_msgs/msg/Odometry topic, no " + d.frames.odom + " -> " + d.frames.base +
                    " on /tf): scans alone");

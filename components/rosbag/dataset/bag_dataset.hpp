@@ -5,8 +5,9 @@
 // of the recording. Topics are chosen by type (the driver's topic first: /scan_raw, then /scan; /odom_raw, then /odom;
 // /camera/image_raw, then .../compressed; /imu, then /imu/data, /imu_data; /points, then /velodyne_points,
 // /points_raw) unless named. Every message is checked
-// against its IDL; scans, odometry messages, IMU samples, point clouds, frames and camera_info are then forwarded as their recorded
-// bytes (datasets::ForwardedRecord), in header-stamp order. Types ddslam has no IDL for are skipped and named.
+// against its IDL; scans, odometry messages, IMU samples, point clouds, frames and camera_info are then forwarded as
+// their recorded bytes (datasets::ForwardedRecord), in header-stamp order. Types ddslam has no IDL for are skipped and
+// named.
 #include <optional>
 #include <string>
 
