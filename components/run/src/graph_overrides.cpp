@@ -12,6 +12,19 @@ int ChooseDomain(const RunOptions& o, const char* domain_env, int pid) {
   return domain_env != nullptr ? std::atoi(domain_env) : 101 + pid % 120;
 }
 
+std::string SetValue(const std::vector<std::string>& sets, const std::string& key) {
+  std::string value;
+  const auto trim = [](std::string text) {
+    const auto first = text.find_first_not_of(" \t'\""), last = text.find_last_not_of(" \t'\"");
+    return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+  };
+  for (const std::string& set : sets) {
+    const auto equals = set.find('=');
+    if (equals != std::string::npos && trim(set.substr(0, equals)) == key) value = trim(set.substr(equals + 1));
+  }
+  return value;
+}
+
 std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummary& dataset, int domain) {
   const bool tinyslam = o.backend == "tinyslam";
   std::vector<std::string> overrides{"dataset=" + o.dataset,    "slam.backend=" + o.backend,
@@ -34,13 +47,11 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
   }
   // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
   // the laser mount included; with lidar_ingest slicing a 3D lidar's clouds, /points for /scan_raw.
-  const auto set = [&o](const char* assignment) {
-    return std::find(o.sets.begin(), o.sets.end(), assignment) != o.sets.end();
-  };
-  const std::string laser_topic = set("lidar_ingest.source=cloud") ? "/points" : "/scan_raw";
+  const std::string laser_topic = SetValue(o.sets, "lidar_ingest.source") == "cloud" ? "/points" : "/scan_raw";
   // An IMU in the data gives the heading: the odometry process fuses its gyro with the wheels, or with
   // no odometry tinyslam turns its constant-velocity prediction by it. Whoever reads it is waited for.
-  const bool imu_read = dataset.has_imu && (dataset.has_odometry ? !set("odometry.imu.use=off") : tinyslam);
+  const bool imu_read =
+      dataset.has_imu && (dataset.has_odometry ? SetValue(o.sets, "odometry.imu.use") != "off" : tinyslam);
   if (imu_read) overrides.push_back(dataset.has_odometry ? "odometry.imu.use=rate" : "tinyslam.motion.source=imu");
   // Lossless, an odometry sample waits for the IMU's samples up to its stamp however late they come
   // (at a replay's speed 0.25 s of wall time is many seconds of data); only an IMU that ended early

@@ -65,6 +65,20 @@ TEST(GraphOverrides, AnImuGivesTheOdometryItsHeadingOrTinyslamItsTurnAndIsWaited
   EXPECT_FALSE(Has(GraphOverrides(RunOptions{}, DatasetSummary{}, 150), "odometry.imu.use=rate"));
 }
 
+TEST(GraphOverrides, TheUsersSettingsAreReadByKeyTheLastWinning) {
+  EXPECT_EQ(SetValue({"lidar_ingest.source=cloud"}, "lidar_ingest.source"), "cloud");
+  EXPECT_EQ(SetValue({"lidar_ingest.source = 'cloud'", "x=1"}, "lidar_ingest.source"), "cloud");
+  EXPECT_EQ(SetValue({"lidar_ingest.source=cloud", "lidar_ingest.source=topic"}, "lidar_ingest.source"), "topic");
+  EXPECT_EQ(SetValue({"lidar_ingest.sources=cloud"}, "lidar_ingest.source"), "");
+  RunOptions o;
+  o.sets = {"lidar_ingest.source: cloud"};  // not an assignment: nothing to read
+  EXPECT_TRUE(
+      Has(GraphOverrides(o, DatasetSummary{}, 150), "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"));
+  o.sets = {"lidar_ingest.source=\"cloud\""};
+  EXPECT_TRUE(
+      Has(GraphOverrides(o, DatasetSummary{}, 150), "replay.wait_for=/points,/odom_raw,/joint_states,/tf_static"));
+}
+
 TEST(GraphOverrides, ALidarIngestSlicingCloudsIsWaitedForOnPoints) {
   RunOptions o;
   o.sets = {"lidar_ingest.source=cloud"};

@@ -13,6 +13,9 @@ namespace ddslam::run {
 // from the process id (101..220), so that runs side by side do not hear each other.
 int ChooseDomain(const RunOptions& o, const char* domain_env, int pid);
 
+// The value the last `key=value` of `sets` gives `key` (spaces and quotes around either trimmed), or "".
+std::string SetValue(const std::vector<std::string>& sets, const std::string& key);
+
 // The `--set`s for bringup/replay.yaml, the user's own last (they win).
 std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummary& dataset, int domain);
 
