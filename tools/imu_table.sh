@@ -8,14 +8,8 @@
 #   tools/imu_table.sh [OUT_DIR]     (default: a temporary directory, removed)
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$repo_root/tools/setup.sh" --processes >&2
-ddslam="${DDSLAM_BUILD_DIR:-$repo_root/build}/bin/ddslam"
-out="${1:-}"
-[ -n "$out" ] && mkdir -p "$out"
-if [ -z "$out" ]; then
-  out="$(mktemp -d)"
-  trap 'rm -rf "$out"' EXIT
-fi
+# shellcheck source=tools/lib/run_table.sh
+source "$repo_root/tools/lib/run_table.sh"
 # One number of a run's metrics.json: `entry.key`, or "nan" when the run has none.
 metric() {
   /usr/bin/python3 -c 'import json, sys

@@ -43,17 +43,28 @@ sensor_msgs::msg::dds_::PointCloud2_ ToMessage(const SyntheticCloud& cloud, int3
   return m;
 }
 
+// lidar_ingest slicing /points to the band 0.3 to 0.5 m at one degree, on the vendor and domain of
+// `v`, with the `sets` of the case.
+std::vector<std::string> CloudIngestArgs(const Vendors& v, const std::vector<std::string>& sets) {
+  std::vector<std::string> args{BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml")};
+  std::vector<std::string> all{"lidar_ingest.source=cloud",
+                               "lidar_ingest.cloud.min_height_m=0.3",
+                               "lidar_ingest.cloud.max_height_m=0.5",
+                               "lidar_ingest.cloud.angle_increment_rad=0.0174532925",
+                               "dds.vendor=" + v.slam,
+                               "dds.domain_id=" + std::to_string(v.domain)};
+  all.insert(all.end(), sets.begin(), sets.end());
+  for (const std::string& set : all) args.insert(args.end(), {"--set", set});
+  return args;
+}
+
 class CloudIngest : public ::testing::TestWithParam<Vendors> {};
 
 TEST_P(CloudIngest, ASixteenRingCloudBecomesTheRoomsPlanarScanAndABadDeclarationIsNamed) {
   const Vendors v = GetParam();
   // The sensor 0.4 m above base_link, 0.1 m ahead; the band 0.3 to 0.5 m keeps its +-1 degree rings.
-  ChildProcess ingest({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
-                       "lidar_ingest.source=cloud", "--set", "lidar_ingest.mount=[0.1, 0, 0]", "--set",
-                       "lidar_ingest.cloud.height_m=0.4", "--set", "lidar_ingest.cloud.min_height_m=0.3", "--set",
-                       "lidar_ingest.cloud.max_height_m=0.5", "--set",
-                       "lidar_ingest.cloud.angle_increment_rad=0.0174532925", "--set", "dds.vendor=" + v.slam, "--set",
-                       "dds.domain_id=" + std::to_string(v.domain)});
+  ChildProcess ingest(CloudIngestArgs(v, {"lidar_ingest.mount=[0.1, 0, 0]", "lidar_ingest.cloud.height_m=0.4",
+                                          "lidar_ingest.cloud.use_tf_static_mount=false"}));
   ASSERT_NE(ingest.WaitForLine("slicing /points", seconds(20)), "") << ingest.output();
 
   transport::Node node(TestTransport(v));
@@ -109,12 +120,7 @@ TEST_P(CloudIngest, ASixteenRingCloudBecomesTheRoomsPlanarScanAndABadDeclaration
 // would leave the far walls' returns 0.4 m out of the band.
 TEST(CloudIngestTfStatic, TheSensorsMountComesFromTheRobotsStaticTransforms) {
   const Vendors v{"cyclonedds", "cyclonedds", 136};
-  ChildProcess ingest({BinPath("lidar_ingest"), "--config", SourcePath("config/lidar_ingest.yaml"), "--set",
-                       "lidar_ingest.source=cloud", "--set", "lidar_ingest.publish_mount=false", "--set",
-                       "lidar_ingest.cloud.min_height_m=0.3", "--set", "lidar_ingest.cloud.max_height_m=0.5", "--set",
-                       "lidar_ingest.cloud.angle_increment_rad=0.0174532925", "--set",
-                       "lidar_ingest.cloud.mount_wait_s=30", "--set", "dds.vendor=" + v.slam, "--set",
-                       "dds.domain_id=" + std::to_string(v.domain)});
+  ChildProcess ingest(CloudIngestArgs(v, {"lidar_ingest.publish_mount=false", "lidar_ingest.cloud.mount_wait_s=30"}));
   ASSERT_NE(ingest.WaitForLine("slicing /points", seconds(20)), "") << ingest.output();
   transport::Node node(TestTransport(v));
   std::vector<sensor_msgs::msg::dds_::LaserScan_> scans;
