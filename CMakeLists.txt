@@ -18,6 +18,11 @@ option(BUILD_TESTING "Build the unit, integration and end-to-end tests" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark programs and benchmark tools" ON)
 option(DDSLAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DDSLAM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan + UBSan; see tools/fuzz.sh)" OFF)
+# The component libraries and processes compile as unity sources (a target's files in batches of 8):
+# the DDS, Eigen and OpenCV headers are parsed once a batch instead of once a file, which cuts the
+# first command's build by a quarter (docs/performance.md). The tests compile file by file. The
+# transport library stays file by file (Cyclone's C macros clash with Fast DDS's C++ headers).
+option(DDSLAM_UNITY_BUILD "Compile the component libraries and processes as unity sources" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(DdslamWarnings)

@@ -10,7 +10,8 @@ function(ddslam_add_library name)
   # The headers' directory in the tree; an installed library's are under include/ (DdslamInstall.cmake).
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INCLUDE_DIR}>
                                             $<INSTALL_INTERFACE:include>)
-  set_target_properties(${name} PROPERTIES DDSLAM_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INCLUDE_DIR})
+  set_target_properties(${name} PROPERTIES DDSLAM_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INCLUDE_DIR}
+                                           UNITY_BUILD ${DDSLAM_UNITY_BUILD})
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   ddslam_set_warnings(${name})
 endfunction()
@@ -19,6 +20,7 @@ endfunction()
 function(ddslam_add_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${DDSLAM_UNITY_BUILD})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS})
   ddslam_set_warnings(${name})
 endfunction()

@@ -18,6 +18,8 @@ ddslam_add_library(ddslam_transport
     src/fastdds_backend.cpp
   PUBLIC_DEPS ddslam_msgs ddslam_log ddslam_idl_sources ddslam_dds_profiles fastcdr
   PRIVATE_DEPS fastrtps CycloneDDS::ddsc)
+# File by file: Cyclone's C headers define macros (PID_*) that break Fast DDS's headers in one unit.
+set_target_properties(ddslam_transport PROPERTIES UNITY_BUILD OFF)
 
 # Cyclone DDS's security plugins (Debian ships them in libddsc's private directory).
 find_path(DDSLAM_CYCLONE_SECURITY_DIR NAMES libdds_security_auth.so

@@ -7,8 +7,6 @@
 namespace ddslam::rosbag {
 namespace {
 
-constexpr int kMaxNesting = 32;
-
 // Checks the encapsulation header: XCDR1 little endian (00 01).
 const uint8_t* PlainCdr(const uint8_t* data, size_t size) {
   if (size < 4 || data[0] != 0x00 || data[1] != 0x01)
@@ -35,7 +33,7 @@ class ToRos1 {
   }
 
   void Message(const Ros1Type& type, int depth) {
-    if (depth > kMaxNesting) throw Ros1Error(type.full_name + ": nested deeper than 32");
+    if (depth > kRos1MaxNesting) throw Ros1Error(type.full_name + ": nested deeper than 32");
     for (const Ros1Field& field : type.fields) {
       const std::string what = type.full_name + "." + field.name;
       if (type.full_name == "std_msgs/Header" && field.name == "seq") {

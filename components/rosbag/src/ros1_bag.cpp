@@ -19,8 +19,6 @@ namespace {
 using ros1::Op;
 using ros1::Record;
 
-constexpr char kMagic[] = "#ROSBAG V2.0\n";
-constexpr size_t kMagicSize = sizeof(kMagic) - 1;
 constexpr uint32_t kMaxRecordHeaderBytes = 64u << 20;  // a connection's definition fits many times
 // rosbag closes a chunk at 768 KB; one message larger than that makes a chunk of its own (a 128-ring
 // cloud: about 10 MB). A bigger claim is refused before decompressing, so a bz2 bomb cannot grow.
@@ -105,15 +103,15 @@ std::string CodecName(const std::string& compression, const std::string& where) 
 class Ros1Bag : public BagReader {
  public:
   Ros1Bag(const std::string& path, const BagOptions& options) : file_(path), options_(options) {
-    uint8_t magic[kMagicSize];
-    file_.Read(0, magic, kMagicSize, path + ": shorter than a bag's first line");
-    if (std::memcmp(magic, kMagic, kMagicSize) != 0) {
-      throw BagError(path + ": '" + std::string(reinterpret_cast<char*>(magic), kMagicSize - 1) +
+    uint8_t magic[ros1::kMagicSize];
+    file_.Read(0, magic, ros1::kMagicSize, path + ": shorter than a bag's first line");
+    if (std::memcmp(magic, ros1::kMagic, ros1::kMagicSize) != 0) {
+      throw BagError(path + ": '" + std::string(reinterpret_cast<char*>(magic), ros1::kMagicSize - 1) +
                      "': not a ROS 1 bag of format 2.0 (rosbag reindex or rosbag fix writes one)");
     }
     std::vector<uint8_t> storage;
     uint64_t next = 0;
-    const Record header = file_.ReadRecord(kMagicSize, storage, next);
+    const Record header = file_.ReadRecord(ros1::kMagicSize, storage, next);
     if (header.op() != Op::kBagHeader) throw BagError(header.where + ": the first record is not the bag header");
     first_chunk_at_ = next;
     const uint64_t index_pos = header.U64("index_pos");

@@ -3,13 +3,13 @@
 
 #include <cstring>
 
+#include "ros1_records.hpp"
 #include "rosbag/chunk_codec.hpp"
 #include "rosbag/mcap_reader.hpp"
 
 namespace ddslam::rosbag {
 namespace {
 
-constexpr char kMagic[] = "#ROSBAG V2.0\n";
 constexpr size_t kBagHeaderRecordBytes = 4096;  // rosbag pads the bag header record to this
 
 void PutU32(std::vector<uint8_t>& out, uint32_t v) {
@@ -57,7 +57,7 @@ Ros1BagWriter::Ros1BagWriter(const std::string& path, const std::string& compres
   CodecOf(compression);
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) throw BagError(path + ": cannot be written");
-  out_.write(kMagic, sizeof(kMagic) - 1);
+  out_.write(ros1::kMagic, ros1::kMagicSize);
   out_.write(std::string(kBagHeaderRecordBytes, '\0').data(), kBagHeaderRecordBytes);  // filled in by Close()
 }
 
@@ -173,7 +173,7 @@ void Ros1BagWriter::Close() {
   const uint32_t padding = static_cast<uint32_t>(kBagHeaderRecordBytes - header.size() - 4);
   PutU32(header, padding);
   header.insert(header.end(), padding, ' ');
-  out_.seekp(static_cast<std::streamoff>(sizeof(kMagic) - 1));
+  out_.seekp(static_cast<std::streamoff>(ros1::kMagicSize));
   out_.write(reinterpret_cast<const char*>(header.data()), static_cast<std::streamsize>(header.size()));
   out_.close();
   if (!out_) throw BagError(path_ + ": could not be written in full");

@@ -8,8 +8,6 @@
 namespace ddslam::rosbag {
 namespace {
 
-constexpr int kMaxNesting = 32;  // deeper (or recursive) definitions are refused
-
 std::string Trim(const std::string& s) {
   const size_t first = s.find_first_not_of(" \t\r");
   if (first == std::string::npos) return "";
@@ -160,7 +158,7 @@ const Ros1Type* Ros1Definition::Find(const std::string& full_name) const {
 std::string Ros1Definition::Md5() const { return TypeMd5(main_name_, 0); }
 
 std::string Ros1Definition::TypeMd5(const std::string& full_name, int depth) const {
-  if (depth > kMaxNesting) throw Ros1Error(main_name_ + " definition: nested deeper than 32 (recursive?)");
+  if (depth > kRos1MaxNesting) throw Ros1Error(main_name_ + " definition: nested deeper than 32 (recursive?)");
   const Ros1Type& type = types_.at(full_name);
   std::string text;
   for (const Ros1Constant& c : type.constants) text += c.type + " " + c.name + "=" + c.value + "\n";

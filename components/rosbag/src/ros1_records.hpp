@@ -8,6 +8,10 @@
 
 namespace ddslam::rosbag::ros1 {
 
+// The file's first line.
+inline constexpr char kMagic[] = "#ROSBAG V2.0\n";
+inline constexpr size_t kMagicSize = sizeof(kMagic) - 1;
+
 // Record kinds (the header's "op" field).
 enum class Op : uint8_t {
   kMessageData = 0x02,

@@ -9,7 +9,6 @@
 namespace ddslam::rosbag {
 namespace {
 
-constexpr int kMaxNesting = 32;
 constexpr uint32_t kMaxItemsOfEmptyType = 1u << 16;  // T[] of a type that takes no bytes
 constexpr int64_t kNanosecondsPerSecond = 1000000000;
 
@@ -46,7 +45,7 @@ class Converter {
 
  private:
   void Message(const Ros1Type& type, int depth) {
-    if (depth > kMaxNesting) throw Ros1Error(type.full_name + ": nested deeper than 32");
+    if (depth > kRos1MaxNesting) throw Ros1Error(type.full_name + ": nested deeper than 32");
     for (const Ros1Field& field : type.fields) {
       const std::string what = type.full_name + "." + field.name;
       if (type.full_name == "std_msgs/Header" && field.name == "seq") {
@@ -127,7 +126,7 @@ class Converter {
     if (const size_t size = Ros1PrimitiveBytes(type); size > 0) return size;
     if (type == "string") return 4;
     if (type == "time" || type == "duration") return 8;
-    if (depth > kMaxNesting) return 0;
+    if (depth > kRos1MaxNesting) return 0;
     size_t total = 0;
     for (const Ros1Field& f : definition_.Find(type)->fields) {
       if (!f.is_array) {

@@ -13,6 +13,9 @@
 
 namespace ddslam::rosbag {
 
+// Message definitions (and messages) nested deeper than this are refused (a recursive definition).
+inline constexpr int kRos1MaxNesting = 32;
+
 // A malformed definition or message; what() names the type, field and byte offset.
 class Ros1Error : public std::runtime_error {
  public:
