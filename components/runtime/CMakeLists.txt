@@ -13,4 +13,5 @@ if(BUILD_TESTING)
   ddslam_add_gtest(runtime_transport_config_test SOURCES test/transport_config_test.cpp DEPS ddslam_runtime LABELS unit)
   ddslam_add_gtest(runtime_trajectory_record_test SOURCES test/trajectory_record_test.cpp
                    DEPS ddslam_trajectory_record LABELS unit)
+  ddslam_add_gtest(runtime_imu_check_test SOURCES test/imu_check_test.cpp DEPS ddslam_msg_conversions LABELS unit)
 endif()

@@ -54,9 +54,9 @@ LidarIngestNode::LidarIngestNode(const NodeConfig& config, transport::Node& node
                                                                 {v.x(), v.y(), v.z()}, {q.w(), q.x(), q.y(), q.z()});
               if (!problem.empty()) bad_input_.Warn("/tf_static: ignored ", t.child_frame_id(), ": ", problem);
             }
-            ReleaseHeldClouds(false);
+            ReleaseHeldClouds();
           });
-      node.AddTimer(std::chrono::milliseconds(50), [this] { ReleaseHeldClouds(false); });
+      node.AddTimer(std::chrono::milliseconds(50), [this] { ReleaseHeldClouds(); });
     }
     LogInfo("slicing ", config.cloud.topic, " (heights ", config.cloud.slice.min_height_m, " to ",
             config.cloud.slice.max_height_m, " m on ", config.base_frame, ", ", SliceBeams(config.cloud.slice),
@@ -143,39 +143,41 @@ void LidarIngestNode::OnScan(const sensor_msgs::msg::dds_::LaserScan_& in) {
 }
 
 void LidarIngestNode::OnCloud(const sensor_msgs::msg::dds_::PointCloud2_& in) {
-  if (!config_.cloud.use_tf_static_mount || cloud_wait_over_) {
+  if (held_clouds_.empty()) {  // else behind the held ones, in order
     if (const std::optional<Mount3> mount = CloudMountFor(in.header().frame_id())) return SliceAndForward(in, *mount);
   }
   if (!first_cloud_wall_s_) first_cloud_wall_s_ = MonotonicSeconds();
   held_clouds_.push_back(in);
-  ReleaseHeldClouds(false);
+  ReleaseHeldClouds();
 }
 
 std::optional<Mount3> LidarIngestNode::CloudMountFor(const std::string& frame) {
-  std::optional<Mount3> mount;
-  if (config_.cloud.use_tf_static_mount) mount = tf_static_mounts_.MountOf(config_.base_frame, frame);
-  // A mount this process published itself is its configuration, not someone else's chain.
-  if (mount && !mount_from_tf_ && mount_published_) mount.reset();
-  if (!mount && config_.cloud.use_tf_static_mount && !cloud_wait_over_) return std::nullopt;  // still waiting
-  const bool from_tf = mount.has_value();
-  if (!mount_told_) {
-    mount_told_ = true;
-    mount_from_tf_ = from_tf;
-    const Mount3 m = mount.value_or(config_.CloudMount());
+  if (!mount_decided_) {  // once: /tf_static's chain when it is there, else (after the wait) the configuration
+    const std::optional<Mount3> chain =
+        config_.cloud.use_tf_static_mount ? tf_static_mounts_.MountOf(config_.base_frame, frame) : std::nullopt;
+    if (!chain && config_.cloud.use_tf_static_mount && !cloud_wait_over_) return std::nullopt;  // still waiting
+    mount_decided_ = true;
+    mount_from_tf_ = chain.has_value();
+    const Mount3 m = chain.value_or(config_.CloudMount());
     LogInfo("cloud mount ", config_.base_frame, " -> ", frame,
-            from_tf ? " from /tf_static: " : " configured (lidar_ingest.mount, cloud.height_m, roll_rad, pitch_rad): ",
+            mount_from_tf_ ? " from /tf_static: "
+                           : " configured (lidar_ingest.mount, cloud.height_m, roll_rad, pitch_rad): ",
             "x ", m.x_m, " y ", m.y_m, " z ", m.z_m, " m, roll ", m.roll_rad, " pitch ", m.pitch_rad, " yaw ",
             m.yaw_rad, " rad");
   }
-  return mount_from_tf_ && mount ? *mount : config_.CloudMount();
+  // The configured mount, once chosen, is never read back from /tf_static (where this process publishes it).
+  if (mount_from_tf_) {
+    if (const std::optional<Mount3> chain = tf_static_mounts_.MountOf(config_.base_frame, frame)) return chain;
+  }
+  return config_.CloudMount();
 }
 
-void LidarIngestNode::ReleaseHeldClouds(bool wait_over) {
+void LidarIngestNode::ReleaseHeldClouds() {
   if (held_clouds_.empty()) return;
   const std::string frame = held_clouds_.front().header().frame_id();
   const bool known = tf_static_mounts_.MountOf(config_.base_frame, frame).has_value();
   const bool waited =
-      MonotonicSeconds() - *first_cloud_wall_s_ >= config_.cloud.mount_wait_s || held_clouds_.size() > 100 || wait_over;
+      MonotonicSeconds() - *first_cloud_wall_s_ >= config_.cloud.mount_wait_s || held_clouds_.size() > 100;
   if (!known && !waited) return;
   if (!known) {
     LogWarn("no ", config_.base_frame, " -> ", frame, " on /tf_static within ", config_.cloud.mount_wait_s,

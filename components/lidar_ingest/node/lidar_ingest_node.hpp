@@ -32,8 +32,9 @@ class LidarIngestNode {
   // Slices one cloud on `mount` and forwards it.
   void SliceAndForward(const sensor_msgs::msg::dds_::PointCloud2_& in, const Mount3& mount);
   // The held clouds go out once their frame's mount is on /tf_static or the wait is over.
-  void ReleaseHeldClouds(bool wait_over);
-  // The cloud frame's mount: /tf_static's chain, else (mount_from_tf_ false) the configured one.
+  void ReleaseHeldClouds();
+  // The cloud frame's mount: /tf_static's chain, else the configured one (chosen once, at the first
+  // cloud, or when the wait for the chain is over); nullopt while still waiting.
   std::optional<Mount3> CloudMountFor(const std::string& frame);
   // Filters and publishes one scan; `driver_stamp` is the input message's, kept bit for bit.
   void Forward(const grid::LaserScan& scan, const std::string& frame,
@@ -54,8 +55,8 @@ class LidarIngestNode {
   std::deque<sensor_msgs::msg::dds_::PointCloud2_> held_clouds_;
   std::optional<double> first_cloud_wall_s_;
   bool cloud_wait_over_ = false;
-  bool mount_from_tf_ = false;  // the clouds' mount came from /tf_static (then it is not published here)
-  bool mount_told_ = false;
+  bool mount_decided_ = false;
+  bool mount_from_tf_ = false;       // the clouds' mount comes from /tf_static (then it is not published here)
   bool driver_timing_told_ = false;  // beam_timing.driver auto: the recognised driver said once
   std::unique_ptr<SerialPort> serial_;
   std::unique_ptr<SerialLidarProtocol> protocol_;

@@ -102,13 +102,10 @@ void OdometryNode::OnJointStates(const sensor_msgs::msg::dds_::JointState_& in) 
 
 void OdometryNode::OnImu(const sensor_msgs::msg::dds_::Imu_& in) {
   const bool orientation = config_.imu_use == ImuUse::kOrientation;
-  // ROS convention: covariance[0] -1 marks the field as not provided.
-  if (orientation && in.orientation_covariance()[0] == -1.0)
-    return Drop(config_.imu_topic, "no orientation (orientation_covariance[0] is -1; imu.use: rate reads the gyro)");
-  if (!orientation && in.angular_velocity_covariance()[0] == -1.0)
-    return Drop(config_.imu_topic, "no angular velocity (angular_velocity_covariance[0] is -1)");
-  const auto& q = in.orientation();
-  const double yaw_rad = orientation ? msgs::YawOf(q) : 0.0;
+  if (const std::string problem = msgs::CheckImu(in, orientation); !problem.empty()) {
+    return Drop(config_.imu_topic, problem);
+  }
+  const double yaw_rad = orientation ? msgs::YawOf(in.orientation()) : 0.0;
   const std::string problem = fusion_->AddImu(msgs::ToSeconds(in.header().stamp()), in.angular_velocity().z(), yaw_rad);
   if (!problem.empty()) return Drop(config_.imu_topic, problem);
   EmitFused(fusion_->Ready(MonotonicSeconds()));

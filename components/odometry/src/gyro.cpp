@@ -30,6 +30,11 @@ const keys::KeySet<GyroConfig>& GyroKeys() {
   return keys;
 }
 
+grid::Pose2 TurnedStep(const grid::Pose2& step, double turn_rad) {
+  const double bend = 0.5 * (turn_rad - step.yaw_rad), c = std::cos(bend), s = std::sin(bend);
+  return {c * step.x_m - s * step.y_m, s * step.x_m + c * step.y_m, grid::WrapAngle(turn_rad)};
+}
+
 std::string GyroIntegrator::Check(double stamp_s, double value) const {
   if (!std::isfinite(stamp_s) || !std::isfinite(value)) return "gyro sample not finite";
   if (!samples_.empty() && !(stamp_s > samples_.back().stamp_s)) return "gyro stamp not after the previous one";

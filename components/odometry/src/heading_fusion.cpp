@@ -52,9 +52,7 @@ OdometryEstimate HeadingFusion::Fuse(const OdometryEstimate& wheels) {
       turn_rad = step.yaw_rad;
       ++uncovered_;
     }
-    // (G1): the chord bent by the gyro's turn in place of the wheels'.
-    const double bend = 0.5 * (turn_rad - step.yaw_rad), c = std::cos(bend), s = std::sin(bend);
-    fused_ = grid::Compose(fused_, {c * step.x_m - s * step.y_m, s * step.x_m + c * step.y_m, turn_rad});
+    fused_ = grid::Compose(fused_, TurnedStep(step, turn_rad));  // (G1)
     fused.angular_radps = dt_s > 0 ? turn_rad / dt_s : 0.0;
   }
   fused.pose = fused_;

@@ -123,6 +123,26 @@ std::array<double, 9> PlanarCovariance(const geometry_msgs::msg::dds_::PoseWithC
   return planar;
 }
 
+std::string CheckImu(const sensor_msgs::msg::dds_::Imu_& imu, bool orientation) {
+  if (auto problem = CheckFrameId(imu.header().frame_id(), "header.frame_id", true); !problem.empty()) return problem;
+  if (orientation) {
+    if (imu.orientation_covariance()[0] == -1.0) return "no orientation (orientation_covariance[0] is -1)";
+    const auto& q = imu.orientation();
+    for (double v : {q.x(), q.y(), q.z(), q.w()}) {
+      if (!std::isfinite(v)) return "orientation has a NaN or infinite component";
+    }
+    const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
+    if (std::abs(norm - 1.0) > 1e-3) return "orientation is not a unit quaternion (norm " + std::to_string(norm) + ")";
+    return "";
+  }
+  if (imu.angular_velocity_covariance()[0] == -1.0) return "no angular velocity (angular_velocity_covariance[0] is -1)";
+  const auto& w = imu.angular_velocity();
+  for (double v : {w.x(), w.y(), w.z()}) {
+    if (!std::isfinite(v)) return "angular velocity has a NaN or infinite component";
+  }
+  return "";
+}
+
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom) {
   if (auto problem = CheckFrameId(odom.header().frame_id(), "header.frame_id", false); !problem.empty()) {
     return problem;

@@ -289,12 +289,9 @@ void TinySlamNode::OnOdometry(const nav_msgs::msg::dds_::Odometry_& msg) {
 }
 
 void TinySlamNode::OnImu(const sensor_msgs::msg::dds_::Imu_& msg) {
-  if (msg.angular_velocity_covariance()[0] == -1.0) {  // ROS: -1 marks the field as not provided
-    bad_input_.Warn(config_.imu_topic, ": dropped an IMU sample: no angular velocity");
-    return;
-  }
   const double stamp_s = msgs::ToSeconds(msg.header().stamp());
-  const std::string problem = slam_.AddGyroRate(stamp_s, msg.angular_velocity().z());
+  std::string problem = msgs::CheckImu(msg, false);
+  if (problem.empty()) problem = slam_.AddGyroRate(stamp_s, msg.angular_velocity().z());
   if (!problem.empty()) {
     bad_input_.Warn(config_.imu_topic, ": dropped an IMU sample: ", problem);
     return;

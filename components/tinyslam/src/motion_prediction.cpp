@@ -113,9 +113,7 @@ MotionPrior WithGyroTurn(const MotionPrior& prior, const odometry::GyroIntegrato
   const std::optional<double> turn_rad = gyro.TurnBetween(from_s, to_s);
   if (!turn_rad) return prior;
   MotionPrior turned = prior;
-  const grid::Pose2& u = prior.step;
-  const double bend = 0.5 * (*turn_rad - u.yaw_rad), c = std::cos(bend), s = std::sin(bend);
-  turned.step = {c * u.x_m - s * u.y_m, s * u.x_m + c * u.y_m, grid::WrapAngle(*turn_rad)};
+  turned.step = odometry::TurnedStep(prior.step, *turn_rad);
   turned.covariance(2, 2) = config.gyro_yaw_sigma_rad * config.gyro_yaw_sigma_rad;
   return turned;
 }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "grid/geometry.hpp"
 #include "keys/key_set.hpp"
 
 namespace ddslam::odometry {
@@ -27,6 +28,11 @@ struct GyroConfig {
   // Still spans this much older weigh e^-1 as much in the bias.
   double bias_time_constant_s = 120.0;
 };
+
+// A step that turned step.yaw_rad, turned `turn_rad` instead (the gyro's): the same chord length,
+// bent by half the difference, (x, y) rotated by (turn - step.yaw) / 2 (heading_fusion.hpp, Eq. G1;
+// tinyslam's Eq. 5g).
+grid::Pose2 TurnedStep(const grid::Pose2& step, double turn_rad);
 
 // The keys of GyroConfig, declared once for every process that reads a gyro.
 const keys::KeySet<GyroConfig>& GyroKeys();

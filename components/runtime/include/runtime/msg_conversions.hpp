@@ -37,6 +37,10 @@ geometry_msgs::msg::dds_::Pose_ ToPose(const grid::Pose2& pose);
 std::string CheckLaserScan(const sensor_msgs::msg::dds_::LaserScan_& scan);
 // Empty if the odometry pose is finite with a unit quaternion; otherwise the reason.
 std::string CheckOdometry(const nav_msgs::msg::dds_::Odometry_& odom);
+// Empty if the IMU sample's field a reader takes is usable: the angular velocity finite and
+// provided, or (`orientation`) the orientation a finite unit quaternion and provided (REP 145: a
+// covariance[0] of -1 marks a field the IMU does not give); otherwise the reason.
+std::string CheckImu(const sensor_msgs::msg::dds_::Imu_& imu, bool orientation);
 // An initial pose (geometry_msgs/PoseWithCovarianceStamped, as rviz2's "2D Pose Estimate" and nav2
 // send it): empty if it can be used in `map_frame` (finite, with an orientation, in that frame),
 // else why not, naming `map_frame_key` (the config key that sets the frame).
