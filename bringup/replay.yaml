@@ -16,6 +16,7 @@ arguments:
   replay.image_topic: auto        # rosbag2 recordings: the camera topic (auto: Image, else CompressedImage)
   replay.wait_subscribers: "-1"   # subscribers each waited-for topic needs first (-1: 1 when lossless)
   replay.withhold_odometry: "false"  # true: the dataset's odometry is not sent (ddslam run --no-odometry)
+  replay.withhold_imu: "false"    # true: the dataset's IMU samples are not sent (ddslam run --no-imu)
   replay.laser_mount: dataset     # CARMEN / CoreSLAM logs: X,Y,YAW of the laser on base_link in place of the log's (ddslam eval mount)
   lidar.timing: auto              # the scans' beam timing: auto (the LDS-01 driver's when its scans are declared as it declares them) | declared | lds01_ros2 (config/lidar_timing/)
   vendor: cyclonedds              # DDS vendor of every process
@@ -60,6 +61,7 @@ processes:
       replay.wait_subscribers: $(replay.wait_subscribers)
       replay.laser_mount: $(replay.laser_mount)
       replay.withhold_odometry: $(replay.withhold_odometry)
+      replay.withhold_imu: $(replay.withhold_imu)
       replay.quiet: "true"
     required: false               # it ends with the dataset; the graph keeps running
     requires: [lidar_ingest, odometry, aruco, slam, map_server]
