@@ -19,6 +19,22 @@ namespace {
 
 using namespace ddslam;
 
+// association ml: what was associated (over every particle) and the final map's landmarks.
+std::string AssociationLine(const fastslam::FastSlam& slam, const eval::LandmarkResult& lm) {
+  const fastslam::AssociationStats& a = slam.association_stats();
+  if (a.associated + a.new_landmarks == 0) return "";
+  char line[320];
+  std::snprintf(
+      line, sizeof line,
+      "association: %llu sightings associated, %llu of them to a landmark of another id (%.2f %%), %llu new "
+      "landmarks, %llu removed; final map %zu landmarks, %zu paired, %zu unpaired\n",
+      static_cast<unsigned long long>(a.associated), static_cast<unsigned long long>(a.label_mismatches),
+      a.associated ? 100.0 * static_cast<double>(a.label_mismatches) / static_cast<double>(a.associated) : 0.0,
+      static_cast<unsigned long long>(a.new_landmarks), static_cast<unsigned long long>(a.removed_landmarks),
+      slam.best().landmarks.size(), lm.matched, lm.only_estimate);
+  return line;
+}
+
 int RunOffline(const fastslam::NodeConfig& config, const std::string& path, int robot, const std::string& tum) {
   datasets::DatasetOptions options;
   options.robot = robot;
@@ -52,13 +68,16 @@ int RunOffline(const fastslam::NodeConfig& config, const std::string& path, int 
     mapped[static_cast<int>(id)] = {e.mean.x(), e.mean.y()};
   });
   for (const auto& [id, p] : data.landmarks) reference[id] = p;
-  const auto lm = eval::EvaluateLandmarks(mapped, reference);
+  // association ml names its landmarks itself: paired by position after the trajectory's alignment.
+  const bool own_ids = config.core.association == fastslam::Association::kMaximumLikelihood;
+  const auto lm = own_ids ? eval::EvaluateLandmarksByPosition(mapped, reference, ate.alignment)
+                          : eval::EvaluateLandmarks(mapped, reference);
   std::sort(step_ms.begin(), step_ms.end());
   std::printf(
       "robot %d, %d particles, seed %llu: ATE %.3f m (dead reckoning %.3f m), landmarks %zu RMSE %.3f m, "
-      "resamples %zu, step median %.3f ms\n",
+      "resamples %zu, step median %.3f ms\n%s",
       robot, config.core.particles, static_cast<unsigned long long>(config.core.seed), ate.rmse_m, ate_dr.rmse_m,
-      lm.matched, lm.rmse_m, slam.resample_count(), step_ms[step_ms.size() / 2]);
+      lm.matched, lm.rmse_m, slam.resample_count(), step_ms[step_ms.size() / 2], AssociationLine(slam, lm).c_str());
   return 0;
 }
 

@@ -17,7 +17,8 @@ namespace ddslam {
 namespace {
 
 constexpr char kMagic[8] = {'D', 'D', 'S', 'L', 'A', 'M', 'C', 'K'};
-constexpr uint32_t kFormatVersion = 1;
+constexpr uint32_t kFormatVersion = 2;  // 2: fastslam's particles carry FastSLAM 2.0's motion covariance and
+                                        // their landmarks association ml's label and existence
 // Nothing a backend writes comes near this; a larger claim is a corrupt file, not an allocation.
 constexpr uint64_t kMaxPayloadBytes = uint64_t{8} << 30;
 

@@ -195,6 +195,41 @@ void LoadRobotImperfections(const ConfigSection& robot, const ConfigSection& imu
   imu.Get("orientation", u.orientation);
 }
 
+// A landmark id named as a key under `section` (`name`), which the world must hold.
+int WorldLandmark(const ConfigSection& section, const std::string& name, const SimulationConfig& c) {
+  char* end = nullptr;
+  const long id = std::strtol(name.c_str(), &end, 10);
+  if (end == name.c_str() || *end != '\0' || id < 0 || c.landmarks.count(static_cast<int>(id)) == 0)
+    section.Fail(name, "not a landmark of the world");
+  return static_cast<int>(id);
+}
+
+// `landmark_sensor:`'s ids as read (SightingIds): reported_id, misread_probability, id_aliases.
+void LoadSightingIds(const ConfigTree& tree, const ConfigSection& sightings, SimulationConfig& c) {
+  SightingIds& ids = c.sighting_ids;
+  sightings.GetInt("reported_id", ids.reported_id, -1, 1000000);
+  sightings.Get("misread_probability", ids.misread_probability, 0.0, 1.0);
+  const ConfigSection aliases = sightings.Sub("id_aliases");
+  for (const std::string& key : tree.KeysUnder("simulation.landmark_sensor.id_aliases")) {
+    const std::string name = key.substr(std::string("simulation.landmark_sensor.id_aliases.").size());
+    int carried = 0;
+    aliases.GetInt(name, carried, 0, 1000000);
+    ids.aliases[WorldLandmark(aliases, name, c)] = carried;
+  }
+}
+
+// `landmark_moves:` (id: [at_s, x_m, y_m]).
+void LoadLandmarkMoves(const ConfigTree& tree, const ConfigSection& s, SimulationConfig& c) {
+  const ConfigSection moves = s.Sub("landmark_moves");
+  for (const std::string& key : tree.KeysUnder("simulation.landmark_moves")) {
+    const std::string name = key.substr(std::string("simulation.landmark_moves.").size());
+    std::vector<double> move;
+    moves.Get(name, move);
+    if (move.size() != 3 || !(move[0] >= 0)) moves.Fail(name, "expected [at_s >= 0, x_m, y_m]");
+    c.landmark_moves[WorldLandmark(moves, name, c)] = {move[0], {move[1], move[2]}};
+  }
+}
+
 }  // namespace
 
 SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
@@ -258,6 +293,8 @@ SimulationConfig LoadSimulationConfig(const ConfigTree& tree) {
     c.landmarks[static_cast<int>(id)] = {xy[0], xy[1]};
     if (xy.size() == 3) c.markers.facing_rad[static_cast<int>(id)] = xy[2];
   }
+  LoadSightingIds(tree, sightings, c);
+  LoadLandmarkMoves(tree, s, c);
   LoadCamera(s, c);
   return c;
 }
@@ -426,9 +463,47 @@ class ImuModel {
 
 }  // namespace
 
+// The landmarks where they stand at a time (landmark_moves), and the ids the detector reads
+// (SightingIds), with a generator of their own.
+class MovingLandmarks {
+ public:
+  MovingLandmarks(const SimulationConfig& c, uint64_t seed) : c_(c), now_(c.landmarks), rng_(seed) {
+    for (const auto& [id, p] : c.landmarks) ids_.push_back(id);
+  }
+  const std::map<int, grid::Point2>& At(double t_s) {
+    for (const auto& [id, move] : c_.landmark_moves) {
+      if (t_s >= move.at_s) now_[id] = move.to;
+    }
+    return now_;
+  }
+  int IdRead(int id) {
+    const SightingIds& ids = c_.sighting_ids;
+    if (ids.reported_id >= 0) return ids.reported_id;
+    if (ids.misread_probability > 0 && ids_.size() > 1 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < ids.misread_probability) {
+      // Another landmark's id, uniformly.
+      const size_t pick = std::uniform_int_distribution<size_t>(0, ids_.size() - 2)(rng_);
+      const int other = ids_[pick] >= id ? ids_[pick + 1] : ids_[pick];
+      return Carried(other);
+    }
+    return Carried(id);
+  }
+
+ private:
+  int Carried(int id) const {
+    const auto alias = c_.sighting_ids.aliases.find(id);
+    return alias == c_.sighting_ids.aliases.end() ? id : alias->second;
+  }
+  const SimulationConfig& c_;
+  std::map<int, grid::Point2> now_;
+  std::vector<int> ids_;
+  std::mt19937_64 rng_;
+};
+
 SimulationOutput Simulate(const SimulationConfig& c) {
   SimulationOutput out;
   out.landmarks = c.landmarks;
+  for (const auto& [id, move] : c.landmark_moves) out.landmarks[id] = move.to;  // the truth: where they end
   std::mt19937_64 rng(c.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double dt_s = 1.0 / c.odometry_rate_hz;
@@ -468,6 +543,7 @@ SimulationOutput Simulate(const SimulationConfig& c) {
     return grid::Interpolate(pose, next, fraction);
   };
   SlipEvents slip(c.slip, c.seed ^ 0x736c69702121ull);
+  MovingLandmarks landmarks(c, c.seed ^ 0x69647321ull);
   ImuModel imu(c.imu, c.seed ^ 0x696d75212121ull, t0_s);
   double previous_v_mps = 0;
   // The laser's imperfections draw from a generator of their own, so a world without them keeps
@@ -510,13 +586,14 @@ SimulationOutput Simulate(const SimulationConfig& c) {
       next_sighting_s += 1.0 / c.landmark_rate_hz;
       LandmarkRecord seen;
       seen.stamp_s = stamp_s;
-      for (const auto& [id, p] : c.landmarks) {
+      for (const auto& [id, p] : landmarks.At(t_s)) {
         const double dx = p.x_m - truth.x_m, dy = p.y_m - truth.y_m, range = std::hypot(dx, dy);
         const double bearing = grid::WrapAngle(std::atan2(dy, dx) - truth.yaw_rad);
         if (range > c.sighting_range_max_m || std::abs(bearing) > c.sighting_fov_rad / 2 || range < 1e-6) continue;
         if (CastRay(c, {truth.x_m, truth.y_m}, std::atan2(dy, dx)) < range) continue;  // behind a wall
         seen.sightings.push_back({id, std::max(0.01, range + c.sighting_range_sigma_m * unit(rng)),
                                   grid::WrapAngle(bearing + c.sighting_bearing_sigma_rad * unit(rng))});
+        seen.sightings.back().id = landmarks.IdRead(id);
       }
       if (!seen.sightings.empty()) out.records.push_back(std::move(seen));
     }

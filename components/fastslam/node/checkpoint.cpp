@@ -72,6 +72,7 @@ std::vector<uint8_t> EncodeCheckpoint(const FastSlamCheckpoint& s, std::vector<u
   for (const Particle& p : s.particles) {
     PutPose(w, p.pose);
     w.Put(p.log_weight);
+    for (int i = 0; i < 9; ++i) w.Put(p.motion_covariance(i / 3, i % 3));
     w.Put<uint64_t>(p.landmarks.size());
     p.landmarks.ForEach([&](uint32_t id, const LandmarkEstimate& e) {
       w.Put(id);
@@ -79,6 +80,9 @@ std::vector<uint8_t> EncodeCheckpoint(const FastSlamCheckpoint& s, std::vector<u
       w.Put(e.mean.y());
       for (int i = 0; i < 4; ++i) w.Put(e.covariance(i / 2, i % 2));
       w.Put(e.observations);
+      w.Put(e.label);
+      w.Put(e.label_votes);
+      w.Put(e.existence);
     });
   }
   w.Put<int32_t>(s.grid_tiles_per_side);
@@ -109,14 +113,16 @@ FastSlamCheckpoint DecodeCheckpoint(const std::vector<uint8_t>& payload, const s
   s.progress.neff = r.Get<double>("effective sample size");
   s.progress.rng_state = r.GetString("random generator");
   const uint64_t particles = r.Get<uint64_t>("particle count");
-  if (particles > r.remaining() / 40) r.Fail("particles", "claims " + std::to_string(particles));
+  if (particles > r.remaining() / 112) r.Fail("particles", "claims " + std::to_string(particles));
   s.particles.resize(particles);
   for (Particle& p : s.particles) {
     p.pose = GetPose(r, "particle pose");
     p.log_weight = r.Get<double>("particle weight");
     if (std::isnan(p.log_weight)) r.Fail("particle weight", "NaN");
+    for (int k = 0; k < 9; ++k) p.motion_covariance(k / 3, k % 3) = r.Get<double>("particle motion covariance");
+    if (!p.motion_covariance.allFinite()) r.Fail("particle motion covariance", "not finite");
     const uint64_t landmarks = r.Get<uint64_t>("landmark count");
-    if (landmarks > r.remaining() / 56) r.Fail("landmarks", "claims " + std::to_string(landmarks));
+    if (landmarks > r.remaining() / 68) r.Fail("landmarks", "claims " + std::to_string(landmarks));
     for (uint64_t i = 0; i < landmarks; ++i) {
       const uint32_t id = r.Get<uint32_t>("landmark id");
       LandmarkEstimate e;
@@ -124,6 +130,9 @@ FastSlamCheckpoint DecodeCheckpoint(const std::vector<uint8_t>& payload, const s
       e.mean.y() = r.Get<double>("landmark mean");
       for (int k = 0; k < 4; ++k) e.covariance(k / 2, k % 2) = r.Get<double>("landmark covariance");
       e.observations = r.Get<uint32_t>("landmark observations");
+      e.label = r.Get<int32_t>("landmark label");
+      e.label_votes = r.Get<uint32_t>("landmark label votes");
+      e.existence = r.Get<int32_t>("landmark existence");
       if (!e.mean.allFinite() || !e.covariance.allFinite()) r.Fail("landmark", "not finite");
       p.landmarks.Set(id, e);
     }

@@ -125,6 +125,13 @@ class FastSlamNode::Impl {
     LogInfo("processed ", odometry_steps_, " odometry steps, ", observation_steps_, " observation sets and ",
             scan_steps_, " scans, rejected ", rejected_, "; ", slam_.best().landmarks.size(), " landmarks, ",
             slam_.resample_count(), " resamplings");
+    if (const AssociationStats& a = slam_.association_stats();
+        config_.core.association == Association::kMaximumLikelihood && !config_.localization) {
+      LogInfo("association ml (over every particle): ", a.associated, " sightings of mapped landmarks, ",
+              a.label_mismatches, " of them to a landmark labelled with another id, ", a.new_landmarks,
+              " new landmarks, ", a.removed_landmarks, " removed by their existence counters",
+              a.full_cells ? ", " + std::to_string(a.full_cells) + " dropped (their key cell was full)" : "");
+    }
     if (config_.localization) {
       LogInfo("localization: ", slam_.unknown_sightings(), " sightings of landmarks the map does not hold (ignored), ",
               reseeds_, " initial poses from ", config_.localize.initial_pose_topic, ", ", slam_.relocalisations(),

@@ -1,6 +1,8 @@
 // The FastSLAM parameters declared once: every range and rule here is what loading and Validate check.
 #include "fastslam/config_keys.hpp"
 
+#include <cmath>
+
 namespace ddslam::fastslam {
 
 using keys::Range;
@@ -33,11 +35,47 @@ const keys::KeySet<GridConfig>& GridKeys() {
   return keys;
 }
 
+const keys::KeySet<ExistenceConfig>& ExistenceKeys() {
+  using E = ExistenceConfig;
+  static const auto keys =
+      keys::KeySet<E>()
+          .Choice("mode", &E::mode, {{"auto", E::Mode::kAuto}, {"on", E::Mode::kOn}, {"off", E::Mode::kOff}},
+                  "Landmark existence counters: auto is on with association ml, off with known.")
+          .Number("max_count", &E::max_count, Range::Closed(1, 1000000), "",
+                  "The counter rises no further: a landmark gone leaves after this many misses.")
+          .Number("new_count", &E::new_count, Range::Closed(0, 1000000), "", "A new landmark's counter.")
+          .Number("range_m", &E::range_m, Range::Closed(0.0, 1e6), "m",
+                  "The sensor's range for 'expected in view'; 0: the largest range sighted so far.")
+          .Number("fov_rad", &E::fov_rad, Range::Closed(0.0, 2 * M_PI), "rad",
+                  "The sensor's field of view, symmetric; 0: the span of the bearings sighted so far.")
+          .Number("view_fraction", &E::view_fraction, Range::Closed(0.0, 1.0), "",
+                  "Only landmarks within this fraction of the range and the field of view are expected.")
+          .Require("new_count", "must be at most max_count", [](const E& e) { return e.new_count <= e.max_count; });
+  return keys;
+}
+
 const keys::KeySet<FastSlamConfig>& FastSlamKeys() {
   using F = FastSlamConfig;
   static const auto keys =
       keys::KeySet<F>()
           .Number("particles", &F::particles, Range::Closed(1, 1000000), "", "M, the number of particles.")
+          .Choice("association", &F::association,
+                  {{"known", Association::kKnown}, {"ml", Association::kMaximumLikelihood}},
+                  "known: a sighting is of the landmark its marker id names; ml: per particle, of the most likely "
+                  "landmark (ids a hint, id_weight).")
+          .Choice("proposal", &F::proposal, {{"fastslam1", Proposal::kFastSlam1}, {"fastslam2", Proposal::kFastSlam2}},
+                  "fastslam1: poses drawn from the motion model; fastslam2: from it conditioned on the sightings.")
+          .Number("new_landmark_mahalanobis2", &F::new_landmark_mahalanobis2, Range::Open(0.0, 1e6), "",
+                  "ml: p0, the new-landmark likelihood, is an innovation's at this squared Mahalanobis distance.")
+          .Number("id_weight", &F::id_weight, Range::Closed(0.0, 1.0), "",
+                  "ml: how much the marker id's likelihood counts; 0: ids ignored.")
+          .Number("id_error_probability", &F::id_error_probability, Range::Open(0.0, 0.5), "",
+                  "ml: the chance a sighting's id is misread.")
+          .Number("association_search_radius_m", &F::association_search_radius_m, Range::Open(0.0, 1e4), "m",
+                  "ml: candidates lie within this of where a sighting puts its landmark.")
+          .Number("association_cell_m", &F::association_cell_m, Range::Closed(0.01, 1e4), "m",
+                  "ml: the cells of the landmarks' keys (landmark ids on /landmark_map are cell and slot).")
+          .Section("existence", &F::existence, ExistenceKeys())
           .Numbers("alphas", &F::alphas, Range::AtLeast(0.0), "",
                    "sample_motion_model_odometry: rot<-rot, rot<-trans, trans<-trans, trans<-rot (paper Eqs. 8-17).")
           .Number("range_variance_m2", &F::range_variance_m2, Range::Closed(1e-12, 1e6), "m^2", "Q: range variance.")

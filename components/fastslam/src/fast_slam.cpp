@@ -12,7 +12,11 @@
 namespace ddslam::fastslam {
 
 FastSlam::FastSlam(const FastSlamConfig& config)
-    : config_(config), rng_(config.seed), particles_(static_cast<size_t>(config.particles)) {
+    : config_(config),
+      keys_(config.association_cell_m),
+      reach_(config.existence),
+      rng_(config.seed),
+      particles_(static_cast<size_t>(config.particles)) {
   config_.Validate();
   Q_ << config.range_variance_m2, 0, 0, config.bearing_variance_rad2;
   neff_ = static_cast<double>(particles_.size());
@@ -125,7 +129,14 @@ void FastSlam::DrawOnSighting(const Observation& z, const LandmarkEstimate& land
 }
 
 void FastSlam::Predict(const grid::Pose2& odom_pose) {
-  if (last_odom_) {
+  if (last_odom_ && config_.proposal == Proposal::kFastSlam2 && !localizing_) {
+    for (auto& p : particles_) {
+      PoseGaussian g{p.pose, p.motion_covariance};  // drawn at the next observations (FastSLAM 2.0)
+      PropagateMotion(g, *last_odom_, odom_pose, config_.alphas);
+      p.pose = g.mean;
+      p.motion_covariance = g.covariance;
+    }
+  } else if (last_odom_) {
     for (auto& p : particles_) p.pose = SampleMotionOdometry(p.pose, *last_odom_, odom_pose, config_.alphas, rng_);
   }
   last_odom_ = odom_pose;
@@ -138,7 +149,8 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
                                   ": range must be finite and > 0, bearing finite");
     }
   }
-  if (observations.empty()) return neff_;
+  // An empty frame tells the existence counters what was not seen; otherwise it changes nothing.
+  if (observations.empty() && !(UsesGeneralUpdate() && config_.existence_enabled())) return neff_;
   // Q per observation: the sighting's own covariance where it has one (and it is wanted).
   std::vector<Eigen::Matrix2d> noise(observations.size(), Q_);
   for (size_t k = 0; k < observations.size(); ++k) {
@@ -162,7 +174,12 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
   }
   // Localization: each sighting's smallest Mahalanobis distance over the particles.
   std::vector<double> best_mahalanobis2(observations.size(), INFINITY);
+  if (UsesGeneralUpdate()) {
+    for (const auto& z : observations) reach_.Observe(z);
+    for (auto& p : particles_) UpdateParticle(p, observations, noise);
+  }
   for (auto& p : particles_) {
+    if (UsesGeneralUpdate()) break;
     for (size_t k = 0; k < observations.size(); ++k) {
       const Observation& z = observations[k];
       const Eigen::Matrix2d& Q = noise[k];
@@ -250,6 +267,8 @@ grid::Pose2 FastSlam::MeanPose(Eigen::Matrix3d* covariance) const {
       const Eigen::Vector3d d(particles_[i].pose.x_m - mean.x_m, particles_[i].pose.y_m - mean.y_m,
                               grid::WrapAngle(particles_[i].pose.yaw_rad - mean.yaw_rad));
       *covariance += w[i] * d * d.transpose();
+      // FastSLAM 2.0: each particle is a Gaussian until its next draw.
+      if (config_.proposal == Proposal::kFastSlam2) *covariance += w[i] * particles_[i].motion_covariance;
     }
   }
   return mean;

@@ -101,19 +101,53 @@ void LandmarkMap::SetIn(Node*& slot, int level, uint32_t id, const LandmarkEstim
     slot = new Leaf(estimate);
     return;
   }
-  Inner* inner = nullptr;
-  if (slot == nullptr) {
-    inner = new Inner();
-  } else if (slot->refs == 1) {
-    inner = static_cast<Inner*>(slot);  // every node above is this map's alone too
-  } else {
-    inner = new Inner(*static_cast<Inner*>(slot));  // shared: copy, holding the same children
-    inner->refs = 1;
-    for (Node* c : inner->child) Retain(c);
-    Release(slot);
-  }
+  Inner* inner = slot == nullptr ? new Inner() : Own(slot);
   slot = inner;
   SetIn(inner->child[Digit(id, level)], level - 1, id, estimate, added);
+}
+
+LandmarkMap::Inner* LandmarkMap::Own(Node*& slot) {
+  if (slot->refs == 1) return static_cast<Inner*>(slot);  // every node above is this map's alone too
+  auto* inner = new Inner(*static_cast<Inner*>(slot));    // shared: copy, holding the same children
+  inner->refs = 1;
+  for (Node* c : inner->child) Retain(c);
+  Release(slot);
+  slot = inner;
+  return inner;
+}
+
+bool LandmarkMap::EraseIn(Node*& slot, int level, uint32_t id) {
+  if (slot == nullptr) return false;
+  if (level == 0) {
+    Release(slot);
+    slot = nullptr;
+    return true;
+  }
+  // Look before copying: a miss changes nothing.
+  const Node* child = static_cast<const Inner*>(slot)->child[Digit(id, level)];
+  if (child == nullptr) return false;
+  Inner* inner = Own(slot);
+  const bool erased = EraseIn(inner->child[Digit(id, level)], level - 1, id);
+  bool empty = true;
+  for (const Node* c : inner->child) empty = empty && c == nullptr;
+  if (empty) {
+    Release(slot);
+    slot = nullptr;
+  }
+  return erased;
+}
+
+bool LandmarkMap::Erase(uint32_t id) {
+  if (!Fits(id, depth_) || Find(id) == nullptr) return false;
+  EraseIn(root_, depth_, id);
+  --size_;
+  return true;
+}
+
+const LandmarkEstimate& LandmarkMap::EstimateOf(const Node* leaf) { return static_cast<const Leaf*>(leaf)->estimate; }
+
+const LandmarkMap::Node* LandmarkMap::ChildOf(const Node* inner, unsigned digit) {
+  return static_cast<const Inner*>(inner)->child[digit];
 }
 
 void LandmarkMap::Set(uint32_t id, const LandmarkEstimate& estimate) {

@@ -48,7 +48,8 @@ EkfUpdate UpdateLandmark(const grid::Pose2& x, const LandmarkEstimate& prior, co
   const Eigen::Matrix2d S_inverse = S.inverse();
   const Eigen::Matrix2d K = prior.covariance * H.transpose() * S_inverse;  // Eq. 2
   EkfUpdate out;
-  out.estimate.mean = prior.mean + K * nu;                                             // Eq. 3
+  out.estimate = prior;                     // what the filter keeps beside the EKF (label, existence) carries over
+  out.estimate.mean = prior.mean + K * nu;  // Eq. 3
   out.estimate.covariance = (Eigen::Matrix2d::Identity() - K * H) * prior.covariance;  // Eq. 4
   out.estimate.covariance = 0.5 * (out.estimate.covariance + out.estimate.covariance.transpose());
   out.estimate.observations = prior.observations + 1;

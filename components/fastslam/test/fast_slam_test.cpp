@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace ddslam::fastslam {
 namespace {
@@ -66,9 +67,13 @@ struct Laps {
   LandmarkMap landmarks;
   size_t resamples = 0;
 };
-Laps TwoLaps(uint64_t seed, double odom_sigma, std::array<double, 4> alphas) {
+// `tune` changes the filter's configuration; `one_id`: every sighting carries id 0.
+Laps TwoLaps(uint64_t seed, double odom_sigma, std::array<double, 4> alphas,
+             const std::function<void(FastSlamConfig&)>& tune = {}, bool one_id = false) {
   const double range_sigma = 0.05, bearing_sigma = 0.02;
-  FastSlam slam(Config(seed, range_sigma, bearing_sigma, alphas));
+  FastSlamConfig config = Config(seed, range_sigma, bearing_sigma, alphas);
+  if (tune) tune(config);
+  FastSlam slam(config);
   slam.set_initial_pose(TruePose(0));
   std::mt19937_64 rng(100 + seed);
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -80,7 +85,11 @@ Laps TwoLaps(uint64_t seed, double odom_sigma, std::array<double, 4> alphas) {
                                   motion.yaw_rad + 0.5 * odom_sigma * unit(rng)});
     }
     slam.Predict(odom);
-    slam.Update(Observe(TruePose(step), range_sigma, bearing_sigma, rng));
+    std::vector<Observation> z = Observe(TruePose(step), range_sigma, bearing_sigma, rng);
+    if (one_id) {
+      for (auto& o : z) o.id = 0;
+    }
+    slam.Update(z);
   }
   return {slam.best().pose, slam.best().landmarks, slam.resample_count()};
 }
@@ -341,6 +350,77 @@ TEST(FastSlamLocalization, AnEmptyMapOrABadSigmaIsRefused) {
   EXPECT_THROW(slam.StartLocalization(KnownMap(), TruePose(0), -0.1, 0.1, 1.0), std::invalid_argument);
   EXPECT_THROW(slam.StartLocalization(KnownMap(), grid::Pose2{NAN, 0, 0}, 0.1, 0.1, 1.0), std::invalid_argument);
   EXPECT_FALSE(slam.localizing());
+}
+
+// The nearest estimated landmark's distance from each true one.
+std::vector<double> DistancesToTruth(const LandmarkMap& map) {
+  std::vector<double> out;
+  for (const auto& truth : kLandmarks) {
+    double best = INFINITY;
+    map.ForEach([&](uint32_t, const LandmarkEstimate& e) { best = std::min(best, (e.mean - truth).norm()); });
+    out.push_back(best);
+  }
+  return out;
+}
+
+TEST(FastSlamUnknownAssociation, LandmarksThatAllLookAlikeAreToldApartByWhereTheyAre) {
+  // Every sighting carries id 0: known association folds the seven landmarks into one; ml maps
+  // each where it is (seeds 2 and 4 with one duplicate: 8), and the robot ends where it is, on every seed.
+  const auto ml = [](FastSlamConfig& c) { c.association = Association::kMaximumLikelihood; };
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Laps laps = TwoLaps(seed, 0.01, {0.005, 0.005, 0.005, 0.005}, ml, true);
+    EXPECT_GE(laps.landmarks.size(), kLandmarks.size());
+    EXPECT_LE(laps.landmarks.size(), kLandmarks.size() + 1);
+    for (double d : DistancesToTruth(laps.landmarks)) EXPECT_LT(d, 0.2);
+    const grid::Pose2 error = grid::Between(TruePose(126), laps.pose);
+    EXPECT_LT(std::hypot(error.x_m, error.y_m), 0.10);
+  }
+  const Laps known = TwoLaps(1, 0.01, {0.005, 0.005, 0.005, 0.005}, {}, true);
+  EXPECT_EQ(known.landmarks.size(), 1u);  // what trusting the ids does here
+}
+
+TEST(FastSlamUnknownAssociation, ASpuriousLandmarkLeavesTheMapAndTheRealOnesStay) {
+  // One sighting of a landmark that is not there, in the middle of the circle the robot drives:
+  // it is in view again and again, never seen, and its existence counter takes it out.
+  FastSlamConfig config = Config(2, 0.05, 0.02, {0.005, 0.005, 0.005, 0.005});
+  config.association = Association::kMaximumLikelihood;
+  FastSlam slam(config);
+  slam.set_initial_pose(TruePose(0));
+  std::mt19937_64 rng(2);
+  for (int step = 0; step <= 126; ++step) {
+    slam.Predict(TruePose(step));
+    std::vector<Observation> z = Observe(TruePose(step), 0.05, 0.02, rng);
+    if (step == 3) {
+      const Eigen::Vector2d ghost = PredictMeasurement(TruePose(step), {0.5, 0.5});
+      z.push_back({99, ghost(0), ghost(1), {}});
+    }
+    slam.Update(z);
+  }
+  EXPECT_EQ(slam.best().landmarks.size(), kLandmarks.size());
+  for (double d : DistancesToTruth(slam.best().landmarks)) EXPECT_LT(d, 0.15);
+  EXPECT_GE(slam.association_stats().removed_landmarks, static_cast<uint64_t>(config.particles));
+}
+
+TEST(FastSlam2, WithFewParticlesTheProposalEndsNearerThanTheMotionModel) {
+  // Odometry three times noisier than before and 5 particles: drawn from the motion model, most
+  // land where the odometry put them; conditioned on the sightings (FastSLAM 2.0), where the
+  // landmarks put them. The mean end error over 8 seeds: 0.168 m and 0.086 m measured.
+  const std::array<double, 4> alphas{0.05, 0.05, 0.05, 0.05};
+  double error1 = 0, error2 = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    const auto few = [](FastSlamConfig& c) { c.particles = 5; };
+    const auto fastslam2 = [](FastSlamConfig& c) {
+      c.particles = 5;
+      c.proposal = Proposal::kFastSlam2;
+    };
+    const grid::Pose2 e1 = grid::Between(TruePose(126), TwoLaps(seed, 0.03, alphas, few).pose);
+    const grid::Pose2 e2 = grid::Between(TruePose(126), TwoLaps(seed, 0.03, alphas, fastslam2).pose);
+    error1 += std::hypot(e1.x_m, e1.y_m) / 8;
+    error2 += std::hypot(e2.x_m, e2.y_m) / 8;
+  }
+  std::printf("5 particles, mean end error: FastSLAM 1.0 %.3f m, 2.0 %.3f m\n", error1, error2);
+  EXPECT_LT(error2, 0.67 * error1);
 }
 
 }  // namespace

@@ -74,5 +74,42 @@ TEST(LandmarkMap, AssignmentAndMovesKeepEveryMapIntact) {
   EXPECT_EQ(d.size(), 40u);
 }
 
+TEST(LandmarkMap, EraseRemovesOneLandmarkAndLeavesCopiesUntouched) {
+  LandmarkMap map;
+  for (uint32_t id = 0; id < 40; ++id) map.Set(id, At(id, 0));
+  const LandmarkMap copy = map;
+  EXPECT_TRUE(map.Erase(17));
+  EXPECT_FALSE(map.Erase(17));    // already gone
+  EXPECT_FALSE(map.Erase(4000));  // beyond the trie
+  EXPECT_EQ(map.size(), 39u);
+  EXPECT_EQ(map.Find(17), nullptr);
+  ASSERT_NE(map.Find(16), nullptr);
+  EXPECT_DOUBLE_EQ(map.Find(16)->mean.x(), 16);
+  ASSERT_NE(copy.Find(17), nullptr);  // the copy shared the path and still holds it
+  EXPECT_EQ(copy.size(), 40u);
+  EXPECT_GT(map.SharedNodesWith(copy), 0u);  // only the erased path was copied
+  for (uint32_t id = 0; id < 40; ++id) map.Erase(id);
+  EXPECT_EQ(map.size(), 0u);
+  EXPECT_EQ(map.NodeCount(), 0u);  // empty subtrees are freed
+  map.Set(3, At(1, 1));            // and the map is usable again
+  EXPECT_EQ(map.size(), 1u);
+}
+
+TEST(LandmarkMap, ARangeVisitsExactlyItsIdsInOrder) {
+  LandmarkMap map;
+  for (uint32_t id : {1u, 5u, 64u, 65u, 255u, 256u, 1000u, 70000u}) map.Set(id, At(id, 0));
+  std::vector<uint32_t> visited;
+  map.ForEachInRange(5, 256, [&](uint32_t id, const LandmarkEstimate& e) {
+    visited.push_back(id);
+    EXPECT_DOUBLE_EQ(e.mean.x(), id);
+  });
+  EXPECT_EQ(visited, (std::vector<uint32_t>{5, 64, 65, 255, 256}));
+  visited.clear();
+  map.ForEachInRange(2, 4, [&](uint32_t id, const LandmarkEstimate&) { visited.push_back(id); });
+  EXPECT_TRUE(visited.empty());
+  map.ForEachInRange(0, UINT32_MAX, [&](uint32_t id, const LandmarkEstimate&) { visited.push_back(id); });
+  EXPECT_EQ(visited.size(), map.size());
+}
+
 }  // namespace
 }  // namespace ddslam::fastslam

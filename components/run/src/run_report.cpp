@@ -128,6 +128,22 @@ struct Evaluation {
   double speedup = 0;
 };
 
+// The landmarks by id, or, when the estimate names its landmarks itself (fastslam.association: ml;
+// no two ids shared), paired by position after the trajectory's ATE alignment.
+std::optional<eval::LandmarkResult> ScoreLandmarks(const RunRecord& r, const Scores& scores) {
+  size_t shared = 0;
+  for (const auto& [id, p] : r.landmarks) shared += r.landmark_truth.count(id);
+  if (shared >= 2) return eval::EvaluateLandmarks(r.landmarks, r.landmark_truth);
+  try {
+    auto result = eval::EvaluateLandmarksByPosition(r.landmarks, r.landmark_truth,
+                                                    scores.ate ? scores.ate->alignment : grid::Pose2{});
+    result.by_position = true;
+    return result;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // nothing pairs: no landmark score (the report says none)
+  }
+}
+
 Evaluation Evaluate(const RunRecord& r, const std::vector<eval::Relation>& reference) {
   Evaluation e;
   e.scores = Score(r, r.trajectory, reference);
@@ -135,9 +151,7 @@ Evaluation Evaluate(const RunRecord& r, const std::vector<eval::Relation>& refer
   e.odometry = Score(r, r.odometry, reference);
   if (e.scores.ate) e.rpe = eval::EvaluateRpe(r.trajectory, r.ground_truth, 1.0);
   e.benchmark = eval::RecogniseBenchmark(reference);
-  if (!r.landmark_truth.empty() && r.landmarks.size() >= 2) {
-    e.landmarks = eval::EvaluateLandmarks(r.landmarks, r.landmark_truth);
-  }
+  if (!r.landmark_truth.empty() && r.landmarks.size() >= 2) e.landmarks = ScoreLandmarks(r, e.scores);
   e.p50_ms = grid::Percentile(r.update_times_s, 0.5) * 1e3;
   e.p95_ms = grid::Percentile(r.update_times_s, 0.95) * 1e3;
   e.p99_ms = grid::Percentile(r.update_times_s, 0.99) * 1e3;
@@ -200,7 +214,9 @@ std::string MetricsJson(const RunRecord& r, const Evaluation& e) {
     json << "]";
   }
   if (e.landmarks) {
-    json << ",\n  \"landmarks\": {\"matched\": " << e.landmarks->matched << ", \"rmse_m\": " << e.landmarks->rmse_m
+    json << ",\n  \"landmarks\": {\"paired_by\": \"" << (e.landmarks->by_position ? "position" : "id")
+         << "\", \"matched\": " << e.landmarks->matched << ", \"only_estimate\": " << e.landmarks->only_estimate
+         << ", \"only_reference\": " << e.landmarks->only_reference << ", \"rmse_m\": " << e.landmarks->rmse_m
          << ", \"sse_m2\": " << e.landmarks->sse_m2 << ", \"max_m\": " << e.landmarks->max_m << "}";
   }
   json << ",\n  \"parameters\": [";
@@ -266,7 +282,9 @@ std::string Summary(const RunRecord& r, const Evaluation& e) {
   RelationsSummary(r, e, summary);
   GroundTruthSummary(e, summary);
   if (e.landmarks) {
-    summary << "- landmarks: " << e.landmarks->matched << " matched, RMSE " << e.landmarks->rmse_m
+    summary << "- landmarks: " << e.landmarks->matched
+            << (e.landmarks->by_position ? " paired by position" : " matched") << " (" << e.landmarks->only_estimate
+            << " only estimated, " << e.landmarks->only_reference << " only in the truth), RMSE " << e.landmarks->rmse_m
             << " m after Kabsch alignment (SSE " << e.landmarks->sse_m2 << " m^2)\n";
   }
   if (e.scores.consistency) {

@@ -94,6 +94,20 @@ struct WheelSlip {
   double event_rate_radps = 0.5;
 };
 
+// What the landmark detector reads as a sighting's id: the worlds that break known association
+// (config/sim/association_*.yaml). Drawn from a generator of their own: worlds without them are unchanged.
+struct SightingIds {
+  int reported_id = -1;            // >= 0: every sighting carries this id (posts that all look alike)
+  std::map<int, int> aliases;      // landmark -> the id its marker carries (two markers printed with one id)
+  double misread_probability = 0;  // a sighting's id replaced by another landmark's, uniformly (blur)
+};
+
+// A landmark carried elsewhere during the run (a marker moved).
+struct LandmarkMove {
+  double at_s = 0;  // from the start of the run
+  grid::Point2 to;
+};
+
 // Everything a world file holds (the `simulation` section; config/sim/room.yaml lists every key).
 struct SimulationConfig {
   uint64_t seed = 1;
@@ -142,6 +156,8 @@ struct SimulationConfig {
   double sighting_fov_rad = 2.0;
   double sighting_range_sigma_m = 0.05;
   double sighting_bearing_sigma_rad = 0.02;
+  SightingIds sighting_ids;
+  std::map<int, LandmarkMove> landmark_moves;  // the landmarks' truth is where they end
   SimulatedCamera camera;
   SimulatedMarkers markers;
   // The world: wall segments (from polylines) and landmark id -> position.

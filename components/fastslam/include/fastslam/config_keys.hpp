@@ -7,6 +7,7 @@
 namespace ddslam::fastslam {
 
 const keys::KeySet<GridConfig>& GridKeys();
+const keys::KeySet<ExistenceConfig>& ExistenceKeys();
 // particles, alphas, Q, ... at the section's top level and grid.*.
 const keys::KeySet<FastSlamConfig>& FastSlamKeys();
 

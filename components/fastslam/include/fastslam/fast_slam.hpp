@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "fastslam/association.hpp"
 #include "fastslam/config.hpp"
+#include "fastslam/landmark_keys.hpp"
 #include "fastslam/landmark_map.hpp"
 #include "fastslam/models.hpp"
 
@@ -20,6 +22,18 @@ struct Particle {
   double log_weight = 0;
   LandmarkMap landmarks;
   ParticleGrid grid;  // empty unless the grid is enabled
+  // FastSLAM 2.0: the motion noise gathered since the pose was last drawn (`pose` is the noise-free
+  // motion's end); zero with FastSLAM 1.0.
+  Eigen::Matrix3d motion_covariance = Eigen::Matrix3d::Zero();
+};
+
+// How the associations of association ml went, over every particle since the start.
+struct AssociationStats {
+  uint64_t associated = 0;        // sightings of a landmark already mapped
+  uint64_t label_mismatches = 0;  // ... whose id is not the landmark's label (a wrong association, where ids are true)
+  uint64_t new_landmarks = 0;
+  uint64_t removed_landmarks = 0;  // by the existence counters
+  uint64_t full_cells = 0;         // new landmarks dropped: their key cell had no free slot
 };
 
 class FastSlam {
@@ -70,6 +84,9 @@ class FastSlam {
   // Localization: sightings of ids the map does not hold, since the start.
   size_t unknown_sightings() const { return unknown_sightings_; }
   const std::vector<Particle>& particles() const { return particles_; }
+  const AssociationStats& association_stats() const { return association_stats_; }
+  // The landmark ids of the maps: marker ids (association known) or cell keys (ml, landmark_keys.hpp).
+  const LandmarkKeys& landmark_keys() const { return keys_; }
 
   // What a checkpoint keeps of the filter beyond the particles.
   struct Progress {
@@ -93,11 +110,23 @@ class FastSlam {
 
  private:
   void Resample(const std::vector<double>& weights);
+  // Association ml or FastSLAM 2.0 (particle_update.cpp): one particle's association, pose draw,
+  // landmark updates and existence counts.
+  void UpdateParticle(Particle& p, const std::vector<Observation>& observations,
+                      const std::vector<Eigen::Matrix2d>& noise);
+  // A new landmark in `p` from the sighting `z` from p's pose; returns its key (none: no free key).
+  std::optional<uint32_t> AddLandmark(Particle& p, const Observation& z, const Eigen::Matrix2d& Q);
+  bool UsesGeneralUpdate() const {
+    return !localizing_ && (config_.association != Association::kKnown || config_.proposal != Proposal::kFastSlam1);
+  }
   // Global localization's first sighting `z` of `landmark` (noise Q): every particle drawn on the
   // poses it allows (see StartLocalization).
   void DrawOnSighting(const Observation& z, const LandmarkEstimate& landmark, const Eigen::Matrix2d& Q);
 
   FastSlamConfig config_;
+  LandmarkKeys keys_;
+  SensorReach reach_;
+  AssociationStats association_stats_;
   Eigen::Matrix2d Q_;
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;

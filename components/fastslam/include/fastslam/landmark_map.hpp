@@ -13,11 +13,15 @@
 
 namespace ddslam::fastslam {
 
-// One landmark's EKF: 2D mean (world frame, m) and its covariance.
+// One landmark's EKF: 2D mean (world frame, m) and its covariance; with unknown association also
+// the marker id its sightings carried most (a majority vote) and its existence counter.
 struct LandmarkEstimate {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();
   uint32_t observations = 0;
+  int32_t label = -1;        // association ml: the marker id of the vote (-1: none)
+  uint32_t label_votes = 0;  // the Boyer-Moore majority vote's count for `label`
+  int32_t existence = 0;     // association ml: seen when expected up, missed down; below 0: removed
 };
 
 class LandmarkMap {
@@ -36,6 +40,13 @@ class LandmarkMap {
   const LandmarkEstimate* Find(uint32_t id) const;
   // Inserts or replaces; other maps sharing nodes with this one are unaffected.
   void Set(uint32_t id, const LandmarkEstimate& estimate);
+  // Removes `id` (false: it was not there); other maps sharing nodes with this one are unaffected.
+  bool Erase(uint32_t id);
+  // Visits the landmarks with first_id <= id <= last_id in increasing id order, O(depth + visited).
+  template <typename Visit>
+  void ForEachInRange(uint32_t first_id, uint32_t last_id, Visit&& visit) const {
+    VisitRange(root_, depth_, 0, first_id, last_id, visit);
+  }
   size_t size() const { return size_; }
   // Visits every landmark in increasing id order.
   void ForEach(const std::function<void(uint32_t, const LandmarkEstimate&)>& visit) const;
@@ -53,6 +64,26 @@ class LandmarkMap {
   static void Release(Node* node);
   // Points `slot` (which this map holds alone) at a version of its subtree with `estimate` at `id`.
   static void SetIn(Node*& slot, int level, uint32_t id, const LandmarkEstimate& estimate, bool& added);
+  // Points `slot` (which this map holds alone) at its subtree without `id`; empty subtrees become null.
+  static bool EraseIn(Node*& slot, int level, uint32_t id);
+  // Makes `slot` this map's alone (copying a shared inner node, holding the same children).
+  static Inner* Own(Node*& slot);
+  static const LandmarkEstimate& EstimateOf(const Node* leaf);
+  static const Node* ChildOf(const Node* inner, unsigned digit);
+  template <typename Visit>
+  static void VisitRange(const Node* node, int level, uint64_t prefix, uint32_t first_id, uint32_t last_id,
+                         Visit& visit) {
+    if (node == nullptr) return;
+    // The ids this node covers: prefix * 4^level ... (prefix + 1) * 4^level - 1.
+    const uint64_t low = prefix << (kBitsPerLevel * level), high = ((prefix + 1) << (kBitsPerLevel * level)) - 1;
+    if (high < first_id || low > last_id) return;
+    if (level == 0) {
+      visit(static_cast<uint32_t>(prefix), EstimateOf(node));
+      return;
+    }
+    for (unsigned d = 0; d < kFanout; ++d)
+      VisitRange(ChildOf(node, d), level - 1, (prefix << kBitsPerLevel) | d, first_id, last_id, visit);
+  }
 
   Node* root_ = nullptr;
   int depth_ = 0;

@@ -1,0 +1,71 @@
+#pragma once
+// Per-particle data association for FastSLAM with unknown correspondences (Montemerlo et al. 2003;
+// Probabilistic Robotics Table 13.2): each observation of a frame is of the most likely landmark of
+// the particle's map, or of a new one when no landmark's likelihood reaches p0; two observations of
+// one frame never take one landmark (mutually exclusive, the likeliest pairs first). And the
+// landmark existence counters that let spurious and moved landmarks leave the map.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "fastslam/config.hpp"
+#include "fastslam/landmark_keys.hpp"
+#include "fastslam/landmark_map.hpp"
+#include "fastslam/models.hpp"
+#include "fastslam/proposal.hpp"
+
+namespace ddslam::fastslam {
+
+// What an observation was associated with.
+struct Match {
+  static constexpr uint32_t kNewLandmark = UINT32_MAX;
+  uint32_t key = kNewLandmark;
+  double log_likelihood = 0;     // of the geometry (Eq. 21, or Eq. P5 under a pose Gaussian); new: log p0
+  double id_log_likelihood = 0;  // the id hint's share, already weighted by id_weight
+};
+
+// The id hint, Eq. A2: log p(id | landmark) relative to a new landmark's (which takes any id as its
+// own): 0 when the landmark's label is the id, log(eps / (1 - eps)) otherwise, times id_weight.
+double IdLogLikelihood(const FastSlamConfig& config, int32_t label, uint32_t id);
+// log p0, Eq. A1: the likelihood of an innovation at new_landmark_mahalanobis2 under Q alone.
+double NewLandmarkLogLikelihood(const FastSlamConfig& config, const Eigen::Matrix2d& Q);
+
+// Maximum-likelihood association of one frame in one particle (Eq. A3): candidates are the
+// landmarks near where each observation puts its landmark (seen from the pose Gaussian's mean),
+// scored by the geometry's log likelihood under the pose Gaussian plus the id hint; pairs taken
+// greedily from the likeliest, an observation and a landmark at most once; what is left, new.
+std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, const LandmarkKeys& keys,
+                                              const PoseGaussian& pose, const LandmarkMap& map,
+                                              const std::vector<Observation>& observations,
+                                              const std::vector<Eigen::Matrix2d>& noise);
+
+// Known association: the landmark with the observation's id, if the map holds it.
+std::vector<Match> AssociateKnown(const PoseGaussian& pose, const LandmarkMap& map,
+                                  const std::vector<Observation>& observations,
+                                  const std::vector<Eigen::Matrix2d>& noise);
+
+// The sensor's reach, where a landmark is expected in view: configured, or grown from the sightings.
+class SensorReach {
+ public:
+  explicit SensorReach(const ExistenceConfig& config) : config_(config) {}
+  void Observe(const Observation& z);
+  // Whether a landmark at `m` would be seen from `x` (within view_fraction of the reach).
+  bool ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m) const;
+  double range_m() const { return config_.range_m > 0 ? config_.range_m : max_range_m_; }
+
+ private:
+  ExistenceConfig config_;
+  double max_range_m_ = 0;
+  double min_bearing_rad_ = 0, max_bearing_rad_ = 0;
+};
+
+// Eq. A4: every landmark expected in view from `x` and not in `seen` loses one count, and leaves
+// the map below zero; returns how many left. `keys`: the map's keys are cells (association ml), so
+// only the cells in reach are looked at; null: every landmark is (marker ids as keys).
+size_t DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,
+                   const std::vector<uint32_t>& seen, LandmarkMap& map);
+
+// A sighting of `id` counted into a landmark's label vote (Boyer-Moore majority) and its existence.
+void CountSighting(LandmarkEstimate& landmark, uint32_t id, int max_count);
+
+}  // namespace ddslam::fastslam

@@ -1,0 +1,132 @@
+// Data association and landmark existence (see association.hpp). Eq. A-numbers are this project's,
+// docs/fastslam.md.
+#include "fastslam/association.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ddslam::fastslam {
+
+double IdLogLikelihood(const FastSlamConfig& config, int32_t label, uint32_t id) {
+  if (config.id_weight == 0 || label == static_cast<int64_t>(id)) return 0.0;
+  const double eps = config.id_error_probability;
+  return config.id_weight * std::log(eps / (1.0 - eps));  // Eq. A2
+}
+
+double NewLandmarkLogLikelihood(const FastSlamConfig& config, const Eigen::Matrix2d& Q) {
+  return -0.5 * config.new_landmark_mahalanobis2 - 0.5 * std::log((2.0 * M_PI * Q).determinant());  // Eq. A1
+}
+
+namespace {
+
+// One candidate pairing of observation `k` with the landmark `key`.
+struct Candidate {
+  size_t k;
+  uint32_t key;
+  double log_likelihood, id_log_likelihood;
+  double score() const { return log_likelihood + id_log_likelihood; }
+};
+
+}  // namespace
+
+std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, const LandmarkKeys& keys,
+                                              const PoseGaussian& pose, const LandmarkMap& map,
+                                              const std::vector<Observation>& observations,
+                                              const std::vector<Eigen::Matrix2d>& noise) {
+  std::vector<Match> matches(observations.size());
+  std::vector<Candidate> candidates;
+  for (size_t k = 0; k < observations.size(); ++k) {
+    const Observation& z = observations[k];
+    const double log_p0 = NewLandmarkLogLikelihood(config, noise[k]);
+    matches[k].log_likelihood = log_p0;
+    const Eigen::Vector2d implied = InverseMeasurement(pose.mean, z.range_m, z.bearing_rad);
+    const double radius2 = config.association_search_radius_m * config.association_search_radius_m;
+    keys.ForEachNear(map, implied, config.association_search_radius_m,
+                     [&](uint32_t key, const LandmarkEstimate& landmark) {
+                       if ((landmark.mean - implied).squaredNorm() > radius2) return;
+                       const ProposalFit fit = FitUnderGaussian(pose, landmark, z, noise[k]);
+                       const Candidate c{k, key, fit.log_likelihood, IdLogLikelihood(config, landmark.label, z.id)};
+                       // Eq. A3: only pairings likelier than a new landmark (p0, whose id term is 0).
+                       if (c.score() >= log_p0) candidates.push_back(c);
+                     });
+  }
+  // The likeliest pairs first; ties by observation and key, so that the order is the same everywhere.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.score() != b.score()) return a.score() > b.score();
+    return a.k != b.k ? a.k < b.k : a.key < b.key;
+  });
+  std::vector<uint32_t> taken;
+  for (const Candidate& c : candidates) {
+    if (matches[c.k].key != Match::kNewLandmark || std::count(taken.begin(), taken.end(), c.key) > 0) continue;
+    matches[c.k] = {c.key, c.log_likelihood, c.id_log_likelihood};
+    taken.push_back(c.key);
+  }
+  return matches;
+}
+
+std::vector<Match> AssociateKnown(const PoseGaussian& pose, const LandmarkMap& map,
+                                  const std::vector<Observation>& observations,
+                                  const std::vector<Eigen::Matrix2d>& noise) {
+  std::vector<Match> matches(observations.size());
+  for (size_t k = 0; k < observations.size(); ++k) {
+    if (const LandmarkEstimate* landmark = map.Find(observations[k].id)) {
+      matches[k].key = observations[k].id;
+      matches[k].log_likelihood = FitUnderGaussian(pose, *landmark, observations[k], noise[k]).log_likelihood;
+    }
+  }
+  return matches;
+}
+
+void SensorReach::Observe(const Observation& z) {
+  max_range_m_ = std::max(max_range_m_, z.range_m);
+  min_bearing_rad_ = std::min(min_bearing_rad_, z.bearing_rad);
+  max_bearing_rad_ = std::max(max_bearing_rad_, z.bearing_rad);
+}
+
+bool SensorReach::ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m) const {
+  const Eigen::Vector2d rb = PredictMeasurement(x, m);
+  const double fraction = config_.view_fraction;
+  if (rb(0) > fraction * range_m()) return false;
+  if (config_.fov_rad > 0) return std::abs(rb(1)) <= fraction * config_.fov_rad / 2;
+  return rb(1) >= fraction * min_bearing_rad_ && rb(1) <= fraction * max_bearing_rad_;
+}
+
+size_t DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,
+                   const std::vector<uint32_t>& seen, LandmarkMap& map) {
+  const double range_m = reach.range_m();
+  if (!(range_m > 0)) return 0;
+  std::vector<std::pair<uint32_t, LandmarkEstimate>> missed;
+  const auto consider = [&](uint32_t key, const LandmarkEstimate& landmark) {
+    if (std::find(seen.begin(), seen.end(), key) == seen.end() && reach.ExpectedInView(x, landmark.mean))
+      missed.emplace_back(key, landmark);
+  };
+  if (keys != nullptr) {
+    keys->ForEachNear(map, Eigen::Vector2d(x.x_m, x.y_m), range_m, consider);
+  } else {
+    map.ForEach(consider);
+  }
+  size_t removed = 0;
+  for (auto& [key, landmark] : missed) {
+    if (--landmark.existence < 0) {  // Eq. A4
+      map.Erase(key);
+      ++removed;
+    } else {
+      map.Set(key, landmark);
+    }
+  }
+  return removed;
+}
+
+void CountSighting(LandmarkEstimate& landmark, uint32_t id, int max_count) {
+  landmark.existence = std::min(landmark.existence + 1, max_count);
+  if (landmark.label == static_cast<int64_t>(id)) {
+    ++landmark.label_votes;
+  } else if (landmark.label_votes <= 1) {
+    landmark.label = static_cast<int32_t>(id);
+    landmark.label_votes = 1;
+  } else {
+    --landmark.label_votes;
+  }
+}
+
+}  // namespace ddslam::fastslam
