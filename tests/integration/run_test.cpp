@@ -426,6 +426,33 @@ TEST_P(RunMrclam, FastSlamMeetsTheAteAndLandmarkBounds) {
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
+TEST_P(RunMrclam, WithIdsIgnoredFastSlam2StaysNearTheKnownIdRun) {
+  // The same run with the marker ids ignored (association ml, id_weight 0) and FastSLAM 2.0, through
+  // the processes: published ATE 0.239 m (known ids 0.184 m; over ten seeds of the core the two
+  // are within seed noise, docs/fastslam.md), 19 landmarks in the final map of which 12 pair with
+  // the truth by position, RMSE 0.102 m: MRCLAM's landmarks stand in clusters 0.15-0.2 m apart,
+  // closer than the range noise, so a cluster maps as fewer landmarks than it holds.
+  const Case c = GetParam();
+  std::string dir = ::testing::TempDir() + "ddslam_run_mrclam_ml_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/mrclam/Dataset6"), "--backend", "fastslam",
+                    "--robot", "1", "--out", dir, "--vendor", c.vendor, "--set", "fastslam.association=ml", "--set",
+                    "fastslam.id_weight=0", "--set", "fastslam.proposal=fastslam2"},
+                   {{"DDSLAM_DOMAIN_ID", std::to_string(c.vendor == "cyclonedds" ? 66 : 68)}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.32) << metrics;
+  EXPECT_NE(metrics.find("\"paired_by\": \"position\""), std::string::npos) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.15) << metrics;
+  EXPECT_GE(JsonNumber(metrics, "matched"), 10) << metrics;
+  const double mapped = JsonNumber(metrics, "matched") + JsonNumber(metrics, "only_estimate");
+  EXPECT_GE(mapped, 14) << metrics;
+  EXPECT_LE(mapped, 21) << metrics;
+  EXPECT_NE(ReadText(dir + "/processes.log").find("association ml (over every particle)"), std::string::npos);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 INSTANTIATE_TEST_SUITE_P(Vendors, RunMrclam, ::testing::Values(Case{"cyclonedds", 184}, Case{"fastdds", 185}),
                          [](const auto& param_info) { return param_info.param.vendor; });
 
@@ -573,6 +600,25 @@ TEST(RunSimulation, FastSlamMapsTheWorldWithLandmarksAndItsGrid) {
   }
   EXPECT_GT(occupied, 500u);  // 44 m of walls at 0.05 m
   EXPECT_GT(static_cast<double>(near_walls) / static_cast<double>(occupied), 0.8) << near_walls << " of " << occupied;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(RunSimulation, MaximumLikelihoodAssociationMapsARoomWhereEveryLandmarkCarriesOneId) {
+  // config/sim/association_one_id.yaml through the processes: every sighting says id 0. Known
+  // association ends 3.14 m off (ATE); ml 0.172 m (the clean room's known run: 0.172 m), every
+  // landmark mapped once, paired with the truth by position.
+  std::string dir = ::testing::TempDir() + "ddslam_run_one_id_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/association_one_id.yaml"), "--backend",
+                    "fastslam", "--out", dir, "--set", "fastslam.association=ml"},
+                   {{"DDSLAM_DOMAIN_ID", "71"}});
+  ASSERT_EQ(run.WaitForExit(seconds(400)), 0) << run.output() << ReadText(dir + "/processes.log");
+  const std::string metrics = ReadText(dir + "/metrics.json");
+  EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.21) << metrics;
+  EXPECT_EQ(JsonNumber(metrics, "matched"), 12) << metrics;
+  EXPECT_LE(JsonNumber(metrics, "only_estimate"), 1) << metrics;
+  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.40) << metrics;
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
@@ -1095,26 +1141,61 @@ INSTANTIATE_TEST_SUITE_P(Datasets, LaunchEqualsRun,
                                                                                                  : "simulation";
                          });
 
+// What fastslam_offline prints of one run over `data` with the process's configuration and `sets`.
+struct OfflineRun {
+  double ate_m = NAN, landmarks_m = NAN;
+  std::string output;
+};
+OfflineRun RunOffline(const std::string& data, const std::vector<std::string>& sets) {
+  std::vector<std::string> args{BinPath("fastslam_offline"), SourcePath(data), "--config",
+                                SourcePath("config/fastslam.yaml")};
+  if (data.find("mrclam") != std::string::npos) args.insert(args.end(), {"--robot", "1"});
+  for (const auto& set : sets) args.insert(args.end(), {"--set", set});
+  ChildProcess offline(args);
+  OfflineRun run;
+  EXPECT_EQ(offline.WaitForExit(seconds(120)), 0) << offline.output();
+  run.output = offline.output();
+  const size_t a = run.output.find("ATE "), l = run.output.find("RMSE ");
+  EXPECT_NE(a, std::string::npos) << run.output;
+  EXPECT_NE(l, std::string::npos) << run.output;
+  if (a != std::string::npos) run.ate_m = std::stod(run.output.substr(a + 4));
+  if (l != std::string::npos) run.landmarks_m = std::stod(run.output.substr(l + 5));
+  return run;
+}
+
 TEST(FastSlamSeeds, MeanAndWorstAteOverTenSeedsStayNearThePublishedTable) {
   // The FastSLAM core on MRCLAM robot 1, 100 particles, seeds 1-10 (fastslam_offline, the
   // process's configuration): published mean ATE 0.281 m, worst 0.399 m, landmarks 0.153 m.
   std::vector<double> ate, landmarks;
   for (int seed = 1; seed <= 10; ++seed) {
-    ChildProcess offline({BinPath("fastslam_offline"), SourcePath("tests/data/mrclam/Dataset6"), "--robot", "1",
-                          "--config", SourcePath("config/fastslam.yaml"), "--set",
-                          "fastslam.seed=" + std::to_string(seed)});
-    ASSERT_EQ(offline.WaitForExit(seconds(120)), 0) << offline.output();
-    const std::string& out = offline.output();
-    const size_t a = out.find("ATE "), l = out.find("RMSE ");
-    ASSERT_NE(a, std::string::npos) << out;
-    ASSERT_NE(l, std::string::npos) << out;
-    ate.push_back(std::stod(out.substr(a + 4)));
-    landmarks.push_back(std::stod(out.substr(l + 5)));
+    const OfflineRun run = RunOffline("tests/data/mrclam/Dataset6", {"fastslam.seed=" + std::to_string(seed)});
+    ate.push_back(run.ate_m);
+    landmarks.push_back(run.landmarks_m);
   }
   const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
   EXPECT_LT(mean(ate), 0.32);
   EXPECT_LT(*std::max_element(ate.begin(), ate.end()), 0.45);
   EXPECT_LT(mean(landmarks), 0.18);
+}
+
+TEST(FastSlamAssociation, OnTheWorldsThatBreakKnownAssociationMaximumLikelihoodKeepsTheRobot) {
+  // The room and its four variants (config/sim/association_*.yaml), the FastSLAM core with the
+  // process's configuration. Published ATE, known / ml: the clean room 0.170 / 0.176 m; one id for
+  // every landmark - (no two ids to score by) / 0.170; a shared id 1.237 / 0.158; a moved landmark
+  // 0.349 / 0.187; 5 % of ids misread 1.753 / 0.170. Known breaks on each, ml stays within 1.5x
+  // of the clean room's known run.
+  const double clean_m = RunOffline("config/sim/room.yaml", {}).ate_m;
+  EXPECT_LT(clean_m, 0.2);
+  for (const std::string world : {"one_id", "shared_id", "moved", "misread"}) {
+    SCOPED_TRACE(world);
+    const std::string data = "config/sim/association_" + world + ".yaml";
+    const OfflineRun ml = RunOffline(data, {"fastslam.association=ml"});
+    EXPECT_LT(ml.ate_m, 1.5 * clean_m) << ml.output;
+    EXPECT_NE(ml.output.find("final map"), std::string::npos) << ml.output;
+    if (world == "one_id") continue;  // known: one landmark, nothing to score it against
+    const OfflineRun known = RunOffline(data, {});
+    EXPECT_GT(known.ate_m, (world == "moved" ? 1.8 : 5.0) * clean_m) << known.output;
+  }
 }
 
 }  // namespace

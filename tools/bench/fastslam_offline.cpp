@@ -27,10 +27,10 @@ std::string AssociationLine(const fastslam::FastSlam& slam, const eval::Landmark
   std::snprintf(
       line, sizeof line,
       "association: %llu sightings associated, %llu of them to a landmark of another id (%.2f %%), %llu new "
-      "landmarks, %llu removed; final map %zu landmarks, %zu paired, %zu unpaired\n",
+      "landmarks, %llu removed (p_D %.2f); final map %zu landmarks, %zu paired, %zu unpaired\n",
       static_cast<unsigned long long>(a.associated), static_cast<unsigned long long>(a.label_mismatches),
       a.associated ? 100.0 * static_cast<double>(a.label_mismatches) / static_cast<double>(a.associated) : 0.0,
-      static_cast<unsigned long long>(a.new_landmarks), static_cast<unsigned long long>(a.removed_landmarks),
+      static_cast<unsigned long long>(a.new_landmarks), static_cast<unsigned long long>(a.removed_landmarks), slam.detection_probability(),
       slam.best().landmarks.size(), lm.matched, lm.only_estimate);
   return line;
 }

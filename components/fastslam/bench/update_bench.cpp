@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <random>
 
 #include "fastslam/fast_slam.hpp"
 
@@ -73,6 +75,80 @@ void Step(benchmark::State& state) {
 BENCHMARK(Step)
     ->ArgsProduct({{30, 100, 1000, 10000}, {15, 100, 1000}, {1, 5}})
     ->ArgNames({"M", "N", "obs"})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
+
+// Unknown association (association ml, existence counters on): M particles, N landmarks 1 m apart
+// on a grid already mapped (keys by cell), 5 sightings a frame of landmarks within 4 m of the robot
+// driving a slow circle, FastSLAM 1.0 or 2.0 (proposal 1 / 2). The search per sighting looks only at
+// the cells near it, so the time should not grow with N (target: 100 x 1000 under 2 ms a frame).
+void MlStep(benchmark::State& state) {
+  fastslam::FastSlamConfig config;
+  config.particles = static_cast<int>(state.range(0));
+  const int landmarks = static_cast<int>(state.range(1));
+  config.proposal = state.range(2) == 2 ? fastslam::Proposal::kFastSlam2 : fastslam::Proposal::kFastSlam1;
+  config.association = fastslam::Association::kMaximumLikelihood;
+  if (std::getenv("NO_EXISTENCE")) config.existence.mode = fastslam::ExistenceConfig::Mode::kOff;
+  config.alphas = {0.001, 0.001, 0.001, 0.001};
+  config.range_variance_m2 = 0.01;
+  config.bearing_variance_rad2 = 0.001;
+  fastslam::FastSlam slam(config);
+  const int side = static_cast<int>(std::ceil(std::sqrt(landmarks)));
+  std::vector<Eigen::Vector2d> world;
+  fastslam::LandmarkMap known;
+  for (int i = 0; i < landmarks; ++i) {
+    world.emplace_back(i % side - side / 2.0 + 0.5, i / side - side / 2.0 + 0.5);
+    fastslam::LandmarkEstimate e;
+    e.mean = world.back();
+    e.covariance = Eigen::Matrix2d::Identity() * 0.01;
+    e.label = i;
+    e.label_votes = 1;
+    e.existence = 50;
+    known.Set(*slam.landmark_keys().FreeKey(known, e.mean), e);
+  }
+  slam.set_initial_landmarks(known);
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  grid::Pose2 truth{0, 0, 0};
+  slam.set_initial_pose(truth);
+  slam.Predict(truth);
+  std::vector<double> step_ms;
+  for (auto _ : state) {
+    truth = grid::Compose(truth, {0.05, 0.0, 0.02});
+    std::vector<size_t> near;
+    for (size_t i = 0; i < world.size(); ++i) {
+      if ((world[i] - Eigen::Vector2d(truth.x_m, truth.y_m)).norm() < 4.0) near.push_back(i);
+    }
+    std::shuffle(near.begin(), near.end(), rng);
+    std::vector<fastslam::Observation> z;
+    for (size_t k = 0; k < std::min<size_t>(5, near.size()); ++k) {
+      const Eigen::Vector2d h = fastslam::PredictMeasurement(truth, world[near[k]]);
+      z.push_back({static_cast<uint32_t>(near[k]), std::max(0.05, h(0) + noise(rng)), grid::WrapAngle(h(1) + noise(rng))});
+    }
+    const auto start = std::chrono::steady_clock::now();
+    slam.Predict(truth);
+    slam.Update(z);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(ms / 1e3);
+    step_ms.push_back(ms);
+  }
+  std::sort(step_ms.begin(), step_ms.end());
+  state.counters["median_ms"] = step_ms[step_ms.size() / 2];
+  state.counters["p99_ms"] = step_ms[std::min(step_ms.size() - 1, step_ms.size() * 99 / 100)];
+  const auto& a = slam.association_stats();
+  state.counters["wrong_pct"] =
+      a.associated ? 100.0 * static_cast<double>(a.label_mismatches) / static_cast<double>(a.associated) : 0.0;
+  state.counters["new_landmarks"] = static_cast<double>(a.new_landmarks);
+  state.counters["landmarks"] = static_cast<double>(slam.best().landmarks.size());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+BENCHMARK(MlStep)
+    ->ArgsProduct({{10, 100}, {100, 1000, 10000}, {1, 2}})
+    ->ArgNames({"M", "N", "proposal"})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(0.5);

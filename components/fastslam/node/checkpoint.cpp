@@ -132,8 +132,9 @@ FastSlamCheckpoint DecodeCheckpoint(const std::vector<uint8_t>& payload, const s
       e.observations = r.Get<uint32_t>("landmark observations");
       e.label = r.Get<int32_t>("landmark label");
       e.label_votes = r.Get<uint32_t>("landmark label votes");
-      e.existence = r.Get<int32_t>("landmark existence");
-      if (!e.mean.allFinite() || !e.covariance.allFinite()) r.Fail("landmark", "not finite");
+      e.existence = r.Get<float>("landmark existence");
+      if (!e.mean.allFinite() || !e.covariance.allFinite() || !std::isfinite(e.existence))
+        r.Fail("landmark", "not finite");
       p.landmarks.Set(id, e);
     }
   }

@@ -32,18 +32,26 @@ struct Candidate {
 std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, const LandmarkKeys& keys,
                                               const PoseGaussian& pose, const LandmarkMap& map,
                                               const std::vector<Observation>& observations,
-                                              const std::vector<Eigen::Matrix2d>& noise) {
+                                              const std::vector<Eigen::Matrix2d>& noise,
+                                              double largest_landmark_variance_m2) {
   std::vector<Match> matches(observations.size());
   std::vector<Candidate> candidates;
+  const double g = config.new_landmark_mahalanobis2;
+  const Eigen::Matrix3d& P = pose.covariance;
   for (size_t k = 0; k < observations.size(); ++k) {
     const Observation& z = observations[k];
     const double log_p0 = NewLandmarkLogLikelihood(config, noise[k]);
     matches[k].log_likelihood = log_p0;
     const Eigen::Vector2d implied = InverseMeasurement(pose.mean, z.range_m, z.bearing_rad);
-    const double radius2 = config.association_search_radius_m * config.association_search_radius_m;
-    keys.ForEachNear(map, implied, config.association_search_radius_m,
+    // Eq. A6: the implied point's spread from the sensor and the pose (the landmark's is added per candidate).
+    const double r2 = z.range_m * z.range_m;
+    const double spread_m2 = noise[k](0, 0) + r2 * noise[k](1, 1) + 2 * (P(0, 0) + P(1, 1) + r2 * P(2, 2));
+    const double reach_m2 = 4 * g * (spread_m2 + largest_landmark_variance_m2);
+    const double radius_m = std::min(config.association_search_radius_m, std::sqrt(reach_m2));
+    keys.ForEachNear(map, implied, radius_m,
                      [&](uint32_t key, const LandmarkEstimate& landmark) {
-                       if ((landmark.mean - implied).squaredNorm() > radius2) return;
+                       const double d2 = (landmark.mean - implied).squaredNorm();
+                       if (d2 > radius_m * radius_m || d2 > 4 * g * (spread_m2 + landmark.covariance.trace())) return;
                        const ProposalFit fit = FitUnderGaussian(pose, landmark, z, noise[k]);
                        const Candidate c{k, key, fit.log_likelihood, IdLogLikelihood(config, landmark.label, z.id)};
                        // Eq. A3: only pairings likelier than a new landmark (p0, whose id term is 0).
@@ -84,41 +92,60 @@ void SensorReach::Observe(const Observation& z) {
 }
 
 bool SensorReach::ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m) const {
+  const double view_m = view_range_m();
+  if ((m - Eigen::Vector2d(x.x_m, x.y_m)).squaredNorm() > view_m * view_m) return false;  // before the atan2
   const Eigen::Vector2d rb = PredictMeasurement(x, m);
   const double fraction = config_.view_fraction;
-  if (rb(0) > fraction * range_m()) return false;
   if (config_.fov_rad > 0) return std::abs(rb(1)) <= fraction * config_.fov_rad / 2;
   return rb(1) >= fraction * min_bearing_rad_ && rb(1) <= fraction * max_bearing_rad_;
 }
 
-size_t DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,
-                   const std::vector<uint32_t>& seen, LandmarkMap& map) {
-  const double range_m = reach.range_m();
-  if (!(range_m > 0)) return 0;
+double SensorReach::detection_probability() const {
+  if (config_.detection_probability > 0) return config_.detection_probability;
+  constexpr double kPriorFrames = 20, kPrior = 0.5;
+  return (static_cast<double>(seen_in_view_) + kPrior * kPriorFrames) /
+         (static_cast<double>(expected_in_view_) + kPriorFrames);  // Eq. A5
+}
+
+ExistenceCount DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,
+                           const std::vector<uint32_t>& matched, const std::vector<uint32_t>& created,
+                           LandmarkMap& map) {
+  ExistenceCount count;
+  const double range_m = reach.view_range_m();
+  if (!(range_m > 0)) return count;
+  const auto holds = [](const std::vector<uint32_t>& keys, uint32_t key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
   std::vector<std::pair<uint32_t, LandmarkEstimate>> missed;
   const auto consider = [&](uint32_t key, const LandmarkEstimate& landmark) {
-    if (std::find(seen.begin(), seen.end(), key) == seen.end() && reach.ExpectedInView(x, landmark.mean))
+    if (holds(created, key) || !reach.ExpectedInView(x, landmark.mean)) return;
+    ++count.expected;
+    if (holds(matched, key)) {
+      ++count.seen;
+    } else {
       missed.emplace_back(key, landmark);
+    }
   };
   if (keys != nullptr) {
     keys->ForEachNear(map, Eigen::Vector2d(x.x_m, x.y_m), range_m, consider);
   } else {
     map.ForEach(consider);
   }
-  size_t removed = 0;
+  const float miss_cost = static_cast<float>(reach.detection_probability());
   for (auto& [key, landmark] : missed) {
-    if (--landmark.existence < 0) {  // Eq. A4
+    landmark.existence -= miss_cost;  // Eq. A4
+    if (landmark.existence < 0) {
       map.Erase(key);
-      ++removed;
+      ++count.removed;
     } else {
       map.Set(key, landmark);
     }
   }
-  return removed;
+  return count;
 }
 
 void CountSighting(LandmarkEstimate& landmark, uint32_t id, int max_count) {
-  landmark.existence = std::min(landmark.existence + 1, max_count);
+  landmark.existence = std::min(landmark.existence + 1.0f, static_cast<float>(max_count));
   if (landmark.label == static_cast<int64_t>(id)) {
     ++landmark.label_votes;
   } else if (landmark.label_votes <= 1) {

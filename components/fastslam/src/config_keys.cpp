@@ -42,8 +42,10 @@ const keys::KeySet<ExistenceConfig>& ExistenceKeys() {
           .Choice("mode", &E::mode, {{"auto", E::Mode::kAuto}, {"on", E::Mode::kOn}, {"off", E::Mode::kOff}},
                   "Landmark existence counters: auto is on with association ml, off with known.")
           .Number("max_count", &E::max_count, Range::Closed(1, 1000000), "",
-                  "The counter rises no further: a landmark gone leaves after this many misses.")
+                  "The counter rises no further: a landmark gone leaves after max_count / p_D misses.")
           .Number("new_count", &E::new_count, Range::Closed(0, 1000000), "", "A new landmark's counter.")
+          .Number("detection_probability", &E::detection_probability, Range::Closed(0.0, 1.0), "",
+                  "What a miss costs the counter (p_D); 0: measured, mapped landmarks seen / expected in view.")
           .Number("range_m", &E::range_m, Range::Closed(0.0, 1e6), "m",
                   "The sensor's range for 'expected in view'; 0: the largest range sighted so far.")
           .Number("fov_rad", &E::fov_rad, Range::Closed(0.0, 2 * M_PI), "rad",

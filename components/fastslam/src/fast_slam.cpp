@@ -58,6 +58,11 @@ void FastSlam::Restore(std::vector<Particle> particles, const Progress& progress
   if (!(rng >> restored)) throw std::invalid_argument("the random generator state does not parse");
   rng_ = restored;
   particles_ = std::move(particles);
+  for (const auto& p : particles_) {
+    p.landmarks.ForEach([&](uint32_t, const LandmarkEstimate& e) {
+      largest_landmark_variance_m2_ = std::max(largest_landmark_variance_m2_, e.covariance.trace());
+    });
+  }
   last_odom_ = progress.last_odom;
   first_scan_s_ = progress.first_scan_s;
   scans_seen_ = progress.scans_seen;
@@ -71,6 +76,9 @@ void FastSlam::set_initial_pose(const grid::Pose2& pose) {
 
 void FastSlam::set_initial_landmarks(const LandmarkMap& landmarks) {
   for (auto& p : particles_) p.landmarks = landmarks;
+  landmarks.ForEach([&](uint32_t, const LandmarkEstimate& e) {
+    largest_landmark_variance_m2_ = std::max(largest_landmark_variance_m2_, e.covariance.trace());
+  });
 }
 
 void FastSlam::StartLocalization(const LandmarkMap& map, const std::optional<grid::Pose2>& initial, double sigma_xy_m,
@@ -176,7 +184,9 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
   std::vector<double> best_mahalanobis2(observations.size(), INFINITY);
   if (UsesGeneralUpdate()) {
     for (const auto& z : observations) reach_.Observe(z);
+    frame_detections_ = {};
     for (auto& p : particles_) UpdateParticle(p, observations, noise);
+    reach_.CountDetections(frame_detections_.expected, frame_detections_.seen);
   }
   for (auto& p : particles_) {
     if (UsesGeneralUpdate()) break;

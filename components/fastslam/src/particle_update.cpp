@@ -9,9 +9,10 @@ namespace ddslam::fastslam {
 
 std::optional<uint32_t> FastSlam::AddLandmark(Particle& p, const Observation& z, const Eigen::Matrix2d& Q) {
   LandmarkEstimate e = InitialiseLandmark(p.pose, z, Q, config_.initial_landmark_variance_m2);
+  largest_landmark_variance_m2_ = std::max(largest_landmark_variance_m2_, e.covariance.trace());
   e.label = static_cast<int32_t>(z.id);
   e.label_votes = 1;
-  e.existence = config_.existence.new_count;
+  e.existence = static_cast<float>(config_.existence.new_count);
   uint32_t key = z.id;
   if (config_.association == Association::kMaximumLikelihood) {
     const std::optional<uint32_t> free = keys_.FreeKey(p.landmarks, e.mean);
@@ -28,7 +29,8 @@ void FastSlam::UpdateParticle(Particle& p, const std::vector<Observation>& obser
   const bool fastslam2 = config_.proposal == Proposal::kFastSlam2;
   PoseGaussian pose{p.pose, fastslam2 ? p.motion_covariance : Eigen::Matrix3d::Zero()};
   const std::vector<Match> matches =
-      ml ? AssociateMaximumLikelihood(config_, keys_, pose, p.landmarks, observations, noise)
+      ml ? AssociateMaximumLikelihood(config_, keys_, pose, p.landmarks, observations, noise,
+                                      largest_landmark_variance_m2_)
          : AssociateKnown(pose, p.landmarks, observations, noise);
   const double gate = config_.outlier_gate_mahalanobis2;
   // Known association's outlier gate (as in FastSLAM 1.0's): such a sighting updates nothing.
@@ -51,7 +53,7 @@ void FastSlam::UpdateParticle(Particle& p, const std::vector<Observation>& obser
     p.pose = SamplePose(pose, rng_);
     p.motion_covariance.setZero();
   }
-  std::vector<uint32_t> seen;
+  std::vector<uint32_t> matched, created;
   for (size_t k = 0; k < observations.size(); ++k) {
     const Observation& z = observations[k];
     const Match& match = matches[k];
@@ -59,7 +61,7 @@ void FastSlam::UpdateParticle(Particle& p, const std::vector<Observation>& obser
       // ml: every particle decides for itself, so p0 weighs in (known: the same factor for all, left out).
       if (ml) p.log_weight += match.log_likelihood;
       const std::optional<uint32_t> key = AddLandmark(p, z, noise[k]);
-      if (key) seen.push_back(*key);
+      if (key) created.push_back(*key);
       ++(key ? association_stats_.new_landmarks : association_stats_.full_cells);
       continue;
     }
@@ -77,10 +79,13 @@ void FastSlam::UpdateParticle(Particle& p, const std::vector<Observation>& obser
     if (updated.label >= 0 && updated.label != static_cast<int64_t>(z.id)) ++association_stats_.label_mismatches;
     CountSighting(updated, z.id, config_.existence.max_count);
     p.landmarks.Set(match.key, updated);
-    seen.push_back(match.key);
+    matched.push_back(match.key);
   }
   if (config_.existence_enabled()) {
-    association_stats_.removed_landmarks += DecayUnseen(ml ? &keys_ : nullptr, reach_, p.pose, seen, p.landmarks);
+    const ExistenceCount count = DecayUnseen(ml ? &keys_ : nullptr, reach_, p.pose, matched, created, p.landmarks);
+    association_stats_.removed_landmarks += count.removed;
+    frame_detections_.expected += count.expected;
+    frame_detections_.seen += count.seen;
   }
 }
 

@@ -1,7 +1,7 @@
 // FastSLAM 2.0's proposal (see proposal.hpp). Eq. P-numbers are this project's, docs/fastslam.md.
 #include "fastslam/proposal.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Cholesky>
 #include <cmath>
 
 namespace ddslam::fastslam {
@@ -80,11 +80,12 @@ double ConditionOnObservation(PoseGaussian& gaussian, const LandmarkEstimate& la
 }
 
 grid::Pose2 SamplePose(const PoseGaussian& gaussian, std::mt19937_64& rng) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(gaussian.covariance);
+  // covariance = P^T L D L^T P (pivoted LDL^T, fine for a semi-definite one): offset = P^T L D^1/2 n.
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(gaussian.covariance);
   std::normal_distribution<double> unit(0.0, 1.0);
   Eigen::Vector3d draw;
-  for (int i = 0; i < 3; ++i) draw(i) = std::sqrt(std::max(eigen.eigenvalues()(i), 0.0)) * unit(rng);
-  const Eigen::Vector3d offset = eigen.eigenvectors() * draw;
+  for (int i = 0; i < 3; ++i) draw(i) = std::sqrt(std::max(ldlt.vectorD()(i), 0.0)) * unit(rng);
+  const Eigen::Vector3d offset = ldlt.transpositionsP().transpose() * (ldlt.matrixL() * draw);
   return {gaussian.mean.x_m + offset(0), gaussian.mean.y_m + offset(1),
           grid::WrapAngle(gaussian.mean.yaw_rad + offset(2))};
 }

@@ -53,7 +53,7 @@ TEST(Association, EachSightingTakesItsNearestLandmarkOrANewOneBeyondP0) {
   const std::vector<Observation> z{Sight(pose.mean, {3, 1.5}, 0, 0.05), Sight(pose.mean, {3, 0}, 0),
                                    Sight(pose.mean, {-3, -3}, 0)};
   const Eigen::Matrix2d Q = Eigen::Vector2d(config.range_variance_m2, config.bearing_variance_rad2).asDiagonal();
-  const auto matches = AssociateMaximumLikelihood(config, keys, pose, map, z, {Q, Q, Q});
+  const auto matches = AssociateMaximumLikelihood(config, keys, pose, map, z, {Q, Q, Q}, 2e-3);
   EXPECT_EQ(matches[0].key, KeyAt(map, {3, 1.5}));
   EXPECT_EQ(matches[1].key, KeyAt(map, {3, 0}));
   EXPECT_EQ(matches[2].key, Match::kNewLandmark);  // nothing mapped there
@@ -72,7 +72,7 @@ TEST(Association, TwoSightingsOfOneFrameNeverTakeOneLandmark) {
   const Eigen::Matrix2d Q = Eigen::Vector2d(0.01, 0.01).asDiagonal();
   FastSlamConfig wide = config;
   wide.new_landmark_mahalanobis2 = 50;
-  const auto matches = AssociateMaximumLikelihood(wide, keys, pose, map, z, {Q, Q});
+  const auto matches = AssociateMaximumLikelihood(wide, keys, pose, map, z, {Q, Q}, 2e-3);
   EXPECT_EQ(matches[1].key, KeyAt(map, {3, 0}));
   EXPECT_EQ(matches[0].key, KeyAt(map, {3, 0.3}));
 }
@@ -84,9 +84,9 @@ TEST(Association, TheIdHintDecidesBetweenLandmarksTheGeometryCannotTellApart) {
   const PoseGaussian pose{{0, 0, 0}, Eigen::Matrix3d::Zero()};
   const Eigen::Matrix2d Q = Eigen::Vector2d(0.01, 0.01).asDiagonal();
   const std::vector<Observation> z{Sight(pose.mean, {3, 0.0}, 101)};
-  EXPECT_EQ(AssociateMaximumLikelihood(config, keys, pose, map, z, {Q})[0].key, KeyAt(map, {3, -0.05}));
+  EXPECT_EQ(AssociateMaximumLikelihood(config, keys, pose, map, z, {Q}, 2e-3)[0].key, KeyAt(map, {3, -0.05}));
   config.id_weight = 0;  // ids ignored: the geometry alone, and ids carry no weight
-  const Match blind = AssociateMaximumLikelihood(config, keys, pose, map, z, {Q})[0];
+  const Match blind = AssociateMaximumLikelihood(config, keys, pose, map, z, {Q}, 2e-3)[0];
   EXPECT_NE(blind.key, Match::kNewLandmark);
   EXPECT_DOUBLE_EQ(blind.id_log_likelihood, 0.0);
   config.id_weight = 1;
@@ -99,6 +99,7 @@ TEST(Existence, ALandmarkExpectedAndNotSeenLeavesAfterItsCountAndOneSeenStays) {
   e.range_m = 5;
   e.fov_rad = 2;
   e.view_fraction = 1;
+  e.detection_probability = 1;  // a miss costs a whole count
   const SensorReach reach(e);
   const LandmarkKeys keys(2.0);
   LandmarkMap map = MapOf(keys, {{3, 0}, {0, 3}, {3, 0.5}});  // ahead, beside (out of view), ahead
@@ -108,7 +109,12 @@ TEST(Existence, ALandmarkExpectedAndNotSeenLeavesAfterItsCountAndOneSeenStays) {
   EXPECT_FALSE(reach.ExpectedInView(x, {0, 3}));
   EXPECT_FALSE(reach.ExpectedInView(x, {6, 0}));
   size_t removed = 0;
-  for (int frame = 0; frame < 4; ++frame) removed += DecayUnseen(&keys, reach, x, {seen}, map);
+  for (int frame = 0; frame < 4; ++frame) {
+    const ExistenceCount count = DecayUnseen(&keys, reach, x, {seen}, {}, map);
+    removed += count.removed;
+    EXPECT_EQ(count.expected, 2u);
+    EXPECT_EQ(count.seen, 1u);
+  }
   EXPECT_EQ(removed, 1u);  // existence 3: gone at the fourth miss
   EXPECT_EQ(map.size(), 2u);
   EXPECT_EQ(KeyAt(map, {3, 0}), Match::kNewLandmark);
@@ -118,7 +124,27 @@ TEST(Existence, ALandmarkExpectedAndNotSeenLeavesAfterItsCountAndOneSeenStays) {
   LandmarkEstimate l;
   l.mean = {2, 0};
   by_id.Set(7, l);
-  EXPECT_EQ(DecayUnseen(nullptr, reach, x, {}, by_id), 1u);
+  EXPECT_EQ(DecayUnseen(nullptr, reach, x, {}, {7}, by_id).removed, 0u);  // created this frame: not judged
+  EXPECT_EQ(DecayUnseen(nullptr, reach, x, {}, {}, by_id).removed, 1u);
+}
+
+TEST(Existence, AMissCostsTheDetectionProbabilityMeasuredFromTheFrames) {
+  ExistenceConfig e;
+  e.range_m = 5;
+  e.fov_rad = 2;
+  e.view_fraction = 1;
+  SensorReach reach(e);
+  EXPECT_DOUBLE_EQ(reach.detection_probability(), 0.5);  // the prior
+  reach.CountDetections(180, 36);                         // a detector that sees one in five
+  EXPECT_NEAR(reach.detection_probability(), (36 + 10) / 200.0, 1e-12);
+  const LandmarkKeys keys(2.0);
+  LandmarkMap map = MapOf(keys, {{3, 0}});  // existence 3
+  int frames = 0;
+  while (map.size() > 0 && frames < 100) {
+    DecayUnseen(&keys, reach, {0, 0, 0}, {}, {}, map);
+    ++frames;
+  }
+  EXPECT_EQ(frames, 14);  // 3 / 0.23 misses: more than three, as p_D is low
 }
 
 TEST(Existence, TheReachIsMeasuredFromTheSightings) {
@@ -140,7 +166,7 @@ TEST(Existence, TheLabelIsTheMajorityOfTheSightingsIds) {
   e.label_votes = 1;
   for (uint32_t id : {5u, 5u, 9u, 5u, 9u, 9u}) CountSighting(e, id, 3);
   EXPECT_EQ(e.label, 5);      // 5 seen four times, 9 three
-  EXPECT_EQ(e.existence, 3);  // capped at max_count
+  EXPECT_FLOAT_EQ(e.existence, 3);  // capped at max_count
   for (uint32_t id : {9u, 9u}) CountSighting(e, id, 3);
   EXPECT_EQ(e.label, 9);
 }

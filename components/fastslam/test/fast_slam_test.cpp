@@ -385,6 +385,8 @@ TEST(FastSlamUnknownAssociation, ASpuriousLandmarkLeavesTheMapAndTheRealOnesStay
   // it is in view again and again, never seen, and its existence counter takes it out.
   FastSlamConfig config = Config(2, 0.05, 0.02, {0.005, 0.005, 0.005, 0.005});
   config.association = Association::kMaximumLikelihood;
+  config.existence.view_fraction = 0.8;  // the ghost, 2 m away, within 0.8 of the 5 m range sighted
+  config.existence.max_count = 10;
   FastSlam slam(config);
   slam.set_initial_pose(TruePose(0));
   std::mt19937_64 rng(2);

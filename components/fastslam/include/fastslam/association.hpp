@@ -34,10 +34,16 @@ double NewLandmarkLogLikelihood(const FastSlamConfig& config, const Eigen::Matri
 // landmarks near where each observation puts its landmark (seen from the pose Gaussian's mean),
 // scored by the geometry's log likelihood under the pose Gaussian plus the id hint; pairs taken
 // greedily from the likeliest, an observation and a landmark at most once; what is left, new.
+// Only landmarks that could pass p0 are scored: a candidate needs nu^T L^-1 nu <= g (the id term
+// and L >= Q only lower its score), which to first order bounds its distance from the implied
+// point by g * trace(C), C the implied point's covariance (Eq. A6); the search looks within twice
+// that (for the linearisation), with `largest_landmark_variance_m2` (the largest trace of any
+// landmark's covariance) for the landmarks it has not yet seen, and at most association_search_radius_m.
 std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, const LandmarkKeys& keys,
                                               const PoseGaussian& pose, const LandmarkMap& map,
                                               const std::vector<Observation>& observations,
-                                              const std::vector<Eigen::Matrix2d>& noise);
+                                              const std::vector<Eigen::Matrix2d>& noise,
+                                              double largest_landmark_variance_m2);
 
 // Known association: the landmark with the observation's id, if the map holds it.
 std::vector<Match> AssociateKnown(const PoseGaussian& pose, const LandmarkMap& map,
@@ -52,18 +58,33 @@ class SensorReach {
   // Whether a landmark at `m` would be seen from `x` (within view_fraction of the reach).
   bool ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m) const;
   double range_m() const { return config_.range_m > 0 ? config_.range_m : max_range_m_; }
+  // Landmarks farther than this are never expected in view (view_fraction of the range).
+  double view_range_m() const { return config_.view_fraction * range_m(); }
+  // p_D, Eq. A5: configured, or the mapped landmarks expected in view that were seen, from a prior.
+  double detection_probability() const;
+  void CountDetections(uint64_t expected, uint64_t seen) {
+    expected_in_view_ += expected;
+    seen_in_view_ += seen;
+  }
 
  private:
   ExistenceConfig config_;
+  uint64_t expected_in_view_ = 0, seen_in_view_ = 0;
   double max_range_m_ = 0;
   double min_bearing_rad_ = 0, max_bearing_rad_ = 0;
 };
 
-// Eq. A4: every landmark expected in view from `x` and not in `seen` loses one count, and leaves
-// the map below zero; returns how many left. `keys`: the map's keys are cells (association ml), so
+// What one frame's existence update found.
+struct ExistenceCount {
+  size_t removed = 0;
+  uint64_t expected = 0, seen = 0;  // mapped landmarks expected in view, and of them seen (for p_D)
+};
+// Eq. A4: every landmark expected in view from `x`, neither `matched` nor `created` this frame,
+// loses p_D, and leaves the map below zero. `keys`: the map's keys are cells (association ml), so
 // only the cells in reach are looked at; null: every landmark is (marker ids as keys).
-size_t DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,
-                   const std::vector<uint32_t>& seen, LandmarkMap& map);
+ExistenceCount DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,
+                           const std::vector<uint32_t>& matched, const std::vector<uint32_t>& created,
+                           LandmarkMap& map);
 
 // A sighting of `id` counted into a landmark's label vote (Boyer-Moore majority) and its existence.
 void CountSighting(LandmarkEstimate& landmark, uint32_t id, int max_count);

@@ -14,15 +14,19 @@ enum class Association { kKnown, kMaximumLikelihood };
 // conditioned on the observations (FastSLAM 2.0, proposal.hpp).
 enum class Proposal { kFastSlam1, kFastSlam2 };
 
-// Landmark existence (association: ml): a counter per landmark, up when seen, down when expected
-// in view and not seen; below zero the landmark leaves the map (spurious or moved landmarks).
+// Landmark existence (association: ml): a counter per landmark, up by 1 when seen, down by the
+// sensor's detection probability when expected in view and missed (a detector that misses often
+// says little by a miss); below zero the landmark leaves the map (spurious or moved landmarks).
 struct ExistenceConfig {
   enum class Mode { kAuto, kOn, kOff };
   Mode mode = Mode::kAuto;  // auto: on with association ml, off with known
-  int max_count = 50;       // the counter stops rising here: a landmark gone is dropped after this many misses
+  int max_count = 50;       // the counter stops rising here: a landmark gone leaves after max_count / p_D misses
   int new_count = 1;        // a new landmark's counter
+  // The detection probability p_D: 0 measures it (mapped landmarks seen / expected in view, over
+  // every particle, from a prior of 0.5 worth 20 frames); else this.
   // The sensor's reach, where a landmark is expected in view: 0 measures it from the data (the
   // largest range and the span of bearings of every sighting so far).
+  double detection_probability = 0;
   double range_m = 0;
   double fov_rad = 0;          // symmetric about the x axis; 0: measured
   double view_fraction = 0.5;  // only landmarks within this fraction of the reach (range and bearing) count
@@ -33,8 +37,8 @@ struct FastSlamConfig {
   Association association = Association::kKnown;
   Proposal proposal = Proposal::kFastSlam1;
   // association ml: a new landmark when no landmark's likelihood reaches p0 = the likelihood of an
-  // innovation at this squared Mahalanobis distance under Q (16: chi-square 99.97 %, 2 degrees of freedom).
-  double new_landmark_mahalanobis2 = 16.0;
+  // innovation at this squared Mahalanobis distance under Q (25: 5 sigma; measured best on MRCLAM, docs/fastslam.md).
+  double new_landmark_mahalanobis2 = 25.0;
   // association ml: the marker id as a hint: it is misread with id_error_probability, and its log
   // likelihood weighs in times id_weight (0: ids ignored; 1: the id is one more measurement).
   double id_weight = 1.0;

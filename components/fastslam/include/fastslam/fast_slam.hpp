@@ -85,6 +85,8 @@ class FastSlam {
   size_t unknown_sightings() const { return unknown_sightings_; }
   const std::vector<Particle>& particles() const { return particles_; }
   const AssociationStats& association_stats() const { return association_stats_; }
+  // association ml with existence: p_D as the counters use it (Eq. A5).
+  double detection_probability() const { return reach_.detection_probability(); }
   // The landmark ids of the maps: marker ids (association known) or cell keys (ml, landmark_keys.hpp).
   const LandmarkKeys& landmark_keys() const { return keys_; }
 
@@ -127,6 +129,10 @@ class FastSlam {
   LandmarkKeys keys_;
   SensorReach reach_;
   AssociationStats association_stats_;
+  ExistenceCount frame_detections_;
+  // The largest trace of a landmark covariance any map holds (EKF updates only shrink them): how far
+  // the association's search must look (association.hpp, Eq. A6).
+  double largest_landmark_variance_m2_ = 0;  // this frame's, over the particles; into reach_ after the frame
   Eigen::Matrix2d Q_;
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;

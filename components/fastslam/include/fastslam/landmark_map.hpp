@@ -21,7 +21,7 @@ struct LandmarkEstimate {
   uint32_t observations = 0;
   int32_t label = -1;        // association ml: the marker id of the vote (-1: none)
   uint32_t label_votes = 0;  // the Boyer-Moore majority vote's count for `label`
-  int32_t existence = 0;     // association ml: seen when expected up, missed down; below 0: removed
+  float existence = 0;       // association ml: up when seen, down when expected and missed; below 0: removed
 };
 
 class LandmarkMap {
