@@ -1180,7 +1180,7 @@ TEST(FastSlamSeeds, MeanAndWorstAteOverTenSeedsStayNearThePublishedTable) {
 
 TEST(FastSlamAssociation, OnTheWorldsThatBreakKnownAssociationMaximumLikelihoodKeepsTheRobot) {
   // The room and its four variants (config/sim/association_*.yaml), the FastSLAM core with the
-  // process's configuration. Published ATE, known / ml: the clean room 0.170 / 0.176 m; one id for
+  // process's configuration. Published ATE, known / ml: the clean room 0.170 / 0.170 m; one id for
   // every landmark - (no two ids to score by) / 0.170; a shared id 1.237 / 0.158; a moved landmark
   // 0.349 / 0.187; 5 % of ids misread 1.753 / 0.170. Known breaks on each, ml stays within 1.5x
   // of the clean room's known run.

@@ -146,12 +146,13 @@ void MlStep(benchmark::State& state) {
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
+// 300 frames each (one lap and a fifth of the circle), so that every run does the same work.
 BENCHMARK(MlStep)
     ->ArgsProduct({{10, 100}, {100, 1000, 10000}, {1, 2}})
     ->ArgNames({"M", "N", "proposal"})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(0.5);
+    ->Iterations(300);
 
 // Distance from (x, y) inside the box [-5, 5]^2 to its wall along yaw.
 double BoxRange(double x, double y, double yaw) {

@@ -109,6 +109,15 @@ TEST(LandmarkMap, ARangeVisitsExactlyItsIdsInOrder) {
   EXPECT_TRUE(visited.empty());
   map.ForEachInRange(0, UINT32_MAX, [&](uint32_t id, const LandmarkEstimate&) { visited.push_back(id); });
   EXPECT_EQ(visited.size(), map.size());
+  // Blocks of 4^levels ids: the same as the range, found by walking down to the block.
+  for (const auto& [first, levels] : std::vector<std::pair<uint32_t, int>>{
+           {0, 1}, {0, 3}, {64, 3}, {192, 3}, {256, 4}, {65536, 8}, {1u << 20, 2}, {0, 12}}) {
+    std::vector<uint32_t> by_block, by_range;
+    map.ForEachInBlock(first, levels, [&](uint32_t id, const LandmarkEstimate&) { by_block.push_back(id); });
+    map.ForEachInRange(first, first + (1u << (2 * levels)) - 1,
+                       [&](uint32_t id, const LandmarkEstimate&) { by_range.push_back(id); });
+    EXPECT_EQ(by_block, by_range) << first << " " << levels;
+  }
 }
 
 }  // namespace

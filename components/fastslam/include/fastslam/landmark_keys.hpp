@@ -37,10 +37,7 @@ class LandmarkKeys {
   // Visits the landmarks of `map` whose key cell a disc of `radius_m` around `centre_m` touches.
   template <typename Visit>
   void ForEachNear(const LandmarkMap& map, const Eigen::Vector2d& centre_m, double radius_m, Visit&& visit) const {
-    for (const KeyCell& cell : CellsNear(centre_m, radius_m)) {
-      const uint32_t first = First(cell);
-      map.ForEachInRange(first, first + (1u << kSlotBits) - 1, visit);
-    }
+    for (const KeyCell& cell : CellsNear(centre_m, radius_m)) map.ForEachInBlock(First(cell), kSlotBits / 2, visit);
   }
   double cell_m() const { return cell_m_; }
 

@@ -47,6 +47,21 @@ class LandmarkMap {
   void ForEachInRange(uint32_t first_id, uint32_t last_id, Visit&& visit) const {
     VisitRange(root_, depth_, 0, first_id, last_id, visit);
   }
+  // Visits the ids first_id ... first_id + 4^levels - 1 (first_id a multiple of 4^levels: one
+  // subtree), in order: a walk down to the subtree like Find, then the subtree; no sibling is looked at.
+  template <typename Visit>
+  void ForEachInBlock(uint32_t first_id, int levels, Visit&& visit) const {
+    if (levels > depth_) {
+      ForEachInRange(first_id, first_id + ((1u << (kBitsPerLevel * levels)) - 1), visit);
+      return;
+    }
+    if (depth_ * kBitsPerLevel < 32 && (first_id >> (kBitsPerLevel * depth_)) != 0) return;  // beyond the trie
+    const Node* node = root_;
+    for (int level = depth_; node != nullptr && level > levels; --level)
+      node = ChildOf(node, (first_id >> (kBitsPerLevel * (level - 1))) & (kFanout - 1));
+    const uint64_t prefix = static_cast<uint64_t>(first_id) >> (kBitsPerLevel * levels);
+    VisitRange(node, levels, prefix, 0, UINT32_MAX, visit);
+  }
   size_t size() const { return size_; }
   // Visits every landmark in increasing id order.
   void ForEach(const std::function<void(uint32_t, const LandmarkEstimate&)>& visit) const;
