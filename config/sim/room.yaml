@@ -46,6 +46,11 @@ simulation:
     fov_rad: 2.0
     range_sigma_m: 0.05
     bearing_sigma_rad: 0.02
+    # The ids it reads (config/sim/association_*.yaml), off at their defaults:
+    # reported_id: -1                      # >= 0: every sighting carries this id
+    # misread_probability: 0.0             # a sighting's id replaced by another landmark's
+    # id_aliases: {"18": 7}                # landmark: the id its marker carries
+  # landmark_moves: {"7": [75.0, 6.0, 2.3]}  # id: [at_s, x_m, y_m] a landmark is carried to
   walls:                                   # polylines: x, y pairs
     outer: [0.0, 0.0, 10.0, 0.0, 10.0, 8.0, 0.0, 8.0, 0.0, 0.0]
     middle: [4.2, 2.5, 4.2, 8.0]

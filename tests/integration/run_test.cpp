@@ -609,8 +609,8 @@ TEST(RunSimulation, MaximumLikelihoodAssociationMapsARoomWhereEveryLandmarkCarri
   // landmark mapped once, paired with the truth by position.
   std::string dir = ::testing::TempDir() + "ddslam_run_one_id_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
-  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/association_one_id.yaml"), "--backend",
-                    "fastslam", "--out", dir, "--set", "fastslam.association=ml"},
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/association_one_id.yaml"), "--backend", "fastslam",
+                    "--out", dir, "--set", "fastslam.association=ml"},
                    {{"DDSLAM_DOMAIN_ID", "71"}});
   ASSERT_EQ(run.WaitForExit(seconds(400)), 0) << run.output() << ReadText(dir + "/processes.log");
   const std::string metrics = ReadText(dir + "/metrics.json");

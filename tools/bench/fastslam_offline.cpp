@@ -30,8 +30,8 @@ std::string AssociationLine(const fastslam::FastSlam& slam, const eval::Landmark
       "landmarks, %llu removed (p_D %.2f); final map %zu landmarks, %zu paired, %zu unpaired\n",
       static_cast<unsigned long long>(a.associated), static_cast<unsigned long long>(a.label_mismatches),
       a.associated ? 100.0 * static_cast<double>(a.label_mismatches) / static_cast<double>(a.associated) : 0.0,
-      static_cast<unsigned long long>(a.new_landmarks), static_cast<unsigned long long>(a.removed_landmarks), slam.detection_probability(),
-      slam.best().landmarks.size(), lm.matched, lm.only_estimate);
+      static_cast<unsigned long long>(a.new_landmarks), static_cast<unsigned long long>(a.removed_landmarks),
+      slam.detection_probability(), slam.best().landmarks.size(), lm.matched, lm.only_estimate);
   return line;
 }
 

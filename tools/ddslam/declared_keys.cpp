@@ -27,21 +27,22 @@ keys::ComponentKeys DdsKeys() {
 }  // namespace
 
 std::vector<keys::ComponentKeys> AllDeclaredKeys() {
-  return {
-      DdsKeys(),
-      replay::DeclaredKeys(),
-      keys::Declare("lidar_ingest", "Laser scans in (a topic, an LDS-01 or a Hokuyo URG), filtered and retimed out",
-                    lidar_ingest::NodeKeys()),
-      keys::Declare("odometry", "Odometry: pose passthrough, twist integration or differential-drive wheel ticks",
-                    odometry::NodeKeys()),
-      keys::Declare("tinyslam", "tinySLAM: single-hypothesis grid SLAM with loop closure", tinyslam::NodeKeys()),
-      keys::Declare("fastslam", "FastSLAM 1.0 with known correspondences, one EKF per landmark", fastslam::NodeKeys()),
-      keys::Declare("camera", "Camera driver: a V4L2 device, a video file or an image folder to image topics",
-                    camera::NodeKeys()),
-      keys::Declare("aruco", "ArUco marker detection: images in, range/bearing sightings out", aruco::NodeKeys()),
-      keys::Declare("map_server", "Map server: the latest map latched, saved as nav2 map.yaml + PGM",
-                    map_server::NodeKeys()),
-      keys::Declare("bridge", "Foxglove WebSocket bridge and web view of the DDS topics", bridge::NodeKeys())};
+  return {DdsKeys(),
+          replay::DeclaredKeys(),
+          keys::Declare("lidar_ingest", "Laser scans in (a topic, an LDS-01 or a Hokuyo URG), filtered and retimed out",
+                        lidar_ingest::NodeKeys()),
+          keys::Declare("odometry", "Odometry: pose passthrough, twist integration or differential-drive wheel ticks",
+                        odometry::NodeKeys()),
+          keys::Declare("tinyslam", "tinySLAM: single-hypothesis grid SLAM with loop closure", tinyslam::NodeKeys()),
+          keys::Declare("fastslam",
+                        "FastSLAM 1.0 or 2.0, known or maximum-likelihood correspondences, one EKF per landmark",
+                        fastslam::NodeKeys()),
+          keys::Declare("camera", "Camera driver: a V4L2 device, a video file or an image folder to image topics",
+                        camera::NodeKeys()),
+          keys::Declare("aruco", "ArUco marker detection: images in, range/bearing sightings out", aruco::NodeKeys()),
+          keys::Declare("map_server", "Map server: the latest map latched, saved as nav2 map.yaml + PGM",
+                        map_server::NodeKeys()),
+          keys::Declare("bridge", "Foxglove WebSocket bridge and web view of the DDS topics", bridge::NodeKeys())};
 }
 
 }  // namespace ddslam::cli

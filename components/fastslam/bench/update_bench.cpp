@@ -124,7 +124,8 @@ void MlStep(benchmark::State& state) {
     std::vector<fastslam::Observation> z;
     for (size_t k = 0; k < std::min<size_t>(5, near.size()); ++k) {
       const Eigen::Vector2d h = fastslam::PredictMeasurement(truth, world[near[k]]);
-      z.push_back({static_cast<uint32_t>(near[k]), std::max(0.05, h(0) + noise(rng)), grid::WrapAngle(h(1) + noise(rng))});
+      z.push_back(
+          {static_cast<uint32_t>(near[k]), std::max(0.05, h(0) + noise(rng)), grid::WrapAngle(h(1) + noise(rng))});
     }
     const auto start = std::chrono::steady_clock::now();
     slam.Predict(truth);

@@ -48,15 +48,14 @@ std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, cons
     const double spread_m2 = noise[k](0, 0) + r2 * noise[k](1, 1) + 2 * (P(0, 0) + P(1, 1) + r2 * P(2, 2));
     const double reach_m2 = 4 * g * (spread_m2 + largest_landmark_variance_m2);
     const double radius_m = std::min(config.association_search_radius_m, std::sqrt(reach_m2));
-    keys.ForEachNear(map, implied, radius_m,
-                     [&](uint32_t key, const LandmarkEstimate& landmark) {
-                       const double d2 = (landmark.mean - implied).squaredNorm();
-                       if (d2 > radius_m * radius_m || d2 > 4 * g * (spread_m2 + landmark.covariance.trace())) return;
-                       const ProposalFit fit = FitUnderGaussian(pose, landmark, z, noise[k]);
-                       const Candidate c{k, key, fit.log_likelihood, IdLogLikelihood(config, landmark.label, z.id)};
-                       // Eq. A3: only pairings likelier than a new landmark (p0, whose id term is 0).
-                       if (c.score() >= log_p0) candidates.push_back(c);
-                     });
+    keys.ForEachNear(map, implied, radius_m, [&](uint32_t key, const LandmarkEstimate& landmark) {
+      const double d2 = (landmark.mean - implied).squaredNorm();
+      if (d2 > radius_m * radius_m || d2 > 4 * g * (spread_m2 + landmark.covariance.trace())) return;
+      const ProposalFit fit = FitUnderGaussian(pose, landmark, z, noise[k]);
+      const Candidate c{k, key, fit.log_likelihood, IdLogLikelihood(config, landmark.label, z.id)};
+      // Eq. A3: only pairings likelier than a new landmark (p0, whose id term is 0).
+      if (c.score() >= log_p0) candidates.push_back(c);
+    });
   }
   // The likeliest pairs first; ties by observation and key, so that the order is the same everywhere.
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {

@@ -28,10 +28,9 @@ void FastSlam::UpdateParticle(Particle& p, const std::vector<Observation>& obser
   const bool ml = config_.association == Association::kMaximumLikelihood;
   const bool fastslam2 = config_.proposal == Proposal::kFastSlam2;
   PoseGaussian pose{p.pose, fastslam2 ? p.motion_covariance : Eigen::Matrix3d::Zero()};
-  const std::vector<Match> matches =
-      ml ? AssociateMaximumLikelihood(config_, keys_, pose, p.landmarks, observations, noise,
-                                      largest_landmark_variance_m2_)
-         : AssociateKnown(pose, p.landmarks, observations, noise);
+  const std::vector<Match> matches = ml ? AssociateMaximumLikelihood(config_, keys_, pose, p.landmarks, observations,
+                                                                     noise, largest_landmark_variance_m2_)
+                                        : AssociateKnown(pose, p.landmarks, observations, noise);
   const double gate = config_.outlier_gate_mahalanobis2;
   // Known association's outlier gate (as in FastSLAM 1.0's): such a sighting updates nothing.
   std::vector<bool> outlier(observations.size(), false);

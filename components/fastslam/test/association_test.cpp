@@ -135,7 +135,7 @@ TEST(Existence, AMissCostsTheDetectionProbabilityMeasuredFromTheFrames) {
   e.view_fraction = 1;
   SensorReach reach(e);
   EXPECT_DOUBLE_EQ(reach.detection_probability(), 0.5);  // the prior
-  reach.CountDetections(180, 36);                         // a detector that sees one in five
+  reach.CountDetections(180, 36);                        // a detector that sees one in five
   EXPECT_NEAR(reach.detection_probability(), (36 + 10) / 200.0, 1e-12);
   const LandmarkKeys keys(2.0);
   LandmarkMap map = MapOf(keys, {{3, 0}});  // existence 3
@@ -165,7 +165,7 @@ TEST(Existence, TheLabelIsTheMajorityOfTheSightingsIds) {
   e.label = 5;
   e.label_votes = 1;
   for (uint32_t id : {5u, 5u, 9u, 5u, 9u, 9u}) CountSighting(e, id, 3);
-  EXPECT_EQ(e.label, 5);      // 5 seen four times, 9 three
+  EXPECT_EQ(e.label, 5);            // 5 seen four times, 9 three
   EXPECT_FLOAT_EQ(e.existence, 3);  // capped at max_count
   for (uint32_t id : {9u, 9u}) CountSighting(e, id, 3);
   EXPECT_EQ(e.label, 9);
