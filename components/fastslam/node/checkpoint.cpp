@@ -27,6 +27,7 @@ void CaptureFilter(const FastSlam& slam, FastSlamCheckpoint& state) {
     copy.pose = p.pose;
     copy.log_weight = p.log_weight;
     copy.landmarks = p.landmarks;  // O(1): shared
+    copy.motion_covariance = p.motion_covariance;
     state.particles.push_back(std::move(copy));
   }
   const ParticleGrid& grid = slam.best().grid;
@@ -68,6 +69,14 @@ std::vector<uint8_t> EncodeCheckpoint(const FastSlamCheckpoint& s, std::vector<u
   w.Put(s.progress.resamples);
   w.Put(s.progress.neff);
   w.PutString(s.progress.rng_state);
+  const SensorReach::Measured& reach = s.progress.reach;
+  for (const double v : {reach.max_range_m, reach.min_bearing_rad, reach.max_bearing_rad}) w.Put(v);
+  w.Put(reach.expected_in_view);
+  w.Put(reach.seen_in_view);
+  const AssociationStats& a = s.progress.association;
+  for (const uint64_t v : {a.associated, a.label_mismatches, a.new_landmarks, a.removed_landmarks, a.full_cells})
+    w.Put(v);
+  w.Put(s.progress.largest_landmark_variance_m2);
   w.Put<uint64_t>(s.particles.size());
   for (const Particle& p : s.particles) {
     PutPose(w, p.pose);
@@ -112,6 +121,20 @@ FastSlamCheckpoint DecodeCheckpoint(const std::vector<uint8_t>& payload, const s
   s.progress.resamples = r.Get<uint64_t>("resamplings");
   s.progress.neff = r.Get<double>("effective sample size");
   s.progress.rng_state = r.GetString("random generator");
+  SensorReach::Measured& reach = s.progress.reach;
+  for (double* v : {&reach.max_range_m, &reach.min_bearing_rad, &reach.max_bearing_rad}) {
+    *v = r.Get<double>("sensor reach");
+    if (!std::isfinite(*v)) r.Fail("sensor reach", "not finite");
+  }
+  reach.expected_in_view = r.Get<uint64_t>("landmarks expected in view");
+  reach.seen_in_view = r.Get<uint64_t>("landmarks seen in view");
+  if (reach.seen_in_view > reach.expected_in_view) r.Fail("landmarks seen in view", "more than were expected");
+  AssociationStats& a = s.progress.association;
+  for (uint64_t* v : {&a.associated, &a.label_mismatches, &a.new_landmarks, &a.removed_landmarks, &a.full_cells})
+    *v = r.Get<uint64_t>("association counts");
+  s.progress.largest_landmark_variance_m2 = r.Get<double>("largest landmark variance");
+  if (!(s.progress.largest_landmark_variance_m2 >= 0) || !std::isfinite(s.progress.largest_landmark_variance_m2))
+    r.Fail("largest landmark variance", "not finite and >= 0");
   const uint64_t particles = r.Get<uint64_t>("particle count");
   if (particles > r.remaining() / 112) r.Fail("particles", "claims " + std::to_string(particles));
   s.particles.resize(particles);

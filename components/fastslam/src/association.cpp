@@ -85,9 +85,9 @@ std::vector<Match> AssociateKnown(const PoseGaussian& pose, const LandmarkMap& m
 }
 
 void SensorReach::Observe(const Observation& z) {
-  max_range_m_ = std::max(max_range_m_, z.range_m);
-  min_bearing_rad_ = std::min(min_bearing_rad_, z.bearing_rad);
-  max_bearing_rad_ = std::max(max_bearing_rad_, z.bearing_rad);
+  measured_.max_range_m = std::max(measured_.max_range_m, z.range_m);
+  measured_.min_bearing_rad = std::min(measured_.min_bearing_rad, z.bearing_rad);
+  measured_.max_bearing_rad = std::max(measured_.max_bearing_rad, z.bearing_rad);
 }
 
 bool SensorReach::ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m) const {
@@ -96,14 +96,14 @@ bool SensorReach::ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m)
   const Eigen::Vector2d rb = PredictMeasurement(x, m);
   const double fraction = config_.view_fraction;
   if (config_.fov_rad > 0) return std::abs(rb(1)) <= fraction * config_.fov_rad / 2;
-  return rb(1) >= fraction * min_bearing_rad_ && rb(1) <= fraction * max_bearing_rad_;
+  return rb(1) >= fraction * measured_.min_bearing_rad && rb(1) <= fraction * measured_.max_bearing_rad;
 }
 
 double SensorReach::detection_probability() const {
   if (config_.detection_probability > 0) return config_.detection_probability;
   constexpr double kPriorFrames = 20, kPrior = 0.5;
-  return (static_cast<double>(seen_in_view_) + kPrior * kPriorFrames) /
-         (static_cast<double>(expected_in_view_) + kPriorFrames);  // Eq. A5
+  return (static_cast<double>(measured_.seen_in_view) + kPrior * kPriorFrames) /
+         (static_cast<double>(measured_.expected_in_view) + kPriorFrames);  // Eq. A5
 }
 
 ExistenceCount DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, const grid::Pose2& x,

@@ -45,6 +45,9 @@ FastSlam::Progress FastSlam::progress() const {
   std::ostringstream rng;
   rng << rng_;
   p.rng_state = rng.str();
+  p.reach = reach_.measured();
+  p.association = association_stats_;
+  p.largest_landmark_variance_m2 = largest_landmark_variance_m2_;
   return p;
 }
 
@@ -68,6 +71,9 @@ void FastSlam::Restore(std::vector<Particle> particles, const Progress& progress
   scans_seen_ = progress.scans_seen;
   resamples_ = progress.resamples;
   neff_ = progress.neff;
+  reach_.Restore(progress.reach);
+  association_stats_ = progress.association;
+  largest_landmark_variance_m2_ = std::max(largest_landmark_variance_m2_, progress.largest_landmark_variance_m2);
 }
 
 void FastSlam::set_initial_pose(const grid::Pose2& pose) {

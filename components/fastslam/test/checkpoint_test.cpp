@@ -60,6 +60,48 @@ TEST(FastSlamCheckpoint, ARestoredFilterContinuesExactlyAsTheOriginal) {
   }
 }
 
+TEST(FastSlamCheckpoint, UnknownAssociationAndFastSlam2ContinueExactlyToo) {
+  // Association ml (cell keys, labels, existence counters, the measured reach and p_D) and
+  // FastSLAM 2.0 (each particle's motion covariance between draws).
+  FastSlamConfig config = Config();
+  config.association = Association::kMaximumLikelihood;
+  config.proposal = Proposal::kFastSlam2;
+  config.existence.view_fraction = 1;
+  FastSlam original(config);
+  for (int i = 0; i < 30; ++i) Step(original, i);
+  original.Predict({std::cos(3.05), std::sin(3.05), 3.05 + M_PI / 2});  // a motion covariance pending
+  FastSlamCheckpoint state;
+  state.map_frame = "map";
+  CaptureFilter(original, state);
+  FastSlamCheckpoint decoded = DecodeCheckpoint(EncodeCheckpoint(state), "f.ckpt");
+  FastSlam restored(config);
+  RestoreFilter(decoded, config, true, restored);
+  EXPECT_EQ(restored.detection_probability(), original.detection_probability());
+  EXPECT_EQ(restored.association_stats().associated, original.association_stats().associated);
+  for (int i = 31; i < 60; ++i) {
+    Step(original, i);
+    Step(restored, i);
+  }
+  EXPECT_GT(original.association_stats().associated, 0u);
+  for (size_t k = 0; k < original.particles().size(); ++k) {
+    const Particle& a = original.particles()[k];
+    const Particle& b = restored.particles()[k];
+    EXPECT_EQ(a.pose.x_m, b.pose.x_m) << k;
+    EXPECT_EQ(a.log_weight, b.log_weight) << k;
+    EXPECT_EQ(a.motion_covariance, b.motion_covariance) << k;
+    std::vector<std::pair<uint32_t, LandmarkEstimate>> mine, theirs;
+    a.landmarks.ForEach([&](uint32_t key, const LandmarkEstimate& e) { mine.emplace_back(key, e); });
+    b.landmarks.ForEach([&](uint32_t key, const LandmarkEstimate& e) { theirs.emplace_back(key, e); });
+    ASSERT_EQ(mine.size(), theirs.size()) << k;
+    for (size_t j = 0; j < mine.size(); ++j) {
+      EXPECT_EQ(mine[j].first, theirs[j].first);
+      EXPECT_EQ(mine[j].second.mean, theirs[j].second.mean);
+      EXPECT_EQ(mine[j].second.label, theirs[j].second.label);
+      EXPECT_EQ(mine[j].second.existence, theirs[j].second.existence);
+    }
+  }
+}
+
 TEST(FastSlamCheckpoint, ALandmarkOnlyFilterRoundTrips) {
   FastSlamConfig c = Config();
   c.grid.enabled = false;

@@ -57,21 +57,27 @@ class SensorReach {
   void Observe(const Observation& z);
   // Whether a landmark at `m` would be seen from `x` (within view_fraction of the reach).
   bool ExpectedInView(const grid::Pose2& x, const Eigen::Vector2d& m) const;
-  double range_m() const { return config_.range_m > 0 ? config_.range_m : max_range_m_; }
+  double range_m() const { return config_.range_m > 0 ? config_.range_m : measured_.max_range_m; }
   // Landmarks farther than this are never expected in view (view_fraction of the range).
   double view_range_m() const { return config_.view_fraction * range_m(); }
   // p_D, Eq. A5: configured, or the mapped landmarks expected in view that were seen, from a prior.
   double detection_probability() const;
   void CountDetections(uint64_t expected, uint64_t seen) {
-    expected_in_view_ += expected;
-    seen_in_view_ += seen;
+    measured_.expected_in_view += expected;
+    measured_.seen_in_view += seen;
   }
+  // What it has measured, for checkpoints.
+  struct Measured {
+    double max_range_m = 0;
+    double min_bearing_rad = 0, max_bearing_rad = 0;
+    uint64_t expected_in_view = 0, seen_in_view = 0;
+  };
+  const Measured& measured() const { return measured_; }
+  void Restore(const Measured& measured) { measured_ = measured; }
 
  private:
   ExistenceConfig config_;
-  uint64_t expected_in_view_ = 0, seen_in_view_ = 0;
-  double max_range_m_ = 0;
-  double min_bearing_rad_ = 0, max_bearing_rad_ = 0;
+  Measured measured_;
 };
 
 // What one frame's existence update found.

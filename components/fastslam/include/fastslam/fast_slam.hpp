@@ -97,7 +97,10 @@ class FastSlam {
     uint64_t scans_seen = 0;
     uint64_t resamples = 0;
     double neff = 0;
-    std::string rng_state;  // the generator's text form
+    std::string rng_state;        // the generator's text form
+    SensorReach::Measured reach;  // association ml: the sensor's reach and p_D as measured
+    AssociationStats association;
+    double largest_landmark_variance_m2 = 0;  // association ml's search bound (Eq. A6)
   };
   Progress progress() const;
   // Continues from a checkpoint: `particles` replace the filter's (their count must be the
