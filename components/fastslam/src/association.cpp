@@ -112,8 +112,8 @@ ExistenceCount DecayUnseen(const LandmarkKeys* keys, const SensorReach& reach, c
   ExistenceCount count;
   const double range_m = reach.view_range_m();
   if (!(range_m > 0)) return count;
-  const auto holds = [](const std::vector<uint32_t>& keys, uint32_t key) {
-    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  const auto holds = [](const std::vector<uint32_t>& list, uint32_t key) {
+    return std::find(list.begin(), list.end(), key) != list.end();
   };
   std::vector<std::pair<uint32_t, LandmarkEstimate>> missed;
   const auto consider = [&](uint32_t key, const LandmarkEstimate& landmark) {
