@@ -20,6 +20,24 @@ namespace {
 
 using namespace ddslam;
 
+// One Predict + Update, timed: the benchmark's manual time and the per-step list.
+void TimedStep(benchmark::State& state, fastslam::FastSlam& slam, const grid::Pose2& odometry,
+               const std::vector<fastslam::Observation>& z, std::vector<double>& step_ms) {
+  const auto start = std::chrono::steady_clock::now();
+  slam.Predict(odometry);
+  slam.Update(z);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  state.SetIterationTime(ms / 1e3);
+  step_ms.push_back(ms);
+}
+
+// The median and p99 step time as counters.
+void ReportSteps(benchmark::State& state, std::vector<double>& step_ms) {
+  std::sort(step_ms.begin(), step_ms.end());
+  state.counters["median_ms"] = step_ms[step_ms.size() / 2];
+  state.counters["p99_ms"] = step_ms[std::min(step_ms.size() - 1, step_ms.size() * 99 / 100)];
+}
+
 void Step(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(0));
   const int landmarks = static_cast<int>(state.range(1));
@@ -56,16 +74,9 @@ void Step(benchmark::State& state) {
       const Eigen::Vector2d h = fastslam::PredictMeasurement(truth, world[static_cast<size_t>(id)]);
       z.push_back({static_cast<uint32_t>(id), std::max(0.05, h(0) + noise(rng)), grid::WrapAngle(h(1) + noise(rng))});
     }
-    const auto start = std::chrono::steady_clock::now();
-    slam.Predict(truth);
-    slam.Update(z);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    state.SetIterationTime(ms / 1e3);
-    step_ms.push_back(ms);
+    TimedStep(state, slam, truth, z, step_ms);
   }
-  std::sort(step_ms.begin(), step_ms.end());
-  state.counters["median_ms"] = step_ms[step_ms.size() / 2];
-  state.counters["p99_ms"] = step_ms[std::min(step_ms.size() - 1, step_ms.size() * 99 / 100)];
+  ReportSteps(state, step_ms);
   state.counters["resamples"] = static_cast<double>(slam.resample_count());
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -127,16 +138,9 @@ void MlStep(benchmark::State& state) {
       z.push_back(
           {static_cast<uint32_t>(near[k]), std::max(0.05, h(0) + noise(rng)), grid::WrapAngle(h(1) + noise(rng))});
     }
-    const auto start = std::chrono::steady_clock::now();
-    slam.Predict(truth);
-    slam.Update(z);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    state.SetIterationTime(ms / 1e3);
-    step_ms.push_back(ms);
+    TimedStep(state, slam, truth, z, step_ms);
   }
-  std::sort(step_ms.begin(), step_ms.end());
-  state.counters["median_ms"] = step_ms[step_ms.size() / 2];
-  state.counters["p99_ms"] = step_ms[std::min(step_ms.size() - 1, step_ms.size() * 99 / 100)];
+  ReportSteps(state, step_ms);
   const auto& a = slam.association_stats();
   state.counters["wrong_pct"] =
       a.associated ? 100.0 * static_cast<double>(a.label_mismatches) / static_cast<double>(a.associated) : 0.0;
