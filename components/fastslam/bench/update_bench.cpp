@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <random>
 
 #include "fastslam/fast_slam.hpp"
@@ -19,6 +18,16 @@
 namespace {
 
 using namespace ddslam;
+
+// M particles, little motion noise, Q for 0.1 m and 0.03 rad.
+fastslam::FastSlamConfig BenchConfig(int particles) {
+  fastslam::FastSlamConfig config;
+  config.particles = particles;
+  config.alphas = {0.001, 0.001, 0.001, 0.001};
+  config.range_variance_m2 = 0.01;
+  config.bearing_variance_rad2 = 0.001;
+  return config;
+}
 
 // One Predict + Update, timed: the benchmark's manual time and the per-step list.
 void TimedStep(benchmark::State& state, fastslam::FastSlam& slam, const grid::Pose2& odometry,
@@ -42,11 +51,7 @@ void Step(benchmark::State& state) {
   const int particles = static_cast<int>(state.range(0));
   const int landmarks = static_cast<int>(state.range(1));
   const int per_step = static_cast<int>(state.range(2));
-  fastslam::FastSlamConfig config;
-  config.particles = particles;
-  config.alphas = {0.001, 0.001, 0.001, 0.001};
-  config.range_variance_m2 = 0.01;
-  config.bearing_variance_rad2 = 0.001;
+  fastslam::FastSlamConfig config = BenchConfig(particles);
   fastslam::FastSlam slam(config);
   // N landmarks on a grid 1 m apart around the origin, known to every particle.
   const int side = static_cast<int>(std::ceil(std::sqrt(landmarks)));
@@ -95,15 +100,10 @@ BENCHMARK(Step)
 // driving a slow circle, FastSLAM 1.0 or 2.0 (proposal 1 / 2). The search per sighting looks only at
 // the cells near it, so the time should not grow with N (target: 100 x 1000 under 2 ms a frame).
 void MlStep(benchmark::State& state) {
-  fastslam::FastSlamConfig config;
-  config.particles = static_cast<int>(state.range(0));
+  fastslam::FastSlamConfig config = BenchConfig(static_cast<int>(state.range(0)));
   const int landmarks = static_cast<int>(state.range(1));
   config.proposal = state.range(2) == 2 ? fastslam::Proposal::kFastSlam2 : fastslam::Proposal::kFastSlam1;
   config.association = fastslam::Association::kMaximumLikelihood;
-  if (std::getenv("NO_EXISTENCE")) config.existence.mode = fastslam::ExistenceConfig::Mode::kOff;
-  config.alphas = {0.001, 0.001, 0.001, 0.001};
-  config.range_variance_m2 = 0.01;
-  config.bearing_variance_rad2 = 0.001;
   fastslam::FastSlam slam(config);
   const int side = static_cast<int>(std::ceil(std::sqrt(landmarks)));
   std::vector<Eigen::Vector2d> world;
