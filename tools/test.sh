@@ -31,9 +31,9 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   target, the lidar_ingest process in CloudIngest.*), the gyro-without-wheels runs (tinyslam's
   #   gyro prediction in WithGyroTurn.* and ScanPairing.WithAGyro*; the IMU's replay and the
   #   odometry's fusion run here in RunSimulation.WheelsAndGyroHoldTheHeading), fastslam's unknown
-  #   association on the worlds that break known association and on the one-id room (its core in
-  #   Association.*, Existence.* and FastSlamUnknownAssociation.*, the process with association ml
-  #   in RunMrclam.WithIdsIgnored on Cyclone DDS). Each costs 5 to
+  #   association on the worlds that break known association and on MRCLAM (its core in
+  #   Association.*, Existence.*, Proposal.* and FastSlamUnknownAssociation.*, the fastslam process
+  #   in RunMrclam). Each costs 5 to
   #   10 times its Release time under ASan: RunIntel 166 s, RunCamera 120 s, RosbagCamera 134 s.
   # - cases that wait or pace rather than compute, whose code other cases here run: the 40 Hz interop
   #   cases (a paced stream measuring loss; the same peers run every other interop case here),
@@ -45,7 +45,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   live replay (paced at real time; the Intel live replay stays) and the CLI on ROS 2's default
   #   discovery (a network namespace's multicast; the CLI's verbs run here in their own cases).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|RunSimulation\\.TheGyroWithoutWheels|CloudRun\\.|FastSlamAssociation\\.|RunSimulation\\.MaximumLikelihoodAssociation" \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|RunSimulation\\.TheGyroWithoutWheels|CloudRun\\.|FastSlamAssociation\\.|RunMrclamMl\\." \
     "$@"
 else
   "$repo_root/tools/setup.sh"

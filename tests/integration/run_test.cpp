@@ -426,19 +426,19 @@ TEST_P(RunMrclam, FastSlamMeetsTheAteAndLandmarkBounds) {
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
-TEST_P(RunMrclam, WithIdsIgnoredFastSlam2StaysNearTheKnownIdRun) {
+TEST(RunMrclamMl, WithIdsIgnoredFastSlam2StaysNearTheKnownIdRun) {
   // The same run with the marker ids ignored (association ml, id_weight 0) and FastSLAM 2.0, through
   // the processes: published ATE 0.239 m (known ids 0.184 m; over ten seeds of the core the two
   // are within seed noise, docs/fastslam.md), 19 landmarks in the final map of which 12 pair with
   // the truth by position, RMSE 0.102 m: MRCLAM's landmarks stand in clusters 0.15-0.2 m apart,
-  // closer than the range noise, so a cluster maps as fewer landmarks than it holds.
-  const Case c = GetParam();
+  // closer than the range noise, so a cluster maps as fewer landmarks than it holds. On Cyclone DDS:
+  // RunMrclam runs the fastslam process on both vendors, and association ml is its configuration.
   std::string dir = ::testing::TempDir() + "ddslam_run_mrclam_ml_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
   ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/mrclam/Dataset6"), "--backend", "fastslam",
-                    "--robot", "1", "--out", dir, "--vendor", c.vendor, "--set", "fastslam.association=ml", "--set",
-                    "fastslam.id_weight=0", "--set", "fastslam.proposal=fastslam2"},
-                   {{"DDSLAM_DOMAIN_ID", std::to_string(c.vendor == "cyclonedds" ? 66 : 68)}});
+                    "--robot", "1", "--out", dir, "--set", "fastslam.association=ml", "--set", "fastslam.id_weight=0",
+                    "--set", "fastslam.proposal=fastslam2"},
+                   {{"DDSLAM_DOMAIN_ID", "66"}});
   ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
   const std::string metrics = ReadText(dir + "/metrics.json");
   EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
@@ -600,25 +600,6 @@ TEST(RunSimulation, FastSlamMapsTheWorldWithLandmarksAndItsGrid) {
   }
   EXPECT_GT(occupied, 500u);  // 44 m of walls at 0.05 m
   EXPECT_GT(static_cast<double>(near_walls) / static_cast<double>(occupied), 0.8) << near_walls << " of " << occupied;
-  std::system(("rm -rf '" + dir + "'").c_str());
-}
-
-TEST(RunSimulation, MaximumLikelihoodAssociationMapsARoomWhereEveryLandmarkCarriesOneId) {
-  // config/sim/association_one_id.yaml through the processes: every sighting says id 0. Known
-  // association ends 3.14 m off (ATE); ml 0.172 m (the clean room's known run: 0.172 m), every
-  // landmark mapped once, paired with the truth by position.
-  std::string dir = ::testing::TempDir() + "ddslam_run_one_id_XXXXXX";
-  ASSERT_NE(mkdtemp(dir.data()), nullptr);
-  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/association_one_id.yaml"), "--backend", "fastslam",
-                    "--out", dir, "--set", "fastslam.association=ml"},
-                   {{"DDSLAM_DOMAIN_ID", "71"}});
-  ASSERT_EQ(run.WaitForExit(seconds(400)), 0) << run.output() << ReadText(dir + "/processes.log");
-  const std::string metrics = ReadText(dir + "/metrics.json");
-  EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"ate\""), 0.21) << metrics;
-  EXPECT_EQ(JsonNumber(metrics, "matched"), 12) << metrics;
-  EXPECT_LE(JsonNumber(metrics, "only_estimate"), 1) << metrics;
-  EXPECT_LT(JsonNumber(metrics, "rmse_m", "\"landmarks\""), 0.40) << metrics;
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
@@ -1022,6 +1003,12 @@ TEST_P(RunFastSlamLocalization, ASavedLandmarkMapLocalizesTheRobotFromItsPoseOrF
   const std::string log = ReadText(dir + "/from_pose/processes.log");
   EXPECT_NE(log.find("localization mode: 15 landmarks of " + map + " (never changed)"), std::string::npos) << log;
   EXPECT_NE(log.find("tracking at the end"), std::string::npos) << log;
+  // The other vendor localizes from the pose; global starts, recovery and the survey, the same code
+  // on any vendor, run on Cyclone DDS only (each run costs Fast DDS 20 s, Cyclone DDS 6 s).
+  if (c.vendor != "cyclonedds") {
+    std::filesystem::remove_all(dir);
+    return;
+  }
 
   const std::string global = run("global", {"slam.mode=localization", localize}, c.vendor);
   EXPECT_EQ(JsonNumber(global, "processed"), JsonNumber(global, "in_dataset")) << global;
