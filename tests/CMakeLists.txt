@@ -125,7 +125,8 @@ add_dependencies(integration_network_faults_test ddslam_scan_peer)
 
 # The 2-minute soak (tools/soak.sh --check; the 30-minute run is a benchmark, docs/reliability.md):
 # the live graph at 40 Hz in real time. Not in the sanitizer pass, where ASan's quarantine makes
-# resident memory meaningless.
+# resident memory meaningless. COST: ctest starts it first, beside the short cases, rather than last
+# of the parallel ones with a core idle beside it (129 s of the Release pass, measured).
 add_test(NAME soak.two_minutes COMMAND ${PROJECT_SOURCE_DIR}/tools/soak.sh --minutes 2 --check)
-set_tests_properties(soak.two_minutes PROPERTIES LABELS "soak;integration" TIMEOUT 420
+set_tests_properties(soak.two_minutes PROPERTIES LABELS "soak;integration" TIMEOUT 420 COST 10000
                      ENVIRONMENT "DDSLAM_BUILD_DIR=${PROJECT_BINARY_DIR};DDSLAM_DOMAIN_ID=175;DDSLAM_DDS_DISCOVERY=localhost")
