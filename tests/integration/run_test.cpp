@@ -1227,7 +1227,9 @@ TEST_P(RunCamera, FastSlamFromRenderedPixelsIsWithinOneAndAHalfTimesOfTheDirectL
   EXPECT_LT(camera[0], 0.064);  // 0.053 m measured on both vendors (docs/aruco.md), within 1.2 times
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds", 225}, Case{"fastdds", 174}),
+// On Cyclone DDS only, within CI's time (35 s a vendor): the camera and aruco processes run on both
+// vendors in CameraToAruco and ArucoInput, fastslam in RunMrclam.
+INSTANTIATE_TEST_SUITE_P(Vendors, RunCamera, ::testing::Values(Case{"cyclonedds", 225}),
                          [](const auto& param_info) { return param_info.param.vendor; });
 
 // Localization mode end to end (docs/tinyslam.md): the room's first pass (80 s of the bundled world)
