@@ -71,15 +71,10 @@ std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, cons
   return matches;
 }
 
-std::vector<Match> AssociateKnown(const PoseGaussian& pose, const LandmarkMap& map,
-                                  const std::vector<Observation>& observations,
-                                  const std::vector<Eigen::Matrix2d>& noise) {
+std::vector<Match> AssociateKnown(const LandmarkMap& map, const std::vector<Observation>& observations) {
   std::vector<Match> matches(observations.size());
   for (size_t k = 0; k < observations.size(); ++k) {
-    if (const LandmarkEstimate* landmark = map.Find(observations[k].id)) {
-      matches[k].key = observations[k].id;
-      matches[k].log_likelihood = FitUnderGaussian(pose, *landmark, observations[k], noise[k]).log_likelihood;
-    }
+    if (map.Find(observations[k].id) != nullptr) matches[k].key = observations[k].id;
   }
   return matches;
 }

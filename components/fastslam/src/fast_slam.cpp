@@ -61,11 +61,6 @@ void FastSlam::Restore(std::vector<Particle> particles, const Progress& progress
   if (!(rng >> restored)) throw std::invalid_argument("the random generator state does not parse");
   rng_ = restored;
   particles_ = std::move(particles);
-  for (const auto& p : particles_) {
-    p.landmarks.ForEach([&](uint32_t, const LandmarkEstimate& e) {
-      largest_landmark_variance_m2_ = std::max(largest_landmark_variance_m2_, e.covariance.trace());
-    });
-  }
   last_odom_ = progress.last_odom;
   first_scan_s_ = progress.first_scan_s;
   scans_seen_ = progress.scans_seen;
@@ -73,7 +68,7 @@ void FastSlam::Restore(std::vector<Particle> particles, const Progress& progress
   neff_ = progress.neff;
   reach_.Restore(progress.reach);
   association_stats_ = progress.association;
-  largest_landmark_variance_m2_ = std::max(largest_landmark_variance_m2_, progress.largest_landmark_variance_m2);
+  largest_landmark_variance_m2_ = progress.largest_landmark_variance_m2;
 }
 
 void FastSlam::set_initial_pose(const grid::Pose2& pose) {
@@ -193,26 +188,27 @@ double FastSlam::Update(const std::vector<Observation>& observations) {
     frame_detections_ = {};
     for (auto& p : particles_) UpdateParticle(p, observations, noise);
     reach_.CountDetections(frame_detections_.expected, frame_detections_.seen);
-  }
-  for (auto& p : particles_) {
-    if (UsesGeneralUpdate()) break;
-    for (size_t k = 0; k < observations.size(); ++k) {
-      const Observation& z = observations[k];
-      const Eigen::Matrix2d& Q = noise[k];
-      if (const LandmarkEstimate* known = p.landmarks.Find(z.id)) {
-        const EkfUpdate u = UpdateLandmark(p.pose, *known, z, Q);
-        best_mahalanobis2[k] = std::min(best_mahalanobis2[k], u.mahalanobis2);
-        const double gate = config_.outlier_gate_mahalanobis2;
-        if (gate > 0 && u.mahalanobis2 > gate) {
-          p.log_weight += -0.5 * gate + u.log_normaliser;  // an outlier: no update, bounded penalty
-          continue;
+  } else {
+    // Known association with FastSLAM 1.0 (the paper's), and localization.
+    for (auto& p : particles_) {
+      for (size_t k = 0; k < observations.size(); ++k) {
+        const Observation& z = observations[k];
+        const Eigen::Matrix2d& Q = noise[k];
+        if (const LandmarkEstimate* known = p.landmarks.Find(z.id)) {
+          const EkfUpdate u = UpdateLandmark(p.pose, *known, z, Q);
+          best_mahalanobis2[k] = std::min(best_mahalanobis2[k], u.mahalanobis2);
+          const double gate = config_.outlier_gate_mahalanobis2;
+          if (gate > 0 && u.mahalanobis2 > gate) {
+            p.log_weight += -0.5 * gate + u.log_normaliser;  // an outlier: no update, bounded penalty
+            continue;
+          }
+          if (!localizing_) p.landmarks.Set(z.id, u.estimate);  // localization: the map stays as loaded
+          p.log_weight += u.log_likelihood;
+        } else if (!localizing_) {
+          // Known correspondences: every particle meets a new landmark at once, so its default
+          // importance factor is the same for all and is left out.
+          p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q, config_.initial_landmark_variance_m2));
         }
-        if (!localizing_) p.landmarks.Set(z.id, u.estimate);  // localization: the map stays as loaded
-        p.log_weight += u.log_likelihood;
-      } else if (!localizing_) {
-        // Known correspondences: every particle meets a new landmark at once, so its default
-        // importance factor is the same for all and is left out.
-        p.landmarks.Set(z.id, InitialiseLandmark(p.pose, z, Q, config_.initial_landmark_variance_m2));
       }
     }
   }

@@ -49,7 +49,7 @@ std::optional<uint32_t> LandmarkKeys::FreeKey(const LandmarkMap& map, const Eige
   const uint32_t first = First(CellOf(point_m));
   uint32_t next = first;  // keys come in increasing order: the first gap is the lowest free slot
   bool found = false;
-  map.ForEachInRange(first, first + (1u << kSlotBits) - 1, [&](uint32_t key, const LandmarkEstimate&) {
+  map.ForEachInBlock(first, kSlotBits / 2, [&](uint32_t key, const LandmarkEstimate&) {
     if (!found && key == next)
       ++next;
     else

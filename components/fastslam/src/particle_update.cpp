@@ -30,7 +30,7 @@ void FastSlam::UpdateParticle(Particle& p, const std::vector<Observation>& obser
   PoseGaussian pose{p.pose, fastslam2 ? p.motion_covariance : Eigen::Matrix3d::Zero()};
   const std::vector<Match> matches = ml ? AssociateMaximumLikelihood(config_, keys_, pose, p.landmarks, observations,
                                                                      noise, largest_landmark_variance_m2_)
-                                        : AssociateKnown(pose, p.landmarks, observations, noise);
+                                        : AssociateKnown(p.landmarks, observations);
   const double gate = config_.outlier_gate_mahalanobis2;
   // Known association's outlier gate (as in FastSLAM 1.0's): such a sighting updates nothing.
   std::vector<bool> outlier(observations.size(), false);

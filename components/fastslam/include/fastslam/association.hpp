@@ -45,10 +45,9 @@ std::vector<Match> AssociateMaximumLikelihood(const FastSlamConfig& config, cons
                                               const std::vector<Eigen::Matrix2d>& noise,
                                               double largest_landmark_variance_m2);
 
-// Known association: the landmark with the observation's id, if the map holds it.
-std::vector<Match> AssociateKnown(const PoseGaussian& pose, const LandmarkMap& map,
-                                  const std::vector<Observation>& observations,
-                                  const std::vector<Eigen::Matrix2d>& noise);
+// Known association: the landmark with the observation's id, if the map holds it (the weight is
+// the update's, not the match's: log_likelihood is left 0).
+std::vector<Match> AssociateKnown(const LandmarkMap& map, const std::vector<Observation>& observations);
 
 // The sensor's reach, where a landmark is expected in view: configured, or grown from the sightings.
 class SensorReach {
