@@ -19,11 +19,13 @@ arguments:
   replay.withhold_imu: "false"    # true: the dataset's IMU samples are not sent (ddslam run --no-imu)
   replay.laser_mount: dataset     # CARMEN / CoreSLAM logs: X,Y,YAW of the laser on base_link in place of the log's (ddslam eval mount)
   lidar.timing: auto              # the scans' beam timing: auto (the LDS-01 driver's when its scans are declared as it declares them) | declared | lds01_ros2 (config/lidar_timing/)
+  ns: ""                          # the robot's namespace: robot2 puts its topics under /robot2/, its frames robot2/... (docs/multi_robot.md)
   vendor: cyclonedds              # DDS vendor of every process
   domain_id: "0"
 sigint_timeout_s: 120             # a backend stopped at the end of the data finishes and publishes its results
 env:
   DDSLAM_DDS_VENDOR: $(vendor)
+  DDSLAM_NAMESPACE: $(ns)
   DDSLAM_DOMAIN_ID: $(domain_id)
 processes:
   - name: lidar_ingest

@@ -17,10 +17,12 @@ arguments:
   slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map; fastslam: on fastslam.localization.landmark_map)
   slam.resume_from: ""            # a checkpoint directory to continue mapping from ("": a new session)
   lidar.timing: auto              # a topic source's beam timing: auto (the LDS-01 driver's when its scans are declared as it declares them) | declared | lds01_ros2 (config/lidar_timing/)
+  ns: ""                          # the robot's namespace: robot2 puts its topics under /robot2/, its frames robot2/... (docs/multi_robot.md)
   vendor: cyclonedds
-  state_dir: .ddslam              # checkpoints (relative: to the launch's working directory)
+  state_dir: .ddslam              # checkpoints (two robots launched in one directory: one each; relative: to the launch's working directory)
 env:
   DDSLAM_DDS_VENDOR: $(vendor)
+  DDSLAM_NAMESPACE: $(ns)
 processes:
   - name: lidar_ingest
     executable: lidar_ingest

@@ -8,6 +8,7 @@
 name: robot_camera
 arguments:
   slam.resume_from: ""
+  ns: ""                          # the robot's namespace: robot2 puts its topics under /robot2/, its frames robot2/... (docs/multi_robot.md)
   vendor: cyclonedds
   state_dir: .ddslam
   camera.source: device:/dev/video0
@@ -17,6 +18,7 @@ arguments:
   aruco.marker_size_m: "0.1"
 env:
   DDSLAM_DDS_VENDOR: $(vendor)
+  DDSLAM_NAMESPACE: $(ns)
 processes:
   - name: lidar_ingest
     executable: lidar_ingest

@@ -11,18 +11,20 @@ arguments:
   slam.backend: tinyslam          # tinyslam | fastslam (fastslam needs /landmarks: the aruco process)
   slam.resume_from: ""            # a checkpoint directory to continue mapping from ("": a new session)
   lidar.timing: lds01_ros2        # the LDS-01's ROS 2 driver (config/lidar_timing/; declared: as its messages say)
+  ns: ""                          # the robot's namespace: robot2 puts its topics under /robot2/, its frames robot2/... (docs/multi_robot.md)
   vendor: cyclonedds
-  state_dir: .ddslam              # checkpoints (relative: to the launch's working directory)
+  state_dir: .ddslam              # checkpoints (two robots launched in one directory: one each; relative: to the launch's working directory)
 env:
   DDSLAM_DDS_VENDOR: $(vendor)
+  DDSLAM_NAMESPACE: $(ns)
 processes:
   - name: lidar_ingest
     executable: lidar_ingest
     config: [config/lidar_ingest.yaml, config/lidar_timing/$(lidar.timing).yaml]
     respawn: true
     set:
-      lidar_ingest.input_topic: /scan
-      lidar_ingest.output_topic: /ddslam/scan
+      lidar_ingest.input_topic: scan
+      lidar_ingest.output_topic: ddslam/scan
       lidar_ingest.base_frame: base_footprint
       lidar_ingest.publish_mount: "false"      # robot_state_publisher owns /tf_static
   - name: slam
@@ -31,8 +33,8 @@ processes:
     reads: [$(slam.backend)]
     respawn: true
     set:
-      $(slam.backend).scan_topic: /ddslam/scan
-      $(slam.backend).odom_topic: /odom            # turtlebot3_node's wheel odometry, used as it is
+      $(slam.backend).scan_topic: ddslam/scan
+      $(slam.backend).odom_topic: odom             # turtlebot3_node's wheel odometry, used as it is
       $(slam.backend).base_frame: base_footprint
       $(slam.backend).odom_frame: odom
       $(slam.backend).checkpoint.dir: $(state_dir)/checkpoint

@@ -35,4 +35,5 @@ set_source_files_properties(src/cyclonedds_backend.cpp PROPERTIES
 if(BUILD_TESTING)
   ddslam_add_gtest(transport_in_process_test SOURCES test/in_process_test.cpp DEPS ddslam_transport LABELS unit)
   ddslam_add_gtest(transport_repeat_filter_test SOURCES test/repeat_filter_test.cpp DEPS ddslam_transport LABELS unit)
+  ddslam_add_gtest(transport_topic_names_test SOURCES test/topic_names_test.cpp DEPS ddslam_transport LABELS unit)
 endif()

@@ -40,10 +40,11 @@ ArucoNode::ArucoNode(const NodeConfig& config, transport::Node& node)
         [this](const sensor_msgs::msg::dds_::CameraInfo_& m, const transport::MessageInfo&) { OnCameraInfo(m); });
   }
   if (config.mount_from_tf_static) {
+    tf_static_topic_ = node.Resolve(topics::kTfStatic);
     node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(
         topics::kTfStatic, QosProfile::kLatched, [this](const tf2_msgs::msg::dds_::TFMessage_& m, const auto&) {
           if (const size_t ignored = mounts_.Add(m); ignored > 0) {
-            bad_side_input_.Warn(topics::kTfStatic, ": ignored ", ignored, " non-finite or non-unit transforms");
+            bad_side_input_.Warn(tf_static_topic_, ": ignored ", ignored, " non-finite or non-unit transforms");
           }
           FlushPending(false);
         });

@@ -60,6 +60,7 @@ class ArucoNode {
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::Image_>> debug_;
   RateLimitedLog bad_input_;       // frames
   RateLimitedLog bad_side_input_;  // camera_info, /tf_static
+  std::string tf_static_topic_;    // as the node resolved it (for warnings)
   bool size_warned_ = false;
   uint64_t received_ = 0, processed_ = 0, dropped_ = 0, detected_ = 0;
   std::string last_drop_reason_;

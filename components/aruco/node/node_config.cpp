@@ -14,7 +14,7 @@ const ProcessInfo<NodeConfig> kProcess{
     "aruco",
     "ArUco marker detection: /camera/image_raw (or /compressed) + /camera/camera_info -> /landmarks "
     "(range, bearing, covariance in base_link), /aruco/markers.",
-    &LoadNodeConfig};
+    &LoadNodeConfig, &NodeKeys};
 
 namespace {
 

@@ -10,7 +10,7 @@ namespace ddslam::bridge {
 
 const ProcessInfo<NodeConfig> kProcess{
     "bridge", "Foxglove WebSocket bridge (ws://HOST:8765) and the built-in web view (http://HOST:8765/).",
-    &LoadNodeConfig};
+    &LoadNodeConfig, &NodeKeys};
 
 namespace {
 

@@ -11,7 +11,7 @@ const ProcessInfo<NodeConfig> kProcess{
     "camera",
     "Camera driver: V4L2 device, video file or image folder -> /camera/image_raw (+ /compressed), "
     "/camera/camera_info, mount on /tf_static.",
-    &LoadNodeConfig};
+    &LoadNodeConfig, &NodeKeys};
 
 namespace {
 

@@ -10,7 +10,7 @@ namespace ddslam::fastslam {
 
 const ProcessInfo<NodeConfig> kProcess{
     "fastslam", "FastSLAM: landmark SLAM from /odom and /landmarks; publishes /pose, /tf, /landmark_map.",
-    &LoadNodeConfig};
+    &LoadNodeConfig, &NodeKeys};
 
 namespace {
 

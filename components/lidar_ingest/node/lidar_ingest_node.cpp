@@ -36,7 +36,8 @@ LidarIngestNode::LidarIngestNode(const NodeConfig& config, transport::Node& node
     : config_(config),
       out_(node.CreatePublisher<sensor_msgs::msg::dds_::LaserScan_>(config.output_topic, QosProfile::kSensor)),
       status_(node.CreatePublisher<ddslam_msgs::msg::dds_::FrontEndStatus_>(topics::kLidarIngestStatus,
-                                                                            QosProfile::kState)) {
+                                                                            QosProfile::kState)),
+      serial_frame_(config.frame_id.empty() ? node.Frame("laser") : config.frame_id) {
   if (config.publish_mount) {
     tf_static_ = node.CreatePublisher<tf2_msgs::msg::dds_::TFMessage_>(topics::kTfStatic, QosProfile::kLatched);
   }
@@ -111,7 +112,7 @@ void LidarIngestNode::PollSerial() {
     for (const grid::LaserScan& scan : protocol_->Feed(buffer, static_cast<size_t>(n), WallSeconds())) {
       // A turn of the head: scan_time is the time from one turn to the next.
       const auto turn_s = static_cast<float>(scan.time_increment_s * static_cast<double>(scan.ranges_m.size()));
-      Forward(scan, config_.frame_id.empty() ? "laser" : config_.frame_id, nullptr, turn_s);
+      Forward(scan, serial_frame_, nullptr, turn_s);
     }
   }
 }

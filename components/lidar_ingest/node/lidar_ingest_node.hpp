@@ -48,6 +48,7 @@ class LidarIngestNode {
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::LaserScan_>> out_;
   std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> tf_static_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::FrontEndStatus_>> status_;
+  const std::string serial_frame_;  // a serial source's scans: frame_id, or laser under the namespace
   RateLimitedLog bad_input_;
   uint64_t forwarded_ = 0, dropped_ = 0;
   bool mount_published_ = false;

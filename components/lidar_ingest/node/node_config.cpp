@@ -8,8 +8,9 @@
 
 namespace ddslam::lidar_ingest {
 
-const ProcessInfo<NodeConfig> kProcess{
-    "lidar_ingest", "Validates and filters laser scans: /scan_raw -> /scan, mount on /tf_static.", &LoadNodeConfig};
+const ProcessInfo<NodeConfig> kProcess{"lidar_ingest",
+                                       "Validates and filters laser scans: /scan_raw -> /scan, mount on /tf_static.",
+                                       &LoadNodeConfig, &NodeKeys};
 
 namespace {
 
@@ -161,7 +162,8 @@ const keys::KeySet<NodeConfig>& NodeKeys() {
                   "An absent or unplugged serial device is retried this often.")
           .Text("input_topic", &N::input_topic, "A topic source's sensor_msgs/LaserScan.", TopicKind())
           .Text("output_topic", &N::output_topic, "The filtered scans.", TopicKind())
-          .Text("frame_id", &N::frame_id, "The scans' frame (\"\": keep the driver's; a serial source: laser).")
+          .Text("frame_id", &N::frame_id, "The scans' frame (\"\": keep the driver's; a serial source: laser).",
+                OptionalFrameKind())
           .Text("base_frame", &N::base_frame, "The robot's frame.", FrameKind())
           .Flag("publish_mount", &N::publish_mount,
                 "Publish base_frame -> the scan's frame on /tf_static (false: another node does).")

@@ -7,7 +7,7 @@
 namespace ddslam::map_server {
 
 const ProcessInfo<NodeConfig> kProcess{"map_server", "Keeps the newest /map latched, saves and loads nav2 map files.",
-                                       &LoadNodeConfig};
+                                       &LoadNodeConfig, &NodeKeys};
 
 const keys::KeySet<NodeConfig>& NodeKeys() {
   using N = NodeConfig;

@@ -10,7 +10,7 @@ const ProcessInfo<NodeConfig> kProcess{
     "odometry",
     "Odometry front end: /odom_raw (pose or velocities) or /joint_states (wheel encoders), with /imu's "
     "gyro for heading when imu.use is set -> /odom with covariance, tf odom -> base_link.",
-    &LoadNodeConfig};
+    &LoadNodeConfig, &NodeKeys};
 
 namespace {
 

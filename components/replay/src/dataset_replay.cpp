@@ -139,7 +139,7 @@ Replayer::Replayer(const ReplayConfig& config, const datasets::Dataset& log, tra
       node_(node),
       log_name_(std::move(log_name)),
       streams_(StreamsOf(log)),
-      waits_(config.WaitForTopics()) {
+      waits_(config.WaitForTopics(), node.config().ros_namespace) {
   if (streams_.frames) {  // throws DatasetError for a world whose camera cannot be rendered
     renderer_.emplace(*log.simulation);
     calibration_ = renderer_->Calibration();
@@ -191,7 +191,7 @@ bool Replayer::PublishMounts() {
   mount_->Publish(MountTransforms(log_, streams_));
   // Lossless and waited for: the mount is with its readers before the first scan.
   if (config_.lossless && waits_.WaitedFor(topics::kTfStatic) && !mount_->WaitForAcknowledgments(kAcknowledgeWithin)) {
-    std::cerr << log_name_ << ": " << topics::kTfStatic << " was not acknowledged within 60 s\n";
+    std::cerr << log_name_ << ": " << mount_->topic() << " was not acknowledged within 60 s\n";
     return false;
   }
   return true;
@@ -217,8 +217,9 @@ bool Replayer::SendFrame(const datasets::CameraFrameRecord& frame) {
   size_t info_count = 0, truth_count = 0;
   bool ok = true;
   if (Heard(frames_)) {
-    ok = Send(frame_info_, camera::ToCameraInfoMsg(calibration_, frame.stamp_s, kOpticalFrame), info_count) &&
-         Send(frames_, camera::ToImageMsg(renderer_->Render(frame), frame.stamp_s, kOpticalFrame), counts_.frames);
+    ok =
+        Send(frame_info_, camera::ToCameraInfoMsg(calibration_, frame.stamp_s, log_.frames.optical), info_count) &&
+        Send(frames_, camera::ToImageMsg(renderer_->Render(frame), frame.stamp_s, log_.frames.optical), counts_.frames);
   } else {
     ++counts_.unheard;
   }
@@ -299,7 +300,7 @@ std::string Replayer::Summary() const {
         std::tuple{s.landmarks, kLandmarks, counts_.landmarks}, std::tuple{s.ticks, kJointStates, counts_.ticks},
         std::tuple{s.truth, kGroundTruth, counts_.truth}, std::tuple{s.images_out(), kCameraImage, counts_.frames},
         std::tuple{s.compressed, kCameraImageCompressed, counts_.frames}}) {
-    if (present) sent += (sent.empty() ? " " : ", ") + std::string(topic) + " " + std::to_string(count);
+    if (present) sent += (sent.empty() ? " " : ", ") + node_.Resolve(topic) + " " + std::to_string(count);
   }
   return "sent" + sent + "; failed " + std::to_string(counts_.failed) +
          (counts_.unheard > 0 ? "; not sent (no subscriber) " + std::to_string(counts_.unheard) : std::string()) +
@@ -335,6 +336,7 @@ int ReplayDataset(const ReplayConfig& config, transport::Node& node, const std::
     return kExitBadInput;
   }
   for (const auto& reason : log.skipped_reasons) std::cerr << log_name << ": skipped " << reason << "\n";
+  log.frames = NamespacedFrames(log.frames, node.config().ros_namespace);
   if (log.records.empty()) {
     std::cerr << log_name << ": " << path << ": no laser, odometry or landmark records\n";
     return kExitBadInput;

@@ -22,6 +22,7 @@ struct ImagePublishers {
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::Image_>> raw;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::CompressedImage_>> jpeg;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::CameraInfo_>> info;
+  std::string optical_frame;  // the images' frame_id, under the replay's namespace
 
   size_t Matched() const { return raw ? raw->MatchedCount() : jpeg->MatchedCount(); }
   bool Acknowledged() const {
@@ -33,10 +34,11 @@ struct ImagePublishers {
 
 // One frame with its camera_info (the calibration's, or an uncalibrated one of the frame's size).
 bool PublishFrame(const camera::CameraCalibration* calibration, const camera::Frame& frame, ImagePublishers& out) {
+  const std::string& optical = out.optical_frame;
   const camera::CameraCalibration info = camera::CalibrationForFrame(calibration, frame.image.cols, frame.image.rows);
-  bool ok = out.info->Publish(camera::ToCameraInfoMsg(info, frame.stamp_s, kOpticalFrame));
-  ok = ok && (out.raw ? out.raw->Publish(camera::ToImageMsg(frame.image, frame.stamp_s, kOpticalFrame))
-                      : out.jpeg->Publish(camera::ToCompressedMsg(frame.image, frame.stamp_s, kOpticalFrame, 90)));
+  bool ok = out.info->Publish(camera::ToCameraInfoMsg(info, frame.stamp_s, optical));
+  ok = ok && (out.raw ? out.raw->Publish(camera::ToImageMsg(frame.image, frame.stamp_s, optical))
+                      : out.jpeg->Publish(camera::ToCompressedMsg(frame.image, frame.stamp_s, optical, 90)));
   return ok;
 }
 
@@ -56,8 +58,9 @@ int ReplayImages(const ReplayConfig& o, transport::Node& node, const std::string
     return kExitBadInput;
   }
   const auto profile = o.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
-  const std::string_view image_topic = o.compressed ? topics::kCameraImageCompressed : topics::kCameraImage;
+  const std::string image_topic = node.Resolve(o.compressed ? topics::kCameraImageCompressed : topics::kCameraImage);
   ImagePublishers out;
+  out.optical_frame = node.Frame(datasets::DatasetFrames{}.optical);
   if (o.compressed) {
     out.jpeg = node.CreatePublisher<sensor_msgs::msg::dds_::CompressedImage_>(image_topic, profile);
   } else {
@@ -98,8 +101,8 @@ int ReplayImages(const ReplayConfig& o, transport::Node& node, const std::string
     std::cerr << log_name << ": subscribers did not acknowledge every frame within 60 s\n";
     ++failed;
   }
-  std::cout << "sent " << image_topic << " " << sent << ", " << topics::kCameraInfo << " " << sent << "; failed "
-            << failed << std::endl;
+  std::cout << "sent " << image_topic << " " << sent << ", " << node.Resolve(topics::kCameraInfo) << " " << sent
+            << "; failed " << failed << std::endl;
   return failed == 0 ? kExitOk : kExitFailure;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "transport/topic_names.hpp"
+
 namespace ddslam::replay {
 namespace {
 
@@ -71,7 +73,11 @@ std::optional<std::string> NotAWaitList(const std::string& text) {
   const std::vector<std::string> topics = SplitCommas(text);
   if (topics.empty()) return std::string("expected 'all' or topic names separated by commas");
   for (const std::string& topic : topics) {
-    if (topic.front() != '/') return "'" + topic + "' is not an absolute topic name";
+    try {
+      transport::ResolveTopicName("", topic);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
   }
   return std::nullopt;
 }
@@ -112,7 +118,8 @@ const keys::KeySet<ReplayConfig>& ReplayKeys() {
           .Number("robot", &R::robot, Range::Closed(1, 1000), "", "MRCLAM: which robot (single-robot formats: 1).")
           .Flag("file_order", &R::file_order,
                 "CARMEN and CoreSLAM logs as logged, out-of-order stamps and all (else sorted when read).")
-          .Text("wait_for", &R::wait_for, "Topics whose subscribers are waited for: all, or /a,/b.",
+          .Text("wait_for", &R::wait_for,
+                "Topics whose subscribers are waited for: all, or a,/b (relative names in the namespace).",
                 {"topics", NotAWaitList})
           .Number("synthetic_scan_period_s", &R::synthetic_scan_period_s, Range::Above(0.0), "s",
                   "CARMEN logs whose stamps are degenerate replay on this clock.")

@@ -9,6 +9,7 @@
 #include "image_messages.hpp"
 #include "runtime/msg_conversions.hpp"
 #include "transport/cdr.hpp"
+#include "transport/topic_names.hpp"
 
 namespace ddslam::replay {
 
@@ -38,14 +39,24 @@ Streams StreamsOf(const datasets::Dataset& dataset) {
   return s;
 }
 
+TopicWaits::TopicWaits(const std::vector<std::string>& wait_for, std::string ros_namespace)
+    : ros_namespace_(std::move(ros_namespace)) {
+  for (const auto& topic : wait_for) wait_for_.push_back(Resolve(topic));
+}
+
+std::string TopicWaits::Resolve(std::string_view topic) const {
+  return transport::ResolveTopicName(ros_namespace_, topic);
+}
+
 bool TopicWaits::Named(std::string_view topic) const {
-  return std::find(wait_for_.begin(), wait_for_.end(), topic) != wait_for_.end();
+  return std::find(wait_for_.begin(), wait_for_.end(), Resolve(topic)) != wait_for_.end();
 }
 
 bool TopicWaits::WaitedFor(std::string_view topic) const {
-  if (topic == topics::kCameraGroundTruth) return false;
-  if (topic == topics::kGroundTruth || topic == topics::kTfStatic) return Named(topic);
-  return wait_for_.empty() || Named(topic);
+  const std::string name = Resolve(topic);
+  if (name == Resolve(topics::kCameraGroundTruth)) return false;
+  if (name == Resolve(topics::kGroundTruth) || name == Resolve(topics::kTfStatic)) return Named(name);
+  return wait_for_.empty() || Named(name);
 }
 
 std::string WaitedTopics(const Streams& s, const TopicWaits& waits) {
@@ -56,9 +67,16 @@ std::string WaitedTopics(const Streams& s, const TopicWaits& waits) {
         std::pair{s.ticks, kJointStates}, std::pair{s.truth, kGroundTruth}, std::pair{s.mounts(), kTfStatic},
         std::pair{s.images_out(), kCameraImage}, std::pair{s.compressed, kCameraImageCompressed},
         std::pair{s.info_out(), kCameraInfo}, std::pair{s.clouds, kPoints}, std::pair{s.imu, kImu}}) {
-    if (present && waits.WaitedFor(topic)) text += (text.empty() ? "" : ", ") + std::string(topic);
+    if (present && waits.WaitedFor(topic)) text += (text.empty() ? "" : ", ") + waits.Resolve(topic);
   }
   return text;
+}
+
+datasets::DatasetFrames NamespacedFrames(datasets::DatasetFrames frames, std::string_view ros_namespace) {
+  for (std::string* frame : {&frames.odom, &frames.base, &frames.laser, &frames.camera, &frames.optical}) {
+    *frame = transport::NamespacedFrame(ros_namespace, *frame);
+  }
+  return frames;
 }
 
 Span SpanOf(const std::vector<datasets::Record>& records, double start_s, double duration_s) {
@@ -104,8 +122,8 @@ tf2_msgs::msg::dds_::TFMessage_ MountTransforms(const datasets::Dataset& log, co
   if (streams.frames && !streams.recorded_mounts) {
     const datasets::SimulatedCamera& c = log.simulation->camera;
     const tf2_msgs::msg::dds_::TFMessage_ camera_mount =
-        camera::CameraMountTransforms(first_stamp_s, log.frames.base, kCameraFrame, kOpticalFrame, c.mount.x_m,
-                                      c.mount.y_m, c.height_m, c.mount.yaw_rad);
+        camera::CameraMountTransforms(first_stamp_s, log.frames.base, log.frames.camera, log.frames.optical,
+                                      c.mount.x_m, c.mount.y_m, c.height_m, c.mount.yaw_rad);
     for (const auto& t : camera_mount.transforms()) mounts.transforms().push_back(t);
   }
   return mounts;

@@ -47,8 +47,10 @@ TEST(ReplayKeys, WaitForIsAllOrTopics) {
   EXPECT_TRUE(Load({"replay.dataset=d"}).WaitForTopics().empty());
   EXPECT_EQ(Load({"replay.dataset=d", "replay.wait_for=/scan_raw,/odom_raw"}).WaitForTopics(),
             (std::vector<std::string>{"/scan_raw", "/odom_raw"}));
-  EXPECT_EQ(ErrorOf({"replay.dataset=d", "replay.wait_for=scan"}),
-            "--set replay.wait_for: replay.wait_for: 'scan' is not an absolute topic name");
+  EXPECT_EQ(Load({"replay.dataset=d", "replay.wait_for=scan_raw,/odom_raw"}).WaitForTopics(),
+            (std::vector<std::string>{"scan_raw", "/odom_raw"}));  // relative: in the replay's namespace
+  EXPECT_EQ(ErrorOf({"replay.dataset=d", "replay.wait_for=2scan"}),
+            "--set replay.wait_for: replay.wait_for: topic '2scan': has a name token starting with a digit");
 }
 
 TEST(ReplayKeys, SubscribersWantedDefaultToOneWhenLossless) {

@@ -65,6 +65,13 @@ TEST(ReplayWaits, EveryDataTopicUnlessSomeAreNamedGroundTruthAndMountsOnlyWhenNa
   EXPECT_FALSE(some.WaitedFor(topics::kOdomRaw));
   EXPECT_TRUE(some.WaitedFor(topics::kTfStatic));
   EXPECT_FALSE(some.WaitedFor(topics::kCameraGroundTruth));  // never: a tool's view
+  // In a namespace, given names resolve in it: relative ones under it, absolute ones as they are.
+  const TopicWaits robot2({"scan_raw", "/robot2/odom_raw", "/tf_static"}, "/robot2");
+  EXPECT_TRUE(robot2.WaitedFor(topics::kScanRaw));
+  EXPECT_TRUE(robot2.WaitedFor("/robot2/scan_raw"));
+  EXPECT_TRUE(robot2.WaitedFor(topics::kOdomRaw));
+  EXPECT_FALSE(robot2.WaitedFor(topics::kTfStatic));  // /robot2/tf_static was not named
+  EXPECT_FALSE(robot2.WaitedFor(topics::kLandmarks));
   Streams s;
   s.scans = s.odometry = true;
   EXPECT_EQ(WaitedTopics(s, all), "/scan_raw, /odom_raw");
@@ -97,6 +104,19 @@ TEST(ReplayMounts, ALogsLaserMountGoesOutAsBaseToLaserAtTheFirstStamp) {
   EXPECT_NEAR(t.transform().translation().y(), -0.02, 1e-12);
   EXPECT_NEAR(t.header().stamp().sec() + t.header().stamp().nanosec() * 1e-9, datasets::StampOf(d.records.front()),
               1e-6);
+}
+
+// A replay in a namespace publishes the dataset's frames as that robot's drivers would name them.
+TEST(ReplayFrames, InANamespaceEveryFrameCarriesItsPrefixAndAtTheRootNone) {
+  const datasets::DatasetFrames root = NamespacedFrames({}, "");
+  EXPECT_EQ(root.base, "base_link");
+  EXPECT_EQ(root.optical, "camera_optical_frame");
+  const datasets::DatasetFrames robot2 = NamespacedFrames({}, "/robot2");
+  EXPECT_EQ(robot2.odom, "robot2/odom");
+  EXPECT_EQ(robot2.base, "robot2/base_link");
+  EXPECT_EQ(robot2.laser, "robot2/laser");
+  EXPECT_EQ(robot2.camera, "robot2/camera_link");
+  EXPECT_EQ(robot2.optical, "robot2/camera_optical_frame");
 }
 
 }  // namespace

@@ -32,8 +32,8 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
                                      "vendor=" + o.vendor,      "domain_id=" + std::to_string(domain),
                                      "dds.discovery=localhost", "map_server.save_on_shutdown=false"};
   for (const char* topic :
-       {"/scan_raw", "/points", "/odom_raw", "/joint_states", "/scan", "/odom", "/landmarks", "/pose", "/slam/status",
-        "/camera/image_raw", "/camera/image_raw/compressed", "/camera/camera_info", "/imu"}) {
+       {"scan_raw", "points", "odom_raw", "joint_states", "scan", "odom", "landmarks", "pose", "slam/status",
+        "camera/image_raw", "camera/image_raw/compressed", "camera/camera_info", "imu"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
@@ -47,7 +47,7 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
   }
   // The replay waits for the subscribers of what the backend takes (tinyslam never reads /landmarks),
   // the laser mount included; with lidar_ingest slicing a 3D lidar's clouds, /points for /scan_raw.
-  const std::string laser_topic = SetValue(o.sets, "lidar_ingest.source") == "cloud" ? "/points" : "/scan_raw";
+  const std::string laser_topic = SetValue(o.sets, "lidar_ingest.source") == "cloud" ? "points" : "scan_raw";
   // An IMU in the data gives the heading: the odometry process fuses its gyro with the wheels, or with
   // no odometry tinyslam turns its constant-velocity prediction by it. Whoever reads it is waited for.
   const bool imu_read =
@@ -62,11 +62,12 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
     overrides.push_back(dataset.has_odometry ? "odometry.imu.history_s=1000000"
                                              : "tinyslam.motion.imu.history_s=1000000");
   }
-  const std::string imu_wait = imu_read ? ",/imu" : "";
-  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",/odom_raw,/joint_states,/tf_static" + imu_wait
+  // Relative names: a graph in a namespace (dds.namespace) resolves them in it.
+  const std::string imu_wait = imu_read ? ",imu" : "";
+  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",odom_raw,joint_states,tf_static" + imu_wait
                                : "replay.wait_for=" + laser_topic +
-                                     ",/odom_raw,/joint_states,/landmarks,/tf_static,"
-                                     "/camera/image_raw,/camera/image_raw/compressed,/camera/camera_info" +
+                                     ",odom_raw,joint_states,landmarks,tf_static,"
+                                     "camera/image_raw,camera/image_raw/compressed,camera/camera_info" +
                                      imu_wait);
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   if (o.withhold_odometry) overrides.push_back("replay.withhold_odometry=true");

@@ -28,7 +28,7 @@ std::optional<ddslam_msgs::msg::dds_::SaveMapResponse_> RequestMapSave(transport
                                                                                 transport::QosProfile::kLossless);
   const auto start = std::chrono::steady_clock::now();
   if (!node.SpinUntil([&] { return requests->MatchedCount() > 0; }, timeout)) {
-    why = "no map server subscribes " + std::string(topics::kSaveMapRequest);
+    why = "no map server subscribes " + requests->topic();
     return std::nullopt;
   }
   ddslam_msgs::msg::dds_::SaveMapRequest_ request;

@@ -43,13 +43,15 @@ void MakeDirectories(const std::string& dir) {
     throw std::runtime_error(dir + ": cannot create the output directory");
 }
 
-// The run's own participant: poses and status lossless, so none is lost to a slow spin.
+// The run's own participant, in the graph's namespace (`--set ns=robot2`): poses and status
+// lossless, so none is lost to a slow spin.
 transport::TransportConfig RunTransport(const RunOptions& o, int domain) {
   transport::TransportConfig transport;
   transport.vendor = o.vendor == "fastdds" ? transport::Vendor::kFastDds : transport::Vendor::kCycloneDds;
   transport.domain_id = static_cast<uint32_t>(domain);
   transport.discovery = transport::Discovery::kLocalhost;
-  for (const char* topic : {"/pose", "/slam/status"}) transport.topic_qos[topic] = transport::QosProfile::kLossless;
+  transport.ros_namespace = transport::NormalizeNamespace(SetValue(o.sets, "ns"));
+  for (const char* topic : {"pose", "slam/status"}) transport.topic_qos[topic] = transport::QosProfile::kLossless;
   return transport;
 }
 
@@ -68,8 +70,8 @@ std::unique_ptr<rosbag::Recorder> StartRecorder(const RunOptions& o, transport::
       {topics::kCameraImage, "sensor_msgs::msg::dds_::Image_"},
       {topics::kCameraImageCompressed, "sensor_msgs::msg::dds_::CompressedImage_"},
       {topics::kCameraInfo, "sensor_msgs::msg::dds_::CameraInfo_"}};
-  for (const auto& [topic, type] : inputs) recorder->Add(std::string(topic), type, transport::QosProfile::kLossless);
-  recorder->Add(std::string(topics::kTfStatic), "tf2_msgs::msg::dds_::TFMessage_", transport::QosProfile::kLatched);
+  for (const auto& [topic, type] : inputs) recorder->Add(node.Resolve(topic), type, transport::QosProfile::kLossless);
+  recorder->Add(node.Resolve(topics::kTfStatic), "tf2_msgs::msg::dds_::TFMessage_", transport::QosProfile::kLatched);
   return recorder;
 }
 
@@ -264,9 +266,10 @@ int Run(const RunOptions& o) {
   std::unique_ptr<rosbag::Recorder> recorder = StartRecorder(o, node);
   RunRecord record = FirstRecord(o, dataset, overrides);
   GraphRun run(o, dataset, graph, node, record);
-  std::printf("ddslam run: %s, %zu %s (%.0f s of data), %s on %s, domain %d -> %s\n", o.dataset.c_str(), dataset.events,
-              dataset.event_name.c_str(), record.data_span_s, o.backend.c_str(), o.vendor.c_str(), domain,
-              o.out_dir.c_str());
+  const std::string& ros_namespace = node.config().ros_namespace;
+  std::printf("ddslam run: %s, %zu %s (%.0f s of data), %s on %s, domain %d%s -> %s\n", o.dataset.c_str(),
+              dataset.events, dataset.event_name.c_str(), record.data_span_s, o.backend.c_str(), o.vendor.c_str(),
+              domain, ros_namespace.empty() ? "" : (", namespace " + ros_namespace).c_str(), o.out_dir.c_str());
   if (!dataset.notes.empty()) std::printf("ddslam run: %s\n", dataset.notes.c_str());
   const auto overridden = [&overrides](const char* set) {
     return std::find(overrides.begin(), overrides.end(), set) != overrides.end();

@@ -20,8 +20,8 @@ TEST(GraphOverrides, TinyslamRunsLosslessOnItsDomainAndWaitsForScansOdometryAndT
   EXPECT_TRUE(Has(sets, "dataset=/data/intel.clf.gz"));
   EXPECT_TRUE(Has(sets, "replay.rate=lossless"));
   EXPECT_TRUE(Has(sets, "domain_id=150"));
-  EXPECT_TRUE(Has(sets, "dds.topic_qos./scan=lossless"));
-  EXPECT_TRUE(Has(sets, "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"));
+  EXPECT_TRUE(Has(sets, "dds.topic_qos.scan=lossless"));
+  EXPECT_TRUE(Has(sets, "replay.wait_for=scan_raw,odom_raw,joint_states,tf_static"));
   EXPECT_TRUE(Has(sets, "tinyslam.process_every_scan=true"));
   EXPECT_FALSE(Has(sets, "tinyslam.odom_max_speed_mps=0"));
   EXPECT_FALSE(Has(sets, "replay.wait_subscribers=2"));
@@ -46,8 +46,8 @@ TEST(GraphOverrides, AnImuGivesTheOdometryItsHeadingOrTinyslamItsTurnAndIsWaited
   d.has_imu = true;
   std::vector<std::string> sets = GraphOverrides(o, d, 150);
   EXPECT_TRUE(Has(sets, "odometry.imu.use=rate"));
-  EXPECT_TRUE(Has(sets, "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static,/imu"));
-  EXPECT_TRUE(Has(sets, "dds.topic_qos./imu=lossless"));
+  EXPECT_TRUE(Has(sets, "replay.wait_for=scan_raw,odom_raw,joint_states,tf_static,imu"));
+  EXPECT_TRUE(Has(sets, "dds.topic_qos.imu=lossless"));
   d.has_odometry = false;  // no wheels: tinyslam reads the gyro itself
   sets = GraphOverrides(o, d, 150);
   EXPECT_TRUE(Has(sets, "tinyslam.motion.source=imu"));
@@ -58,7 +58,7 @@ TEST(GraphOverrides, AnImuGivesTheOdometryItsHeadingOrTinyslamItsTurnAndIsWaited
   o.sets = {"odometry.imu.use=off"};
   sets = GraphOverrides(o, d, 150);
   EXPECT_FALSE(Has(sets, "odometry.imu.use=rate"));
-  EXPECT_TRUE(Has(sets, "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"));
+  EXPECT_TRUE(Has(sets, "replay.wait_for=scan_raw,odom_raw,joint_states,tf_static"));
   o.sets.clear();
   o.withhold_imu = true;
   EXPECT_TRUE(Has(GraphOverrides(o, d, 150), "replay.withhold_imu=true"));
@@ -73,18 +73,17 @@ TEST(GraphOverrides, TheUsersSettingsAreReadByKeyTheLastWinning) {
   RunOptions o;
   o.sets = {"lidar_ingest.source: cloud"};  // not an assignment: nothing to read
   EXPECT_TRUE(
-      Has(GraphOverrides(o, DatasetSummary{}, 150), "replay.wait_for=/scan_raw,/odom_raw,/joint_states,/tf_static"));
+      Has(GraphOverrides(o, DatasetSummary{}, 150), "replay.wait_for=scan_raw,odom_raw,joint_states,tf_static"));
   o.sets = {"lidar_ingest.source=\"cloud\""};
-  EXPECT_TRUE(
-      Has(GraphOverrides(o, DatasetSummary{}, 150), "replay.wait_for=/points,/odom_raw,/joint_states,/tf_static"));
+  EXPECT_TRUE(Has(GraphOverrides(o, DatasetSummary{}, 150), "replay.wait_for=points,odom_raw,joint_states,tf_static"));
 }
 
 TEST(GraphOverrides, ALidarIngestSlicingCloudsIsWaitedForOnPoints) {
   RunOptions o;
   o.sets = {"lidar_ingest.source=cloud"};
   const std::vector<std::string> sets = GraphOverrides(o, DatasetSummary{}, 150);
-  EXPECT_TRUE(Has(sets, "replay.wait_for=/points,/odom_raw,/joint_states,/tf_static"));
-  EXPECT_TRUE(Has(sets, "dds.topic_qos./points=lossless"));
+  EXPECT_TRUE(Has(sets, "replay.wait_for=points,odom_raw,joint_states,tf_static"));
+  EXPECT_TRUE(Has(sets, "dds.topic_qos.points=lossless"));
 }
 
 TEST(GraphOverrides, FastslamWaitsForSightingsAndCameraAndGetsItsGridWhenTheDataHasScans) {
@@ -101,7 +100,7 @@ TEST(GraphOverrides, FastslamWaitsForSightingsAndCameraAndGetsItsGridWhenTheData
   EXPECT_TRUE(Has(sets, "fastslam.process_every_message=true"));
   EXPECT_NE(std::find_if(sets.begin(), sets.end(),
                          [](const std::string& s) {
-                           return s.rfind("replay.wait_for=", 0) == 0 && s.find("/landmarks") != std::string::npos;
+                           return s.rfind("replay.wait_for=", 0) == 0 && s.find(",landmarks") != std::string::npos;
                          }),
             sets.end());
 }

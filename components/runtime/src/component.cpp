@@ -21,6 +21,7 @@ namespace {
 constexpr const char* kEnvVendor = "DDSLAM_DDS_VENDOR";
 constexpr const char* kEnvDomain = "DDSLAM_DOMAIN_ID";
 constexpr const char* kEnvDiscovery = "DDSLAM_DDS_DISCOVERY";
+constexpr const char* kEnvNamespace = "DDSLAM_NAMESPACE";
 
 void PrintUsage(const std::string& name, const std::string& summary, const std::string& usage_arguments) {
   std::cout << "usage: " << name << (usage_arguments.empty() ? "" : " " + usage_arguments)
@@ -30,8 +31,8 @@ void PrintUsage(const std::string& name, const std::string& summary, const std::
             << "  --set key=value   override one key, e.g. --set dds.vendor=fastdds\n"
             << "  --log-level L     debug, info, warn or error (default info)\n"
             << "  --check-config    load and check the configuration, then exit (0 ok, 2 an error); starts nothing\n"
-            << "Environment: " << kEnvVendor << ", " << kEnvDomain << ", " << kEnvDiscovery
-            << " override dds.vendor, dds.domain_id, dds.discovery; below them ROS 2's ROS_DOMAIN_ID,\n"
+            << "Environment: " << kEnvVendor << ", " << kEnvDomain << ", " << kEnvDiscovery << ", " << kEnvNamespace
+            << " override dds.vendor, dds.domain_id, dds.discovery, dds.namespace; below them ROS 2's ROS_DOMAIN_ID,\n"
             << "ROS_LOCALHOST_ONLY and ROS_AUTOMATIC_DISCOVERY_RANGE; --set wins over all.\n";
 }
 
@@ -50,7 +51,25 @@ sigset_t BlockStopSignals() {
 keys::TextKind TopicKind() {
   return {"topic", [](const std::string& topic) -> std::optional<std::string> {
             try {
-              transport::DdsTopicName(topic);
+              transport::ResolveTopicName("", topic);
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+            return std::nullopt;
+          }};
+}
+
+keys::TextKind OptionalFrameKind() {
+  return {"frame", [](const std::string& frame) -> std::optional<std::string> {
+            if (frame.empty()) return std::nullopt;
+            return FrameKind().check(frame);
+          }};
+}
+
+keys::TextKind NamespaceKind() {
+  return {"namespace", [](const std::string& ros_namespace) -> std::optional<std::string> {
+            try {
+              transport::NormalizeNamespace(ros_namespace);
             } catch (const std::invalid_argument& e) {
               return std::string(e.what());
             }
@@ -107,7 +126,8 @@ const keys::KeySet<transport::TransportConfig>& TransportKeys() {
           .Flag("enabled", &S::enabled, "DDS Security (docs/security.md): authenticated, access-controlled, encrypted.")
           .Text("keystore", &S::keystore, "The keystore directory (`ddslam security create-keystore DIR`).")
           .Text("enclave", &S::enclave,
-                "The enclave whose certificate and permissions this process uses (default /ddslam/<executable>).")
+                "The enclave whose certificate and permissions this process uses (default /ddslam/<executable>; "
+                "in a namespace, /<namespace>/ddslam/<executable>).")
           .Require("keystore", "dds.security.enabled needs a keystore (`ddslam security create-keystore DIR`)",
                    [](const S& s) { return !s.enabled || !s.keystore.empty(); });
   static const auto keys =
@@ -116,6 +136,10 @@ const keys::KeySet<transport::TransportConfig>& TransportKeys() {
                   {{"cyclonedds", transport::Vendor::kCycloneDds}, {"fastdds", transport::Vendor::kFastDds}},
                   "The DDS implementation.")
           .Number("domain_id", &T::domain_id, keys::Range::Closed(0, transport::kMaxDomainId), "", "The DDS domain.")
+          .Text("namespace", &T::ros_namespace,
+                "The process's ROS namespace (docs/multi_robot.md): `robot2` puts its relative topics under "
+                "/robot2/ (/robot2/scan, /robot2/tf) and prefixes its tf frames (robot2/map); \"\": the root.",
+                NamespaceKind())
           .Choice("discovery", &T::discovery,
                   {{"localhost", transport::Discovery::kLocalhost}, {"lan", transport::Discovery::kLan}},
                   "lan: multicast, each vendor's out-of-the-box discovery (ROS 2's default); localhost: loopback only.")
@@ -128,11 +152,14 @@ const keys::KeySet<transport::TransportConfig>& TransportKeys() {
 
 transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std::string& process_name) {
   transport::TransportConfig config;
-  // One enclave per executable: its name, the log name's first word (the CLI's verbs, logged as
-  // "ddslam topic echo", are all /ddslam/ddslam).
-  config.security.enclave = "/ddslam/" + process_name.substr(0, process_name.find(' '));
   const SectionReader reader(tree, "dds");
   TransportKeys().Read(config, reader);
+  config.ros_namespace = transport::NormalizeNamespace(config.ros_namespace);
+  // One enclave per executable: its name, the log name's first word (the CLI's verbs, logged as
+  // "ddslam topic echo", are all /ddslam/ddslam), under the process's namespace.
+  if (!tree.Has("dds.security.enclave")) {
+    config.security.enclave = config.ros_namespace + "/ddslam/" + process_name.substr(0, process_name.find(' '));
+  }
   if (config.security.enabled) {
     try {
       transport::EnclaveDirectory(config.security.keystore, config.security.enclave);
@@ -190,6 +217,7 @@ void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv) {
   if (const char* v = getenv(kEnvVendor)) set(kEnvVendor, "dds.vendor", v);
   if (const char* v = getenv(kEnvDomain)) set(kEnvDomain, "dds.domain_id", v);
   if (const char* v = getenv(kEnvDiscovery)) set(kEnvDiscovery, "dds.discovery", v);
+  if (const char* v = getenv(kEnvNamespace)) set(kEnvNamespace, "dds.namespace", v);
 }
 
 void ComponentContext::OnStop(std::function<void()> callback) {

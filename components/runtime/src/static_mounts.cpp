@@ -15,8 +15,7 @@ void StaticMounts::Add(const tf2_msgs::msg::dds_::TFMessage_& msg, RateLimitedLo
     const auto& q = t.transform().rotation();
     const double norm = std::sqrt(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w());
     if (!std::isfinite(v.x()) || !std::isfinite(v.y()) || !std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3) {
-      warn.Warn(topics::kTfStatic, ": ignored a transform to '", t.child_frame_id(),
-                "': not finite or not a unit quaternion");
+      warn.Warn(topic_, ": ignored a transform to '", t.child_frame_id(), "': not finite or not a unit quaternion");
       continue;
     }
     parents_[t.child_frame_id()] = {t.header().frame_id(), {v.x(), v.y(), msgs::YawOf(q)}};
@@ -43,6 +42,7 @@ void StaticMounts::Subscribe(transport::Node& node, RateLimitedLog& warn) {
   };
   subscriber_ = &node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>(topics::kTfStatic, transport::QosProfile::kLatched,
                                                                  on_transforms_);
+  topic_ = subscriber_->topic();
 }
 
 bool StaticMounts::Knows(const std::string& frame) {

@@ -97,8 +97,42 @@ TEST(TransportConfig, BadOverridesNameTheKey) {
               "g.yaml:3: dds.topic_qos./scan: expected one of sensor, lossless, latched, state, got 'fast'");
   }
   ConfigTree bad_topic;
-  bad_topic.Set("dds.topic_qos.scan=sensor");
+  bad_topic.Set("dds.topic_qos.2scan=sensor");
   EXPECT_THROW(LoadTransportConfig(bad_topic), ConfigError);
+  ConfigTree bad_namespace;
+  bad_namespace.LoadText("dds:\n  namespace: robot-2\n", "n.yaml");
+  try {
+    LoadTransportConfig(bad_namespace);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("n.yaml:2: dds.namespace"), std::string::npos) << e.what();
+  }
+}
+
+// dds.namespace (or DDSLAM_NAMESPACE): normalised, the enclave under it, relative topic_qos names in it.
+TEST(TransportConfig, TheNamespaceComesFromTheKeyOrTheEnvironmentAndTheEnclaveFollowsIt) {
+  ConfigTree root;
+  EXPECT_EQ(LoadTransportConfig(root, "tinyslam").ros_namespace, "");
+  ConfigTree keyed;
+  keyed.Set("dds.namespace=robot2");
+  keyed.Set("dds.topic_qos.scan=lossless");
+  keyed.Set("dds.topic_qos./odom=lossless");
+  const auto config = LoadTransportConfig(keyed, "tinyslam");
+  EXPECT_EQ(config.ros_namespace, "/robot2");
+  EXPECT_EQ(config.security.enclave, "/robot2/ddslam/tinyslam");
+  EXPECT_EQ(config.ProfileFor("/robot2/scan", QosProfile::kSensor), QosProfile::kLossless);
+  EXPECT_EQ(config.ProfileFor("/scan", QosProfile::kSensor), QosProfile::kSensor);
+  EXPECT_EQ(config.ProfileFor("/odom", QosProfile::kSensor), QosProfile::kLossless);
+  EXPECT_EQ(config.ProfileFor("/robot2/odom", QosProfile::kSensor), QosProfile::kSensor);
+  ConfigTree from_env;
+  ApplyEnvironment(from_env, [](const char* name) -> const char* {
+    return std::string(name) == "DDSLAM_NAMESPACE" ? "/robot3" : nullptr;
+  });
+  EXPECT_EQ(LoadTransportConfig(from_env, "ddslam topic echo").security.enclave, "/robot3/ddslam/ddslam");
+  ConfigTree explicit_enclave;
+  explicit_enclave.Set("dds.namespace=robot2");
+  explicit_enclave.Set("dds.security.enclave=/lab/slam");
+  EXPECT_EQ(LoadTransportConfig(explicit_enclave, "tinyslam").security.enclave, "/lab/slam");
 }
 
 // dds.security: off by default with the process's own enclave; SROS2's variables set it; a secured

@@ -8,7 +8,8 @@
 namespace ddslam::tinyslam {
 
 const ProcessInfo<NodeConfig> kProcess{
-    "tinyslam", "tinySLAM: grid SLAM from /scan and /odom; publishes /pose, /tf, /map, /trajectory.", &LoadNodeConfig};
+    "tinyslam", "tinySLAM: grid SLAM from /scan and /odom; publishes /pose, /tf, /map, /trajectory.", &LoadNodeConfig,
+    &NodeKeys};
 
 const keys::KeySet<NodeConfig>& NodeKeys() {
   using N = NodeConfig;

@@ -23,7 +23,7 @@ Node::~Node() {
 const SampleReader& Node::SubscribeRaw(std::string_view topic, const std::string& dds_type, const EndpointQos& qos,
                                        RawCallback callback) {
   auto entry = std::make_unique<RawSubscription>();
-  entry->reader = participant_->CreateReader({DdsTopicName(topic), dds_type, qos}, wake_);
+  entry->reader = participant_->CreateReader({DdsTopicName(Resolve(topic)), dds_type, qos}, wake_);
   entry->callback = std::move(callback);
   const SampleReader& reader = *entry->reader;
   subscriptions_.push_back(std::move(entry));

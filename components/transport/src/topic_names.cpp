@@ -7,15 +7,19 @@
 
 namespace ddslam::transport {
 
-std::string DdsTopicName(std::string_view ros_name) {
+namespace {
+
+// Checks the tokens of `name` after its optional leading '/' (what = "topic" or "namespace").
+void CheckTokens(std::string_view name, const char* what) {
   const auto fail = [&](const char* why) {
-    throw std::invalid_argument("topic '" + std::string(ros_name) + "': " + why);
+    throw std::invalid_argument(std::string(what) + " '" + std::string(name) + "': " + why);
   };
-  if (ros_name.empty() || ros_name.front() != '/') fail("must be fully qualified (start with '/')");
-  if (ros_name.size() > 1 && ros_name.back() == '/') fail("must not end with '/'");
+  if (name.empty()) fail("is empty");
+  if (name.front() == '~') fail("private names ('~') are not supported; give the name relative or absolute");
+  if (name.size() > 1 && name.back() == '/') fail("must not end with '/'");
   bool token_start = true;
-  for (size_t i = 1; i < ros_name.size(); ++i) {
-    const char c = ros_name[i];
+  for (size_t i = name.front() == '/' ? 1 : 0; i < name.size(); ++i) {
+    const char c = name[i];
     if (c == '/') {
       if (token_start) fail("has an empty name token ('//')");
       token_start = true;
@@ -25,7 +29,27 @@ std::string DdsTopicName(std::string_view ros_name) {
     if (token_start && std::isdigit(static_cast<unsigned char>(c))) fail("has a name token starting with a digit");
     token_start = false;
   }
-  return "rt" + std::string(ros_name);
+}
+
+}  // namespace
+
+std::string DdsTopicName(std::string_view ros_name) { return "rt" + ResolveTopicName("", ros_name); }
+
+std::string NormalizeNamespace(std::string_view ros_namespace) {
+  if (ros_namespace.empty() || ros_namespace == "/") return "";
+  CheckTokens(ros_namespace, "namespace");
+  return ros_namespace.front() == '/' ? std::string(ros_namespace) : "/" + std::string(ros_namespace);
+}
+
+std::string ResolveTopicName(std::string_view ros_namespace, std::string_view name) {
+  CheckTokens(name, "topic");
+  if (name.front() == '/') return std::string(name);
+  return std::string(ros_namespace) + "/" + std::string(name);
+}
+
+std::string NamespacedFrame(std::string_view ros_namespace, std::string_view frame) {
+  if (ros_namespace.empty()) return std::string(frame);
+  return std::string(ros_namespace.substr(1)) + "/" + std::string(frame);
 }
 
 std::optional<std::string> RosTopicName(std::string_view dds_name) {

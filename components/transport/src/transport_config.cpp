@@ -1,6 +1,8 @@
 // Names of the run-time transport choices, as written in config files and environment variables.
 #include "transport/transport_config.hpp"
 
+#include "transport/topic_names.hpp"
+
 namespace ddslam::transport {
 
 std::string_view ToString(Vendor vendor) { return vendor == Vendor::kCycloneDds ? "cyclonedds" : "fastdds"; }
@@ -17,6 +19,13 @@ std::optional<Discovery> ParseDiscovery(std::string_view text) {
   if (text == "localhost") return Discovery::kLocalhost;
   if (text == "lan") return Discovery::kLan;
   return std::nullopt;
+}
+
+QosProfile TransportConfig::ProfileFor(std::string_view topic, QosProfile fallback) const {
+  for (const auto& [name, profile] : topic_qos) {
+    if (ResolveTopicName(ros_namespace, name) == topic) return profile;
+  }
+  return fallback;
 }
 
 }  // namespace ddslam::transport

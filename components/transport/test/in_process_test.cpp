@@ -2,6 +2,11 @@
 // content. (The cross-process tests in tests/integration do the same between real processes.)
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
 #include "sensor_msgs.h"
 #include "transport/node.hpp"
 #include "transport/topic_discovery.hpp"
@@ -129,6 +134,63 @@ TEST_P(InProcessTest, OtherParticipantsAreCountedWithoutTheParticipantItself) {
                                     std::chrono::seconds(10)));
   EXPECT_EQ(OtherParticipantCount(reader_node.participant()), 1u);
   EXPECT_NE(writer_node.participant().key(), reader_node.participant().key());
+}
+
+// Two robots' nodes on one domain, each in its namespace (robot1 on the writer's vendor, robot2 on
+// the reader's): each one's relative `scan` is its own topic, matched by its own endpoints only, and
+// a root-namespace observer naming /robot2/scan hears robot2 alone.
+TEST_P(InProcessTest, TwoNamespacesOnOneDomainNeverCross) {
+  constexpr uint32_t kDomains[] = {68, 72, 78, 79};
+  const uint32_t domain =
+      kDomains[static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader)];
+  TransportConfig robot1_config{GetParam().writer, domain, Discovery::kLocalhost};
+  robot1_config.ros_namespace = "/robot1";
+  TransportConfig robot2_config{GetParam().reader, domain, Discovery::kLocalhost};
+  robot2_config.ros_namespace = "/robot2";
+  Node robot1(robot1_config), robot2(robot2_config), observer({GetParam().reader, domain, Discovery::kLocalhost});
+  std::map<std::string, std::vector<std::string>> frames_heard;  // subscriber -> frames of what it took
+  const auto hear = [&](const std::string& who) {
+    return [&frames_heard, who](const LaserScan_& s, const MessageInfo&) {
+      frames_heard[who].push_back(s.header().frame_id());
+    };
+  };
+  auto& robot1_in = robot1.Subscribe<LaserScan_>("scan", QosProfile::kState, hear("robot1"));
+  auto& robot2_in = robot2.Subscribe<LaserScan_>("scan", QosProfile::kState, hear("robot2"));
+  auto& observed = observer.Subscribe<LaserScan_>("/robot2/scan", QosProfile::kState, hear("observer"));
+  auto robot1_out = robot1.CreatePublisher<LaserScan_>("scan", QosProfile::kState);
+  auto robot2_out = robot2.CreatePublisher<LaserScan_>("scan", QosProfile::kState);
+  EXPECT_EQ(robot1_out->topic(), "/robot1/scan");
+  EXPECT_EQ(robot2_in.topic(), "/robot2/scan");
+  EXPECT_EQ(robot1.Frame("laser"), "robot1/laser");
+  const auto spin_all = [&](const std::function<bool()>& done) {
+    for (int round = 0; round < 2000 && !done(); ++round) {
+      robot1.SpinSome();
+      robot2.SpinSome();
+      observer.SpinUntil(done, std::chrono::milliseconds(5));
+    }
+    return done();
+  };
+  ASSERT_TRUE(spin_all([&] { return robot1_out->MatchedCount() == 1 && robot2_out->MatchedCount() == 2; }));
+  constexpr int kScans = 5;
+  for (int i = 0; i < kScans; ++i) {
+    LaserScan_ scan = MakeScan(10);
+    scan.header().frame_id(robot1.Frame("laser"));
+    ASSERT_TRUE(robot1_out->Publish(scan));
+    scan.header().frame_id(robot2.Frame("laser"));
+    ASSERT_TRUE(robot2_out->Publish(scan));
+  }
+  ASSERT_TRUE(spin_all([&] {
+    return frames_heard["robot1"].size() == kScans && frames_heard["robot2"].size() == kScans &&
+           frames_heard["observer"].size() == kScans;
+  }));
+  EXPECT_EQ(frames_heard["robot1"], std::vector<std::string>(kScans, "robot1/laser"));
+  EXPECT_EQ(frames_heard["robot2"], std::vector<std::string>(kScans, "robot2/laser"));
+  EXPECT_EQ(frames_heard["observer"], std::vector<std::string>(kScans, "robot2/laser"));
+  // Matched only by their own robot's endpoints (robot2's writer: robot2's reader and the observer).
+  EXPECT_EQ(robot1_in.MatchedCount(), 1u);
+  EXPECT_EQ(robot2_in.MatchedCount(), 1u);
+  EXPECT_EQ(observed.MatchedCount(), 1u);
+  EXPECT_EQ(robot1_out->MatchedCount(), 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Vendors, InProcessTest,

@@ -17,6 +17,11 @@
 
 namespace ddslam {
 
+namespace keys {
+template <typename C>
+class KeySet;
+}  // namespace keys
+
 // A configuration problem a user can act on; processes exit with code 2 on it.
 class ConfigError : public std::runtime_error {
  public:
@@ -62,6 +67,9 @@ struct ProcessInfo {
   const char* name;                          // the executable's name and log tag, e.g. "tinyslam"
   const char* summary;                       // one line for --help
   Config (*load_config)(const ConfigTree&);  // reads + validates its keys; throws ConfigError
+  // Its declared keys: in a namespace (dds.namespace) the process's topic keys resolve in it
+  // (scan: /robot2/scan) and its frame keys take it as a prefix (robot2/map) before it starts.
+  const keys::KeySet<Config>& (*keys)() = nullptr;
 };
 
 // Reads typed values under one key prefix; each Get leaves the default in place when the key is

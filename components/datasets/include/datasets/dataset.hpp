@@ -54,6 +54,8 @@ struct DatasetFrames {
   std::string odom = "odom";
   std::string base = "base_link";
   std::string laser = "laser";
+  std::string camera = "camera_link";            // a simulated or image-folder camera's body
+  std::string optical = "camera_optical_frame";  // its optical frame (the images' frame_id)
 };
 
 // One robot's data, whatever the format, with what the format knows about the robot.

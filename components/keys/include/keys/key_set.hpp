@@ -69,6 +69,7 @@ class KeySet {
     std::function<void(C&, const Reader&, const std::string&)> read;
     std::function<std::string(const C&)> show;
     std::function<std::optional<std::string>(const C&)> check;
+    std::function<std::string*(C&)> text;  // a Text key's member (its kind: info.type); else empty
   };
   // A rule between keys, reported at `key` when it does not hold.
   struct Rule {
@@ -141,7 +142,17 @@ class KeySet {
     };
     e.show = [member](const C& c) { return Quoted(c.*member); };
     if (check) e.check = [member, check](const C& c) { return check(c.*member); };
+    e.text = [member](C& c) { return &(c.*member); };
     return Add(std::move(e));
+  }
+
+  // The members of `c` declared as Text keys of kind `type` ("topic", "frame"), sections included.
+  std::vector<std::string*> TextsOfKind(C& c, const std::string& type) const {
+    std::vector<std::string*> texts;
+    for (const Entry& e : entries_) {
+      if (e.text && e.info.type == type) texts.push_back(e.text(c));
+    }
+    return texts;
   }
 
   // One of a fixed set of words, each standing for a value of the member (an enum, a bool, ...).
@@ -405,6 +416,7 @@ class KeySet {
       e.read = [member, read = inner.read](C& c, const Reader& r, const std::string& key) { read(c.*member, r, key); };
       e.show = [member, show = inner.show](const C& c) { return show(c.*member); };
       if (inner.check) e.check = [member, check = inner.check](const C& c) { return check(c.*member); };
+      if (inner.text) e.text = [member, text = inner.text](C& c) { return text(c.*member); };
       entries_.push_back(std::move(e));
     }
     for (const auto& rule : keys.rules()) {

@@ -11,9 +11,9 @@
 
 namespace ddslam::replay {
 
-// The simulated camera's optical frame and its parent (the mount), as the camera process names them.
-constexpr const char* kCameraFrame = "camera_link";
-constexpr const char* kOpticalFrame = "camera_optical_frame";
+// The dataset's frames as a replay in the (normalised) namespace publishes them: each prefixed
+// (robot2/laser in /robot2), as the robot's drivers under that namespace would name them.
+datasets::DatasetFrames NamespacedFrames(datasets::DatasetFrames frames, std::string_view ros_namespace);
 
 // Which kinds of record a dataset holds, each one topic.
 struct Streams {
@@ -30,15 +30,18 @@ struct Streams {
 Streams StreamsOf(const datasets::Dataset& dataset);
 
 // Whose subscribers are waited for: every data topic unless `wait_for` names some; ground truth and
-// /tf_static only when named; the camera's ground truth never (a tool's view).
+// /tf_static only when named; the camera's ground truth never (a tool's view). Names, given and asked
+// about, resolve in the replay's namespace ("scan_raw" and "/robot2/scan_raw" are one in /robot2).
 class TopicWaits {
  public:
-  explicit TopicWaits(std::vector<std::string> wait_for) : wait_for_(std::move(wait_for)) {}
+  explicit TopicWaits(const std::vector<std::string>& wait_for, std::string ros_namespace = "");
   bool Named(std::string_view topic) const;
   bool WaitedFor(std::string_view topic) const;
+  std::string Resolve(std::string_view topic) const;
 
  private:
-  std::vector<std::string> wait_for_;
+  std::vector<std::string> wait_for_;  // resolved
+  std::string ros_namespace_;
 };
 
 // The waited-for topics among those the streams publish, "a, b" (for the message when none came).

@@ -28,17 +28,19 @@ transport::TransportConfig LoadTransportConfig(const ConfigTree& tree, const std
 // The environment as configuration layers, lowest first: ROS 2's ROS_DOMAIN_ID and ROS_LOCALHOST_ONLY
 // (1: localhost, 0: lan) or ROS_AUTOMATIC_DISCOVERY_RANGE (LOCALHOST: localhost; SUBNET,
 // SYSTEM_DEFAULT: lan; OFF is refused), then ddslam's own DDSLAM_DDS_VENDOR, DDSLAM_DOMAIN_ID,
-// DDSLAM_DDS_DISCOVERY, which win over them; SROS2's ROS_SECURITY_ENABLE, ROS_SECURITY_KEYSTORE and
+// DDSLAM_DDS_DISCOVERY, DDSLAM_NAMESPACE, which win over them; SROS2's ROS_SECURITY_ENABLE, ROS_SECURITY_KEYSTORE and
 // ROS_SECURITY_ENCLAVE_OVERRIDE set dds.security (ROS_SECURITY_STRATEGY may only be Enforce);
 // config files are below, --set above. A value a
 // variable cannot have is a ConfigError naming the variable. `getenv` returns nullptr for unset.
 using EnvLookup = std::function<const char*(const char*)>;
 void ApplyEnvironment(ConfigTree& tree, const EnvLookup& getenv);
 
-// Text kinds of node keys: a valid fully qualified ROS topic name; a tf frame id (not empty, no
-// leading '/').
+// Text kinds of node keys: a valid ROS topic name, relative (resolved in the process's namespace)
+// or absolute; a tf frame id (not empty, no leading '/').
 keys::TextKind TopicKind();
 keys::TextKind FrameKind();
+// A frame id or "" (an optional frame: none set); of kind frame, like FrameKind.
+keys::TextKind OptionalFrameKind();
 
 // The `dds:` section's declarations (dds.vendor, dds.domain_id, ...; docs/configuration.md).
 const keys::KeySet<transport::TransportConfig>& TransportKeys();

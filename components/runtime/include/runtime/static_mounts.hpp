@@ -51,6 +51,7 @@ class StaticMounts {
   };
   std::map<std::string, Edge> parents_;  // child frame -> its parent and pose
   transport::Subscriber<tf2_msgs::msg::dds_::TFMessage_>* subscriber_ = nullptr;
+  std::string topic_ = "/tf_static";  // as the node resolved it (for warnings)
   transport::Subscriber<tf2_msgs::msg::dds_::TFMessage_>::Callback on_transforms_;  // Add with Subscribe's log
   grid::Pose2 last_;
   bool announced_ = false;

@@ -13,6 +13,7 @@
 #include "transport/publisher.hpp"
 #include "transport/repeat_filter.hpp"
 #include "transport/subscriber.hpp"
+#include "transport/topic_names.hpp"
 
 namespace ddslam::transport {
 
@@ -27,9 +28,16 @@ class Node {
   const TransportConfig& config() const { return config_; }
   const std::shared_ptr<WakeSignal>& wake() const { return wake_; }
 
+  // The fully qualified name of a topic this node names: relative names resolve in the
+  // process's namespace (config().ros_namespace), absolute ones stay. Every endpoint below uses it.
+  std::string Resolve(std::string_view topic) const { return ResolveTopicName(config_.ros_namespace, topic); }
+  // The tf frame id of this process's frame `frame` (robot2/map in namespace /robot2).
+  std::string Frame(std::string_view frame) const { return NamespacedFrame(config_.ros_namespace, frame); }
+
   template <typename Message>
   std::unique_ptr<Publisher<Message>> CreatePublisher(std::string_view topic, QosProfile profile) {
-    return std::make_unique<Publisher<Message>>(*participant_, topic, config_.ProfileFor(topic, profile), wake_,
+    const std::string name = Resolve(topic);
+    return std::make_unique<Publisher<Message>>(*participant_, name, config_.ProfileFor(name, profile), wake_,
                                                 [this] { return stopped(); });
   }
 
@@ -42,7 +50,8 @@ class Node {
   Subscriber<Message>& Subscribe(std::string_view topic, QosProfile profile,
                                  typename Subscriber<Message>::Callback callback,
                                  std::function<bool()> paused = nullptr) {
-    auto entry = std::make_unique<TypedSubscription<Message>>(*participant_, topic, config_.ProfileFor(topic, profile),
+    const std::string name = Resolve(topic);
+    auto entry = std::make_unique<TypedSubscription<Message>>(*participant_, name, config_.ProfileFor(name, profile),
                                                               wake_, std::move(callback));
     entry->paused = std::move(paused);
     Subscriber<Message>& subscriber = entry->subscriber;

@@ -22,16 +22,18 @@ struct TransportConfig {
   Vendor vendor = Vendor::kCycloneDds;
   uint32_t domain_id = 0;                 // 0..232 (RTPS port formula limit)
   Discovery discovery = Discovery::kLan;  // ROS 2's out-of-the-box discovery, for nodes and CLI alike
+  // The ROS namespace the process's relative topic names resolve in ("" or "/": the root; "/robot2":
+  // `scan` is /robot2/scan) and its tf frames carry (robot2/map); absolute names (/clock) stay.
+  std::string ros_namespace;
   // Per-topic QoS profile overrides (`dds.topic_qos./scan: lossless`), e.g. for a lossless replay
-  // graph; topics not listed keep the profile their component chose.
+  // graph; topics not listed keep the profile their component chose. A relative name (`scan`)
+  // resolves in the namespace like the component's own.
   std::map<std::string, QosProfile> topic_qos;
   // DDS Security (`dds.security`): off unless enabled with a keystore and this process's enclave.
   SecurityConfig security;
 
-  QosProfile ProfileFor(std::string_view topic, QosProfile fallback) const {
-    const auto it = topic_qos.find(std::string(topic));
-    return it == topic_qos.end() ? fallback : it->second;
-  }
+  // The profile of the resolved topic `topic` (/robot2/scan).
+  QosProfile ProfileFor(std::string_view topic, QosProfile fallback) const;
 };
 
 std::string_view ToString(Vendor vendor);
