@@ -48,6 +48,12 @@ ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
                  LABELS integration TIMEOUT 600 SERIAL)
 add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server aruco fastslam_offline)
 
+# Several robots on one domain, each graph in its namespace: runs side by side on two vendors, stock
+# readers under one namespace, `ddslam topic list` (docs/multi_robot.md).
+ddslam_add_gtest(integration_multi_robot_test SOURCES integration/multi_robot_test.cpp DEPS ddslam_test_support ddslam_test_files
+                 LABELS integration TIMEOUT 400)
+add_dependencies(integration_multi_robot_test ddslam tinyslam lidar_ingest odometry map_server aruco ddslam_stock_reader)
+
 # lidar_ingest reading an LDS-01 on a pseudo-terminal from an emulator.
 ddslam_add_gtest(integration_lidar_driver_test SOURCES integration/lidar_driver_test.cpp
                  DEPS ddslam_test_support ddslam_runtime ddslam_msg_conversions ddslam_lidar_ingest util

@@ -12,7 +12,10 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <set>
+#include <tuple>
+#include <vector>
 
 #include "child_process.hpp"
 #include "common/monotonic_clock.hpp"
@@ -271,6 +274,45 @@ TEST(RobotGraph, TheCliReachesTheRobotGraphWithNoDiscoveryFlags) {
   EXPECT_EQ(launch.WaitForExit(seconds(60)), 0) << launch.output();
   // 15 s of the room at 5 Hz: 75 scans sent, all of them processed.
   EXPECT_GE(ScansProcessed(launch.output()), 70) << launch.output();
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+// Two robots' graphs (bringup/robot.yaml) on one domain, robot1 on Cyclone DDS and robot2 on Fast
+// DDS, each fed by its own replay in its namespace: a stock reader of each vendor subscribed under
+// the other vendor's robot hears poses in that robot's map frame only.
+TEST(RobotGraph, TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders) {
+  const std::string domain = "221";
+  const std::string dir = FreshDir();
+  std::vector<std::unique_ptr<ChildProcess>> graphs, replays;
+  for (const auto& [robot, vendor, port] :
+       {std::tuple{"robot1", "cyclonedds", "8771"}, std::tuple{"robot2", "fastdds", "8772"}}) {
+    graphs.push_back(std::make_unique<ChildProcess>(std::vector<std::string>{
+        BinPath("ddslam"), "launch", SourcePath("bringup/robot.yaml"), "--set", std::string("ns=") + robot, "--set",
+        std::string("vendor=") + vendor, "--set", "state_dir=" + dir + "/" + robot, "--set", "dds.domain_id=" + domain,
+        "--set", std::string("bridge.port=") + port}));
+  }
+  for (auto& graph : graphs) {
+    ASSERT_NE(graph->WaitForLine("[map_server] [info] running on domain", seconds(20)), "") << graph->output();
+  }
+  ChildProcess hears_robot2({BinPath("ddslam_stock_reader"), "cyclonedds", domain, "5", "90", "/robot2/pose"});
+  ChildProcess hears_robot1({BinPath("ddslam_stock_reader"), "fastdds", domain, "5", "90", "/robot1/pose"});
+  for (const auto& [robot, vendor, data] : {std::tuple{"robot1", "cyclonedds", "config/sim/room.yaml"},
+                                            std::tuple{"robot2", "fastdds", "config/sim/block.yaml"}}) {
+    replays.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{BinPath("ddslam"), "replay", SourcePath(data), "--rate", "5", "--quiet", "--set",
+                                 std::string("dds.vendor=") + vendor, "--set", "dds.domain_id=" + domain, "--set",
+                                 std::string("dds.namespace=") + robot}));
+  }
+  EXPECT_EQ(hears_robot2.WaitForExit(seconds(120)), 0) << hears_robot2.output() << graphs[1]->output();
+  EXPECT_EQ(hears_robot1.WaitForExit(seconds(120)), 0) << hears_robot1.output() << graphs[0]->output();
+  EXPECT_NE(hears_robot2.output().find("received 5\nframe robot2/map\n"), std::string::npos) << hears_robot2.output();
+  EXPECT_EQ(hears_robot2.output().find("frame robot1"), std::string::npos) << hears_robot2.output();
+  EXPECT_NE(hears_robot1.output().find("received 5\nframe robot1/map\n"), std::string::npos) << hears_robot1.output();
+  EXPECT_EQ(hears_robot1.output().find("frame robot2"), std::string::npos) << hears_robot1.output();
+  for (auto& replay : replays) replay->Signal(SIGINT);
+  for (auto& replay : replays) replay->WaitForExit(seconds(20));
+  for (auto& graph : graphs) graph->Signal(SIGINT);
+  for (auto& graph : graphs) EXPECT_EQ(graph->WaitForExit(seconds(60)), 0) << graph->output();
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

@@ -46,7 +46,9 @@ class Secured : public ::testing::TestWithParam<std::string> {
     keystore_ = new std::string(dir + "/keystore");
     std::string out;
     ASSERT_EQ(RunDdslamSecurity({"create-keystore", *keystore_}, out), 0) << out;
-    for (const char* name : {"/ddslam/talker", "/ddslam/listener"}) {
+    // The last two: a namespaced robot's processes, granted their namespace's topics by default.
+    for (const char* name :
+         {"/ddslam/talker", "/ddslam/listener", "/robot2/ddslam/talker", "/robot2/ddslam/listener"}) {
       ASSERT_EQ(RunDdslamSecurity({"create-enclave", *keystore_, name}, out), 0) << out;
     }
     // Granted /other and the peer's own handshake topics, not /scan.
@@ -63,10 +65,17 @@ class Secured : public ::testing::TestWithParam<std::string> {
 
   int Domain(int test_number) const { return 138 + 2 * test_number + (GetParam() == "fastdds" ? 1 : 0); }
 
-  // A scan peer on this test's vendor and domain; with `enclave` non-empty, secured with it.
-  std::unique_ptr<ChildProcess> Peer(int domain, const std::string& enclave, const std::vector<std::string>& sets) {
-    std::vector<std::string> argv = {BinPath("ddslam_scan_peer"), "--set", "dds.vendor=" + GetParam(), "--set",
-                                     "dds.domain_id=" + std::to_string(domain)};
+  // A scan peer on this test's vendor and domain, in `ros_namespace`; with `enclave` non-empty,
+  // secured with it.
+  std::unique_ptr<ChildProcess> Peer(int domain, const std::string& enclave, const std::vector<std::string>& sets,
+                                     const std::string& ros_namespace = "") {
+    std::vector<std::string> argv = {BinPath("ddslam_scan_peer"),
+                                     "--set",
+                                     "dds.vendor=" + GetParam(),
+                                     "--set",
+                                     "dds.domain_id=" + std::to_string(domain),
+                                     "--set",
+                                     "dds.namespace=" + ros_namespace};
     if (!enclave.empty()) {
       for (const std::string& s : {std::string("dds.security.enabled=true"), "dds.security.keystore=" + *keystore_,
                                    "dds.security.enclave=" + enclave}) {
@@ -195,6 +204,31 @@ TEST_P(Secured, AnEnclaveWithoutPermissionForATopicIsRefusedItAndKeepsTheTopicsI
   auto granted = Peer(domain, "/ddslam/restricted", {"topic=/other", "count=5", "qos=lossless"});
   EXPECT_EQ(listener->WaitForExit(seconds(30)), 0) << listener->output();
   EXPECT_EQ(granted->WaitForExit(seconds(20)), 0) << granted->output();
+}
+
+// A namespaced robot's enclaves (/robot2/ddslam/<process>, created with no topic list) hold its
+// namespace's topics only: its processes, in namespace robot2, exchange scans on /robot2/scan, and
+// the same enclave is refused the root's /scan.
+TEST_P(Secured, ANamespacedEnclaveIsGrantedItsNamespaceAndRefusedTheRest) {
+  const std::string permissions = ReadText(*keystore_ + "/enclaves/robot2/ddslam/talker/permissions.xml");
+  EXPECT_NE(permissions.find("<topic>rt/robot2/*</topic>"), std::string::npos) << permissions;
+  EXPECT_EQ(permissions.find("<topic>*</topic>"), std::string::npos) << permissions;
+  const int domain = GetParam() == "fastdds" ? 216 : 92;
+  const auto in_robot2 = [&](const std::string& enclave, const std::vector<std::string>& sets) {
+    return Peer(domain, enclave, sets, "robot2");
+  };
+  auto listener =
+      in_robot2("/robot2/ddslam/listener", {"mode=subscribe", "topic=scan", "count=5", "qos=lossless", "timeout_s=20"});
+  auto talker = in_robot2("/robot2/ddslam/talker", {"topic=scan", "count=5", "qos=lossless"});
+  EXPECT_EQ(listener->WaitForExit(seconds(30)), 0) << listener->output();
+  EXPECT_EQ(talker->WaitForExit(seconds(20)), 0) << talker->output();
+  EXPECT_NE(listener->output().find("received 5 missing 0 "), std::string::npos) << listener->output();
+  auto outside = in_robot2("/robot2/ddslam/talker", {"topic=/scan", "count=5", "subscribers=0", "qos=sensor"});
+  EXPECT_NE(outside->WaitForExit(seconds(20)), 0) << outside->output();
+  const std::string refusal = GetParam() == "fastdds"
+                                  ? "not allowed by the permissions of enclave /robot2/ddslam/talker"
+                                  : "Not Allowed By Security";
+  EXPECT_NE(outside->output().find(refusal), std::string::npos) << outside->output();
 }
 
 // Security on with a keystore that lacks the enclave: the process stops before any DDS entity

@@ -45,7 +45,7 @@ struct PeerConfig {
   int64_t startup_loss = 0;
 };
 
-constexpr const char* kReadyTopic = "/ddslam_scan_peer/ready";
+constexpr const char* kReadyTopic = "ddslam_scan_peer/ready";  // relative: in the peer's namespace
 
 nanoseconds Seconds(double s) { return duration_cast<nanoseconds>(duration<double>(s)); }
 

@@ -226,7 +226,19 @@ void CreateKeystore(const std::string& dir) {
   Sign(dir, dir + "/enclaves/governance.xml", dir + "/enclaves/governance.p7s");
 }
 
-void CreateEnclave(const std::string& dir, const std::string& name, const EnclavePermissions& permissions) {
+std::string EnclaveNamespace(const std::string& name) {
+  const size_t at = name.rfind("/ddslam/");
+  if (at == std::string::npos || at == 0 || name.find('/', at + 8) != std::string::npos) return "";
+  return name.substr(0, at);
+}
+
+void CreateEnclave(const std::string& dir, const std::string& name, const EnclavePermissions& given) {
+  EnclavePermissions permissions = given;
+  if (const std::string ns = EnclaveNamespace(name); !ns.empty()) {
+    for (auto* topics : {&permissions.publish, &permissions.subscribe}) {
+      if (topics->empty()) *topics = {ns + "/*"};
+    }
+  }
   if (!Exists(dir + "/public/identity_ca.cert.pem") || !Exists(dir + "/enclaves/governance.p7s")) {
     throw KeystoreError(dir + ": not a keystore (create it first: ddslam security create-keystore " + dir + ")");
   }

@@ -18,7 +18,8 @@ class KeystoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// What an enclave may do, as ROS topic names ("/scan"); "*" matches every topic. Empty lists: all.
+// What an enclave may do, as ROS topic names ("/scan"); "*" matches every topic. Empty lists: all
+// topics, or for a namespaced process's enclave (/robot2/ddslam/tinyslam) its namespace's (/robot2/*).
 struct EnclavePermissions {
   std::vector<std::string> publish;
   std::vector<std::string> subscribe;
@@ -27,6 +28,10 @@ struct EnclavePermissions {
 
 // Creates the CA and the signed governance in `dir` (created if needed; an existing CA is kept).
 void CreateKeystore(const std::string& dir);
+
+// The namespace of a namespaced process's enclave, "/robot2" for /robot2/ddslam/tinyslam; "" for
+// the root's (/ddslam/tinyslam) and for enclaves not named after a ddslam process.
+std::string EnclaveNamespace(const std::string& name);
 
 // Creates (or replaces) the enclave `name` (an absolute path, e.g. /ddslam/tinyslam) in the keystore.
 void CreateEnclave(const std::string& dir, const std::string& name, const EnclavePermissions& permissions);

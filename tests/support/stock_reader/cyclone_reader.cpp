@@ -8,11 +8,12 @@
 
 namespace stock_reader {
 
-int ReadPosesWithCyclone(uint32_t domain, int count, double timeout_s) {
+int ReadPosesWithCyclone(uint32_t domain, const std::string& dds_topic, int count, double timeout_s,
+                         std::set<std::string>& frames) {
   const dds_entity_t participant = dds_create_participant(domain, nullptr, nullptr);
   if (participant < 0) return 0;
   const dds_entity_t topic = dds_create_topic(participant, &geometry_msgs_msg_dds__PoseWithCovarianceStamped__desc,
-                                              "rt/pose", nullptr, nullptr);
+                                              dds_topic.c_str(), nullptr, nullptr);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
@@ -29,7 +30,12 @@ int ReadPosesWithCyclone(uint32_t domain, int count, double timeout_s) {
     void* samples[8] = {nullptr};
     dds_sample_info_t infos[8];
     const dds_return_t n = dds_take(reader, samples, infos, 8, 8);
-    for (dds_return_t i = 0; i < n; ++i) received += infos[i].valid_data ? 1 : 0;
+    for (dds_return_t i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;
+      ++received;
+      const auto* pose = static_cast<const geometry_msgs_msg_dds__PoseWithCovarianceStamped_*>(samples[i]);
+      frames.insert(pose->header.frame_id != nullptr ? pose->header.frame_id : "");
+    }
     if (n > 0) dds_return_loan(reader, samples, n);
   }
   dds_delete(participant);

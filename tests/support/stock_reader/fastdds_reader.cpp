@@ -15,14 +15,15 @@ namespace stock_reader {
 
 namespace fdds = eprosima::fastdds::dds;
 
-int ReadPosesWithFastDds(uint32_t domain, int count, double timeout_s) {
+int ReadPosesWithFastDds(uint32_t domain, const std::string& dds_topic, int count, double timeout_s,
+                         std::set<std::string>& frames) {
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipant* participant =
       factory->create_participant(static_cast<fdds::DomainId_t>(domain), fdds::PARTICIPANT_QOS_DEFAULT);
   if (participant == nullptr) return 0;
   fdds::TypeSupport type(new geometry_msgs::msg::dds_::PoseWithCovarianceStamped_PubSubType());
   type.register_type(participant);
-  fdds::Topic* topic = participant->create_topic("rt/pose", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Topic* topic = participant->create_topic(dds_topic, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
@@ -37,7 +38,9 @@ int ReadPosesWithFastDds(uint32_t domain, int count, double timeout_s) {
   while (received < count && std::chrono::steady_clock::now() < deadline) {
     if (!reader->wait_for_unread_message(eprosima::fastrtps::Duration_t(0, 100000000))) continue;
     while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      received += info.valid_data ? 1 : 0;
+      if (!info.valid_data) continue;
+      ++received;
+      frames.insert(sample.header().frame_id());
     }
   }
   participant->delete_contained_entities();
