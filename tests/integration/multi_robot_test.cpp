@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "child_process.hpp"
@@ -82,6 +84,34 @@ TEST(MultiRobot, TwoNamespacedGraphsOnOneDomainOnTwoVendorsEachMapOnlyTheirOwnDa
     EXPECT_NE(list.output().find(std::string(topic) + " "), std::string::npos) << topic << "\n" << list.output();
   }
   EXPECT_EQ(list.output().find("\n/pose "), std::string::npos) << list.output();
+  std::filesystem::remove_all(dir);
+}
+
+// The number after `key` in `text` (-1 when absent).
+double NumberAfter(const std::string& text, const std::string& key) {
+  const size_t at = text.find(key);
+  return at == std::string::npos ? -1.0 : std::atof(text.c_str() + at + key.size());
+}
+
+// MRCLAM's robots at once (`ddslam run --robots`): each robot's graph in its namespace on one
+// domain maps as it does alone (ATE 0.184 and 0.268 m, 15 landmarks each, measured alone).
+TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespace) {
+  const std::string dir = MakeUniqueTempDir("ddslam_robots");
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/mrclam/Dataset6"), "--robots", "1-2", "--backend",
+                    "fastslam", "--out", dir},
+                   {{"DDSLAM_DOMAIN_ID", "88"}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output();
+  const std::string table = ReadText(dir + "/robots.md");
+  for (const auto& [robot, bound] : {std::pair{1, 0.21}, std::pair{2, 0.30}}) {
+    const std::string ns = "robot" + std::to_string(robot);
+    const std::string log = ReadText(dir + "/" + ns + "/run.log");
+    EXPECT_NE(table.find("| " + std::to_string(robot) + " | /" + ns + " | 0 |"), std::string::npos) << table;
+    EXPECT_NE(log.find("namespace /" + ns + " ->"), std::string::npos) << log;
+    const double ate_m = NumberAfter(log, "poses): rmse ");
+    EXPECT_GT(ate_m, 0.0) << log;
+    EXPECT_LT(ate_m, bound) << log;
+    EXPECT_NE(log.find("- landmarks: 15 matched (0 only estimated"), std::string::npos) << log;
+  }
   std::filesystem::remove_all(dir);
 }
 

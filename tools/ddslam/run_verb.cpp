@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <optional>
 
 #include "cli_args.hpp"
 #include "datasets/dataset.hpp"
 #include "launcher/graph.hpp"
+#include "run/robots_run.hpp"
 #include "run/run_graph.hpp"
 #include "runtime/component.hpp"
 
@@ -24,7 +26,7 @@ std::string Absolute(const std::string& path) {
 void Usage() {
   std::cout
       << "usage: ddslam run DATASET [--backend tinyslam|fastslam] [--out DIR] [--vendor cyclonedds|fastdds]\n"
-         "                  [--robot N] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
+         "                  [--robot N | --robots 1-5] [--set key=value]... [--skip-bad-lines] [--verbose] [--record]\n"
          "                  [--scan-topic T] [--odom-topic T] [--image-topic T] [--laser-mount X,Y,YAW]\n"
          "                  [--no-odometry] [--no-imu]\n\n"
          "Replays DATASET (a CARMEN or CoreSLAM log, an MRCLAM directory with --robot N, or a simulated\n"
@@ -43,7 +45,9 @@ void Usage() {
          "with none (tinyslam.motion.source=scans). Data with an IMU (a world's imu:, a bag's sensor_msgs/Imu)\n"
          "gives the heading from its gyro: the odometry process fuses it with the wheels (odometry.imu.use=rate),\n"
          "or, with no odometry, tinyslam turns each prediction by it (tinyslam.motion.source=imu); --no-imu\n"
-         "withholds it.\n";
+         "withholds it. --robots 1-5 (or 1,3,5) maps several robots of a multi-robot dataset (MRCLAM) at once:\n"
+         "one run per robot, all on one domain, robot N's graph in namespace robotN, its results in DIR/robotN/,\n"
+         "a table of them in DIR/robots.md (docs/multi_robot.md).\n";
 }
 
 }  // namespace
@@ -60,6 +64,7 @@ int RunMain(int argc, char** argv) {
     o.out_dir = Absolute(args.Value("--out").value_or("ddslam_run"));
     o.vendor = args.Value("--vendor").value_or(o.vendor);
     o.robot = static_cast<int>(args.Number("--robot", -1));
+    const std::optional<std::string> robots = args.Value("--robots");
     o.verbose = args.Flag("--verbose");
     o.skip_bad_lines = args.Flag("--skip-bad-lines");
     o.laser_mount = args.Pose("--laser-mount");
@@ -91,6 +96,10 @@ int RunMain(int argc, char** argv) {
     if (o.vendor != "cyclonedds" && o.vendor != "fastdds")
       throw std::invalid_argument("--vendor: cyclonedds or fastdds");
     if (o.robot == 0 || o.robot < -1) throw std::invalid_argument("--robot: 1 or more");
+    if (robots) {
+      if (o.robot != -1) throw std::invalid_argument("--robot and --robots: give one of them");
+      return run::RunRobots(o, run::ParseRobots(*robots));
+    }
     return run::Run(o);
   } catch (const launcher::GraphError& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";
