@@ -61,7 +61,7 @@ add_subdirectory(tools)
 # What a graph launches and the CLI: the README's first command builds only these (tools/setup.sh
 # --processes); the test command builds everything.
 add_custom_target(processes)
-add_dependencies(processes ddslam replay lidar_ingest odometry aruco camera tinyslam fastslam map_server bridge)
+add_dependencies(processes ddslam replay lidar_ingest odometry aruco camera tinyslam fastslam map_server map_merge bridge)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -52,7 +52,7 @@ add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odom
 # readers under one namespace, `ddslam topic list` (docs/multi_robot.md).
 ddslam_add_gtest(integration_multi_robot_test SOURCES integration/multi_robot_test.cpp DEPS ddslam_test_support ddslam_test_files
                  LABELS integration TIMEOUT 400)
-add_dependencies(integration_multi_robot_test ddslam tinyslam lidar_ingest odometry map_server aruco ddslam_stock_reader)
+add_dependencies(integration_multi_robot_test ddslam tinyslam fastslam lidar_ingest odometry map_server map_merge aruco)
 
 # lidar_ingest reading an LDS-01 on a pseudo-terminal from an emulator.
 ddslam_add_gtest(integration_lidar_driver_test SOURCES integration/lidar_driver_test.cpp

@@ -2,7 +2,7 @@
 ddslam_add_library(ddslam_declared_keys SOURCES ddslam/declared_keys.cpp INCLUDE_DIR ddslam
                    PUBLIC_DEPS ddslam_keys PRIVATE_DEPS ddslam_runtime ddslam_lidar_ingest_node_config
                    ddslam_odometry_node_config ddslam_tinyslam_node_config ddslam_fastslam_node_config
-                   ddslam_camera_node_config ddslam_aruco_node_config ddslam_map_server_node_config
+                   ddslam_camera_node_config ddslam_aruco_node_config ddslam_map_server_node_config ddslam_map_merge_node_config
                    ddslam_bridge_node_config ddslam_replay)
 # The default map_server NodeConfig it describes meets the false g++ 12 warning
 # components/map_server/CMakeLists.txt explains.

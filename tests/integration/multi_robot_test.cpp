@@ -4,6 +4,7 @@
 // RobotGraph.TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders, on default discovery.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -94,14 +95,18 @@ double NumberAfter(const std::string& text, const std::string& key) {
 }
 
 // MRCLAM's robots at once (`ddslam run --robots`): each robot's graph in its namespace on one
-// domain maps as it does alone (ATE 0.184 and 0.268 m, 15 landmarks each, measured alone).
-TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespace) {
+// domain maps as it does alone (ATE 0.184 and 0.268 m, 15 landmarks each, measured alone), and
+// map_merge aligns robot2's map onto robot1's from the landmarks they share (measured against the
+// ground truth's: 0.077 m, 3.9 deg) and fuses them into a map better than either robot's (0.091 m
+// against 0.170 and 0.100 m).
+TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespaceAndMergeIntoABetterMap) {
   const std::string dir = MakeUniqueTempDir("ddslam_robots");
   ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/mrclam/Dataset6"), "--robots", "1-2", "--backend",
                     "fastslam", "--out", dir},
                    {{"DDSLAM_DOMAIN_ID", "88"}});
   ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output();
   const std::string table = ReadText(dir + "/robots.md");
+  double best_alone_m = 1e9;
   for (const auto& [robot, bound] : {std::pair{1, 0.21}, std::pair{2, 0.30}}) {
     const std::string ns = "robot" + std::to_string(robot);
     const std::string log = ReadText(dir + "/" + ns + "/run.log");
@@ -111,7 +116,20 @@ TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespace) {
     EXPECT_GT(ate_m, 0.0) << log;
     EXPECT_LT(ate_m, bound) << log;
     EXPECT_NE(log.find("- landmarks: 15 matched (0 only estimated"), std::string::npos) << log;
+    const double landmarks_m = NumberAfter(log.substr(log.find("- landmarks: ")), "RMSE ");
+    EXPECT_GT(landmarks_m, 0.0) << log;
+    best_alone_m = std::min(best_alone_m, landmarks_m);
   }
+  const double merged_m = NumberAfter(table, "merged landmark map: 15 landmarks, RMSE ");
+  EXPECT_GT(merged_m, 0.0) << table;
+  EXPECT_LT(merged_m, best_alone_m) << table;
+  const size_t row = table.find("| 2 | yes | (");
+  ASSERT_NE(row, std::string::npos) << table;
+  const std::string robot2 = table.substr(row);
+  const double frame_error_m = NumberAfter(robot2, ") | ");
+  EXPECT_GE(frame_error_m, 0.0) << table;
+  EXPECT_LT(frame_error_m, 0.15) << table;
+  EXPECT_LT(NumberAfter(robot2, " m, "), 6.0) << table;  // degrees
   std::filesystem::remove_all(dir);
 }
 

@@ -36,7 +36,7 @@ TEST(DeclaredKeys, EveryProcessHasASectionOfKeys) {
     EXPECT_FALSE(component.summary.empty()) << component.section;
   }
   EXPECT_EQ(sections, (std::set<std::string>{"dds", "replay", "lidar_ingest", "odometry", "tinyslam", "fastslam",
-                                             "camera", "aruco", "map_server", "bridge"}));
+                                             "camera", "aruco", "map_server", "map_merge", "bridge"}));
 }
 
 TEST(DeclaredKeys, EachNameIsDeclaredOnce) {

@@ -6,6 +6,7 @@
 #include "camera_keys.hpp"
 #include "fastslam_keys.hpp"
 #include "lidar_ingest_keys.hpp"
+#include "map_merge_keys.hpp"
 #include "map_server_keys.hpp"
 #include "odometry_keys.hpp"
 #include "replay/replay_config.hpp"
@@ -42,6 +43,9 @@ std::vector<keys::ComponentKeys> AllDeclaredKeys() {
           keys::Declare("aruco", "ArUco marker detection: images in, range/bearing sightings out", aruco::NodeKeys()),
           keys::Declare("map_server", "Map server: the latest map latched, saved as nav2 map.yaml + PGM",
                         map_server::NodeKeys()),
+          keys::Declare("map_merge",
+                        "Map merge: several robots' landmark maps aligned by the landmarks they share and fused",
+                        map_merge::NodeKeys()),
           keys::Declare("bridge", "Foxglove WebSocket bridge and web view of the DDS topics", bridge::NodeKeys())};
 }
 

@@ -52,7 +52,12 @@ void WriteTum(const std::string& path, const Trajectory& trajectory) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot write the trajectory file");
   out << std::setprecision(9) << std::fixed;
-  for (const auto& p : trajectory) {
+  // A TUM file's stamps increase: of poses sharing a stamp (to the nanosecond written), the last one,
+  // the state after every update at that instant (odometry and a sighting stamped alike, say).
+  const auto nanoseconds = [](double stamp_s) { return std::llround(stamp_s * 1e9); };
+  for (size_t i = 0; i < trajectory.size(); ++i) {
+    const StampedPose& p = trajectory[i];
+    if (i + 1 < trajectory.size() && nanoseconds(trajectory[i + 1].stamp_s) == nanoseconds(p.stamp_s)) continue;
     out << p.stamp_s << ' ' << p.pose.x_m << ' ' << p.pose.y_m << " 0 0 0 " << std::sin(p.pose.yaw_rad / 2) << ' '
         << std::cos(p.pose.yaw_rad / 2) << '\n';
   }

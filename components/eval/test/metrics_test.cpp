@@ -7,10 +7,24 @@
 
 #include "eval/alignment.hpp"
 #include "eval/landmarks.hpp"
+#include "eval/trajectory.hpp"
 #include "eval/trajectory_metrics.hpp"
 
 namespace ddslam::eval {
 namespace {
+
+// Poses sharing a stamp (an odometry message and a sighting stamped alike) are written once, the
+// last: what WriteTum writes, ReadTum reads back.
+TEST(Tum, PosesSharingAStampAreWrittenOnceTheLastAndTheFileReadsBack) {
+  const std::string path = ::testing::TempDir() + "shared_stamps.tum";
+  WriteTum(path, {{1.0, {0, 0, 0}}, {2.0, {1, 0, 0}}, {2.0, {1.5, 0, 0.1}}, {3.0, {2, 0, 0}}});
+  const Trajectory read = ReadTum(path);
+  ASSERT_EQ(read.size(), 3u);
+  EXPECT_DOUBLE_EQ(read[1].stamp_s, 2.0);
+  EXPECT_NEAR(read[1].pose.x_m, 1.5, 1e-9);
+  EXPECT_NEAR(read[1].pose.yaw_rad, 0.1, 1e-9);
+  unlink(path.c_str());
+}
 
 TEST(Alignment, RecoversAKnownRigidMotion) {
   const grid::Pose2 motion{1.5, -2.0, 0.7};

@@ -2,12 +2,14 @@
 #include "run/robots_run.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +18,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/alignment.hpp"
+#include "eval/landmarks.hpp"
+#include "eval/trajectory.hpp"
 #include "run/graph_context.hpp"
 #include "run/graph_overrides.hpp"
 
@@ -72,6 +77,101 @@ int ExitCodeOf(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
+// The map_merge process of a landmark run: every robot's map into /landmark_map, saved in DIR/merged.
+std::vector<std::string> MapMergeArguments(const RunOptions& o, const std::vector<int>& robots, int domain,
+                                           const std::string& bin_dir) {
+  std::string list;
+  for (int robot : robots) list += (list.empty() ? "" : ",") + RobotNamespace(robot);
+  return {bin_dir + "/map_merge",
+          "--config",
+          std::string(DDSLAM_SOURCE_ROOT) + "/config/map_merge.yaml",
+          "--set",
+          "map_merge.robots=[" + list + "]",
+          "--set",
+          "map_merge.save_dir=" + o.out_dir + "/merged",
+          "--set",
+          "dds.vendor=" + o.vendor,
+          "--set",
+          "dds.domain_id=" + std::to_string(domain),
+          "--set",
+          "dds.discovery=localhost"};
+}
+
+// Where a robot's map frame lies in the ground truth's frame: the SE(2) fit of its trajectory onto
+// the ground truth at the same stamps (the alignment its ATE is measured after).
+struct RobotTruth {
+  bool have = false;
+  grid::Pose2 map_frame;
+};
+
+RobotTruth MapFrameInTruth(const std::string& dir) {
+  RobotTruth truth;
+  try {
+    const eval::Trajectory estimate = eval::ReadTum(dir + "/trajectory.tum");
+    const eval::Trajectory reference = eval::ReadTum(dir + "/ground_truth.tum");
+    std::vector<grid::Point2> from, to;
+    for (size_t i = 0; i < estimate.size(); i += 10) {
+      if (const auto at = eval::PoseAt(reference, estimate[i].stamp_s)) {
+        from.push_back({estimate[i].pose.x_m, estimate[i].pose.y_m});
+        to.push_back({at->x_m, at->y_m});
+      }
+    }
+    if (from.size() < 2) return truth;
+    truth.map_frame = eval::AlignPoints(from, to);
+    truth.have = true;
+  } catch (const std::exception&) {
+  }
+  return truth;
+}
+
+// The merged map's table rows: its landmarks against the truth, each robot's frame against the
+// truth's (map -> robotN/map from DIR/merged/alignments.csv).
+std::string MergedSummary(const RunOptions& o, const std::vector<int>& robots) {
+  std::string text = "\n## Merged (map_merge)\n\n";
+  const std::string truth_path = o.dataset + "/Landmark_Groundtruth.dat";
+  try {
+    const eval::LandmarkResult merged = eval::EvaluateLandmarks(
+        eval::ReadLandmarks(o.out_dir + "/merged/landmarks.csv"), eval::ReadLandmarks(truth_path));
+    char line[256];
+    std::snprintf(line, sizeof line, "- merged landmark map: %zu landmarks, RMSE %.3f m after Kabsch alignment\n",
+                  merged.matched, merged.rmse_m);
+    text += line;
+  } catch (const std::exception& e) {
+    text += std::string("- merged landmark map: not scored (") + e.what() + ")\n";
+  }
+  text +=
+      "\n| robot | aligned | map -> robotN/map (x, y, yaw) | against the truth | shared, inliers "
+      "|\n|---|---|---|---|---|\n";
+  const RobotTruth first = MapFrameInTruth(o.out_dir + "/" + RobotNamespace(robots.front()));
+  std::istringstream rows(ReadText(o.out_dir + "/merged/alignments.csv"));
+  std::string row;
+  std::getline(rows, row);  // the header
+  for (int robot : robots) {
+    if (!std::getline(rows, row)) break;
+    std::vector<std::string> f;
+    std::istringstream cells(row);
+    for (std::string cell; f.size() < 11 && std::getline(cells, cell, ',');) f.push_back(cell);
+    if (f.size() < 11) continue;
+    const grid::Pose2 estimated{std::atof(f[2].c_str()), std::atof(f[3].c_str()), std::atof(f[4].c_str())};
+    const RobotTruth truth = MapFrameInTruth(o.out_dir + "/" + RobotNamespace(robot));
+    char line[320];
+    std::string error = "-";
+    if (f[1] == "1" && first.have && truth.have) {
+      const grid::Pose2 expected = grid::Between(first.map_frame, truth.map_frame);
+      const double d_yaw = std::remainder(estimated.yaw_rad - expected.yaw_rad, 2 * M_PI);
+      std::snprintf(line, sizeof line, "%.3f m, %.2f deg",
+                    std::hypot(estimated.x_m - expected.x_m, estimated.y_m - expected.y_m),
+                    std::abs(d_yaw) * 180 / M_PI);
+      error = line;
+    }
+    std::snprintf(line, sizeof line, "| %d | %s | (%.3f, %.3f, %.3f) | %s | %s, %s |\n", robot,
+                  f[1] == "1" ? "yes" : "no", estimated.x_m, estimated.y_m, estimated.yaw_rad, error.c_str(),
+                  f[8].c_str(), f[9].c_str());
+    text += line;
+  }
+  return text;
+}
+
 }  // namespace
 
 std::vector<int> ParseRobots(const std::string& text) {
@@ -120,6 +220,14 @@ int RunRobots(const RunOptions& o, const std::vector<int>& robots) {
   std::printf("ddslam run: %zu robots of %s at once, %s on %s, domain %d -> %s\n", robots.size(), o.dataset.c_str(),
               o.backend.c_str(), o.vendor.c_str(), domain, o.out_dir.c_str());
   std::fflush(stdout);
+  // Landmark maps merge live: map_merge listens to every robot from the start (latched, lossless).
+  const bool merge = o.backend == "fastslam";
+  pid_t merger = -1;
+  if (merge) {
+    const std::string dir = o.out_dir + "/merged";
+    mkdir(dir.c_str(), 0755);
+    merger = Spawn(MapMergeArguments(o, robots, domain, DefaultGraphContext().bin_dir), dir + "/map_merge.log");
+  }
   std::vector<pid_t> pids;
   for (int robot : robots) {
     const std::string dir = o.out_dir + "/" + RobotNamespace(robot);
@@ -138,6 +246,13 @@ int RunRobots(const RunOptions& o, const std::vector<int>& robots) {
              LineAfter(log, "- ATE against the ground truth ") + " | " + LineAfter(log, "- landmarks: ") + " |\n";
     std::printf("ddslam run: robot %d (/%s) exited %d (%s/%s/run.log)\n", robots[i], ns.c_str(), code,
                 o.out_dir.c_str(), ns.c_str());
+  }
+  if (merge) {
+    kill(merger, SIGINT);  // it saves the merged map as it stops
+    const int code = ExitCodeOf(merger);
+    if (code != 0 && first_failure == 0) first_failure = code;
+    std::printf("ddslam run: map_merge exited %d (%s/merged/map_merge.log)\n", code, o.out_dir.c_str());
+    table += MergedSummary(o, robots);
   }
   std::ofstream(o.out_dir + "/robots.md") << "# " << o.dataset << ": " << robots.size() << " robots at once ("
                                           << o.backend << ", " << o.vendor << ", domain " << domain << ")\n\n"

@@ -23,6 +23,7 @@ Trajectory Mounted(const Trajectory& trajectory, const grid::Pose2& mount);
 
 // Reads a TUM file; throws std::runtime_error("FILE:LINE: ...") on a malformed line or unsorted stamps.
 Trajectory ReadTum(const std::string& path);
+// Writes a TUM file; of poses sharing a stamp (to the nanosecond) only the last, so that ReadTum reads it.
 void WriteTum(const std::string& path, const Trajectory& trajectory);
 
 }  // namespace ddslam::eval
