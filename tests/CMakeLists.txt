@@ -50,7 +50,7 @@ add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odom
 
 # Several robots on one domain, each graph in its namespace: runs side by side on two vendors, stock
 # readers under one namespace, `ddslam topic list` (docs/multi_robot.md).
-ddslam_add_gtest(integration_multi_robot_test SOURCES integration/multi_robot_test.cpp DEPS ddslam_test_support ddslam_test_files
+ddslam_add_gtest(integration_multi_robot_test SOURCES integration/multi_robot_test.cpp DEPS ddslam_test_support ddslam_test_files ddslam_runtime ddslam_msg_conversions
                  LABELS integration TIMEOUT 400)
 add_dependencies(integration_multi_robot_test ddslam tinyslam fastslam lidar_ingest odometry map_server map_merge aruco)
 

@@ -3,9 +3,12 @@
 // maps alone, and `ddslam topic list` shows both robots' topics. (Stock readers under one namespace:
 // RobotGraph.TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders, on default discovery.)
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,7 +19,11 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "ddslam_msgs.h"
+#include "runtime/msg_conversions.hpp"
 #include "temp_files.hpp"
+#include "tf2_msgs.h"
+#include "transport/node.hpp"
 
 namespace ddslam {
 namespace {
@@ -130,6 +137,81 @@ TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespaceAndMergeIntoABetter
   EXPECT_GE(frame_error_m, 0.0) << table;
   EXPECT_LT(frame_error_m, 0.15) << table;
   EXPECT_LT(NumberAfter(robot2, " m, "), 6.0) << table;  // degrees
+  std::filesystem::remove_all(dir);
+}
+
+ddslam_msgs::msg::dds_::Landmark_ MakeLandmark(int id, double x_m, double y_m) {
+  ddslam_msgs::msg::dds_::Landmark_ l;
+  l.id(id);
+  l.x_m(x_m);
+  l.y_m(y_m);
+  l.covariance({0.01, 0.0, 0.0, 0.01});
+  l.observation_count(5);
+  return l;
+}
+
+// The map_merge process live: two robots' latched landmark maps in (robot2's the same landmarks
+// seen from a frame 2 m ahead, turned 90 deg; robot1's with one landmark that is not finite), the
+// merged map and map -> robot2/map out, the bad landmark dropped and said, the files saved at exit.
+TEST(MapMerge, MergesTwoRobotsMapsLiveDropsABadLandmarkAndSavesAtExit) {
+  const std::string dir = MakeUniqueTempDir("ddslam_map_merge");
+  constexpr uint32_t kDomain = 149;
+  ChildProcess merge({BinPath("map_merge"), "--config", SourcePath("config/map_merge.yaml"), "--set",
+                      "map_merge.save_dir=" + dir, "--set", "dds.domain_id=" + std::to_string(kDomain)});
+  ASSERT_NE(merge.WaitForLine("running on domain", seconds(20)), "") << merge.output();
+  transport::Node node({transport::Vendor::kCycloneDds, kDomain, transport::Discovery::kLocalhost});
+  ddslam_msgs::msg::dds_::LandmarkMap_ merged;
+  std::vector<geometry_msgs::msg::dds_::TransformStamped_> transforms;
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>("/landmark_map", transport::QosProfile::kLatched,
+                                                       [&](const auto& m, const auto&) { merged = m; });
+  node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>("/tf", transport::QosProfile::kState,
+                                                  [&](const auto& m, const auto&) { transforms = m.transforms(); });
+  const grid::Pose2 robot2_in_robot1{2.0, 0.0, M_PI / 2};
+  const std::vector<std::array<double, 2>> places = {{0, 0}, {3, 0}, {3, 2}, {0, 4}};
+  ddslam_msgs::msg::dds_::LandmarkMap_ robot1, robot2;
+  robot1.header().frame_id("robot1/map");
+  robot2.header().frame_id("robot2/map");
+  const grid::Pose2 inverse = grid::Between(robot2_in_robot1, grid::Pose2{});
+  for (size_t i = 0; i < places.size(); ++i) {
+    robot1.landmarks().push_back(MakeLandmark(static_cast<int>(i), places[i][0], places[i][1]));
+    const grid::Point2 seen = grid::Transform(inverse, {places[i][0], places[i][1]});
+    robot2.landmarks().push_back(MakeLandmark(static_cast<int>(i), seen.x_m, seen.y_m));
+  }
+  robot1.landmarks().push_back(MakeLandmark(9, std::nan(""), 1.0));
+  auto out1 = node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkMap_>("/robot1/landmark_map",
+                                                                         transport::QosProfile::kLatched);
+  auto out2 = node.CreatePublisher<ddslam_msgs::msg::dds_::LandmarkMap_>("/robot2/landmark_map",
+                                                                         transport::QosProfile::kLatched);
+  ASSERT_TRUE(out1->Publish(robot1));
+  ASSERT_TRUE(out2->Publish(robot2));
+  const auto robot2_frame = [&]() -> const geometry_msgs::msg::dds_::TransformStamped_* {
+    for (const auto& t : transforms) {
+      if (t.child_frame_id() == "robot2/map") return &t;
+    }
+    return nullptr;
+  };
+  ASSERT_TRUE(node.SpinUntil([&] { return merged.landmarks().size() == places.size() && robot2_frame() != nullptr; },
+                             seconds(30)))
+      << merge.output();
+  const auto& t = *robot2_frame();
+  EXPECT_EQ(t.header().frame_id(), "map");
+  EXPECT_NEAR(t.transform().translation().x(), 2.0, 1e-6);
+  EXPECT_NEAR(t.transform().translation().y(), 0.0, 1e-6);
+  EXPECT_NEAR(msgs::YawOf(t.transform().rotation()), M_PI / 2, 1e-6);
+  EXPECT_EQ(merged.header().frame_id(), "map");
+  for (size_t i = 0; i < places.size(); ++i) {
+    EXPECT_NEAR(merged.landmarks()[i].x_m(), places[i][0], 1e-6);
+    EXPECT_NEAR(merged.landmarks()[i].y_m(), places[i][1], 1e-6);
+    EXPECT_LT(merged.landmarks()[i].covariance()[0], 0.01);  // two robots' estimates fused
+    EXPECT_EQ(merged.landmarks()[i].observation_count(), 10u);
+  }
+  merge.Signal(SIGINT);
+  ASSERT_EQ(merge.WaitForExit(seconds(20)), 0) << merge.output();
+  EXPECT_NE(merge.output().find("robot1: dropped 1 landmarks not finite"), std::string::npos) << merge.output();
+  EXPECT_NE(merge.output().find("robot2: aligned (4 of 4 shared landmarks agree"), std::string::npos) << merge.output();
+  EXPECT_NE(ReadText(dir + "/alignments.csv").find("robot2,1,2,"), std::string::npos)
+      << ReadText(dir + "/alignments.csv");
+  EXPECT_NE(ReadText(dir + "/landmarks.csv").find("id,x_m,y_m,cov_xx,cov_xy,cov_yy\n0,"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 

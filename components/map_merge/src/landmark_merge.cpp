@@ -33,6 +33,14 @@ struct Pair {
 
 Vector2d Apply(const grid::Pose2& t, const Vector2d& p) { return Rotation(t.yaw_rad) * p + Vector2d(t.x_m, t.y_m); }
 
+// d(R p + t) / d(x, y, yaw): [I | dR/dtheta p] (Eqs. M3, M4).
+Eigen::Matrix<double, 2, 3> PoseJacobian(const grid::Pose2& t, const Vector2d& p) {
+  Eigen::Matrix<double, 2, 3> j;
+  j << 1, 0, -std::sin(t.yaw_rad) * p.x() - std::cos(t.yaw_rad) * p.y(), 0, 1,
+      std::cos(t.yaw_rad) * p.x() - std::sin(t.yaw_rad) * p.y();
+  return j;
+}
+
 // M2: the weighted Procrustes fit of the pairs `use`.
 grid::Pose2 FitPairs(const std::vector<Pair>& pairs, const std::vector<size_t>& use) {
   double w_sum = 0;
@@ -93,9 +101,7 @@ void FitCovariance(const std::vector<Pair>& pairs, const std::vector<size_t>& in
   Matrix3d information = Matrix3d::Zero();
   for (size_t k : inliers) {
     const Pair& pair = pairs[k];
-    Eigen::Matrix<double, 2, 3> j;
-    j << 1, 0, -std::sin(t.yaw_rad) * pair.p.x() - std::cos(t.yaw_rad) * pair.p.y(), 0, 1,
-        std::cos(t.yaw_rad) * pair.p.x() - std::sin(t.yaw_rad) * pair.p.y();
+    const Eigen::Matrix<double, 2, 3> j = PoseJacobian(t, pair.p);
     const Matrix2d w = (pair.q_cov + r * pair.p_cov * r.transpose()).inverse();
     information += j.transpose() * w * j;
   }
@@ -109,9 +115,7 @@ void ToMerged(const LandmarkEstimate& l, const RobotAlignment& a, Vector2d& mean
   const Matrix2d r = Rotation(t.yaw_rad);
   const Vector2d p(l.x_m, l.y_m);
   mean = Apply(t, p);
-  Eigen::Matrix<double, 2, 3> j;
-  j << 1, 0, -std::sin(t.yaw_rad) * p.x() - std::cos(t.yaw_rad) * p.y(), 0, 1,
-      std::cos(t.yaw_rad) * p.x() - std::sin(t.yaw_rad) * p.y();
+  const Eigen::Matrix<double, 2, 3> j = PoseJacobian(t, p);
   Matrix3d pose_cov;
   for (int i = 0; i < 9; ++i) pose_cov(i / 3, i % 3) = a.covariance[i];
   covariance = r * CovarianceOf(l) * r.transpose() + j * pose_cov * j.transpose();
