@@ -33,7 +33,15 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   odometry's fusion run here in RunSimulation.WheelsAndGyroHoldTheHeading), fastslam's unknown
   #   association on the worlds that break known association and on MRCLAM (its core in
   #   Association.*, Existence.*, Proposal.* and FastSlamUnknownAssociation.*, the fastslam process
-  #   in RunMrclam). Each costs 5 to
+  #   in RunMrclam), the multi-robot runs (namespaces: InProcessTest.TwoNamespacesOnOneDomainNeverCross;
+  #   map_merge: MapMerge.*; the stock readers: RobotGraphVendor.*), and, at the stop that added those,
+  #   the whole runs whose processes other cases here run: fastslam's grid on the room (its core in
+  #   ParticleGrid.*), the slipping wheels with the gyro (WithGyroTurn.*, the odometry process in
+  #   WheelTicks.*), tinyslam killed mid-mapping (FastSlamKilledMidMapping runs the same respawn and
+  #   resume, TinySlamCheckpoint.* tinyslam's), the live replays (paced, the processes in TinySlamLive and
+  #   FastSlamLive), CoreSLAM's logs (CoreslamReplay.*, WheelTicks.*), the launch/run equality (Launch.*,
+  #   RunSimulation.TinySlamFollowsTheSimulatedLaser), the mount calibration on the room (its core in
+  #   MountCalibration.*) and localization on the room (TinySlamLocalization.*). Each costs 5 to
   #   10 times its Release time under ASan: RunIntel 166 s, RunCamera 120 s, RosbagCamera 134 s.
   # - cases that wait or pace rather than compute, whose code other cases here run: the 40 Hz interop
   #   cases (a paced stream measuring loss; the same peers run every other interop case here),
@@ -45,7 +53,7 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   live replay (paced at real time; the Intel live replay stays) and the CLI on ROS 2's default
   #   discovery (a network namespace's multicast; the CLI's verbs run here in their own cases).
   set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|RunSimulation\\.TheGyroWithoutWheels|CloudRun\\.|FastSlamAssociation\\.|RunMrclamMl\\." \
+    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|RunSimulation\\.TheGyroWithoutWheels|CloudRun\\.|FastSlamAssociation\\.|RunMrclamMl\\.|MultiRobot\\.|RobotGraph\\.TwoNamespaced|RunSimulation\\.FastSlamMapsTheWorld|RunSimulation\\.WheelsAndGyro|RobotGraph\\.TheSlamBackendKilled|RobotGraphLive\\.|RunCoreslam\\.|LaunchEqualsRun\\.|RunLaserMount\\.|RunLocalization\\." \
     "$@"
 else
   "$repo_root/tools/setup.sh"

@@ -1039,8 +1039,9 @@ TEST_P(RunFastSlamLocalization, ASavedLandmarkMapLocalizesTheRobotFromItsPoseOrF
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Vendors, RunFastSlamLocalization,
-                         ::testing::Values(Case{"cyclonedds", 210}, Case{"fastdds", 211}),
+// Cyclone DDS only, for CI's time: the fastslam process runs on Fast DDS in FastSlamLive.* and
+// RunMrclam, and its latched map input is the same reader on both vendors.
+INSTANTIATE_TEST_SUITE_P(Vendors, RunFastSlamLocalization, ::testing::Values(Case{"cyclonedds", 210}),
                          [](const auto& param_info) { return param_info.param.vendor; });
 
 struct LaunchCase {
