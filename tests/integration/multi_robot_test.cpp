@@ -1,7 +1,8 @@
 // Several robots on one DDS domain, each graph in its namespace (docs/multi_robot.md), through real
 // processes: two `ddslam run` graphs side by side, on different vendors, each map exactly what it
-// maps alone, and `ddslam topic list` shows both robots' topics. (Stock readers under one namespace:
-// RobotGraph.TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders, on default discovery.)
+// maps alone; map_merge live; MRCLAM's robots at once. (Stock readers under one namespace and
+// `ddslam topic list`: RobotGraph.TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders, on
+// default discovery, with graphs that stay up.)
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -78,20 +79,12 @@ TEST(MultiRobot, TwoNamespacedGraphsOnOneDomainOnTwoVendorsEachMapOnlyTheirOwnDa
   auto run2 = StartRun(robot2, dir + "/together2", kTogether, true);
   ASSERT_NE(run1->WaitForLine("namespace /robot1 ->", seconds(60)), "") << run1->output();
   ASSERT_NE(run2->WaitForLine("namespace /robot2 ->", seconds(60)), "") << run2->output();
-  ChildProcess list({BinPath("ddslam"), "topic", "list", "--wait-s", "2", "--set",
-                     "dds.domain_id=" + std::to_string(kTogether), "--set", "dds.discovery=localhost"});
-  ASSERT_EQ(list.WaitForExit(seconds(30)), 0) << list.output();
   ASSERT_EQ(run1->WaitForExit(seconds(120)), 0) << run1->output();
   ASSERT_EQ(run2->WaitForExit(seconds(120)), 0) << run2->output();
 
   EXPECT_FALSE(alone[0].empty());
   EXPECT_TRUE(ReadText(dir + "/together1/trajectory.tum") == alone[0]) << "robot1's trajectory differs";
   EXPECT_TRUE(ReadText(dir + "/together2/trajectory.tum") == alone[1]) << "robot2's trajectory differs";
-  for (const char* topic : {"/robot1/pose", "/robot2/pose", "/robot1/scan", "/robot2/scan", "/robot1/tf",
-                            "/robot2/tf_static", "/robot2/map"}) {
-    EXPECT_NE(list.output().find(std::string(topic) + " "), std::string::npos) << topic << "\n" << list.output();
-  }
-  EXPECT_EQ(list.output().find("\n/pose "), std::string::npos) << list.output();
   std::filesystem::remove_all(dir);
 }
 

@@ -279,7 +279,7 @@ TEST(RobotGraph, TheCliReachesTheRobotGraphWithNoDiscoveryFlags) {
 
 // Two robots' graphs (bringup/robot.yaml) on one domain, robot1 on Cyclone DDS and robot2 on Fast
 // DDS, each fed by its own replay in its namespace: a stock reader of each vendor subscribed under
-// the other vendor's robot hears poses in that robot's map frame only.
+// the other vendor's robot hears poses in that robot's map frame only; `ddslam topic list` shows both.
 TEST(RobotGraph, TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders) {
   const std::string domain = "221";
   const std::string dir = FreshDir();
@@ -309,6 +309,14 @@ TEST(RobotGraph, TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders) {
   EXPECT_EQ(hears_robot2.output().find("frame robot1"), std::string::npos) << hears_robot2.output();
   EXPECT_NE(hears_robot1.output().find("received 5\nframe robot1/map\n"), std::string::npos) << hears_robot1.output();
   EXPECT_EQ(hears_robot1.output().find("frame robot2"), std::string::npos) << hears_robot1.output();
+  // `ddslam topic list` (no namespace: it shows every one) sees both robots' topics, none at the root.
+  ChildProcess list({BinPath("ddslam"), "topic", "list", "--wait-s", "2", "--set", "dds.domain_id=" + domain});
+  ASSERT_EQ(list.WaitForExit(seconds(30)), 0) << list.output();
+  for (const char* topic : {"/robot1/pose", "/robot2/pose", "/robot1/scan", "/robot2/scan", "/robot1/tf",
+                            "/robot2/tf_static", "/robot2/map"}) {
+    EXPECT_NE(list.output().find(std::string(topic) + " "), std::string::npos) << topic << "\n" << list.output();
+  }
+  EXPECT_EQ(list.output().find("\n/pose "), std::string::npos) << list.output();
   for (auto& replay : replays) replay->Signal(SIGINT);
   for (auto& replay : replays) replay->WaitForExit(seconds(20));
   for (auto& graph : graphs) graph->Signal(SIGINT);

@@ -15,8 +15,10 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <sstream>
+#include <vector>
 
 #include "child_process.hpp"
 #include "common/config.hpp"
@@ -139,13 +141,20 @@ TEST(RunIntelFull, EveryScanIsProcessedAndTheErrorIsUnderCartographersOnBothVend
   std::string dir = ::testing::TempDir() + "ddslam_run_full_XXXXXX";
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
   std::map<std::string, std::string> trajectories;
-  for (const Case& c : {Case{"cyclonedds", 152}, Case{"fastdds", 155}}) {
+  const std::vector<Case> vendors = {Case{"cyclonedds", 152}, Case{"fastdds", 155}};
+  std::vector<std::unique_ptr<ChildProcess>> runs;  // at once, each on its domain (lossless)
+  for (const Case& c : vendors) {
+    runs.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel-full.clf.gz"), "--out",
+                                 dir + "/" + c.vendor, "--vendor", c.vendor},
+        std::map<std::string, std::string>{{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}}));
+  }
+  for (size_t i = 0; i < vendors.size(); ++i) {
+    const Case& c = vendors[i];
     SCOPED_TRACE(c.vendor);
     const std::string out = dir + "/" + c.vendor;
-    ChildProcess run({BinPath("ddslam"), "run", SourcePath("tests/data/carmen/intel-full.clf.gz"), "--out", out,
-                      "--vendor", c.vendor},
-                     {{"DDSLAM_DOMAIN_ID", std::to_string(c.domain)}});
-    ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(out + "/processes.log");
+    ChildProcess& run = *runs[i];
+    ASSERT_EQ(run.WaitForExit(seconds(600)), 0) << run.output() << ReadText(out + "/processes.log");
     EXPECT_NE(run.output().find("sorted by stamp: 1612 scans"), std::string::npos) << run.output();
     EXPECT_NE(run.output().find("Cartographer (Hess et al. 2016, Table II): 0.0229"), std::string::npos)
         << run.output();
@@ -227,29 +236,39 @@ TEST(RunDriftedLogs, LoopClosureHoldsEachLogNearItsMeasuredError) {
     double min_closures;
     const char* domain;
   };
-  for (const Log& log : {Log{"aces", 0.079, 18, "206"}, Log{"intel", 0.072, 250, "207"}, Log{"csail", 0.139, 10, "209"},
-                         Log{"freiburg-079", 0.117, 400, "212"}}) {
-    SCOPED_TRACE(log.name);
-    const std::string data = SourcePath("tests/data/carmen-drifted/") + log.name;
-    std::string dir = ::testing::TempDir() + "ddslam_run_drifted_XXXXXX";
-    ASSERT_NE(mkdtemp(dir.data()), nullptr);
-    ChildProcess run({BinPath("ddslam"), "run", data + "-drifted.clf.gz", "--out", dir},
-                     {{"DDSLAM_DOMAIN_ID", log.domain}});
-    ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
-    const std::string metrics = ReadText(dir + "/metrics.json");
-    EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
-    const double ate_m = EvalAteRmse(dir + "/trajectory.tum", data + "-reference.tum");
-    EXPECT_LT(ate_m, log.ate_bound_m);
-    EXPECT_GE(NumberBefore(ReadText(dir + "/processes.log"), "loop closure:", "closures of"), log.min_closures);
-    if (std::string(log.name) == "intel") {
-      ChildProcess off({BinPath("ddslam"), "run", data + "-drifted.clf.gz", "--out", dir + "/off", "--set",
-                        "tinyslam.loop_closure.enabled=false"},
-                       {{"DDSLAM_DOMAIN_ID", "214"}});
-      ASSERT_EQ(off.WaitForExit(seconds(300)), 0) << off.output();
-      EXPECT_LT(ate_m, 0.5 * EvalAteRmse(dir + "/off/trajectory.tum", data + "-reference.tum"));
-    }
-    std::system(("rm -rf '" + dir + "'").c_str());
+  const std::vector<Log> logs = {Log{"aces", 0.079, 18, "206"}, Log{"intel", 0.072, 250, "207"},
+                                 Log{"csail", 0.139, 10, "209"}, Log{"freiburg-079", 0.117, 400, "212"}};
+  const auto data_of = [](const Log& log) { return SourcePath("tests/data/carmen-drifted/") + log.name; };
+  // The runs at once, each on its domain (lossless: the results do not depend on the load), and
+  // Intel's again with loop closure off.
+  std::string dir = ::testing::TempDir() + "ddslam_run_drifted_XXXXXX";
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  std::vector<std::unique_ptr<ChildProcess>> runs;
+  for (const Log& log : logs) {
+    runs.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{BinPath("ddslam"), "run", data_of(log) + "-drifted.clf.gz", "--out",
+                                 dir + "/" + log.name},
+        std::map<std::string, std::string>{{"DDSLAM_DOMAIN_ID", log.domain}}));
   }
+  ChildProcess off({BinPath("ddslam"), "run", data_of(logs[1]) + "-drifted.clf.gz", "--out", dir + "/intel-off",
+                    "--set", "tinyslam.loop_closure.enabled=false"},
+                   {{"DDSLAM_DOMAIN_ID", "214"}});
+  for (size_t i = 0; i < logs.size(); ++i) {
+    const Log& log = logs[i];
+    SCOPED_TRACE(log.name);
+    const std::string out = dir + "/" + log.name;
+    ASSERT_EQ(runs[i]->WaitForExit(seconds(600)), 0) << runs[i]->output() << ReadText(out + "/processes.log");
+    const std::string metrics = ReadText(out + "/metrics.json");
+    EXPECT_EQ(JsonNumber(metrics, "processed"), JsonNumber(metrics, "in_dataset")) << metrics;
+    const double ate_m = EvalAteRmse(out + "/trajectory.tum", data_of(log) + "-reference.tum");
+    EXPECT_LT(ate_m, log.ate_bound_m);
+    EXPECT_GE(NumberBefore(ReadText(out + "/processes.log"), "loop closure:", "closures of"), log.min_closures);
+    if (std::string(log.name) == "intel") {
+      ASSERT_EQ(off.WaitForExit(seconds(600)), 0) << off.output();
+      EXPECT_LT(ate_m, 0.5 * EvalAteRmse(dir + "/intel-off/trajectory.tum", data_of(log) + "-reference.tum"));
+    }
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 // A log that does not record its laser's mount (CARMEN: the poses are taken as the laser's),
@@ -1134,12 +1153,15 @@ struct OfflineRun {
   double ate_m = NAN, landmarks_m = NAN;
   std::string output;
 };
-OfflineRun RunOffline(const std::string& data, const std::vector<std::string>& sets) {
+std::unique_ptr<ChildProcess> StartOffline(const std::string& data, const std::vector<std::string>& sets) {
   std::vector<std::string> args{BinPath("fastslam_offline"), SourcePath(data), "--config",
                                 SourcePath("config/fastslam.yaml")};
   if (data.find("mrclam") != std::string::npos) args.insert(args.end(), {"--robot", "1"});
   for (const auto& set : sets) args.insert(args.end(), {"--set", set});
-  ChildProcess offline(args);
+  return std::make_unique<ChildProcess>(args);
+}
+
+OfflineRun FinishOffline(ChildProcess& offline) {
   OfflineRun run;
   EXPECT_EQ(offline.WaitForExit(seconds(120)), 0) << offline.output();
   run.output = offline.output();
@@ -1151,12 +1173,20 @@ OfflineRun RunOffline(const std::string& data, const std::vector<std::string>& s
   return run;
 }
 
+OfflineRun RunOffline(const std::string& data, const std::vector<std::string>& sets) {
+  return FinishOffline(*StartOffline(data, sets));
+}
+
 TEST(FastSlamSeeds, MeanAndWorstAteOverTenSeedsStayNearThePublishedTable) {
   // The FastSLAM core on MRCLAM robot 1, 100 particles, seeds 1-10 (fastslam_offline, the
   // process's configuration): published mean ATE 0.281 m, worst 0.399 m, landmarks 0.153 m.
   std::vector<double> ate, landmarks;
+  std::vector<std::unique_ptr<ChildProcess>> runs;  // the ten at once (one thread each)
   for (int seed = 1; seed <= 10; ++seed) {
-    const OfflineRun run = RunOffline("tests/data/mrclam/Dataset6", {"fastslam.seed=" + std::to_string(seed)});
+    runs.push_back(StartOffline("tests/data/mrclam/Dataset6", {"fastslam.seed=" + std::to_string(seed)}));
+  }
+  for (auto& offline : runs) {
+    const OfflineRun run = FinishOffline(*offline);
     ate.push_back(run.ate_m);
     landmarks.push_back(run.landmarks_m);
   }
