@@ -317,6 +317,11 @@ TEST(RobotGraph, TwoNamespacedRobotsOnOneDomainAreHeardApartByStockReaders) {
     EXPECT_NE(list.output().find(std::string(topic) + " "), std::string::npos) << topic << "\n" << list.output();
   }
   EXPECT_EQ(list.output().find("\n/pose "), std::string::npos) << list.output();
+  // A verb in a namespace takes a relative name in it: `pose` is robot2's.
+  ChildProcess echo({BinPath("ddslam"), "topic", "echo", "pose", "--once", "--wait-s", "30", "--set",
+                     "dds.domain_id=" + domain, "--set", "dds.namespace=robot2"});
+  ASSERT_EQ(echo.WaitForExit(seconds(60)), 0) << echo.output();
+  EXPECT_NE(echo.output().find("frame_id: robot2/map"), std::string::npos) << echo.output();
   for (auto& replay : replays) replay->Signal(SIGINT);
   for (auto& replay : replays) replay->WaitForExit(seconds(20));
   for (auto& graph : graphs) graph->Signal(SIGINT);

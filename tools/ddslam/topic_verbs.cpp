@@ -71,7 +71,8 @@ int List(const TopicOptions& o, CliNode& cli) {
 // reliable transient-local reader, so the latest map arrives at once).
 std::unique_ptr<transport::SampleReader> OpenReader(const TopicOptions& o, const std::string& topic,
                                                     transport::Node& node, const idl::StructDef*& schema) {
-  const std::string dds_topic = transport::DdsTopicName(topic);
+  // A relative name is taken in the CLI's namespace (dds.namespace), as a node's would be.
+  const std::string dds_topic = transport::DdsTopicName(node.Resolve(topic));
   std::vector<transport::DiscoveredEndpoint> writers;
   const auto find_writers = [&] {
     writers.clear();
