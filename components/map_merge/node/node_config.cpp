@@ -34,6 +34,8 @@ keys::TextKind RobotTopicKind() {
           }};
 }
 
+// A frame id checked as FrameKind's, of a kind of its own so that RunNode leaves it unprefixed: it
+// is each robot's frame, prefixed by that robot's namespace, not this process's.
 keys::TextKind RobotFrameKind() {
   return {"robot frame", [](const std::string& text) -> std::optional<std::string> { return FrameKind().check(text); }};
 }

@@ -79,21 +79,12 @@ int ExitCodeOf(pid_t pid) {
 
 // The map_merge process of a landmark run: every robot's map into /landmark_map, saved in DIR/merged.
 std::vector<std::string> MapMergeArguments(const RunOptions& o, const std::vector<int>& robots, int domain,
-                                           const std::string& bin_dir) {
+                                           const launcher::GraphContext& context) {
   std::string list;
   for (int robot : robots) list += (list.empty() ? "" : ",") + RobotNamespace(robot);
-  return {bin_dir + "/map_merge",
-          "--config",
-          std::string(DDSLAM_SOURCE_ROOT) + "/config/map_merge.yaml",
-          "--set",
-          "map_merge.robots=[" + list + "]",
-          "--set",
-          "map_merge.save_dir=" + o.out_dir + "/merged",
-          "--set",
-          "dds.vendor=" + o.vendor,
-          "--set",
-          "dds.domain_id=" + std::to_string(domain),
-          "--set",
+  return {context.bin_dir + "/map_merge",    "--config", context.root_dir + "/config/map_merge.yaml",   "--set",
+          "map_merge.robots=[" + list + "]", "--set",    "map_merge.save_dir=" + o.out_dir + "/merged", "--set",
+          "dds.vendor=" + o.vendor,          "--set",    "dds.domain_id=" + std::to_string(domain),     "--set",
           "dds.discovery=localhost"};
 }
 
@@ -216,7 +207,8 @@ std::vector<std::string> RobotRunArguments(const RunOptions& o, int robot, int d
 int RunRobots(const RunOptions& o, const std::vector<int>& robots) {
   mkdir(o.out_dir.c_str(), 0755);
   const int domain = ChooseDomain(o, std::getenv("DDSLAM_DOMAIN_ID"), static_cast<int>(getpid()));
-  const std::string ddslam_path = DefaultGraphContext().bin_dir + "/ddslam";
+  const launcher::GraphContext context = DefaultGraphContext();
+  const std::string ddslam_path = context.bin_dir + "/ddslam";
   std::printf("ddslam run: %zu robots of %s at once, %s on %s, domain %d -> %s\n", robots.size(), o.dataset.c_str(),
               o.backend.c_str(), o.vendor.c_str(), domain, o.out_dir.c_str());
   std::fflush(stdout);
@@ -226,7 +218,7 @@ int RunRobots(const RunOptions& o, const std::vector<int>& robots) {
   if (merge) {
     const std::string dir = o.out_dir + "/merged";
     mkdir(dir.c_str(), 0755);
-    merger = Spawn(MapMergeArguments(o, robots, domain, DefaultGraphContext().bin_dir), dir + "/map_merge.log");
+    merger = Spawn(MapMergeArguments(o, robots, domain, context), dir + "/map_merge.log");
   }
   std::vector<pid_t> pids;
   for (int robot : robots) {
