@@ -12,7 +12,11 @@
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
-      <MaxAutoParticipantIndex>40</MaxAutoParticipantIndex>
+      <!-- Ten robot graphs of six processes each on one domain (docs/multi_robot.md) need more than 60.
+           119 is the most a domain holds: a domain's ports are 250 apart and index i uses 7410 + 2i
+           and 7411 + 2i above its base, so a larger index reaches into the next domain's ports, and
+           the next domain's participants would discover this one's (seen with 128). -->
+      <MaxAutoParticipantIndex>119</MaxAutoParticipantIndex>
       <Peers>
         <Peer Address="127.0.0.1"/>
       </Peers>

@@ -14,8 +14,10 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
-        <!-- probe participant ids 0..39 on this host, as Cyclone's MaxAutoParticipantIndex -->
-        <maxInitialPeersRange>40</maxInitialPeersRange>
+        <!-- probe participant ids 0..119 on this host, as Cyclone's MaxAutoParticipantIndex: ten robot
+             graphs of six processes each on one domain (docs/multi_robot.md); more would probe the
+             next domain's ports (250 apart, id i at 7410 + 2i and 7411 + 2i) -->
+        <maxInitialPeersRange>120</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>ddslam_udp_lan</transport_id>

@@ -21,6 +21,7 @@
 
 #include "child_process.hpp"
 #include "ddslam_msgs.h"
+#include "nav_msgs.h"
 #include "runtime/msg_conversions.hpp"
 #include "temp_files.hpp"
 #include "tf2_msgs.h"
@@ -110,7 +111,8 @@ TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespaceAndMergeIntoABetter
   for (const auto& [robot, bound] : {std::pair{1, 0.21}, std::pair{2, 0.30}}) {
     const std::string ns = "robot" + std::to_string(robot);
     const std::string log = ReadText(dir + "/" + ns + "/run.log");
-    EXPECT_NE(table.find("| " + std::to_string(robot) + " | /" + ns + " | 0 |"), std::string::npos) << table;
+    EXPECT_NE(table.find("| " + std::to_string(robot) + " | /" + ns + " | cyclonedds | 0 |"), std::string::npos)
+        << table;
     EXPECT_NE(log.find("namespace /" + ns + " ->"), std::string::npos) << log;
     const double ate_m = NumberAfter(log, "poses): rmse ");
     EXPECT_GT(ate_m, 0.0) << log;
@@ -123,13 +125,55 @@ TEST(MultiRobot, TheRobotsOfMrclamMapAtOnceEachInItsNamespaceAndMergeIntoABetter
   const double merged_m = NumberAfter(table, "merged landmark map: 15 landmarks, RMSE ");
   EXPECT_GT(merged_m, 0.0) << table;
   EXPECT_LT(merged_m, best_alone_m) << table;
-  const size_t row = table.find("| 2 | yes | (");
+  const size_t row = table.find("| 2 | landmarks | (");
   ASSERT_NE(row, std::string::npos) << table;
   const std::string robot2 = table.substr(row);
   const double frame_error_m = NumberAfter(robot2, ") | ");
   EXPECT_GE(frame_error_m, 0.0) << table;
   EXPECT_LT(frame_error_m, 0.15) << table;
   EXPECT_LT(NumberAfter(robot2, " m, "), 6.0) << table;  // degrees
+  // Cooperative localization: robot 2's frame from the two robots' sightings of each other alone.
+  const size_t by_sightings = robot2.find(" | 15 | ");
+  ASSERT_NE(by_sightings, std::string::npos) << table;
+  const std::string merge_log = ReadText(dir + "/merged/map_merge.log");
+  const std::string sightings = robot2.substr(by_sightings + 8);
+  EXPECT_GE(NumberAfter(sightings, ""), 0.0) << table;
+  EXPECT_LT(NumberAfter(sightings, ""), 0.15) << table;
+  EXPECT_LT(NumberAfter(sightings, " m, "), 6.0) << table;   // degrees
+  EXPECT_GT(NumberAfter(sightings, "deg ("), 100) << table;  // sightings between the two
+  std::filesystem::remove_all(dir);
+}
+
+// tinySLAM robots have no landmarks: map_merge places robot 2 by matching its grid against robot
+// 1's over the whole map (any place, any heading), never told where either started; the frame
+// found is checked against where the two robots' map frames truly lie (their trajectories fitted
+// onto their ground truth). Robot 1's graph and map_merge run on Cyclone DDS, robot 2's on Fast DDS.
+TEST(MultiRobot, TwoSimulatedTinySlamRobotsOnTwoVendorsAreMergedByMatchingTheirGrids) {
+  const std::string dir = MakeUniqueTempDir("ddslam_team");
+  ChildProcess run({BinPath("ddslam"), "run", SourcePath("config/sim/team.yaml"), "--robots", "1-2", "--vendor",
+                    "cyclonedds,fastdds", "--out", dir},
+                   {{"DDSLAM_DOMAIN_ID", "89"}});
+  ASSERT_EQ(run.WaitForExit(seconds(300)), 0) << run.output();
+  const std::string table = ReadText(dir + "/robots.md");
+  for (const std::string ns : {"robot1", "robot2"}) {
+    const std::string log = ReadText(dir + "/" + ns + "/run.log");
+    EXPECT_NE(log.find("namespace /" + ns + " ->"), std::string::npos) << log;
+    EXPECT_LT(NumberAfter(log, "poses): rmse "), 0.05) << log;
+  }
+  EXPECT_NE(table.find("| 1 | /robot1 | cyclonedds | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 2 | /robot2 | fastdds | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 1 | frame | (0.000, 0.000, 0.000) |"), std::string::npos) << table;
+  const size_t row = table.find("| 2 | grid | (");
+  ASSERT_NE(row, std::string::npos) << table << ReadText(dir + "/merged/map_merge.log");
+  const std::string robot2 = table.substr(row);
+  const double frame_error_m = NumberAfter(robot2, ") | ");
+  EXPECT_GE(frame_error_m, 0.0) << table;
+  EXPECT_LT(frame_error_m, 0.05) << table;
+  EXPECT_LT(NumberAfter(robot2, " m, "), 1.0) << table;  // degrees
+  const std::string yaml = ReadText(dir + "/merged/map.yaml");
+  EXPECT_NE(yaml.find("image: map.pgm"), std::string::npos) << yaml;
+  EXPECT_NE(ReadText(dir + "/merged/map_merge.log").find("2 of 2 robots placed"), std::string::npos)
+      << ReadText(dir + "/merged/map_merge.log");
   std::filesystem::remove_all(dir);
 }
 
@@ -145,7 +189,8 @@ ddslam_msgs::msg::dds_::Landmark_ MakeLandmark(int id, double x_m, double y_m) {
 
 // The map_merge process live: two robots' latched landmark maps in (robot2's the same landmarks
 // seen from a frame 2 m ahead, turned 90 deg; robot1's with one landmark that is not finite), the
-// merged map and map -> robot2/map out, the bad landmark dropped and said, the files saved at exit.
+// merged map, map -> robot2/map and the status out, the bad landmark dropped and said, a turned grid
+// refused, the files saved at exit.
 TEST(MapMerge, MergesTwoRobotsMapsLiveDropsABadLandmarkAndSavesAtExit) {
   const std::string dir = MakeUniqueTempDir("ddslam_map_merge");
   constexpr uint32_t kDomain = 149;
@@ -159,6 +204,9 @@ TEST(MapMerge, MergesTwoRobotsMapsLiveDropsABadLandmarkAndSavesAtExit) {
                                                        [&](const auto& m, const auto&) { merged = m; });
   node.Subscribe<tf2_msgs::msg::dds_::TFMessage_>("/tf", transport::QosProfile::kState,
                                                   [&](const auto& m, const auto&) { transforms = m.transforms(); });
+  ddslam_msgs::msg::dds_::MapMergeStatus_ status;
+  node.Subscribe<ddslam_msgs::msg::dds_::MapMergeStatus_>("/map_merge/status", transport::QosProfile::kLatched,
+                                                          [&](const auto& m, const auto&) { status = m; });
   const grid::Pose2 robot2_in_robot1{2.0, 0.0, M_PI / 2};
   const std::vector<std::array<double, 2>> places = {{0, 0}, {3, 0}, {3, 2}, {0, 4}};
   ddslam_msgs::msg::dds_::LandmarkMap_ robot1, robot2;
@@ -183,9 +231,32 @@ TEST(MapMerge, MergesTwoRobotsMapsLiveDropsABadLandmarkAndSavesAtExit) {
     }
     return nullptr;
   };
-  ASSERT_TRUE(node.SpinUntil([&] { return merged.landmarks().size() == places.size() && robot2_frame() != nullptr; },
-                             seconds(30)))
+  ASSERT_TRUE(node.SpinUntil(
+      [&] {
+        // Both placed: had robot2's map come first, it was the merged frame until robot1's came.
+        return merged.landmarks().size() == places.size() && robot2_frame() != nullptr && status.robots().size() == 2 &&
+               status.robots()[0].aligned() && status.robots()[1].aligned();
+      },
+      seconds(30)))
       << merge.output();
+  EXPECT_EQ(status.robots()[0].robot(), "robot1");
+  EXPECT_EQ(status.robots()[1].source(), "landmarks");
+  EXPECT_NEAR(status.robots()[1].yaw_rad(), M_PI / 2, 1e-6);
+  EXPECT_EQ(status.robots()[1].support(), 4.0);  // its four shared landmarks agree
+  EXPECT_EQ(status.merged_landmarks(), 4u);
+  // A grid it cannot use (its origin turned) is refused by name; the placements stand.
+  nav_msgs::msg::dds_::OccupancyGrid_ turned;
+  turned.header().frame_id("robot2/map");
+  turned.info().resolution(0.05f);
+  turned.info().width(4);
+  turned.info().height(4);
+  turned.info().origin().orientation().z(std::sin(0.25));
+  turned.info().origin().orientation().w(std::cos(0.25));
+  turned.data().assign(16, 0);
+  auto grid2 =
+      node.CreatePublisher<nav_msgs::msg::dds_::OccupancyGrid_>("/robot2/map", transport::QosProfile::kLatched);
+  ASSERT_TRUE(grid2->Publish(turned));
+  ASSERT_NE(merge.WaitForLine("robot2: grid refused: its origin is rotated", seconds(20)), "") << merge.output();
   const auto& t = *robot2_frame();
   EXPECT_EQ(t.header().frame_id(), "map");
   EXPECT_NEAR(t.transform().translation().x(), 2.0, 1e-6);
@@ -201,7 +272,7 @@ TEST(MapMerge, MergesTwoRobotsMapsLiveDropsABadLandmarkAndSavesAtExit) {
   merge.Signal(SIGINT);
   ASSERT_EQ(merge.WaitForExit(seconds(20)), 0) << merge.output();
   EXPECT_NE(merge.output().find("robot1: dropped 1 landmarks not finite"), std::string::npos) << merge.output();
-  EXPECT_NE(merge.output().find("robot2: aligned (4 of 4 shared landmarks agree"), std::string::npos) << merge.output();
+  EXPECT_NE(merge.output().find("robot2: placed by its landmarks (support 4)"), std::string::npos) << merge.output();
   EXPECT_NE(ReadText(dir + "/alignments.csv").find("robot2,1,2,"), std::string::npos)
       << ReadText(dir + "/alignments.csv");
   EXPECT_NE(ReadText(dir + "/landmarks.csv").find("id,x_m,y_m,cov_xx,cov_xy,cov_yy\n0,"), std::string::npos);

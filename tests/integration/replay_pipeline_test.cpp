@@ -118,7 +118,8 @@ class MrclamReplay : public ::testing::TestWithParam<MrclamCase> {};
 
 TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
   // The crafted five-file dataset: 0.5 m/s for 2 s, then 0.25 rad/s for 2 s; sightings of landmarks
-  // 6 and 7 at 101.0 and of 6 at 103.5 (a robot and an unknown barcode are dropped by the replay).
+  // 6 and 7 at 101.0 and of 6 at 103.5, of robot 2 at 101.5 (on /robot_sightings); an unknown
+  // barcode is dropped by the replay.
   const MrclamCase c = GetParam();
   const std::vector<std::string> qos{"--set", "dds.domain_id=" + std::to_string(c.domain),
                                      "--set", "dds.topic_qos./odom_raw=lossless",
@@ -135,6 +136,7 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
                                 transport::Discovery::kLocalhost};
   tc.topic_qos = {{"/odom", transport::QosProfile::kLossless},
                   {"/landmarks", transport::QosProfile::kLossless},
+                  {"/robot_sightings", transport::QosProfile::kLossless},
                   {"/ground_truth", transport::QosProfile::kLossless}};
   transport::Node node(tc);
   std::vector<std::pair<double, grid::Pose2>> poses;
@@ -148,6 +150,10 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
       });
   node.Subscribe<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
       "/landmarks", transport::QosProfile::kSensor, [&](const auto& m, const auto&) { sightings.push_back(m); });
+  std::vector<ddslam_msgs::msg::dds_::LandmarkObservationArray_> robots_seen;
+  node.Subscribe<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
+      "/robot_sightings", transport::QosProfile::kSensor,
+      [&](const auto& m, const auto&) { robots_seen.push_back(m); });
 
   std::vector<std::string> replay_args{BinPath("ddslam"),
                                        "replay",
@@ -155,20 +161,26 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
                                        "--lossless",
                                        "--quiet",
                                        "--wait-for",
-                                       "/odom_raw,/landmarks,/ground_truth",
+                                       "/odom_raw,/landmarks,/robot_sightings,/ground_truth",
                                        "--set",
                                        "dds.vendor=" + c.replay,
                                        "--set",
-                                       "dds.topic_qos./ground_truth=lossless"};
+                                       "dds.topic_qos./ground_truth=lossless",
+                                       "--set",
+                                       "dds.topic_qos./robot_sightings=lossless"};
   replay_args.insert(replay_args.end(), qos.begin(), qos.end());
   ChildProcess replay(replay_args);
   ASSERT_EQ(replay.WaitForExit(seconds(60)), 0) << replay.output();
-  EXPECT_NE(replay.output().find("sent /odom_raw 3, /landmarks 2, /ground_truth 2; failed 0"), std::string::npos)
+  EXPECT_NE(replay.output().find("sent /odom_raw 3, /landmarks 2, /robot_sightings 1, /ground_truth 2; failed 0"),
+            std::string::npos)
       << replay.output();
-  EXPECT_NE(replay.output().find("dropped 1 sightings of other robots and 1 of unknown barcodes"), std::string::npos)
+  EXPECT_NE(replay.output().find("robot 1: 1 sightings of other robots, sent on robot_sightings; robot 1: dropped 1 "
+                                 "sightings of unknown barcodes"),
+            std::string::npos)
       << replay.output();
-  ASSERT_TRUE(
-      node.SpinUntil([&] { return poses.size() >= 3 && sightings.size() >= 2 && truth.size() >= 2; }, seconds(30)))
+  ASSERT_TRUE(node.SpinUntil(
+      [&] { return poses.size() >= 3 && sightings.size() >= 2 && truth.size() >= 2 && robots_seen.size() >= 1; },
+      seconds(30)))
       << poses.size() << " poses, " << sightings.size() << " sightings\n"
       << odometry.output();
   EXPECT_DOUBLE_EQ(poses[0].first, 100.0);
@@ -181,6 +193,10 @@ TEST_P(MrclamReplay, VelocitiesAreIntegratedAndSightingsArriveWithTheirStamps) {
   EXPECT_EQ(sightings[0].observations()[1].marker_id(), 7);
   EXPECT_DOUBLE_EQ(sightings[0].observations()[1].range_m(), 3.0);
   EXPECT_DOUBLE_EQ(sightings[1].observations()[0].bearing_rad(), 0.3);
+  ASSERT_EQ(robots_seen[0].observations().size(), 1u);
+  EXPECT_DOUBLE_EQ(msgs::ToSeconds(robots_seen[0].header().stamp()), 101.5);
+  EXPECT_EQ(robots_seen[0].observations()[0].marker_id(), 2);  // barcode 14: robot 2
+  EXPECT_DOUBLE_EQ(robots_seen[0].observations()[0].range_m(), 1.0);
   // The motion capture, as recorded (frame `world`).
   EXPECT_EQ(truth[1].header().frame_id(), "world");
   EXPECT_NEAR(msgs::ToPose2(truth[1].pose()).yaw_rad, 0.5, 1e-9);

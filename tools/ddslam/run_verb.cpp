@@ -45,9 +45,14 @@ void Usage() {
          "with none (tinyslam.motion.source=scans). Data with an IMU (a world's imu:, a bag's sensor_msgs/Imu)\n"
          "gives the heading from its gyro: the odometry process fuses it with the wheels (odometry.imu.use=rate),\n"
          "or, with no odometry, tinyslam turns each prediction by it (tinyslam.motion.source=imu); --no-imu\n"
-         "withholds it. --robots 1-5 (or 1,3,5) maps several robots of a multi-robot dataset (MRCLAM) at once:\n"
-         "one run per robot, all on one domain, robot N's graph in namespace robotN, its results in DIR/robotN/,\n"
-         "a table of them in DIR/robots.md (docs/multi_robot.md).\n";
+         "withholds it. --robots 1-5 (or 1,3,5) maps several robots of a multi-robot dataset (MRCLAM, or a\n"
+         "simulated world's robots: list) at once: one run per robot, all on one domain, robot N's graph in\n"
+         "namespace robotN, its results in DIR/robotN/, and map_merge merging their maps into DIR/merged/, a\n"
+         "table of them in DIR/robots.md (docs/multi_robot.md); a --set map_merge.KEY=VALUE goes to map_merge.\n"
+         "With --robots, --vendor cyclonedds,fastdds gives the robots the vendors in turn (map_merge the first),\n"
+         "and a paced run (--set replay.rate=1) puts every robot's replay on one clock, in stamp order across\n"
+         "the robots. --sightings-to-merge (each robot's run gets it from --robots): the replay waits for\n"
+         "map_merge to subscribe to the robot's sightings of the others (robot_sightings) before it sends.\n";
 }
 
 }  // namespace
@@ -71,6 +76,7 @@ int RunMain(int argc, char** argv) {
     o.record = args.Flag("--record");
     o.withhold_odometry = args.Flag("--no-odometry");
     o.withhold_imu = args.Flag("--no-imu");
+    o.sightings_to_merge = args.Flag("--sightings-to-merge");
     o.scan_topic = args.Value("--scan-topic").value_or("");
     o.odom_topic = args.Value("--odom-topic").value_or("");
     o.image_topic = args.Value("--image-topic").value_or("");
@@ -93,8 +99,12 @@ int RunMain(int argc, char** argv) {
     o.dataset = Absolute(positional[0]);
     if (o.backend != "tinyslam" && o.backend != "fastslam")
       throw std::invalid_argument("--backend: tinyslam or fastslam");
-    if (o.vendor != "cyclonedds" && o.vendor != "fastdds")
-      throw std::invalid_argument("--vendor: cyclonedds or fastdds");
+    const std::vector<std::string> vendors = run::VendorList(o.vendor);
+    for (const std::string& vendor : vendors) {
+      if (vendor != "cyclonedds" && vendor != "fastdds")
+        throw std::invalid_argument("--vendor: cyclonedds or fastdds (with --robots, a list: cyclonedds,fastdds)");
+    }
+    if (vendors.size() > 1 && !robots) throw std::invalid_argument("--vendor: a list of vendors needs --robots");
     if (o.robot == 0 || o.robot < -1) throw std::invalid_argument("--robot: 1 or more");
     if (robots) {
       if (o.robot != -1) throw std::invalid_argument("--robot and --robots: give one of them");

@@ -56,7 +56,7 @@ Format DetectFormat(const std::string& path) {
 Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions& o) {
   Dataset out;
   out.format = format;
-  if (format != Format::kMrclam && o.robot != 1) {
+  if (format != Format::kMrclam && format != Format::kSimulation && o.robot != 1) {
     throw DatasetError(path + ": robot " + std::to_string(o.robot) + ": a " + FormatName(format) +
                        " log has one robot");
   }
@@ -86,16 +86,20 @@ Dataset ReadDataset(const std::string& path, Format format, const DatasetOptions
                        (one ? " odometry line" : " odometry lines") +
                        " repeating the previous line's stamp into it (the later velocities held)");
     }
-    if (log.robot_sightings + log.unknown_barcodes > 0) {
-      AddNote(out, "robot " + std::to_string(o.robot) + ": dropped " + std::to_string(log.robot_sightings) +
-                       " sightings of other robots and " + std::to_string(log.unknown_barcodes) +
-                       " of unknown barcodes");
+    if (log.robot_sightings > 0) {
+      AddNote(out, "robot " + std::to_string(o.robot) + ": " + std::to_string(log.robot_sightings) +
+                       " sightings of other robots, sent on robot_sightings");
+    }
+    if (log.unknown_barcodes > 0) {
+      AddNote(out, "robot " + std::to_string(o.robot) + ": dropped " + std::to_string(log.unknown_barcodes) +
+                       " sightings of unknown barcodes");
     }
   } else if (format == Format::kSimulation) {
     SimulationConfig config;
     try {
       ConfigTree tree;
       LoadWorldFile(tree, path);
+      SelectSimulatedRobot(tree, o.robot);
       config = LoadSimulationConfig(tree);
       tree.RejectUnknown();
     } catch (const ConfigError& e) {

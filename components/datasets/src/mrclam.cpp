@@ -107,6 +107,7 @@ MrclamLog ReadMrclam(const std::string& directory, const MrclamOptions& o) {
   });
   // Measurements: sightings sharing a stamp form one record.
   std::vector<LandmarkRecord> sightings;
+  std::vector<RobotSightingRecord> robots_seen;
   ReadColumns(Existing(directory, robot + "Measurement.dat"), 4, {1}, o, log,
               [&](const std::vector<double>& v, size_t) {
                 const auto subject = subject_of_barcode.find(static_cast<int>(v[1]));
@@ -116,6 +117,8 @@ MrclamLog ReadMrclam(const std::string& directory, const MrclamOptions& o) {
                 }
                 if (subject->second <= 5) {
                   ++log.robot_sightings;
+                  if (robots_seen.empty() || robots_seen.back().stamp_s != v[0]) robots_seen.push_back({v[0], {}});
+                  robots_seen.back().sightings.push_back({subject->second, v[2], v[3]});
                   return;
                 }
                 if (sightings.empty() || sightings.back().stamp_s != v[0]) sightings.push_back({v[0], {}});
@@ -125,6 +128,7 @@ MrclamLog ReadMrclam(const std::string& directory, const MrclamOptions& o) {
     log.ground_truth.push_back({v[0], {v[1], v[2], v[3]}});
   });
   for (auto& s : sightings) log.records.push_back(std::move(s));
+  for (auto& s : robots_seen) log.records.push_back(std::move(s));
   std::stable_sort(log.records.begin(), log.records.end(),
                    [](const Record& a, const Record& b) { return StampOf(a) < StampOf(b); });
   return log;

@@ -645,6 +645,36 @@ void LoadWorldFile(ConfigTree& tree, const std::string& path) {
   tree.Find("extends");
 }
 
+int SimulatedRobotCount(const ConfigTree& tree) {
+  std::string where;
+  const YAML::Node* robots = tree.Find("simulation.robots", &where);
+  if (robots == nullptr) return 1;
+  if (!robots->IsSequence() || robots->size() == 0) {
+    throw ConfigError(where + ": expected a list of robots, each a map of robot keys (start, waypoints, seed, ...)");
+  }
+  return static_cast<int>(robots->size());
+}
+
+void SelectSimulatedRobot(ConfigTree& tree, int robot) {
+  const int count = SimulatedRobotCount(tree);
+  std::string where;
+  const YAML::Node* robots = tree.Find("simulation.robots", &where);
+  if (robot < 1 || robot > count) {
+    throw ConfigError((robots ? where : std::string("the world")) + ": robot " + std::to_string(robot) +
+                      " asked, the world has " + std::to_string(count) + (count == 1 ? " robot" : " robots"));
+  }
+  if (robots == nullptr) return;
+  const YAML::Node entry = (*robots)[static_cast<size_t>(robot - 1)];
+  const std::string source = where + " robots[" + std::to_string(robot) + "]";
+  if (!entry.IsMap()) throw ConfigError(source + ": expected a map of robot keys (start, waypoints, seed, ...)");
+  for (const auto& item : entry) {
+    const std::string key = item.first.as<std::string>();
+    YAML::Emitter value;
+    value << YAML::Flow << item.second;
+    tree.Set((key == "seed" ? "simulation.seed" : "simulation.robot." + key) + "=" + value.c_str(), source);
+  }
+}
+
 bool IsSimulationWorld(const std::string& path) {
   const auto dot = path.rfind('.');
   if (dot == std::string::npos) return false;

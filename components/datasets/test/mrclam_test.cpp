@@ -29,13 +29,20 @@ TEST(Mrclam, ReadsOdometrySightingsAndGroundTruth) {
 
   std::vector<OdometryRecord> odometry;
   std::vector<LandmarkRecord> sightings;
+  std::vector<RobotSightingRecord> robots_seen;
   double previous = -1;
   for (const auto& r : log.records) {
     EXPECT_GE(StampOf(r), previous);
     previous = StampOf(r);
     if (const auto* o = std::get_if<OdometryRecord>(&r)) odometry.push_back(*o);
     if (const auto* l = std::get_if<LandmarkRecord>(&r)) sightings.push_back(*l);
+    if (const auto* seen = std::get_if<RobotSightingRecord>(&r)) robots_seen.push_back(*seen);
   }
+  ASSERT_EQ(robots_seen.size(), 1u);  // robot 2 at 101.5, 1 m straight ahead
+  EXPECT_DOUBLE_EQ(robots_seen[0].stamp_s, 101.5);
+  ASSERT_EQ(robots_seen[0].sightings.size(), 1u);
+  EXPECT_EQ(robots_seen[0].sightings[0].id, 2);
+  EXPECT_DOUBLE_EQ(robots_seen[0].sightings[0].range_m, 1.0);
   ASSERT_EQ(odometry.size(), 3u);
   // 0.5 m/s for 2 s straight, then 0.25 rad/s on the spot for 2 s.
   EXPECT_NEAR(odometry[1].pose.x_m, 1.0, 1e-12);

@@ -441,5 +441,56 @@ TEST(Simulator, AWorldExtendsAnotherAndReplacesItsKeys) {
   EXPECT_THROW(LoadWorldFile(orphan, dir + "/orphan_world.yaml"), ConfigError);
 }
 
+// A team world: each entry of simulation.robots is one robot's own keys over the world's.
+TEST(Simulator, ATeamWorldGivesEachRobotItsOwnKeysAndSeed) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/solo_world.yaml") << kWorld;
+  std::ofstream(dir + "/team_world.yaml") << "extends: solo_world.yaml\nsimulation:\n  robots:\n    - seed: 4\n"
+                                             "    - seed: 5\n      start: [3.0, 3.0, 3.1416]\n"
+                                             "      waypoints: [1.0, 3.0]\n";
+  const auto robot = [&](int n) {
+    ConfigTree tree;
+    LoadWorldFile(tree, dir + "/team_world.yaml");
+    EXPECT_EQ(SimulatedRobotCount(tree), 2);
+    SelectSimulatedRobot(tree, n);
+    const SimulationConfig c = LoadSimulationConfig(tree);
+    tree.RejectUnknown();
+    return c;
+  };
+  const SimulationConfig first = robot(1), second = robot(2);
+  EXPECT_EQ(first.seed, 4u);
+  EXPECT_EQ(first.start.x_m, 1.0) << "the world's start";
+  EXPECT_EQ(second.seed, 5u);
+  EXPECT_EQ(second.start.x_m, 3.0);
+  EXPECT_NEAR(second.start.yaw_rad, 3.1416, 1e-12);
+  ASSERT_EQ(second.waypoints.size(), 1u);
+  EXPECT_EQ(second.walls.size(), first.walls.size()) << "one world";
+  const Dataset one = ReadDataset(dir + "/team_world.yaml", Format::kSimulation, DatasetOptions{2});
+  ASSERT_FALSE(one.ground_truth.empty());
+  EXPECT_NEAR(one.ground_truth.front().pose.x_m, 3.0, 1e-9);
+  // A robot the world does not have, an entry that is not a map, a key no robot has: each by name.
+  const auto error_of = [&](const std::string& text, int n) -> std::string {
+    std::ofstream(dir + "/bad_team.yaml") << "extends: solo_world.yaml\nsimulation:\n  robots:\n" << text;
+    try {
+      ConfigTree tree;
+      LoadWorldFile(tree, dir + "/bad_team.yaml");
+      SelectSimulatedRobot(tree, n);
+      LoadSimulationConfig(tree);
+      tree.RejectUnknown();
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("    - seed: 1\n", 3).find("bad_team.yaml:4: robot 3 asked, the world has 1 robot"),
+            std::string::npos)
+      << error_of("    - seed: 1\n", 3);
+  EXPECT_NE(error_of("    - 7\n", 1).find("robots[1]: expected a map of robot keys"), std::string::npos)
+      << error_of("    - 7\n", 1);
+  EXPECT_NE(error_of("    - speed_mph: 1\n", 1).find("simulation.robot.speed_mph"), std::string::npos)
+      << error_of("    - speed_mph: 1\n", 1);
+  EXPECT_THROW(ReadDataset(dir + "/solo_world.yaml", Format::kSimulation, DatasetOptions{2}), DatasetError);
+}
+
 }  // namespace
 }  // namespace ddslam::datasets

@@ -59,6 +59,7 @@ datasets::Dataset Load(const ReplayConfig& o, const std::string& log_name) {
 // What was sent of each stream, and what was not.
 struct Counts {
   size_t scans = 0, odom = 0, landmarks = 0, ticks = 0, truth = 0, frames = 0, clouds = 0, imu = 0, failed = 0;
+  size_t robot_sightings = 0;
   size_t unheard = 0;  // samples of topics not waited for, held back while nobody subscribed
   size_t out_of_order = 0;
 };
@@ -128,6 +129,7 @@ class Replayer {
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::CameraInfo_>> frame_info_;
   std::unique_ptr<transport::Publisher<tf2_msgs::msg::dds_::TFMessage_>> mount_;
   std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> frame_truth_;
+  std::unique_ptr<transport::Publisher<ddslam_msgs::msg::dds_::LandmarkObservationArray_>> robot_sightings_;
   std::unique_ptr<transport::Publisher<geometry_msgs::msg::dds_::PoseStamped_>> truth_;
   Counts counts_;
 };
@@ -153,6 +155,10 @@ Replayer::Replayer(const ReplayConfig& config, const datasets::Dataset& log, tra
   imu_ = PublisherIf<sensor_msgs::msg::dds_::Imu_>(s.imu, node, kImu, profile);
   landmarks_ = PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(s.landmarks, node, kLandmarks, profile);
   ticks_ = PublisherIf<sensor_msgs::msg::dds_::JointState_>(s.ticks, node, kJointStates, profile);
+  // Few and wanted whole by map_merge, which may start after the replay: lossless (transient local)
+  // at any pace.
+  robot_sightings_ = PublisherIf<ddslam_msgs::msg::dds_::LandmarkObservationArray_>(
+      s.robot_sightings, node, kRobotSightings, transport::QosProfile::kLossless);
   frames_ = PublisherIf<sensor_msgs::msg::dds_::Image_>(s.images_out(), node, kCameraImage, profile);
   compressed_frames_ =
       PublisherIf<sensor_msgs::msg::dds_::CompressedImage_>(s.compressed, node, kCameraImageCompressed, profile);
@@ -172,8 +178,8 @@ bool Replayer::Subscribed() const {
     return !publisher || !waits_.WaitedFor(publisher->topic()) || publisher->MatchedCount() >= wanted;
   };
   return matched(scans_) && matched(clouds_) && matched(imu_) && matched(odom_) && matched(landmarks_) &&
-         matched(ticks_) && matched(truth_) && matched(mount_) && matched(frames_) && matched(compressed_frames_) &&
-         matched(frame_info_);
+         matched(ticks_) && matched(robot_sightings_) && matched(truth_) && matched(mount_) && matched(frames_) &&
+         matched(compressed_frames_) && matched(frame_info_);
 }
 
 bool Replayer::WaitForSubscribers() {
@@ -240,6 +246,10 @@ bool Replayer::SendRecord(const datasets::Record& record) {
   if (const auto* sighting = std::get_if<datasets::LandmarkRecord>(&record)) {
     return Send(landmarks_, ToMessage(*sighting, log_), counts_.landmarks);
   }
+  if (const auto* seen = std::get_if<datasets::RobotSightingRecord>(&record)) {
+    return Send(robot_sightings_, ToMessage(datasets::LandmarkRecord{seen->stamp_s, seen->sightings}, log_),
+                counts_.robot_sightings);
+  }
   if (const auto* wheels = std::get_if<datasets::WheelTicksRecord>(&record)) {
     return Send(ticks_, ToMessage(*wheels, log_), counts_.ticks);
   }
@@ -268,8 +278,12 @@ void Replayer::SendAll() {
     if (stamp < previous) ++counts_.out_of_order;
     previous = std::max(previous, stamp);
     if (!config_.lossless && config_.rate > 0) {  // pacing by the data's own stamps
-      std::this_thread::sleep_until(
-          wall_start + duration_cast<steady_clock::duration>(duration<double>((stamp - span.first_s) / config_.rate)));
+      const duration<double> at(config_.PacedSendTime_s(stamp, span.first_s));
+      if (config_.OnSharedClock()) {  // one clock for several replays
+        std::this_thread::sleep_until(system_clock::time_point(duration_cast<system_clock::duration>(at)));
+      } else {
+        std::this_thread::sleep_until(wall_start + duration_cast<steady_clock::duration>(at));
+      }
     }
     counts_.failed += !SendRecord(record);
     const double done_s = stamp - span.first_s, elapsed_s = progress.elapsed_s(), total_s = span.last_s - span.first_s;
@@ -285,7 +299,7 @@ bool Replayer::AllAcknowledged() const {
     return !publisher || publisher->WaitForAcknowledgments(kAcknowledgeWithin);
   };
   return acknowledged(scans_) && acknowledged(clouds_) && acknowledged(imu_) && acknowledged(odom_) &&
-         acknowledged(landmarks_) && acknowledged(ticks_) && acknowledged(frames_) &&
+         acknowledged(landmarks_) && acknowledged(ticks_) && acknowledged(robot_sightings_) && acknowledged(frames_) &&
          acknowledged(compressed_frames_) && acknowledged(frame_info_) &&
          (!waits_.WaitedFor(topics::kGroundTruth) || acknowledged(truth_));
 }
@@ -298,6 +312,7 @@ std::string Replayer::Summary() const {
        {std::tuple{s.scans, kScanRaw, counts_.scans}, std::tuple{s.clouds, kPoints, counts_.clouds},
         std::tuple{s.odometry, kOdomRaw, counts_.odom}, std::tuple{s.imu, kImu, counts_.imu},
         std::tuple{s.landmarks, kLandmarks, counts_.landmarks}, std::tuple{s.ticks, kJointStates, counts_.ticks},
+        std::tuple{s.robot_sightings, kRobotSightings, counts_.robot_sightings},
         std::tuple{s.truth, kGroundTruth, counts_.truth}, std::tuple{s.images_out(), kCameraImage, counts_.frames},
         std::tuple{s.compressed, kCameraImageCompressed, counts_.frames}}) {
     if (present) sent += (sent.empty() ? " " : ", ") + node_.Resolve(topic) + " " + std::to_string(count);

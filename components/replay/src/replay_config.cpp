@@ -108,6 +108,11 @@ const keys::KeySet<ReplayConfig>& ReplayKeys() {
           .Flag("lossless", &R::lossless, "The same as rate: lossless.")
           .Number("start_s", &R::start_s, Range::AtLeast(0.0), "s", "Skip this much of the data's time.")
           .Number("duration_s", &R::duration_s, Range::AtLeast(0.0), "s", "Then send this much (0: to the end).")
+          .Number("clock_start_unix_s", &R::clock_start_unix_s, Range::AtLeast(0.0), "s",
+                  "Paced: the wall-clock time (Unix seconds) the stamp clock_origin_s goes out at, so replays started "
+                  "apart send in one stamp order (0: paced from the replay's own start).")
+          .Number("clock_origin_s", &R::clock_origin_s, Range::AtLeast(0.0), "s",
+                  "Paced on one clock: the data's stamp sent at clock_start_unix_s.")
           .Flag("quiet", &R::quiet, "No progress line.")
           .Choice("bad_lines", &R::skip_bad_lines, {{"stop", false}, {"skip", true}},
                   "A malformed dataset line: stop at it, or skip and count it.")

@@ -30,6 +30,7 @@ Streams StreamsOf(const datasets::Dataset& dataset) {
     s.odometry = s.odometry || std::holds_alternative<datasets::OdometryRecord>(r);
     s.landmarks = s.landmarks || std::holds_alternative<datasets::LandmarkRecord>(r);
     s.ticks = s.ticks || std::holds_alternative<datasets::WheelTicksRecord>(r);
+    s.robot_sightings = s.robot_sightings || std::holds_alternative<datasets::RobotSightingRecord>(r);
     s.truth = s.truth || std::holds_alternative<datasets::GroundTruthRecord>(r);
     s.frames = s.frames || std::holds_alternative<datasets::CameraFrameRecord>(r);
     s.clouds = s.clouds || std::holds_alternative<datasets::CloudRecord>(r);
@@ -66,7 +67,8 @@ std::string WaitedTopics(const Streams& s, const TopicWaits& waits) {
        {std::pair{s.scans, kScanRaw}, std::pair{s.odometry, kOdomRaw}, std::pair{s.landmarks, kLandmarks},
         std::pair{s.ticks, kJointStates}, std::pair{s.truth, kGroundTruth}, std::pair{s.mounts(), kTfStatic},
         std::pair{s.images_out(), kCameraImage}, std::pair{s.compressed, kCameraImageCompressed},
-        std::pair{s.info_out(), kCameraInfo}, std::pair{s.clouds, kPoints}, std::pair{s.imu, kImu}}) {
+        std::pair{s.info_out(), kCameraInfo}, std::pair{s.clouds, kPoints}, std::pair{s.imu, kImu},
+        std::pair{s.robot_sightings, kRobotSightings}}) {
     if (present && waits.WaitedFor(topic)) text += (text.empty() ? "" : ", ") + waits.Resolve(topic);
   }
   return text;

@@ -34,6 +34,20 @@ TEST(ReplayKeys, RateIsANumberOrLossless) {
             "--set replay.rate: replay.rate: expected a number > 0 (1 = real time) or lossless, got '0'");
 }
 
+TEST(ReplayKeys, PacedReplaysOnOneClockSendEachStampAtItsSharedTime) {
+  const ReplayConfig own = Load({"replay.dataset=d", "replay.rate=2"});
+  EXPECT_FALSE(own.OnSharedClock());
+  EXPECT_DOUBLE_EQ(own.PacedSendTime_s(110.0, 100.0), 5.0) << "after its own start";
+  // Two robots' replays on one clock: the same stamp goes out at the same time, however they began.
+  const ReplayConfig shared = Load({"replay.dataset=d", "replay.rate=2", "replay.clock_start_unix_s=1800000000",
+                                    "replay.clock_origin_s=1248272000"});
+  EXPECT_TRUE(shared.OnSharedClock());
+  EXPECT_DOUBLE_EQ(shared.PacedSendTime_s(1248272010.0, 1248272004.0), 1800000005.0);
+  EXPECT_DOUBLE_EQ(shared.PacedSendTime_s(1248272010.0, 1248272001.0), 1800000005.0);
+  EXPECT_NE(ErrorOf({"replay.dataset=d", "replay.clock_start_unix_s=-1"}).find("replay.clock_start_unix_s"),
+            std::string::npos);
+}
+
 TEST(ReplayKeys, TheLaserMountIsXYYawOrTheDatasets) {
   const ReplayConfig c = Load({"replay.dataset=d", "replay.laser_mount=0.1,-0.2,0.03"});
   ASSERT_TRUE(c.laser_mount.has_value());

@@ -41,6 +41,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
   d.reordered = data.stamp_order.moved() > 0;
   size_t scans = 0, odometry = 0, sightings = 0, imu = 0;
   for (const auto& r : data.records) {
+    d.has_robot_sightings = d.has_robot_sightings || std::holds_alternative<datasets::RobotSightingRecord>(r);
     scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
     odometry +=
         std::holds_alternative<datasets::OdometryRecord>(r) || std::holds_alternative<datasets::WheelTicksRecord>(r);

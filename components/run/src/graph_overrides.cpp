@@ -63,12 +63,13 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
                                              : "tinyslam.motion.imu.history_s=1000000");
   }
   // Relative names: a graph in a namespace (dds.namespace) resolves them in it.
-  const std::string imu_wait = imu_read ? ",imu" : "";
-  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",odom_raw,joint_states,tf_static" + imu_wait
+  const std::string extra_waits = std::string(imu_read ? ",imu" : "") +
+                                  (o.sightings_to_merge && dataset.has_robot_sightings ? ",robot_sightings" : "");
+  overrides.push_back(tinyslam ? "replay.wait_for=" + laser_topic + ",odom_raw,joint_states,tf_static" + extra_waits
                                : "replay.wait_for=" + laser_topic +
                                      ",odom_raw,joint_states,landmarks,tf_static,"
                                      "camera/image_raw,camera/image_raw/compressed,camera/camera_info" +
-                                     imu_wait);
+                                     extra_waits);
   if (o.skip_bad_lines) overrides.push_back("replay.bad_lines=skip");
   if (o.withhold_odometry) overrides.push_back("replay.withhold_odometry=true");
   if (o.withhold_imu) overrides.push_back("replay.withhold_imu=true");

@@ -313,7 +313,9 @@ std::string Report(const RunRecord& r, const std::string& summary) {
          << (r.map_yaml.empty() ? "" : "map, ") << "trajectory in red"
          << (r.landmarks.empty() ? "" : ", landmarks in blue") << "), `update_time.png`, `trajectory.tum`, "
          << (r.ground_truth.empty() ? "" : "`ground_truth.tum` (the simulator's true poses), ")
-         << (r.landmarks.empty() ? "" : "`landmarks.csv`, ") << "`metrics.json`, `processes.log`.\n\n## Parameters\n\n";
+         << (r.landmarks.empty() ? "" : "`landmarks.csv`, ")
+         << (r.landmark_truth.empty() ? "" : "`landmarks_truth.csv` (the dataset's true landmarks), ")
+         << "`metrics.json`, `processes.log`.\n\n## Parameters\n\n";
   for (const auto& p : r.parameters) report << "- `" << p << "`\n";
   return report.str();
 }
@@ -325,6 +327,7 @@ int WriteRunResults(const RunRecord& r, const std::string& relations_path, const
     eval::WriteTum(out_dir + "/trajectory.tum", r.trajectory);
     if (!r.ground_truth.empty()) eval::WriteTum(out_dir + "/ground_truth.tum", r.ground_truth);
     if (!r.landmarks.empty()) eval::WriteLandmarksCsv(out_dir + "/landmarks.csv", r.landmarks);
+    if (!r.landmark_truth.empty()) eval::WriteLandmarksCsv(out_dir + "/landmarks_truth.csv", r.landmark_truth);
     WritePicture(r, out_dir + "/map.png");
     grid::WritePng(out_dir + "/update_time.png", grid::RenderSeriesPlot(SecondsToMilliseconds(r.update_times_s)));
     const std::vector<eval::Relation> reference =

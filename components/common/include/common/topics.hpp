@@ -21,6 +21,8 @@ inline constexpr std::string_view kArucoDebugImage = "aruco/debug_image";
 inline constexpr std::string_view kArucoStatus = "aruco/status";
 inline constexpr std::string_view kLandmarksRaw = "landmarks_raw";
 inline constexpr std::string_view kLandmarks = "landmarks";
+// Sightings of the other robots (ddslam_msgs/LandmarkObservationArray, marker_id: the robot seen).
+inline constexpr std::string_view kRobotSightings = "robot_sightings";
 inline constexpr std::string_view kArucoMarkers = "aruco/markers";
 inline constexpr std::string_view kGroundTruth = "ground_truth";
 inline constexpr std::string_view kPose = "pose";

@@ -25,7 +25,7 @@ const char* FormatName(Format format);
 Format DetectFormat(const std::string& path);
 
 struct DatasetOptions {
-  int robot = 1;  // MRCLAM: 1..5; the single-robot formats accept only 1
+  int robot = 1;  // MRCLAM: 1..5; a simulated world: 1..its robots list (simulator.hpp); the rest only 1
   bool skip_bad_lines = false;
   CoreslamOptions coreslam;  // the laser of a CoreSLAM log
   // CARMEN and CoreSLAM logs whose stamps cannot be replayed (datasets/synthetic_clock.hpp) replay on

@@ -19,11 +19,12 @@ struct MrclamOptions {
 struct MrclamLog {
   // In stamp order: OdometryRecords (the velocities integrated exactly from (0, 0, 0), as a robot's
   // base driver would report its dead reckoning) and LandmarkRecords (sightings of one instant,
-  // barcodes mapped to landmark subjects 6..20).
+  // barcodes mapped to landmark subjects 6..20) and RobotSightingRecords (sightings of the other
+  // robots, subjects 1..5).
   std::vector<Record> records;
   std::vector<GroundTruthRecord> ground_truth;  // the robot's motion-capture poses
   std::map<int, grid::Point2> landmarks;        // subject -> ground-truth position
-  size_t robot_sightings = 0;                   // sightings of the other robots (subjects 1-5): not landmarks, dropped
+  size_t robot_sightings = 0;                   // sightings of the other robots (subjects 1-5): RobotSightingRecords
   size_t unknown_barcodes = 0;                  // sightings of barcodes Barcodes.dat does not list, dropped
   // Odometry lines that repeat the previous line's stamp: merged into it (its velocities replaced by
   // theirs, as they are held from that instant), so the stream's stamps move forward.

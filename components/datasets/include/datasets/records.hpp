@@ -41,6 +41,14 @@ struct LandmarkRecord {
   std::vector<LandmarkSighting> sightings;
 };
 
+// Sightings of other robots taken at one instant (MRCLAM's barcodes of subjects 1-5): each
+// sighting's id is the number of the robot seen (robot 2: its graph in namespace robot2), its range
+// and bearing from this robot's base.
+struct RobotSightingRecord {
+  double stamp_s = 0;
+  std::vector<LandmarkSighting> sightings;
+};
+
 // Differential-drive wheel encoder counters read at one instant (raw counts; they may wrap).
 struct WheelTicksRecord {
   double stamp_s = 0;
@@ -87,7 +95,7 @@ struct ForwardedRecord {
 };
 
 using Record = std::variant<LaserRecord, OdometryRecord, GroundTruthRecord, LandmarkRecord, WheelTicksRecord,
-                            CameraFrameRecord, ForwardedRecord, CloudRecord, ImuRecord>;
+                            CameraFrameRecord, ForwardedRecord, CloudRecord, ImuRecord, RobotSightingRecord>;
 
 double StampOf(const Record& record);
 

@@ -173,6 +173,17 @@ SimulationConfig LoadSimulationConfig(const ConfigTree& tree);
 // naming the file for a missing base or a chain deeper than 8 (a cycle).
 void LoadWorldFile(ConfigTree& tree, const std::string& path);
 
+// Several robots in one world (the `simulation.robots` list, config/sim/two_rooms_team.yaml): each
+// entry holds robot N's own keys (`seed`, and any key of the `robot` section: start, waypoints,
+// speed_mps, ...), over the world's. The robots drive the same walls and landmarks and do not see
+// each other. The number of robots (1 without a list); throws ConfigError naming the file and line
+// for a list that is empty or not a list.
+int SimulatedRobotCount(const ConfigTree& tree);
+// Applies robot `robot`'s (1-based) entry over the world's keys, each naming its file, line and
+// entry in errors (an unknown key is refused by ConfigTree::RejectUnknown). Throws ConfigError for
+// a robot the world does not have.
+void SelectSimulatedRobot(ConfigTree& tree, int robot);
+
 // What the simulation produced: records in stamp order (OdometryRecord: the noisy dead reckoning;
 // LaserRecord; LandmarkRecord, or CameraFrameRecord with the camera enabled; ImuRecord with the IMU
 // on), the robot's true poses at the odometry rate, the landmarks.

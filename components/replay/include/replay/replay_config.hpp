@@ -19,7 +19,13 @@ struct ReplayConfig {
   bool lossless = false;  // as fast as the slowest lossless subscriber takes (rate ignored)
   double start_s = 0;     // skip this much of the data's time
   double duration_s = 0;  // then send this much (0: to the end)
-  bool quiet = false;     // no progress line
+  // Paced replays on one clock (`ddslam run --robots` at a rate): the data's stamp clock_origin_s
+  // goes out at the wall-clock time clock_start_unix_s (Unix seconds), each record at clock_start +
+  // (stamp - clock_origin) / rate, so replays started apart send in one stamp order; a replay
+  // starting late sends what is due at once. 0: each replay paces from its own start.
+  double clock_start_unix_s = 0;
+  double clock_origin_s = 0;
+  bool quiet = false;  // no progress line
   bool skip_bad_lines = false;
   int64_t wait_subscribers = -1;  // per waited-for topic (-1: 1 when lossless, else 0)
   double wait_s = 30;
@@ -40,6 +46,13 @@ struct ReplayConfig {
   // The topics named by wait_for ({} for "all").
   std::vector<std::string> WaitForTopics() const;
   // Subscribers each waited-for topic needs before the first sample.
+  // A paced replay (not lossless): whether it is on the shared clock, and when the record stamped
+  // `stamp_s` goes out: on the shared clock, in Unix seconds (clock_start + (stamp - clock_origin) /
+  // rate); else in seconds after the replay's start, whose first record is stamped `first_s`.
+  bool OnSharedClock() const { return clock_start_unix_s > 0; }
+  double PacedSendTime_s(double stamp_s, double first_s) const {
+    return OnSharedClock() ? clock_start_unix_s + (stamp_s - clock_origin_s) / rate : (stamp_s - first_s) / rate;
+  }
   size_t SubscribersWanted() const {
     return static_cast<size_t>(wait_subscribers >= 0 ? wait_subscribers : (lossless ? 1 : 0));
   }

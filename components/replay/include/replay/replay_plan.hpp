@@ -18,6 +18,7 @@ datasets::DatasetFrames NamespacedFrames(datasets::DatasetFrames frames, std::st
 // Which kinds of record a dataset holds, each one topic.
 struct Streams {
   bool scans = false, odometry = false, landmarks = false, ticks = false, truth = false;
+  bool robot_sightings = false;                           // sightings of the other robots (MRCLAM)
   bool clouds = false;                                    // a multi-ring laser's point clouds
   bool imu = false;                                       // an IMU's samples
   bool frames = false;                                    // simulated camera frames, rendered as they are sent

@@ -18,11 +18,12 @@ struct DatasetSummary {
   std::string format_name;  // "rosbag2" or the datasets format
   size_t events = 0;        // messages the backend will account for
   std::string event_name = "scans";
-  bool grid_for_fastslam = false;  // scans and landmarks: fastslam maps with its per-particle grid
-  bool synthetic_clock = false;    // replayed on the synthetic clock: no speed can be judged from stamps
-  bool reordered = false;          // the reader sorted the log by stamp (datasets/stamp_order.hpp)
-  bool has_odometry = true;        // none (or withheld): tinyslam maps from scans alone
-  bool has_imu = false;            // IMU samples (not withheld): heading from the gyro
+  bool grid_for_fastslam = false;    // scans and landmarks: fastslam maps with its per-particle grid
+  bool synthetic_clock = false;      // replayed on the synthetic clock: no speed can be judged from stamps
+  bool reordered = false;            // the reader sorted the log by stamp (datasets/stamp_order.hpp)
+  bool has_odometry = true;          // none (or withheld): tinyslam maps from scans alone
+  bool has_imu = false;              // IMU samples (not withheld): heading from the gyro
+  bool has_robot_sightings = false;  // sightings of the other robots (MRCLAM): robot_sightings
   double first_s = 0, last_s = 0;
   std::string notes;  // what the reader dropped or changed
   eval::Trajectory ground_truth;

@@ -26,6 +26,9 @@ struct RunOptions {
   std::string scan_topic;                  // rosbag2 recordings: the topics to take (empty: by type)
   std::string odom_topic;
   std::string image_topic;
+  // --sightings-to-merge (given by --robots to each robot's run): the replay waits for map_merge's
+  // subscription to robot_sightings, so the merge hears every sighting of the other robots.
+  bool sightings_to_merge = false;
 
   int robot_or_first() const { return robot < 0 ? 1 : robot; }
 };
