@@ -61,9 +61,15 @@ function(ddslam_add_gtest name)
   endif()
   # The environment goes on the discovered cases from an include file ctest reads after theirs:
   # gtest_discover_tests would spread a list-valued property over the property/value pairs after it.
+  # The cases that run alone also take the label `serial`: tools/test.sh runs every other case first,
+  # nproc at a time, then these one by one, so that no core waits for a serial case's turn.
+  set(serial_lists ${name}_serial_cases)
+  if(ARG_SERIAL)
+    list(APPEND serial_lists ${name}_cases)
+  endif()
   set(environment_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake)
   file(GENERATE OUTPUT ${environment_file}
-       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\n")
+       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\nforeach(list ${serial_lists})\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES LABELS \"${ARG_LABELS};serial\")\n  endif()\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_file})
 endfunction()
 

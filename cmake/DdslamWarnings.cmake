@@ -7,7 +7,8 @@ endfunction()
 # -g1 (line tables) after the build type's -g: a sanitizer report needs functions, files and lines,
 # not variables. Measured on loop_closure.cpp: 18.9 s and a 3.8 MB object against 25.5 s and 12 MB.
 # -O1 (after the build type's -O2, so it wins) halves the sanitizer build's compile time (measured on
-# loop_closure.cpp: 38 s at -O2, 21 s at -O1) at a small cost in the tests' run time.
+# loop_closure.cpp with g++: 38 s at -O2, 21 s at -O1) at a small cost in the tests' run time.
+# tools/setup.sh --sanitize builds with clang: the whole tree in 390 s on 2 cores, g++ 726 s.
 if(DDSLAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1 -O1)
   add_link_options(-fsanitize=address,undefined)

@@ -2,7 +2,8 @@
 # ddslam setup: installs the Debian packages the project needs (only those missing), then configures
 # and builds Release into build/. Idempotent: a second run with nothing to do is quiet and quick.
 #   tools/setup.sh [--sanitize | --fuzz] [--processes] [--no-build]
-# --sanitize: an ASan + UBSan build in build-asan/; --fuzz: clang and libFuzzer too, and the fuzz
+# --sanitize: an ASan + UBSan build in build-asan/ (clang: it builds the tree in about half of g++'s
+# time with the sanitizers on, docs/reliability.md); --fuzz: clang and libFuzzer too, and the fuzz
 # targets (tests/fuzz) in build-fuzz/ (tools/fuzz.sh runs them); --processes: only the processes a
 # graph launches and the CLI (the `processes` target: what tools/run.sh needs), not the tests,
 # fuzzers and benchmarks.
@@ -14,11 +15,14 @@ build_type="Release"
 cmake_extra=()
 do_build=1
 fuzz=0
+sanitize=0
 processes_only=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
-                cmake_extra+=("-DDDSLAM_SANITIZE=ON" "-DBUILD_BENCHMARKS=OFF") ;;
+                sanitize=1
+                cmake_extra+=("-DDDSLAM_SANITIZE=ON" "-DBUILD_BENCHMARKS=OFF"
+                              "-DCMAKE_C_COMPILER=clang" "-DCMAKE_CXX_COMPILER=clang++") ;;
     --fuzz) fuzz=1; build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-fuzz}"; build_type="RelWithDebInfo"
             cmake_extra+=("-DDDSLAM_FUZZ=ON" "-DBUILD_TESTING=OFF" "-DBUILD_BENCHMARKS=OFF"
                           "-DCMAKE_C_COMPILER=clang" "-DCMAKE_CXX_COMPILER=clang++") ;;
@@ -44,8 +48,8 @@ test_packages=(
   iproute2 iptables util-linux chromium python3-rosbag python3-roslz4
 )
 ((processes_only)) || packages+=("${test_packages[@]}")
-# The fuzz build: clang with its libFuzzer runtime.
-((fuzz)) && packages+=(clang libclang-rt-14-dev)
+# The sanitizer and fuzz builds: clang with its sanitizer and libFuzzer runtimes.
+((fuzz || sanitize)) && packages+=(clang libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# ddslam test suite: setup (packages + Release build), then every ctest case.
+# ddslam test suite: setup (packages + Release build), then every ctest case (those that share the
+# machine nproc at a time, then those that run alone).
 #   tools/test.sh [ctest arguments...]     e.g. tools/test.sh -L unit
 # DDSLAM_SANITIZE=1 runs the same suite on an AddressSanitizer/UBSan build in build-asan/.
 set -euo pipefail
@@ -52,12 +53,13 @@ if [[ "${DDSLAM_SANITIZE:-0}" == "1" ]]; then
   #   (its replay path runs in RunSimulation.TinySlamFollowsTheSimulatedLaser), the simulated 40 Hz
   #   live replay (paced at real time; the Intel live replay stays) and the CLI on ROS 2's default
   #   discovery (a network namespace's multicast; the CLI's verbs run here in their own cases).
-  set -- -LE "source|soak" \
-    -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|RunSimulation\\.TheGyroWithoutWheels|CloudRun\\.|FastSlamAssociation\\.|RunMrclamMl\\.|MultiRobot\\.|RobotGraph\\.TwoNamespaced|RunSimulation\\.FastSlamMapsTheWorld|RunSimulation\\.WheelsAndGyro|RobotGraph\\.TheSlamBackendKilled|RobotGraphLive\\.|RunCoreslam\\.|LaunchEqualsRun\\.|RunLaserMount\\.|RunLocalization\\." \
+  labels_left_out="source|soak"
+  set -- -E "TwoHosts\\.|RunSimulation\\.WithTheOdometryFusion|RunSimulation\\.DeskewCorrects|RunSimulation\\.TheRingCorridor|RunSimulation\\.WithTheDriversTiming|RunIntel\\.|RunIntelFull\\.|RunDriftedLogs\\.|RunLocalizationIntel\\.|FastSlamSeeds\\.|RunMrclam\\..*/fastdds|RunCamera\\.|RosbagCamera\\.|LaunchEqualsRun\\..*/simulation|RunLocalization\\..*/fastdds|RosbagRun\\.|Ros1BagRun\\.|LoopClosure\\.ADeterministicRun|Interop\\.FortyHertz|RunFastSlamLocalization\\.|RunLaserMount\\.Calibrated|HelpCli\\.|Secured\\.AParticipantWithoutACertificate|RunSimulation\\.LosslessIsLossless|RobotGraphLive\\..*/sim40hz|RobotGraph\\.TheCliReachesTheRobotGraphWithNoDiscoveryFlags|RunSimulation\\.ScansAlone|RunSimulation\\.TheGyroWithoutWheels|CloudRun\\.|FastSlamAssociation\\.|RunMrclamMl\\.|MultiRobot\\.|RobotGraph\\.TwoNamespaced|RunSimulation\\.FastSlamMapsTheWorld|RunSimulation\\.WheelsAndGyro|RobotGraph\\.TheSlamBackendKilled|RobotGraphLive\\.|RunCoreslam\\.|LaunchEqualsRun\\.|RunLaserMount\\.|RunLocalization\\." \
     "$@"
 else
   "$repo_root/tools/setup.sh"
   build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build}"
+  labels_left_out=""
 fi
 cd "$build_dir"
 # Every file a test writes goes under one directory per build (GoogleTest's TempDir() reads
@@ -65,5 +67,16 @@ cd "$build_dir"
 # nothing in /tmp; a failing run's files stay there to be looked at.
 export TEST_TMPDIR="$build_dir/test-tmp"
 rm -rf "$TEST_TMPDIR" && mkdir -p "$TEST_TMPDIR"
-ctest --output-on-failure -j "$(nproc)" "$@"
+# Two rounds: every case that may share the machine, nproc at a time; then the cases that run
+# alone (label `serial`, cmake/DdslamComponents.cmake) one by one. In one round ctest holds a core
+# idle before each serial case until the cases beside it end (about 500 s of 1069 in the Release
+# pass, docs/reliability.md).
+rc=0
+ctest --output-on-failure -j "$(nproc)" -LE "serial${labels_left_out:+|$labels_left_out}" "$@" || rc=$?
+if [[ -n "$labels_left_out" ]]; then
+  ctest --output-on-failure -L serial -LE "$labels_left_out" "$@" || rc=$?
+else
+  ctest --output-on-failure -L serial "$@" || rc=$?
+fi
+((rc == 0)) || exit "$rc"
 rm -rf "$TEST_TMPDIR"

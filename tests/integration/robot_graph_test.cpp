@@ -196,9 +196,14 @@ TEST(RobotGraph, FastSlamKilledMidMappingResumesItsLandmarks) {
 
   transport::Node node({transport::Vendor::kCycloneDds, static_cast<uint32_t>(domain), transport::Discovery::kLan});
   std::optional<ddslam_msgs::msg::dds_::LandmarkMap_> landmarks;
+  std::map<double, ddslam_msgs::msg::dds_::LandmarkMap_> maps_before_kill;  // by stamp, s
+  bool killed = false;
   size_t poses = 0;
   node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>("/landmark_map", QosProfile::kLatched,
-                                                       [&](const auto& m, const auto&) { landmarks = m; });
+                                                       [&](const auto& m, const auto&) {
+                                                         landmarks = m;
+                                                         if (!killed) maps_before_kill[msgs::ToSeconds(m.header().stamp())] = m;
+                                                       });
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>("/pose", QosProfile::kState,
                                                                        [&](const auto&, const auto&) { ++poses; });
   ChildProcess replay({BinPath("ddslam"), "replay", SourcePath("config/sim/room.yaml"), "--rate", "4", "--duration",
@@ -207,26 +212,36 @@ TEST(RobotGraph, FastSlamKilledMidMappingResumesItsLandmarks) {
       node.SpinUntil([&] { return landmarks && landmarks->landmarks().size() >= 4 && poses > 300; }, seconds(60)))
       << launch.output() << replay.output();
   // A landmark map is published only once the checkpoint holding it is on disk.
-  const auto before = *landmarks;
   ASSERT_EQ(kill(slam, SIGKILL), 0);
+  killed = true;
+  const auto before = maps_before_kill.rbegin()->second;
   landmarks.reset();
   const std::string resumed =
       launch.WaitForLine("resumed the session of " + dir + "/checkpoint/fastslam.ckpt", seconds(20));
   ASSERT_NE(resumed, "") << launch.output();
   EXPECT_NE(resumed.find("odometry continues"), std::string::npos) << resumed;
-  // The first landmark map of the restarted filter has every landmark it had, where it had it. The
-  // checkpoint it resumed from may be up to a map period newer than `before` (the replay runs on),
-  // and a landmark first seen just before the kill still moves with its next sightings (0.36 m
-  // measured once under ASan's pace): the place is checked for landmarks seen 20 times or more.
+  // The first landmark map of the restarted filter is the checkpoint's (published at once, with the
+  // checkpoint's stamp). Where the test heard that checkpoint's map before the kill, the restored
+  // one is it exactly. The checkpoint may also be the one written just before the kill, whose map
+  // had not reached the test: a map period newer, after a resampling that may have made another
+  // particle the best (0.16 and 0.36 m moves seen), so then every landmark is checked to be there.
   ASSERT_TRUE(node.SpinUntil([&] { return landmarks.has_value(); }, seconds(20))) << launch.output();
-  for (const auto& old : before.landmarks()) {
+  const double restored_stamp_s = msgs::ToSeconds(landmarks->header().stamp());
+  const auto heard = maps_before_kill.find(restored_stamp_s);
+  ASSERT_GE(restored_stamp_s, msgs::ToSeconds(before.header().stamp()));
+  const auto& reference = heard != maps_before_kill.end() ? heard->second : before;
+  std::printf("restored the landmark map of %.3f s: %s\n", restored_stamp_s,
+              heard != maps_before_kill.end() ? "heard before the kill, compared exactly"
+                                              : "newer than the maps heard, compared by landmark");
+  for (const auto& old : reference.landmarks()) {
     bool found = false;
     for (const auto& now : landmarks->landmarks()) {
       if (now.id() != old.id()) continue;
       found = true;
-      if (old.observation_count() < 20) continue;
-      EXPECT_LT(std::hypot(now.x_m() - old.x_m(), now.y_m() - old.y_m()), 0.1)
-          << "landmark " << old.id() << ", " << old.observation_count() << " sightings";
+      if (heard == maps_before_kill.end()) continue;
+      EXPECT_EQ(now.x_m(), old.x_m()) << "landmark " << old.id();
+      EXPECT_EQ(now.y_m(), old.y_m()) << "landmark " << old.id();
+      EXPECT_EQ(now.observation_count(), old.observation_count()) << "landmark " << old.id();
     }
     EXPECT_TRUE(found) << "landmark " << old.id() << " lost";
   }

@@ -2,11 +2,15 @@
 // no DDS) with the process's own configuration, and prints the ATE against the ground truth and
 // the landmark RMSE after Kabsch alignment. For tuning, for the seed/particle tables of
 // docs/accuracy.md (tools/fastslam_accuracy.sh), and for checking the core apart from the pipeline.
-//   fastslam_offline DATASET [--robot N] [--tum OUT] [--config config/fastslam.yaml]
+//   fastslam_offline DATASET [--robot N] [--tum OUT] [--landmarks OUT.csv] [--config config/fastslam.yaml]
 //                    [--set fastslam.particles=1000] [--set fastslam.seed=3] ...
+// --landmarks writes the best particle's final map, one landmark a line, with the nearest true
+// landmark after the trajectory's alignment (for looking at what association ml made of the data).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 
 #include "datasets/dataset.hpp"
 #include "eval/landmarks.hpp"
@@ -35,7 +39,29 @@ std::string AssociationLine(const fastslam::FastSlam& slam, const eval::Landmark
   return line;
 }
 
-int RunOffline(const fastslam::NodeConfig& config, const std::string& path, int robot, const std::string& tum) {
+// The best particle's landmarks, each with the nearest true landmark once moved into the truth's frame.
+void WriteLandmarks(const std::string& out, const fastslam::FastSlam& slam, const eval::LandmarkPositions& truth,
+                    const grid::Pose2& alignment) {
+  std::ofstream f(out);
+  f << "key,x_m,y_m,observations,existence,label,nearest_true_id,distance_m\n";
+  const double c = std::cos(alignment.yaw_rad), s = std::sin(alignment.yaw_rad);
+  slam.best().landmarks.ForEach([&](uint32_t key, const fastslam::LandmarkEstimate& e) {
+    const double x = alignment.x_m + c * e.mean.x() - s * e.mean.y();
+    const double y = alignment.y_m + s * e.mean.x() + c * e.mean.y();
+    int nearest = -1;
+    double nearest_m = INFINITY;
+    for (const auto& [id, p] : truth) {
+      const double d = std::hypot(p.x_m - x, p.y_m - y);
+      if (d < nearest_m) nearest = id, nearest_m = d;
+    }
+    f << key << ',' << x << ',' << y << ',' << e.observations << ',' << e.existence << ',' << e.label << ','
+      << nearest << ',' << nearest_m << '\n';
+  });
+  if (!f) throw datasets::DatasetError(out + ": cannot be written");
+}
+
+int RunOffline(const fastslam::NodeConfig& config, const std::string& path, int robot, const std::string& tum,
+               const std::string& landmarks_out) {
   datasets::DatasetOptions options;
   options.robot = robot;
   const datasets::Dataset data = datasets::ReadDataset(path, datasets::DetectFormat(path), options);
@@ -72,6 +98,7 @@ int RunOffline(const fastslam::NodeConfig& config, const std::string& path, int 
   const bool own_ids = config.core.association == fastslam::Association::kMaximumLikelihood;
   const auto lm = own_ids ? eval::EvaluateLandmarksByPosition(mapped, reference, ate.alignment)
                           : eval::EvaluateLandmarks(mapped, reference);
+  if (!landmarks_out.empty()) WriteLandmarks(landmarks_out, slam, reference, ate.alignment);
   std::sort(step_ms.begin(), step_ms.end());
   std::printf(
       "robot %d, %d particles, seed %llu: ATE %.3f m (dead reckoning %.3f m), landmarks %zu RMSE %.3f m, "
@@ -85,7 +112,7 @@ int RunOffline(const fastslam::NodeConfig& config, const std::string& path, int 
 
 int main(int argc, char** argv) {
   int robot = 1;
-  std::string tum;
+  std::string tum, landmarks_out;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -93,6 +120,8 @@ int main(int argc, char** argv) {
       robot = std::atoi(argv[++i]);
     } else if (a == "--tum" && i + 1 < argc) {
       tum = argv[++i];
+    } else if (a == "--landmarks" && i + 1 < argc) {
+      landmarks_out = argv[++i];
     } else {
       args.push_back(argv[i]);
     }
@@ -103,7 +132,7 @@ int main(int argc, char** argv) {
        "DATASET", fastslam::LoadNodeConfig, [&](fastslam::NodeConfig& config, ComponentContext& context) {
          if (context.arguments().size() != 1) throw ConfigError("expected one DATASET");
          try {
-           return RunOffline(config, context.arguments()[0], robot, tum);
+           return RunOffline(config, context.arguments()[0], robot, tum, landmarks_out);
          } catch (const datasets::DatasetError& e) {
            std::fprintf(stderr, "fastslam_offline: %s\n", e.what());
            return static_cast<int>(kExitBadInput);

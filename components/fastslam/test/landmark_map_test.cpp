@@ -67,7 +67,8 @@ TEST(LandmarkMap, AssignmentAndMovesKeepEveryMapIntact) {
   EXPECT_EQ(c.size(), 40u);
   LandmarkMap d;
   d = std::move(c);
-  d = d;  // self-assignment keeps it
+  LandmarkMap& d_again = d;
+  d = d_again;  // self-assignment keeps it
   EXPECT_DOUBLE_EQ(d.Find(7)->mean.x(), 70);
   EXPECT_DOUBLE_EQ(a.Find(7)->mean.x(), 7);
   EXPECT_DOUBLE_EQ(d.Find(39)->mean.x(), 39);
