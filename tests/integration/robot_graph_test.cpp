@@ -202,7 +202,8 @@ TEST(RobotGraph, FastSlamKilledMidMappingResumesItsLandmarks) {
   node.Subscribe<ddslam_msgs::msg::dds_::LandmarkMap_>("/landmark_map", QosProfile::kLatched,
                                                        [&](const auto& m, const auto&) {
                                                          landmarks = m;
-                                                         if (!killed) maps_before_kill[msgs::ToSeconds(m.header().stamp())] = m;
+                                                         if (!killed)
+                                                           maps_before_kill[msgs::ToSeconds(m.header().stamp())] = m;
                                                        });
   node.Subscribe<geometry_msgs::msg::dds_::PoseWithCovarianceStamped_>("/pose", QosProfile::kState,
                                                                        [&](const auto&, const auto&) { ++poses; });

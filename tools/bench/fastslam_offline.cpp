@@ -54,8 +54,8 @@ void WriteLandmarks(const std::string& out, const fastslam::FastSlam& slam, cons
       const double d = std::hypot(p.x_m - x, p.y_m - y);
       if (d < nearest_m) nearest = id, nearest_m = d;
     }
-    f << key << ',' << x << ',' << y << ',' << e.observations << ',' << e.existence << ',' << e.label << ','
-      << nearest << ',' << nearest_m << '\n';
+    f << key << ',' << x << ',' << y << ',' << e.observations << ',' << e.existence << ',' << e.label << ',' << nearest
+      << ',' << nearest_m << '\n';
   });
   if (!f) throw datasets::DatasetError(out + ": cannot be written");
 }
