@@ -25,13 +25,16 @@ function(ddslam_add_executable name)
   ddslam_set_warnings(${name})
 endfunction()
 
-# ddslam_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...] [SERIAL] [SERIAL_TESTS filter]): a GoogleTest
-# program, each TEST a ctest case. SERIAL: its cases run alone (heavy end-to-end runs would starve
-# timing-sensitive tests); SERIAL_TESTS: only the cases matching the gtest filter do (load-sensitive
-# ones, e.g. "no loss at 40 Hz best effort"); NETNS: each case runs in a network namespace of its own
+# ddslam_add_gtest(NAME SOURCES ... DEPS ... [LABELS ...] [SERIAL] [HEAVY] [SERIAL_TESTS filter]): a
+# GoogleTest program, each TEST a ctest case. SERIAL: its cases run alone (they measure the network
+# or a pace, which other cases' load would shape); SERIAL_TESTS: only the cases matching the gtest
+# filter do (load-sensitive ones, e.g. "no loss at 40 Hz best effort"); HEAVY: whole end-to-end runs,
+# whose results do not depend on the load but whose load would starve timing-sensitive cases: label
+# `heavy`, which tools/test.sh runs nproc at a time in a round of their own (plain `ctest -j` runs
+# them beside the rest); NETNS: each case runs in a network namespace of its own
 # (tests/support/in_netns.sh; exit 77 = skipped where namespaces are not permitted).
 function(ddslam_add_gtest name)
-  cmake_parse_arguments(ARG "SERIAL;NETNS" "TIMEOUT;SERIAL_TESTS" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL;HEAVY;NETNS" "TIMEOUT;SERIAL_TESTS" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -62,14 +65,18 @@ function(ddslam_add_gtest name)
   # The environment goes on the discovered cases from an include file ctest reads after theirs:
   # gtest_discover_tests would spread a list-valued property over the property/value pairs after it.
   # The cases that run alone also take the label `serial`: tools/test.sh runs every other case first,
-  # nproc at a time, then these one by one, so that no core waits for a serial case's turn.
+  # nproc at a time, then the heavy ones nproc at a time, then these one by one, so that no core
+  # waits for a serial case's turn.
   set(serial_lists ${name}_serial_cases)
+  set(heavy_lists "")
   if(ARG_SERIAL)
     list(APPEND serial_lists ${name}_cases)
+  elseif(ARG_HEAVY)
+    list(APPEND heavy_lists ${name}_cases)
   endif()
   set(environment_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake)
   file(GENERATE OUTPUT ${environment_file}
-       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\nforeach(list ${serial_lists})\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES LABELS \"${ARG_LABELS};serial\")\n  endif()\nendforeach()\n")
+       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\nforeach(list ${serial_lists})\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES LABELS \"${ARG_LABELS};serial\")\n  endif()\nendforeach()\nforeach(list ${heavy_lists})\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES LABELS \"${ARG_LABELS};heavy\")\n  endif()\nendforeach()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_file})
 endfunction()
 

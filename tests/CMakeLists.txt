@@ -45,7 +45,7 @@ add_dependencies(integration_launcher_test ddslam tinyslam map_server)
 
 ddslam_add_gtest(integration_run_test SOURCES integration/run_test.cpp
                  DEPS ddslam_test_support ddslam_runtime ddslam_map_io ddslam_datasets ddslam_msg_conversions
-                 LABELS integration TIMEOUT 600 SERIAL)
+                 LABELS integration TIMEOUT 600 HEAVY)
 add_dependencies(integration_run_test ddslam tinyslam fastslam lidar_ingest odometry map_server aruco fastslam_offline)
 
 # Several robots on one domain, each graph in its namespace: runs side by side on two vendors, stock
@@ -105,7 +105,7 @@ set_tests_properties(config_docs PROPERTIES LABELS "unit")
 # rosbag2 / MCAP end to end: record, the reference reader and writer (node, tools/node), sqlite3 bags.
 ddslam_add_gtest(integration_rosbag_test SOURCES integration/rosbag_test.cpp
                  DEPS ddslam_test_support ddslam_rosbag ddslam_msg_conversions SQLite::SQLite3 yaml-cpp
-                 LABELS integration TIMEOUT 600 SERIAL)
+                 LABELS integration TIMEOUT 600 HEAVY)
 add_dependencies(integration_rosbag_test ddslam tinyslam lidar_ingest odometry map_server aruco)
 
 # The Foxglove bridge live: an independent client (node) and the built-in page in headless Chromium.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # ddslam test suite: setup (packages + Release build), then every ctest case (those that share the
-# machine nproc at a time, then those that run alone).
+# machine nproc at a time, the whole end-to-end runs nproc at a time among themselves, then those
+# that run alone).
 #   tools/test.sh [ctest arguments...]     e.g. tools/test.sh -L unit
 # DDSLAM_SANITIZE=1 runs the same suite on an AddressSanitizer/UBSan build in build-asan/.
 set -euo pipefail
@@ -67,16 +68,21 @@ cd "$build_dir"
 # nothing in /tmp; a failing run's files stay there to be looked at.
 export TEST_TMPDIR="$build_dir/test-tmp"
 rm -rf "$TEST_TMPDIR" && mkdir -p "$TEST_TMPDIR"
-# Two rounds: every case that may share the machine, nproc at a time; then the cases that run
-# alone (label `serial`, cmake/DdslamComponents.cmake) one by one. In one round ctest holds a core
-# idle before each serial case until the cases beside it end (about 500 s of 1069 in the Release
-# pass, docs/reliability.md).
+# Three rounds: every case that may share the machine, nproc at a time; the whole end-to-end runs
+# (label `heavy`), nproc at a time among themselves; then the cases that run alone (label `serial`)
+# one by one (cmake/DdslamComponents.cmake). In one round ctest held a core idle before each serial
+# case until the cases beside it ended (docs/reliability.md).
 rc=0
-ctest --output-on-failure -j "$(nproc)" -LE "serial${labels_left_out:+|$labels_left_out}" "$@" || rc=$?
-if [[ -n "$labels_left_out" ]]; then
-  ctest --output-on-failure -L serial -LE "$labels_left_out" "$@" || rc=$?
-else
-  ctest --output-on-failure -L serial "$@" || rc=$?
-fi
+left_out="${labels_left_out:+|$labels_left_out}"
+ctest --output-on-failure -j "$(nproc)" -LE "serial|heavy$left_out" "$@" || rc=$?
+for round in heavy serial; do
+  jobs="$(nproc)"
+  [[ "$round" == serial ]] && jobs=1
+  if [[ -n "$labels_left_out" ]]; then
+    ctest --output-on-failure -j "$jobs" -L "$round" -LE "$labels_left_out" "$@" || rc=$?
+  else
+    ctest --output-on-failure -j "$jobs" -L "$round" "$@" || rc=$?
+  fi
+done
 ((rc == 0)) || exit "$rc"
 rm -rf "$TEST_TMPDIR"

@@ -815,7 +815,8 @@ struct RingRun {
   std::string metrics, processes_log, truth, estimate;
 };
 
-RingRun RunRing(const std::string& seed, const std::vector<std::string>& sets = {}) {
+// On `domain`: each case that runs the ring has its own (the whole runs run two at a time).
+RingRun RunRing(const std::string& seed, const std::string& domain, const std::vector<std::string>& sets = {}) {
   std::string dir = ::testing::TempDir() + "ddslam_run_ring_XXXXXX";
   EXPECT_NE(mkdtemp(dir.data()), nullptr);
   std::vector<std::string> args{BinPath("ddslam"),
@@ -826,7 +827,7 @@ RingRun RunRing(const std::string& seed, const std::vector<std::string>& sets = 
                                 "--set",
                                 "tinyslam.matcher.seed=" + seed};
   for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
-  ChildProcess run(args, {{"DDSLAM_DOMAIN_ID", "151"}});
+  ChildProcess run(args, {{"DDSLAM_DOMAIN_ID", domain}});
   EXPECT_EQ(run.WaitForExit(seconds(300)), 0) << run.output() << ReadText(dir + "/processes.log");
   RingRun r{ReadText(dir + "/metrics.json"), ReadText(dir + "/processes.log"), ReadText(dir + "/ground_truth.tum"),
             ReadText(dir + "/trajectory.tum")};
@@ -842,7 +843,7 @@ RingRun RunRing(const std::string& seed, const std::vector<std::string>& sets = 
 TEST(RunSimulation, TheRingCorridorEndsCloserThanTheOdometry) {
   for (const char* seed : {"1", "6"}) {
     SCOPED_TRACE(std::string("matcher seed ") + seed);
-    const RingRun run = RunRing(seed, {"lidar.timing=declared"});
+    const RingRun run = RunRing(seed, "151", {"lidar.timing=declared"});
     EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
     const double end_m = JsonNumber(run.metrics, "end_error_m", "\"ate\"");
     const double odometry_end_m = JsonNumber(run.metrics, "end_error_m", "\"dead_reckoning\"");
@@ -876,7 +877,7 @@ TEST(RunSimulation, WithTheDriversTimingTheRingCorridorsMatchesAgreeWithTheOdome
   };
   for (const RingCase& c : {RingCase{"1", {}, 0.014}, RingCase{"6", {"lidar.timing=lds01_ros2"}, 0.023}}) {
     SCOPED_TRACE(std::string("matcher seed ") + c.seed);
-    const RingRun run = RunRing(c.seed, c.sets);
+    const RingRun run = RunRing(c.seed, "158", c.sets);
     EXPECT_EQ(JsonNumber(run.metrics, "processed"), JsonNumber(run.metrics, "in_dataset")) << run.metrics;
     EXPECT_EQ(
         run.processes_log.find("is declared as the LDS-01's ROS 2 driver declares its scans") != std::string::npos,
