@@ -60,7 +60,8 @@ TEST_P(InProcessTest, ScanArrivesIntact) {
 // A paused subscription takes nothing: its samples wait in the reader until the pause lifts, and the
 // final drain takes them even while paused.
 TEST_P(InProcessTest, APausedSubscriptionLeavesItsSamplesInTheReader) {
-  const uint32_t domain = 140 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
+  // 44..47: 140..143 are the security cases' (an unsecured stranger there heard this case's scans).
+  const uint32_t domain = 44 + static_cast<uint32_t>(GetParam().writer) * 2 + static_cast<uint32_t>(GetParam().reader);
   Node writer_node({GetParam().writer, domain, Discovery::kLocalhost});
   Node reader_node({GetParam().reader, domain, Discovery::kLocalhost});
   auto pub = writer_node.CreatePublisher<LaserScan_>("/scan", QosProfile::kLossless);
