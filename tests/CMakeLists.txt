@@ -103,9 +103,11 @@ add_test(NAME config_docs COMMAND ddslam config markdown --check ${PROJECT_SOURC
 set_tests_properties(config_docs PROPERTIES LABELS "unit")
 
 # rosbag2 / MCAP end to end: record, the reference reader and writer (node, tools/node), sqlite3 bags.
+# SERIAL, not HEAVY: each case's process records the suite's one Intel run on domain 116 first, so
+# two cases at once cross (seen: 1820 scans recorded of 910).
 ddslam_add_gtest(integration_rosbag_test SOURCES integration/rosbag_test.cpp
                  DEPS ddslam_test_support ddslam_rosbag ddslam_msg_conversions SQLite::SQLite3 yaml-cpp
-                 LABELS integration TIMEOUT 600 HEAVY)
+                 LABELS integration TIMEOUT 600 SERIAL)
 add_dependencies(integration_rosbag_test ddslam tinyslam lidar_ingest odometry map_server aruco)
 
 # The Foxglove bridge live: an independent client (node) and the built-in page in headless Chromium.
