@@ -67,16 +67,21 @@ function(ddslam_add_gtest name)
   # The cases that run alone also take the label `serial`: tools/test.sh runs every other case first,
   # nproc at a time, then the heavy ones nproc at a time, then these one by one, so that no core
   # waits for a serial case's turn.
+  set(round_labels "")
   set(serial_lists ${name}_serial_cases)
-  set(heavy_lists "")
   if(ARG_SERIAL)
     list(APPEND serial_lists ${name}_cases)
   elseif(ARG_HEAVY)
-    list(APPEND heavy_lists ${name}_cases)
+    set(heavy_lists ${name}_cases)
   endif()
+  foreach(round serial heavy)
+    foreach(list ${${round}_lists})
+      string(APPEND round_labels "if(${list})\n  set_tests_properties(\${${list}} PROPERTIES LABELS \"${ARG_LABELS};${round}\")\nendif()\n")
+    endforeach()
+  endforeach()
   set(environment_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_environment.cmake)
   file(GENERATE OUTPUT ${environment_file}
-       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\nforeach(list ${serial_lists})\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES LABELS \"${ARG_LABELS};serial\")\n  endif()\nendforeach()\nforeach(list ${heavy_lists})\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES LABELS \"${ARG_LABELS};heavy\")\n  endif()\nendforeach()\n")
+       CONTENT "foreach(list ${name}_cases ${name}_serial_cases)\n  if(\${list})\n    set_tests_properties(\${\${list}} PROPERTIES ENVIRONMENT \"${environment}\")\n  endif()\nendforeach()\n${round_labels}")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${environment_file})
 endfunction()
 

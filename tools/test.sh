@@ -73,16 +73,10 @@ rm -rf "$TEST_TMPDIR" && mkdir -p "$TEST_TMPDIR"
 # one by one (cmake/DdslamComponents.cmake). In one round ctest held a core idle before each serial
 # case until the cases beside it ended (docs/reliability.md).
 rc=0
-left_out="${labels_left_out:+|$labels_left_out}"
-ctest --output-on-failure -j "$(nproc)" -LE "serial|heavy$left_out" "$@" || rc=$?
-for round in heavy serial; do
-  jobs="$(nproc)"
-  [[ "$round" == serial ]] && jobs=1
-  if [[ -n "$labels_left_out" ]]; then
-    ctest --output-on-failure -j "$jobs" -L "$round" -LE "$labels_left_out" "$@" || rc=$?
-  else
-    ctest --output-on-failure -j "$jobs" -L "$round" "$@" || rc=$?
-  fi
-done
+left_out=()
+[[ -n "$labels_left_out" ]] && left_out=(-LE "$labels_left_out")
+ctest --output-on-failure -j "$(nproc)" -LE "serial|heavy${labels_left_out:+|$labels_left_out}" "$@" || rc=$?
+ctest --output-on-failure -j "$(nproc)" -L heavy "${left_out[@]}" "$@" || rc=$?
+ctest --output-on-failure -L serial "${left_out[@]}" "$@" || rc=$?
 ((rc == 0)) || exit "$rc"
 rm -rf "$TEST_TMPDIR"
