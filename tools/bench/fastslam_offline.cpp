@@ -44,18 +44,16 @@ void WriteLandmarks(const std::string& out, const fastslam::FastSlam& slam, cons
                     const grid::Pose2& alignment) {
   std::ofstream f(out);
   f << "key,x_m,y_m,observations,existence,label,nearest_true_id,distance_m\n";
-  const double c = std::cos(alignment.yaw_rad), s = std::sin(alignment.yaw_rad);
   slam.best().landmarks.ForEach([&](uint32_t key, const fastslam::LandmarkEstimate& e) {
-    const double x = alignment.x_m + c * e.mean.x() - s * e.mean.y();
-    const double y = alignment.y_m + s * e.mean.x() + c * e.mean.y();
+    const grid::Point2 q = grid::Transform(alignment, {e.mean.x(), e.mean.y()});
     int nearest = -1;
     double nearest_m = INFINITY;
     for (const auto& [id, p] : truth) {
-      const double d = std::hypot(p.x_m - x, p.y_m - y);
+      const double d = std::hypot(p.x_m - q.x_m, p.y_m - q.y_m);
       if (d < nearest_m) nearest = id, nearest_m = d;
     }
-    f << key << ',' << x << ',' << y << ',' << e.observations << ',' << e.existence << ',' << e.label << ',' << nearest
-      << ',' << nearest_m << '\n';
+    f << key << ',' << q.x_m << ',' << q.y_m << ',' << e.observations << ',' << e.existence << ',' << e.label << ','
+      << nearest << ',' << nearest_m << '\n';
   });
   if (!f) throw datasets::DatasetError(out + ": cannot be written");
 }
