@@ -23,6 +23,11 @@ option(DDSLAM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; ASan + UBS
 # first command's build by a quarter (docs/performance.md). The tests compile file by file. The
 # transport library stays file by file (Cyclone's C macros clash with Fast DDS's C++ headers).
 option(DDSLAM_UNITY_BUILD "Compile the component libraries and processes as unity sources" ON)
+# The camera parts: the camera and aruco processes, the replay of image folders, videos and simulated
+# cameras, `ddslam aruco`. They need OpenCV with its contrib modules (aruco), about half of the
+# Debian packages a first install brings; the README's first command leaves them out (its bundled
+# laser job runs none of them) and the test command turns them on (tools/setup.sh).
+option(DDSLAM_WITH_CAMERA "Build the camera and ArUco parts (OpenCV with contrib)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(DdslamWarnings)
@@ -39,7 +44,12 @@ find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
+if(DDSLAM_WITH_CAMERA)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
+elseif(BUILD_TESTING OR BUILD_BENCHMARKS OR DDSLAM_FUZZ)
+  message(FATAL_ERROR "the tests, benchmarks and fuzz targets need the camera parts: configure with "
+                      "-DDDSLAM_WITH_CAMERA=ON (or -DBUILD_TESTING=OFF -DBUILD_BENCHMARKS=OFF)")
+endif()
 
 if(BUILD_TESTING)
   enable_testing()
@@ -59,9 +69,12 @@ endif()
 add_subdirectory(bringup)
 add_subdirectory(tools)
 # What a graph launches and the CLI: the README's first command builds only these (tools/setup.sh
-# --processes); the test command builds everything.
+# --main-job: without the camera parts); the test command builds everything.
 add_custom_target(processes)
-add_dependencies(processes ddslam replay lidar_ingest odometry aruco camera tinyslam fastslam map_server map_merge bridge)
+add_dependencies(processes ddslam replay lidar_ingest odometry tinyslam fastslam map_server map_merge bridge)
+if(DDSLAM_WITH_CAMERA)
+  add_dependencies(processes aruco camera)
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

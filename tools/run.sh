@@ -6,8 +6,12 @@
 #   tools/run.sh LOG --out DIR [...]   # any `ddslam run` arguments
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$repo_root/tools/setup.sh" --processes  # the processes and the CLI only; tools/test.sh builds the rest
+# The bundled default needs the laser processes only (no camera parts, so no OpenCV: --main-job);
+# any other job may replay a camera, so every process is built. tools/test.sh builds the rest.
 if [ $# -eq 0 ]; then
+  "$repo_root/tools/setup.sh" --main-job
   set -- "$repo_root/tests/data/carmen/intel-full.clf.gz" --backend tinyslam --out "$repo_root/runs/intel"
+else
+  "$repo_root/tools/setup.sh" --processes
 fi
 exec "${DDSLAM_BUILD_DIR:-$repo_root/build}/bin/ddslam" run "$@"

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # ddslam setup: installs the Debian packages the project needs (only those missing), then configures
 # and builds Release into build/. Idempotent: a second run with nothing to do is quiet and quick.
-#   tools/setup.sh [--sanitize | --fuzz] [--processes] [--no-build]
+#   tools/setup.sh [--sanitize | --fuzz] [--processes | --main-job] [--no-build]
 # --sanitize: an ASan + UBSan build in build-asan/ (clang: it builds the tree in about half of g++'s
 # time with the sanitizers on, docs/reliability.md); --fuzz: clang and libFuzzer too, and the fuzz
 # targets (tests/fuzz) in build-fuzz/ (tools/fuzz.sh runs them); --processes: only the processes a
 # graph launches and the CLI (the `processes` target: what tools/run.sh needs), not the tests,
-# fuzzers and benchmarks.
+# fuzzers and benchmarks; --main-job: what the README's first command runs, the processes without the
+# camera parts (the camera and aruco processes, image replay, `ddslam aruco`: OpenCV, about half of
+# the packages) in a new build; an existing build keeps what it has. Any other setup turns the camera
+# parts on in the same build, which reuses every object already compiled.
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,6 +20,7 @@ do_build=1
 fuzz=0
 sanitize=0
 processes_only=0
+main_job=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
@@ -27,8 +31,10 @@ for arg in "$@"; do
             cmake_extra+=("-DDDSLAM_FUZZ=ON" "-DBUILD_TESTING=OFF" "-DBUILD_BENCHMARKS=OFF"
                           "-DCMAKE_C_COMPILER=clang" "-DCMAKE_CXX_COMPILER=clang++") ;;
     --processes) processes_only=1 ;;
+    --main-job) processes_only=1; main_job=1 ;;
     --no-build) do_build=0 ;;
-    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz, --processes or --no-build)" >&2; exit 2 ;;
+    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz, --processes, --main-job or --no-build)" >&2
+       exit 2 ;;
   esac
 done
 
@@ -37,9 +43,18 @@ packages=(
   build-essential cmake ninja-build pkg-config
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
-  libeigen3-dev libyaml-cpp-dev libopencv-dev libopencv-contrib-dev
+  libeigen3-dev libyaml-cpp-dev
   zlib1g-dev libzstd-dev liblz4-dev libbz2-dev libsqlite3-dev openssl
 )
+# ... the camera parts' (OpenCV with contrib, for aruco): left out by --main-job in a new build, or
+# in one already configured without them ...
+camera_packages=(libopencv-dev libopencv-contrib-dev)
+camera_off_in_cache() { grep -q '^DDSLAM_WITH_CAMERA:BOOL=OFF' "$build_dir/CMakeCache.txt" 2>/dev/null; }
+with_camera=ON
+if ((main_job)) && { [[ ! -f "$build_dir/CMakeCache.txt" ]] || camera_off_in_cache; }; then
+  with_camera=OFF
+fi
+[[ "$with_camera" == "ON" ]] && packages+=("${camera_packages[@]}")
 # ... and what only the tests and benchmarks need (GoogleTest, Google Benchmark, Ceres as the pose
 # graph's reference solver, clang-format, network namespaces and faults, headless Chromium for the
 # bridge's page, python3-rosbag and python3-roslz4 as the reference ROS 1 bag reader and writer): --processes leaves them out, and configures without the tests and benchmarks.
@@ -97,9 +112,13 @@ if ((processes_only)) && [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
 fi
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
-    -DBUILD_TESTING="$with_tests" -DBUILD_BENCHMARKS="$with_tests" "${cmake_extra[@]}" >/dev/null
+    -DBUILD_TESTING="$with_tests" -DBUILD_BENCHMARKS="$with_tests" -DDDSLAM_WITH_CAMERA="$with_camera" \
+    "${cmake_extra[@]}" >/dev/null
 elif ! ((processes_only)) && ((fuzz == 0)) && grep -q '^BUILD_TESTING:BOOL=OFF' "$build_dir/CMakeCache.txt"; then
-  cmake -S "$repo_root" -B "$build_dir" -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON "${cmake_extra[@]}" >/dev/null
+  cmake -S "$repo_root" -B "$build_dir" -DBUILD_TESTING=ON -DBUILD_BENCHMARKS=ON -DDDSLAM_WITH_CAMERA=ON \
+    "${cmake_extra[@]}" >/dev/null
+elif [[ "$with_camera" == "ON" ]] && camera_off_in_cache; then
+  cmake -S "$repo_root" -B "$build_dir" -DDDSLAM_WITH_CAMERA=ON "${cmake_extra[@]}" >/dev/null
 fi
 # Quiet when the build is up to date; otherwise the normal build output.
 build_target=()

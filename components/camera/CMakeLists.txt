@@ -1,5 +1,12 @@
 # camera: calibration, frame sources (OpenCV videoio/imgcodecs, no DDS) and the camera driver process.
-ddslam_add_library(ddslam_camera SOURCES src/calibration.cpp)
+# The calibration, image files told apart by name and the camera's mount need no OpenCV: the replay
+# uses them in builds without the camera parts (DDSLAM_WITH_CAMERA=OFF) too.
+ddslam_add_library(ddslam_camera SOURCES src/calibration.cpp src/image_files.cpp)
+ddslam_add_library(ddslam_camera_mounts SOURCES node/camera_mounts.cpp INCLUDE_DIR node PUBLIC_DEPS ddslam_msgs
+                   PRIVATE_DEPS ddslam_msg_conversions)
+if(NOT DDSLAM_WITH_CAMERA)
+  return()
+endif()
 ddslam_add_library(ddslam_camera_io SOURCES src/calibration_file.cpp src/image_source.cpp
                    PUBLIC_DEPS ddslam_camera opencv_core
                    PRIVATE_DEPS yaml-cpp opencv_imgcodecs opencv_imgproc opencv_videoio ddslam_config)
@@ -14,7 +21,8 @@ ddslam_add_library(ddslam_image_messages SOURCES node/image_messages.cpp INCLUDE
 # The process's declared keys (also listed by `ddslam config`).
 ddslam_add_library(ddslam_camera_node_config SOURCES node/node_config.cpp INCLUDE_DIR node PUBLIC_DEPS ddslam_runtime ddslam_camera_io)
 ddslam_add_executable(camera SOURCES node/main.cpp node/camera_node.cpp
-                      DEPS ddslam_camera_node_config ddslam_runtime ddslam_msg_conversions ddslam_image_messages ddslam_camera_io opencv_imgproc)
+                      DEPS ddslam_camera_node_config ddslam_runtime ddslam_msg_conversions ddslam_image_messages ddslam_camera_mounts
+                           ddslam_camera_io opencv_imgproc)
 
 if(BUILD_TESTING)
   ddslam_add_gtest(camera_test SOURCES test/calibration_test.cpp test/image_source_test.cpp

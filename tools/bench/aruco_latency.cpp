@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "camera_mounts.hpp"
 #include "common/topics.hpp"
 #include "ddslam_msgs.h"
 #include "image_messages.hpp"

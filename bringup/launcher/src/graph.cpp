@@ -198,7 +198,9 @@ static LaunchGraph ReadGraph(const std::string& path, const std::vector<std::str
     p.executable = ResolveExecutable(executable, context);
     if (p.executable.empty()) {
       Fail(Where(path, node["executable"], key + ".executable"),
-           "'" + executable + "' is not an executable in " + context.bin_dir + " or on PATH");
+           "'" + executable + "' is not an executable in " + context.bin_dir +
+               " or on PATH (tools/setup.sh --processes builds every process; the README's first command "
+               "leaves out camera and aruco)");
     }
     p.args = TextList(path, node["args"], key + ".args", graph.arguments);
     for (const std::string& file : TextList(path, node["config"], key + ".config", graph.arguments)) {

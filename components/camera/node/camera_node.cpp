@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera/calibration_file.hpp"
+#include "camera_mounts.hpp"
 #include "common/monotonic_clock.hpp"
 #include "image_messages.hpp"
 #include "runtime/msg_conversions.hpp"

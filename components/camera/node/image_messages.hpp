@@ -6,7 +6,6 @@
 
 #include "camera/calibration.hpp"
 #include "sensor_msgs.h"
-#include "tf2_msgs.h"
 
 namespace ddslam::camera {
 
@@ -32,12 +31,5 @@ sensor_msgs::msg::dds_::CameraInfo_ ToCameraInfoMsg(const CameraCalibration& cal
 // The calibration a CameraInfo carries; "" when it is usable, else why not (CheckCalibration; an
 // all-zero K means "uncalibrated" in ROS).
 std::string FromCameraInfoMsg(const sensor_msgs::msg::dds_::CameraInfo_& info, CameraCalibration& calibration);
-
-// The camera's mount as ROS drivers send it on /tf_static, in one message: base_frame ->
-// camera_frame (level, at x, y, z, yaw) and camera_frame -> optical_frame (x right, y down,
-// z forward: the fixed rotation of REP 103's camera convention).
-tf2_msgs::msg::dds_::TFMessage_ CameraMountTransforms(double stamp_s, const std::string& base_frame,
-                                                      const std::string& camera_frame, const std::string& optical_frame,
-                                                      double x_m, double y_m, double z_m, double yaw_rad);
 
 }  // namespace ddslam::camera

@@ -7,11 +7,10 @@
 #include <thread>
 #include <tuple>
 
-#include "camera/camera_renderer.hpp"
-#include "camera/image_source.hpp"
+#include "camera/image_files.hpp"
+#include "camera_frames.hpp"
 #include "common/progress_bar.hpp"
 #include "common/topics.hpp"
-#include "image_messages.hpp"
 #include "replay/dataset_source.hpp"
 #include "replay/record_messages.hpp"
 #include "replay/replay.hpp"
@@ -116,8 +115,7 @@ class Replayer {
   const std::string log_name_;
   const Streams streams_;
   const TopicWaits waits_;
-  std::optional<camera::CameraRenderer> renderer_;
-  camera::CameraCalibration calibration_;
+  std::optional<RenderedCamera> camera_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::LaserScan_>> scans_;
   std::unique_ptr<transport::Publisher<sensor_msgs::msg::dds_::PointCloud2_>> clouds_;
   std::unique_ptr<transport::Publisher<nav_msgs::msg::dds_::Odometry_>> odom_;
@@ -142,10 +140,7 @@ Replayer::Replayer(const ReplayConfig& config, const datasets::Dataset& log, tra
       log_name_(std::move(log_name)),
       streams_(StreamsOf(log)),
       waits_(config.WaitForTopics(), node.config().ros_namespace) {
-  if (streams_.frames) {  // throws DatasetError for a world whose camera cannot be rendered
-    renderer_.emplace(*log.simulation);
-    calibration_ = renderer_->Calibration();
-  }
+  if (streams_.frames) camera_.emplace(*log.simulation);  // throws DatasetError if it cannot be rendered
   const auto profile = config.lossless ? transport::QosProfile::kLossless : transport::QosProfile::kSensor;
   using namespace topics;
   const Streams& s = streams_;
@@ -223,9 +218,8 @@ bool Replayer::SendFrame(const datasets::CameraFrameRecord& frame) {
   size_t info_count = 0, truth_count = 0;
   bool ok = true;
   if (Heard(frames_)) {
-    ok =
-        Send(frame_info_, camera::ToCameraInfoMsg(calibration_, frame.stamp_s, log_.frames.optical), info_count) &&
-        Send(frames_, camera::ToImageMsg(renderer_->Render(frame), frame.stamp_s, log_.frames.optical), counts_.frames);
+    ok = Send(frame_info_, camera_->Info(frame.stamp_s, log_.frames.optical), info_count) &&
+         Send(frames_, camera_->Image(frame, log_.frames.optical), counts_.frames);
   } else {
     ++counts_.unheard;
   }

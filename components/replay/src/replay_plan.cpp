@@ -5,8 +5,8 @@
 #include <iterator>
 #include <map>
 
+#include "camera_mounts.hpp"
 #include "common/topics.hpp"
-#include "image_messages.hpp"
 #include "runtime/msg_conversions.hpp"
 #include "transport/cdr.hpp"
 #include "transport/topic_names.hpp"

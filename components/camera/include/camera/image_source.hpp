@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "camera/image_files.hpp"
+
 namespace ddslam::camera {
 
 // One frame: 8-bit BGR (3 channels) or grey (1 channel), and its stamp.
@@ -42,16 +44,8 @@ class ImageSource {
   std::string error_;
 };
 
-// The image files of a folder (png, jpg, jpeg, bmp, pgm, ppm, tif, tiff), sorted by name; throws
-// std::runtime_error naming the folder when it has none, or the stamps file and line when it is bad.
-std::vector<std::string> ListImages(const std::string& folder);
-
 // "device:/dev/video0", "video:FILE", "folder:DIR", or a bare path (a directory is a folder, a
 // /dev/ path a device, anything else a video). Throws std::runtime_error naming the source.
 std::unique_ptr<ImageSource> OpenImageSource(const std::string& source, const SourceSettings& settings);
-
-// True if `path` is a directory holding at least one image, or a video file by its extension.
-bool IsImageFolder(const std::string& path);
-bool IsVideoFile(const std::string& path);
 
 }  // namespace ddslam::camera
