@@ -6,6 +6,7 @@ name: replay
 arguments:
   dataset: tests/data/carmen/intel.clf.gz
   slam.backend: tinyslam          # tinyslam | fastslam
+  camera: "true"                  # false: no aruco process (ddslam run: a dataset without camera frames)
   slam.mode: mapping              # mapping | localization (tinyslam: on map_server.load_map_yaml's map; fastslam: on fastslam.localization.landmark_map)
   replay.rate: "1"                # 1 = real time; lossless = as fast as the slowest subscriber
   replay.robot: "1"               # which robot of a multi-robot dataset (MRCLAM)
@@ -37,6 +38,7 @@ processes:
     executable: odometry
     config: [config/odometry.yaml]
   - name: aruco                   # camera frames (simulated worlds with a camera, image folders) -> /landmarks
+    if: $(camera)
     executable: aruco
     config: [config/aruco.yaml]
   - name: slam

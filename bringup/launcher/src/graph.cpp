@@ -73,6 +73,15 @@ bool Boolean(const std::string& file, const YAML::Node& node, const std::string&
   }
 }
 
+// `if:` after $(argument) substitution: "true" or "false" (ROS 2 launch's `if` condition).
+bool Condition(const std::string& file, const YAML::Node& node, const std::string& key,
+               const std::map<std::string, std::string>& arguments) {
+  if (!node) return true;
+  const std::string value = Text(file, node, key, arguments);
+  if (value != "true" && value != "false") Fail(Where(file, node, key), "expected true or false, got '" + value + "'");
+  return value == "true";
+}
+
 double Number(const std::string& file, const YAML::Node& node, const std::string& key, double fallback, double low,
               double high) {
   if (!node) return fallback;
@@ -182,7 +191,7 @@ static LaunchGraph ReadGraph(const std::string& path, const std::vector<std::str
     Fail(path + ": processes", "expected a non-empty list of processes");
   }
   std::vector<ProcessSpec> specs;
-  std::set<std::string> names;
+  std::set<std::string> names, left_out;
   for (const auto& node : processes) {
     if (!node.IsMap()) Fail(Where(path, node, "processes"), "expected a mapping per process");
     ProcessSpec p;
@@ -190,9 +199,14 @@ static LaunchGraph ReadGraph(const std::string& path, const std::vector<std::str
     p.name = Text(path, node["name"], "name", graph.arguments);
     const std::string key = "processes." + p.name;
     CheckKeys(path, node, key,
-              {"name", "executable", "args", "config", "set", "env", "required", "respawn", "respawn_limit",
+              {"name", "if", "executable", "args", "config", "set", "env", "required", "respawn", "respawn_limit",
                "respawn_backoff_s", "respawn_set", "requires", "reads"});
     if (!names.insert(p.name).second) Fail(Where(path, node["name"], key), "a second process with this name");
+    // `if: false` leaves the process out before its executable is looked for (a build without it).
+    if (!Condition(path, node["if"], key + ".if", graph.arguments)) {
+      left_out.insert(p.name);
+      continue;
+    }
     if (!node["executable"]) Fail(Where(path, node, key), "executable: missing");
     const std::string executable = Text(path, node["executable"], key + ".executable", graph.arguments);
     p.executable = ResolveExecutable(executable, context);
@@ -259,11 +273,17 @@ static LaunchGraph ReadGraph(const std::string& path, const std::vector<std::str
     if (!read)
       throw GraphError("--set " + assignment + ": neither a graph argument nor read by any process of " + path);
   }
-  for (const auto& p : specs) {
+  for (auto& p : specs) {
     for (const auto& r : p.requires_processes) {
       if (names.count(r) == 0) Fail(path + ": processes." + p.name + ".requires", "unknown process '" + r + "'");
     }
+    // A process left out (`if: false`) is not there to start first.
+    auto& required = p.requires_processes;
+    required.erase(
+        std::remove_if(required.begin(), required.end(), [&](const auto& r) { return left_out.count(r) > 0; }),
+        required.end());
   }
+  if (specs.empty()) Fail(path + ": processes", "every process is left out by its `if:`");
   graph.processes = Ordered(specs, path);
   return graph;
 }

@@ -78,6 +78,26 @@ TEST_F(Graph, RespawnSetsJoinTheCommandLineOnlyWhenRestartedWithSubstitutedKeys)
             std::string::npos);
 }
 
+// `if: false` leaves a process out before its executable is looked for (a build without the camera
+// parts has no aruco), and whoever requires it starts without it; anything but true/false is an error.
+TEST_F(Graph, AnIfConditionLeavesAProcessOutBeforeItsExecutableIsLookedFor) {
+  const std::string text =
+      "name: test\narguments:\n  camera: \"true\"\nprocesses:\n"
+      "  - name: detector\n    if: $(camera)\n    executable: no_such_program_anywhere\n"
+      "  - name: slam\n    executable: \"true\"\n    requires: [detector]\n";
+  const LaunchGraph off = LoadGraph(Write(text), {"camera=false"}, context_);
+  ASSERT_EQ(off.processes.size(), 1u);
+  EXPECT_EQ(off.processes[0].name, "slam");
+  EXPECT_TRUE(off.processes[0].requires_processes.empty());
+  EXPECT_NE(ErrorOf(text).find("processes.detector.executable: 'no_such_program_anywhere' is not an executable"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(text, {"camera=maybe"}).find("processes.detector.if: expected true or false, got 'maybe'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name: t\nprocesses:\n  - name: a\n    if: false\n    executable: \"true\"\n")
+                .find("every process is left out"),
+            std::string::npos);
+}
+
 TEST_F(Graph, BadGraphsAreRejectedWithFileLineAndKey) {
   const std::string path = dir_ + "/graph.yaml";
   EXPECT_NE(ErrorOf("processes:\n  - name: x\n    executable: \"true\"\n    respwan: true\n")

@@ -42,6 +42,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
   size_t scans = 0, odometry = 0, sightings = 0, imu = 0;
   for (const auto& r : data.records) {
     d.has_robot_sightings = d.has_robot_sightings || std::holds_alternative<datasets::RobotSightingRecord>(r);
+    d.has_camera = d.has_camera || std::holds_alternative<datasets::CameraFrameRecord>(r);
     scans += std::holds_alternative<datasets::LaserRecord>(r) ? 1 : 0;
     odometry +=
         std::holds_alternative<datasets::OdometryRecord>(r) || std::holds_alternative<datasets::WheelTicksRecord>(r);
@@ -54,6 +55,7 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
       scans += f->kind == Kind::kScan;
       odometry += f->kind == Kind::kOdometry;
       sightings += f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
+      d.has_camera = d.has_camera || f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
     }
   }
   d.has_odometry = odometry > 0;

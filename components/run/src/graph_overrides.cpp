@@ -36,6 +36,9 @@ std::vector<std::string> GraphOverrides(const RunOptions& o, const DatasetSummar
         "camera/image_raw", "camera/image_raw/compressed", "camera/camera_info", "imu"}) {
     overrides.push_back(std::string("dds.topic_qos.") + topic + "=lossless");
   }
+  // No camera frames: no aruco process (bringup/replay.yaml's `if: $(camera)`), which the README's
+  // first command does not build.
+  if (!dataset.has_camera) overrides.push_back("camera=false");
   if (dataset.grid_for_fastslam) overrides.push_back("fastslam.grid.enabled=true");
   // On a synthetic clock a robot moving 1 m between scans 0.1 s apart looks like an odometry
   // restart to the backends' speed check, which then drops the odometry and the scans waiting for it.

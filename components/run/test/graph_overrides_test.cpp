@@ -25,6 +25,7 @@ TEST(GraphOverrides, TinyslamRunsLosslessOnItsDomainAndWaitsForScansOdometryAndT
   EXPECT_TRUE(Has(sets, "tinyslam.process_every_scan=true"));
   EXPECT_FALSE(Has(sets, "tinyslam.odom_max_speed_mps=0"));
   EXPECT_FALSE(Has(sets, "replay.wait_subscribers=2"));
+  EXPECT_TRUE(Has(sets, "camera=false"));  // no camera frames: no aruco process
 }
 
 TEST(GraphOverrides, DataWithoutOdometryRunsTinyslamOnTheScansAloneAndWithheldOdometryIsNotSent) {
@@ -98,6 +99,9 @@ TEST(GraphOverrides, FastslamWaitsForSightingsAndCameraAndGetsItsGridWhenTheData
   EXPECT_TRUE(Has(sets, "fastslam.grid.enabled=true"));
   EXPECT_TRUE(Has(sets, "fastslam.odom_max_speed_mps=0"));  // a sorted log: no restarts to find
   EXPECT_TRUE(Has(sets, "fastslam.process_every_message=true"));
+  EXPECT_TRUE(Has(sets, "camera=false"));
+  d.has_camera = true;  // a simulated camera or a recording's images: the aruco process runs
+  EXPECT_FALSE(Has(GraphOverrides(o, d, 150), "camera=false"));
   EXPECT_NE(std::find_if(sets.begin(), sets.end(),
                          [](const std::string& s) {
                            return s.rfind("replay.wait_for=", 0) == 0 && s.find(",landmarks") != std::string::npos;

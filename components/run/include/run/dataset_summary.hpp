@@ -24,6 +24,7 @@ struct DatasetSummary {
   bool has_odometry = true;          // none (or withheld): tinyslam maps from scans alone
   bool has_imu = false;              // IMU samples (not withheld): heading from the gyro
   bool has_robot_sightings = false;  // sightings of the other robots (MRCLAM): robot_sightings
+  bool has_camera = false;           // camera frames (a simulated camera, a recording's images): aruco runs
   double first_s = 0, last_s = 0;
   std::string notes;  // what the reader dropped or changed
   eval::Trajectory ground_truth;
