@@ -194,6 +194,19 @@ TEST(RunErrors, AnUnknownBackendAndAMissingDatasetAreNamed) {
   ChildProcess missing({BinPath("ddslam"), "run", "/nonexistent/log.clf"});
   EXPECT_EQ(missing.WaitForExit(seconds(60)), 3) << missing.output();
   EXPECT_NE(missing.output().find("/nonexistent/log.clf"), std::string::npos) << missing.output();
+  // The robot and vendor choices, refused before anything starts.
+  const std::string log = SourcePath("tests/data/mrclam/Dataset6");
+  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--robot", "0"}, "--robot: 1 or more"},
+           {{"--robot", "2", "--robots", "1-2"}, "--robot and --robots: give one of them"},
+           {{"--vendor", "cyclonedds,fastdds"}, "--vendor: a list of vendors needs --robots"},
+           {{"--vendor", "opendds"}, "--vendor: cyclonedds or fastdds"}}) {
+    std::vector<std::string> command{BinPath("ddslam"), "run", log, "--backend", "fastslam"};
+    command.insert(command.end(), args.begin(), args.end());
+    ChildProcess refused(command);
+    EXPECT_EQ(refused.WaitForExit(seconds(60)), 2) << refused.output();
+    EXPECT_NE(refused.output().find(message), std::string::npos) << refused.output();
+  }
 }
 
 // The `"mount": [x, y, yaw]` of `ddslam eval mount ... --json`, which must exit 0.

@@ -55,62 +55,70 @@ void Usage() {
          "map_merge to subscribe to the robot's sightings of the others (robot_sightings) before it sends.\n";
 }
 
+// The flags and --set values into RunOptions; throws std::invalid_argument naming a bad one.
+run::RunOptions ReadOptions(CliArgs& args) {
+  run::RunOptions o;
+  o.backend = args.Value("--backend").value_or(o.backend);
+  o.out_dir = Absolute(args.Value("--out").value_or("ddslam_run"));
+  o.vendor = args.Value("--vendor").value_or(o.vendor);
+  o.robot = static_cast<int>(args.Number("--robot", -1));
+  o.verbose = args.Flag("--verbose");
+  o.skip_bad_lines = args.Flag("--skip-bad-lines");
+  o.laser_mount = args.Pose("--laser-mount");
+  o.record = args.Flag("--record");
+  o.withhold_odometry = args.Flag("--no-odometry");
+  o.withhold_imu = args.Flag("--no-imu");
+  o.sightings_to_merge = args.Flag("--sightings-to-merge");
+  o.scan_topic = args.Value("--scan-topic").value_or("");
+  o.odom_topic = args.Value("--odom-topic").value_or("");
+  o.image_topic = args.Value("--image-topic").value_or("");
+  while (const auto s = args.Value("--set")) o.sets.push_back(*s);
+  // The run's own participant follows a vendor or domain set for the graph (the last one wins), so
+  // it hears what the processes publish.
+  for (const std::string& set : o.sets) {
+    const std::string key = set.substr(0, set.find('=')), value = set.substr(std::min(set.size(), key.size() + 1));
+    if (key == "dds.vendor" || key == "vendor") o.vendor = value;
+    if (key == "dds.domain_id" || key == "domain_id") {
+      char* end = nullptr;
+      const long id = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || id < 0 || id > 230)
+        throw std::invalid_argument("--set " + set + ": a DDS domain id is an integer 0..230");
+      o.domain = static_cast<int>(id);
+    }
+  }
+  return o;
+}
+
+// The backend, vendors and robot choice together; throws std::invalid_argument naming the flag.
+void CheckOptions(const run::RunOptions& o, bool several_robots) {
+  if (o.backend != "tinyslam" && o.backend != "fastslam")
+    throw std::invalid_argument("--backend: tinyslam or fastslam");
+  const std::vector<std::string> vendors = run::VendorList(o.vendor);
+  for (const std::string& vendor : vendors) {
+    if (vendor != "cyclonedds" && vendor != "fastdds")
+      throw std::invalid_argument("--vendor: cyclonedds or fastdds (with --robots, a list: cyclonedds,fastdds)");
+  }
+  if (vendors.size() > 1 && !several_robots) throw std::invalid_argument("--vendor: a list of vendors needs --robots");
+  if (o.robot == 0 || o.robot < -1) throw std::invalid_argument("--robot: 1 or more");
+  if (several_robots && o.robot != -1) throw std::invalid_argument("--robot and --robots: give one of them");
+}
+
 }  // namespace
 
 int RunMain(int argc, char** argv) {
   CliArgs args(argc, argv);
-  run::RunOptions o;
   try {
     if (args.Flag("--help")) {
       Usage();
       return kExitOk;
     }
-    o.backend = args.Value("--backend").value_or(o.backend);
-    o.out_dir = Absolute(args.Value("--out").value_or("ddslam_run"));
-    o.vendor = args.Value("--vendor").value_or(o.vendor);
-    o.robot = static_cast<int>(args.Number("--robot", -1));
     const std::optional<std::string> robots = args.Value("--robots");
-    o.verbose = args.Flag("--verbose");
-    o.skip_bad_lines = args.Flag("--skip-bad-lines");
-    o.laser_mount = args.Pose("--laser-mount");
-    o.record = args.Flag("--record");
-    o.withhold_odometry = args.Flag("--no-odometry");
-    o.withhold_imu = args.Flag("--no-imu");
-    o.sightings_to_merge = args.Flag("--sightings-to-merge");
-    o.scan_topic = args.Value("--scan-topic").value_or("");
-    o.odom_topic = args.Value("--odom-topic").value_or("");
-    o.image_topic = args.Value("--image-topic").value_or("");
-    while (const auto s = args.Value("--set")) o.sets.push_back(*s);
-    // The run's own participant follows a vendor or domain set for the graph (the last one wins), so
-    // it hears what the processes publish.
-    for (const std::string& set : o.sets) {
-      const std::string key = set.substr(0, set.find('=')), value = set.substr(std::min(set.size(), key.size() + 1));
-      if (key == "dds.vendor" || key == "vendor") o.vendor = value;
-      if (key == "dds.domain_id" || key == "domain_id") {
-        char* end = nullptr;
-        const long id = std::strtol(value.c_str(), &end, 10);
-        if (value.empty() || *end != '\0' || id < 0 || id > 230)
-          throw std::invalid_argument("--set " + set + ": a DDS domain id is an integer 0..230");
-        o.domain = static_cast<int>(id);
-      }
-    }
+    run::RunOptions o = ReadOptions(args);
     const auto positional = args.Positional();
     if (positional.size() != 1) throw std::invalid_argument("expected one DATASET (see ddslam run --help)");
     o.dataset = Absolute(positional[0]);
-    if (o.backend != "tinyslam" && o.backend != "fastslam")
-      throw std::invalid_argument("--backend: tinyslam or fastslam");
-    const std::vector<std::string> vendors = run::VendorList(o.vendor);
-    for (const std::string& vendor : vendors) {
-      if (vendor != "cyclonedds" && vendor != "fastdds")
-        throw std::invalid_argument("--vendor: cyclonedds or fastdds (with --robots, a list: cyclonedds,fastdds)");
-    }
-    if (vendors.size() > 1 && !robots) throw std::invalid_argument("--vendor: a list of vendors needs --robots");
-    if (o.robot == 0 || o.robot < -1) throw std::invalid_argument("--robot: 1 or more");
-    if (robots) {
-      if (o.robot != -1) throw std::invalid_argument("--robot and --robots: give one of them");
-      return run::RunRobots(o, run::ParseRobots(*robots));
-    }
-    return run::Run(o);
+    CheckOptions(o, robots.has_value());
+    return robots ? run::RunRobots(o, run::ParseRobots(*robots)) : run::Run(o);
   } catch (const launcher::GraphError& e) {
     std::cerr << "ddslam run: " << e.what() << "\n";
     return kExitConfig;
