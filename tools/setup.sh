@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # ddslam setup: installs the Debian packages the project needs (only those missing), then configures
 # and builds Release into build/. Idempotent: a second run with nothing to do is quiet and quick.
-#   tools/setup.sh [--sanitize | --fuzz] [--processes | --main-job] [--no-build]
+#   tools/setup.sh [--sanitize | --fuzz] [--processes | --main-job] [--mrpt] [--no-build]
 # --sanitize: an ASan + UBSan build in build-asan/ (clang: it builds the tree in about half of g++'s
 # time with the sanitizers on, docs/reliability.md); --fuzz: clang and libFuzzer too, and the fuzz
 # targets (tests/fuzz) in build-fuzz/ (tools/fuzz.sh runs them); --processes: only the processes a
@@ -9,7 +9,9 @@
 # fuzzers and benchmarks; --main-job: what the README's first command runs, the processes without the
 # camera parts (the camera and aruco processes, image replay, `ddslam aruco`: OpenCV, about half of
 # the packages) in a new build; an existing build keeps what it has. Any other setup turns the camera
-# parts on in the same build, which reuses every object already compiled.
+# parts on in the same build, which reuses every object already compiled. --mrpt: also the MRPT
+# apps Debian ships (icp-slam, carmen2rawlog, rawlog-edit), which tools/compare_mrpt.sh runs on
+# the bundled logs beside ddslam.
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,6 +23,7 @@ fuzz=0
 sanitize=0
 processes_only=0
 main_job=0
+mrpt=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) build_dir="${DDSLAM_BUILD_DIR:-$repo_root/build-asan}"; build_type="RelWithDebInfo"
@@ -32,8 +35,9 @@ for arg in "$@"; do
                           "-DCMAKE_C_COMPILER=clang" "-DCMAKE_CXX_COMPILER=clang++") ;;
     --processes) processes_only=1 ;;
     --main-job) processes_only=1; main_job=1 ;;
+    --mrpt) mrpt=1 ;;
     --no-build) do_build=0 ;;
-    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz, --processes, --main-job or --no-build)" >&2
+    *) echo "setup.sh: unknown argument '$arg' (expected --sanitize, --fuzz, --processes, --main-job, --mrpt or --no-build)" >&2
        exit 2 ;;
   esac
 done
@@ -65,6 +69,8 @@ test_packages=(
 ((processes_only)) || packages+=("${test_packages[@]}")
 # The sanitizer and fuzz builds: clang with its sanitizer and libFuzzer runtimes.
 ((fuzz || sanitize)) && packages+=(clang libclang-rt-14-dev)
+# What users would pick instead, for the comparison (tools/compare_mrpt.sh).
+((mrpt)) && packages+=(mrpt-apps time)
 
 missing=()
 for p in "${packages[@]}"; do
