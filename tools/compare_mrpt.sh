@@ -88,6 +88,15 @@ path_to_tum() {
     END { for (i = 1; i <= n; i++) print last[order[i]] }' > "$tum"
 }
 
+# row TOOL TRAJ.tum: the table's line for the log being compared (its name, scans, span, reference)
+# and the last timed command's wall_s, cpu_s and rss_mb.
+row() {
+  local accuracy factor
+  accuracy="$(score "$2" "$kind" "$ref")"
+  factor="$(awk -v d="$span_s" -v w="$wall_s" 'BEGIN { if (w > 0) printf "x%.0f", d / w; else printf "-" }')"
+  echo "| $name | $scans | $span_s | $1 | $wall_s | $factor | $cpu_s | $rss_mb | $accuracy |" | tee -a "$table"
+}
+
 for log in "${logs[@]}"; do
   log="$(realpath "$log")"
   name="$(basename "$log" .clf.gz)"
@@ -119,13 +128,6 @@ for log in "${logs[@]}"; do
   span_s="$(sort -g "$work/stamps.txt" | awk 'NR == 1 { first = $1 } { last = $1 } END { printf "%.0f", last - first }')"
   carmen2rawlog -i "$work/log.mrpt.clf" -o "$work/log.rawlog" -w -q > "$work/carmen2rawlog.out" 2>&1
   (cd "$work" && rawlog-edit -i log.rawlog --list-timestamps > rawlog-edit.out 2>&1)  # writes out.txt
-  row() {  # tool, trajectory
-    local accuracy
-    accuracy="$(score "$2" "$kind" "$ref")"
-    local factor
-    factor="$(awk -v d="$span_s" -v w="$wall_s" 'BEGIN { if (w > 0) printf "x%.0f", d / w; else printf "-" }')"
-    echo "| $name | $scans | $span_s | $1 | $wall_s | $factor | $cpu_s | $rss_mb | $accuracy |" | tee -a "$table"
-  }
   timed icp-slam icp-slam "$repo_root/tools/mrpt/icp-slam.ini" log.rawlog
   path_to_tum "$work/icp-slam/log_estimated_path.txt" "$work/icp-slam.tum"
   row "MRPT icp-slam" "$work/icp-slam.tum"

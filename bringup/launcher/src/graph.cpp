@@ -213,8 +213,7 @@ static LaunchGraph ReadGraph(const std::string& path, const std::vector<std::str
     if (p.executable.empty()) {
       Fail(Where(path, node["executable"], key + ".executable"),
            "'" + executable + "' is not an executable in " + context.bin_dir +
-               " or on PATH (tools/setup.sh --processes builds every process; the README's first command "
-               "leaves out camera and aruco)");
+               " or on PATH (not built? tools/setup.sh --processes builds every process)");
     }
     p.args = TextList(path, node["args"], key + ".args", graph.arguments);
     for (const std::string& file : TextList(path, node["config"], key + ".config", graph.arguments)) {

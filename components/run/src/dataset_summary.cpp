@@ -54,8 +54,9 @@ DatasetSummary Summarise(const RunOptions& o, bool keep_scans) {
       using Kind = datasets::ForwardedRecord::Kind;
       scans += f->kind == Kind::kScan;
       odometry += f->kind == Kind::kOdometry;
-      sightings += f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
-      d.has_camera = d.has_camera || f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
+      const bool image = f->kind == Kind::kImage || f->kind == Kind::kCompressedImage;
+      sightings += image;
+      d.has_camera = d.has_camera || image;
     }
   }
   d.has_odometry = odometry > 0;
